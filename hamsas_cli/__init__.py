@@ -12,10 +12,10 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-from .config import Parameters, load_config  # noqa: E402
-from .model import Model, assemble, freeze  # noqa: E402
-from .modes import Mode, modes  # noqa: E402
-from .solve import Transmissibility, transmissibility  # noqa: E402
+from hamsas_cli.config.parameters import Parameters, load_config  # noqa: E402
+from hamsas_cli.model.assembly import Model, assemble, freeze  # noqa: E402
+from hamsas_cli.solve.modes import Mode, modes  # noqa: E402
+from hamsas_cli.solve.transmissibility import Transmissibility, transmissibility  # noqa: E402
 
 __all__ = [
     "Mode",

@@ -110,3 +110,14 @@ def body_of(name: str) -> str:
 def transmissibility_unit(dof: str) -> str:
     """Unit of a ground-to-table transmissibility element with output ``dof``."""
     return "rad/rad" if dof.startswith("r") else "m/m"
+
+
+VERTICAL_DOFS = ("z", "rx", "ry")
+
+
+HORIZONTAL_DOFS = ("x", "y", "rz")
+
+
+def dof_group(dof: str) -> str:
+    """``"vertical"`` for z, roll, pitch; ``"horizontal"`` for x, y, yaw."""
+    return "vertical" if dof in VERTICAL_DOFS else "horizontal"

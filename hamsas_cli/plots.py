@@ -4,20 +4,24 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
-from .noise import DofBudget  # noqa: E402
-from .solve import Transmissibility  # noqa: E402
+from hamsas_cli.noise.budget import DofBudget
+from hamsas_cli.solve.transmissibility import Transmissibility
 
 DOF_LABELS = {
     "x": "x", "y": "y", "z": "z",
     "rx": r"roll $\theta_x$", "ry": r"pitch $\theta_y$", "rz": r"yaw $\theta_z$",
 }
+
+
+
+def _subplots(*grid: int, figsize: tuple[float, float], **layout):
+    """A new figure and its axes (``Figure`` directly, not pyplot: no global state, no
+    GUI backend, nothing to close -- the figure is freed with its last reference)."""
+    fig = Figure(figsize=figsize)
+    return fig, fig.subplots(*grid, **layout)
 
 
 def magnitude_db(values: np.ndarray) -> np.ndarray:
@@ -39,7 +43,7 @@ def plot_transmissibility(
     dof_names : sequence of str
         Table DOFs to draw (``"x"``, ``"rz"``, ...), each ground DOF to the same table DOF.
     """
-    fig, (ax_mag, ax_phase) = plt.subplots(
+    fig, (ax_mag, ax_phase) = _subplots(
         2, 1, sharex=True, figsize=(8, 6.5), gridspec_kw={"height_ratios": [2, 1]}
     )
     styles = ["-", "--", ":", "-."]
@@ -63,15 +67,6 @@ def plot_transmissibility(
     return fig
 
 
-def save_figure(fig: Figure, path) -> None:
-    """Save a figure as PNG atomically, then close it."""
-    from .io import atomic_path
-
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png", dpi=120)
-    plt.close(fig)
-
-
 def plot_noise(
     budgets: Mapping[str, DofBudget],
     dof: str,
@@ -92,7 +87,7 @@ def plot_noise(
     """
     first = next(iter(budgets.values()))
     unit = first.unit
-    fig, ax = plt.subplots(figsize=(8, 5.5))
+    fig, ax = _subplots(figsize=(8, 5.5))
     f_grid = first.frequency_hz
     ax.loglog(f_grid, first.ground_asd, color="tab:green", lw=1.5,
               label=f"ground {DOF_LABELS[dof]} (reference)")
@@ -123,7 +118,7 @@ def plot_fit(result, title: str = "") -> Figure:
     panels is +-1 standard error (``sigma``) of the data.
     """
     f = result.frequency_hz
-    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(8, 10),
+    fig, axes = _subplots(4, 1, sharex=True, figsize=(8, 10),
                              gridspec_kw={"height_ratios": [2, 1, 1, 1]})
     ax_mag, ax_phase, ax_rm, ax_rp = axes
     ax_mag.semilogx(f, magnitude_db(result.data), ".", ms=2.5, color="0.4", label="measured")
@@ -164,7 +159,7 @@ def plot_fit(result, title: str = "") -> Figure:
 
 def plot_loop_gain(frequency_hz: np.ndarray, loop_gain: np.ndarray, title: str = "") -> Figure:
     """Bode plot of an open-loop gain ``L`` (magnitude as a ratio, phase in degrees)."""
-    fig, (ax_mag, ax_phase) = plt.subplots(
+    fig, (ax_mag, ax_phase) = _subplots(
         2, 1, sharex=True, figsize=(8, 6), gridspec_kw={"height_ratios": [2, 1]})
     ax_mag.loglog(frequency_hz, np.abs(loop_gain), color="C0", label="|L|")
     ax_mag.axhline(1.0, color="k", lw=0.8, ls=":")
@@ -184,7 +179,7 @@ def plot_loop_gain(frequency_hz: np.ndarray, loop_gain: np.ndarray, title: str =
 def plot_sweep(values: np.ndarray, min_margin: np.ndarray, key: str, title: str = ""
                ) -> Figure:
     """Smallest requirement margin of each table DOF against one swept parameter."""
-    fig, ax = plt.subplots(figsize=(8, 5))
+    fig, ax = _subplots(figsize=(8, 5))
     for i, dof in enumerate(("x", "y", "z", "rx", "ry", "rz")):
         ax.semilogy(values, min_margin[:, i], marker=".", label=DOF_LABELS[dof])
     ax.axhline(1.0, color="k", lw=1, ls="--", label="requirement")
@@ -199,7 +194,7 @@ def plot_sweep(values: np.ndarray, min_margin: np.ndarray, key: str, title: str 
 
 def plot_montecarlo_bands(result, title: str = "") -> Figure:
     """5-95 % band and median of |T_ii| per table DOF over the Monte Carlo, with nominal."""
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=True)
+    fig, axes = _subplots(2, 3, figsize=(13, 7), sharex=True)
     f = result.frequency_hz
     low, mid, high = result.band_db
     for i, (dof, ax) in enumerate(zip(("x", "y", "z", "rx", "ry", "rz"), axes.flat,
@@ -232,7 +227,7 @@ def _histogram(ax, values: np.ndarray, bins: int, **style) -> None:
 
 def plot_cross_coupling_histogram(result, title: str = "") -> Figure:
     """Histogram of each variant's largest off-diagonal cross-coupling [dB]."""
-    fig, ax = plt.subplots(figsize=(8, 5))
+    fig, ax = _subplots(figsize=(8, 5))
     worst = result.worst_cross_coupling_db
     worst = worst[np.isfinite(worst)]
     if worst.size:
@@ -249,7 +244,7 @@ def plot_cross_coupling_histogram(result, title: str = "") -> Figure:
 
 def plot_montecarlo_margins(result, title: str = "") -> Figure:
     """Histograms of the requirement margin per DOF, over the grid and in the band."""
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7))
+    fig, axes = _subplots(2, 3, figsize=(13, 7))
     lo, hi = result.band_hz
     for i, (dof, ax) in enumerate(zip(("x", "y", "z", "rx", "ry", "rz"), axes.flat,
                                       strict=True)):

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import DataError
+from hamsas_cli.errors import DataError
 
 
 @dataclass(frozen=True)

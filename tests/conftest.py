@@ -6,7 +6,7 @@ from typing import Any
 
 import pytest
 
-from hamsas_cli.config import Parameters, apply_overrides, load_config, validate
+from hamsas_cli.config.parameters import Parameters, apply_overrides, load_config, validate
 
 
 @pytest.fixture(scope="session")

@@ -7,10 +7,10 @@ import pytest
 from conftest import variant
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
-from hamsas_cli.features import cross_coupling
-from hamsas_cli.model import assemble
-from hamsas_cli.solve import log_grid, transmissibility
+from hamsas_cli.cli.app import app
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.solve.features import cross_coupling
+from hamsas_cli.solve.transmissibility import log_grid, transmissibility
 
 GRID = log_grid(0.01, 40, 400)
 DOF = {d: i for i, d in enumerate(("x", "y", "z", "rx", "ry", "rz"))}

@@ -8,11 +8,11 @@ import yaml
 from typer.testing import CliRunner
 
 from hamsas_cli import dofs
-from hamsas_cli.cli import app
-from hamsas_cli.config import load_config, validate
-from hamsas_cli.io import read_transmissibility
-from hamsas_cli.model import assemble
-from hamsas_cli.solve import log_grid, transmissibility
+from hamsas_cli.cli.app import app
+from hamsas_cli.config.parameters import load_config, validate
+from hamsas_cli.io.hdf5 import read_transmissibility
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.solve.transmissibility import log_grid, transmissibility
 
 runner = CliRunner()
 

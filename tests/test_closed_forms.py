@@ -1,7 +1,7 @@
-"""Tier 1: closed forms anyone can redo by hand (PHYSICS.md), against the assembled model.
+"""Tier 1: closed forms anyone can redo by hand (docs/physics.md), against the assembled model.
 
 The expected values are computed here from the T060037 table numbers with the
-formulas of PHYSICS.md, independently of hamsas' own element code.
+formulas of docs/physics.md, independently of hamsas' own element code.
 """
 
 from __future__ import annotations
@@ -12,10 +12,10 @@ import numpy as np
 import pytest
 from conftest import LOSSLESS, variant
 
-from hamsas_cli.elements import wand_design
-from hamsas_cli.model import assemble, freeze
-from hamsas_cli.modes import modes
-from hamsas_cli.solve import transmissibility
+from hamsas_cli.model.assembly import assemble, freeze
+from hamsas_cli.model.elements import wand_design
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.transmissibility import transmissibility
 
 G = 9.81
 M_TABLE, M_BOX = 906.0, 250.0
@@ -29,7 +29,8 @@ EXACT = 1e-9
 
 
 def wand_ratio(f0: float, fn: float, payload: float, m_c: float) -> float:
-    """r from PHYSICS.md: (f0/fn)^2 = m_c r (1+r) / (M + m_c r^2), solved with numpy.roots."""
+    """r from docs/physics.md "GAS stage with a wand": (f0/fn)^2 = m_c r (1+r) / (M + m_c r^2),
+    solved with numpy.roots."""
     rho = (f0 / fn) ** 2
     roots = np.roots([m_c * (1 - rho), m_c, -rho * payload])
     return float(roots[roots > 0][0].real)
@@ -51,7 +52,8 @@ def test_dc_transmissibility_is_identity(baseline):
 
 
 def test_wand_geometry_matches_physics_primer(baseline):
-    """PHYSICS.md: horizontal r = 0.879, a = 0.275 m; vertical a = 46.9 m (3 digits given)."""
+    """docs/physics.md "What the table implies": horizontal r = 0.879, a = 0.275 m;
+    vertical a = 46.9 m (3 digits given)."""
     h = wand_design(baseline.gas.horizontal, M_TABLE / 4)
     v = wand_design(baseline.gas.vertical, M_TABLE / 4)
     assert h.arm_ratio == pytest.approx(0.879, abs=5e-4)
@@ -66,7 +68,7 @@ def test_single_gas_vertical_stage_with_wand(baseline, damping):
     """Table z on four GAS filters + wands (spring box tied to the ground) vs the closed form
 
     T = (k' - w^2 m_c r (1+r)) / (k' - w^2 (M + m_c r^2)) per filter, k' = k + i w c
-    (viscous), k (1 + i/Q) (hysteretic) or k (lossless), PHYSICS.md.
+    (viscous), k (1 + i/Q) (hysteretic) or k (lossless), docs/physics.md "GAS stage with a wand".
     """
     q = 3.0
     if damping == "lossless":
@@ -100,7 +102,8 @@ def test_lossless_gas_notch_and_plateau(baseline):
 
 
 def ip_constants(d_from_bottom: float, extra: tuple[float, float] | None = None):
-    """A and B of PHYSICS.md for four legs (x direction: I_yy), optionally an extra point mass."""
+    """A and B of docs/physics.md "Inverted-pendulum leg" for four legs (x direction: I_yy),
+    optionally an extra point mass."""
     parts = [(M_LEG, d_from_bottom, I_LEG)]
     if extra is not None:
         parts.append((extra[0], extra[1], 0.0))
@@ -119,7 +122,8 @@ def ip_constants(d_from_bottom: float, extra: tuple[float, float] | None = None)
 )
 def test_ip_alone_is_the_compound_pendulum(baseline, overrides, d_from_bottom, extra):
     """Freeze all DOF but ip.x (payload rigid on the leg tops): T = (k + w^2 B)/(k - w^2 A),
-    k = (2 pi f_ip)^2 A (1 + i/Q) with the baseline's hysteretic Q = 3 (PHYSICS.md, IP leg)."""
+    k = (2 pi f_ip)^2 A (1 + i/Q) with the baseline's hysteretic Q = 3
+    (docs/physics.md, "Inverted-pendulum leg")."""
     params = variant(baseline, *overrides)
     a, b = ip_constants(d_from_bottom, extra)
     f_ip = 0.03
@@ -134,7 +138,8 @@ def test_ip_alone_is_the_compound_pendulum(baseline, overrides, d_from_bottom, e
 
 
 def test_ip_saturation_value(baseline):
-    """PHYSICS.md: B = 0.36 kg per leg, saturation -58.1 dB with the full load (either COM reading)."""
+    """docs/physics.md "What the table implies": B = 0.36 kg per leg, saturation -58.1 dB with
+    the full load (either COM reading)."""
     a, b = ip_constants(0.151)
     assert b / 4 == pytest.approx(0.361, abs=1e-3)
     assert 20 * math.log10(b / a) == pytest.approx(-58.1, abs=0.05)
@@ -143,7 +148,8 @@ def test_ip_saturation_value(baseline):
 
 
 def test_little_pendulum_mode(baseline):
-    """Leg-top effective mass on W/l (PHYSICS.md: 9.45e4 N/m per leg; 95 Hz / 36 Hz)."""
+    """Leg-top effective mass on W/l (docs/physics.md "Little pendula": 9.45e4 N/m per leg;
+    95 Hz / 36 Hz)."""
     k_lp = M_SUPPORTED * G / 4 / 0.030
     for reading, d in (("top", 0.151), ("bottom", 0.534)):
         m_top = M_LEG * (d / L) ** 2 + I_LEG / L**2
@@ -155,18 +161,21 @@ def test_little_pendulum_mode(baseline):
         # 4 x 2.6e3 N/m to the box side against the pendula's 4 x 9.5e4 N/m, and the leg
         # flexures' net 10 N/m: each moves the mode by far less than 0.1 %.
         assert top == pytest.approx(expected, rel=1e-3)
-    assert k_lp == pytest.approx(9.45e4, rel=2e-3)  # PHYSICS.md, which uses 1156 kg
+    # docs/physics.md "Little pendula", which uses 1156 kg:
+    assert k_lp == pytest.approx(9.45e4, rel=2e-3)
 
 
 def test_roll_pitch_single_stage(baseline):
-    """Roll / pitch on the vertical springs at +-0.45 / +-0.55 m: PHYSICS.md 0.0255 / 0.0215 Hz."""
+    """Roll / pitch on the vertical springs at +-0.45 / +-0.55 m: docs/physics.md
+    "What the table implies" 0.0255 / 0.0215 Hz."""
     found = {m.dominant_dof: m.frequency_hz for m in modes(assemble(baseline, 0.03))}
     assert found["table.rx"] == pytest.approx(0.0255, abs=5e-5)
     assert found["table.ry"] == pytest.approx(0.0215, abs=5e-5)
 
 
 def test_coupled_horizontal_mode(baseline):
-    """Table against box through the GAS: 0.54 sqrt(906/196) = 1.16 Hz (PHYSICS.md), i.e. the
+    """Table against box through the GAS: 0.54 sqrt(906/196) = 1.16 Hz
+    (docs/physics.md "What the table implies"), i.e. the
     note's "1.2 Hz". The reduced mass 906*250/1156 = 196 kg ignores the IP and leg masses,
     which are ~1/400 of the stiffness there: 1 % tolerance."""
     found = [m.frequency_hz for m in modes(assemble(baseline, 0.03)) if m.dominant_dof == "spring_box.x"]

@@ -12,7 +12,7 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hamsas_cli.config import (
+from hamsas_cli.config.parameters import (
     baseline_path,
     config_hash,
     load_config,
@@ -184,6 +184,6 @@ def test_any_text_is_a_clean_error(text):
 
 
 def test_resolved_yaml_round_trips(baseline):
-    from hamsas_cli.config import to_yaml
+    from hamsas_cli.config.parameters import to_yaml
     again = validate(yaml.safe_load(to_yaml(baseline)), "roundtrip")
     assert again == baseline

@@ -9,9 +9,11 @@ import pytest
 from conftest import LOSSLESS, variant
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
-from hamsas_cli.elements import ip_design
-from hamsas_cli.feedback import (
+from hamsas_cli.cli.app import app
+from hamsas_cli.model.assembly import assemble, freeze
+from hamsas_cli.model.elements import ip_design
+from hamsas_cli.solve.transmissibility import log_grid
+from hamsas_cli.studies.damp import (
     close_loop,
     controller_response,
     encirclements,
@@ -19,8 +21,6 @@ from hamsas_cli.feedback import (
     geophone_response,
     plant_response,
 )
-from hamsas_cli.model import assemble, freeze
-from hamsas_cli.solve import log_grid
 
 runner = CliRunner()
 

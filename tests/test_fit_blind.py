@@ -16,17 +16,19 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from hamsas_cli.effect_config import (
+from hamsas_cli.config.edits import cross_coupled, hysteretic, with_effects
+from hamsas_cli.config.effects import (
     EffectDamping,
     InternalResonance,
     LittlePendulumVertical,
     SensorCalibration,
     TiltCoupling,
 )
-from hamsas_cli.effects import cross_coupled, hysteretic, measured_response, with_effects
-from hamsas_cli.fit import DB_PER_NEPER, fit_measurement, residual_bands
-from hamsas_cli.measured import Measurement, format_csv, parse_csv
-from hamsas_cli.synth import NoiseModel, perturbed, synthesize, with_default_effect
+from hamsas_cli.fit.fitter import DB_PER_NEPER, fit_measurement, residual_bands
+from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.sensor import measured_response
+from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
+from hamsas_cli.io.measured import format_csv, parse_csv
 
 
 @dataclass(frozen=True)

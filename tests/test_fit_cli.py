@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
-from hamsas_cli.config import load_config
-from hamsas_cli.fit_io import read_fit_h5
+from hamsas_cli.cli.app import app
+from hamsas_cli.config.parameters import load_config
+from hamsas_cli.io.fit import read_fit_h5
 
 runner = CliRunner()
 CONFIG = "configs/baseline.yaml"

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from hamsas_cli.errors import DataError
-from hamsas_cli.measured import (
-    Measurement,
+from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.io.measured import (
     format_csv,
     parse_csv,
     read_dtt_xml,
@@ -17,8 +17,7 @@ from hamsas_cli.measured import (
     write_csv,
 )
 
-DTT = Path("/work/shared/data/measured/dtt_fixtures_dttxml")
-needs_dtt = pytest.mark.skipif(not DTT.is_dir(), reason="shared DTT fixtures not present")
+DTT = Path(__file__).parent / "data" / "dtt_fixtures_dttxml"  # see tests/data/README.md
 
 GOOD = """# a comment before the header
 frequency_hz,real,imag,coherence
@@ -99,10 +98,10 @@ def test_csv_round_trip_is_exact(tmp_path):
 def test_hamsas_h5_is_read_as_a_measurement(tmp_path):
     from typer.testing import CliRunner
 
-    from hamsas_cli.cli import app
-    from hamsas_cli.config import load_config
-    from hamsas_cli.model import assemble
-    from hamsas_cli.solve import log_grid, transmissibility
+    from hamsas_cli.cli.app import app
+    from hamsas_cli.config.parameters import load_config
+    from hamsas_cli.model.assembly import assemble
+    from hamsas_cli.solve.transmissibility import log_grid, transmissibility
 
     result = CliRunner().invoke(app, ["transmissibility", "--ip-freq", "0.03", "--out",
                                       str(tmp_path), "--points", "40"])
@@ -117,7 +116,6 @@ def test_hamsas_h5_is_read_as_a_measurement(tmp_path):
         read_measurement(tmp_path / "bad.h5", "x")
 
 
-@needs_dtt
 def test_dtt_swept_sine_matches_dtt_text_export():
     xml = DTT / "2020-01-03_H1_DARM_OLGTF_LF_SS_5to1100Hz_15min.xml"
     m = read_dtt_xml(xml, "z", "H1:LSC-DARM1_IN2", "H1:LSC-DARM1_IN1")
@@ -132,7 +130,6 @@ def test_dtt_swept_sine_matches_dtt_text_export():
     assert m.averages == 5
 
 
-@needs_dtt
 def test_dtt_errors():
     xml = DTT / "2020-01-03_H1_DARM_OLGTF_LF_SS_5to1100Hz_15min.xml"
     with pytest.raises(DataError, match=r"transfer functions: expected one; choose with --input-channel/--output-channel among .*H1:LSC-DARM1_IN1/H1:LSC-DARM1_IN2"):

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from hamsas_cli import dofs
-from hamsas_cli.effect_config import (
+from hamsas_cli.config.edits import cross_coupled, hysteretic, with_effects
+from hamsas_cli.config.effects import (
     EffectDamping,
     Effects,
     InternalResonance,
@@ -16,21 +17,14 @@ from hamsas_cli.effect_config import (
     SensorCalibration,
     TiltCoupling,
 )
-from hamsas_cli.effects import (
-    SPRING_BOX_VERTICAL,
-    cross_coupled,
-    ground_response,
-    hysteretic,
-    measured_response,
-    sensor_ratio,
-    with_effects,
-)
 from hamsas_cli.errors import DataError
-from hamsas_cli.fit import fit_measurement, local_scatter, standard_error
-from hamsas_cli.measured import Measurement
-from hamsas_cli.model import assemble
-from hamsas_cli.modes import modes
-from hamsas_cli.solve import transmissibility
+from hamsas_cli.fit.fitter import fit_measurement, local_scatter, standard_error
+from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.sensor import measured_response, sensor_ratio
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.model.extensions import SPRING_BOX_VERTICAL
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.transmissibility import ground_response, transmissibility
 
 F = np.geomspace(1e-3, 300, 400)
 LPV = LittlePendulumVertical(frequency_hz=15.0, damping=EffectDamping(quality_factor=30.0))
@@ -145,7 +139,7 @@ def test_cross_coupling_and_hysteretic_use_the_existing_knobs(baseline):
 
 
 def test_an_extended_model_exports_to_state_space(baseline):
-    from hamsas_cli.statespace import frequency_response, state_space, viscous_equivalent
+    from hamsas_cli.solve.statespace import frequency_response, state_space, viscous_equivalent
 
     model = assemble(_variants(baseline)["all"], 0.03)
     ss = state_space(model)
@@ -167,7 +161,7 @@ def test_an_extended_model_exports_to_state_space(baseline):
 
 
 def test_freezing_an_extended_model_to_the_ip_gives_the_plain_ip_alone(baseline):
-    from hamsas_cli.model import freeze
+    from hamsas_cli.model.assembly import freeze
 
     params = with_effects(baseline, little_pendulum_vertical=LPV, internal_resonance=[
         InternalResonance(body="table", dof="x", frequency_hz=25.0, quality_factor=30.0,
@@ -219,7 +213,7 @@ def test_new_elements_stand_where_the_legs_stand(baseline):
 
 
 def test_effects_section_round_trips_through_the_config_loader(baseline, tmp_path):
-    from hamsas_cli.config import load_config, to_yaml
+    from hamsas_cli.config.parameters import load_config, to_yaml
 
     params = _variants(baseline)["all"]
     path = tmp_path / "e.yaml"
@@ -229,7 +223,7 @@ def test_effects_section_round_trips_through_the_config_loader(baseline, tmp_pat
 
 
 def test_effects_section_rejects_unknown_keys_and_bad_values(tmp_path):
-    from hamsas_cli.config import baseline_path, load_config
+    from hamsas_cli.config.parameters import baseline_path, load_config
     from hamsas_cli.errors import ConfigError
 
     with pytest.raises(ConfigError, match=r"effects\.tilt_coupling\.heigth_m: unknown key; did you mean 'height_m'"):
@@ -265,7 +259,7 @@ def test_fewer_points_than_parameters_is_a_data_error(baseline):
 
 
 def test_a_declared_model_that_already_has_effects_is_fitted(baseline):
-    from hamsas_cli.synth import NoiseModel, synthesize
+    from hamsas_cli.fit.synth import NoiseModel, synthesize
 
     # A config from an earlier fit (fitted.yaml): its internal mode is part of the declared
     # model; data from that model need nothing more.
@@ -285,7 +279,7 @@ def test_wire_bending_stiffness_adds_to_the_box_tilt_by_hand(baseline):
     # (the axial springs' 4 k c_y^2 is there with or without it).
     from conftest import variant
 
-    from hamsas_cli.model import assemble
+    from hamsas_cli.model.assembly import assemble
 
     lpv = "effects={little_pendulum_vertical: {frequency_hz: 30.0, damping: " \
           "{type: hysteretic, quality_factor: 100}%s}}"

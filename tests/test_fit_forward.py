@@ -7,26 +7,21 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hamsas_cli.effect_config import (
+from hamsas_cli.config.edits import cross_coupled, updated, with_effects
+from hamsas_cli.config.effects import (
     EffectDamping,
     InternalResonance,
     LittlePendulumVertical,
     SensorCalibration,
     TiltCoupling,
 )
-from hamsas_cli.effects import (
-    STANDARD_PARTS,
-    cross_coupled,
-    measured_response,
-    summed_matrices,
-    updated,
-    with_effects,
-)
-from hamsas_cli.elements import all_elements
 from hamsas_cli.errors import ModelError
-from hamsas_cli.fit import active_knobs, knob_value, set_knobs
-from hamsas_cli.fit_forward import Forward, model_parts
-from hamsas_cli.model import assemble
+from hamsas_cli.fit.fitter import active_knobs, knob_value, set_knobs
+from hamsas_cli.fit.forward import Forward, model_parts
+from hamsas_cli.fit.sensor import measured_response
+from hamsas_cli.model.assembly import assemble, summed_matrices
+from hamsas_cli.model.elements import all_elements
+from hamsas_cli.model.extensions import STANDARD_PARTS
 
 F = np.geomspace(0.01, 100, 300)
 IR = InternalResonance(body="table", dof="x", frequency_hz=18.0, quality_factor=25.0,

@@ -8,9 +8,10 @@ from conftest import variant
 
 from hamsas_cli import dofs
 from hamsas_cli.errors import ModelError
-from hamsas_cli.model import assemble, freeze
-from hamsas_cli.modes import modes
-from hamsas_cli.solve import dynamic_stiffness, transmissibility
+from hamsas_cli.model.assembly import assemble, freeze
+from hamsas_cli.solve.kernel import dynamic_stiffness
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.transmissibility import transmissibility
 
 ASYMMETRIC = ("gas.stiffness_scale.vertical=[1.1, 1.0, 1.0, 1.0]",
               "gas.stiffness_scale.horizontal=[1.0, 1.0, 0.9, 1.0]")
@@ -31,7 +32,8 @@ def test_mass_matrix_by_hand(baseline):
     counterweights (4 filters x 0.1 kg x r^2 per direction), nothing else."""
     model = assemble(baseline, 0.03)
     m = model.mass
-    r_h, r_v = 0.87904, 0.0050705  # PHYSICS.md r (more digits from the quadratic)
+    # r: docs/physics.md "What the table implies" (more digits from the quadratic)
+    r_h, r_v = 0.87904, 0.0050705
     i = dofs.index
     assert m[i("table.x"), i("table.x")] == pytest.approx(906 + 4 * 0.1 * r_h**2, rel=1e-5)
     assert m[i("table.z"), i("table.z")] == pytest.approx(906 + 4 * 0.1 * r_v**2, rel=1e-5)
@@ -157,9 +159,9 @@ def test_a_statically_unstable_model_is_refused(baseline):
     # Flexures 2 % weaker: the net IP stiffness is 1/400 of the flexure's, so it turns
     # negative (-7 x nominal) and the IP falls over; no frequency response means anything.
     from hamsas_cli.errors import ModelError
-    from hamsas_cli.modes import modes
-    from hamsas_cli.solve import transmissibility
-    from hamsas_cli.sweep import batch_transmissibility
+    from hamsas_cli.solve.modes import modes
+    from hamsas_cli.solve.transmissibility import transmissibility
+    from hamsas_cli.studies.sweep import batch_transmissibility
 
     weak = assemble(variant(baseline, "ip.flexure_stiffness_scale=[0.98, 0.98, 0.98, 0.98]"),
                     0.03)

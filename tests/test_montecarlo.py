@@ -10,15 +10,17 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli import elements, montecarlo
-from hamsas_cli.batch_solve import batch_modal_form, batch_modal_response
-from hamsas_cli.cli import app
-from hamsas_cli.config import baseline_path, validate
-from hamsas_cli.elements import AXES, all_elements, ip_positions, point_displacement
+from hamsas_cli.cli.app import app
+from hamsas_cli.config.parameters import baseline_path, validate
 from hamsas_cli.errors import ConfigError, HamsasError, ModelError
-from hamsas_cli.features import cross_coupling
-from hamsas_cli.model import assemble_terms
-from hamsas_cli.montecarlo import (
+from hamsas_cli.io.montecarlo import read_montecarlo, write_montecarlo
+from hamsas_cli.model import elements
+from hamsas_cli.model.assembly import assemble_terms
+from hamsas_cli.model.elements import AXES, all_elements, ip_positions, point_displacement
+from hamsas_cli.model.perturbed import frozen_design_terms, variant_model, with_values
+from hamsas_cli.montecarlo import study as montecarlo
+from hamsas_cli.montecarlo.scaleout import run_dask, run_local
+from hamsas_cli.montecarlo.study import (
     BIN_WIDTH_DB,
     UNSTABLE,
     chunk_ranges,
@@ -27,19 +29,18 @@ from hamsas_cli.montecarlo import (
     run_chunk,
     summarize,
 )
-from hamsas_cli.montecarlo_io import read_montecarlo, write_montecarlo
-from hamsas_cli.noise import noise_budget
-from hamsas_cli.scaleout import run_dask, run_local
-from hamsas_cli.seismic import load_noise_inputs
-from hamsas_cli.solve import log_grid, transmissibility
-from hamsas_cli.tolerances import (
+from hamsas_cli.montecarlo.tolerances import (
     SAMPLE_BLOCK,
     load_tolerances,
     parse_tolerances,
     sample_deviations,
     shipped_tolerances_path,
 )
-from hamsas_cli.variant_model import frozen_design_terms, variant_model, with_values
+from hamsas_cli.noise.budget import noise_budget
+from hamsas_cli.noise.ground import load_noise_inputs
+from hamsas_cli.solve.batch import batch_modal_form, batch_modal_response
+from hamsas_cli.solve.features import cross_coupling
+from hamsas_cli.solve.transmissibility import log_grid, transmissibility
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = ROOT / "configs" / "tolerances.yaml"

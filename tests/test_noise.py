@@ -7,10 +7,15 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
-from hamsas_cli.model import assemble
-from hamsas_cli.noise import cumulative_rms, filtered_psd_terms, noise_budget, violation_bands
-from hamsas_cli.solve import log_grid, transmissibility
+from hamsas_cli.cli.app import app
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.noise.budget import (
+    cumulative_rms,
+    filtered_psd_terms,
+    noise_budget,
+    violation_bands,
+)
+from hamsas_cli.solve.transmissibility import log_grid, transmissibility
 
 runner = CliRunner()
 
@@ -149,7 +154,7 @@ def test_noise_bad_ground_file_exit_2_one_line_nothing_written(tmp_path, content
 def test_config_data_files_resolve_beside_the_config_then_shipped(tmp_path):
     # A user's config in another folder: its own site file found beside it, the rest
     # (NLNM, phase velocity, requirement) from the data shipped with hamsas.
-    from hamsas_cli.config import baseline_path
+    from hamsas_cli.config.parameters import baseline_path
 
     text = baseline_path().read_text().replace(
         "      - seismic/llo_ground_y_percentiles_2025-02.csv\n"

@@ -1,6 +1,6 @@
 """The seed readings (hamsas_cli.readings) against independent expectations.
 
-The expected numbers come from /work/shared/PHYSICS.md (hand derivations from the
+The expected numbers come from docs/physics.md (hand derivations from the
 T060037 table) or from closed forms written out here, never from the code's own
 output. Each tolerance says why it is what it is.
 """
@@ -16,7 +16,7 @@ import pytest
 
 from hamsas_cli import load_config
 from hamsas_cli.errors import ConfigError
-from hamsas_cli.readings import (
+from hamsas_cli.studies.readings import (
     Reading,
     format_markdown,
     format_value,
@@ -56,7 +56,7 @@ def value(readings: list[Reading], topic: str, quantity: str, label: str) -> flo
 
 
 def single_stage_db(frequency_hz: float, kind: str, q: float = Q_VERTICAL) -> float:
-    """PHYSICS.md "GAS stage with a wand": T = (k - w^2 mu)/(k - w^2 M_eff), with
+    """docs/physics.md "GAS stage with a wand": T = (k - w^2 mu)/(k - w^2 M_eff), with
     mu/M_eff = (f0/fn)^2 and k -> k + i w c (viscous, c = k/(Q w0)) or k (1 + i/Q)."""
     x = frequency_hz / F0_VERTICAL_HZ
     rho = (F0_VERTICAL_HZ / FN_VERTICAL_HZ) ** 2
@@ -75,8 +75,9 @@ def test_ip_mode_keeps_its_tuning(readings, label, f_ip):
 
 
 def test_coupled_horizontal_mode_is_the_notes_1p2_hz(readings):
-    # PHYSICS.md: 0.54 Hz * sqrt(906 / 196) = 1.16 Hz; 2 % allows the IP and little
-    # pendula in series and the wand counterweights PHYSICS leaves out.
+    # docs/physics.md "What the table implies": 0.54 Hz * sqrt(906 / 196) = 1.16 Hz;
+    # 2 % allows the IP and little pendula in series and the wand counterweights
+    # docs/physics.md leaves out.
     expected = 0.54 * math.sqrt(906 / (906 * 250 / 1156))
     for f in find(readings, "IP frequency", "coupled horizontal").values.values():
         assert f == pytest.approx(expected, rel=0.02)
@@ -149,8 +150,9 @@ def test_slopes_between_1_and_10_hz(readings):
 
 # --------------------------------------------------------------------------- (c)
 def test_ip_yaw_modes(readings):
-    # PHYSICS.md: IP yaw mode 0.025 Hz (legs 0.1 m apart in x) vs 0.035 Hz (1.1 m);
-    # 5 % because PHYSICS rounds to two digits.
+    # docs/physics.md "What the table implies": IP yaw mode 0.025 Hz (legs 0.1 m apart
+    # in x) vs 0.035 Hz (1.1 m);
+    # 5 % because the doc rounds to two digits.
     assert value(readings, "IP leg x-spacing", "IP yaw mode", "table") \
         == pytest.approx(0.025, rel=0.05)
     assert value(readings, "IP leg x-spacing", "IP yaw mode", "typo") \
@@ -161,7 +163,8 @@ def test_ip_yaw_modes(readings):
 
 # --------------------------------------------------------------------------- (d)
 def test_little_pendulum_mode_depends_on_the_centre_of_mass_reference(readings):
-    # PHYSICS.md: ~36 Hz from the bottom, ~95 Hz from the top; 3 % because PHYSICS
+    # docs/physics.md "What the table implies": ~36 Hz from the bottom, ~95 Hz (94.6)
+    # from the top; 3 % because it
     # rounds and uses a 1156 kg load (the model adds the 1.2 kg of wand counterweights).
     assert value(readings, "IP leg centre of mass", "little-pendulum", "from bottom") \
         == pytest.approx(36, rel=0.03)
@@ -171,7 +174,8 @@ def test_little_pendulum_mode_depends_on_the_centre_of_mass_reference(readings):
 
 
 def test_ip_saturation_is_the_same_either_way(readings):
-    # PHYSICS.md: -58.1 dB (B/A = 1.24e-3) for d = 0.534 m either way; 0.1 dB covers
+    # docs/physics.md "What the table implies": -58.1 dB (B/A = 1.24e-3) for d = 0.534 m
+    # either way; 0.1 dB covers
     # the rounding and the 0.5 % in A between the readings (B is symmetric in d <-> L-d).
     saturation = find(readings, "IP leg centre of mass", "IP saturation").values
     for level in saturation.values():
@@ -180,28 +184,31 @@ def test_ip_saturation_is_the_same_either_way(readings):
 
 # --------------------------------------------------------------------------- (e)
 def test_ip_alone_saturates_at_minus_58_db(readings):
-    # PHYSICS.md: the IP alone gives -58.1 dB; 0.3 dB because at 10 Hz the numerator's
-    # k_ip is still 0.7 % of w^2 B, and PHYSICS rounds.
+    # docs/physics.md "What the table implies": the IP alone gives -58.1 dB; 0.3 dB
+    # because at 10 Hz the numerator's
+    # k_ip is still 0.7 % of w^2 B, and the doc rounds.
     got = value(readings, "horizontal saturation", "|T_x| at 10 Hz, IP alone", "IP alone")
     assert got == pytest.approx(-58.1, abs=0.3)
 
 
 def test_percussion_mass_needed_for_minus_65_db(readings):
-    # PHYSICS.md: B = m delta (1 - delta) - I/L^2 = 0.36 kg per leg from the table, and
+    # docs/physics.md "Inverted-pendulum leg": B = m delta (1 - delta) - I/L^2 = 0.36 kg
+    # per leg from the table, and
     # -65 dB needs A 10^(-65/20) / 4 with A ~ 1156 kg + legs: 0.1625 kg. Tolerances:
     # 0.5 %, the model's A carries 1.2 kg of wand counterweights and the legs' 1.1 kg.
     delta = 0.151 / 0.685
     b_table = 2.858 * delta * (1 - delta) - 0.061 / 0.685**2
     got = find(readings, "horizontal saturation", "percussion mass").values
     assert got["table (m, d, I, L)"] == pytest.approx(b_table, rel=1e-9)  # same formula
-    assert got["table (m, d, I, L)"] == pytest.approx(0.36, rel=0.01)  # PHYSICS rounds
+    assert got["table (m, d, I, L)"] == pytest.approx(0.36, rel=0.01)  # docs/physics.md rounds
     assert got["needed for -65 dB IP saturation"] == pytest.approx(
         1156 * 10 ** (-65 / 20) / 4, rel=0.005)
 
 
 def test_two_stage_chain_keeps_falling_undamped():
-    # PHYSICS.md: undamped, the chain gives ~ -63 dB at 2 Hz and ~ -97 dB at 10 Hz;
-    # 1 dB because PHYSICS rounds and leaves the little pendula and counterweights out.
+    # docs/physics.md "What the table implies": undamped, the chain gives ~ -63 dB at 2 Hz
+    # and ~ -97 dB (-97.8) at 10 Hz;
+    # 1 dB because the doc rounds and leaves the little pendula and counterweights out.
     lossless = load_config(overrides=["gas.horizontal.damping.quality_factor=.inf",
                                       "ip.damping.quality_factor=.inf"])
     rows = seed_readings(lossless)
@@ -219,7 +226,8 @@ def test_two_stage_chain_keeps_falling_undamped():
 def test_ip_damping_type(readings):
     # Viscous IP damping (dashpot c = k_ip / (Q w_ip) to the ground) damps the little
     # pendulum: 1/Q_LP = w_LP c / k_LP, i.e. Q_LP = 4 Q w_LP m_top / (w_ip A), with the
-    # leg-top mass m_top = m delta^2 + I/L^2 (top reading) and PHYSICS's 95 Hz, 1156 kg.
+    # leg-top mass m_top = m delta^2 + I/L^2 (top reading), ~95 Hz
+    # (docs/physics.md "What the table implies": 94.4-94.6 Hz), 1156 kg.
     # 5 %: the rounded 95 Hz and the spring box's motion, neglected here.
     delta = 0.151 / 0.685
     m_top = 2.858 * delta**2 + 0.061 / 0.685**2
@@ -234,12 +242,13 @@ def test_ip_damping_type(readings):
 
 # --------------------------------------------------------------------------- (h)
 def test_wand_geometry(readings):
-    # PHYSICS.md: r = 0.879, a = 0.275 m (horizontal); r = 0.0051, a = 46.9 m
-    # (vertical); 0.5 % for PHYSICS's three-digit rounding.
+    # docs/physics.md "What the table implies": r = 0.879, a = 0.275 m (horizontal);
+    # r = 0.0051, a = 46.9 m
+    # (vertical); 0.5 % for the doc's three-digit rounding.
     r = find(readings, "wand geometry", "arm ratio").values
     a = find(readings, "wand geometry", "payload arm").values
     assert r["horizontal"] == pytest.approx(0.879, rel=0.005)
-    assert r["vertical"] == pytest.approx(0.0051, rel=0.01)  # two digits in PHYSICS
+    assert r["vertical"] == pytest.approx(0.0051, rel=0.01)  # two digits in docs/physics.md
     assert a["horizontal"] == pytest.approx(0.275, rel=0.005)
     assert a["vertical"] == pytest.approx(46.9, rel=0.005)
     assert "not physical" in find(readings, "wand geometry", "payload arm").note
@@ -290,7 +299,7 @@ def test_markdown_table_shape(readings):
 
 
 def test_readings_module_is_pure():
-    source = (REPO / "hamsas_cli" / "readings.py").read_text(encoding="utf-8")
+    source = (REPO / "hamsas_cli" / "studies" / "readings.py").read_text(encoding="utf-8")
     imported = set()
     for node in ast.walk(ast.parse(source)):
         if isinstance(node, ast.Import):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hamsas_cli.errors import DataError
-from hamsas_cli.seismic import (
+from hamsas_cli.noise.ground import (
     PetersonModel,
     ground_asd_per_dof,
     love_yaw_asd,

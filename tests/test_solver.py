@@ -21,10 +21,10 @@ from conftest import variant
 
 from hamsas_cli import dofs
 from hamsas_cli.errors import ModelError
-from hamsas_cli.model import assemble, freeze
-from hamsas_cli.modes import modes
-from hamsas_cli.solve import (
-    MODAL_CONDITION_LIMIT,
+from hamsas_cli.model.assembly import assemble, freeze
+from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.transmissibility import (
     direct_response,
     modal_form,
     modal_response,

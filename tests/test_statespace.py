@@ -8,11 +8,11 @@ import pytest
 from conftest import variant
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
-from hamsas_cli.io import read_statespace
-from hamsas_cli.model import assemble
-from hamsas_cli.solve import log_grid, transmissibility
-from hamsas_cli.statespace import frequency_response, state_space, viscous_equivalent
+from hamsas_cli.cli.app import app
+from hamsas_cli.io.hdf5 import read_statespace
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.solve.statespace import frequency_response, state_space, viscous_equivalent
+from hamsas_cli.solve.transmissibility import log_grid, transmissibility
 
 runner = CliRunner()
 GRID = log_grid(1e-3, 1e3, 800)

@@ -7,14 +7,14 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
-from hamsas_cli.config import baseline_path
+from hamsas_cli.cli.app import app
+from hamsas_cli.config.parameters import baseline_path
 from hamsas_cli.errors import ConfigError
-from hamsas_cli.model import assemble
-from hamsas_cli.noise import noise_budget
-from hamsas_cli.seismic import load_noise_inputs
-from hamsas_cli.solve import log_grid, transmissibility
-from hamsas_cli.sweep import (
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.noise.budget import noise_budget
+from hamsas_cli.noise.ground import load_noise_inputs
+from hamsas_cli.solve.transmissibility import log_grid, transmissibility
+from hamsas_cli.studies.sweep import (
     batch_transmissibility,
     configure,
     features,

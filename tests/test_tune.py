@@ -9,12 +9,12 @@ import pytest
 from conftest import LOSSLESS, variant
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
-from hamsas_cli.config import load_config
+from hamsas_cli.cli.app import app
+from hamsas_cli.config.parameters import load_config
 from hamsas_cli.errors import ModelError
-from hamsas_cli.model import assemble
-from hamsas_cli.solve import transmissibility
-from hamsas_cli.tune import (
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.solve.transmissibility import transmissibility
+from hamsas_cli.studies.tune import (
     counterweight_for_notch,
     ip_notch_hz,
     optimise_counterweight,
@@ -70,7 +70,7 @@ def test_position_free_tuning_and_bounds(baseline):
 
 def test_tune_to_mode_converges_on_the_tuned_systems_mode(baseline):
     tuning = tune_to_mode(baseline, 0.03)
-    from hamsas_cli.tune import coupled_horizontal_mode_hz
+    from hamsas_cli.studies.tune import coupled_horizontal_mode_hz
 
     mode = coupled_horizontal_mode_hz(tuning.params, 0.03)
     assert ip_notch_hz(tuning.params, 0.03) == pytest.approx(mode, rel=1e-9)

@@ -1,0 +1,625 @@
+"""The ``hamsas`` command line: parse, call the library, write files. Nothing physical here."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Annotated, Any
+
+import numpy as np
+import typer
+
+from hamsas_cli import dofs, plots
+from hamsas_cli.cli.app import ConfigArg, IPFreqOpt, SetOpt, _params, app, user_errors
+from hamsas_cli.config.parameters import (
+    Parameters,
+    config_hash,
+    to_yaml,
+    validate,
+)
+from hamsas_cli.errors import HamsasError
+from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.figures import save_figure
+from hamsas_cli.io.hdf5 import write_noise, write_statespace, write_sweep, write_transmissibility
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.model.derived import derived_quantities
+from hamsas_cli.noise.budget import cumulative_rms, noise_budget
+from hamsas_cli.noise.ground import load_noise_inputs
+from hamsas_cli.solve.features import band_mask, cross_coupling, to_db
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.statespace import state_space
+from hamsas_cli.solve.transmissibility import SOLVERS, Transmissibility, log_grid, transmissibility
+from hamsas_cli.studies.damp import (
+    close_loop,
+    controller_response,
+    geophone_correction,
+    geophone_response,
+    plant_response,
+    sensor_noise_asd,
+)
+from hamsas_cli.studies.readings import format_markdown, seed_readings
+from hamsas_cli.studies.sweep import (
+    batch_transmissibility,
+    configure,
+    coupled_mode_hz,
+    features,
+    grid_points,
+    parse_axis,
+)
+from hamsas_cli.studies.tune import (
+    counterweight_for_notch,
+    coupled_horizontal_mode_hz,
+    free_value,
+    ip_notch_hz,
+    optimise_counterweight,
+    tune_to_mode,
+    with_counterweight,
+)
+
+
+@app.command("transmissibility")
+@user_errors
+def transmissibility_command(
+    config: ConfigArg = None,
+    ip_freq: IPFreqOpt = None,
+    out: Annotated[Path, typer.Option(help="Output folder; one sub-folder per IP variant.")]
+    = Path("out"),
+    fmin: Annotated[float | None, typer.Option(help="Lowest frequency [Hz] (default: config).")]
+    = None,
+    fmax: Annotated[float | None, typer.Option(help="Highest frequency [Hz] (default: config).")]
+    = None,
+    points: Annotated[int | None, typer.Option(help="Number of log-spaced frequencies "
+                                                    "(default: config).")] = None,
+    solver: Annotated[str, typer.Option(
+        help="auto (modal, or direct where the modal basis is ill-conditioned), modal or "
+        "direct (batched numpy.linalg.solve); the one used is stored in the HDF5.")]
+    = "auto",
+    set_: SetOpt = None,
+) -> None:
+    """Ground-to-table 6x6 transmissibility for every IP variant: HDF5 + PNG per variant."""
+
+    if solver not in SOLVERS:
+        raise HamsasError(f"--solver = {solver!r}: expected one of {', '.join(SOLVERS)}")
+    params, source = _params(config, ip_freq, set_)
+    grid = params.frequency_grid.model_dump()
+    for key, value in (("fmin_hz", fmin), ("fmax_hz", fmax), ("points", points)):
+        if value is not None:
+            grid[key] = value
+    data = params.model_dump(mode="python")
+    data["frequency_grid"] = grid
+    params = validate(data, "command line (--fmin/--fmax/--points)")
+    g = params.frequency_grid
+    f = log_grid(g.fmin_hz, g.fmax_hz, g.points)
+    chash = config_hash(params)
+    yaml_text = to_yaml(params)
+
+    computed = [(v, m, r, modes(m)) for v, m, r in _solve_variants(params, f, solver)]
+
+    for variant, model, result, mode_list in computed:
+        folder = out / variant.name
+        write_transmissibility(
+            folder / "transmissibility.h5", result, model, mode_list, variant=variant.name,
+            ip_frequency_hz=variant.frequency_hz, config_yaml=yaml_text, config_hash=chash,
+            source=source,
+        )
+        label = {variant.name: result}
+        save_figure(plots.plot_transmissibility(
+            label, ["x", "rz"], f"x and yaw, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
+            folder / "transmissibility_x_yaw.png")
+        save_figure(plots.plot_transmissibility(
+            label, ["z", "rx", "ry"],
+            f"z, roll and pitch, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
+            folder / "transmissibility_z_roll_pitch.png")
+        typer.echo(f"{variant.name}: wrote {folder}/transmissibility.h5 and 2 PNG files "
+                   f"(solver: {result.solver})")
+    if len(computed) > 1:
+        both = {v.name: r for v, _, r, _ in computed}
+        save_figure(plots.plot_transmissibility(both, ["x"], "x, all IP variants"),
+                          out / "transmissibility_x_variants.png")
+        typer.echo(f"wrote {out}/transmissibility_x_variants.png")
+
+
+def _solve_variants(params: Parameters, frequency_hz: Any, solver: str = "auto"
+                    ) -> list[tuple[Any, Any, Any]]:
+    """(variant, model, transmissibility) for every IP variant: one batched solve each."""
+    out = []
+    for variant in params.ip_variants:  # a handful of variants, each one batched solve
+        model = assemble(params, variant.frequency_hz)
+        out.append((variant, model, transmissibility(model, frequency_hz, solver)))
+    return out
+
+
+def _verdict(budget: Any) -> str:
+    if budget.met:
+        k = int(budget.margin.argmin())
+        return (f"met (smallest margin x{budget.margin[k]:.3g} at "
+                f"{budget.frequency_hz[k]:.3g} Hz)")
+    worst = max(budget.bands, key=lambda b: b.worst_factor)
+    bands = ", ".join(f"{b.start_hz:.3g}-{b.stop_hz:.3g} Hz" for b in budget.bands)
+    return (f"VIOLATED in {bands}; worst x{worst.worst_factor:.3g} at "
+            f"{worst.worst_frequency_hz:.3g} Hz")
+
+
+@app.command("noise")
+@user_errors
+def noise_command(
+    config: ConfigArg = None,
+    ip_freq: IPFreqOpt = None,
+    ground: Annotated[list[Path] | None, typer.Option(
+        "--ground", help="Site ground spectrum CSV (frequency_hz, *_m_per_rthz columns) "
+        "replacing the config's site spectra; repeat for an envelope of several.")] = None,
+    requirement: Annotated[Path | None, typer.Option(
+        help="Requirement CSV (frequency_hz and the config's requirement column, or one "
+        "other column) replacing the config's.")] = None,
+    out: Annotated[Path, typer.Option(help="Output folder; noise.h5 per variant, PNGs per "
+                                           "DOF.")] = Path("out"),
+    set_: SetOpt = None,
+) -> None:
+    """Seismic noise budget per DOF and IP variant: ground through T, against the requirement.
+
+    Ground translation: envelope of the site spectra above the join frequency, Peterson's
+    NLNM shape below it (horizontal = vertical); tilt from Rayleigh waves; the six ground
+    inputs incoherent. Writes <out>/<variant>/noise.h5 and <out>/noise_<dof>.png.
+    """
+
+    params, source = _params(config, ip_freq, set_)
+    settings = params.noise
+    inputs = _noise_inputs(params, source, ground, requirement)
+    f = inputs.frequency_hz
+    computed = _solve_variants(params, f)
+    budgets = {
+        variant.name: noise_budget(f, result.values, inputs.ground_asd,
+                                   inputs.requirement_asd, settings.requirement.lever_arm_m)
+        for variant, _, result in computed
+    }
+
+    chash = config_hash(params)
+    yaml_text = to_yaml(params)
+    settings_text = to_yaml(settings)
+    for variant, _, _ in computed:
+        write_noise(out / variant.name / "noise.h5", budgets[variant.name], inputs,
+                       variant=variant.name, ip_frequency_hz=variant.frequency_hz,
+                       settings_text=settings_text, config_yaml=yaml_text, config_hash=chash,
+                       source=source)
+    for dof in dofs.TABLE_DOFS:
+        per_variant = {name: b[dof] for name, b in budgets.items()}
+        save_figure(plots.plot_noise(per_variant, dof, settings.requirement.lever_arm_m),
+                          out / f"noise_{dof}.png")
+
+    tilt = settings.tilt
+    typer.echo(f"# ground: envelope of {inputs.sources['site_spectra']} above "
+               f"{settings.ground.join_frequency_hz:g} Hz, {inputs.sources['low_noise_model']} "
+               "shape below (continuous at the join); horizontal = vertical")
+    typer.echo(f"# tilt: Rayleigh waves, |theta| = 2 pi f |z| / c_R, c_R from "
+               f"{inputs.sources['phase_velocity']}, band {tilt.band_hz[0]:g}-"
+               f"{tilt.band_hz[1]:g} Hz, scale {tilt.scale:g}; yaw: "
+               + ("Love waves, pi f |x| / c" if tilt.yaw == "love" else "zero"))
+    typer.echo(f"# requirement: {inputs.sources['requirement']}; angular DOFs: divided by "
+               f"a {settings.requirement.lever_arm_m:g} m lever arm")
+    typer.echo(f"{'dof':<4} {'variant':<10} {'rms':>10} {'unit':<4}  verdict")
+    for dof in dofs.TABLE_DOFS:
+        for name, b in budgets.items():
+            budget = b[dof]
+            typer.echo(f"{dof:<4} {name:<10} {budget.cumulative_rms[0]:>10.3g} "
+                       f"{budget.unit:<4}  {_verdict(budget)}")
+    typer.echo(f"wrote {out}/<variant>/noise.h5 for {', '.join(budgets)} and "
+               f"{out}/noise_<dof>.png")
+
+
+def _noise_inputs(params: Parameters, source: str, ground: list[Path] | None = None,
+                  requirement: Path | None = None) -> Any:
+
+    g = params.noise.frequency_grid
+    f = log_grid(g.fmin_hz, g.fmax_hz, g.points)
+    return load_noise_inputs(params.noise, Path(source), f, ground or (), requirement)
+
+
+@app.command("tune")
+@user_errors
+def tune_command(
+    config: ConfigArg = None,
+    ip_freq: IPFreqOpt = None,
+    notch_at: Annotated[str, typer.Option(
+        help="Where to put the IP counterweight notch: 'gas-horizontal' (the coupled ~1.2 Hz "
+        "mode of the tuned system) or a frequency in Hz.")] = "gas-horizontal",
+    optimise: Annotated[str | None, typer.Option(
+        help="Instead of a notch target: minimise the worst requirement violation "
+        "(max filtered/requirement in --band) of this DOF (x, y, z, rx, ry, rz) within the "
+        "counterweight's bounds.")] = None,
+    band: Annotated[tuple[float, float], typer.Option(
+        help="Frequency band [Hz] of --optimise (default 0.5-40 Hz: above the microseism, "
+        "which the counterweight cannot change).")] = (0.5, 40.0),
+    out: Annotated[Path, typer.Option(help="Output folder: <variant>/tuned.yaml, tune.json, "
+                                           "PNGs.")] = Path("out/tune"),
+    set_: SetOpt = None,
+) -> None:
+    """Tune the IP counterweight (mass or position, as ip.counterweight.free says).
+
+    The note's "most elegant" remedy: the IP's transmissibility zero omega^2 = k/|B| placed
+    on the GAS horizontal (coupled ~1.2 Hz) mode. Prints the counterweight, the notch, the
+    x transmissibility and requirement margin before/after, and their sensitivity to a 1%
+    mistuning; writes the tuned config, which every other command loads.
+    """
+    import json
+
+    params, source = _params(config, ip_freq, set_)
+    if optimise is not None and optimise not in dofs.TABLE_DOFS:
+        raise HamsasError(f"--optimise = {optimise!r}: expected one of "
+                          f"{', '.join(dofs.TABLE_DOFS)}")
+    target_hz = None
+    if optimise is None and notch_at != "gas-horizontal":
+        try:
+            target_hz = float(notch_at)
+        except ValueError:
+            raise HamsasError(f"--notch-at = {notch_at!r}: expected 'gas-horizontal' or a "
+                              "frequency in Hz") from None
+        if not (math.isfinite(target_hz) and target_hz > 0):
+            raise HamsasError(f"--notch-at = {notch_at!r}: expected a frequency in Hz > 0")
+    inputs = _noise_inputs(params, source)
+    f = inputs.frequency_hz
+    lever = params.noise.requirement.lever_arm_m
+    cw = params.ip.counterweight
+    unit = "kg" if cw.free == "mass" else "m"
+    note_band = band_mask(f)  # the note's violated band
+    in_band = (f >= band[0]) & (f <= band[1])  # the optimiser's
+    if optimise is not None and not in_band.any():
+        raise HamsasError(f"--band {band[0]:g} {band[1]:g}: no grid frequency in it")
+
+    def solved(p: Parameters, f_ip: float) -> Any:
+        return transmissibility(assemble(p, f_ip), f)
+
+    def budget(t: Any, dof: str = "x") -> Any:
+        return noise_budget(f, t.values, inputs.ground_asd, inputs.requirement_asd,
+                            lever)[dof]
+
+    def summary(t: Any, t_mode: complex) -> dict[str, float]:
+        b = budget(t)
+        return {"t_x_at_mode_db": float(20 * np.log10(abs(t_mode))),
+                "peak_t_x_db_0.8_1.5hz": float(20 * np.log10(
+                    np.abs(t.values[note_band, 0, 0]).max())),
+                "min_margin_x_0.8_1.5hz": float(b.margin[note_band].min()),
+                "min_margin_x": float(b.margin.min()),
+                "rms_x_m": float(b.cumulative_rms[0])}
+
+    for variant in params.ip_variants:
+        f_ip = variant.frequency_hz
+        if optimise is not None:
+            def worst(p: Parameters, f_ip: float = f_ip, dof: str = optimise) -> float:
+                return float((1 / budget(solved(p, f_ip), dof).margin[in_band]).max())
+
+            tuned, _ = optimise_counterweight(params, worst)
+            how = (f"optimised: min over {cw.free} of the worst {optimise} violation in "
+                   f"{band[0]:g}-{band[1]:g} Hz")
+        elif target_hz is None:
+            tuning = tune_to_mode(params, f_ip)
+            tuned = tuning.params
+            how = f"notch on the coupled GAS horizontal mode ({tuning.iterations} iterations)"
+        else:
+            tuned = counterweight_for_notch(params, f_ip, target_hz)
+            how = f"notch at {target_hz:g} Hz"
+        value = free_value(tuned)
+        mode_before = coupled_horizontal_mode_hz(params, f_ip)
+        mode_after = coupled_horizontal_mode_hz(tuned, f_ip)
+        grid_and_mode = np.append(f, mode_before)  # |T| at the untuned mode, same solve
+        cases = {"before": params, "after": tuned} | {
+            f"{s:+d}%": with_counterweight(tuned, value * (1 + s / 100)) for s in (-1, 1)}
+        results = {}
+        for name, p in cases.items():  # four models, each one batched solve
+            t = transmissibility(assemble(p, f_ip), grid_and_mode)
+            grid = Transmissibility(f, t.values[:-1], solver=t.solver)
+            results[name] = (grid, summary(grid, t.values[-1, 0, 0]))
+        before, after = results["before"][1], results["after"][1]
+        sensitivity = {k: results[k][1] for k in ("-1%", "+1%")}
+        report = {
+            "variant": variant.name, "ip_frequency_hz": f_ip, "how": how,
+            "free": cw.free, "unit": unit, "value": value,
+            "notch_hz": ip_notch_hz(tuned, f_ip),
+            "coupled_mode_hz_before": mode_before, "coupled_mode_hz_after": mode_after,
+            "before": before, "after": after, "mistuned": sensitivity,
+        }
+        folder = out / variant.name
+        with atomic_path(folder / "tuned.yaml") as tmp:
+            tmp.write_text(f"# hamsas tune: {how}; from {source}\n" + to_yaml(tuned))
+        with atomic_path(folder / "tune.json") as tmp:
+            tmp.write_text(json.dumps(report, indent=2))
+        t_before, t_after = results["before"][0], results["after"][0]
+        save_figure(plots.plot_transmissibility(
+            {"before": t_before, "tuned": t_after}, ["x"],
+            f"x, {variant.name}: IP counterweight {cw.free} {value:.4g} {unit}"),
+            folder / "tune_transmissibility_x.png")
+        save_figure(plots.plot_noise(
+            {"before": budget(t_before), "tuned": budget(t_after)}, "x", lever),
+            folder / "tune_noise_x.png")
+
+        typer.echo(f"# {variant.name}: {how}")
+        notch = report["notch_hz"]
+        typer.echo(f"counterweight {cw.free} = {value:.6g} {unit} per leg; IP notch "
+                   + ("none" if notch is None else f"{notch:.5g} Hz")
+                   + f"; coupled mode {report['coupled_mode_hz_before']:.5g} -> "
+                     f"{report['coupled_mode_hz_after']:.5g} Hz")
+        typer.echo(f"{'x':<20} {'|T| at mode':>12} {'max|T| 0.8-1.5':>15} "
+                   f"{'margin 0.8-1.5':>15} {'margin (all)':>13} {'rms [m]':>9}")
+        rows = [("before", before), ("tuned", after)] + [
+            (f"tuned, {cw.free} {k}", v) for k, v in sensitivity.items()]
+        for label, row in rows:
+            typer.echo(f"{label:<20} {row['t_x_at_mode_db']:>9.1f} dB "
+                       f"{row['peak_t_x_db_0.8_1.5hz']:>12.1f} dB "
+                       f"{row['min_margin_x_0.8_1.5hz']:>15.3g} {row['min_margin_x']:>13.3g} "
+                       f"{row['rms_x_m']:>9.3g}")
+        typer.echo(f"wrote {folder}/tuned.yaml, tune.json and 2 PNG files")
+
+
+@app.command("damp")
+@user_errors
+def damp_command(
+    config: ConfigArg = None,
+    ip_freq: IPFreqOpt = None,
+    sensor: Annotated[str | None, typer.Option(
+        help="relative (spring box to ground) or inertial (geophone on the spring box); "
+        "default: the config's feedback.sensor.")] = None,
+    gain: Annotated[float | None, typer.Option(
+        help="Velocity gain g [N s/m] (the dashpot the loop makes in its band); default: "
+        "the config's feedback.gain_n_s_m.")] = None,
+    out: Annotated[Path, typer.Option(help="Output folder: <variant>/damp.json, PNGs.")]
+    = Path("out/damp"),
+    set_: SetOpt = None,
+) -> None:
+    """Velocity damping of the 1.2 Hz mode: a loop on the spring box (the note's third remedy).
+
+    Closes F = -K(s) (y + n) on the spring box along x (y is the same by symmetry) with the
+    exact model, and prints the loop's stability margins, the x transmissibility and the x
+    noise budget before and after, including the sensor noise the loop injects.
+    """
+    import json
+
+    overrides = list(set_ or [])
+    if sensor is not None:
+        overrides.append(f"feedback.sensor={sensor}")
+    if gain is not None:
+        overrides.append(f"feedback.gain_n_s_m={gain!r}")
+    params, source = _params(config, ip_freq, overrides)
+    fb = params.feedback
+    inputs = _noise_inputs(params, source)
+    f = inputs.frequency_hz
+    lever = params.noise.requirement.lever_arm_m
+    if fb.sensor == "relative":
+        reading, noise = None, fb.relative_noise
+    else:
+        reading = (geophone_response(f, fb.geophone.frequency_hz, fb.geophone.damping_ratio)
+                   * geophone_correction(f, fb.geophone.frequency_hz,
+                                         fb.geophone.damping_ratio, fb.highpass_hz))
+        noise = fb.inertial_noise
+    k = controller_response(f, fb.gain_n_s_m, fb.highpass_hz, fb.lowpass_hz)
+    n_asd = sensor_noise_asd(noise, f)
+    band = band_mask(f)  # the note's violated band
+
+    for variant in params.ip_variants:
+        model = assemble(params, variant.frequency_hz)
+        loop = close_loop(plant_response(model, f, "spring_box.x", reading), k, f)
+        before = noise_budget(f, loop.open_loop, inputs.ground_asd, inputs.requirement_asd,
+                              lever)["x"]
+        with_noise = np.concatenate([loop.closed_loop, loop.noise_to_table[:, :, None]], 2)
+        after = noise_budget(f, with_noise, np.column_stack([inputs.ground_asd, n_asd]),
+                             inputs.requirement_asd, lever)["x"]
+        sensor_part = np.sqrt(after.contributions_psd[:, 6])
+
+        def db(t: Any) -> float:
+            return float(20 * np.log10(np.abs(t).max()))
+
+        report = {
+            "variant": variant.name, "sensor": fb.sensor, "gain_n_s_m": fb.gain_n_s_m,
+            "highpass_hz": fb.highpass_hz, "lowpass_hz": fb.lowpass_hz,
+            "stable": loop.stable, "gain_margin": loop.gain_margin,
+            "gain_reduction_margin": (loop.gain_reduction_margin
+                                      if math.isfinite(loop.gain_reduction_margin) else None),
+            "phase_margin_deg": loop.phase_margin_deg, "crossover_hz": loop.crossover_hz,
+            "peak_t_x_db_0.8_1.5hz": {"open": db(loop.open_loop[band, 0, 0]),
+                                      "closed": db(loop.closed_loop[band, 0, 0])},
+            "min_margin_x_0.8_1.5hz": {"open": float(before.margin[band].min()),
+                                       "closed": float(after.margin[band].min())},
+            "min_margin_x": {"open": float(before.margin.min()),
+                             "closed": float(after.margin.min())},
+            "rms_x_m": {"open": float(before.cumulative_rms[0]),
+                        "closed": float(after.cumulative_rms[0])},
+            "sensor_noise_rms_x_m": float(cumulative_rms(f, sensor_part)[0]),
+            "bands_closed": [vars(b) for b in after.bands],
+        }
+        folder = out / variant.name
+        with atomic_path(folder / "damp.json") as tmp:
+            tmp.write_text(json.dumps(report, indent=2, default=float))
+        label = f"{fb.sensor}, g = {fb.gain_n_s_m:g} N s/m"
+        save_figure(plots.plot_transmissibility(
+            {"open loop": Transmissibility(f, loop.open_loop),
+             f"closed ({label})": Transmissibility(f, loop.closed_loop)}, ["x"],
+            f"x, {variant.name}: velocity damping of the spring box"),
+            folder / "damp_transmissibility_x.png")
+        save_figure(plots.plot_noise({"open loop": before, f"closed ({label})": after},
+                                           "x", lever), folder / "damp_noise_x.png")
+        save_figure(plots.plot_loop_gain(f, loop.loop_gain, f"loop gain, {label}"),
+                          folder / "damp_loop_gain.png")
+
+        typer.echo(f"# {variant.name}: {label}, high-pass {fb.highpass_hz:g} Hz, low-pass "
+                   f"{fb.lowpass_hz:g} Hz")
+        if loop.stable:
+            typer.echo(f"loop: stable; gain margin x{loop.gain_margin:.3g}; phase margin "
+                       f"{loop.phase_margin_deg:.3g} deg at {loop.crossover_hz:.3g} Hz")
+        else:
+            typer.echo("loop: UNSTABLE (its Nyquist plot encircles -1)"
+                       + (f"; |L| > 1 at a phase crossing: x{loop.gain_reduction_margin:.3g}"
+                          " there" if math.isfinite(loop.gain_reduction_margin) else ""))
+        for key in ("peak_t_x_db_0.8_1.5hz", "min_margin_x_0.8_1.5hz", "min_margin_x",
+                    "rms_x_m"):
+            typer.echo(f"{key:<24} open {report[key]['open']:>10.4g}   closed "
+                       f"{report[key]['closed']:>10.4g}")
+        typer.echo(f"{'sensor noise rms x [m]':<24} {report['sensor_noise_rms_x_m']:.3g}; "
+                   f"closed-loop x: {_verdict(after)}")
+        typer.echo(f"wrote {folder}/damp.json and 3 PNG files")
+
+
+@app.command("coupling")
+@user_errors
+def coupling_command(
+    config: ConfigArg = None,
+    ip_freq: IPFreqOpt = None,
+    fmin: Annotated[float, typer.Option(help="Band start [Hz].")] = 0.01,
+    fmax: Annotated[float, typer.Option(help="Band end [Hz].")] = 40.0,
+    points: Annotated[int, typer.Option(help="Log-spaced frequencies in the band.")] = 2000,
+    set_: SetOpt = None,
+) -> None:
+    """Cross-couplings of the 6x6 transmissibility in dB: max over the band of |T_ij|/|T_jj|.
+
+    Asymmetries come from the config (--set): gas.stiffness_scale, gas.position_offset_m,
+    ip.position_offset_m, ip.flexure_stiffness_scale, optical_table.centre_of_mass_offset_m.
+    Translation/rotation pairs use the noise.requirement.lever_arm_m arm. -300 dB: zero.
+    """
+
+    if not (0 < fmin < fmax) or points < 2:
+        raise HamsasError(f"--fmin {fmin:g} --fmax {fmax:g} --points {points}: expected "
+                          "0 < fmin < fmax and at least 2 points")
+    params, _ = _params(config, ip_freq, set_)
+    f = log_grid(fmin, fmax, points)
+    for variant, _, result in _solve_variants(params, f):
+        c = to_db(cross_coupling(result.values, params.noise.requirement.lever_arm_m))
+        typer.echo(f"# {variant.name}: max over {fmin:g}-{fmax:g} Hz of |T_ij|/|T_jj| [dB] "
+                   "(row: table DOF i, column: ground DOF j)")
+        typer.echo("     " + "".join(f"{d:>8}" for d in dofs.TABLE_DOFS))
+        for i, d in enumerate(dofs.TABLE_DOFS):
+            typer.echo(f"{d:<5}" + "".join(f"{c[i, j]:>8.1f}" for j in range(6)))
+        off = c[~np.eye(6, dtype=bool)]
+        typer.echo(f"largest cross-coupling {off.max():.1f} dB "
+                   f"({'meets' if off.max() <= -40 else 'exceeds'} the note's 1 % = -40 dB)")
+
+
+@app.command("sweep")
+@user_errors
+def sweep_command(
+    config: ConfigArg = None,
+    set_: Annotated[list[str] | None, typer.Option(
+        "--set", help="A swept parameter: KEY=start:stop:n, KEY=log:start:stop:n or "
+        "KEY=v1,v2,... (any config key, or ip.frequency_hz / ip_frequency_hz for the IP "
+        "tuning); several make a product grid.")] = None,
+    fix: Annotated[list[str] | None, typer.Option(
+        "--fix", help="A fixed override KEY.PATH=VALUE applied to every point.")] = None,
+    out: Annotated[Path, typer.Option(help="Output folder: sweep.h5, sweep_margin.png.")]
+    = Path("out/sweep"),
+) -> None:
+    """Sweep parameters: mode, saturation, requirement margins, couplings per grid point.
+
+    Without an ip.frequency_hz axis, the config's first IP variant is used. The noise
+    budget's grid and inputs (the noise: section) give the margins.
+    """
+
+    if not set_:
+        raise HamsasError("hamsas sweep: expected at least one --set KEY=start:stop:n")
+    base, source = _params(config, None, fix)
+    axes = [parse_axis(spec) for spec in set_]
+    points = grid_points(axes)
+    configured = [configure(base, axes, point, source) for point in points]
+    models = [assemble(p, f_ip) for p, f_ip in configured]
+    inputs = _noise_inputs(base, source)
+    t = batch_transmissibility(models, inputs.frequency_hz)
+    result = features(inputs.frequency_hz, t, inputs.ground_asd, inputs.requirement_asd,
+                      base.noise.requirement.lever_arm_m)
+    result["coupled_mode_hz"] = np.array([coupled_mode_hz(m) for m in models])
+    keys = [a.key for a in axes]
+    write_sweep(out / "sweep.h5", keys, points, result, config_yaml=to_yaml(base),
+                   config_hash=config_hash(base), source=source)
+    first = points[:, 0]
+    save_figure(plots.plot_sweep(first, result["min_margin"], keys[0]),
+                      out / "sweep_margin.png")
+    header = "".join(f"{k:>16}" for k in keys)
+    typer.echo(f"{header} {'mode_hz':>8} {'T_x10Hz':>8} "
+               + "".join(f"{'margin_' + d:>10}" for d in dofs.TABLE_DOFS)
+               + f" {'x_0.8-1.5':>10} {'coupl_dB':>9}")
+    for k, point in enumerate(points):
+        typer.echo("".join(f"{v:>16.6g}" for v in point)
+                   + f" {result['coupled_mode_hz'][k]:>8.4f} {result['t_x_10hz_db'][k]:>8.1f}"
+                   + "".join(f"{m:>10.3g}" for m in result["min_margin"][k])
+                   + f" {result['min_margin_x_0.8_1.5hz'][k]:>10.3g}"
+                   + f" {result['max_cross_coupling_db'][k]:>9.1f}")
+    typer.echo(f"wrote {out}/sweep.h5 ({len(points)} points) and {out}/sweep_margin.png")
+
+
+@app.command("statespace")
+@user_errors
+def statespace_command(
+    config: ConfigArg = None,
+    ip_freq: IPFreqOpt = None,
+    output: Annotated[Path, typer.Option("-o", "--output", help="Output file; with several "
+                                         "IP variants, one file per variant (name suffixed).")]
+    = Path("ss.h5"),
+    file_format: Annotated[str, typer.Option("--format", help="h5 (HDF5) or mat (Matlab, "
+                                             "scipy.io).")] = "h5",
+    set_: SetOpt = None,
+) -> None:
+    """State-space model (A, B, C, D; named states, inputs, outputs) for time-domain work.
+
+    Inputs: ground x y z rx ry rz [m, rad], then a generalised force on every free
+    coordinate [N, N m]. Outputs: table x..rz, then every free coordinate. Exact for viscous
+    damping; hysteretic loss becomes the equivalent dashpot at each element's tuned
+    frequency (printed).
+    """
+
+    if file_format not in ("h5", "mat"):
+        raise HamsasError(f"--format = {file_format!r}: expected h5 or mat")
+    params, source = _params(config, ip_freq, set_)
+    variants = params.ip_variants
+    chash, yaml_text = config_hash(params), to_yaml(params)
+    for variant in variants:
+        ss = state_space(assemble(params, variant.frequency_hz))
+        path = output if len(variants) == 1 else output.with_name(
+            f"{output.stem}_{variant.name}{output.suffix}")
+        write_statespace(path, ss, file_format=file_format, variant=variant.name,
+                            ip_frequency_hz=variant.frequency_hz, config_yaml=yaml_text,
+                            config_hash=chash, source=source)
+        typer.echo(f"{variant.name}: wrote {path}: {len(ss.states)} states, "
+                   f"{len(ss.inputs)} inputs, {len(ss.outputs)} outputs; damping "
+                   f"{ss.damping_note}")
+
+
+@app.command("modes")
+@user_errors
+def modes_command(
+    config: ConfigArg = None,
+    ip_freq: IPFreqOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Modal table for each IP variant: frequency, Q, dominant DOF and body."""
+    params, _ = _params(config, ip_freq, set_)
+    tables = [(v, modes(assemble(params, v.frequency_hz))) for v in params.ip_variants]
+    for variant, mode_list in tables:
+        typer.echo(f"# {variant.name}: IP tuned to {variant.frequency_hz:g} Hz")
+        typer.echo(f"{'mode':>4} {'frequency_hz':>13} {'Q':>9}  {'dominant_dof':<15} "
+                   f"{'body':<11} {'energy':>6}")
+        for i, m in enumerate(mode_list, start=1):
+            q = "inf" if math.isinf(m.quality_factor) else f"{m.quality_factor:.3g}"
+            typer.echo(f"{i:>4} {m.frequency_hz:>13.5g} {q:>9}  {m.dominant_dof:<15} "
+                       f"{m.body:<11} {m.energy_fraction:>6.2f}")
+
+
+@app.command("derived")
+@user_errors
+def derived_command(
+    config: ConfigArg = None,
+    ip_freq: IPFreqOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Quantities the model derives from the table: wand arms, stiffnesses, saturations."""
+    params, _ = _params(config, ip_freq, set_)
+    for variant in params.ip_variants:
+        typer.echo(f"# {variant.name}: IP tuned to {variant.frequency_hz:g} Hz")
+        for name, value, unit, note in derived_quantities(params, variant.frequency_hz):
+            typer.echo(f"{name:<44} {value:>12.5g} {unit:<8} {note}")
+
+
+@app.command("seed-notes")
+@user_errors
+def seed_notes_command(config: ConfigArg = None, set_: SetOpt = None) -> None:
+    """Where the T060037 table and text disagree: what each reading implies (markdown)."""
+
+    params, _ = _params(config, None, set_)
+    typer.echo(format_markdown(seed_readings(params)), nl=False)
+
+
+# `hamsas fit` and `hamsas synth` live in cli_fit.py, `hamsas montecarlo` in
+# cli_montecarlo.py; they register themselves on `app`.

@@ -1,0 +1,169 @@
+"""``hamsas fit`` and ``hamsas synth``: parse, call fit/synth, write files (registered on
+the app of :mod:`hamsas_cli.cli`). Nothing physical here."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+
+from hamsas_cli import dofs, plots
+from hamsas_cli.cli.app import SetOpt, _params, app, user_errors
+from hamsas_cli.errors import HamsasError
+from hamsas_cli.fit.fitter import fit_measurement
+from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
+from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.figures import save_figure
+from hamsas_cli.io.fit import write_fit
+from hamsas_cli.io.measured import read_measurement, write_csv
+
+DofOpt = Annotated[str, typer.Option("--dof", help="DOF measured: x, y, z, rx, ry or rz.")]
+
+
+def _dof(dof: str) -> str:
+
+    if dof not in dofs.TABLE_DOFS:
+        raise HamsasError(f"--dof {dof!r}: expected one of {', '.join(dofs.TABLE_DOFS)}")
+    return dof
+
+
+def _ip_frequency(params, ip_freq: float | None) -> float:
+    if ip_freq is None:
+        return params.ip_variants[0].frequency_hz
+    if not (math.isfinite(ip_freq) and ip_freq > 0):
+        raise HamsasError(f"--ip-freq = {ip_freq!r}: expected a frequency in Hz > 0")
+    return ip_freq
+
+
+@app.command("fit")
+@user_errors
+def fit_command(
+    config: Annotated[Path, typer.Argument(
+        help="YAML parameter file of the declared model (give only the measured file to use "
+        "the shipped baseline).")],
+    measured: Annotated[Path | None, typer.Argument(
+        help="Measured transmissibility: .csv (frequency_hz + real,imag or magnitude_db,"
+        "phase_deg [+ coherence]), a hamsas transmissibility.h5, or a DTT .xml.")] = None,
+    dof: DofOpt = "z",
+    ip_freq: Annotated[float | None, typer.Option(
+        "--ip-freq", help="Starting IP frequency [Hz] (default: the config's first variant).")]
+    = None,
+    out: Annotated[Path, typer.Option(help="Output folder.")] = Path("out/fit"),
+    averages: Annotated[int, typer.Option(
+        help="Averages behind the coherence (a DTT file's own number wins).")] = 10,
+    max_effects: Annotated[int, typer.Option(help="Effects added at most (0-2).")] = 2,
+    input_channel: Annotated[str | None, typer.Option(
+        help="DTT XML: the ground sensor channel (DTT's A).")] = None,
+    output_channel: Annotated[str | None, typer.Option(
+        help="DTT XML: the table sensor channel (DTT's B).")] = None,
+    set_: SetOpt = None,
+) -> None:
+    """Fit the model to a measured transmissibility, find the missing effect, add it.
+
+    Writes fit.json, fit.h5, fit.png and fitted.yaml (the config with the effect added,
+    loadable by every other command) into --out, and prints the error before -> after.
+    """
+
+    if measured is None:  # `hamsas fit measured.csv`: the shipped baseline is the model
+        config, measured = None, config
+    params, _ = _params(config, None, set_)
+    dof = _dof(dof)
+    if averages < 1:
+        raise HamsasError(f"--averages = {averages}: expected >= 1")
+    if not 0 <= max_effects <= 2:
+        raise HamsasError(f"--max-effects = {max_effects}: expected 0, 1 or 2")
+    f_ip = _ip_frequency(params, ip_freq)
+    data = read_measurement(measured, dof, input_channel=input_channel,
+                            output_channel=output_channel)
+    result = fit_measurement(params, f_ip, data, averages=averages, max_effects=max_effects)
+    paths = write_fit(out, result, str(measured))
+    save_figure(plots.plot_fit(result), out / "fit.png")
+
+    typer.echo(f"{measured} ({dof}): {result.points_total} points, {result.points_used:.0f} "
+               f"carrying weight ({result.points_down_weighted} down-weighted); noise from "
+               f"{result.sigma_source}, scale {result.noise_scale:.2f}")
+    typer.echo(f"{'model':<44} {'error_dB':>9} {'phase_deg':>9} {'BIC':>11} {'noise?':>6}")
+    rows = [result.baseline] + ([result.final] if result.final is not result.baseline else [])
+    for fit in rows:
+        label = "baseline" if not fit.effects else "+ " + " + ".join(fit.effects)
+        typer.echo(f"{label:<44} {fit.error_db:>9.3f} {fit.phase_error_deg:>9.2f} "
+                   f"{fit.bic:>11.1f} {'yes' if fit.consistent_with_noise else 'no':>6}")
+    typer.echo(f"error {result.baseline.error_db:.3g} dB -> {result.final.error_db:.3g} dB; "
+               f"effect: {', '.join(result.effects) or 'none'}")
+    typer.echo(f"why: {result.reason}")
+    for band in result.final.bands:
+        typer.echo(f"residual left: {band.description}")
+    names = ", ".join(p.name for p in paths.values())
+    typer.echo(f"wrote {names} and fit.png in {out}")
+
+
+@app.command("synth")
+@user_errors
+def synth_command(
+    config: Annotated[Path | None, typer.Argument(
+        help="YAML parameter file of the model; default: the shipped baseline.")] = None,
+    dof: DofOpt = "z",
+    effect: Annotated[str, typer.Option(
+        help="Effect to put into the data: hysteretic_damping, little_pendulum_vertical, "
+        "internal_resonance, sensor_calibration, tilt_coupling, cross_coupling, or none.")]
+    = "none",
+    seed: Annotated[int, typer.Option(help="Random seed (same seed, same file).")] = 0,
+    output: Annotated[Path, typer.Option("-o", "--output", help="CSV file to write.")]
+    = Path("synthetic.csv"),
+    ip_freq: Annotated[float | None, typer.Option(
+        "--ip-freq", help="IP frequency [Hz] (default: the config's first variant).")] = None,
+    fmin: Annotated[float, typer.Option(help="Lowest frequency [Hz].")] = 0.01,
+    fmax: Annotated[float, typer.Option(help="Highest frequency [Hz].")] = 100.0,
+    points: Annotated[int, typer.Option(help="Log-spaced frequencies.")] = 600,
+    perturb: Annotated[float, typer.Option(
+        help="Log-normal spread of the true knobs around the config's values.")] = 0.1,
+    noise_db: Annotated[float, typer.Option(help="In-band magnitude noise [dB].")] = 0.2,
+    noise_deg: Annotated[float, typer.Option(help="In-band phase noise [deg].")] = 1.0,
+    floor_db: Annotated[float, typer.Option(help="Sensor noise floor [dB re ground].")]
+    = -110.0,
+    averages: Annotated[int, typer.Option(help="Averages (sets coherence vs noise).")] = 10,
+    set_: SetOpt = None,
+) -> None:
+    """Measured-like test data: the model plus an effect, perturbed knobs, realistic noise.
+
+    Writes the CSV (frequency_hz, real, imag, coherence) and, beside it, <name>.truth.json
+    with the true knob values and effect (for the person testing; hamsas fit never reads it).
+    """
+
+    params, _ = _params(config, None, set_)
+    dof = _dof(dof)
+    f_ip = _ip_frequency(params, ip_freq)
+    checks = [("--fmin", fmin, fmin > 0), ("--fmax", fmax, fmax > fmin),
+              ("--points", points, points >= 2), ("--perturb", perturb, perturb >= 0),
+              ("--noise-db", noise_db, noise_db > 0), ("--noise-deg", noise_deg, noise_deg > 0),
+              ("--averages", averages, averages >= 1)]
+    for name, value, ok in checks:
+        if not (ok and math.isfinite(value)):
+            raise HamsasError(f"{name} = {value!r}: expected a finite value"
+                              f"{' above --fmin' if name == '--fmax' else ' > 0'}")
+    rng = np.random.default_rng(seed)
+    true, true_ip, knobs = perturbed(params, f_ip, dof, rng, perturb)
+    if effect != "none":
+        true = with_default_effect(true, dof, effect)
+    noise = NoiseModel(noise_db, noise_deg, floor_db, averages)
+    f = np.geomspace(fmin, fmax, points)
+    m = synthesize(true, true_ip, f, dof, noise, rng, str(output))
+    write_csv(output, m, [
+        f"hamsas synth: {dof} transmissibility, seed {seed}, {averages} averages",
+        f"noise: {noise_db:g} dB / {noise_deg:g} deg in band, floor {floor_db:g} dB",
+    ])
+    truth = {"dof": dof, "effect": None if effect == "none" else effect, "seed": seed,
+             "knobs": knobs, "ip_frequency_hz": true_ip,
+             "effects": true.effects.model_dump(mode="json") if true.effects else None,
+             "stiffness_scale": true.gas.stiffness_scale.model_dump(mode="json"),
+             "noise": noise.__dict__}
+
+    truth_path = output.with_name(output.stem + ".truth.json")
+    with atomic_path(truth_path) as tmp:
+        tmp.write_text(json.dumps(truth, indent=2) + "\n", encoding="utf-8")
+    typer.echo(f"wrote {output} ({points} points, {fmin:g}-{fmax:g} Hz, effect "
+               f"{effect}) and {truth_path}")

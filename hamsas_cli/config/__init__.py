@@ -1,0 +1,18 @@
+"""Floor 1: the parameter file -- schema, strict loading, ``--set``, error lines, hash, edits.
+
+The only room that knows YAML. ``from hamsas_cli.config import load_config, Parameters``.
+"""
+
+from hamsas_cli.config.parameters import (
+    Parameters,
+    apply_overrides,
+    baseline_path,
+    config_hash,
+    load_config,
+    to_yaml,
+    validate,
+    with_ip_variants,
+)
+
+__all__ = ["Parameters", "apply_overrides", "baseline_path", "config_hash", "load_config",
+           "to_yaml", "validate", "with_ip_variants"]

@@ -1,0 +1,102 @@
+"""Edits of validated parameters: dotted-key updates, effects, damping form, asymmetry.
+
+The one home of every parameter edit (the fitter's inner loop, ``hamsas synth``, the
+studies). No re-validation here: callers keep values within valid bounds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from hamsas_cli.config.effects import Effects
+from hamsas_cli.config.parameters import Parameters
+
+#: Damped elements whose loss may be hysteretic instead of viscous, per DOF group.
+DAMPED_ELEMENTS: dict[str, tuple[str, ...]] = {
+    "vertical": ("gas.vertical",),
+    "horizontal": ("gas.horizontal", "ip", "little_pendulum"),
+}
+
+
+#: Stiffness-scale patterns over the filters (+x+y, -x+y, -x-y, +x-y) that couple a DOF
+#: to a partner: (partner, filter direction, pattern). Springs along the axes at the
+#: corners: a pattern odd in y couples z-roll and x-yaw, odd in x couples z-pitch and
+#: y-yaw, odd in x and y couples roll-pitch.
+_ODD_Y = (1.0, 1.0, -1.0, -1.0)
+
+
+_ODD_X = (1.0, -1.0, -1.0, 1.0)
+
+
+_ODD_XY = (1.0, -1.0, 1.0, -1.0)
+
+
+CROSS_COUPLINGS: dict[str, tuple[tuple[str, str, tuple[float, ...]], ...]] = {
+    "z": (("rx", "vertical", _ODD_Y), ("ry", "vertical", _ODD_X)),
+    "rx": (("z", "vertical", _ODD_Y), ("ry", "vertical", _ODD_XY)),
+    "ry": (("z", "vertical", _ODD_X), ("rx", "vertical", _ODD_XY)),
+    "x": (("rz", "horizontal", _ODD_Y),),
+    "y": (("rz", "horizontal", _ODD_X),),
+    "rz": (("x", "horizontal", _ODD_Y), ("y", "horizontal", _ODD_X)),
+}
+
+
+def updated(params: Parameters, values: Mapping[str, Any]) -> Parameters:
+    """``params`` with dotted keys replaced (``"gas.vertical.frequency_hz": 0.04``).
+
+    No re-validation (this is the fitter's inner loop): callers keep values within
+    bounds that are valid. Every key must exist already (``effects`` may be None and is
+    then created). Each changed node is copied once, whatever the number of keys in it.
+    """
+    tree: dict[str, Any] = {}
+    for key, value in values.items():
+        node = tree
+        *path, leaf = key.split(".")
+        for part in path:
+            node = node.setdefault(part, {})
+        node[leaf] = value
+    return _set(params, tree)
+
+
+def _set(node: Any, tree: Mapping[str, Any]) -> Any:
+    update = {}
+    for head, sub in tree.items():
+        if isinstance(sub, dict):
+            child = getattr(node, head)
+            if child is None and head == "effects":
+                child = Effects()
+            update[head] = _set(child, sub)
+        else:
+            update[head] = sub
+    return node.model_copy(update=update)
+
+
+def with_effects(params: Parameters, **changes: Any) -> Parameters:
+    """``params`` with fields of its ``effects`` section set (the section created if absent)."""
+    effects = params.effects or Effects()
+    return params.model_copy(update={"effects": effects.model_copy(update=changes)})
+
+
+def knob_path_damping(params: Parameters, element: str) -> Any:
+    """The ``damping`` of a config element given by its dotted path (``"gas.vertical"``)."""
+    node: Any = params
+    for part in element.split("."):
+        node = getattr(node, part)
+    return node.damping
+
+
+def hysteretic(params: Parameters, element: str) -> Parameters:
+    """``params`` with the loss of ``element`` (e.g. ``"gas.vertical"``) made hysteretic."""
+    return updated(params, {f"{element}.damping.type": "hysteretic"})
+
+
+def cross_coupled(params: Parameters, dof: str, partner: str, asymmetry: float) -> Parameters:
+    """``params`` with the filter stiffness asymmetry that couples ``partner`` into ``dof``:
+    ``stiffness_scale = nominal * (1 + asymmetry * pattern)`` (:data:`CROSS_COUPLINGS`)."""
+    for other, direction, pattern in CROSS_COUPLINGS[dof]:
+        if other == partner:
+            scale = getattr(params.gas.stiffness_scale, direction)
+            new = [s * (1 + asymmetry * p) for s, p in zip(scale, pattern, strict=True)]
+            return updated(params, {f"gas.stiffness_scale.{direction}": new})
+    raise ValueError(f"no cross coupling of {partner} into {dof}")

@@ -1,0 +1,126 @@
+"""Schema of the optional ``effects:`` section of a parameter file (model extensions).
+
+Each entry switches on one physical element the T060037 model leaves out
+(docs/fitting.md, "Candidate effects"); ``hamsas fit`` writes them into ``fitted.yaml``.
+Two candidates need no section because the model already has the knob:
+``hysteretic_damping`` sets an element's ``damping.type`` and ``cross_coupling`` sets
+``gas.stiffness_scale``. Absent (the default), the model is the 12-DOF one.
+
+Kept apart from :mod:`hamsas_cli.config` (which imports it) so that it has no
+dependency on the rest of the package.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+
+
+def _finite(v: float) -> float:
+    if not math.isfinite(v):
+        raise ValueError("expected a finite number")
+    return v
+
+
+_Positive = Annotated[float, Field(gt=0), AfterValidator(_finite)]
+_Finite = Annotated[float, AfterValidator(_finite)]
+Dof = Literal["x", "y", "z", "rx", "ry", "rz"]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+class EffectDamping(_Strict):
+    """Loss of an added element: the quality factor of its own resonance."""
+
+    type: Literal["viscous", "hysteretic"] = "hysteretic"
+    quality_factor: _Positive
+
+
+class BoxInertia(_Strict):
+    """Spring-box roll and pitch inertia [kg m^2] (not in the note's table)."""
+
+    xx: _Positive
+    yy: _Positive
+
+
+class LittlePendulumVertical(_Strict):
+    """Axial compliance of the little-pendulum wires (and legs) in series.
+
+    Gives the spring box its own z, roll and pitch. ``frequency_hz`` is that of the
+    spring box alone bouncing on the four axial springs with the table held,
+    ``k = (2 pi f)^2 m_box / 4`` per wire; ``wire_bending_stiffness_n_m_rad`` adds each
+    wire's angular stiffness to the box's roll and pitch. The box's roll/pitch inertia is not in the
+    note; the default is a uniform 1.2 m x 1.0 m plate of 250 kg.
+    """
+
+    frequency_hz: _Positive
+    damping: EffectDamping
+    spring_box_inertia_kg_m2: BoxInertia = BoxInertia(xx=20.8, yy=30.0)
+    # Angular stiffness of each pendulum's flex joints against the box tilting relative
+    # to the leg top (whose roll/pitch is the ground's) [N m/rad]; 0: ideal hinges.
+    wire_bending_stiffness_n_m_rad: Annotated[float, Field(ge=0), AfterValidator(_finite)] = 0.0
+
+
+class InternalResonance(_Strict):
+    """An internal mode of a body: a modal mass on a spring, moving along ``dof``.
+
+    A fraction ``modal_mass_fraction`` of the body's mass (or inertia, for a
+    rotation) is moved from the rigid body onto the mode (the leg tops' tiny
+    effective mass cannot give it up, so for ``ip_leg`` it is added to the leg
+    tops instead, as a fraction of the four legs' mass).
+    """
+
+    body: Literal["table", "spring_box", "ip_leg"]
+    dof: Dof
+    frequency_hz: _Positive
+    quality_factor: _Positive
+    modal_mass_fraction: Annotated[float, Field(gt=0, le=0.5)]
+
+
+class SensorCalibration(_Strict):
+    """The table sensor's true response differs from the nominal one it was calibrated
+    with: an inertial sensor of natural frequency ``frequency_hz`` and quality factor
+    ``quality_factor`` read as one of ``nominal_*``. The measured transmissibility is
+    multiplied by ``H_true / H_nominal``, which tends to ``(f_nominal / f)^2`` below the
+    corner (a low-frequency gain error) and to 1 above it."""
+
+    dof: Dof
+    frequency_hz: _Positive
+    quality_factor: _Positive
+    nominal_frequency_hz: _Positive = 0.2
+    nominal_quality_factor: _Positive = 0.7071
+
+
+class TiltCoupling(_Strict):
+    """The GAS filters' horizontal springs (and wands) act ``height_m`` below the table's
+    centre of mass instead of in its plane (docs/model.md sec. 6, approximation 3):
+    horizontal ground motion then pitches/rolls the table, which the horizontal
+    inertial sensor reads as ``g / omega^2`` times the tilt."""
+
+    height_m: Annotated[float, Field(ge=-1.0, le=1.0), AfterValidator(_finite)]
+
+
+class Effects(_Strict):
+    """Model extensions switched on in a configuration (all off by default)."""
+
+    little_pendulum_vertical: LittlePendulumVertical | None = None
+    internal_resonance: list[InternalResonance] = []
+    sensor_calibration: list[SensorCalibration] = []
+    tilt_coupling: TiltCoupling | None = None
+
+
+EffectName = Literal[
+    "hysteretic_damping", "little_pendulum_vertical", "internal_resonance",
+    "sensor_calibration", "tilt_coupling", "cross_coupling",
+]
+
+
+EFFECTS: tuple[str, ...] = (
+    "hysteretic_damping", "little_pendulum_vertical", "internal_resonance",
+    "sensor_calibration", "tilt_coupling", "cross_coupling",
+)
+"""Identifiers of the candidate effects, in the order they are tried."""

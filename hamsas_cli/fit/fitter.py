@@ -1,0 +1,854 @@
+"""Closing the loop with measured data: fit, find the residual, name the missing effect.
+
+The method (docs/fitting.md):
+
+1. **Noise model.** The standard random error of a transfer-function estimate from
+   ``n`` averages with coherence ``gamma^2`` is, for ``ln|H|`` and for the phase [rad]
+   alike (Bendat & Piersol, *Random Data*, sec. 9.2.4)::
+
+       sigma = sqrt((1 - gamma^2) / (2 n gamma^2)).
+
+   Without coherence the scatter is measured from the data: the robust spread of the
+   second differences of the log residual in a sliding window. In both cases a global
+   scale ``s`` (the scatter of the second differences over the whole normalised residual,
+   which a smooth misfit hardly touches) inflates ``sigma`` when the data scatter more than
+   the coherence says (``s`` is never allowed to shrink it).
+2. **Baseline fit.** The physical knobs of the DOF (:data:`KNOBS`), in log coordinates
+   within physical bounds, by ``scipy.optimize.least_squares`` on the complex log residual
+   ``r = ln(H_measured / H_model)`` weighted by ``1/sigma``: real part = log-magnitude
+   error, imaginary part = phase error (no unwrapping needed).
+3. **Residual.** Bands where a running mean of ``r / sigma`` is significant (> 4 standard
+   errors), described as a resonance, a low-frequency gain error, a slope change, a phase
+   lag, or a peak at another DOF's mode.
+4. **Candidates** (:mod:`hamsas_cli.effects`): each is added to the model, screened (its own
+   parameters only, from several starts) and refitted with all knobs; scored by
+   ``BIC = chi^2 + k ln N`` (and AIC). The best is added when it lowers the BIC by more
+   than :data:`BIC_THRESHOLD`; a second one may follow if the residual is still
+   inconsistent with noise.
+
+Pure: arrays and parameters in, result objects out (no files, no printing).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from hamsas_cli.config.edits import (
+    CROSS_COUPLINGS,
+    DAMPED_ELEMENTS,
+    cross_coupled,
+    hysteretic,
+    knob_path_damping,
+    updated,
+    with_effects,
+)
+from hamsas_cli.config.effects import (
+    EffectDamping,
+    InternalResonance,
+    LittlePendulumVertical,
+    SensorCalibration,
+    TiltCoupling,
+)
+from hamsas_cli.config.parameters import Parameters, validate, with_ip_variants
+from hamsas_cli.dofs import dof_group
+from hamsas_cli.errors import DataError, ModelError
+from hamsas_cli.fit.forward import Forward
+from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.sensor import measured_response
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.solve.kernel import one_blas_thread
+from hamsas_cli.solve.modes import modes
+
+DB_PER_NEPER = 20 / math.log(10)
+BIC_THRESHOLD = 10.0
+"""Smallest BIC decrease that adds an effect ("very strong" evidence, Kass & Raftery 1995)."""
+SIGNIFICANCE = 4.0
+"""A residual band is significant where its running mean exceeds this many standard errors."""
+COHERENCE_CLIP = 1e-6
+"""Coherence is clipped to [1e-6, 1 - 1e-9] for sigma (0: weight ~ 0; 1: finite)."""
+
+
+# --------------------------------------------------------------------------- knobs
+@dataclass(frozen=True)
+class Knob:
+    """A fitted parameter: a dotted config key (or ``ip_frequency_hz``), its bounds and unit.
+
+    Positive knobs are fitted as their logarithm (``log=True``), signed ones (a height)
+    as they are; the bounds are physical (a GAS filter between 5 mHz and 1 Hz, a Q
+    between 0.3 and 1000, ...).
+    """
+
+    name: str
+    lower: float
+    upper: float
+    unit: str
+    log: bool = True
+
+    def to_x(self, value: np.ndarray | float) -> np.ndarray:
+        return np.log(value) if self.log else np.asarray(value, dtype=float)
+
+    def from_x(self, x: np.ndarray | float) -> np.ndarray:
+        return np.exp(x) if self.log else np.asarray(x, dtype=float)
+
+
+_VERTICAL = (
+    Knob("gas.vertical.frequency_hz", 0.005, 1.0, "Hz"),
+    Knob("gas.vertical.notch_frequency_hz", 2.0, 500.0, "Hz"),
+    Knob("gas.vertical.damping.quality_factor", 0.3, 1000.0, "1"),
+)
+_HORIZONTAL = (
+    Knob("ip_frequency_hz", 0.005, 0.3, "Hz"),
+    Knob("ip.damping.quality_factor", 0.3, 1000.0, "1"),
+    Knob("gas.horizontal.frequency_hz", 0.05, 1.5, "Hz"),
+    Knob("gas.horizontal.notch_frequency_hz", 2.0, 500.0, "Hz"),
+    Knob("gas.horizontal.damping.quality_factor", 0.3, 1000.0, "1"),
+    Knob("little_pendulum.length_m", 0.003, 0.3, "m"),
+)
+KNOBS: dict[str, tuple[Knob, ...]] = {
+    "z": _VERTICAL,
+    "rx": _VERTICAL,
+    "ry": _VERTICAL,
+    # The IP leg's pitch (x) or roll (y) inertia sets its percussion mass B, i.e. the IP
+    # plateau and notch; its counterweight moves the same B and is left out (degenerate).
+    "x": _HORIZONTAL + (Knob("ip.inertia_kg_m2.yy", 1e-4, 1.0, "kg m^2"),),
+    "y": _HORIZONTAL + (Knob("ip.inertia_kg_m2.xx", 1e-4, 1.0, "kg m^2"),),
+    "rz": _HORIZONTAL,
+}
+"""The physical knobs fitted for each DOF (docs/fitting.md, "Baseline fit")."""
+
+
+def knob_value(params: Parameters, ip_frequency_hz: float, name: str) -> float:
+    """Current value of a knob."""
+    if name == "ip_frequency_hz":
+        return ip_frequency_hz
+    node = params
+    for part in name.split("."):
+        node = getattr(node, part)
+    return float(node)
+
+
+def set_knobs(params: Parameters, ip_frequency_hz: float, values: dict[str, float]
+              ) -> tuple[Parameters, float]:
+    """``(params, ip_frequency_hz)`` with knob values set (no re-validation)."""
+    values = dict(values)
+    f_ip = values.pop("ip_frequency_hz", ip_frequency_hz)
+    return updated(params, values), f_ip
+
+
+def active_knobs(params: Parameters, dof: str) -> tuple[Knob, ...]:
+    """The DOF's knobs that the configuration makes meaningful (a Q of ``inf`` stays)."""
+    out = []
+    for k in KNOBS[dof]:
+        value = knob_value(params, 1.0, k.name) if k.name != "ip_frequency_hz" else 1.0
+        if math.isfinite(value):
+            out.append(k)
+    return tuple(out)
+
+
+# --------------------------------------------------------------------------- noise model
+def standard_error(coherence: np.ndarray, averages: int) -> np.ndarray:
+    """Random error of ``ln|H|`` (and of the phase [rad]) of a transfer-function estimate,
+    ``sqrt((1 - g) / (2 n g))`` for coherence ``g`` and ``n`` averages."""
+    g = np.clip(np.asarray(coherence, dtype=float), COHERENCE_CLIP, 1 - 1e-9)
+    return np.sqrt((1 - g) / (2 * averages * g))
+
+
+def _second_difference_scatter(z: np.ndarray) -> float:
+    """Robust standard deviation of white noise from its second differences
+    (``var(z[i-1] - 2 z[i] + z[i+1]) = 6 var(z)``)."""
+    if len(z) < 5:
+        return float("nan")
+    d = z[:-2] - 2 * z[1:-1] + z[2:]
+    mad = np.median(np.abs(d - np.median(d)))
+    return float(1.4826 * mad / math.sqrt(6))
+
+
+def local_scatter(log_ratio: np.ndarray, window: int | None = None) -> np.ndarray:
+    """Point-by-point noise of a log residual without coherence: the robust scatter of its
+    second differences (real and imaginary parts pooled) in a sliding window.
+
+    The window (default: a sixth of the points, at least 31) trades locality for the
+    scatter of the estimate itself, ~ 1 / sqrt(window) (15 % at 31 points).
+    """
+    if window is None:
+        window = max(31, len(log_ratio) // 6)
+    window |= 1  # odd: centred on its point
+    window = min(window, len(log_ratio) - 1 + len(log_ratio) % 2)  # odd, <= n
+    d = np.zeros(len(log_ratio))
+    d[1:-1] = np.abs(log_ratio[:-2] - 2 * log_ratio[1:-1] + log_ratio[2:])
+    d[0], d[-1] = d[1], d[-2]
+    half = window // 2
+    padded = np.pad(d, half, mode="edge")
+    windows = np.lib.stride_tricks.sliding_window_view(padded, window)
+    # |complex second difference| of white noise of sigma per part: its median is
+    # sqrt(6 ln 4) sigma = 2.884 sigma (Rayleigh distribution).
+    return np.maximum(np.median(windows, axis=1) / (math.sqrt(6 * math.log(4))), 1e-6)
+
+
+# --------------------------------------------------------------------------- results
+@dataclass(frozen=True)
+class FittedParameter:
+    """A fitted value with its standard uncertainty (from the weighted Jacobian)."""
+
+    name: str
+    value: float
+    uncertainty: float
+    unit: str
+    start: float
+    lower: float
+    upper: float
+
+    @property
+    def at_bound(self) -> bool:
+        return bool(self.value <= self.lower * (1 + 1e-6) or self.value >= self.upper * (1 - 1e-6))
+
+
+@dataclass(frozen=True)
+class Band:
+    """A frequency band where the residual is significant."""
+
+    start_hz: float
+    stop_hz: float
+    peak_hz: float
+    magnitude_db: float  # residual (data / model) at the peak [dB]
+    phase_deg: float  # residual phase at the peak [deg]
+    significance: float  # peak |running mean| in standard errors
+    description: str
+
+
+@dataclass(frozen=True)
+class ModelFit:
+    """One fitted model: baseline or baseline plus effects."""
+
+    label: str
+    effects: tuple[str, ...]
+    params: Parameters
+    ip_frequency_hz: float
+    parameters: tuple[FittedParameter, ...]
+    response: np.ndarray  # (n,) complex, the model's measured transmissibility
+    log_ratio: np.ndarray  # (n,) complex, ln(data / model)
+    chi2: float
+    n_parameters: int
+    bic: float
+    aic: float
+    error_db: float
+    phase_error_deg: float
+    reduced_chi2: float
+    consistent_with_noise: bool
+    bands: tuple[Band, ...]
+
+
+@dataclass(frozen=True)
+class CandidateScore:
+    """A candidate tried in one round of the search."""
+
+    round: int
+    effect: str
+    label: str
+    fit: ModelFit
+    delta_bic: float  # BIC of the model it was added to minus its own (> 0: better)
+    refitted: bool  # all knobs refitted (else: screening fit of its own parameters only)
+
+
+@dataclass(frozen=True)
+class FitResult:
+    """Everything ``hamsas fit`` reports."""
+
+    dof: str
+    frequency_hz: np.ndarray
+    data: np.ndarray
+    sigma: np.ndarray  # (n,) standard error used for ln|H| and phase, after scaling
+    sigma_source: str
+    noise_scale: float
+    points_total: int
+    points_used: float  # effective number of points carrying weight (Kish)
+    points_down_weighted: int
+    baseline: ModelFit
+    final: ModelFit
+    candidates: tuple[CandidateScore, ...]
+    reason: str
+
+    @property
+    def effects(self) -> tuple[str, ...]:
+        return self.final.effects
+
+    def fitted_config(self) -> Parameters:
+        """The final model as a validated configuration (IP variant = the fitted one)."""
+        params = with_ip_variants(self.final.params, [self.final.ip_frequency_hz])
+        return validate(params.model_dump(mode="python"), "fitted model")
+
+
+# --------------------------------------------------------------------------- candidates
+Builder = Callable[[Parameters, dict[str, float]], Parameters]
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One candidate model extension with its own parameters and starting points."""
+
+    effect: str
+    label: str
+    knobs: tuple[Knob, ...]
+    build: Builder
+    starts: tuple[dict[str, float], ...] = field(default=({},))
+    related: tuple[str, ...] = ()  # knobs of the baseline freed in its screening fit
+
+
+def _lpv(p: Parameters, v: dict[str, float]) -> Parameters:
+    return with_effects(p, little_pendulum_vertical=LittlePendulumVertical(
+        frequency_hz=v["frequency_hz"], damping=EffectDamping(quality_factor=v["quality_factor"])))
+
+
+def _internal(body: str, dof: str) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(p.effects.internal_resonance) if p.effects else []
+        return with_effects(p, internal_resonance=existing + [InternalResonance(
+            body=body, dof=dof, frequency_hz=v["frequency_hz"],
+            quality_factor=v["quality_factor"],
+            modal_mass_fraction=v["modal_mass_fraction"])])
+    return build
+
+
+def _sensor(dof: str) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(p.effects.sensor_calibration) if p.effects else []
+        return with_effects(p, sensor_calibration=existing + [SensorCalibration(
+            dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"])])
+    return build
+
+
+def _tilt(p: Parameters, v: dict[str, float]) -> Parameters:
+    return with_effects(p, tilt_coupling=TiltCoupling(height_m=v["height_m"]))
+
+
+def _distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:
+    """Starting frequencies without near repeats: a later one within ``ratio`` of one kept
+    (the residual's peaks come first, then the typical values) starts the same basin."""
+    kept: list[float] = []
+    for f in frequencies:
+        if all(max(f, k) / min(f, k) >= ratio for k in kept):
+            kept.append(f)
+    return kept
+
+
+def candidates(params: Parameters, dof: str, bands: Sequence[Band] = ()) -> list[Candidate]:
+    """The candidate effects that apply to ``dof`` given the current model.
+
+    Starting points come from the residual's bands (their peak frequencies) and from
+    a few physically typical values, so that a screening fit finds the right basin.
+    """
+    group = dof_group(dof)
+    peaks = sorted({round(b.peak_hz, 6) for b in bands})[:4]
+    out: list[Candidate] = []
+    for element in DAMPED_ELEMENTS[group]:
+        damping = knob_path_damping(params, element)
+        if damping.type == "viscous" and math.isfinite(damping.quality_factor):
+            out.append(Candidate("hysteretic_damping", f"hysteretic_damping({element})", (),
+                                 lambda p, v, e=element: hysteretic(p, e),
+                                 related=(f"{element}.damping.quality_factor",)))
+    effects = params.effects
+    if group == "vertical" and (effects is None or effects.little_pendulum_vertical is None):
+        freqs = _distinct([f for f in peaks if 1 <= f <= 300] + [8.0, 25.0, 70.0])
+        out.append(Candidate(
+            "little_pendulum_vertical", "little_pendulum_vertical",
+            (Knob("frequency_hz", 1.0, 300.0, "Hz"), Knob("quality_factor", 1.0, 1e4, "1")),
+            _lpv, tuple({"frequency_hz": f, "quality_factor": 30.0} for f in freqs)))
+    bodies = ("table",) if group == "vertical" else ("table", "spring_box", "ip_leg")
+    freqs = _distinct([f for f in peaks if 0.05 <= f <= 500] + [3.0, 30.0])
+    for body in bodies:
+        out.append(Candidate(
+            "internal_resonance", f"internal_resonance({body}.{dof})",
+            (Knob("frequency_hz", 0.05, 500.0, "Hz"), Knob("quality_factor", 1.0, 1e4, "1"),
+             Knob("modal_mass_fraction", 1e-4, 0.5, "1")),
+            _internal(body, dof),
+            tuple({"frequency_hz": f, "quality_factor": 30.0, "modal_mass_fraction": 0.05}
+                  for f in freqs)))
+    if not (effects and any(c.dof == dof for c in effects.sensor_calibration)):
+        nominal = SensorCalibration.model_fields["nominal_frequency_hz"].default
+        q0 = SensorCalibration.model_fields["nominal_quality_factor"].default
+        out.append(Candidate(
+            "sensor_calibration", f"sensor_calibration({dof})",
+            (Knob("frequency_hz", nominal / 3, nominal * 3, "Hz"),
+             Knob("quality_factor", 0.1, 10.0, "1")),
+            _sensor(dof),
+            tuple({"frequency_hz": nominal * r, "quality_factor": q0} for r in (0.85, 1.15))))
+    if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
+        out.append(Candidate(
+            "tilt_coupling", "tilt_coupling",
+            (Knob("height_m", -0.2, 0.2, "m", log=False),), _tilt,
+            tuple({"height_m": h} for h in (-1e-3, 1e-3))))
+    for partner, direction, _ in CROSS_COUPLINGS[dof]:
+        scale = getattr(params.gas.stiffness_scale, direction)
+        if all(s == scale[0] for s in scale):
+            out.append(Candidate(
+                "cross_coupling", f"cross_coupling({partner}->{dof})",
+                (Knob("asymmetry", 1e-3, 0.6, "1"),),
+                lambda p, v, d=dof, q=partner: cross_coupled(p, d, q, v["asymmetry"]),
+                tuple({"asymmetry": a} for a in (0.1, 0.3))))
+    return out
+
+
+# --------------------------------------------------------------------------- the fit
+@dataclass(frozen=True)
+class _Problem:
+    f: np.ndarray
+    data_log: np.ndarray
+    sigma: np.ndarray
+    dof: str
+    n_effective: float
+
+
+def _log_ratio(problem: _Problem, response: np.ndarray) -> np.ndarray:
+    with np.errstate(all="ignore"):
+        r = problem.data_log - np.log(response)
+    r = r.real + 1j * np.angle(np.exp(1j * r.imag))  # phase error wrapped to (-pi, pi]
+    bad = ~np.isfinite(r)
+    if np.any(bad):
+        r = np.where(bad, 1e3 + 0j, r)
+    return r
+
+
+def _weighted(problem: _Problem, r: np.ndarray) -> np.ndarray:
+    return np.concatenate([r.real / problem.sigma, r.imag / problem.sigma])
+
+
+def _response(params: Parameters, f_ip: float, problem: _Problem) -> np.ndarray:
+    try:
+        return measured_response(params, f_ip, problem.f, problem.dof)
+    except (ModelError, np.linalg.LinAlgError):
+        return np.full(len(problem.f), np.nan + 0j)
+
+
+def _solve(problem: _Problem, knobs: Sequence[Knob], start: Sequence[float],
+           model: Callable[[np.ndarray], tuple[Parameters, float]],
+           max_nfev: int, robust: bool = False, scan: Literal["full", "coarse"] | None = None,
+           ) -> tuple[np.ndarray, np.ndarray, float]:
+    """Weighted least squares over ``knobs`` from ``start``. Returns (values, J, chi2).
+
+    The solver works in coordinates relative to the start, ``x = ln(v / v0) / 0.3`` (a
+    unit step is a 35 % change) or ``(v - v0) / (range / 20)`` for a signed knob, scaled
+    by the Jacobian's column norms (``x_scale="jac"``: the well-determined knobs and the
+    loose ones, a notch above the band, move in proportion; measured 15-30 % faster
+    than unit scaling on the benchmark's x cases). The Jacobian is :class:`Forward`'s, by linearised
+    solves. ``J`` is returned per unit of the knob's own log (or value). ``robust``
+    first runs a Cauchy loss (residuals beyond a few sigma count less), which keeps a
+    sharp feature that is still misplaced (a wand notch) from pushing the solver into a
+    wrong basin; ``scan`` then looks for a better basin (:func:`_profile_scan`) and refits
+    from it.
+    """
+    start = np.asarray(start, dtype=float)
+    step = np.array([_LOG_STEP if k.log else (k.upper - k.lower) / 20 for k in knobs])
+    origin = np.array([k.to_x(v) for k, v in zip(knobs, start, strict=True)])
+    lower = (np.array([k.to_x(k.lower) for k in knobs]) - origin) / step
+    upper = (np.array([k.to_x(k.upper) for k in knobs]) - origin) / step
+    x0 = np.clip(np.zeros(len(knobs)), lower + 1e-9 * (upper - lower),
+                 upper - 1e-9 * (upper - lower))
+
+    def values(x: np.ndarray) -> np.ndarray:
+        return np.array([k.from_x(v) for k, v in zip(knobs, origin + step * x, strict=True)])
+
+    forward = Forward(problem.f, problem.dof, lambda x: model(values(x)), x0)
+
+    def residual(x: np.ndarray) -> np.ndarray:
+        return _weighted(problem, _log_ratio(problem, forward.response(x)))
+
+    def jacobian(x: np.ndarray) -> np.ndarray:
+        d = -forward.log_jacobian(x, upper)  # d r / d x, r = ln(data / model)
+        return np.concatenate([d.real, d.imag]) / np.concatenate([problem.sigma] * 2)[:, None]
+
+    options = dict(bounds=(lower, upper), method="trf", x_scale="jac", jac=jacobian,
+                   ftol=1e-6, xtol=1e-6, gtol=1e-8)
+    if robust:
+        x0 = least_squares(residual, x0, loss="cauchy", f_scale=3.0, max_nfev=max_nfev,
+                           **options).x
+    sol = least_squares(residual, x0, max_nfev=max_nfev, **options)
+    for _ in range(SCAN_ROUNDS if scan else 0):
+        x_scan, chi2_scan = _profile_scan(residual, sol.x, lower, upper, fine=scan == "full")
+        if chi2_scan > 2 * sol.cost - 1.0:
+            break
+        sol = least_squares(residual, x_scan, max_nfev=max_nfev, **options)
+    return values(sol.x), sol.jac / step, float(2 * sol.cost)
+
+
+SCAN_ROUNDS = 2
+"""Profile scans (each followed by a local fit from the best point found) per solve."""
+_SCAN_LOCAL = np.arange(-8, 9) / 10
+"""Offsets of the local profile grid, in solver units (0.3 in ln: +-27 % in 3 % steps)."""
+_SCAN_GLOBAL = 16
+"""Points of the coarse profile grid across each knob's whole bounds."""
+
+
+def _profile_scan(residual: Callable[[np.ndarray], np.ndarray], x: np.ndarray,
+                  lower: np.ndarray, upper: np.ndarray, fine: bool = True
+                  ) -> tuple[np.ndarray, float]:
+    """Each coordinate alone over a grid, the others held, greedily (docs/fitting.md).
+
+    A local least-squares fit stops in the nearest basin, and the complex log residual
+    has narrow ones: a resonance near the end of the band whose one outermost point
+    flips by pi in phase, a sharp notch a few percent off. The grid -- fine near the
+    current value (3 % steps over +-27 %), coarse across the bounds -- finds a better
+    basin when one coordinate is in the wrong one; the caller refits from there.
+    Returns the best point and its chi^2.
+    """
+    best_x = np.array(x, dtype=float)
+    best = float(np.sum(residual(best_x) ** 2))
+    for i in range(len(best_x)):
+        grid = np.linspace(lower[i], upper[i], _SCAN_GLOBAL)
+        if fine:
+            grid = np.concatenate([best_x[i] + _SCAN_LOCAL, grid])
+        span = upper[i] - lower[i]
+        grid = np.clip(grid, lower[i] + 1e-9 * span, upper[i] - 1e-9 * span)
+        centre = best_x[i]
+        for g in grid:
+            if g == centre:
+                continue
+            trial = best_x.copy()
+            trial[i] = g
+            chi2 = float(np.sum(residual(trial) ** 2))
+            if chi2 < best:
+                best, best_x = chi2, trial
+    return best_x, best
+
+
+_LOG_STEP = 0.3
+
+
+def _uncertainties(knobs: Sequence[Knob], values: np.ndarray, jac: np.ndarray) -> np.ndarray:
+    """Standard uncertainties from ``(J^T J)^-1`` in the fitted coordinates (``inf`` where
+    the data do not constrain a knob); a log knob's is ``value * sigma(ln value)``."""
+    if jac.size == 0:
+        return np.zeros(0)
+    _, s, vt = np.linalg.svd(jac, full_matrices=False)
+    keep = s > 1e-8 * s[0] if s.size else s
+    inv = np.where(keep, 1 / np.where(keep, s, 1) ** 2, np.inf)
+    with np.errstate(invalid="ignore"):
+        var = np.einsum("ij,j,ji->i", vt.T, inv, vt) if np.all(keep) else (
+            np.array([np.inf if np.any(np.abs(vt[~keep, i]) > 1e-6) else
+                      float(np.sum(vt[keep, i] ** 2 * inv[keep])) for i in range(len(values))]))
+    scale = np.array([v if k.log else 1.0 for k, v in zip(knobs, values, strict=True)])
+    return np.abs(scale) * np.sqrt(var)
+
+
+def _score(problem: _Problem, label: str, effects: tuple[str, ...], params: Parameters,
+           f_ip: float, fitted: tuple[FittedParameter, ...], n_parameters: int,
+           other_modes: Sequence[tuple[float, str]]) -> ModelFit:
+    response = _response(params, f_ip, problem)
+    r = _log_ratio(problem, response)
+    z = _weighted(problem, r)
+    chi2 = float(z @ z)
+    n = 2 * problem.n_effective
+    w = 1 / problem.sigma**2
+    error_db = float(np.sqrt(np.sum(w * (DB_PER_NEPER * r.real) ** 2) / np.sum(w)))
+    phase_deg = float(np.sqrt(np.sum(w * np.degrees(r.imag) ** 2) / np.sum(w)))
+    dof_free = max(n - n_parameters, 1.0)
+    reduced = chi2 / dof_free
+    bands = tuple(residual_bands(problem.f, r, problem.sigma, other_modes))
+    consistent = reduced <= 1 + 3 * math.sqrt(2 / dof_free) and not bands
+    return ModelFit(label, effects, params, f_ip, fitted, response, r, chi2, n_parameters,
+                    chi2 + n_parameters * math.log(n), chi2 + 2 * n_parameters, error_db,
+                    phase_deg, reduced, consistent, bands)
+
+
+def _fit_model(problem: _Problem, base: Parameters, f_ip: float, knobs: Sequence[Knob],
+               candidate: Candidate | None, effects: tuple[str, ...], n_extra: int,
+               other_modes: Sequence[tuple[float, str]], *, screen_only: bool = False,
+               scan: Literal["full", "coarse"] | None = None,
+               screening: ModelFit | None = None, max_nfev: int = 40) -> ModelFit:
+    """Fit one model structure: the knobs plus the candidate's own parameters.
+
+    With a candidate, first a screening fit of its own parameters (and of the knobs it
+    names as related, e.g. the Q of an element whose loss it changes), the other knobs held
+    at their current values, from each of its starting points; then, unless
+    ``screen_only``, all knobs together from the best screening result. ``scan`` adds
+    profile scans after the local fit (:func:`_profile_scan`): ``"full"`` fine and
+    coarse grids, ``"coarse"`` the coarse one only. ``screening``: the candidate's
+    screening fit, already made (the refit starts from it).
+    """
+    own = candidate.knobs if candidate else ()
+    names = [k.name for k in knobs]
+    current = {k.name: knob_value(base, f_ip, k.name) for k in knobs}
+
+    def assemble_values(knob_values: dict[str, float], own_values: dict[str, float]
+                        ) -> tuple[Parameters, float]:
+        p, fi = set_knobs(base, f_ip, knob_values)
+        if candidate is not None:
+            p = candidate.build(p, own_values)
+        return p, fi
+
+    own_start: dict[str, float] = {}
+    fitted_knobs = tuple(knobs)
+    start_values = [current[n] for n in names]
+    values, jac = np.array(start_values), np.zeros((0, len(knobs)))
+    prefix = (candidate.effect + ".") if candidate else ""
+    if candidate is not None and screening is not None:
+        # Refit from a screening fit already made (its related and own values).
+        related = tuple(k for k in knobs if k.name in candidate.related)
+        found = {p.name: p.value for p in screening.parameters}
+        current.update({k.name: found[k.name] for k in related})
+        own_start = {k.name: found[prefix + k.name] for k in own}
+        start_values = [current[n] for n in names]
+    elif candidate is not None:
+        related = tuple(k for k in knobs if k.name in candidate.related)
+        screened = related + tuple(own)
+        best = None
+        for start in candidate.starts:
+            x0 = [current[k.name] for k in related] + [start[k.name] for k in own]
+
+            def model(v: np.ndarray, related=related) -> tuple[Parameters, float]:
+                kv = {**current, **{k.name: float(x) for k, x in zip(related, v, strict=False)}}
+                ov = {k.name: float(x) for k, x in zip(own, v[len(related):], strict=True)}
+                return assemble_values(kv, ov)
+
+            vals, jac_s, chi2 = _solve(problem, screened, x0, model, max_nfev=15)
+            if best is None or chi2 < best[1]:
+                best = (vals, chi2, jac_s)
+        vals = best[0]
+        current.update({k.name: float(x) for k, x in zip(related, vals, strict=False)})
+        own_start = {k.name: float(x) for k, x in zip(own, vals[len(related):], strict=True)}
+        start_values = [current[n] for n in names]
+        if screen_only:
+            fitted_knobs = screened
+            values, jac = vals, best[2]
+    all_knobs = fitted_knobs + (() if screen_only else tuple(own))
+    if not screen_only:
+        start = start_values + [own_start[k.name] for k in own]
+
+        def model_all(v: np.ndarray) -> tuple[Parameters, float]:
+            kv = dict(zip(names, (float(x) for x in v[: len(knobs)]), strict=True))
+            ov = {k.name: float(x) for k, x in zip(own, v[len(knobs):], strict=True)}
+            return assemble_values(kv, ov)
+
+        # Without a candidate (the baseline) a robust pass first; with one, the start is
+        # its screening fit. Then profile scans as asked (see _profile_scan).
+        values, jac, chi2 = _solve(problem, all_knobs, start, model_all, max_nfev=max_nfev,
+                                   robust=candidate is None, scan=scan)
+        start_all = start
+    else:
+        start_all = [knob_value(base, f_ip, k.name) for k in related] + [
+            candidate.starts[0][k.name] for k in own]
+    sigma = _uncertainties(all_knobs, values, jac)
+    final = dict(current)
+    final_own = dict(own_start)
+    for k, v in zip(all_knobs, values, strict=True):
+        if k in own:
+            final_own[k.name] = float(v)
+        else:
+            final[k.name] = float(v)
+    params, fi = assemble_values(final, final_own)
+    fitted = tuple(
+        FittedParameter((prefix if k in own else "") + k.name, float(v), float(s), k.unit,
+                        float(s0), k.lower, k.upper)
+        for k, v, s, s0 in zip(all_knobs, values, sigma, start_all, strict=True))
+    label = candidate.label if candidate else "baseline"
+    n_par = len(knobs) + len(own) + n_extra
+    return _score(problem, label, effects, params, fi, fitted, n_par, other_modes)
+
+
+REFIT_TOP = 2
+"""Candidates refitted with all knobs in each round (the best by their screening BIC)."""
+
+
+def fit_measurement(
+    params: Parameters, ip_frequency_hz: float, measurement: Measurement, *,
+    averages: int = 10, max_effects: int = 2,
+) -> FitResult:
+    """Fit the baseline, analyse the residual, add up to ``max_effects`` effects.
+
+    Parameters
+    ----------
+    params, ip_frequency_hz : the declared model (the starting point of the knobs).
+    measurement : the measured transmissibility of one DOF.
+    averages : number of averages behind the coherence (the file's own when it says).
+
+    Raises
+    ------
+    DataError
+        Fewer points than the baseline has parameters (plus one).
+    """
+    with one_blas_thread():
+        return _fit_measurement(params, ip_frequency_hz, measurement, averages, max_effects)
+
+
+def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Measurement,
+                     averages: int, max_effects: int) -> FitResult:
+
+    dof = measurement.dof
+    f = measurement.frequency_hz
+    knobs = active_knobs(params, dof)
+    if len(f) <= len(knobs):
+        raise DataError(f"{measurement.source}: {len(f)} points: expected more than the "
+                        f"{len(knobs)} parameters fitted for {dof}")
+    data_log = np.log(measurement.values)
+    n_avg = measurement.averages or averages
+    if measurement.coherence is not None:
+        sigma = standard_error(measurement.coherence, n_avg)
+        sigma_source = f"coherence, {n_avg} averages"
+    else:
+        start = measured_response(params, ip_frequency_hz, f, dof)
+        sigma = local_scatter(data_log - np.log(start))
+        sigma_source = "scatter of the data (no coherence given)"
+    w = 1 / sigma**2
+    n_eff = float(w.sum() ** 2 / np.sum(w**2))
+    problem = _Problem(f, data_log, sigma, dof, n_eff)
+
+    def mode_list(p: Parameters, fi: float) -> list[tuple[float, str]]:
+
+        return [(m.frequency_hz, m.dominant_dof) for m in modes(assemble(p, fi))
+                if m.dominant_dof.split(".")[-1] != dof]  # "internal[0]" has no body
+
+    other = mode_list(params, ip_frequency_hz)
+    baseline = _fit_model(problem, params, ip_frequency_hz, knobs, None, (), 0, other,
+                          scan="full")
+    # Noise scale from the baseline residual's second differences; never below 1 when
+    # the coherence gives sigma (it may only inflate it), the measured scale otherwise.
+    z = _weighted(problem, baseline.log_ratio)
+    half = len(z) // 2
+    scale = math.sqrt(np.mean([_second_difference_scatter(z[:half]) ** 2,
+                               _second_difference_scatter(z[half:]) ** 2]))
+    if not math.isfinite(scale):
+        scale = 1.0
+    applied = max(scale, 1.0) if measurement.coherence is not None else scale
+    if applied != 1.0:
+        problem = replace(problem, sigma=sigma * applied)
+        baseline = _score(problem, "baseline", (), baseline.params, baseline.ip_frequency_hz,
+                          baseline.parameters, baseline.n_parameters, other)
+
+    names = {k.name for k in knobs}
+    current = baseline
+    tried: list[CandidateScore] = []
+    reason = ""
+    for round_ in range(1, max_effects + 1):
+        done = {c.split("(")[0] for c in current.effects}
+        screened = []
+        extra = current.n_parameters - len(knobs) + 1  # earlier effects' + this choice
+        for cand in candidates(current.params, dof, current.bands):
+            if cand.effect in done:
+                continue
+            fit = _fit_model(problem, current.params, current.ip_frequency_hz, knobs, cand,
+                             current.effects + (cand.label,), extra, other, screen_only=True)
+            screened.append((cand, fit))
+        screened.sort(key=lambda cf: cf[1].bic)
+        scores = []
+        for rank, (cand, fit) in enumerate(screened):
+            if rank < REFIT_TOP:
+                # Coarse scans find a knob the baseline pushed to a bound to mimic the
+                # missing effect (a wand notch sent to 500 Hz to copy the extra
+                # attenuation of an axial spring).
+                fit = _fit_model(problem, current.params, current.ip_frequency_hz, knobs, cand,
+                                 current.effects + (cand.label,), extra, other, scan="coarse",
+                                 screening=fit)
+            scores.append(CandidateScore(round_, cand.effect, cand.label, fit,
+                                         current.bic - fit.bic, rank < REFIT_TOP))
+        if not scores:
+            break
+        best = max(scores, key=lambda s: s.delta_bic)
+        if best.delta_bic > BIC_THRESHOLD:
+            # Fair comparison: the model without the candidate, refitted from the knob
+            # values the candidate's fit found. If that alone closes the gap, the gain came
+            # from a better start, not from the effect.
+            found = {p.name: p.value for p in best.fit.parameters if p.name in names}
+            restart, ri = set_knobs(current.params, current.ip_frequency_hz, found)
+            again = _fit_model(problem, restart, ri, knobs, None, current.effects,
+                               current.n_parameters - len(knobs), other)
+            again = replace(again, label=current.label)
+            if again.bic < current.bic:
+                if current is baseline:
+                    baseline = again
+                current = again
+                scores = [replace(c, delta_bic=current.bic - c.fit.bic) for c in scores]
+                best = max(scores, key=lambda s: s.delta_bic)
+        tried += scores
+        if best.delta_bic <= BIC_THRESHOLD:
+            reason += (f"{'no missing effect found' if round_ == 1 else 'no second effect'}: "
+                       f"the best candidate, {best.label}, lowers the BIC by "
+                       f"{best.delta_bic:.1f} (< {BIC_THRESHOLD:g})")
+            break
+        reason += (f"{'; then ' if round_ > 1 else ''}{best.label} lowers the BIC by "
+                   f"{best.delta_bic:.1f} (error {current.error_db:.3g} -> "
+                   f"{best.fit.error_db:.3g} dB)")
+        current = best.fit
+        if current.consistent_with_noise:
+            reason += "; the residual is consistent with noise"
+            break
+    return FitResult(dof, f, measurement.values, problem.sigma, sigma_source, scale, len(f),
+                     n_eff, int(np.sum(w < 0.1 * np.median(w))), baseline, current,
+                     tuple(tried), reason)
+
+
+# --------------------------------------------------------------------------- residual
+def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.ndarray,
+                   other_modes: Sequence[tuple[float, str]] = ()) -> list[Band]:
+    """Bands where the residual is significant, each described in words.
+
+    A running mean over ``w`` points (about a twentieth of a decade, at least 5) of the
+    normalised residual, times ``sqrt(w)``, is its significance in standard errors; runs
+    above :data:`SIGNIFICANCE` in magnitude or phase are bands.
+    """
+    f = np.asarray(frequency_hz)
+    n = len(f)
+    if n < 8:
+        return []
+    decades = math.log10(f[-1] / f[0]) or 1.0
+    w = int(max(5, min(n // 4, round(n / decades / 20))))
+    kernel = np.ones(w) / w
+    zm = np.convolve(log_ratio.real / sigma, kernel, mode="same") * math.sqrt(w)
+    zp = np.convolve(log_ratio.imag / sigma, kernel, mode="same") * math.sqrt(w)
+    # Edges: the "same" convolution pads with zeros; rescale to the points really averaged.
+    counts = np.convolve(np.ones(n), np.ones(w), mode="same")
+    zm *= np.sqrt(w / counts)
+    zp *= np.sqrt(w / counts)
+    smooth = DB_PER_NEPER * np.convolve(log_ratio.real, np.ones(w), mode="same") / counts
+    sig = np.maximum(np.abs(zm), np.abs(zp))
+    hot = sig > SIGNIFICANCE
+    bands = []
+    i = 0
+    while i < n:
+        if not hot[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < n and (hot[j + 1] or np.any(hot[j + 1 : j + 1 + w])):
+            j += 1
+        while not hot[j]:
+            j -= 1
+        sl = slice(i, j + 1)
+        weight = 1 / sigma[sl] ** 2
+        smooth_db = smooth[sl]
+        k = i + int(np.argmax(np.abs(zm[sl]) + np.abs(zp[sl])))
+        peak_db = float(DB_PER_NEPER * np.sum(weight * log_ratio.real[sl]) / np.sum(weight))
+        peak_deg = float(np.degrees(np.sum(weight * log_ratio.imag[sl]) / np.sum(weight)))
+        desc = _describe(f, i, j, k, smooth_db, log_ratio, other_modes)
+        bands.append(Band(float(f[i]), float(f[j]), float(f[k]), peak_db, peak_deg,
+                          float(sig[sl].max()), desc))
+        i = j + 1
+    return bands
+
+
+def _describe(f: np.ndarray, i: int, j: int, k: int, smooth_db: np.ndarray,
+              log_ratio: np.ndarray, other_modes: Sequence[tuple[float, str]]) -> str:
+    n = len(f)
+    lo, hi, fk = f[i], f[j], f[k]
+    mean_db = float(np.mean(smooth_db))
+    phase = np.degrees(log_ratio.imag[i : j + 1])
+    near = [(fm, d) for fm, d in other_modes if lo <= fm <= hi or abs(math.log(fm / fk)) < 0.05]
+    if i == 0 and j < n - 1:
+        return f"low-frequency gain error of {mean_db:+.2g} dB below {hi:.3g} Hz"
+    if j == n - 1 and i > 0:
+        trend = smooth_db[-1] - smooth_db[0]
+        lag = float(np.mean(phase[-max(1, len(phase) // 4):]))
+        extra = f", phase {lag:+.0f} deg" if abs(lag) > 3 else ""
+        return f"slope change above {lo:.3g} Hz ({trend:+.2g} dB by {hi:.3g} Hz{extra})"
+    if near:
+        fm, d = near[0]
+        return f"peak at another DOF's mode: {d} at {fm:.3g} Hz (band {lo:.3g}-{hi:.3g} Hz)"
+    if np.all(phase < 0) and len(phase) > 3 and phase[-1] < phase[0]:
+        return f"phase lag growing with frequency over {lo:.3g}-{hi:.3g} Hz"
+    width = max(hi - lo, 1e-12)
+    return (f"extra resonance near {fk:.3g} Hz (Q ~ {fk / width:.2g}; "
+            f"{float(smooth_db[k - i]):+.2g} dB)")

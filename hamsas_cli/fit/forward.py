@@ -1,0 +1,253 @@
+"""The fitter's forward model: a measured response and its Jacobian in the fitted parameters.
+
+``hamsas fit`` evaluates one model structure (the declared model, perhaps with effects) at
+thousands of parameter vectors. :class:`Forward` does each evaluation as
+:func:`hamsas_cli.effects.measured_response` does -- assemble, solve the coupled groups
+of free coordinates the ground DOF drives, read the table sensor -- with two savings
+(docs/fitting.md, "Speed"):
+
+- **Parts.** The matrices are summed part by part (:data:`hamsas_cli.effects.STANDARD_PARTS`
+  and the effects' own elements); a part is rebuilt only when a parameter it depends on
+  changed. Which parameters a part depends on is *measured*, not declared: the first
+  Jacobian rebuilds every part at every step and records which ones changed.
+- **Linearised solve.** The Jacobian is not a finite difference of the whole response
+  (an assembly *and* a solve per parameter) but of the matrices only::
+
+      Z_ss q = -Z_sj                         (s: driven free coordinates, j: ground DOF)
+      dq/dx_k = -Z_ss^-1 (dZ_ss/dx_k q + dZ_sj/dx_k),
+      dZ/dx_k = (Z(x + h e_k) - Z(x)) / h    (only the parts that depend on x_k)
+
+  with one batched solve for all right-hand sides. The sensor (tilt term, calibration)
+  is linear in the table motion for fixed parameters: its derivative is the readout of
+  ``dq`` plus the finite difference of the readout itself.
+
+The Jacobian equals scipy's two-point difference of the whole response to that
+difference's own truncation error (tests/test_fit_forward.py); the residual itself is
+exact, so the fitted values do not depend on it, only the path to them.
+
+Pure: arrays and parameters in, arrays out.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+from scipy.sparse.csgraph import connected_components
+
+from hamsas_cli import dofs
+from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.errors import ModelError
+from hamsas_cli.fit.sensor import sensor_readout
+from hamsas_cli.model.assembly import summed_matrices, table_output
+from hamsas_cli.model.elements import Term, all_elements
+from hamsas_cli.model.extensions import (
+    STANDARD_PARTS,
+    effect_terms,
+    extended_terms,
+    model_coordinates,
+)
+from hamsas_cli.solve.kernel import angular_frequency
+
+Build = Callable[[np.ndarray], tuple[Parameters, float]]
+"""Parameter vector (the fitter's coordinates) -> (params, IP frequency [Hz])."""
+Part = Callable[[Parameters, float], list[Term]]
+
+KINDS = ("mass", "stiffness", "damping", "loss")
+DIFF_STEP = 1e-6
+"""Relative step of the matrices' finite difference, ``h = 1e-6 max(1, |x|)``."""
+
+
+def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, Part]]:
+    """The parts whose matrices sum to ``assemble(params, ip_frequency_hz)``'s.
+
+    The standard elements part by part when :data:`~hamsas_cli.effects.STANDARD_PARTS`
+    makes exactly the terms of :func:`~hamsas_cli.elements.all_elements` (else, should an
+    element be added to one and not the other, all of them as one part), carried to the
+    model's coordinates; then the effects' own elements.
+    """
+    names = [t.element for _, part in STANDARD_PARTS for t in part(params, ip_frequency_hz)]
+    standard: Sequence[tuple[str, Part]] = STANDARD_PARTS
+    if names != [t.element for t in all_elements(params, ip_frequency_hz)]:
+        standard = (("all_elements", all_elements),)
+
+    def carried(part: Part) -> Part:
+        return lambda p, f_ip: extended_terms(p, part(p, f_ip))
+
+    return [(name, carried(part)) for name, part in standard] + [
+        ("effects", lambda p, f_ip: effect_terms(p))]
+
+
+_DRIVEN_CACHE: dict[bytes, np.ndarray] = {}
+
+
+def _driven(matrices: Sequence[np.ndarray], n_free: int, j: int) -> np.ndarray:
+    """Free coordinates in the coupled groups that ground column ``j`` drives, over the
+    summed pattern of the given matrices (as :func:`hamsas_cli.modes.coupled_groups`:
+    couplings below 1e-12 of the diagonal are assembly rounding)."""
+    pattern = sum(np.abs(a[:n_free, :n_free]) for a in matrices)
+    drive = sum(np.abs(a[:n_free, j]) for a in matrices) > 0
+    diag = np.diag(pattern)
+    linked = pattern > 1e-12 * np.sqrt(np.outer(diag, diag))
+    key = linked.tobytes() + drive.tobytes()
+    if key not in _DRIVEN_CACHE:  # the pattern is the structure's: a handful per fit
+        if len(_DRIVEN_CACHE) > 256:
+            _DRIVEN_CACHE.clear()
+        _, labels = connected_components(linked, directed=False)
+        _DRIVEN_CACHE[key] = np.flatnonzero(np.isin(labels, labels[drive]))
+    return _DRIVEN_CACHE[key]
+
+
+def _batched_solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a^-1 b`` per frequency, ``a`` (nf, m, m), ``b`` (nf, m, k); a division for m = 1
+    (a vertical DOF's single driven coordinate), where LAPACK's per-matrix call would
+    cost more than the arithmetic."""
+    if a.shape[-1] == 1:
+        return b / a
+    return np.linalg.solve(a, b)
+
+
+class Forward:
+    """Measured response of one model structure as a function of a parameter vector.
+
+    Parameters
+    ----------
+    frequency_hz : (nfreq,) float ndarray
+        Frequencies [Hz].
+    dof : str
+        The measured DOF (ground in ``dof``, the table sensor of ``dof`` read).
+    build : callable
+        Parameter vector -> ``(params, ip_frequency_hz)``; every vector gives a model of
+        the same structure (coordinates and parts).
+    x0 : (n,) float ndarray
+        A first parameter vector (sets up the structure).
+    """
+
+    def __init__(self, frequency_hz: np.ndarray, dof: str, build: Build, x0: np.ndarray
+                 ) -> None:
+        self.f = np.asarray(frequency_hz, dtype=float)
+        self.w = angular_frequency(self.f)
+        self.dof = dof
+        self.build = build
+        params, fi = build(np.asarray(x0, dtype=float))
+        self.parts = model_parts(params, fi)
+        self.coordinates = model_coordinates(params)
+        self.n = len(self.coordinates)
+        self.n_free = self.n - dofs.N_GROUND
+        self.j = self.n_free + dofs.TABLE_DOFS.index(dof)
+        self.output = table_output(self.coordinates)
+        n_x = len(np.atleast_1d(x0))
+        # Which parameters each part depends on: unknown (all) until the first Jacobian.
+        self.depends: list[np.ndarray] = [np.ones(n_x, dtype=bool) for _ in self.parts]
+        self._measured = False
+        self._part_x: list[np.ndarray | None] = [None] * len(self.parts)
+        self._part_m: list[np.ndarray] = [np.zeros((4, self.n, self.n)) for _ in self.parts]
+        self._point: tuple[np.ndarray, Parameters, np.ndarray, np.ndarray, np.ndarray,
+                           np.ndarray] | None = None
+
+    # ------------------------------------------------------------------ pieces
+    def _part_matrices(self, i: int, params: Parameters, fi: float) -> np.ndarray:
+        m = summed_matrices(self.parts[i][1](params, fi), self.n)
+        return np.stack([m[k] for k in KINDS])
+
+    def _matrices(self, x: np.ndarray, params: Parameters, fi: float) -> np.ndarray:
+        """(4, n, n) mass, stiffness, damping, loss at ``x`` (parts rebuilt as needed)."""
+        total = np.zeros((4, self.n, self.n))
+        for i in range(len(self.parts)):
+            cached = self._part_x[i]
+            if cached is None or np.any((cached != x) & self.depends[i]):
+                self._part_m[i] = self._part_matrices(i, params, fi)
+                self._part_x[i] = x.copy()
+            total += self._part_m[i]
+        return total
+
+    def _z(self, mats: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        ix = np.ix_(rows, cols)
+        m, k, c, loss = (a[ix] for a in mats)
+        w = self.w[:, None, None]
+        return k + 1j * loss + 1j * w * c - w**2 * m
+
+    # ------------------------------------------------------------------ public
+    def response(self, x: np.ndarray) -> np.ndarray:
+        """The measured response at ``x``, ``(nfreq,)`` complex (NaN where it fails)."""
+        x = np.array(x, dtype=float)
+        try:
+            params, fi = self.build(x)
+            mats = self._matrices(x, params, fi)
+            s = _driven(mats, self.n_free, self.j)
+            q = np.zeros((len(self.f), len(s)), dtype=complex)
+            if len(s):
+                with np.errstate(all="ignore"):
+                    q = -_batched_solve(self._z(mats, s, s),
+                                        self._z(mats, s, np.array([self.j])))[..., 0]
+            column = self.output[:, self.j] + q @ self.output[:, s].T
+            reading = sensor_readout(params, self.f, column, self.dof)
+        except (ModelError, np.linalg.LinAlgError):
+            self._point = None
+            return np.full(len(self.f), np.nan + 0j)
+        self._point = (x, params, mats, column, s, q)
+        return reading
+
+    def log_jacobian(self, x: np.ndarray, upper: np.ndarray) -> np.ndarray:
+        """``d ln(response) / d x``, ``(nfreq, len(x))`` complex, at ``x``.
+
+        Steps ``h = 1e-6 max(1, |x_k|)``, backward where ``x_k + h`` passes ``upper``.
+        Zero where the response fails.
+        """
+        x = np.array(x, dtype=float)
+        if self._point is None or not np.array_equal(self._point[0], x):
+            self.response(x)
+        n_x = len(x)
+        if self._point is None:
+            return np.zeros((len(self.f), n_x), dtype=complex)
+        _, params, mats, column, s_x, q_x = self._point
+        reading = sensor_readout(params, self.f, column, self.dof)
+        h = DIFF_STEP * np.maximum(1.0, np.abs(x))
+        h = np.where(x + h > upper, -h, h)
+        found = [np.zeros(n_x, dtype=bool) for _ in self.parts]
+        d_mats = np.zeros((n_x, 4, self.n, self.n))
+        steps: list[Parameters] = []
+        try:
+            for k in range(n_x):
+                xk = x.copy()
+                xk[k] += h[k]
+                pk, fk = self.build(xk)
+                steps.append(pk)
+                for i in range(len(self.parts)):
+                    if not self.depends[i][k]:
+                        continue
+                    change = self._part_matrices(i, pk, fk) - self._part_m[i]
+                    if np.any(change):
+                        found[i][k] = True
+                        d_mats[k] += change / h[k]
+        except (ModelError, np.linalg.LinAlgError):
+            return np.zeros((len(self.f), n_x), dtype=complex)
+        if not self._measured:
+            self.depends, self._measured = found, True
+        # The driven set over the model and its derivatives (a parameter may couple more).
+        s = _driven(np.concatenate([mats, np.abs(d_mats).sum(axis=0)]), self.n_free, self.j)
+        dq = np.zeros((len(self.f), len(s), n_x), dtype=complex)
+        if len(s):
+            z_ss = self._z(mats, s, s)
+            with np.errstate(all="ignore"):
+                if np.array_equal(s, s_x):
+                    q = q_x
+                else:
+                    q = -_batched_solve(z_ss, self._z(mats, s, np.array([self.j])))[..., 0]
+                # dZ_k [q; 1] for every k at once, kind by kind (mass, stiffness, damping,
+                # loss), then combined as Z = K + i K'' + i w C - w^2 M.
+                block = d_mats[:, :, s][:, :, :, np.concatenate([s, [self.j]])]
+                q1 = np.concatenate([q, np.ones((len(self.f), 1))], axis=1)
+                p = (block.reshape(-1, len(s) + 1) @ q1.T).reshape(n_x, 4, len(s), -1)
+                w = self.w
+                rhs = -(p[:, 1] + 1j * p[:, 3] + 1j * w * p[:, 2] - w**2 * p[:, 0])
+                dq = _batched_solve(z_ss, rhs.transpose(2, 1, 0))
+        d_reading = np.empty((len(self.f), n_x), dtype=complex)
+        for k, pk in enumerate(steps):
+            d_column = dq[:, :, k] @ self.output[:, s].T
+            d_reading[:, k] = (sensor_readout(params, self.f, d_column, self.dof)  # linear
+                               + (sensor_readout(pk, self.f, column, self.dof) - reading)
+                               / h[k])
+        with np.errstate(all="ignore"):
+            out = d_reading / reading[:, None]
+        return np.where(np.isfinite(out), out, 0.0)

@@ -1,0 +1,61 @@
+"""The table sensor of a measurement: what it reads per unit ground motion.
+
+A horizontal inertial sensor reads translation plus ``g/omega^2`` times tilt; a
+``sensor_calibration`` effect multiplies by the true/nominal response ratio.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from hamsas_cli import dofs
+from hamsas_cli.config.effects import SensorCalibration
+from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.solve.kernel import angular_frequency
+from hamsas_cli.solve.transmissibility import ground_response
+
+
+def sensor_ratio(frequency_hz: np.ndarray, cal: SensorCalibration) -> np.ndarray:
+    """``H_true / H_nominal`` of an inertial sensor, ``H = w^2 / (w_s^2 - w^2 + i w w_s / Q)``
+    (relative motion of the proof mass per displacement, e^{+i omega t})."""
+    w = angular_frequency(frequency_hz)
+    wt, wn = 2 * math.pi * cal.frequency_hz, 2 * math.pi * cal.nominal_frequency_hz
+    nominal = wn**2 - w**2 + 1j * w * wn / cal.nominal_quality_factor
+    true = wt**2 - w**2 + 1j * w * wt / cal.quality_factor
+    return nominal / true
+
+
+def sensor_readout(params: Parameters, frequency_hz: np.ndarray, column: np.ndarray,
+                   dof: str) -> np.ndarray:
+    """What the table sensor of ``dof`` reads, per unit ground motion.
+
+    A horizontal inertial sensor reads its translation plus ``g / omega^2`` times the
+    table tilt about the perpendicular axis (x: ``+ g ry / w^2``, y: ``- g rx / w^2``);
+    zero tilt in the decoupled model. Then any ``sensor_calibration`` of that DOF.
+    """
+    i = dofs.TABLE_DOFS.index
+    reading = column[:, i(dof)]
+    if dof in ("x", "y"):
+        g_w2 = params.gravity_m_s2 / angular_frequency(frequency_hz) ** 2
+        reading = reading + (g_w2 * column[:, i("ry")] if dof == "x"
+                             else -g_w2 * column[:, i("rx")])
+    if params.effects is not None:
+        for cal in params.effects.sensor_calibration:
+            if cal.dof == dof:
+                reading = reading * sensor_ratio(frequency_hz, cal)
+    return reading
+
+
+def measured_response(params: Parameters, ip_frequency_hz: float, frequency_hz: np.ndarray,
+                      dof: str) -> np.ndarray:
+    """The transmissibility a measurement of ``dof`` sees: model plus sensor, ``(nfreq,)``.
+
+    Ground moves in ``dof`` only; the table sensor of ``dof`` reads the table
+    (:func:`sensor_readout`).
+    """
+
+    model = assemble(params, ip_frequency_hz)
+    return sensor_readout(params, frequency_hz, ground_response(model, frequency_hz, dof), dof)

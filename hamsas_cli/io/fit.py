@@ -1,0 +1,128 @@
+"""Files out of ``hamsas fit``: fit.json, fit.h5 (schema ``hamsas.fit`` v1), fitted.yaml.
+
+All written atomically (:func:`hamsas_cli.io.atomic_path`). ``fit.json`` keys are listed in
+docs/fitting.md; non-finite numbers (an unconstrained parameter's uncertainty) are
+written as ``null``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
+from hamsas_cli.errors import DataError
+from hamsas_cli.fit.fitter import FitResult, ModelFit
+from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.version import __version__
+
+SCHEMA = "hamsas.fit"
+SCHEMA_VERSION = 1
+
+
+def _number(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+def _parameters(fit: ModelFit) -> dict[str, Any]:
+    return {p.name: {"value": _number(p.value), "uncertainty": _number(p.uncertainty),
+                     "unit": p.unit, "start": _number(p.start), "lower": p.lower,
+                     "upper": p.upper, "at_bound": p.at_bound} for p in fit.parameters}
+
+
+def _model(fit: ModelFit) -> dict[str, Any]:
+    return {
+        "label": fit.label, "effects": list(fit.effects), "error_db": fit.error_db,
+        "phase_error_deg": fit.phase_error_deg, "chi2": fit.chi2, "bic": fit.bic,
+        "aic": fit.aic, "n_parameters": fit.n_parameters, "reduced_chi2": fit.reduced_chi2,
+        "consistent_with_noise": fit.consistent_with_noise,
+        "ip_frequency_hz": fit.ip_frequency_hz,
+        "bands": [{"start_hz": b.start_hz, "stop_hz": b.stop_hz, "peak_hz": b.peak_hz,
+                   "magnitude_db": b.magnitude_db, "phase_deg": b.phase_deg,
+                   "significance": b.significance, "description": b.description}
+                  for b in fit.bands],
+        "parameters": _parameters(fit),
+    }
+
+
+def fit_report(result: FitResult, source: str, fitted: Parameters) -> dict[str, Any]:
+    """The content of ``fit.json``."""
+    effects = [label.split("(")[0] for label in result.effects]
+    return {
+        "schema": SCHEMA, "schema_version": SCHEMA_VERSION, "hamsas_version": __version__,
+        "source": source, "dof": result.dof,
+        "points_total": result.points_total, "points_used": result.points_used,
+        "points_down_weighted": result.points_down_weighted,
+        "sigma_source": result.sigma_source, "noise_scale": result.noise_scale,
+        "baseline_error_db": result.baseline.error_db,
+        "final_error_db": result.final.error_db,
+        "baseline_phase_error_deg": result.baseline.phase_error_deg,
+        "final_phase_error_deg": result.final.phase_error_deg,
+        "effect": effects[0] if effects else None,
+        "effects": effects,
+        "effect_labels": list(result.effects),
+        "reason": result.reason,
+        "consistent_with_noise": result.final.consistent_with_noise,
+        "parameters": _parameters(result.final),
+        "baseline": _model(result.baseline),
+        "final": _model(result.final),
+        "candidates": [{
+            "round": c.round, "identifier": c.effect, "label": c.label,
+            "error_db": c.fit.error_db, "phase_error_deg": c.fit.phase_error_deg,
+            "criterion": {"bic": c.fit.bic, "aic": c.fit.aic, "delta_bic": c.delta_bic},
+            "refitted": c.refitted, "parameters": _parameters(c.fit),
+        } for c in result.candidates],
+        "fitted_config_hash": config_hash(fitted),
+    }
+
+
+def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, Path]:
+    """Write fit.json, fit.h5 and fitted.yaml into ``folder``; returns their paths."""
+    folder = Path(folder)
+    fitted = result.fitted_config()
+    report = fit_report(result, source, fitted)
+    paths = {name: folder / name for name in ("fit.json", "fit.h5", "fitted.yaml")}
+    with atomic_path(paths["fit.json"]) as tmp:
+        tmp.write_text(json.dumps(report, indent=2, allow_nan=False) + "\n", encoding="utf-8")
+    header = (f"# fitted by hamsas {__version__} to {source} (dof {result.dof}); effects "
+              f"added: {', '.join(result.effects) or 'none'}.\n# {result.reason}\n")
+    yaml_text = to_yaml(fitted)
+    with atomic_path(paths["fitted.yaml"]) as tmp:
+        tmp.write_text(header + yaml_text, encoding="utf-8")
+    with atomic_path(paths["fit.h5"]) as tmp, h5py.File(tmp, "w") as f:
+        f.attrs.update(schema=SCHEMA, schema_version=SCHEMA_VERSION, hamsas_version=__version__,
+                       source=source, dof=result.dof, config_yaml=yaml_text,
+                       config_hash=report["fitted_config_hash"],
+                       fit_json=json.dumps(report, allow_nan=False),
+                       time_convention="exp(+i omega t): a lag has negative phase")
+        unit = "rad/rad" if result.dof.startswith("r") else "m/m"
+        datasets: list[tuple[str, np.ndarray, str]] = [
+            ("frequency_hz", result.frequency_hz, "Hz"),
+            ("measured", result.data, unit),
+            ("sigma", result.sigma, "1 (standard error of ln|H| and of the phase in rad)"),
+            ("baseline_response", result.baseline.response, unit),
+            ("final_response", result.final.response, unit),
+            ("baseline_log_residual", result.baseline.log_ratio,
+             "1 (ln(measured/model): real = ln of the magnitude ratio, imag = phase [rad])"),
+            ("final_log_residual", result.final.log_ratio,
+             "1 (ln(measured/model): real = ln of the magnitude ratio, imag = phase [rad])"),
+        ]
+        for name, data, units in datasets:
+            f.create_dataset(name, data=data).attrs["units"] = units
+    return paths
+
+
+def read_fit_h5(path: str | Path) -> dict[str, Any]:
+    """Datasets and attributes of a ``fit.h5`` (for tests and notebooks)."""
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("schema") != SCHEMA:
+
+            raise DataError(f"{path}: schema = {f.attrs.get('schema')!r}, expected {SCHEMA!r}")
+        out: dict[str, Any] = {k: f[k][()] for k in f}
+        out["attrs"] = dict(f.attrs)
+    return out

@@ -1,0 +1,219 @@
+"""Assembly of the HAM-SAS matrices from the elements, and freezing of DOFs.
+
+``assemble(params, ip_frequency_hz)`` sums the energy terms of
+:mod:`hamsas_cli.elements` into mass ``M``, stiffness ``K``, viscous damping
+``C`` and hysteretic loss ``K''`` matrices over all coordinates (free first,
+then ground), and an output map from the coordinates to the table's absolute
+motion. The ground enters as prescribed base motion (docs/model.md).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.sparse.csgraph import connected_components
+
+from hamsas_cli import dofs
+from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.errors import ModelError
+from hamsas_cli.model.elements import (
+    Term,
+    all_elements,
+)
+from hamsas_cli.model.extensions import effect_terms, extended_terms, model_coordinates, parents
+
+
+@dataclass(frozen=True)
+class Model:
+    """Linear HAM-SAS model over ``coordinates`` (free ones first, then the 6 ground ones).
+
+    Attributes
+    ----------
+    coordinates : tuple of str
+        Coordinate names, ``n_free`` free ones then ``ground.x ... ground.rz``.
+    n_free : int
+        Number of free coordinates.
+    mass, stiffness, damping, loss : (n, n) float ndarray
+        ``M`` [kg, kg m, kg m^2], ``K`` [N/m, N, N m/rad], viscous ``C`` [N s/m ...]
+        and hysteretic loss stiffness ``K''`` (same units as ``K``); ``n = n_free + 6``.
+    output : (6, n) float ndarray
+        Table centre-of-mass motion (x, y, z, rx, ry, rz) as a combination of the coordinates.
+    terms : tuple of Term
+        The energy terms the matrices were summed from (provenance).
+    parents : mapping of str to str
+        The joint each extra coordinate of an extended model hangs from (and any standard
+        one it re-hangs), on top of :data:`dofs.PARENT`; used by :func:`freeze`.
+    """
+
+    coordinates: tuple[str, ...]
+    n_free: int
+    mass: np.ndarray
+    stiffness: np.ndarray
+    damping: np.ndarray
+    loss: np.ndarray
+    output: np.ndarray
+    terms: tuple[Term, ...] = field(default=(), repr=False)
+    parents: Mapping[str, str] = field(default_factory=dict, repr=False)
+
+    @property
+    def free(self) -> slice:
+        return slice(0, self.n_free)
+
+    @property
+    def ground(self) -> slice:
+        return slice(self.n_free, None)
+
+    @property
+    def free_coordinates(self) -> tuple[str, ...]:
+        return self.coordinates[: self.n_free]
+
+
+def assemble_terms(terms: Sequence[Term],
+                   coordinates: Sequence[str] = dofs.ALL_COORDINATES) -> Model:
+    """Sum energy terms into the matrices (``coefficient J^T J``) over ``coordinates``: the
+    full 12-DOF model's by default, or an extended model's (free ones, then the 6 ground)."""
+    coordinates = tuple(coordinates)
+    n = len(coordinates)
+    matrices = {name: np.zeros((n, n)) for name in ("mass", "stiffness", "damping", "loss")}
+    for term in terms:
+        matrices[term.matrix] += term.coefficient * np.outer(term.row, term.row)
+    output = np.zeros((len(dofs.TABLE_DOFS), n))
+    for i, dof in enumerate(dofs.TABLE_DOFS):
+        output[i, coordinates.index(f"table.{dof}")] = 1.0
+    return Model(coordinates, n - dofs.N_GROUND, output=output, terms=tuple(terms),
+                 **matrices)
+
+
+def assemble(params: Parameters, ip_frequency_hz: float) -> Model:
+    """The HAM-SAS model for one IP tuning, assembled from its physical elements.
+
+    With an ``effects:`` section the extended model of :mod:`hamsas_cli.effects` is built
+    instead (more coordinates when an effect needs them); without, the 12-DOF one.
+    """
+    if params.effects is not None:
+
+        return assemble_with_effects(params, ip_frequency_hz)
+    return assemble_terms(all_elements(params, ip_frequency_hz))
+
+
+def freeze(model: Model, keep: Iterable[str]) -> Model:
+    """Freeze every free DOF not in ``keep``: it then moves rigidly with its parent joint.
+
+    A frozen coordinate is replaced by its parent's (:data:`dofs.PARENT`, followed up
+    the chain to a kept or ground coordinate), i.e. ``q_full = R q_kept`` and the
+    matrices become ``R^T M R`` etc. Freezing everything but ``ip.x`` leaves the
+    inverted pendulum carrying the whole payload rigidly: the report's check.
+    """
+    keep = list(keep)
+    unknown = [k for k in keep if k not in model.free_coordinates]
+    if unknown:
+        raise ModelError(f"cannot keep {unknown}: free coordinates are {model.free_coordinates}")
+    kept = [c for c in model.free_coordinates if c in keep] + list(
+        model.coordinates[model.n_free :]
+    )
+
+    parents = {**dofs.PARENT, **model.parents}
+
+    def source(name: str) -> str:
+        while name not in kept:
+            name = parents[name]
+        return name
+
+    reduction = np.zeros((len(model.coordinates), len(kept)))
+    for i, name in enumerate(model.coordinates):
+        reduction[i, kept.index(source(name))] = 1.0
+
+    def project(a: np.ndarray) -> np.ndarray:
+        return reduction.T @ a @ reduction
+
+    return Model(
+        tuple(kept),
+        len(kept) - dofs.N_GROUND,
+        project(model.mass),
+        project(model.stiffness),
+        project(model.damping),
+        project(model.loss),
+        model.output @ reduction,
+        model.terms,
+        model.parents,
+    )
+
+
+def check_static_stability(model: Model) -> None:
+    """Raise a ModelError if the free coordinates' stiffness has a negative direction.
+
+    A negative eigenvalue of ``K_ff`` (beyond rounding, 1e-9 of the largest) is a static
+    instability -- e.g. an IP leg whose flexure is weaker than its gravity anti-spring.
+    Its frequency response would be finite numbers with no physical meaning.
+    """
+    k = model.stiffness[: model.n_free, : model.n_free]
+    values, vectors = np.linalg.eigh(k)
+    if values[0] < -1e-9 * np.abs(values).max():
+        dominant = model.free_coordinates[int(np.argmax(np.abs(vectors[:, 0])))]
+        raise ModelError(
+            f"the model is statically unstable: its stiffness is negative "
+            f"(eigenvalue {values[0]:.4g}, SI) along a direction dominated by {dominant} (e.g. "
+            "an IP whose "
+            "flexure is weaker than its gravity anti-spring: check ip.flexure_stiffness_scale,"
+            " the masses and ip_variants)")
+
+
+def assemble_with_effects(params: Parameters, ip_frequency_hz: float) -> Model:
+    """The model with the ``effects:`` section's elements (docs/fitting.md).
+
+    The standard elements are built as usual, carried over to the extended coordinates
+    (:func:`extended_terms`), and the new elements' terms added (:func:`effect_terms`).
+    """
+    coordinates = model_coordinates(params)
+    terms = (extended_terms(params, all_elements(params, ip_frequency_hz))
+             + effect_terms(params))
+    return _sum_terms(terms, coordinates, len(coordinates) - dofs.N_GROUND, parents(params))
+
+
+def summed_matrices(terms: Sequence[Term], n: int) -> dict[str, np.ndarray]:
+    """``sum coefficient J^T J`` of ``terms`` per matrix kind, as one product per kind
+    (``(n, n)`` each, exactly symmetric)."""
+    matrices = {}
+    for kind in ("mass", "stiffness", "damping", "loss"):
+        chosen = [t for t in terms if t.matrix == kind]
+        if not chosen:
+            matrices[kind] = np.zeros((n, n))
+            continue
+        rows = np.array([t.row for t in chosen])
+        coefficient = np.array([t.coefficient for t in chosen])
+        product = rows.T @ (coefficient[:, None] * rows)
+        matrices[kind] = (product + product.T) / 2  # exactly symmetric despite BLAS order
+    return matrices
+
+
+def table_output(coordinates: Sequence[str]) -> np.ndarray:
+    """(6, n) map from the coordinates to the table's motion (x, y, z, rx, ry, rz)."""
+    output = np.zeros((len(dofs.TABLE_DOFS), len(coordinates)))
+    for i, dof in enumerate(dofs.TABLE_DOFS):
+        output[i, list(coordinates).index(f"table.{dof}")] = 1.0
+    return output
+
+
+def _sum_terms(terms: Sequence[Term], coordinates: tuple[str, ...], n_free: int,
+               joints: Mapping[str, str]) -> Model:
+    """The model of ``terms`` over ``coordinates`` (matrices by :func:`summed_matrices`)."""
+    return Model(coordinates, n_free, output=table_output(coordinates), terms=tuple(terms),
+                 parents=joints, **summed_matrices(terms, len(coordinates)))
+
+
+def coupled_groups(model: Model) -> list[np.ndarray]:
+    """Sets of free coordinates coupled by any matrix (connected components).
+
+    In the symmetric model these are the x, y, z, roll, pitch and yaw chains; an
+    asymmetry merges them. Solving each group alone keeps degenerate modes of
+    different groups (x and y) from mixing in the eigenvectors.
+    """
+    f = model.free
+    pattern = sum(np.abs(a[f, f]) for a in (model.mass, model.stiffness, model.damping,
+                                              model.loss))
+    scale = np.sqrt(np.outer(np.diag(pattern), np.diag(pattern)))
+    linked = pattern > 1e-12 * scale
+    count, labels = connected_components(linked, directed=False)
+    return [np.flatnonzero(labels == g) for g in range(count)]

@@ -1,0 +1,81 @@
+"""Normal modes of a :class:`~hamsas_cli.model.Model`: frequency, Q, dominant DOF."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import eigh
+
+from hamsas_cli import dofs
+from hamsas_cli.model.assembly import Model, check_static_stability, coupled_groups
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One damped normal mode.
+
+    Attributes
+    ----------
+    frequency_hz : float
+        Undamped natural frequency (``K``, ``M`` alone) [Hz]: the frequency an element is
+        "tuned to". With viscous damping the peak of |T| lies somewhat below it (2.5 %
+        for Q = 3); a lightly damped mode peaks at it.
+    quality_factor : float
+        Modal quality factor; ``inf`` for a lossless mode.
+    dominant_dof : str
+        Coordinate holding the largest share of the mode's kinetic energy.
+    body : str
+        Body owning ``dominant_dof``.
+    energy_fraction : float
+        That share (0..1).
+    shape : (n_free,) float ndarray
+        Displacement mode shape, normalised to unit largest component.
+    """
+
+    frequency_hz: float
+    quality_factor: float
+    dominant_dof: str
+    body: str
+    energy_fraction: float
+    shape: np.ndarray
+
+
+def modes(model: Model) -> list[Mode]:
+    """Normal modes of the free coordinates, sorted by frequency.
+
+    For each coupled group of coordinates, the undamped problem ``K phi = w^2 M phi``
+    gives the natural frequency and the (real) mode shape; the quality factor is that
+    of the modal projection of the losses::
+
+        1/Q = w (phi^T C phi) / (phi^T K phi) + (phi^T K'' phi) / (phi^T K phi),
+
+    exact for a single DOF with either kind of damping, and the usual light-damping
+    approximation for coupled modes (it neglects the damping's coupling of modes).
+    """
+    check_static_stability(model)
+    result: list[Mode] = []
+    for group in coupled_groups(model):
+        idx = np.ix_(group, group)
+        m, k = model.mass[idx], model.stiffness[idx]
+        c, loss = model.damping[idx], model.loss[idx]
+        omega_sq, shapes = eigh(k, m)
+        for w2, phi in zip(omega_sq, shapes.T, strict=True):
+            omega = math.sqrt(max(w2, 0.0))
+            k_modal = phi @ k @ phi
+            if k_modal <= 0:  # a rigid-body (zero-frequency) mode has no Q
+                inv_q = math.nan
+            else:
+                inv_q = (omega * (phi @ c @ phi) + phi @ loss @ phi) / k_modal
+            energy = np.abs(phi * (m @ phi))
+            energy = energy / energy.sum()
+            j = int(np.argmax(energy))
+            shape = np.zeros(model.n_free)
+            shape[group] = phi / phi[np.argmax(np.abs(phi))]
+            name = model.free_coordinates[group[j]]
+            result.append(Mode(omega / (2 * math.pi),
+                               inv_q if math.isnan(inv_q)
+                               else math.inf if inv_q <= 0 else 1.0 / inv_q,
+                               name, dofs.body_of(name), float(energy[j]), shape))
+    return sorted(result, key=lambda mode: mode.frequency_hz)

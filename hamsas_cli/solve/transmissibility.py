@@ -1,0 +1,493 @@
+"""Ground-to-table transmissibility of a :class:`~hamsas_cli.model.Model`.
+
+With the ground prescribed, the free coordinates obey (time dependence e^{+i omega t},
+so a lag has negative phase, as in python-control, scipy.signal and LIGO's DTT)::
+
+    Z_ff(w) q_f = -Z_fg(w) x_g,    Z = K + i K'' + i w C - w^2 M,
+
+and the table's motion is ``y = O_f q_f + O_g x_g`` (``O`` the model's output map),
+so ``T(w) = O_f (-Z_ff^-1 Z_fg) + O_g``. For the full model ``O_f`` selects the
+table rows and ``O_g = 0``: ``T = -(Z_ff^-1 Z_fg)[table rows]`` (docs/model.md).
+
+Two solvers compute it:
+
+``direct``
+    One batched ``numpy.linalg.solve`` of the ``(nfreq, n_free, n_free)`` stack.
+    Backward stable at every frequency; ~8 us per point for the 12-DOF model.
+``modal``
+    One eigen-decomposition per coupled group of coordinates, refined
+    (:func:`modal_form`, ~1 ms), then ``T`` as a pole-residue sum evaluated as one matrix
+    product per chunk of frequencies (:func:`modal_response`); ~0.3 us per point.
+    Agrees with ``direct`` to ~1e-11 relative, on resonance too (tests/test_solver.py).
+
+``auto`` (the default) takes ``modal`` unless the eigenvector basis is ill-conditioned
+(:data:`MODAL_CONDITION_LIMIT`), and ``direct`` then; ``Transmissibility.solver`` says
+which ran. The choice depends on the model only, never on the grid, so the same model
+gives the same numbers on any grid. Timings: benchmarks/bench_solver.py.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Literal, get_args
+
+import numpy as np
+
+from hamsas_cli import dofs
+from hamsas_cli.errors import ModelError
+from hamsas_cli.model.assembly import Model, check_static_stability, coupled_groups
+from hamsas_cli.solve.kernel import (
+    MODAL_CONDITION_LIMIT,
+    _is_symmetric,
+    _refine_eigenpairs,
+    angular_frequency,
+    batch_direct_response,
+    dynamic_stiffness,
+    first_order_eig,
+    modal_dual,
+    one_blas_thread,
+    residues_and_moments,
+)
+from hamsas_cli.solve.modes import modes
+
+Solver = Literal["auto", "modal", "direct"]
+"""How :func:`transmissibility` solves: ``auto`` picks ``modal`` or ``direct`` per model."""
+
+SOLVERS: tuple[str, ...] = get_args(Solver)
+
+
+CHUNK_POINTS = 4096
+"""Frequencies per block of the modal evaluation: bounds the temporaries to
+``~(3 n_free + 3 G + 1) * chunk`` complex numbers (~5 MB for the 12-DOF model),
+whatever the grid length."""
+
+
+def log_grid(fmin_hz: float, fmax_hz: float, points: int) -> np.ndarray:
+    """Log-spaced frequency grid [Hz], both ends included."""
+    return np.geomspace(fmin_hz, fmax_hz, points)
+
+
+@dataclass(frozen=True)
+class Transmissibility:
+    """Ground-to-table transmissibility on a frequency grid.
+
+    Attributes
+    ----------
+    frequency_hz : (nfreq,) float ndarray
+        Frequency [Hz].
+    values : (nfreq, 6, 6) complex ndarray
+        ``values[k, i, j]`` = table DOF ``i`` per ground DOF ``j`` at ``frequency_hz[k]``
+        [m/m for translations, rad/rad for rotations; no mixed pairs are non-zero in the
+        decoupled model]. Time dependence e^{+i omega t}.
+    outputs, inputs : tuple of str
+        DOF names of the rows (table) and columns (ground), both ``x y z rx ry rz``.
+    solver : str
+        How it was computed: ``"modal"`` or ``"direct"``.
+    """
+
+    frequency_hz: np.ndarray
+    values: np.ndarray
+    outputs: tuple[str, ...] = dofs.TABLE_DOFS
+    inputs: tuple[str, ...] = dofs.TABLE_DOFS
+    solver: str = "direct"
+
+    def element(self, output: str, input: str | None = None) -> np.ndarray:
+        """One element ``T[output, input]`` (the diagonal one if ``input`` is None)."""
+        i = self.outputs.index(output)
+        j = self.inputs.index(output if input is None else input)
+        return self.values[:, i, j]
+
+
+@dataclass(frozen=True)
+class ModalForm:
+    """Pole-residue form of a model's ground-to-table transmissibility, per coupled group.
+
+    ``T(s) = O_g + sum_g [D_g + sum_{j in g} R_j / (s - p_j)]`` exactly, for
+    ``s = i omega``, ``omega >= 0`` (:func:`modal_form` derives it). Shapes: ``p`` poles,
+    ``G`` coupled groups of free coordinates, ``o`` outputs, ``i`` inputs.
+
+    Attributes
+    ----------
+    poles : (p,) complex ndarray
+        ``p_j`` [rad/s]: the eigenvalues of the first-order form, ``2 n_free`` of them,
+        group after group.
+    residues : (p, o, i) complex ndarray
+        ``R_j`` [rad/s, times the units of T].
+    pole_group : (p,) int ndarray
+        The group each pole belongs to.
+    offset : (o, i) float ndarray
+        ``O_g``: ground motion passed straight to the outputs (zero for the table).
+    feedthrough : (G, o, i) complex ndarray
+        ``D_g = -O_f M^-1 M_fg`` on the group's coordinates: ``T(inf) = O_g + sum_g D_g``
+        (the wands' saturation plateau).
+    moments : (G, 2, o, i) complex ndarray
+        ``m_0 = sum_j R_j`` [rad/s] and ``m_1 = sum_j p_j R_j`` [rad^2/s^2] of each group,
+        computed from the matrices (not from the residues): the next terms of
+        ``D_g + m_0/s + m_1/s^2 + O(s^-3)``.
+    condition : float
+        Largest cond(V) (2-norm, unit eigenvector columns) of the first-order eigenvector
+        matrices of the groups; ``inf`` if a basis is singular or the matrices are not
+        symmetric.
+    """
+
+    poles: np.ndarray
+    residues: np.ndarray
+    pole_group: np.ndarray
+    offset: np.ndarray
+    feedthrough: np.ndarray
+    moments: np.ndarray
+    condition: float
+
+
+def modal_form(model: Model) -> ModalForm:
+    r"""Eigen-decompose the model once: poles, residues and exact asymptotes of ``T``.
+
+    Each group of coupled free coordinates (:func:`hamsas_cli.modes.coupled_groups`;
+    couplings below 1e-12 of the diagonal are the assembly's rounding residue and are
+    dropped there) is decomposed on its own, so structurally decoupled DOFs stay exactly
+    decoupled and the degenerate x and y modes do not mix.
+
+    For a group with mass ``M``, damping ``C``, complex stiffness ``K_c = K + i K''`` (all
+    symmetric: energy terms) and ground couplings ``M_g, C_g, K_g`` (its rows of the
+    ``fg`` blocks), the quadratic eigenproblem ``(K_c + l C + l^2 M) phi = 0`` has ``2n``
+    poles ``lambda_j`` with shapes ``phi_j`` (from ``numpy.linalg.eig`` of the first-order
+    matrix ``A = [[0, I], [-M^-1 K_c, -M^-1 C]]``, then refined by
+    :func:`_refine_eigenpairs`). With the symmetric linearisation
+    ``(s B - A') z = 0``, ``A' = [[-K_c, 0], [0, M]]``, ``B = [[C, M], [M, 0]]``,
+    ``z_j = [phi_j; lambda_j phi_j]`` and ``N = Z^T B Z``
+    (``N_jk = phi_j^T (C + (lambda_j + lambda_k) M) phi_k``, diagonal for distinct poles)::
+
+        Z_ff(s)^-1 = (K_c + s C + s^2 M)^-1 = sum_j phi_j psi_j^T / (s - lambda_j),
+        psi^T = N^-1 Phi^T,
+
+    with ``sum_j phi_j psi_j^T = 0`` and ``sum_j lambda_j phi_j psi_j^T = M^-1`` (the
+    first two Markov parameters). The ground enters through ``Z_fg(s) = K_g + s C_g +
+    s^2 M_g``, a polynomial: dividing it by ``s - lambda_j`` (``s/(s-l) = 1 + l/(s-l)``,
+    ``s^2/(s-l) = s + l + l^2/(s-l)``) and using those two sums leaves a proper rational
+    function::
+
+        T_g(s) = D_g + sum_j R_j / (s - lambda_j),
+        R_j = -O_f phi_j psi_j^T Z_fg(lambda_j),   D_g = -O_f M^-1 M_g.
+
+    **Hysteretic damping.** ``K''`` is a constant loss stiffness for ``omega >= 0``, so
+    ``K_c = K + i K''`` is a constant complex symmetric matrix and ``Z_ff(s)`` is still a
+    quadratic matrix polynomial in ``s``: the modal form above is exact on
+    ``s = i omega``, ``omega >= 0``, with complex poles that no longer come in conjugate
+    pairs (a lightly damped pair becomes ``+-i w0 sqrt(1 + i/Q)``, one of them in the
+    right half plane: the known non-causality of a frequency-independent loss angle,
+    harmless for a frequency response). The physical response at ``omega < 0`` is the
+    conjugate (``K - i K''``); neither this form nor the direct solve gives that there.
+
+    The exact ``D_g``, ``m_0``, ``m_1`` (from the ``1/s`` expansion of ``Z_ff^-1 Z_fg``)
+    let :func:`modal_response` avoid the cancellation of the plain sum far above a
+    group's poles.
+
+    Parameters
+    ----------
+    model : Model
+        The assembled (possibly frozen) model.
+
+    Returns
+    -------
+    ModalForm
+    """
+    out_f = model.output[:, model.free]
+    offset = model.output[:, model.ground]
+    ground = np.arange(model.n_free, len(model.coordinates))
+    matrices = (model.mass, model.damping, model.stiffness, model.loss)
+    symmetric = all(_is_symmetric(a) for a in matrices)
+    if symmetric:
+        matrices = tuple((a + a.T) / 2 for a in matrices)
+    mass_all, damping_all, stiffness_all, loss_all = matrices
+    complex_stiffness = stiffness_all + 1j * loss_all
+    groups = coupled_groups(model)
+    n_groups = len(groups)
+    feedthrough = np.zeros((n_groups, *offset.shape), complex)
+    moments = np.zeros((n_groups, 2, *offset.shape), complex)
+    poles: list[np.ndarray] = [np.empty(0)] * n_groups
+    residues: list[np.ndarray] = [np.empty(0)] * n_groups
+    condition = 0.0 if symmetric else math.inf
+    # Groups of the same size (and the same kind: lossless ones keep a real A, exact
+    # conjugate poles) are decomposed together, stacked on a leading axis.
+    lossy = [bool(loss_all[group].any()) for group in groups]
+    for n, kind in sorted({(len(group), lossy[g]) for g, group in enumerate(groups)}):
+        members = [g for g, group in enumerate(groups) if (len(group), lossy[g]) == (n, kind)]
+        idx = np.array([groups[g] for g in members])                      # (b, n)
+        ff = (idx[:, :, None], idx[:, None, :])
+        fg = (idx[:, :, None], ground[None, None, :])
+        stiffness_kind = complex_stiffness if kind else stiffness_all
+        mass, damping, stiffness = mass_all[ff], damping_all[ff], stiffness_kind[ff]
+        mass_g, damping_g, stiffness_g = mass_all[fg], damping_all[fg], stiffness_kind[fg]
+        out = np.swapaxes(out_f[:, idx], 0, 1)                            # (b, n_out, n)
+        m_inv, lam, vectors = first_order_eig(mass, damping, stiffness)
+        with np.errstate(all="ignore"):
+            cond = np.linalg.cond(vectors)
+        lam, shapes = _refine_eigenpairs(mass, damping, stiffness, lam, vectors[:, :n])
+        psi = modal_dual(shapes, lam, mass, damping)                       # (b, 2n, n)
+        cond = np.where(np.isfinite(psi).all(axis=(1, 2)) & np.isfinite(cond), cond, np.inf)
+        condition = max(condition, float(cond.max()))
+        group_residues, p, group_moments = residues_and_moments(
+            (mass, damping, stiffness), (mass_g, damping_g, stiffness_g), m_inv, out,
+            lam, shapes, psi)
+        for k, g in enumerate(members):
+            poles[g], residues[g] = lam[k], group_residues[k]
+            feedthrough[g] = -out[k] @ p[k]
+            moments[g] = group_moments[k]
+    pole_group = np.concatenate([np.full(len(p), g) for g, p in enumerate(poles)])
+    return ModalForm(np.concatenate(poles), np.concatenate(residues), pole_group, offset,
+                     feedthrough, moments, condition)
+
+
+def modal_response(form: ModalForm, frequency_hz: np.ndarray,
+                   chunk: int = CHUNK_POINTS) -> np.ndarray:
+    """Evaluate a :class:`ModalForm` on a grid, one matrix product per chunk of points.
+
+    For each group two forms of the same rational function are used, each where it does
+    not cancel (``p_j`` the group's poles, ``s = 2 pi i f``)::
+
+        up to the group's highest pole:  T_g = D_g + sum_j R_j / (s - p_j)
+        above it, |s| > max |p_j|:       T_g = D_g + m_0/s + m_1/s^2
+                                              + sum_j R_j (p_j/s)^2 / (s - p_j)
+
+    Far above the poles the response falls onto the plateau ``D`` as ``m_1/s^2`` while
+    the plain terms stay ~``R_j/s``: they cancel, and the plain sum loses digits in
+    proportion to ``|s|`` (measured on the baseline: 2e-12 at 10 kHz, 2e-9 at 10 MHz).
+    With ``m_0, m_1`` taken from the matrices the remainder decays as ``s^-3`` and has
+    no cancellation (a few ulps at any frequency). At and below the poles the plain sum
+    is accurate: ``T(0) = D - sum_j R_j/p_j`` equals the static solve to ~1e-12.
+    Per chunk of frequencies it is one product ``[weights | coefficients] @ [residues;
+    constants]``.
+
+    Parameters
+    ----------
+    form : ModalForm
+        From :func:`modal_form`.
+    frequency_hz : (nfreq,) float array_like
+        Frequencies [Hz], >= 0 (see :func:`modal_form` on hysteretic damping).
+    chunk : int
+        Frequencies per block: bounds the temporaries to ``~2 (p + G) chunk`` complex
+        numbers.
+
+    Returns
+    -------
+    (nfreq, o, i) complex ndarray
+        ``T`` at each frequency, stored element-major (a transposed view: each element's
+        response is contiguous over frequency, as python-control stores it).
+
+    Raises
+    ------
+    ModelError
+        If a frequency falls exactly on a lossless pole.
+    """
+    omega = angular_frequency(np.atleast_1d(frequency_hz))
+    n_groups = len(form.feedthrough)
+    n_out, n_in = form.offset.shape
+    # Groups in order of their highest pole: the groups a frequency is above are then a
+    # prefix of them, and so are their poles.
+    high = np.array([np.abs(form.poles[form.pole_group == g]).max() for g in range(n_groups)])
+    order = np.argsort(high, kind="stable")
+    high = high[order]
+    poles = np.concatenate([np.flatnonzero(form.pole_group == g) for g in order])
+    prefix = np.concatenate([[0], np.cumsum(np.bincount(form.pole_group)[order])])
+    lam = form.poles[poles]
+    n_poles = len(lam)
+    # Rows: the residues; T(inf); m_0 and m_1 of each group.
+    rows = np.concatenate([
+        form.residues[poles].reshape(n_poles, -1),
+        (form.offset + form.feedthrough.sum(axis=0)).reshape(1, -1),
+        form.moments[order, 0].reshape(n_groups, -1),
+        form.moments[order, 1].reshape(n_groups, -1),
+    ])
+    # Only the elements some row touches: the decoupled groups leave most of T exactly 0.
+    used = np.flatnonzero((rows != 0).any(axis=0))
+    rows = rows[:, used]
+    # Element-major storage (each element's response contiguous over frequency, as
+    # python-control stores it): only the used rows are written, and the others stay
+    # untouched zero pages.
+    result = np.zeros((n_out * n_in, len(omega)), complex)
+    lam_sq = lam**2
+    # The weights are built transposed, (terms, points): every write below is contiguous.
+    weights = np.zeros((len(rows), min(chunk, len(omega))), complex)
+    weights[n_poles] = 1.0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"), one_blas_thread():
+        for start in range(0, len(omega), chunk):
+            w = omega[start:start + chunk]
+            m = weights[:, :len(w)]
+            np.divide(1.0, 1j * w - lam[:, None], out=m[:n_poles])
+            above = w > high[:, None]                                   # (G, chunk)
+            m[n_poles + 1:n_poles + 1 + n_groups] = np.where(above, -1j / w, 0.0)
+            m[n_poles + 1 + n_groups:] = np.where(above, -1.0 / w**2, 0.0)
+            # Pole weights times (p/s)^2 for the groups each point is above: per distinct
+            # number of such groups in the chunk (a loop over <= G + 1 values).
+            count = above.sum(axis=0)
+            for k in np.unique(count[count > 0]):
+                points = _points(count == k)
+                end = prefix[k]
+                m[:end, points] *= lam_sq[:end, None] * (-1.0 / w[points] ** 2)
+            product = rows.T @ m
+            if not np.isfinite(product).all():
+                bad = start + int(np.flatnonzero(~np.isfinite(product).all(axis=0))[0])
+                pole = lam[np.argmin(np.abs(1j * omega[bad] - lam))]
+                raise SingularPoint(
+                    float(omega[bad] / (2 * np.pi)),
+                    f"the dynamic stiffness is singular at {omega[bad] / (2 * np.pi):.9g} Hz:"
+                    " the grid point falls on the undamped mode at "
+                    f"{abs(pole.imag) / (2 * np.pi):.9g} Hz; move the grid (--points, "
+                    "--fmin, --fmax) or give that element a finite quality_factor")
+            result[used, start:start + chunk] = product
+    return result.T.reshape(len(omega), n_out, n_in)
+
+
+def _points(mask: np.ndarray) -> slice | np.ndarray | None:
+    """Where ``mask`` holds: None, a slice when contiguous (a sorted grid), else indices."""
+    where = np.flatnonzero(mask)
+    if where.size == 0:
+        return None
+    if where[-1] - where[0] + 1 == where.size:
+        return slice(int(where[0]), int(where[-1]) + 1)
+    return where
+
+
+def direct_response(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
+    """``T`` from one batched solve of ``Z_ff q = -Z_fg`` per frequency (no Python loop).
+
+    Returns
+    -------
+    (nfreq, 6, 6) complex ndarray
+
+    Raises
+    ------
+    ModelError
+        If a grid point falls exactly on an undamped mode (singular ``Z_ff``).
+    """
+
+    f = np.asarray(frequency_hz, dtype=float)
+    matrices = {name: getattr(model, name)[None]
+                for name in ("mass", "damping", "stiffness", "loss")}
+    values = batch_direct_response(matrices, model.output, model.n_free, f)[0]
+    if not np.all(np.isfinite(values)):
+        z_ff = dynamic_stiffness(model, f)[:, model.free, model.free]
+        cond = np.linalg.cond(z_ff)
+        worst = int(np.argmax(np.where(np.isfinite(cond), cond, np.inf)))
+        raise _singular_point(model, float(f[worst]))
+    return values
+
+
+def resonance_points(model: Model) -> np.ndarray:
+    """Frequencies [Hz] on every resonance, where a solver is hardest: the undamped
+    eigenfrequencies (a peak of Q = 5e4 lies within 1/(8 Q^2) = 5e-11 of one), the damped
+    ones |Im p| / 2 pi, and the half-power points f0 (1 +- 1/(2Q)). For accuracy checks."""
+    found = [m for m in modes(model) if np.isfinite(m.quality_factor)]
+    f0 = np.array([m.frequency_hz for m in found])
+    q = np.array([m.quality_factor for m in found])
+    damped = np.abs(modal_form(model).poles.imag) / (2 * np.pi)
+    return np.concatenate([f0, damped, f0 * (1 + 0.5 / q), f0 * (1 - 0.5 / q)])
+
+
+def off_resonance(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
+    """Which frequencies lie farther than 3 half-widths (3 f0 / 2Q, at least 1 %) from every
+    mode (bool, same shape)."""
+    f = np.asarray(frequency_hz, dtype=float)
+    found = modes(model)
+    f0 = np.array([m.frequency_hz for m in found])
+    width = np.maximum(1.5 / np.array([m.quality_factor for m in found]), 0.01)
+    return np.all(np.abs(f[:, None] / f0[None, :] - 1) > width, axis=1)
+
+
+class SingularPoint(ModelError):
+    """A grid point on an undamped pole, found by :func:`modal_response` (which has no
+    model to name the mode: :func:`transmissibility` re-raises it with the mode)."""
+
+    def __init__(self, frequency_hz: float, message: str) -> None:
+        super().__init__(message)
+        self.frequency_hz = frequency_hz
+
+
+def _singular_point(model: Model, frequency_hz: float) -> ModelError:
+    """The error for a grid point on an undamped mode, naming the mode."""
+    mode = min(modes(model), key=lambda m: abs(m.frequency_hz - frequency_hz))
+    return ModelError(
+        f"the dynamic stiffness is singular at {frequency_hz:.9g} Hz: the grid point falls on "
+        f"the undamped mode at {mode.frequency_hz:.9g} Hz ({mode.dominant_dof}, "
+        f"Q = {mode.quality_factor:g}); move the grid (--points, --fmin, --fmax) or give "
+        "that element a finite quality_factor"
+    )
+
+
+def transmissibility(model: Model, frequency_hz: np.ndarray,
+                     solver: Solver = "auto") -> Transmissibility:
+    """Ground-to-table transmissibility ``T(f)``, batched over frequency (no Python loop).
+
+    Parameters
+    ----------
+    model : Model
+        The assembled (possibly frozen) model.
+    frequency_hz : (nfreq,) float array_like
+        Frequencies [Hz], >= 0.
+    solver : {"auto", "modal", "direct"}
+        ``modal``: pole-residue sum (:func:`modal_form`, :func:`modal_response`), ~50x
+        faster than ``direct``, a batched linear solve per frequency; ``auto``:
+        ``modal`` unless a group's eigenvector basis has
+        cond(V) > :data:`MODAL_CONDITION_LIMIT`. The two agree to ~1e-11 relative, on
+        and off resonance (Q up to 5e4), for the baseline (tests/test_solver.py).
+
+    Returns
+    -------
+    Transmissibility
+        ``values`` (nfreq, 6, 6) complex; ``solver`` says which one ran.
+
+    Raises
+    ------
+    ModelError
+        If a grid point falls exactly on an undamped mode (singular ``Z_ff``), or
+        ``solver`` is not one of the three.
+    """
+    if solver not in SOLVERS:
+        raise ModelError(f"solver must be one of {', '.join(SOLVERS)}; got {solver!r}")
+    f = np.asarray(frequency_hz, dtype=float)
+    check_static_stability(model)
+    if solver != "direct":
+        form = modal_form(model)
+        if solver == "modal" and not math.isfinite(form.condition):
+            raise ModelError(
+                "the modal solver needs a complete eigenvector basis, and this model's is "
+                "singular (two poles merged: a critically damped or free mode, or "
+                "non-symmetric matrices); use solver='direct' or 'auto'")
+        if solver == "modal" or form.condition <= MODAL_CONDITION_LIMIT:
+            try:
+                values = modal_response(form, f)
+            except SingularPoint as exc:  # the same message as the direct solve's
+                raise _singular_point(model, exc.frequency_hz) from None
+            return Transmissibility(f, values, solver="modal")
+    return Transmissibility(f, direct_response(model, f), solver="direct")
+
+
+def ground_response(model: Model, frequency_hz: np.ndarray, dof: str) -> np.ndarray:
+    """Table motion per unit ground motion in ``dof`` alone: column ``dof`` of the
+    transmissibility, ``(nfreq, 6)`` complex [m/m, rad/m, ...].
+
+    Solves only the coupled groups of free coordinates the ground DOF drives (the
+    decoupled model's 3 x 3 or 1 x 1 blocks), batched over frequency; equal to
+    ``transmissibility(model, f).values[:, :, j]`` (tests/test_fit_effects.py).
+    """
+    f = np.asarray(frequency_hz, dtype=float)
+    j = model.n_free + dofs.TABLE_DOFS.index(dof)
+    drive = (np.abs(model.mass[: model.n_free, j]) + np.abs(model.stiffness[: model.n_free, j])
+             + np.abs(model.damping[: model.n_free, j]) + np.abs(model.loss[: model.n_free, j]))
+    groups = [g for g in coupled_groups(model) if np.any(drive[g] > 0)]
+    out = np.zeros((len(f), len(dofs.TABLE_DOFS)), dtype=complex)
+    out += model.output[:, j]
+    if not groups:
+        return out
+    s = np.concatenate(groups)
+    w = angular_frequency(f)[:, None, None]
+
+    def z(rows: Any, cols: Any) -> np.ndarray:
+        ix = np.ix_(rows, cols)
+        return (model.stiffness[ix] + 1j * model.loss[ix] + 1j * w * model.damping[ix]
+                - w**2 * model.mass[ix])
+
+    with np.errstate(all="ignore"):
+        q = -np.linalg.solve(z(s, s), z(s, [j]))[..., 0]
+    return out + q @ model.output[:, s].T

@@ -1,0 +1,162 @@
+"""Parameter sweeps: a product grid of config values -> features of each model.
+
+``KEY=start:stop:n`` (linear), ``KEY=log:start:stop:n`` (log-spaced) or ``KEY=v1,v2,...``
+for any config key, and ``ip_frequency_hz`` (or ``ip.frequency_hz``) for the IP tuning.
+Each grid point is a validated config; its model is assembled from the elements (cheap,
+a few ms), and all the models' transmissibilities are solved together, batched over
+variants and frequencies (:func:`batch_transmissibility`).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from hamsas_cli.config.parameters import Parameters, apply_overrides, validate
+from hamsas_cli.errors import ConfigError, ModelError
+from hamsas_cli.model.assembly import Model, check_static_stability
+from hamsas_cli.noise.budget import cumulative_rms, filtered_psd_terms, requirement_per_dof
+from hamsas_cli.solve.batch import batch_modal_form, batch_modal_response
+from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling, to_db
+from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT, batch_direct_response
+from hamsas_cli.studies.tune import coupled_mode_of
+
+IP_FREQUENCY = ("ip_frequency_hz", "ip.frequency_hz")  # the IP tuning (not a config key)
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One swept parameter: its key and its values."""
+
+    key: str
+    values: np.ndarray
+
+
+def parse_axis(spec: str) -> Axis:
+    """``KEY=start:stop:n``, ``KEY=log:start:stop:n`` or ``KEY=v1,v2,...`` -> Axis."""
+    if "=" not in spec:
+        raise ConfigError(f"--set {spec!r}: expected KEY=start:stop:n, KEY=log:start:stop:n "
+                          "or KEY=v1,v2,...")
+    key, _, text = spec.partition("=")
+    key, text = key.strip(), text.strip()
+    try:
+        if ":" in text:
+            parts = text.split(":")
+            log = parts[0] == "log"
+            if len(parts) != 3 + log:
+                raise ValueError
+            start, stop, n = (float(parts[-3]), float(parts[-2]), int(parts[-1]))
+            if n < 1:
+                raise ValueError
+            if log and (start <= 0 or stop <= 0):
+                raise ValueError
+            values = np.geomspace(start, stop, n) if log else np.linspace(start, stop, n)
+        else:
+            values = np.array([float(v) for v in text.split(",")])
+    except ValueError:
+        raise ConfigError(f"--set {spec!r}: expected KEY=start:stop:n (n >= 1), "
+                          "KEY=log:start:stop:n (start, stop > 0) or KEY=v1,v2,...") from None
+    if not np.all(np.isfinite(values)):
+        raise ConfigError(f"--set {spec!r}: expected finite values")
+    return Axis(key, values)
+
+
+def grid_points(axes: Sequence[Axis]) -> np.ndarray:
+    """The product grid, shape (npoints, naxes), first axis slowest."""
+    return np.array(list(itertools.product(*(a.values for a in axes))), dtype=float)
+
+
+def configure(base: Parameters, axes: Sequence[Axis], point: Sequence[float], source: str
+              ) -> tuple[Parameters, float]:
+    """The validated parameters and IP frequency of one grid point."""
+    data = base.model_dump(mode="python")
+    ip_frequency = base.ip_variants[0].frequency_hz
+    overrides = []
+    for axis, value in zip(axes, point, strict=True):
+        if axis.key in IP_FREQUENCY:
+            ip_frequency = float(value)
+            if not ip_frequency > 0:
+                raise ConfigError(f"--set {axis.key}={value:g}: expected > 0 Hz")
+        else:
+            v = float(value)  # integral values as YAML ints, so integer keys validate
+            overrides.append(f"{axis.key}={int(v) if v.is_integer() else v!r}")
+    data = apply_overrides(data, overrides, source)
+    where = ", ".join(f"{a.key}={float(v):g}" for a, v in zip(axes, point, strict=True))
+    return validate(data, f"{source} (sweep point {where})"), ip_frequency
+
+
+def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray) -> np.ndarray:
+    """Ground-to-table T of many models on one grid: (nmodels, nfreq, 6, 6).
+
+    The models' matrices are stacked and solved together by the Monte Carlo's batched
+    pole-residue solver (:mod:`hamsas_cli.batch_solve`), with the stacked direct solve for
+    the models whose modal basis is ill-conditioned (as ``solver="auto"`` does for one).
+    """
+    first = models[0]
+    if any(m.coordinates != first.coordinates or not np.array_equal(m.output, first.output)
+           for m in models):
+        raise ModelError("sweep points give models with different coordinates")
+    matrices = {k: np.stack([getattr(m, k) for m in models])
+                for k in ("mass", "stiffness", "damping", "loss")}
+    k_ff = matrices["stiffness"][:, :first.n_free, :first.n_free]
+    lowest = np.linalg.eigvalsh(k_ff)  # (nmodels, n_free), batched
+    unstable = np.flatnonzero(lowest[:, 0] < -1e-9 * np.abs(lowest).max(axis=1))
+    if unstable.size:
+        check_static_stability(models[int(unstable[0])])  # raises, naming the direction
+    f = np.asarray(frequency_hz, dtype=float)
+    form = batch_modal_form(matrices, first.output, first.n_free)
+    out = np.empty((len(models), len(f), *first.output[:, first.n_free:].shape), complex)
+    modal = form.condition <= MODAL_CONDITION_LIMIT
+    rows = np.flatnonzero(modal)
+    if rows.size:
+        out[rows] = batch_modal_response(form.take(rows), f)
+    rows = np.flatnonzero(~modal)
+    if rows.size:
+        out[rows] = batch_direct_response({k: v[rows] for k, v in matrices.items()},
+                                          first.output, first.n_free, f)
+    if not np.all(np.isfinite(out)):
+        raise ModelError("a sweep point's dynamic stiffness is singular on the grid (an "
+                         "undamped mode on a grid point): give the elements finite Q")
+    return out
+
+
+def coupled_mode_hz(model: Model) -> float:
+    """The ~1.2 Hz mode [Hz] (:func:`hamsas_cli.tune.coupled_mode_of`), NaN if there is none."""
+
+    mode = coupled_mode_of(model)
+    return math.nan if mode is None else mode
+
+
+def features(frequency_hz: np.ndarray, transmissibility: np.ndarray, ground_asd: np.ndarray,
+             requirement_asd: np.ndarray, lever_arm_m: float) -> dict[str, np.ndarray]:
+    """Features of many models' transmissibilities ``(nmodels, nfreq, 6, 6)``, vectorised.
+
+    Returns arrays of shape (nmodels,) [or (nmodels, 6) per table DOF]:
+    ``min_margin`` (requirement / filtered ASD, minimum over the grid), ``rms_m_or_rad``,
+    ``min_margin_x_0.8_1.5hz`` (the note's band), ``t_x_10hz_db`` and ``t_z_10hz_db``
+    (the saturation levels), ``max_cross_coupling_db``.
+    """
+
+    f = np.asarray(frequency_hz)
+    filtered = np.sqrt(filtered_psd_terms(transmissibility, ground_asd).sum(-1))
+    margin = requirement_per_dof(requirement_asd, lever_arm_m)[None] / filtered
+    band = (f >= NOTE_BAND_HZ[0]) & (f <= NOTE_BAND_HZ[1])
+    k10 = int(np.argmin(np.abs(np.log(f / 10.0))))
+    at_10hz = abs(np.log(f[k10] / 10.0)) < 0.05  # a grid point within 5 % of 10 Hz
+    coupling = cross_coupling(transmissibility, lever_arm_m)  # (nmodels, 6, 6)
+    off = ~np.eye(6, dtype=bool)
+    return {
+        "min_margin": margin.min(axis=1),
+        "rms_m_or_rad": cumulative_rms(f, np.moveaxis(filtered, 1, -1))[..., 0],
+        "min_margin_x_0.8_1.5hz": (margin[:, band, 0].min(axis=1) if band.any()
+                                   else np.full(len(margin), np.nan)),
+        "t_x_10hz_db": (20 * np.log10(np.abs(transmissibility[:, k10, 0, 0])) if at_10hz
+                        else np.full(len(margin), np.nan)),
+        "t_z_10hz_db": (20 * np.log10(np.abs(transmissibility[:, k10, 2, 2])) if at_10hz
+                        else np.full(len(margin), np.nan)),
+        "max_cross_coupling_db": to_db(coupling[:, off].max(axis=-1)),
+    }
