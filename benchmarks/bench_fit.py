@@ -28,11 +28,11 @@ from pathlib import Path
 
 import numpy as np
 
-from hamsas_cli.config import load_config
-from hamsas_cli.effects import measured_response
-from hamsas_cli.fit import DB_PER_NEPER, fit_measurement
-from hamsas_cli.measured import write_csv
-from hamsas_cli.synth import NoiseModel, perturbed, synthesize, with_default_effect
+from hamsas_cli.config.parameters import load_config
+from hamsas_cli.fit.fitter import DB_PER_NEPER, fit_measurement
+from hamsas_cli.fit.sensor import measured_response
+from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
+from hamsas_cli.io.measured import write_csv
 
 CASES = [("z", "none"), ("z", "hysteretic_damping"), ("z", "little_pendulum_vertical"),
          ("x", "none"), ("x", "internal_resonance"), ("x", "tilt_coupling")]

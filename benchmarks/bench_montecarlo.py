@@ -38,17 +38,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_solver import machine, row_error, state_space  # noqa: E402
 
 from hamsas_cli import dofs  # noqa: E402
-from hamsas_cli.batch_solve import batch_modal_form, batch_modal_response  # noqa: E402
-from hamsas_cli.config import baseline_path, load_config  # noqa: E402
-from hamsas_cli.features import cross_coupling  # noqa: E402
-from hamsas_cli.model import Model, assemble_terms  # noqa: E402
-from hamsas_cli.montecarlo import chunk_ranges, plan_montecarlo, summarize  # noqa: E402
-from hamsas_cli.noise import noise_budget  # noqa: E402
-from hamsas_cli.scaleout import run_local  # noqa: E402
-from hamsas_cli.seismic import load_noise_inputs  # noqa: E402
-from hamsas_cli.solve import log_grid, transmissibility  # noqa: E402
-from hamsas_cli.tolerances import load_tolerances, sample_deviations  # noqa: E402
-from hamsas_cli.variant_model import frozen_design_terms, with_values  # noqa: E402
+from hamsas_cli.config.parameters import baseline_path, load_config  # noqa: E402
+from hamsas_cli.model.assembly import Model, assemble_terms  # noqa: E402
+from hamsas_cli.model.perturbed import frozen_design_terms, with_values  # noqa: E402
+from hamsas_cli.montecarlo.scaleout import run_local  # noqa: E402
+from hamsas_cli.montecarlo.study import chunk_ranges, plan_montecarlo, summarize  # noqa: E402
+from hamsas_cli.montecarlo.tolerances import load_tolerances, sample_deviations  # noqa: E402
+from hamsas_cli.noise.budget import noise_budget  # noqa: E402
+from hamsas_cli.noise.ground import load_noise_inputs  # noqa: E402
+from hamsas_cli.solve.batch import batch_modal_form, batch_modal_response  # noqa: E402
+from hamsas_cli.solve.features import cross_coupling  # noqa: E402
+from hamsas_cli.solve.transmissibility import log_grid, transmissibility  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 TOLERANCES = ROOT / "configs" / "tolerances.yaml"

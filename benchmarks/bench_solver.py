@@ -29,10 +29,10 @@ from collections.abc import Callable
 import control
 import numpy as np
 
-from hamsas_cli.config import load_config
-from hamsas_cli.model import Model, assemble
-from hamsas_cli.modes import modes
-from hamsas_cli.solve import (
+from hamsas_cli.config.parameters import load_config
+from hamsas_cli.model.assembly import Model, assemble
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.transmissibility import (
     direct_response,
     off_resonance,
     resonance_points,
