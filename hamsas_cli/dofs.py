@@ -30,6 +30,8 @@ of :mod:`hamsas_cli.model` is ``(n_free + 6, n_free + 6)`` in this order.
 
 from __future__ import annotations
 
+import numpy as np
+
 TABLE_DOFS: tuple[str, ...] = ("x", "y", "z", "rx", "ry", "rz")
 """Short names of the table (and ground) rigid-body DOFs, in output order."""
 
@@ -92,9 +94,19 @@ PARENT: dict[str, str] = {
 }
 
 #: SI unit of each coordinate.
-UNITS: dict[str, str] = {
-    name: ("rad" if name.split(".")[1].startswith("r") else "m") for name in ALL_COORDINATES
-}
+ANGULAR_DOFS: tuple[str, ...] = ("rx", "ry", "rz")
+"""The rotations among :data:`TABLE_DOFS` (the rest are translations)."""
+
+IS_ANGULAR = np.array([d in ANGULAR_DOFS for d in TABLE_DOFS])
+"""(6,) bool: which of :data:`TABLE_DOFS` is a rotation."""
+
+
+def unit(dof: str) -> str:
+    """SI unit of a motion in ``dof`` (a table DOF, or a coordinate ``"body.dof"``)."""
+    return "rad" if dof.split(".")[-1] in ANGULAR_DOFS else "m"
+
+
+UNITS: dict[str, str] = {name: unit(name) for name in ALL_COORDINATES}
 
 
 def index(name: str) -> int:
@@ -109,7 +121,7 @@ def body_of(name: str) -> str:
 
 def transmissibility_unit(dof: str) -> str:
     """Unit of a ground-to-table transmissibility element with output ``dof``."""
-    return "rad/rad" if dof.startswith("r") else "m/m"
+    return f"{unit(dof)}/{unit(dof)}"
 
 
 VERTICAL_DOFS = ("z", "rx", "ry")

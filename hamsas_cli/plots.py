@@ -7,8 +7,18 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
+from hamsas_cli import dofs
 from hamsas_cli.noise.budget import DofBudget
 from hamsas_cli.solve.transmissibility import Transmissibility
+from hamsas_cli.units import DB_PER_NEPER, amplitude_db
+
+FIGURE_FLOOR_DB = -400.0
+"""Where an exact zero is drawn on a dB axis (1e-20), so that it stays on the figure."""
+
+
+def _db(values: np.ndarray) -> np.ndarray:
+    """|values| in dB as drawn (:func:`hamsas_cli.units.amplitude_db`, zeros at the floor)."""
+    return amplitude_db(values, FIGURE_FLOOR_DB)
 
 DOF_LABELS = {
     "x": "x", "y": "y", "z": "z",
@@ -22,11 +32,6 @@ def _subplots(*grid: int, figsize: tuple[float, float], **layout):
     GUI backend, nothing to close -- the figure is freed with its last reference)."""
     fig = Figure(figsize=figsize)
     return fig, fig.subplots(*grid, **layout)
-
-
-def magnitude_db(values: np.ndarray) -> np.ndarray:
-    """20 log10 |values| [dB] (zeros shown as -400 dB rather than -inf)."""
-    return 20 * np.log10(np.maximum(np.abs(values), 1e-20))
 
 
 def plot_transmissibility(
@@ -53,7 +58,7 @@ def plot_transmissibility(
             label = f"{DOF_LABELS[dof]}0 -> {DOF_LABELS[dof]}, {variant}"
             color = f"C{d}"
             ls = styles[v % len(styles)]
-            ax_mag.semilogx(result.frequency_hz, magnitude_db(t), color=color, ls=ls, label=label)
+            ax_mag.semilogx(result.frequency_hz, _db(t), color=color, ls=ls, label=label)
             ax_phase.semilogx(result.frequency_hz, np.degrees(np.unwrap(np.angle(t))),
                               color=color, ls=ls)
     ax_mag.set_ylabel("magnitude [dB]")
@@ -121,17 +126,17 @@ def plot_fit(result, title: str = "") -> Figure:
     fig, axes = _subplots(4, 1, sharex=True, figsize=(8, 10),
                              gridspec_kw={"height_ratios": [2, 1, 1, 1]})
     ax_mag, ax_phase, ax_rm, ax_rp = axes
-    ax_mag.semilogx(f, magnitude_db(result.data), ".", ms=2.5, color="0.4", label="measured")
+    ax_mag.semilogx(f, _db(result.data), ".", ms=2.5, color="0.4", label="measured")
     base, final = result.baseline, result.final
-    ax_mag.semilogx(f, magnitude_db(base.response), color="C0", label="baseline fit")
+    ax_mag.semilogx(f, _db(base.response), color="C0", label="baseline fit")
     ax_phase.semilogx(f, np.degrees(np.angle(result.data)), ".", ms=2.5, color="0.4")
     ax_phase.semilogx(f, np.degrees(np.angle(base.response)), color="C0")
     if final is not base:
         label = "final fit: + " + ", ".join(final.effects)
-        ax_mag.semilogx(f, magnitude_db(final.response), color="C3", ls="--", label=label)
+        ax_mag.semilogx(f, _db(final.response), color="C3", ls="--", label=label)
         ax_phase.semilogx(f, np.degrees(np.angle(final.response)), color="C3", ls="--")
-    db = 20 / np.log(10)
-    for ax, part, scale, unit in ((ax_rm, "real", db, "dB"), (ax_rp, "imag", 180 / np.pi, "deg")):
+    for ax, part, scale, unit in ((ax_rm, "real", DB_PER_NEPER, "dB"),
+                                  (ax_rp, "imag", 180 / np.pi, "deg")):
         ax.fill_between(f, -scale * result.sigma, scale * result.sigma, color="0.85",
                         label="±1 σ (noise)")
         ax.semilogx(f, scale * getattr(base.log_ratio, part), color="C0", lw=0.8,
@@ -145,7 +150,7 @@ def plot_fit(result, title: str = "") -> Figure:
                     max(lim, 3 * scale * np.median(result.sigma)))
         ax.grid(True, which="both", alpha=0.3)
     ax_rm.legend(fontsize="x-small", loc="upper left")
-    unit = "rad/rad" if result.dof.startswith("r") else "m/m"
+    unit = dofs.transmissibility_unit(result.dof)
     ax_mag.set_ylabel(f"magnitude [dB re 1 {unit}]")
     ax_phase.set_ylabel("phase [deg]")
     ax_rp.set_xlabel("frequency [Hz]")
@@ -199,7 +204,7 @@ def plot_montecarlo_bands(result, title: str = "") -> Figure:
     low, mid, high = result.band_db
     for i, (dof, ax) in enumerate(zip(("x", "y", "z", "rx", "ry", "rz"), axes.flat,
                                       strict=True)):
-        unit = "rad/rad" if dof.startswith("r") else "m/m"
+        unit = dofs.transmissibility_unit(dof)
         ax.fill_between(f, low[:, i], high[:, i], color="C0", alpha=0.3,
                         label=f"{result.percentiles[0]:g}-{result.percentiles[2]:g} %")
         ax.semilogx(f, mid[:, i], color="C0", lw=1, label="median")

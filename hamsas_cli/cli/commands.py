@@ -25,7 +25,7 @@ from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.derived import derived_quantities
 from hamsas_cli.noise.budget import cumulative_rms, noise_budget
 from hamsas_cli.noise.ground import load_noise_inputs
-from hamsas_cli.solve.features import band_mask, cross_coupling, to_db
+from hamsas_cli.solve.features import band_mask, cross_coupling
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.statespace import state_space
 from hamsas_cli.solve.transmissibility import SOLVERS, Transmissibility, log_grid, transmissibility
@@ -55,6 +55,7 @@ from hamsas_cli.studies.tune import (
     tune_to_mode,
     with_counterweight,
 )
+from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
 
 
 @app.command("transmissibility")
@@ -274,8 +275,8 @@ def tune_command(
 
     def summary(t: Any, t_mode: complex) -> dict[str, float]:
         b = budget(t)
-        return {"t_x_at_mode_db": float(20 * np.log10(abs(t_mode))),
-                "peak_t_x_db_0.8_1.5hz": float(20 * np.log10(
+        return {"t_x_at_mode_db": float(amplitude_db(t_mode)),
+                "peak_t_x_db_0.8_1.5hz": float(amplitude_db(
                     np.abs(t.values[note_band, 0, 0]).max())),
                 "min_margin_x_0.8_1.5hz": float(b.margin[note_band].min()),
                 "min_margin_x": float(b.margin.min()),
@@ -404,7 +405,7 @@ def damp_command(
         sensor_part = np.sqrt(after.contributions_psd[:, 6])
 
         def db(t: Any) -> float:
-            return float(20 * np.log10(np.abs(t).max()))
+            return float(amplitude_db(np.abs(t).max()))
 
         report = {
             "variant": variant.name, "sensor": fb.sensor, "gain_n_s_m": fb.gain_n_s_m,
@@ -479,7 +480,8 @@ def coupling_command(
     params, _ = _params(config, ip_freq, set_)
     f = log_grid(fmin, fmax, points)
     for variant, _, result in _solve_variants(params, f):
-        c = to_db(cross_coupling(result.values, params.noise.requirement.lever_arm_m))
+        c = amplitude_db(cross_coupling(result.values, params.noise.requirement.lever_arm_m),
+                         COUPLING_FLOOR_DB)
         typer.echo(f"# {variant.name}: max over {fmin:g}-{fmax:g} Hz of |T_ij|/|T_jj| [dB] "
                    "(row: table DOF i, column: ground DOF j)")
         typer.echo("     " + "".join(f"{d:>8}" for d in dofs.TABLE_DOFS))

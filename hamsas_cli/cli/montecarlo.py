@@ -27,6 +27,7 @@ from hamsas_cli.montecarlo.study import (
 from hamsas_cli.montecarlo.tolerances import load_tolerances
 from hamsas_cli.noise.ground import load_noise_inputs
 from hamsas_cli.solve.transmissibility import log_grid
+from hamsas_cli.units import amplitude_db
 
 POOL_FROM_VARIANTS = 2000
 """From this many variants on, the default runs a local process pool (~1 ms per variant
@@ -145,7 +146,7 @@ def montecarlo_command(
     worst = result.worst_cross_coupling_db
     off = ~np.eye(6, dtype=bool)
     with np.errstate(divide="ignore"):
-        nominal_worst = 20 * np.log10(result.nominal_cross_coupling[off].max())
+        nominal_worst = amplitude_db(result.nominal_cross_coupling[off].max())
     typer.echo(f"largest cross-coupling per variant [dB]: 5/50/95 % {_percentiles(worst)} "
                f"(nominal {nominal_worst:.1f}); P(<= -40 dB, the note's 1 %) = "
                f"{np.mean(worst <= -40):.3f}")

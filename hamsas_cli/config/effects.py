@@ -6,48 +6,34 @@ Two candidates need no section because the model already has the knob:
 ``hysteretic_damping`` sets an element's ``damping.type`` and ``cross_coupling`` sets
 ``gas.stiffness_scale``. Absent (the default), the model is the 12-DOF one.
 
-Kept apart from :mod:`hamsas_cli.config` (which imports it) so that it has no
-dependency on the rest of the package.
+Kept apart from :mod:`hamsas_cli.config.parameters` (which imports it): it depends on
+:mod:`hamsas_cli.config.types` only.
 """
 
 from __future__ import annotations
 
-import math
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+from pydantic import AfterValidator, Field
+
+from hamsas_cli.config.types import DampingType, Dof, Positive, Strict, finite
 
 
-def _finite(v: float) -> float:
-    if not math.isfinite(v):
-        raise ValueError("expected a finite number")
-    return v
-
-
-_Positive = Annotated[float, Field(gt=0), AfterValidator(_finite)]
-_Finite = Annotated[float, AfterValidator(_finite)]
-Dof = Literal["x", "y", "z", "rx", "ry", "rz"]
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
-
-
-class EffectDamping(_Strict):
+class EffectDamping(Strict):
     """Loss of an added element: the quality factor of its own resonance."""
 
-    type: Literal["viscous", "hysteretic"] = "hysteretic"
-    quality_factor: _Positive
+    type: DampingType = "hysteretic"
+    quality_factor: Positive
 
 
-class BoxInertia(_Strict):
+class BoxInertia(Strict):
     """Spring-box roll and pitch inertia [kg m^2] (not in the note's table)."""
 
-    xx: _Positive
-    yy: _Positive
+    xx: Positive
+    yy: Positive
 
 
-class LittlePendulumVertical(_Strict):
+class LittlePendulumVertical(Strict):
     """Axial compliance of the little-pendulum wires (and legs) in series.
 
     Gives the spring box its own z, roll and pitch. ``frequency_hz`` is that of the
@@ -57,15 +43,15 @@ class LittlePendulumVertical(_Strict):
     note; the default is a uniform 1.2 m x 1.0 m plate of 250 kg.
     """
 
-    frequency_hz: _Positive
+    frequency_hz: Positive
     damping: EffectDamping
     spring_box_inertia_kg_m2: BoxInertia = BoxInertia(xx=20.8, yy=30.0)
     # Angular stiffness of each pendulum's flex joints against the box tilting relative
     # to the leg top (whose roll/pitch is the ground's) [N m/rad]; 0: ideal hinges.
-    wire_bending_stiffness_n_m_rad: Annotated[float, Field(ge=0), AfterValidator(_finite)] = 0.0
+    wire_bending_stiffness_n_m_rad: Annotated[float, Field(ge=0), AfterValidator(finite)] = 0.0
 
 
-class InternalResonance(_Strict):
+class InternalResonance(Strict):
     """An internal mode of a body: a modal mass on a spring, moving along ``dof``.
 
     A fraction ``modal_mass_fraction`` of the body's mass (or inertia, for a
@@ -76,12 +62,12 @@ class InternalResonance(_Strict):
 
     body: Literal["table", "spring_box", "ip_leg"]
     dof: Dof
-    frequency_hz: _Positive
-    quality_factor: _Positive
+    frequency_hz: Positive
+    quality_factor: Positive
     modal_mass_fraction: Annotated[float, Field(gt=0, le=0.5)]
 
 
-class SensorCalibration(_Strict):
+class SensorCalibration(Strict):
     """The table sensor's true response differs from the nominal one it was calibrated
     with: an inertial sensor of natural frequency ``frequency_hz`` and quality factor
     ``quality_factor`` read as one of ``nominal_*``. The measured transmissibility is
@@ -89,22 +75,22 @@ class SensorCalibration(_Strict):
     corner (a low-frequency gain error) and to 1 above it."""
 
     dof: Dof
-    frequency_hz: _Positive
-    quality_factor: _Positive
-    nominal_frequency_hz: _Positive = 0.2
-    nominal_quality_factor: _Positive = 0.7071
+    frequency_hz: Positive
+    quality_factor: Positive
+    nominal_frequency_hz: Positive = 0.2
+    nominal_quality_factor: Positive = 0.7071
 
 
-class TiltCoupling(_Strict):
+class TiltCoupling(Strict):
     """The GAS filters' horizontal springs (and wands) act ``height_m`` below the table's
     centre of mass instead of in its plane (docs/model.md sec. 6, approximation 3):
     horizontal ground motion then pitches/rolls the table, which the horizontal
     inertial sensor reads as ``g / omega^2`` times the tilt."""
 
-    height_m: Annotated[float, Field(ge=-1.0, le=1.0), AfterValidator(_finite)]
+    height_m: Annotated[float, Field(ge=-1.0, le=1.0), AfterValidator(finite)]
 
 
-class Effects(_Strict):
+class Effects(Strict):
     """Model extensions switched on in a configuration (all off by default)."""
 
     little_pendulum_vertical: LittlePendulumVertical | None = None

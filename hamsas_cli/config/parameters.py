@@ -11,7 +11,6 @@ import copy
 import difflib
 import hashlib
 import json
-import math
 import re
 from collections.abc import Callable, Sequence
 from importlib import resources
@@ -22,7 +21,6 @@ import yaml
 from pydantic import (
     AfterValidator,
     BaseModel,
-    ConfigDict,
     Field,
     ValidationError,
     ValidationInfo,
@@ -31,6 +29,15 @@ from pydantic import (
 )
 
 from hamsas_cli.config.effects import Effects  # the optional effects: section (hamsas fit)
+from hamsas_cli.config.types import (
+    DampingType,
+    Finite,
+    NonNegative,
+    Positive,
+    QualityFactor,
+    Strict,
+    finite,
+)
 from hamsas_cli.errors import ConfigError
 from hamsas_cli.tables import read_text
 
@@ -61,31 +68,9 @@ _FloatSafeLoader.add_implicit_resolver(
 
 
 # --------------------------------------------------------------------------- types
-def _finite(v: float) -> float:
-    if not math.isfinite(v):
-        raise ValueError("expected a finite number")
-    return v
 
 
-def _not_nan(v: float) -> float:
-    if math.isnan(v):
-        raise ValueError("expected a number, not NaN")
-    return v
-
-
-Positive = Annotated[float, Field(gt=0), AfterValidator(_finite)]
-NonNegative = Annotated[float, Field(ge=0), AfterValidator(_finite)]
-Finite = Annotated[float, AfterValidator(_finite)]
-QualityFactor = Annotated[float, AfterValidator(_not_nan), Field(gt=0)]
-
-DampingType = Literal["viscous", "hysteretic"]
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
-
-
-class Damping(_Strict):
+class Damping(Strict):
     """Loss of one element, given as the quality factor of the element's own stage.
 
     Q is that of the oscillator the element makes when the rest is held (the GAS
@@ -101,7 +86,7 @@ class Damping(_Strict):
     quality_factor: QualityFactor
 
 
-class Inertia(_Strict):
+class Inertia(Strict):
     """Principal moments of inertia about the body's centre of mass [kg m^2]."""
 
     xx: Positive
@@ -109,7 +94,7 @@ class Inertia(_Strict):
     zz: Positive
 
 
-class FrequencyGrid(_Strict):
+class FrequencyGrid(Strict):
     """Log-spaced frequency grid [Hz]."""
 
     fmin_hz: Positive
@@ -125,7 +110,7 @@ class FrequencyGrid(_Strict):
         return v
 
 
-class IPVariant(_Strict):
+class IPVariant(Strict):
     """One tuning of the inverted pendula."""
 
     name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]+$", max_length=64)]
@@ -138,7 +123,7 @@ Scales4 = Annotated[list[Positive], Field(min_length=4, max_length=4)]
 NO_OFFSETS = [[0.0, 0.0, 0.0]] * 4
 
 
-class OpticalTable(_Strict):
+class OpticalTable(Strict):
     mass_kg: Positive
     inertia_kg_m2: Inertia
     # asymmetry: centre of mass away from the table's reference point (its nominal COM,
@@ -146,12 +131,12 @@ class OpticalTable(_Strict):
     centre_of_mass_offset_m: Offset3 = [0.0, 0.0, 0.0]
 
 
-class SpringBox(_Strict):
+class SpringBox(Strict):
     mass_kg: Positive
     inertia_zz_kg_m2: Positive
 
 
-class GASDirection(_Strict):
+class GASDirection(Strict):
     """One direction (vertical or horizontal) of the GAS filters, per filter."""
 
     frequency_hz: Positive
@@ -172,14 +157,14 @@ class GASDirection(_Strict):
         return v
 
 
-class FilterScales(_Strict):
+class FilterScales(Strict):
     """Per-filter stiffness multipliers (1 = nominal), for asymmetry studies."""
 
     vertical: Annotated[list[Positive], Field(min_length=4, max_length=4)] = [1.0] * 4
     horizontal: Annotated[list[Positive], Field(min_length=4, max_length=4)] = [1.0] * 4
 
 
-class GAS(_Strict):
+class GAS(Strict):
     """The four GAS filters between spring box (frame) and optical table (payload)."""
 
     spacing_x_m: Positive
@@ -191,7 +176,7 @@ class GAS(_Strict):
     position_offset_m: Offsets4 = NO_OFFSETS
 
 
-class IPCounterweight(_Strict):
+class IPCounterweight(Strict):
     """Extra point mass on the leg axis, at ``position_m`` above the bottom pivot
     (negative: below it, as a counterweight bell). Zero by default: the table's
     leg mass and centre of mass already include the bell."""
@@ -201,10 +186,10 @@ class IPCounterweight(_Strict):
     # What `hamsas tune` may change, and within which physical bounds.
     free: Literal["mass", "position"] = "mass"
     max_mass_kg: Positive = 10.0
-    min_position_m: Annotated[float, Field(lt=0), AfterValidator(_finite)] = -0.3
+    min_position_m: Annotated[float, Field(lt=0), AfterValidator(finite)] = -0.3
 
 
-class IP(_Strict):
+class IP(Strict):
     """The four inverted-pendulum legs (identical), at the corners of a rectangle."""
 
     spacing_x_m: Positive
@@ -238,7 +223,7 @@ class IP(_Strict):
         return self.length_m - self.centre_of_mass_m
 
 
-class LittlePendulum(_Strict):
+class LittlePendulum(Strict):
     length_m: Positive
     damping: Damping
 
@@ -246,7 +231,7 @@ class LittlePendulum(_Strict):
 DataFile = Annotated[str, Field(min_length=1)]
 
 
-class GroundNoise(_Strict):
+class GroundNoise(Strict):
     """The reference ground translation: envelope of site spectra, NLNM shape below a join.
 
     File names are relative to the config file's folder, else to the data shipped with
@@ -258,7 +243,7 @@ class GroundNoise(_Strict):
     join_frequency_hz: Positive
 
 
-class TiltNoise(_Strict):
+class TiltNoise(Strict):
     """Ground tilt (roll, pitch) from Rayleigh waves, yaw from Love waves or zero."""
 
     phase_velocity: DataFile
@@ -274,7 +259,7 @@ class TiltNoise(_Strict):
         return v
 
 
-class Requirement(_Strict):
+class Requirement(Strict):
     """The isolation requirement (translation ASD); angular DOFs through a lever arm."""
 
     file: DataFile
@@ -282,7 +267,7 @@ class Requirement(_Strict):
     lever_arm_m: Positive
 
 
-class Noise(_Strict):
+class Noise(Strict):
     """Settings of ``hamsas noise`` (T060037 secs. 4-5)."""
 
     frequency_grid: FrequencyGrid
@@ -291,21 +276,21 @@ class Noise(_Strict):
     requirement: Requirement
 
 
-class SensorNoise(_Strict):
+class SensorNoise(Strict):
     """A sensor's noise as a displacement-equivalent ASD ``asd_at_1hz (f / 1 Hz)^slope``."""
 
     asd_at_1hz_m_per_rthz: Positive
     slope: Finite
 
 
-class Geophone(_Strict):
+class Geophone(Strict):
     """An inertial velocity sensor: proof-mass resonance and damping ratio."""
 
     frequency_hz: Positive
     damping_ratio: Positive
 
 
-class Feedback(_Strict):
+class Feedback(Strict):
     """Velocity damping of the spring box (T060037 sec. 6, third remedy): ``hamsas damp``.
 
     The force ``F = -gain s HP(s) LP(s) y`` acts on the spring box along x and y, ``y`` the
@@ -322,7 +307,7 @@ class Feedback(_Strict):
     inertial_noise: SensorNoise
 
 
-class Parameters(_Strict):
+class Parameters(Strict):
     """A whole hamsas configuration, validated."""
 
     schema_version: Literal[1]

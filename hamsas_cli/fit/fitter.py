@@ -64,8 +64,8 @@ from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.solve.kernel import one_blas_thread
 from hamsas_cli.solve.modes import modes
+from hamsas_cli.units import DB_PER_NEPER
 
-DB_PER_NEPER = 20 / math.log(10)
 BIC_THRESHOLD = 10.0
 """Smallest BIC decrease that adds an effect ("very strong" evidence, Kass & Raftery 1995)."""
 SIGNIFICANCE = 4.0

@@ -15,6 +15,7 @@ from typing import Any
 import h5py
 import numpy as np
 
+from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.fitter import FitResult, ModelFit
@@ -100,7 +101,7 @@ def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, P
                        config_hash=report["fitted_config_hash"],
                        fit_json=json.dumps(report, allow_nan=False),
                        time_convention="exp(+i omega t): a lag has negative phase")
-        unit = "rad/rad" if result.dof.startswith("r") else "m/m"
+        unit = dofs.transmissibility_unit(result.dof)
         datasets: list[tuple[str, np.ndarray, str]] = [
             ("frequency_hz", result.frequency_hz, "Hz"),
             ("measured", result.data, unit),

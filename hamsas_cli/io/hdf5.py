@@ -21,7 +21,7 @@ from hamsas_cli import dofs
 from hamsas_cli.errors import DataError
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.model.assembly import Model
-from hamsas_cli.noise.budget import ANGULAR, DofBudget
+from hamsas_cli.noise.budget import DofBudget
 from hamsas_cli.noise.ground import NoiseInputs
 from hamsas_cli.solve.modes import Mode
 from hamsas_cli.solve.statespace import StateSpace
@@ -180,7 +180,7 @@ def write_noise(
         f.create_dataset("frequency_hz", data=f_hz).attrs["units"] = "Hz"
         g = f.create_group("ground")
         for j, dof in enumerate(dofs.TABLE_DOFS):
-            unit = "rad" if dof in ANGULAR else "m"
+            unit = dofs.unit(dof)
             g.create_dataset(dof, data=inputs.ground_asd[:, j] ** 2).attrs["units"] = \
                 f"{unit}^2/Hz"
         g.create_dataset("phase_velocity_m_s", data=inputs.phase_velocity_m_s

@@ -28,6 +28,7 @@ from hamsas_cli.montecarlo.study import (
 )
 from hamsas_cli.montecarlo.tolerances import SAMPLE_BLOCK, Tolerances
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT
+from hamsas_cli.units import amplitude_db
 from hamsas_cli.version import __version__
 
 SCHEMA = "hamsas.montecarlo"
@@ -105,7 +106,7 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
         put(s, "nominal_min_margin", result.nominal_min_margin, "1")
         put(s, "nominal_band_margin", result.nominal_band_margin, "1")
         with np.errstate(divide="ignore"):
-            put(s, "nominal_cross_coupling_db", 20 * np.log10(result.nominal_cross_coupling),
+            put(s, "nominal_cross_coupling_db", amplitude_db(result.nominal_cross_coupling),
                 "dB")
 
 

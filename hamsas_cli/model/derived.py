@@ -7,8 +7,6 @@ derived here (docs/physics.md, "GAS stage with a wand").
 
 from __future__ import annotations
 
-import math
-
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.model.elements import (
     N_FILTERS,
@@ -18,13 +16,9 @@ from hamsas_cli.model.elements import (
     supported_mass_kg,
     wand_design,
 )
+from hamsas_cli.units import amplitude_db
 
 Row = tuple[str, float, str, str]
-
-
-def db(ratio: float) -> float:
-    """20 log10 |ratio| [dB]."""
-    return 20 * math.log10(abs(ratio)) if ratio != 0 else -math.inf
 
 
 def derived_quantities(p: Parameters, ip_frequency_hz: float) -> list[Row]:
@@ -40,7 +34,7 @@ def derived_quantities(p: Parameters, ip_frequency_hz: float) -> list[Row]:
              "a = b/r, derived from m_c, b, f0, fn"),
             (f"gas.{label}.stiffness_per_filter", w.stiffness_n_m, "N/m",
              "k = (2 pi f0)^2 (M/4 + m_c r^2)"),
-            (f"gas.{label}.saturation_db", db(w.saturation), "dB",
+            (f"gas.{label}.saturation_db", float(amplitude_db(w.saturation)), "dB",
              "one stage, lossless: (f0/fn)^2"),
         ]
     ip = ip_design(p, ip_frequency_hz)
@@ -54,10 +48,12 @@ def derived_quantities(p: Parameters, ip_frequency_hz: float) -> list[Row]:
         ("ip.load_per_leg", ip.load_per_leg_n, "N", "W"),
         ("ip.rigid_payload_mass_A", ip.rigid_payload_mass_kg, "kg", "docs/physics.md A"),
         ("ip.percussion_mass_B", ip.percussion_mass_kg, "kg", "docs/physics.md B (4 legs)"),
-        ("ip.saturation_db", db(ip.percussion_mass_kg / ip.rigid_payload_mass_kg), "dB",
+        ("ip.saturation_db",
+         float(amplitude_db(ip.percussion_mass_kg / ip.rigid_payload_mass_kg)), "dB",
          "-B/A, whole payload rigid on the legs"),
         ("ip.saturation_spring_box_only_db",
-         db(ip.percussion_mass_kg / (ip.rigid_payload_mass_kg - p.optical_table.mass_kg)),
+         float(amplitude_db(ip.percussion_mass_kg
+                            / (ip.rigid_payload_mass_kg - p.optical_table.mass_kg))),
          "dB", "-B/A with the table decoupled (above the 1.2 Hz mode)"),
         ("ip.flexure_loss_angle_for_Q", ip.net_stiffness_n_m
          / (p.ip.damping.quality_factor * ip.flexure_stiffness_n_m), "rad",

@@ -84,7 +84,7 @@ def _body_coordinate(body: str, dof: str, lpv: bool) -> str:
 
 def _body_mass(p: Parameters, body: str, dof: str) -> float:
     """Mass [kg] or inertia [kg m^2] of ``body`` along ``dof`` (for internal modes)."""
-    rotation = dof.startswith("r")
+    rotation = dof in dofs.ANGULAR_DOFS
     if body == "table":
         if not rotation:
             return p.optical_table.mass_kg

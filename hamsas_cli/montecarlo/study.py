@@ -38,6 +38,7 @@ from hamsas_cli.noise.budget import requirement_per_dof
 from hamsas_cli.solve.batch import ResponseEvaluator, batch_modal_form
 from hamsas_cli.solve.features import lever_arm_units
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT, batch_direct_response
+from hamsas_cli.units import amplitude_db, power_db
 
 PERCENTILES = (5.0, 50.0, 95.0)
 BIN_WIDTH_DB = 0.05
@@ -258,7 +259,7 @@ def _reduce(plan: MonteCarloPlan, abs2: np.ndarray, out: dict[str, np.ndarray],
     ratio2 = abs2.max(axis=3)                                                  # (b, 6, 6)
     out["cross_coupling"][index] = np.sqrt(ratio2 * _units_squared(plan.lever_arm_m))
     with np.errstate(divide="ignore", invalid="ignore"):
-        deviation_db = 10 * np.log10(diagonal / plan.nominal_abs2[None])
+        deviation_db = power_db(diagonal / plan.nominal_abs2[None])
     position = np.floor((deviation_db + RANGE_DB) / BIN_WIDTH_DB) + 1
     position = np.where(np.isnan(position), N_BINS - 1, position)
     out["bins"][index] = np.clip(position, 0, N_BINS - 1).astype(np.int32)
@@ -403,7 +404,7 @@ class MonteCarloResult:
     def cross_coupling_db(self) -> np.ndarray:
         """(n, 6, 6) [dB]; NaN for a variant not solved, the diagonal 0 dB."""
         with np.errstate(divide="ignore", invalid="ignore"):
-            return 20 * np.log10(self.cross_coupling)
+            return amplitude_db(self.cross_coupling)
 
     @property
     def worst_cross_coupling_db(self) -> np.ndarray:
@@ -455,7 +456,7 @@ def summarize(plan: MonteCarloPlan, partial: Partial, n_variants: int) -> MonteC
 
     nf = len(plan.frequency_hz)
     histogram = partial.histogram or Histogram(N_BINS // 2, np.zeros((6, nf, 1), np.int64))
-    nominal_db = 10 * np.log10(plan.nominal_abs2).T                              # (f, 6)
+    nominal_db = power_db(plan.nominal_abs2).T                              # (f, 6)
     band = np.moveaxis(percentile_db(histogram.counts, offset=histogram.offset), 1, 2)
     band = band + nominal_db[None]                                               # (3, f, 6)
     nominal = plan.nominal

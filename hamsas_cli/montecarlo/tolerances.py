@@ -30,7 +30,6 @@ cut into, or on which worker runs them.
 from __future__ import annotations
 
 import difflib
-import math
 import re
 from dataclasses import dataclass
 from importlib import resources
@@ -40,14 +39,13 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import (
     AfterValidator,
-    BaseModel,
-    ConfigDict,
     Field,
     ValidationError,
     model_validator,
 )
 
 from hamsas_cli.config.parameters import Parameters, error_line, parse_yaml
+from hamsas_cli.config.types import Strict, finite
 from hamsas_cli.errors import ConfigError
 from hamsas_cli.tables import read_text
 
@@ -82,20 +80,10 @@ NORMAL_MAX_RELATIVE = 1 / 8
 then goes negative with probability < 1e-15 (a uniform half-width must stay below 1)."""
 
 
-def _finite(v: float) -> float:
-    if not math.isfinite(v):
-        raise ValueError("expected a finite number")
-    return v
+Width = Annotated[float, Field(gt=0), AfterValidator(finite)]
 
 
-Width = Annotated[float, Field(gt=0), AfterValidator(_finite)]
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
-
-
-class Tolerance(_Strict):
+class Tolerance(Strict):
     """One parameter's spread: a distribution and one width, absolute or relative.
 
     ``normal``: the width is the standard deviation; ``uniform``: the value is uniform in
@@ -115,7 +103,7 @@ class Tolerance(_Strict):
         return self
 
 
-class ToleranceFile(_Strict):
+class ToleranceFile(Strict):
     """A whole tolerance file, validated."""
 
     schema_version: Literal[1]

@@ -14,8 +14,6 @@ import numpy as np
 
 from hamsas_cli import dofs
 
-ANGULAR = ("rx", "ry", "rz")
-
 
 def requirement_per_dof(requirement_translation_asd: np.ndarray, lever_arm_m: float
                         ) -> np.ndarray:
@@ -23,7 +21,7 @@ def requirement_per_dof(requirement_translation_asd: np.ndarray, lever_arm_m: fl
     x, y, z, and divided by the lever arm [rad/sqrt(Hz)] for rx, ry, rz (the note's ~1 m
     arm of the triple-pendulum frame)."""
     req = np.asarray(requirement_translation_asd, dtype=float)
-    return np.stack([req / lever_arm_m if d in ANGULAR else req for d in dofs.TABLE_DOFS],
+    return np.stack([req / lever_arm_m if d in dofs.ANGULAR_DOFS else req for d in dofs.TABLE_DOFS],
                     axis=-1)
 
 
@@ -198,10 +196,9 @@ def noise_budget(
     requirement = requirement_per_dof(requirement_translation_asd, lever_arm_m)
     budgets = {}
     for i, dof in enumerate(dofs.TABLE_DOFS):
-        angular = dof in ANGULAR
         req = requirement[:, i]
         budgets[dof] = DofBudget(
-            dof=dof, frequency_hz=np.asarray(frequency_hz), unit="rad" if angular else "m",
+            dof=dof, frequency_hz=np.asarray(frequency_hz), unit=dofs.unit(dof),
             ground_asd=ground_asd[:, i],
             filtered_asd=filtered[:, i], requirement_asd=req,
             contributions_psd=terms[:, i, :], cumulative_rms=rms[i],

@@ -11,8 +11,6 @@ import numpy as np
 from hamsas_cli import dofs
 from hamsas_cli.errors import ModelError
 
-ANGULAR = np.array([d in ("rx", "ry", "rz") for d in dofs.TABLE_DOFS])
-
 #: The band where T060037 finds the horizontal requirement violated (sec. 5) [Hz].
 NOTE_BAND_HZ = (0.8, 1.5)
 
@@ -33,8 +31,9 @@ def band_mask(frequency_hz: np.ndarray, band_hz: tuple[float, float] = NOTE_BAND
 def lever_arm_units(lever_arm_m: float) -> np.ndarray:
     """(6, 6) factors that make ``T_ij / T_jj`` dimensionless: a rotation per translation
     [rad/m] times the lever arm, a translation per rotation [m/rad] divided by it."""
-    return np.where(ANGULAR[:, None] & ~ANGULAR[None, :], lever_arm_m,
-                    np.where(~ANGULAR[:, None] & ANGULAR[None, :], 1 / lever_arm_m, 1.0))
+    out_angular, in_angular = dofs.IS_ANGULAR[:, None], dofs.IS_ANGULAR[None, :]
+    return np.where(out_angular & ~in_angular, lever_arm_m,
+                    np.where(~out_angular & in_angular, 1 / lever_arm_m, 1.0))
 
 
 def cross_coupling(transmissibility: np.ndarray, lever_arm_m: float = 1.0) -> np.ndarray:
@@ -52,8 +51,3 @@ def cross_coupling(transmissibility: np.ndarray, lever_arm_m: float = 1.0) -> np
         ratio = np.where(direct > 0, t / direct, 0.0) * units
     return ratio.max(axis=-3)
 
-
-def to_db(ratio: np.ndarray, floor_db: float = -300.0) -> np.ndarray:
-    """20 log10 of a ratio, with exact zeros shown at ``floor_db``."""
-    with np.errstate(divide="ignore"):
-        return np.maximum(20 * np.log10(np.asarray(ratio)), floor_db)

@@ -28,6 +28,7 @@ from hamsas_cli.model.assembly import Model, assemble, freeze
 from hamsas_cli.model.elements import N_FILTERS, N_LEGS, ip_design, wand_design
 from hamsas_cli.solve.modes import Mode, modes
 from hamsas_cli.solve.transmissibility import transmissibility
+from hamsas_cli.units import amplitude_db
 
 #: The note's values that the baseline may not carry (so that the readings do not
 #: depend on which ones a configuration chose).
@@ -113,14 +114,9 @@ def with_values(params: Parameters, changes: Mapping[str, Any], source: str = ""
     return validate(data, f"seed reading ({label})")
 
 
-def magnitude_db(values: np.ndarray) -> np.ndarray:
-    """20 log10 |values| [dB]."""
-    return 20 * np.log10(np.abs(values))
-
-
 def _transmissibility_db(model: Model, dof: str, frequency_hz: Sequence[float]) -> np.ndarray:
     """|T[dof, dof]| [dB] at a few frequencies [Hz]."""
-    return magnitude_db(transmissibility(model, np.asarray(frequency_hz, float)).element(dof))
+    return amplitude_db(transmissibility(model, np.asarray(frequency_hz, float)).element(dof))
 
 
 def _chain_modes(model: Model, chain: Iterable[str] = X_CHAIN) -> list[Mode]:
@@ -315,7 +311,7 @@ def _ip_centre_of_mass(params: Parameters) -> list[Reading]:
         design = ip_design(p, f_ip)
         payload[ref] = design.rigid_payload_mass_kg
         saturation[label] = float(
-            magnitude_db(np.array(design.percussion_mass_kg / design.rigid_payload_mass_kg)))
+            amplitude_db(np.array(design.percussion_mass_kg / design.rigid_payload_mass_kg)))
     a_top, a_bottom = payload["top"], payload["bottom"]
     return [
         Reading(topic, "little-pendulum mode (highest x-chain mode)", "Hz", lp, chosen,

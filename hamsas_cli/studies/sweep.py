@@ -21,9 +21,10 @@ from hamsas_cli.errors import ConfigError, ModelError
 from hamsas_cli.model.assembly import Model, check_static_stability
 from hamsas_cli.noise.budget import cumulative_rms, filtered_psd_terms, requirement_per_dof
 from hamsas_cli.solve.batch import batch_modal_form, batch_modal_response
-from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling, to_db
+from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT, batch_direct_response
 from hamsas_cli.studies.tune import coupled_mode_of
+from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
 
 IP_FREQUENCY = ("ip_frequency_hz", "ip.frequency_hz")  # the IP tuning (not a config key)
 
@@ -154,9 +155,9 @@ def features(frequency_hz: np.ndarray, transmissibility: np.ndarray, ground_asd:
         "rms_m_or_rad": cumulative_rms(f, np.moveaxis(filtered, 1, -1))[..., 0],
         "min_margin_x_0.8_1.5hz": (margin[:, band, 0].min(axis=1) if band.any()
                                    else np.full(len(margin), np.nan)),
-        "t_x_10hz_db": (20 * np.log10(np.abs(transmissibility[:, k10, 0, 0])) if at_10hz
+        "t_x_10hz_db": (amplitude_db(transmissibility[:, k10, 0, 0]) if at_10hz
                         else np.full(len(margin), np.nan)),
-        "t_z_10hz_db": (20 * np.log10(np.abs(transmissibility[:, k10, 2, 2])) if at_10hz
+        "t_z_10hz_db": (amplitude_db(transmissibility[:, k10, 2, 2]) if at_10hz
                         else np.full(len(margin), np.nan)),
-        "max_cross_coupling_db": to_db(coupling[:, off].max(axis=-1)),
+        "max_cross_coupling_db": amplitude_db(coupling[:, off].max(axis=-1), COUPLING_FLOOR_DB),
     }
