@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from conftest import variant
 
 from hamsas_cli import dofs
+from hamsas_cli.config import load_config
 from hamsas_cli.errors import ModelError
-from hamsas_cli.model.assembly import assemble, freeze
+from hamsas_cli.model.assembly import assemble, check_static_stability, freeze
 from hamsas_cli.solve.kernel import dynamic_stiffness
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.transmissibility import transmissibility
@@ -172,3 +175,31 @@ def test_a_statically_unstable_model_is_refused(baseline):
                                                 np.array([1.0]))):
         with pytest.raises(ModelError, match="statically unstable.*ip"):
             call()
+
+
+def test_one_static_stability_criterion_for_every_command():
+    """Hand matrices around the tolerance (docs/model.md 4b): -1e-12 of the largest is
+    round-off (neutral), -1e-6 is a real negative direction; a stack is judged per matrix,
+    and check_static_stability (modes, transmissibility, sweep) says the same as the
+    stacked test the Monte Carlo uses."""
+    from hamsas_cli.model.assembly import STABILITY_TOLERANCE, statically_stable
+
+    def k(lowest):
+        return np.diag([1e6, 1.0, lowest * 1e6])
+
+    stack = np.stack([k(1e-6), k(0.0), k(-1e-12), k(-1e-6), k(-STABILITY_TOLERANCE * 2)])
+    assert statically_stable(stack).tolist() == [True, True, True, False, False]
+    model = assemble(load_config(), 0.03)
+    n = model.n_free
+    for lowest, stable in ((-1e-12, True), (-1e-6, False)):
+        stiffness = model.stiffness.copy()
+        values, vectors = np.linalg.eigh(stiffness[:n, :n])
+        values[0] = lowest * np.abs(values).max()
+        stiffness[:n, :n] = (vectors * values) @ vectors.T
+        bent = replace(model, stiffness=stiffness)
+        assert statically_stable(bent.stiffness[:n, :n]) == stable
+        if stable:
+            check_static_stability(bent)
+        else:
+            with pytest.raises(ModelError, match="statically unstable"):
+                check_static_stability(bent)

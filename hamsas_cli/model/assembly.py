@@ -141,23 +141,53 @@ def freeze(model: Model, keep: Iterable[str]) -> Model:
     )
 
 
+STABILITY_TOLERANCE = 1e-9
+"""Relative tolerance of the static-stability test (docs/model.md, "Static stability").
+
+A model is statically stable when the lowest eigenvalue of its free stiffness ``K_ff`` is
+not below ``-STABILITY_TOLERANCE`` times the largest eigenvalue magnitude. Round-off in
+the assembly and in ``eigh`` is ~``n eps ||K||`` (~4e-15 of the largest for 18
+coordinates), so 1e-9 is far above it; the softest physical direction of the baseline
+(the IP legs' net stiffness, 4.2 N/m of a 7.6e5 largest eigenvalue at 30 mHz) sits at
+5.5e-6 of it (2.5e-6 at 20 mHz), three decades
+above the tolerance. Within the tolerance a direction is neutral (a free mode), not
+unstable."""
+
+
+def statically_stable(stiffness_ff: np.ndarray) -> np.ndarray:
+    """Whether each free stiffness matrix of a stack is statically stable, ``(...)`` bool.
+
+    The one criterion every command uses (:data:`STABILITY_TOLERANCE`). A Cholesky
+    factorisation that succeeds proves all of them positive definite (the usual case,
+    cheap); otherwise the lowest eigenvalues decide.
+    """
+    k = np.asarray(stiffness_ff, dtype=float)
+    try:
+        np.linalg.cholesky(k)
+        return np.ones(k.shape[:-2], bool)
+    except np.linalg.LinAlgError:
+        values = np.linalg.eigvalsh(k)
+        return values[..., 0] >= -STABILITY_TOLERANCE * np.abs(values).max(axis=-1)
+
+
 def check_static_stability(model: Model) -> None:
     """Raise a ModelError if the free coordinates' stiffness has a negative direction.
 
-    A negative eigenvalue of ``K_ff`` (beyond rounding, 1e-9 of the largest) is a static
-    instability -- e.g. an IP leg whose flexure is weaker than its gravity anti-spring.
-    Its frequency response would be finite numbers with no physical meaning.
+    A negative eigenvalue of ``K_ff`` (beyond :data:`STABILITY_TOLERANCE` of the largest)
+    is a static instability -- e.g. an IP leg whose flexure is weaker than its gravity
+    anti-spring. Its frequency response would be finite numbers with no physical meaning.
     """
     k = model.stiffness[: model.n_free, : model.n_free]
+    if statically_stable(k):
+        return
     values, vectors = np.linalg.eigh(k)
-    if values[0] < -1e-9 * np.abs(values).max():
-        dominant = model.free_coordinates[int(np.argmax(np.abs(vectors[:, 0])))]
-        raise ModelError(
-            f"the model is statically unstable: its stiffness is negative "
-            f"(eigenvalue {values[0]:.4g}, SI) along a direction dominated by {dominant} (e.g. "
-            "an IP whose "
-            "flexure is weaker than its gravity anti-spring: check ip.flexure_stiffness_scale,"
-            " the masses and ip_variants)")
+    dominant = model.free_coordinates[int(np.argmax(np.abs(vectors[:, 0])))]
+    raise ModelError(
+        f"the model is statically unstable: its stiffness is negative "
+        f"(eigenvalue {values[0]:.4g}, SI) along a direction dominated by {dominant} (e.g. "
+        "an IP whose "
+        "flexure is weaker than its gravity anti-spring: check ip.flexure_stiffness_scale,"
+        " the masses and ip_variants)")
 
 
 def assemble_with_effects(params: Parameters, ip_frequency_hz: float) -> Model:

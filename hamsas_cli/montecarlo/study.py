@@ -32,6 +32,7 @@ import numpy as np
 
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
+from hamsas_cli.model.assembly import statically_stable
 from hamsas_cli.model.perturbed import VariantModel, variant_model
 from hamsas_cli.montecarlo.tolerances import Tolerances, sample_deviations
 from hamsas_cli.noise.budget import requirement_per_dof
@@ -275,7 +276,7 @@ def evaluate(plan: MonteCarloPlan, deviations: np.ndarray) -> Evaluation:
            "cross_coupling": np.full((b, 6, 6), np.nan),
            "diagonal_abs2": np.zeros((b, 6, nf)),
            "bins": np.full((b, 6, nf), -1, np.int32)}
-    stable = _positive_definite(matrices["stiffness"][:, :nfree, :nfree])
+    stable = statically_stable(matrices["stiffness"][:, :nfree, :nfree])
     index = np.flatnonzero(stable)
     if index.size:
         chosen = {k: v[index] for k, v in matrices.items()}
@@ -302,15 +303,6 @@ def evaluate(plan: MonteCarloPlan, deviations: np.ndarray) -> Evaluation:
                 abs2 = np.moveaxis(np.abs(values[finite]) ** 2, 1, 3)
                 _reduce(plan, abs2, out, index[good])
     return Evaluation(**out)
-
-
-def _positive_definite(stiffness: np.ndarray) -> np.ndarray:
-    """Which of a stack of symmetric matrices are positive definite (b,) bool."""
-    try:
-        np.linalg.cholesky(stiffness)
-        return np.ones(len(stiffness), bool)
-    except np.linalg.LinAlgError:  # some are not: find which
-        return np.linalg.eigvalsh(stiffness)[:, 0] > 0
 
 
 def run_chunk(plan: MonteCarloPlan, start: int, stop: int) -> Partial:

@@ -18,7 +18,7 @@ import numpy as np
 
 from hamsas_cli.config.parameters import Parameters, apply_overrides, validate
 from hamsas_cli.errors import ConfigError, ModelError
-from hamsas_cli.model.assembly import Model, check_static_stability
+from hamsas_cli.model.assembly import Model, check_static_stability, statically_stable
 from hamsas_cli.noise.budget import cumulative_rms, filtered_psd_terms, requirement_per_dof
 from hamsas_cli.solve.batch import batch_modal_form, batch_modal_response
 from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling
@@ -104,8 +104,7 @@ def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray) ->
     matrices = {k: np.stack([getattr(m, k) for m in models])
                 for k in ("mass", "stiffness", "damping", "loss")}
     k_ff = matrices["stiffness"][:, :first.n_free, :first.n_free]
-    lowest = np.linalg.eigvalsh(k_ff)  # (nmodels, n_free), batched
-    unstable = np.flatnonzero(lowest[:, 0] < -1e-9 * np.abs(lowest).max(axis=1))
+    unstable = np.flatnonzero(~statically_stable(k_ff))
     if unstable.size:
         check_static_stability(models[int(unstable[0])])  # raises, naming the direction
     f = np.asarray(frequency_hz, dtype=float)
