@@ -33,13 +33,17 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 import numpy as np
-from scipy.sparse.csgraph import connected_components
 
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.fit.sensor import sensor_readout
-from hamsas_cli.model.assembly import summed_matrices, table_output
+from hamsas_cli.model.assembly import (
+    coupling_pattern,
+    driven_coordinates,
+    summed_matrices,
+    table_output,
+)
 from hamsas_cli.model.elements import Term, all_elements
 from hamsas_cli.model.extensions import (
     STANDARD_PARTS,
@@ -47,7 +51,7 @@ from hamsas_cli.model.extensions import (
     extended_terms,
     model_coordinates,
 )
-from hamsas_cli.solve.kernel import angular_frequency
+from hamsas_cli.solve.kernel import angular_frequency, dynamic_stiffness_of
 
 Build = Callable[[np.ndarray], tuple[Parameters, float]]
 """Parameter vector (the fitter's coordinates) -> (params, IP frequency [Hz])."""
@@ -85,16 +89,12 @@ def _driven(matrices: Sequence[np.ndarray], n_free: int, j: int) -> np.ndarray:
     """Free coordinates in the coupled groups that ground column ``j`` drives, over the
     summed pattern of the given matrices (as :func:`hamsas_cli.modes.coupled_groups`:
     couplings below 1e-12 of the diagonal are assembly rounding)."""
-    pattern = sum(np.abs(a[:n_free, :n_free]) for a in matrices)
-    drive = sum(np.abs(a[:n_free, j]) for a in matrices) > 0
-    diag = np.diag(pattern)
-    linked = pattern > 1e-12 * np.sqrt(np.outer(diag, diag))
-    key = linked.tobytes() + drive.tobytes()
+    key = (coupling_pattern(matrices, n_free).tobytes()
+           + (sum(np.abs(a[:n_free, j]) for a in matrices) > 0).tobytes())
     if key not in _DRIVEN_CACHE:  # the pattern is the structure's: a handful per fit
         if len(_DRIVEN_CACHE) > 256:
             _DRIVEN_CACHE.clear()
-        _, labels = connected_components(linked, directed=False)
-        _DRIVEN_CACHE[key] = np.flatnonzero(np.isin(labels, labels[drive]))
+        _DRIVEN_CACHE[key] = driven_coordinates(matrices, n_free, j)
     return _DRIVEN_CACHE[key]
 
 
@@ -163,9 +163,7 @@ class Forward:
 
     def _z(self, mats: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         ix = np.ix_(rows, cols)
-        m, k, c, loss = (a[ix] for a in mats)
-        w = self.w[:, None, None]
-        return k + 1j * loss + 1j * w * c - w**2 * m
+        return dynamic_stiffness_of(*(a[ix] for a in mats), self.w[:, None, None])
 
     # ------------------------------------------------------------------ public
     def response(self, x: np.ndarray) -> np.ndarray:
@@ -240,7 +238,7 @@ class Forward:
                 q1 = np.concatenate([q, np.ones((len(self.f), 1))], axis=1)
                 p = (block.reshape(-1, len(s) + 1) @ q1.T).reshape(n_x, 4, len(s), -1)
                 w = self.w
-                rhs = -(p[:, 1] + 1j * p[:, 3] + 1j * w * p[:, 2] - w**2 * p[:, 0])
+                rhs = -dynamic_stiffness_of(p[:, 0], p[:, 1], p[:, 2], p[:, 3], w)
                 dq = _batched_solve(z_ss, rhs.transpose(2, 1, 0))
         d_reading = np.empty((len(self.f), n_x), dtype=complex)
         for k, pk in enumerate(steps):

@@ -240,10 +240,32 @@ def coupled_groups(model: Model) -> list[np.ndarray]:
     asymmetry merges them. Solving each group alone keeps degenerate modes of
     different groups (x and y) from mixing in the eigenvectors.
     """
-    f = model.free
-    pattern = sum(np.abs(a[f, f]) for a in (model.mass, model.stiffness, model.damping,
-                                              model.loss))
-    scale = np.sqrt(np.outer(np.diag(pattern), np.diag(pattern)))
-    linked = pattern > 1e-12 * scale
+    linked = coupling_pattern((model.mass, model.stiffness, model.damping, model.loss),
+                              model.n_free)
     count, labels = connected_components(linked, directed=False)
     return [np.flatnonzero(labels == g) for g in range(count)]
+
+
+COUPLING_TOLERANCE = 1e-12
+"""An off-diagonal entry below this fraction of its diagonals' geometric mean is assembly
+rounding, not a coupling (the symmetric model's exact zeros come out ~1e-17 relative)."""
+
+
+def coupling_pattern(matrices: Sequence[np.ndarray], n_free: int) -> np.ndarray:
+    """``(n_free, n_free)`` bool: which free coordinates any of ``matrices`` couples.
+
+    The one test of "coupled" (:func:`coupled_groups`, :func:`driven_coordinates`):
+    ``sum |A_ij| > COUPLING_TOLERANCE sqrt(sum |A_ii| sum |A_jj|)`` over the matrices.
+    """
+    pattern = sum(np.abs(a[:n_free, :n_free]) for a in matrices)
+    diag = np.diag(pattern)
+    return pattern > COUPLING_TOLERANCE * np.sqrt(np.outer(diag, diag))
+
+
+def driven_coordinates(matrices: Sequence[np.ndarray], n_free: int, j: int) -> np.ndarray:
+    """Free coordinates (sorted indices) in the coupled groups that ground column ``j``
+    drives through any of ``matrices`` (the only ones a ground motion in ``j`` moves)."""
+    linked = coupling_pattern(matrices, n_free)
+    drive = sum(np.abs(a[:n_free, j]) for a in matrices) > 0
+    _, labels = connected_components(linked, directed=False)
+    return np.flatnonzero(np.isin(labels, labels[drive]))

@@ -33,10 +33,26 @@ def angular_frequency(frequency_hz: np.ndarray) -> np.ndarray:
     return 2 * np.pi * np.asarray(frequency_hz, dtype=float)
 
 
+def dynamic_stiffness_of(mass: np.ndarray, stiffness: np.ndarray, damping: np.ndarray,
+                         loss: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """``Z = K + i K'' + i w C - w^2 M`` (e^{+i omega t}): the one home of the formula.
+
+    Parameters
+    ----------
+    mass, stiffness, damping, loss : ndarray
+        ``M`` [kg ...], ``K`` [N/m ...], ``C`` [N s/m ...], ``K''`` [N/m ...] (or blocks of
+        them, or their derivatives), all of one shape.
+    omega : ndarray
+        Angular frequency [rad/s], shaped by the caller to broadcast against them (e.g.
+        ``(nfreq, 1, 1)`` for a frequency-first stack).
+    """
+    return stiffness + 1j * loss + 1j * omega * damping - omega**2 * mass
+
+
 def dynamic_stiffness(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
     """Z(w) = K + i K'' + i w C - w^2 M, shape (nfreq, n, n) complex, over all coordinates."""
     w = angular_frequency(frequency_hz)[:, None, None]
-    return model.stiffness + 1j * model.loss + 1j * w * model.damping - w**2 * model.mass
+    return dynamic_stiffness_of(model.mass, model.stiffness, model.damping, model.loss, w)
 
 
 def _is_symmetric(a: np.ndarray) -> bool:
@@ -229,9 +245,10 @@ def batch_direct_response(matrices: dict[str, np.ndarray], output: np.ndarray, n
     point).
     """
     w = angular_frequency(np.atleast_1d(frequency_hz))[None, :, None, None]
-    (mass, damping, stiffness), (mass_g, damping_g, stiffness_g) = _blocks(matrices, n_free)
-    z_ff = stiffness[:, None] + 1j * w * damping[:, None] - w**2 * mass[:, None]
-    z_fg = stiffness_g[:, None] + 1j * w * damping_g[:, None] - w**2 * mass_g[:, None]
+    f, g = slice(0, n_free), slice(n_free, None)
+    kinds = [matrices[k] for k in ("mass", "stiffness", "damping", "loss")]
+    z_ff = dynamic_stiffness_of(*(a[:, None, f, f] for a in kinds), w)
+    z_fg = dynamic_stiffness_of(*(a[:, None, f, g] for a in kinds), w)
     with np.errstate(all="ignore"):
         try:
             q = -np.linalg.solve(z_ff, z_fg)

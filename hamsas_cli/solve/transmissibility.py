@@ -36,7 +36,12 @@ import numpy as np
 
 from hamsas_cli import dofs
 from hamsas_cli.errors import ModelError
-from hamsas_cli.model.assembly import Model, check_static_stability, coupled_groups
+from hamsas_cli.model.assembly import (
+    Model,
+    check_static_stability,
+    coupled_groups,
+    driven_coordinates,
+)
 from hamsas_cli.solve.kernel import (
     MODAL_CONDITION_LIMIT,
     _is_symmetric,
@@ -44,6 +49,7 @@ from hamsas_cli.solve.kernel import (
     angular_frequency,
     batch_direct_response,
     dynamic_stiffness,
+    dynamic_stiffness_of,
     first_order_eig,
     modal_dual,
     one_blas_thread,
@@ -473,20 +479,17 @@ def ground_response(model: Model, frequency_hz: np.ndarray, dof: str) -> np.ndar
     """
     f = np.asarray(frequency_hz, dtype=float)
     j = model.n_free + dofs.TABLE_DOFS.index(dof)
-    drive = (np.abs(model.mass[: model.n_free, j]) + np.abs(model.stiffness[: model.n_free, j])
-             + np.abs(model.damping[: model.n_free, j]) + np.abs(model.loss[: model.n_free, j]))
-    groups = [g for g in coupled_groups(model) if np.any(drive[g] > 0)]
+    kinds = (model.mass, model.stiffness, model.damping, model.loss)
+    s = driven_coordinates(kinds, model.n_free, j)
     out = np.zeros((len(f), len(dofs.TABLE_DOFS)), dtype=complex)
     out += model.output[:, j]
-    if not groups:
+    if not len(s):
         return out
-    s = np.concatenate(groups)
     w = angular_frequency(f)[:, None, None]
 
     def z(rows: Any, cols: Any) -> np.ndarray:
         ix = np.ix_(rows, cols)
-        return (model.stiffness[ix] + 1j * model.loss[ix] + 1j * w * model.damping[ix]
-                - w**2 * model.mass[ix])
+        return dynamic_stiffness_of(*(a[ix] for a in kinds), w)
 
     with np.errstate(all="ignore"):
         q = -np.linalg.solve(z(s, s), z(s, [j]))[..., 0]
