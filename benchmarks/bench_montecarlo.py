@@ -38,9 +38,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_solver import machine, row_error, state_space  # noqa: E402
 
 from hamsas_cli import dofs  # noqa: E402
+from hamsas_cli.config.edits import with_values  # noqa: E402
 from hamsas_cli.config.parameters import baseline_path, load_config  # noqa: E402
 from hamsas_cli.model.assembly import Model, assemble_terms  # noqa: E402
-from hamsas_cli.model.perturbed import frozen_design_terms, with_values  # noqa: E402
+from hamsas_cli.model.perturbed import frozen_design_terms  # noqa: E402
 from hamsas_cli.montecarlo.scaleout import run_local  # noqa: E402
 from hamsas_cli.montecarlo.study import chunk_ranges, plan_montecarlo, summarize  # noqa: E402
 from hamsas_cli.montecarlo.tolerances import load_tolerances, sample_deviations  # noqa: E402
@@ -85,7 +86,7 @@ def loop_seconds(params, tol, f, inputs, count: int, solver: str) -> float:
     lever = params.noise.requirement.lever_arm_m
     start = time.perf_counter()
     for d in deviations:  # the loop the batched construction replaces
-        variant = with_values(params, tol.keys, tol.nominal + d)
+        variant = with_values(params, dict(zip(tol.keys, tol.nominal + d, strict=True)))
         model = assemble_terms(frozen_design_terms(params, variant, IP_FREQUENCY_HZ))
         t = transmissibility(model, f, solver=solver).values
         budget = noise_budget(f, t, inputs.ground_asd, inputs.requirement_asd, lever)
@@ -116,7 +117,7 @@ def accuracy(params, tol, f, count: int) -> float:
     got = batch_modal_response(form, f)
     worst = 0.0
     for k, d in enumerate(deviations):
-        variant = with_values(params, tol.keys, tol.nominal + d)
+        variant = with_values(params, dict(zip(tol.keys, tol.nominal + d, strict=True)))
         model = assemble_terms(frozen_design_terms(params, variant, IP_FREQUENCY_HZ))
         worst = max(worst, float(row_error(got[k], transmissibility(model, f).values).max()))
     return worst

@@ -11,13 +11,14 @@ import pytest
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app
+from hamsas_cli.config.edits import with_values
 from hamsas_cli.config.parameters import baseline_path, validate
 from hamsas_cli.errors import ConfigError, HamsasError, ModelError
 from hamsas_cli.io.montecarlo import read_montecarlo, write_montecarlo
 from hamsas_cli.model import elements
 from hamsas_cli.model.assembly import assemble_terms
 from hamsas_cli.model.elements import AXES, all_elements, ip_positions, point_displacement
-from hamsas_cli.model.perturbed import frozen_design_terms, variant_model, with_values
+from hamsas_cli.model.perturbed import frozen_design_terms, variant_model
 from hamsas_cli.montecarlo import study as montecarlo
 from hamsas_cli.montecarlo.scaleout import run_dask, run_local
 from hamsas_cli.montecarlo.study import (
@@ -81,7 +82,7 @@ def small_plan(baseline):
 def variant_models(baseline, tol, deviations):
     """The same variants assembled one at a time (validated config, frozen design)."""
     return [assemble_terms(frozen_design_terms(
-        baseline, with_values(baseline, tol.keys, tol.nominal + d), F_IP)) for d in deviations]
+        baseline, with_values(baseline, dict(zip(tol.keys, tol.nominal + d, strict=True))), F_IP)) for d in deviations]
 
 
 # --------------------------------------------------------------------------- tolerance files
@@ -179,9 +180,10 @@ def test_sampled_widths(baseline):
 
 # --------------------------------------------------------------------------- model
 def test_frozen_design_is_the_ordinary_assembly_without_mass_changes(baseline):
-    v = with_values(baseline, ["gas.stiffness_scale.vertical.1", "ip.position_offset_m.2.0",
-                               "ip.flexure_stiffness_scale.3", "optical_table.inertia_kg_m2.xx"],
-                    [1.02, 1e-3, 1.0001, 260.0])
+    v = with_values(baseline, {"gas.stiffness_scale.vertical.1": 1.02,
+                               "ip.position_offset_m.2.0": 1e-3,
+                               "ip.flexure_stiffness_scale.3": 1.0001,
+                               "optical_table.inertia_kg_m2.xx": 260.0})
     frozen = assemble_terms(frozen_design_terms(baseline, v, F_IP))
     ordinary = assemble_terms(all_elements(v, F_IP))
     for name in ("mass", "stiffness", "damping", "loss"):
@@ -193,7 +195,7 @@ def test_a_heavier_table_detunes_the_designed_parts(baseline):
     per leg and direction, the little pendula stiffen by g dm / (4 l); the GAS springs and
     the IP flexures (made for the nominal table) do not change."""
     dm = 1.0
-    v = with_values(baseline, ["optical_table.mass_kg"], [baseline.optical_table.mass_kg + dm])
+    v = with_values(baseline, {"optical_table.mass_kg": baseline.optical_table.mass_kg + dm})
     frozen = assemble_terms(frozen_design_terms(baseline, v, F_IP))
     nominal = assemble_terms(all_elements(baseline, F_IP))
     g, big_l = baseline.gravity_m_s2, baseline.ip.length_m

@@ -11,11 +11,11 @@ import typer
 
 from hamsas_cli import dofs, plots
 from hamsas_cli.cli.app import ConfigArg, IPFreqOpt, SetOpt, _params, app, user_errors
+from hamsas_cli.config.edits import with_values
 from hamsas_cli.config.parameters import (
     Parameters,
     config_hash,
     to_yaml,
-    validate,
 )
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.atomic import atomic_path
@@ -82,13 +82,9 @@ def transmissibility_command(
     if solver not in SOLVERS:
         raise HamsasError(f"--solver = {solver!r}: expected one of {', '.join(SOLVERS)}")
     params, source = _params(config, ip_freq, set_)
-    grid = params.frequency_grid.model_dump()
-    for key, value in (("fmin_hz", fmin), ("fmax_hz", fmax), ("points", points)):
-        if value is not None:
-            grid[key] = value
-    data = params.model_dump(mode="python")
-    data["frequency_grid"] = grid
-    params = validate(data, "command line (--fmin/--fmax/--points)")
+    grid = {f"frequency_grid.{key}": value for key, value in
+            (("fmin_hz", fmin), ("fmax_hz", fmax), ("points", points)) if value is not None}
+    params = with_values(params, grid, "command line (--fmin/--fmax/--points)")
     g = params.frequency_grid
     f = log_grid(g.fmin_hz, g.fmax_hz, g.points)
     chash = config_hash(params)

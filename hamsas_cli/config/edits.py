@@ -10,7 +10,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from hamsas_cli.config.effects import Effects
-from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.config.parameters import Parameters, set_dotted, validate
 
 #: Damped elements whose loss may be hysteretic instead of viscous, per DOF group.
 DAMPED_ELEMENTS: dict[str, tuple[str, ...]] = {
@@ -100,3 +100,28 @@ def cross_coupled(params: Parameters, dof: str, partner: str, asymmetry: float) 
             new = [s * (1 + asymmetry * p) for s, p in zip(scale, pattern, strict=True)]
             return updated(params, {f"gas.stiffness_scale.{direction}": new})
     raise ValueError(f"no cross coupling of {partner} into {dof}")
+
+
+def with_values(params: Parameters, changes: Mapping[str, Any], source: str = "") -> Parameters:
+    """A copy of ``params`` with dotted keys changed, validated again (the checked edit).
+
+    Parameters
+    ----------
+    params : Parameters
+        The configuration to start from.
+    changes : mapping of str to value
+        ``{"ip.spacing_x_m": 1.1, "gas.stiffness_scale.vertical.1": 1.02}``: dotted key paths
+        into the configuration, list indices as numbers.
+    source : str
+        Name used in a validation error (default: the changes themselves).
+
+    Raises
+    ------
+    ConfigError
+        If a key does not exist or a changed value is not valid.
+    """
+    where = source or ", ".join(f"{k}={v!r}" for k, v in changes.items())
+    data = params.model_dump(mode="python")
+    for key, value in changes.items():
+        set_dotted(data, key, value, where)
+    return validate(data, where)

@@ -442,25 +442,44 @@ def apply_overrides(data: dict[str, Any], overrides: Sequence[str], source: str)
         if "=" not in item:
             raise ConfigError(f"--set {item!r}: expected KEY.PATH=VALUE")
         key, _, raw = item.partition("=")
-        parts = key.strip().split(".")
-        node: Any = data
-        for i, part in enumerate(parts[:-1]):
-            if isinstance(node, list) and part.isdigit() and int(part) < len(node):
-                node = node[int(part)]
-            elif isinstance(node, dict) and part in node:
-                node = node[part]
-            else:
-                where = ".".join(parts[: i + 1])
-                raise ConfigError(f"{source}: --set {key}: no key '{where}' in the configuration")
-        value = yaml.load(raw, Loader=_FloatSafeLoader)  # noqa: S506
-        last = parts[-1]
-        if isinstance(node, list) and last.isdigit() and int(last) < len(node):
-            node[int(last)] = value
-        elif isinstance(node, dict):
-            node[last] = value  # unknown keys are then rejected by validate()
-        else:
-            raise ConfigError(f"{source}: --set {key}: '{last}' is not a key of a mapping")
+        set_dotted(data, key.strip(), yaml.load(raw, Loader=_FloatSafeLoader),  # noqa: S506
+                   f"{source}: --set {key}")
     return data
+
+
+def _walk(data: Any, parts: Sequence[str], where: str) -> Any:
+    """The node of a config dump at the path ``parts`` (list indices as numbers)."""
+    node = data
+    for i, part in enumerate(parts):
+        if isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        elif isinstance(node, dict) and part in node:
+            node = node[part]
+        else:
+            raise ConfigError(f"{where}: no key '{'.'.join(parts[: i + 1])}' in the configuration")
+    return node
+
+
+def get_dotted(data: dict[str, Any], key: str, where: str = "") -> Any:
+    """The value at the dotted ``key`` of a config dump (list indices as numbers)."""
+    return _walk(data, key.split("."), where or key)
+
+
+def set_dotted(data: dict[str, Any], key: str, value: Any, where: str) -> None:
+    """Set the dotted ``key`` (list indices as numbers) of a config dump, in place.
+
+    The one walker of dotted keys (``--set``, :func:`hamsas_cli.config.edits.with_values`).
+    A missing intermediate key is a ConfigError naming it; an unknown last key is left for
+    :func:`validate` to refuse (with its suggestion).
+    """
+    *path, last = key.split(".")
+    node = _walk(data, path, where)
+    if isinstance(node, list) and last.isdigit() and int(last) < len(node):
+        node[int(last)] = value
+    elif isinstance(node, dict):
+        node[last] = value  # unknown keys are then rejected by validate()
+    else:
+        raise ConfigError(f"{where}: '{last}' is not a key of a mapping")
 
 
 def load_config(
@@ -494,5 +513,6 @@ def variant_name(frequency_hz: float) -> str:
 def with_ip_variants(params: Parameters, frequencies_hz: Sequence[float]) -> Parameters:
     """Replace the IP variants by the given frequencies (the CLI's ``--ip-freq``)."""
     data = params.model_dump(mode="python")
-    data["ip_variants"] = [{"name": variant_name(f), "frequency_hz": f} for f in frequencies_hz]
+    set_dotted(data, "ip_variants",
+               [{"name": variant_name(f), "frequency_hz": f} for f in frequencies_hz], "--ip-freq")
     return validate(data, "--ip-freq")

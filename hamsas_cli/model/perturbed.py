@@ -29,12 +29,12 @@ import functools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from hamsas_cli import dofs
-from hamsas_cli.config.parameters import Parameters, validate
+from hamsas_cli.config.edits import with_values
+from hamsas_cli.config.parameters import Parameters, get_dotted
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.elements import (
     AXES,
@@ -57,24 +57,6 @@ _GAS_WAND = re.compile(r"gas\[(\d)\]\.([xyz])\.wand_counterweight")
 _IP_FLEXURE = re.compile(r"ip_leg\[\d\]\.[xy]\.flexure")
 _IP_LOSS = re.compile(r"ip_leg\[\d\]\.[xy]\.(loss|dashpot)")
 _PENDULUM_DASHPOT = re.compile(r"little_pendulum\[\d\]\.[xy]\.dashpot")
-
-
-def _node(data: Any, parts: Sequence[str]) -> Any:
-    """The node of a config dump at the dotted path ``parts`` (list indices as numbers)."""
-    for part in parts:
-        data = data[int(part)] if isinstance(data, list) else data[part]
-    return data
-
-
-def with_values(params: Parameters, keys: Sequence[str], values: Sequence[float],
-                source: str = "montecarlo") -> Parameters:
-    """The parameters with dotted ``keys`` (list indices as numbers) set to ``values``."""
-    data: dict[str, Any] = params.model_dump(mode="python")
-    for key, value in zip(keys, values, strict=True):
-        *parents, last = key.split(".")
-        node = _node(data, parents)
-        node[int(last) if isinstance(node, list) else last] = float(value)
-    return validate(data, source)
 
 
 def frozen_design_terms(nominal: Parameters, variant: Parameters,
@@ -236,10 +218,11 @@ def variant_model(nominal: Parameters, keys: Sequence[str], steps: Sequence[floa
     """
     keys, steps = tuple(keys), np.asarray(steps, dtype=float)
     data = nominal.model_dump(mode="python")
-    values0 = np.array([float(_node(data, k.split("."))) for k in keys])
+    values0 = np.array([float(get_dotted(data, k)) for k in keys])
 
     def stacks(deviation: np.ndarray) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        variant = with_values(nominal, keys, values0 + deviation, "montecarlo (a variant)")
+        variant = with_values(nominal, dict(zip(keys, map(float, values0 + deviation),
+                                                  strict=True)), "montecarlo (a variant)")
         return _stack(frozen_design_terms(nominal, variant, ip_frequency_hz))
 
     base = _stack(frozen_design_terms(nominal, nominal, ip_frequency_hz))

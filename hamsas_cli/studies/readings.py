@@ -18,11 +18,11 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
-from hamsas_cli.config.parameters import Parameters, validate
+from hamsas_cli.config.edits import with_values
+from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.assembly import Model, assemble, freeze
 from hamsas_cli.model.elements import N_FILTERS, N_LEGS, ip_design, wand_design
@@ -81,39 +81,6 @@ class Reading:
 
 
 # --------------------------------------------------------------------------- helpers
-def with_values(params: Parameters, changes: Mapping[str, Any], source: str = "") -> Parameters:
-    """A copy of ``params`` with dotted keys changed, validated again.
-
-    Parameters
-    ----------
-    params : Parameters
-        The configuration to start from.
-    changes : mapping of str to value
-        ``{"ip.spacing_x_m": 1.1, ...}``: dotted key paths into the configuration.
-    source : str
-        Name used in a validation error (default: the changes themselves).
-
-    Returns
-    -------
-    Parameters
-        The changed configuration.
-
-    Raises
-    ------
-    ConfigError
-        If a changed value is not valid (unknown keys are rejected by ``validate``).
-    """
-    data = params.model_dump(mode="python")
-    for key, value in changes.items():
-        *parents, last = key.split(".")
-        node = data
-        for part in parents:
-            node = node[part]
-        node[last] = value
-    label = source or ", ".join(f"{k}={v!r}" for k, v in changes.items())
-    return validate(data, f"seed reading ({label})")
-
-
 def _transmissibility_db(model: Model, dof: str, frequency_hz: Sequence[float]) -> np.ndarray:
     """|T[dof, dof]| [dB] at a few frequencies [Hz]."""
     return amplitude_db(transmissibility(model, np.asarray(frequency_hz, float)).element(dof))

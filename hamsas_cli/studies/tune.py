@@ -22,7 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
-from hamsas_cli.config.parameters import Parameters, validate
+from hamsas_cli.config.edits import with_values
+from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.assembly import Model, assemble
 from hamsas_cli.model.elements import ip_design
@@ -31,10 +32,8 @@ from hamsas_cli.solve.modes import modes
 
 def with_counterweight(params: Parameters, value: float) -> Parameters:
     """The parameters with the counterweight's free parameter (mass or position) set."""
-    data = params.model_dump(mode="python")
-    free = params.ip.counterweight.free
-    data["ip"]["counterweight"]["mass_kg" if free == "mass" else "position_m"] = float(value)
-    return validate(data, "hamsas tune")
+    key = "mass_kg" if params.ip.counterweight.free == "mass" else "position_m"
+    return with_values(params, {f"ip.counterweight.{key}": float(value)}, "hamsas tune")
 
 
 def free_value(params: Parameters) -> float:

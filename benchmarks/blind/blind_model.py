@@ -1,0 +1,460 @@
+"""Truth plants for the blind benchmark: hamsas matrices in, this file's own physics and solver.
+
+Nothing here imports ``hamsas_cli``. The only thing taken from hamsas is the set of
+assembled matrices M, K, C, K'' written by ``hamsas transmissibility`` into its HDF5 file;
+the response is solved here, and the effects the declared model lacks are built here as
+changes to those matrices (extra coordinates, moved attachment points).
+
+Time convention e^{+i omega t}: Z = K + i K'' + i omega C - omega^2 M.
+"""
+
+from __future__ import annotations
+
+import glob
+import os
+import subprocess
+import time
+from dataclasses import dataclass, field, replace
+
+import h5py
+import numpy as np
+
+DOFS = ("x", "y", "z", "rx", "ry", "rz")
+GRAVITY_M_S2 = 9.81
+
+
+@dataclass
+class Plant:
+    """A linear plant with prescribed ground coordinates.
+
+    Attributes
+    ----------
+    coordinates : list of str
+        Names, free coordinates first, then the six ``ground.*`` coordinates.
+    n_free : int
+        Number of free coordinates.
+    mass, stiffness, damping, loss : numpy.ndarray
+        (n, n) matrices M, K, C (viscous) and K'' (hysteretic).
+    output_map : numpy.ndarray
+        (6, n) table motion (x y z rx ry rz) from the coordinates.
+    notes : dict
+        What was done to the plant (for the truth file).
+    """
+
+    coordinates: list
+    n_free: int
+    mass: np.ndarray
+    stiffness: np.ndarray
+    damping: np.ndarray
+    loss: np.ndarray
+    output_map: np.ndarray
+    notes: dict = field(default_factory=dict)
+
+    def index(self, name):
+        """Index of a coordinate.
+
+        Parameters
+        ----------
+        name : str
+            Coordinate name, e.g. ``"table.x"``.
+
+        Returns
+        -------
+        int
+            Its row in the matrices.
+        """
+        return self.coordinates.index(name)
+
+
+def run_hamsas(hamsas, out_dir, ip_frequency_hz, settings, fmin_hz, fmax_hz, points,
+               retries=10, retry_wait_s=30.0):
+    """Run ``hamsas transmissibility`` once and return the HDF5 file it wrote.
+
+    Parameters
+    ----------
+    hamsas : str
+        Path of the ``hamsas`` executable.
+    out_dir : str
+        Folder for this run (one IP variant inside it).
+    ip_frequency_hz : float
+        ``--ip-freq``.
+    settings : dict
+        ``--set KEY=VALUE`` overrides (values already formatted as strings).
+    fmin_hz, fmax_hz : float
+        Frequency range of the grid.
+    points : int
+        Number of log-spaced points.
+    retries : int, optional
+        Further attempts after a failure other than a configuration error (exit code 2).
+    retry_wait_s : float, optional
+        Wait between attempts [s].
+
+    Returns
+    -------
+    str
+        Path of ``<out_dir>/<variant>/transmissibility.h5``.
+    """
+    cmd = [hamsas, "transmissibility", "--ip-freq", repr(float(ip_frequency_hz)),
+           "--fmin", repr(float(fmin_hz)), "--fmax", repr(float(fmax_hz)),
+           "--points", str(int(points)), "--out", out_dir]
+    for key, value in settings.items():
+        cmd += ["--set", f"{key}={value}"]
+    for attempt in range(retries + 1):
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        # exit code 2 is hamsas's "bad input": a wrong key or value, never worth retrying;
+        # anything else (e.g. an import error while the package is being edited) may pass.
+        if proc.returncode in (0, 2) or attempt == retries:
+            break
+        print(f"hamsas transmissibility failed ({proc.returncode}); retrying in {retry_wait_s:g} s:"
+              f" {(proc.stderr or proc.stdout).strip().splitlines()[-1:]}", flush=True)
+        time.sleep(retry_wait_s)
+    if proc.returncode != 0:
+        raise RuntimeError(f"hamsas transmissibility failed ({proc.returncode}): "
+                           f"{(proc.stderr or proc.stdout).strip()}\ncommand: {' '.join(cmd)}")
+    files = glob.glob(os.path.join(out_dir, "*", "transmissibility.h5"))
+    if len(files) != 1:
+        raise RuntimeError(f"expected one transmissibility.h5 under {out_dir}, found {files}")
+    return files[0]
+
+
+def read_plant(path):
+    """Read the model matrices and the reference transmissibility of a hamsas HDF5 file.
+
+    Parameters
+    ----------
+    path : str
+        A ``transmissibility.h5``.
+
+    Returns
+    -------
+    plant : Plant
+        The matrices as written.
+    frequency_hz : numpy.ndarray
+        (nfreq,) grid.
+    transmissibility : numpy.ndarray
+        (nfreq, 6, 6) hamsas's own solution, for the solver check only.
+    """
+    with h5py.File(path, "r") as f:
+        model = f["model"]
+        names = [c.decode() if isinstance(c, bytes) else str(c)
+                 for c in model["coordinates"][()]]
+        plant = Plant(
+            coordinates=names,
+            n_free=int(model.attrs["n_free"]),
+            mass=np.array(model["mass_matrix"], dtype=float),
+            stiffness=np.array(model["stiffness_matrix"], dtype=float),
+            damping=np.array(model["damping_matrix"], dtype=float),
+            loss=np.array(model["loss_stiffness_matrix"], dtype=float),
+            output_map=np.array(model["output_map"], dtype=float),
+        )
+        frequency_hz = np.array(f["frequency_hz"], dtype=float)
+        transmissibility = np.array(f["transmissibility"])
+    return plant, frequency_hz, transmissibility
+
+
+def solve(plant, frequency_hz):
+    """Ground-to-output response of a plant, batched over frequency.
+
+    Solves Z_ff q_f = -Z_fg q_g for the six unit ground motions at every frequency in one
+    ``numpy.linalg.solve`` call (frequency axis first).
+
+    Parameters
+    ----------
+    plant : Plant
+        Matrices and output map.
+    frequency_hz : numpy.ndarray
+        (nfreq,) frequencies, > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        (nfreq, 6, 6) complex: ``[k, i, j]`` = output i per ground coordinate j.
+    """
+    omega = 2.0 * np.pi * np.asarray(frequency_hz, dtype=float)[:, None, None]
+    z = (plant.stiffness + 1j * plant.loss)[None] + 1j * omega * plant.damping[None] \
+        - omega ** 2 * plant.mass[None]
+    nf = plant.n_free
+    q_free = np.linalg.solve(z[:, :nf, :nf], -z[:, :nf, nf:])
+    out_free = plant.output_map[:, :nf]
+    out_ground = plant.output_map[:, nf:]
+    return np.einsum("ij,kjl->kil", out_free, q_free) + out_ground[None]
+
+
+def solver_check(plant, frequency_hz, reference):
+    """Relative difference between this module's solution and hamsas's.
+
+    Parameters
+    ----------
+    plant : Plant
+        As read from the file.
+    frequency_hz : numpy.ndarray
+        The file's grid.
+    reference : numpy.ndarray
+        The file's ``transmissibility`` (nfreq, 6, 6).
+
+    Returns
+    -------
+    dict
+        ``diagonal_max_rel``: max over frequencies and DOFs of |dT_dd|/|T_dd|;
+        ``matrix_max_rel``: max over frequencies of ||dT|| / ||T|| (Frobenius).
+    """
+    mine = solve(plant, frequency_hz)
+    diff = mine - reference
+    idx = np.arange(6)
+    diag = np.abs(diff[:, idx, idx]) / np.abs(reference[:, idx, idx])
+    frob = np.linalg.norm(diff, axis=(1, 2)) / np.linalg.norm(reference, axis=(1, 2))
+    return {"diagonal_max_rel": float(diag.max()), "matrix_max_rel": float(frob.max())}
+
+
+def mix_damping(viscous, hysteretic, alpha):
+    """Mixed loss: a fraction ``alpha`` of one group's viscous dashpot, the rest hysteretic.
+
+    The two plants must differ only in that group's ``damping.type``; the difference of
+    their C (and K'') matrices is the group's own term, so every other loss stays whole.
+
+    Parameters
+    ----------
+    viscous, hysteretic : Plant
+        The group viscous, resp. hysteretic; same knobs otherwise.
+    alpha : float
+        Viscous fraction, 0..1.
+
+    Returns
+    -------
+    Plant
+        C = C_h + alpha (C_v - C_h), K'' = K''_v + (1 - alpha)(K''_h - K''_v).
+    """
+    for name in ("mass", "stiffness", "output_map"):
+        a, b = getattr(viscous, name), getattr(hysteretic, name)
+        if not np.allclose(a, b, rtol=1e-12, atol=0.0):
+            raise ValueError(f"mixed damping: the two runs differ in {name}")
+    damping = hysteretic.damping + alpha * (viscous.damping - hysteretic.damping)
+    loss = viscous.loss + (1.0 - alpha) * (hysteretic.loss - viscous.loss)
+    return replace(viscous, damping=damping, loss=loss,
+                   notes={**viscous.notes, "mixed_viscous_fraction": alpha})
+
+
+def _grow(plant, new_names):
+    """Insert extra free coordinates after the existing free ones (zero rows)."""
+    n_old = len(plant.coordinates)
+    nf = plant.n_free
+    k = len(new_names)
+    order = list(range(nf)) + list(range(n_old, n_old + k)) + list(range(nf, n_old))
+
+    def grow(a):
+        big = np.zeros((n_old + k, n_old + k))
+        big[:n_old, :n_old] = a
+        return big[np.ix_(order, order)]
+
+    out = np.zeros((6, n_old + k))
+    out[:, :n_old] = plant.output_map
+    names = plant.coordinates[:nf] + list(new_names) + plant.coordinates[nf:]
+    return Plant(names, nf + k, grow(plant.mass), grow(plant.stiffness),
+                 grow(plant.damping), grow(plant.loss), out[:, order], dict(plant.notes))
+
+
+def _spring(plant, row, stiffness_n_m, quality_factor):
+    """Add a spring 1/2 k (row . q)^2 with hysteretic loss k/Q, in place."""
+    j = np.outer(row, row)
+    plant.stiffness += stiffness_n_m * j
+    if np.isfinite(quality_factor):
+        plant.loss += stiffness_n_m / quality_factor * j
+
+
+def add_internal_mode(plant, body_coordinate, mass_fraction, frequency_hz, quality_factor,
+                      body_mass):
+    """A modal mass inside a rigid body: the body gives it up and holds it on a spring.
+
+    Parameters
+    ----------
+    plant : Plant
+        Base plant (not modified).
+    body_coordinate : str
+        e.g. ``"table.x"`` or ``"spring_box.rz"``; the mode acts along this coordinate.
+    mass_fraction : float
+        Fraction of ``body_mass`` moved into the mode.
+    frequency_hz : float
+        Frequency of the mode with the body held.
+    quality_factor : float
+        Hysteretic Q of the mode.
+    body_mass : float
+        The body's own mass [kg] or inertia [kg m^2] along the coordinate.
+
+    Returns
+    -------
+    Plant
+        With one more free coordinate ``internal.<body_coordinate>``.
+    """
+    new = _grow(plant, [f"internal.{body_coordinate}"])
+    b = new.index(body_coordinate)
+    p = new.index(f"internal.{body_coordinate}")
+    modal = mass_fraction * body_mass
+    new.mass[b, b] -= modal
+    new.mass[p, p] += modal
+    row = np.zeros(len(new.coordinates))
+    row[p], row[b] = 1.0, -1.0
+    _spring(new, row, (2 * np.pi * frequency_hz) ** 2 * modal, quality_factor)
+    new.notes["internal_mode"] = {"coordinate": body_coordinate, "mass_fraction": mass_fraction,
+                                  "frequency_hz": frequency_hz, "quality_factor": quality_factor,
+                                  "modal_mass": modal}
+    return new
+
+
+def _vertical_point_row(n, iz, irx, iry, cx, cy):
+    """Row of u_z = z + c_y r_x - c_x r_y at a point (c_x, c_y, 0)."""
+    row = np.zeros(n)
+    row[iz], row[irx], row[iry] = 1.0, cy, -cx
+    return row
+
+
+def add_box_vertical(plant, frequency_hz, quality_factor, box_mass_kg, box_inertia_kg_m2,
+                     counterweight_mass_kg, leg_spacing_m):
+    """Give the spring box its own z, roll, pitch on axial springs at the leg tops.
+
+    The declared model ties the box's z, r_x, r_y to the ground (legs and wires rigid
+    axially). Here the GAS vertical filters (springs, losses, wands: every term that
+    couples the table's vertical coordinates to the ground's) are re-attached to a new
+    box body, which sits on four axial springs (wire and leg in series) at the leg
+    positions, the leg tops moving with the ground vertically.
+
+    The box end of a GAS term is rebuilt from its table-ground coupling block B:
+    spring-like terms 1/2 k (J_t q_t - J_f q_f)^2 with J_t = J_f give a frame block -B;
+    the wand's frame block is (1 + r)^2 / (r (1 + r)) times -B, plus the two transverse
+    wands riding on the frame (2 m_c per filter), with r(1 + r) = -B_zz / (4 m_c).
+
+    Parameters
+    ----------
+    plant : Plant
+        Base plant (not modified).
+    frequency_hz : float
+        Frequency of the box's z alone on the four axial springs (table held).
+    quality_factor : float
+        Hysteretic Q of the axial springs.
+    box_mass_kg : float
+        Spring-box mass.
+    box_inertia_kg_m2 : tuple of float
+        (I_xx, I_yy) of the box (not in the note; a 1.2 x 1.0 m plate is assumed).
+    counterweight_mass_kg : float
+        Wand counterweight per filter and direction.
+    leg_spacing_m : tuple of float
+        (x, y) spacing of the legs; springs at (+-x/2, +-y/2).
+
+    Returns
+    -------
+    Plant
+        With free coordinates ``box.z``, ``box.rx``, ``box.ry`` added.
+    """
+    new = _grow(plant, ["box.z", "box.rx", "box.ry"])
+    tv = [new.index(f"table.{d}") for d in ("z", "rx", "ry")]
+    gv = [new.index(f"ground.{d}") for d in ("z", "rx", "ry")]
+    bv = [new.index(f"box.{d}") for d in ("z", "rx", "ry")]
+    t_g = np.ix_(tv, gv)
+    g_t = np.ix_(gv, tv)
+    t_b = np.ix_(tv, bv)
+    b_t = np.ix_(bv, tv)
+    b_b = np.ix_(bv, bv)
+    b_mass = new.mass[t_g].copy()
+    r_one_plus_r = -b_mass[0, 0] / (4.0 * counterweight_mass_kg)
+    r = (-1.0 + np.sqrt(1.0 + 4.0 * r_one_plus_r)) / 2.0
+    for name in ("stiffness", "damping", "loss", "mass"):
+        a = getattr(new, name)
+        block = a[t_g].copy()
+        if name == "mass":
+            frame = -block * ((1.0 + r) / r + 2.0 / (r * (1.0 + r)))
+        else:
+            frame = -block
+        a[t_b] = block
+        a[b_t] = block.T
+        a[t_g] = 0.0
+        a[g_t] = 0.0
+        a[b_b] += frame
+    new.mass[bv[0], bv[0]] += box_mass_kg
+    new.mass[bv[1], bv[1]] += box_inertia_kg_m2[0]
+    new.mass[bv[2], bv[2]] += box_inertia_kg_m2[1]
+    moving_mass = new.mass[bv[0], bv[0]]
+    k_axial = (2 * np.pi * frequency_hz) ** 2 * moving_mass / 4.0
+    n = len(new.coordinates)
+    for sx in (1, -1):
+        for sy in (1, -1):
+            cx, cy = sx * leg_spacing_m[0] / 2, sy * leg_spacing_m[1] / 2
+            row = _vertical_point_row(n, *bv, cx, cy) - _vertical_point_row(n, *gv, cx, cy)
+            _spring(new, row, k_axial, quality_factor)
+    new.notes["box_vertical"] = {"frequency_hz": frequency_hz, "quality_factor": quality_factor,
+                                 "axial_stiffness_n_m_per_leg": k_axial,
+                                 "vertical_wand_arm_ratio": r,
+                                 "box_moving_mass_kg": moving_mass,
+                                 "box_inertia_kg_m2": list(box_inertia_kg_m2)}
+    return new
+
+
+def lower_gas_horizontal(plant, height_m, table_mass_kg):
+    """Move the GAS horizontal attachments to the table ``height_m`` below its centre of mass.
+
+    A point at (c_x, c_y, -h) of the table moves along x by x - h r_y - c_y r_z and along
+    y by y + h r_x + c_x r_z. Every term touching ``table.x`` or ``table.y`` is a GAS
+    horizontal spring, loss or wand (apart from the table's own mass, removed and put
+    back), so the substitution x -> x - h r_y, y -> y + h r_x applied to those terms is
+    T^T A T with T the identity plus two entries.
+
+    Parameters
+    ----------
+    plant : Plant
+        Base plant (not modified).
+    height_m : float
+        h, positive = springs below the centre of mass.
+    table_mass_kg : float
+        The optical table's mass (its own diagonal term in M).
+
+    Returns
+    -------
+    Plant
+        Same coordinates, x/y coupled to pitch/roll.
+    """
+    ix, iy = plant.index("table.x"), plant.index("table.y")
+    irx, iry = plant.index("table.rx"), plant.index("table.ry")
+    n = len(plant.coordinates)
+    t = np.eye(n)
+    t[ix, iry] = -height_m
+    t[iy, irx] = height_m
+    own = np.zeros((n, n))
+    own[ix, ix] = own[iy, iy] = table_mass_kg
+
+    def move(a, body=None):
+        rest = a - body if body is not None else a
+        moved = t.T @ rest @ t
+        return moved + body if body is not None else moved
+
+    new = replace(plant, mass=move(plant.mass, own), stiffness=move(plant.stiffness),
+                  damping=move(plant.damping), loss=move(plant.loss),
+                  notes={**plant.notes, "gas_horizontal_height_below_com_m": height_m})
+    return new
+
+
+def inertial_readout(response, frequency_hz, dof):
+    """What a horizontal inertial sensor on the table reads: translation plus g/omega^2 tilt.
+
+    A tilt r_y turns the sensor's x axis to x - r_y z, so it reads a_x - g r_y, i.e. a
+    displacement x + g r_y / omega^2; likewise y - g r_x / omega^2.
+
+    Parameters
+    ----------
+    response : numpy.ndarray
+        (nfreq, 6, 6) table response.
+    frequency_hz : numpy.ndarray
+        (nfreq,) grid.
+    dof : str
+        Measured DOF.
+
+    Returns
+    -------
+    numpy.ndarray
+        (nfreq,) diagonal measurement for ``dof``.
+    """
+    d = DOFS.index(dof)
+    diag = response[:, d, d]
+    omega2 = (2 * np.pi * np.asarray(frequency_hz)) ** 2
+    if dof == "x":
+        return diag + GRAVITY_M_S2 / omega2 * response[:, DOFS.index("ry"), d]
+    if dof == "y":
+        return diag - GRAVITY_M_S2 / omega2 * response[:, DOFS.index("rx"), d]
+    return diag
