@@ -210,7 +210,7 @@ class FittedParameter:
 
 
 @dataclass(frozen=True)
-class Band:
+class ResidualBand:
     """A frequency band where the residual is significant."""
 
     start_hz: float
@@ -241,7 +241,7 @@ class ModelFit:
     phase_error_deg: float
     reduced_chi2: float
     consistent_with_noise: bool
-    bands: tuple[Band, ...]
+    bands: tuple[ResidualBand, ...]
 
 
 @dataclass(frozen=True)
@@ -337,7 +337,8 @@ def _distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:
     return kept
 
 
-def candidates(params: Parameters, dof: str, bands: Sequence[Band] = ()) -> list[Candidate]:
+def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = ()
+               ) -> list[Candidate]:
     """The candidate effects that apply to ``dof`` given the current model.
 
     Starting points come from the residual's bands (their peak frequencies) and from
@@ -783,7 +784,7 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
 
 # --------------------------------------------------------------------------- residual
 def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.ndarray,
-                   other_modes: Sequence[tuple[float, str]] = ()) -> list[Band]:
+                   other_modes: Sequence[tuple[float, str]] = ()) -> list[ResidualBand]:
     """Bands where the residual is significant, each described in words.
 
     A running mean over ``w`` points (about a twentieth of a decade, at least 5) of the
@@ -824,7 +825,7 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
         peak_db = float(DB_PER_NEPER * np.sum(weight * log_ratio.real[sl]) / np.sum(weight))
         peak_deg = float(np.degrees(np.sum(weight * log_ratio.imag[sl]) / np.sum(weight)))
         desc = _describe(f, i, j, k, smooth_db, log_ratio, other_modes)
-        bands.append(Band(float(f[i]), float(f[j]), float(f[k]), peak_db, peak_deg,
+        bands.append(ResidualBand(float(f[i]), float(f[j]), float(f[k]), peak_db, peak_deg,
                           float(sig[sl].max()), desc))
         i = j + 1
     return bands

@@ -78,7 +78,7 @@ def cumulative_rms(frequency_hz: np.ndarray, asd: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class Band:
+class ViolationBand:
     """A contiguous frequency band where the filtered ASD exceeds the requirement.
 
     Attributes
@@ -98,7 +98,7 @@ class Band:
     worst_frequency_hz: float
 
 
-def violation_bands(frequency_hz: np.ndarray, ratio: np.ndarray) -> list[Band]:
+def violation_bands(frequency_hz: np.ndarray, ratio: np.ndarray) -> list[ViolationBand]:
     """Bands where ``ratio = filtered / requirement > 1``, with their worst factor."""
     f = np.asarray(frequency_hz, dtype=float)
     over = ratio > 1
@@ -116,7 +116,7 @@ def violation_bands(frequency_hz: np.ndarray, ratio: np.ndarray) -> list[Band]:
     bands = []
     for i0, i1 in zip(starts, stops, strict=True):
         worst = i0 + int(np.argmax(ratio[i0 : i1 + 1]))
-        bands.append(Band(
+        bands.append(ViolationBand(
             start_hz=crossing(i0 - 1) if i0 > 0 else float(f[0]),
             stop_hz=crossing(i1) if i1 < len(f) - 1 else float(f[-1]),
             worst_factor=float(ratio[worst]),
@@ -144,7 +144,7 @@ class DofBudget:
         Table PSD from each ground DOF (``|T_ij|^2 S_j``), summing to ``filtered_asd**2``.
     cumulative_rms : (nfreq,) float ndarray
         RMS of the table motion above each frequency.
-    bands : list of Band
+    bands : list of ViolationBand
         Where the requirement is violated.
     """
 
@@ -156,7 +156,7 @@ class DofBudget:
     requirement_asd: np.ndarray
     contributions_psd: np.ndarray
     cumulative_rms: np.ndarray
-    bands: list[Band]
+    bands: list[ViolationBand]
 
     @property
     def margin(self) -> np.ndarray:
