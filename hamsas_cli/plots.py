@@ -119,7 +119,7 @@ def plot_noise(
 def plot_fit(result, title: str = "") -> Figure:
     """Measured data, baseline fit and final fit (Bode), and the residual before and after.
 
-    ``result`` is a :class:`hamsas_cli.fit.FitResult`; the shaded band in the residual
+    ``result`` is a :class:`hamsas_cli.fit.fitter.FitResult`; the shaded band in the residual
     panels is +-1 standard error (``sigma``) of the data.
     """
     f = result.frequency_hz

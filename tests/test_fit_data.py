@@ -1,4 +1,4 @@
-"""Measured data in: every reader, every one-line error, round trips (hamsas_cli.measured)."""
+"""Measured data in: every reader, every one-line error, round trips (hamsas_cli.io.measured)."""
 
 from __future__ import annotations
 

@@ -18,7 +18,7 @@ from hamsas_cli.io.montecarlo import read_montecarlo, write_montecarlo
 from hamsas_cli.model import elements
 from hamsas_cli.model.assembly import assemble_terms
 from hamsas_cli.model.elements import AXES, all_elements, ip_positions, point_displacement
-from hamsas_cli.model.perturbed import frozen_design_terms, variant_model
+from hamsas_cli.model.perturbed import frozen_design_terms, perturbed_model
 from hamsas_cli.montecarlo import study as montecarlo
 from hamsas_cli.montecarlo.scaleout import run_dask, run_local
 from hamsas_cli.montecarlo.study import (
@@ -226,7 +226,7 @@ def test_a_heavier_table_detunes_the_designed_parts(baseline):
 
 def test_linear_construction_equals_assembly(baseline):
     tol = load_tolerances(SHIPPED, baseline)
-    model = variant_model(baseline, tol.keys, tol.widths, F_IP)
+    model = perturbed_model(baseline, tol.keys, tol.widths, F_IP)
     deviations = 3 * sample_deviations(tol, 11, 0, 4)  # well outside 1 sigma
     built = model.matrices(deviations)
     for k, m in enumerate(variant_models(baseline, tol, deviations)):
@@ -239,7 +239,7 @@ def test_linear_construction_equals_assembly(baseline):
 
 def test_non_linear_keys_are_rejected_by_the_construction(baseline):
     with pytest.raises(ModelError, match="not linear in the tolerance keys"):
-        variant_model(baseline, ["gas.vertical.damping.quality_factor"], [0.3], F_IP)
+        perturbed_model(baseline, ["gas.vertical.damping.quality_factor"], [0.3], F_IP)
 
 
 # --------------------------------------------------------------------------- solver
@@ -247,7 +247,7 @@ def test_batched_solver_matches_the_per_model_solver(baseline):
     """Asymmetric variants (every DOF coupled), the symmetric nominal (degenerate x/y
     pairs), hysteretic IP; up to 1 kHz, above the highest pole (moment form)."""
     tol = load_tolerances(SHIPPED, baseline)
-    model = variant_model(baseline, tol.keys, tol.widths, F_IP)
+    model = perturbed_model(baseline, tol.keys, tol.widths, F_IP)
     deviations = np.vstack([np.zeros(len(tol.keys)), sample_deviations(tol, 5, 0, 5)])
     form = batch_modal_form(model.matrices(deviations), model.output, model.n_free)
     f = np.concatenate([[0.0], log_grid(1e-3, 1e3, 600)])

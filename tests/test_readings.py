@@ -1,4 +1,4 @@
-"""The seed readings (hamsas_cli.readings) against independent expectations.
+"""The seed readings (hamsas_cli.studies.readings) against independent expectations.
 
 The expected numbers come from docs/physics.md (hand derivations from the
 T060037 table) or from closed forms written out here, never from the code's own

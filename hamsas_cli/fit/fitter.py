@@ -20,7 +20,8 @@ The method (docs/fitting.md):
 3. **Residual.** Bands where a running mean of ``r / sigma`` is significant (> 4 standard
    errors), described as a resonance, a low-frequency gain error, a slope change, a phase
    lag, or a peak at another DOF's mode.
-4. **Candidates** (:mod:`hamsas_cli.effects`): each is added to the model, screened (its own
+4. **Candidates** (:mod:`hamsas_cli.model.extensions`): each is added to the model, screened
+(its own
    parameters only, from several starts) and refitted with all knobs; scored by
    ``BIC = chi^2 + k ln N`` (and AIC). The best is added when it lowers the BIC by more
    than :data:`BIC_THRESHOLD`; a second one may follow if the residual is still

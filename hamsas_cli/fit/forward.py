@@ -2,11 +2,12 @@
 
 ``hamsas fit`` evaluates one model structure (the declared model, perhaps with effects) at
 thousands of parameter vectors. :class:`Forward` does each evaluation as
-:func:`hamsas_cli.effects.measured_response` does -- assemble, solve the coupled groups
+:func:`hamsas_cli.fit.sensor.measured_response` does -- assemble, solve the coupled groups
 of free coordinates the ground DOF drives, read the table sensor -- with two savings
 (docs/fitting.md, "Speed"):
 
-- **Parts.** The matrices are summed part by part (:data:`hamsas_cli.effects.STANDARD_PARTS`
+- **Parts.** The matrices are summed part by part
+(:data:`hamsas_cli.model.extensions.STANDARD_PARTS`
   and the effects' own elements); a part is rebuilt only when a parameter it depends on
   changed. Which parameters a part depends on is *measured*, not declared: the first
   Jacobian rebuilds every part at every step and records which ones changed.
@@ -37,7 +38,7 @@ import numpy as np
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
-from hamsas_cli.fit.sensor import sensor_readout
+from hamsas_cli.fit.sensor import sensor_signal
 from hamsas_cli.model.assembly import (
     coupling_pattern,
     driven_coordinates,
@@ -65,8 +66,8 @@ DIFF_STEP = 1e-6
 def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, Part]]:
     """The parts whose matrices sum to ``assemble(params, ip_frequency_hz)``'s.
 
-    The standard elements part by part when :data:`~hamsas_cli.effects.STANDARD_PARTS`
-    makes exactly the terms of :func:`~hamsas_cli.elements.all_elements` (else, should an
+    The standard elements part by part when :data:`~hamsas_cli.model.extensions.STANDARD_PARTS`
+    makes exactly the terms of :func:`~hamsas_cli.model.elements.all_elements` (else, should an
     element be added to one and not the other, all of them as one part), carried to the
     model's coordinates; then the effects' own elements.
     """
@@ -87,7 +88,7 @@ _DRIVEN_CACHE: dict[bytes, np.ndarray] = {}
 
 def _driven(matrices: Sequence[np.ndarray], n_free: int, j: int) -> np.ndarray:
     """Free coordinates in the coupled groups that ground column ``j`` drives, over the
-    summed pattern of the given matrices (as :func:`hamsas_cli.modes.coupled_groups`:
+    summed pattern of the given matrices (as :func:`hamsas_cli.model.assembly.coupled_groups`:
     couplings below 1e-12 of the diagonal are assembly rounding)."""
     key = (coupling_pattern(matrices, n_free).tobytes()
            + (sum(np.abs(a[:n_free, j]) for a in matrices) > 0).tobytes())
@@ -179,7 +180,7 @@ class Forward:
                     q = -_batched_solve(self._z(mats, s, s),
                                         self._z(mats, s, np.array([self.j])))[..., 0]
             column = self.output[:, self.j] + q @ self.output[:, s].T
-            reading = sensor_readout(params, self.f, column, self.dof)
+            reading = sensor_signal(params, self.f, column, self.dof)
         except (ModelError, np.linalg.LinAlgError):
             self._point = None
             return np.full(len(self.f), np.nan + 0j)
@@ -199,7 +200,7 @@ class Forward:
         if self._point is None:
             return np.zeros((len(self.f), n_x), dtype=complex)
         _, params, mats, column, s_x, q_x = self._point
-        reading = sensor_readout(params, self.f, column, self.dof)
+        reading = sensor_signal(params, self.f, column, self.dof)
         h = DIFF_STEP * np.maximum(1.0, np.abs(x))
         h = np.where(x + h > upper, -h, h)
         found = [np.zeros(n_x, dtype=bool) for _ in self.parts]
@@ -243,8 +244,8 @@ class Forward:
         d_reading = np.empty((len(self.f), n_x), dtype=complex)
         for k, pk in enumerate(steps):
             d_column = dq[:, :, k] @ self.output[:, s].T
-            d_reading[:, k] = (sensor_readout(params, self.f, d_column, self.dof)  # linear
-                               + (sensor_readout(pk, self.f, column, self.dof) - reading)
+            d_reading[:, k] = (sensor_signal(params, self.f, d_column, self.dof)  # linear
+                               + (sensor_signal(pk, self.f, column, self.dof) - reading)
                                / h[k])
         with np.errstate(all="ignore"):
             out = d_reading / reading[:, None]

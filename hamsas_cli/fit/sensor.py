@@ -28,7 +28,7 @@ def sensor_ratio(frequency_hz: np.ndarray, cal: SensorCalibration) -> np.ndarray
     return nominal / true
 
 
-def sensor_readout(params: Parameters, frequency_hz: np.ndarray, column: np.ndarray,
+def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarray,
                    dof: str) -> np.ndarray:
     """What the table sensor of ``dof`` reads, per unit ground motion.
 
@@ -54,8 +54,8 @@ def measured_response(params: Parameters, ip_frequency_hz: float, frequency_hz: 
     """The transmissibility a measurement of ``dof`` sees: model plus sensor, ``(nfreq,)``.
 
     Ground moves in ``dof`` only; the table sensor of ``dof`` reads the table
-    (:func:`sensor_readout`).
+    (:func:`sensor_signal`).
     """
 
     model = assemble(params, ip_frequency_hz)
-    return sensor_readout(params, frequency_hz, ground_response(model, frequency_hz, dof), dof)
+    return sensor_signal(params, frequency_hz, ground_response(model, frequency_hz, dof), dof)

@@ -1,6 +1,6 @@
 """Files out of ``hamsas fit``: fit.json, fit.h5 (schema ``hamsas.fit`` v1), fitted.yaml.
 
-All written atomically (:func:`hamsas_cli.io.atomic_path`). ``fit.json`` keys are listed in
+All written atomically (:func:`hamsas_cli.io.atomic.atomic_path`). ``fit.json`` keys are listed in
 docs/fitting.md; non-finite numbers (an unconstrained parameter's uncertainty) are
 written as ``null``.
 """

@@ -1,7 +1,7 @@
 """Assembly of the HAM-SAS matrices from the elements, and freezing of DOFs.
 
 ``assemble(params, ip_frequency_hz)`` sums the energy terms of
-:mod:`hamsas_cli.elements` into mass ``M``, stiffness ``K``, viscous damping
+:mod:`hamsas_cli.model.elements` into mass ``M``, stiffness ``K``, viscous damping
 ``C`` and hysteretic loss ``K''`` matrices over all coordinates (free first,
 then ground), and an output map from the coordinates to the table's absolute
 motion. The ground enters as prescribed base motion (docs/model.md).
@@ -89,7 +89,7 @@ def assemble_terms(terms: Sequence[Term],
 def assemble(params: Parameters, ip_frequency_hz: float) -> Model:
     """The HAM-SAS model for one IP tuning, assembled from its physical elements.
 
-    With an ``effects:`` section the extended model of :mod:`hamsas_cli.effects` is built
+    With an ``effects:`` section the extended model of :mod:`hamsas_cli.model.extensions` is built
     instead (more coordinates when an effect needs them); without, the 12-DOF one.
     """
     if params.effects is not None:

@@ -130,9 +130,9 @@ STANDARD_PARTS: tuple[tuple[str, Callable[[Parameters, float], list[Term]]], ...
     ("ip_legs", ip_legs),
 )
 """The standard elements in independent parts, in the order of
-:func:`hamsas_cli.elements.all_elements` (whose terms they make together; the fitter checks
+:func:`hamsas_cli.model.elements.all_elements` (whose terms they make together; the fitter checks
 this before it relies on them): ``hamsas fit`` rebuilds only the parts a parameter
-changes (:mod:`hamsas_cli.fit_forward`)."""
+changes (:mod:`hamsas_cli.fit.forward`)."""
 
 
 def model_coordinates(params: Parameters) -> tuple[str, ...]:

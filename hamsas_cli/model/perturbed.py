@@ -1,7 +1,8 @@
 """Many perturbed variants of one model, built exactly without assembling each one.
 
-Every matrix is a sum of energy terms ``c (J . q)^2`` (:mod:`hamsas_cli.elements`). For the
-tolerance keys of :data:`hamsas_cli.tolerances.SUPPORTED`, each term's coefficient ``c`` is
+Every matrix is a sum of energy terms ``c (J . q)^2`` (:mod:`hamsas_cli.model.elements`). For the
+tolerance keys of :data:`hamsas_cli.montecarlo.tolerances.SUPPORTED`, each term's coefficient
+``c`` is
 linear in the parameter deviations ``d`` and each row ``J`` affine in them::
 
     c(d) = c_0 + d . c',     J(d) = J_0 + sum_k d_k J'_k,
@@ -9,7 +10,7 @@ linear in the parameter deviations ``d`` and each row ``J`` affine in them::
 so one assembly at nominal and one per parameter (a step of one width) give ``c'`` and
 ``J'``, and every variant's ``X = sum_t c_t(d) J_t(d)^T J_t(d)`` is a few ``einsum`` over a
 stack of variants: exact to rounding, with no Python loop per variant.
-:func:`variant_model` checks the construction: each parameter at a second step, and all
+:func:`perturbed_model` checks the construction: each parameter at a second step, and all
 of them together at one joint point, against a real assembly (to 1e-10 relative).
 
 **Designs stay at nominal.** The config derives some stiffnesses from the masses (the
@@ -63,7 +64,7 @@ def frozen_design_terms(nominal: Parameters, variant: Parameters,
                         ip_frequency_hz: float) -> list[Term]:
     """The variant's energy terms with the designed quantities taken from the nominal design.
 
-    The variant's own terms (:func:`hamsas_cli.elements.all_elements`), with each quantity
+    The variant's own terms (:func:`hamsas_cli.model.elements.all_elements`), with each quantity
     the config *derives* for a design target replaced by its nominal value; everything the
     variant sets itself (stiffness scales, Q, positions, masses) stays:
 
@@ -126,7 +127,7 @@ def frozen_design_terms(nominal: Parameters, variant: Parameters,
 
 
 @dataclass(frozen=True)
-class VariantModel:
+class PerturbedModel:
     """The matrices of any variant as exact functions of the parameter deviations.
 
     Per matrix (``mass``, ``damping``, ``stiffness``, ``loss``): ``fixed`` is the sum of
@@ -193,15 +194,15 @@ def _matrices_of(terms: Sequence[Term]) -> dict[str, np.ndarray]:
     return {name: (rows.T * c) @ rows for name, (c, rows) in _stack(terms).items()}
 
 
-def variant_model(nominal: Parameters, keys: Sequence[str], steps: Sequence[float],
-                  ip_frequency_hz: float, check: np.ndarray | None = None) -> VariantModel:
+def perturbed_model(nominal: Parameters, keys: Sequence[str], steps: Sequence[float],
+                  ip_frequency_hz: float, check: np.ndarray | None = None) -> PerturbedModel:
     """Build the linear-in-parameter model of the variants of ``nominal`` in ``keys``.
 
     Parameters
     ----------
     nominal : Parameters
     keys : sequence of str
-        Supported config keys (:data:`hamsas_cli.tolerances.SUPPORTED`).
+        Supported config keys (:data:`hamsas_cli.montecarlo.tolerances.SUPPORTED`).
     steps : sequence of float
         A step per key for the differences (the tolerance width: inside the valid range).
     ip_frequency_hz : float
@@ -253,7 +254,7 @@ def variant_model(nominal: Parameters, keys: Sequence[str], steps: Sequence[floa
     output = np.zeros((len(dofs.TABLE_DOFS), len(dofs.ALL_COORDINATES)))
     for i, dof in enumerate(dofs.TABLE_DOFS):
         output[i, dofs.index(f"table.{dof}")] = 1.0
-    return VariantModel(keys, fixed, coefficient, coefficient_slope, row, row_slope, output,
+    return PerturbedModel(keys, fixed, coefficient, coefficient_slope, row, row_slope, output,
                         dofs.N_FREE)
 
 
@@ -272,4 +273,4 @@ def _compare(base: dict, slopes: dict, deviation: np.ndarray, actual: dict, what
         if bad_c.any() or bad_r.any():
             raise ModelError(f"the {name} terms are not linear in the tolerance keys ({what}): "
                              "the batched Monte Carlo construction would not be exact; "
-                             "expected only keys of hamsas_cli.tolerances.SUPPORTED")
+                             "expected only keys of hamsas_cli.montecarlo.tolerances.SUPPORTED")

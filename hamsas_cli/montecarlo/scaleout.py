@@ -1,8 +1,8 @@
 """Where the Monte Carlo chunks run: in this process, in local worker processes, or on a
 Dask cluster (``--scheduler tcp://host:8786``).
 
-Every path runs the same :func:`hamsas_cli.montecarlo.run_chunk` on the same chunks and
-merges with the same :func:`hamsas_cli.montecarlo.merge` (integer counts, disjoint
+Every path runs the same :func:`hamsas_cli.montecarlo.study.run_chunk` on the same chunks and
+merges with the same :func:`hamsas_cli.montecarlo.study.merge` (integer counts, disjoint
 per-variant rows), so the result does not depend on where the chunks ran or in which
 order they finished.
 

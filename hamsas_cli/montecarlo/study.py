@@ -2,8 +2,8 @@
 
 The note's next step (T060037 sec. 7): "introduce some asymmetries to study tolerances on
 alignments and on the fabrication of specific parts". Variants are drawn from a tolerance
-file (:mod:`hamsas_cli.tolerances`), their matrices built in stacks
-(:mod:`hamsas_cli.variant_model`), solved in stacks (:mod:`hamsas_cli.batch_solve`), and
+file (:mod:`hamsas_cli.montecarlo.tolerances`), their matrices built in stacks
+(:mod:`hamsas_cli.model.perturbed`), solved in stacks (:mod:`hamsas_cli.solve.batch`), and
 reduced at once, without keeping any variant's response:
 
 - per table DOF and frequency, a histogram of ``20 log10(|T_ii| / |T_ii,nominal|)`` in
@@ -16,7 +16,7 @@ reduced at once, without keeping any variant's response:
 A chunk of variants is the unit of work (:func:`run_chunk` -> :class:`Partial`); partials
 merge by adding histograms and concatenating the per-variant rows (:func:`merge`,
 associative and commutative), so the result does not depend on how the variants are cut
-into chunks or where the chunks run (:mod:`hamsas_cli.scaleout`).
+into chunks or where the chunks run (:mod:`hamsas_cli.montecarlo.scaleout`).
 
 Variants whose stiffness matrix is not positive definite (a mass error that leaves an IP
 leg with negative net stiffness: statically unstable) have no steady-state response: they
@@ -33,7 +33,7 @@ import numpy as np
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.assembly import statically_stable
-from hamsas_cli.model.perturbed import VariantModel, variant_model
+from hamsas_cli.model.perturbed import PerturbedModel, perturbed_model
 from hamsas_cli.montecarlo.tolerances import Tolerances, sample_deviations
 from hamsas_cli.noise.budget import requirement_per_dof
 from hamsas_cli.solve.batch import ResponseEvaluator, batch_modal_form
@@ -66,7 +66,7 @@ class MonteCarloPlan:
 
     Attributes
     ----------
-    model : VariantModel
+    model : PerturbedModel
     tolerances : Tolerances
     seed : int
     ip_frequency_hz : float
@@ -80,7 +80,8 @@ class MonteCarloPlan:
     band_hz : (float, float)
         The band of the second margin [Hz].
     lever_arm_m : float
-        Makes the mixed cross-couplings dimensionless (:func:`hamsas_cli.features.cross_coupling`).
+        Makes the mixed cross-couplings dimensionless
+        (:func:`hamsas_cli.solve.features.cross_coupling`).
     nominal_abs2 : (6, nfreq) float ndarray
         ``|T_ii|^2`` of the nominal model, the histograms' reference.
     nominal : Evaluation or None
@@ -88,7 +89,7 @@ class MonteCarloPlan:
         :func:`plan_montecarlo`).
     """
 
-    model: VariantModel
+    model: PerturbedModel
     tolerances: Tolerances
     seed: int
     ip_frequency_hz: float
@@ -185,7 +186,7 @@ def plan_montecarlo(params: Parameters, tolerances: Tolerances, *, seed: int,
     params : Parameters
         The nominal configuration.
     tolerances : Tolerances
-        From :func:`hamsas_cli.tolerances.load_tolerances` for these parameters.
+        From :func:`hamsas_cli.montecarlo.tolerances.load_tolerances` for these parameters.
     seed : int
         Seed of the sampling (>= 0).
     frequency_hz : (nfreq,) float ndarray
@@ -204,12 +205,12 @@ def plan_montecarlo(params: Parameters, tolerances: Tolerances, *, seed: int,
     ------
     ModelError
         If the nominal model is unstable or singular on the grid, or the tolerance keys do
-        not enter linearly (:func:`hamsas_cli.variant_model.variant_model`).
+        not enter linearly (:func:`hamsas_cli.model.perturbed.perturbed_model`).
     """
     if not (isinstance(seed, int) and seed >= 0):
         raise ModelError(f"seed = {seed!r}: expected an integer >= 0")
     f = np.asarray(frequency_hz, dtype=float)
-    model = variant_model(params, tolerances.keys, tolerances.widths, ip_frequency_hz)
+    model = perturbed_model(params, tolerances.keys, tolerances.widths, ip_frequency_hz)
     req = requirement_per_dof(requirement_asd, lever_arm_m).T  # (6, nfreq)
     plan = MonteCarloPlan(model, tolerances, seed, ip_frequency_hz, f,
                           (np.asarray(ground_asd, dtype=float) ** 2).T, req**2,

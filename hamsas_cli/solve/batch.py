@@ -1,12 +1,14 @@
 """Ground-to-table transmissibility of a stack of models at once (Monte Carlo variants).
 
-The same pole-residue form as :func:`hamsas_cli.solve.modal_form` (its docstring derives
+The same pole-residue form as :func:`hamsas_cli.solve.transmissibility.modal_form` (its
+docstring derives
 it, hysteretic loss included), computed for ``b`` models in stacked calls, each model's
 free coordinates taken as one coupled group (a tolerance study couples them all)::
 
     T(s) = T(inf) + sum_j R_j / (s - p_j),    R_j = -O_f phi_j psi_j^T Z_fg(p_j),
 
-and, above a model's highest pole, the moment form of :func:`hamsas_cli.solve.modal_response`
+and, above a model's highest pole, the moment form of
+:func:`hamsas_cli.solve.transmissibility.modal_response`
 (``T(inf) + m_0/s + m_1/s^2 + sum_j R_j (p_j/s)^2 / (s - p_j)``), which does not cancel.
 
 The eigenpairs come from one stacked ``numpy.linalg.eig`` of the first-order matrices and
@@ -24,7 +26,7 @@ matrix product instead of a bordered solve per pole (~0.1 ms per 12-DOF model in
 x/y pair of a symmetric variant) are left as a subspace: their mutual term is dropped.
 
 Per model, ``condition`` bounds cond(V) of the eigenvector matrix from above
-(:func:`_condition`), to compare with :data:`hamsas_cli.solve.MODAL_CONDITION_LIMIT`; the
+(:func:`_condition`), to compare with :data:`hamsas_cli.solve.kernel.MODAL_CONDITION_LIMIT`; the
 caller solves the models above it with :func:`batch_direct_response` (a stacked
 ``numpy.linalg.solve``).
 """
@@ -114,7 +116,7 @@ def _condition(psi: np.ndarray, poles: np.ndarray, mass: np.ndarray, damping: np
     ``Lambda``), and ``V = Z D^-1`` with ``D_j = |z_j| = sqrt(1 + |p_j|^2)`` (unit shapes):
     ``cond_F(V) = sqrt(2 n) |D Z^-1|_F``, from products already at hand instead of an SVD
     per model. ``cond_2 <= cond_F <= 2 n cond_2``, so comparing it with
-    :data:`hamsas_cli.solve.MODAL_CONDITION_LIMIT` is, if anything, stricter than the
+    :data:`hamsas_cli.solve.kernel.MODAL_CONDITION_LIMIT` is, if anything, stricter than the
     single-model solver's test; ``inf`` for a non-finite basis.
     """
     psi_m = psi @ mass
@@ -172,7 +174,8 @@ class ResponseEvaluator:
     no complex arithmetic; the weights ``1 / (i w - p) = conj(d) / |d|^2``,
     ``d = -Re p + i (w - Im p)``, are built in real arithmetic too (numpy's complex
     division is ~3x slower). Above a model's highest pole the moment form of
-    :func:`hamsas_cli.solve.modal_response` is used. The buffers are allocated once: fresh
+    :func:`hamsas_cli.solve.transmissibility.modal_response` is used. The buffers are allocated
+    once: fresh
     multi-megabyte temporaries per call cost as much as the arithmetic (page faults).
     Keep ``max_models * nfreq`` to a few 1e3 so that they stay in cache.
     """

@@ -149,7 +149,7 @@ class ModalForm:
 def modal_form(model: Model) -> ModalForm:
     r"""Eigen-decompose the model once: poles, residues and exact asymptotes of ``T``.
 
-    Each group of coupled free coordinates (:func:`hamsas_cli.modes.coupled_groups`;
+    Each group of coupled free coordinates (:func:`hamsas_cli.model.assembly.coupled_groups`;
     couplings below 1e-12 of the diagonal are the assembly's rounding residue and are
     dropped there) is decomposed on its own, so structurally decoupled DOFs stay exactly
     decoupled and the degenerate x and y modes do not mix.

@@ -94,7 +94,7 @@ def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray) ->
     """Ground-to-table T of many models on one grid: (nmodels, nfreq, 6, 6).
 
     The models' matrices are stacked and solved together by the Monte Carlo's batched
-    pole-residue solver (:mod:`hamsas_cli.batch_solve`), with the stacked direct solve for
+    pole-residue solver (:mod:`hamsas_cli.solve.batch`), with the stacked direct solve for
     the models whose modal basis is ill-conditioned (as ``solver="auto"`` does for one).
     """
     first = models[0]
@@ -125,7 +125,8 @@ def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray) ->
 
 
 def coupled_mode_hz(model: Model) -> float:
-    """The ~1.2 Hz mode [Hz] (:func:`hamsas_cli.tune.coupled_mode_of`), NaN if there is none."""
+    """The ~1.2 Hz mode [Hz] (:func:`hamsas_cli.studies.tune.coupled_mode_of`), NaN if there is
+    none."""
 
     mode = coupled_mode_of(model)
     return math.nan if mode is None else mode
