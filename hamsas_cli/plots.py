@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from hamsas_cli import dofs
 from hamsas_cli.noise.budget import DofBudget
 from hamsas_cli.solve.transmissibility import Transmissibility
 from hamsas_cli.units import DB_PER_NEPER, amplitude_db
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 FIGURE_FLOOR_DB = -400.0
 """Where an exact zero is drawn on a dB axis (1e-20), so that it stays on the figure."""
@@ -30,6 +33,8 @@ DOF_LABELS = {
 def _subplots(*grid: int, figsize: tuple[float, float], **layout):
     """A new figure and its axes (``Figure`` directly, not pyplot: no global state, no
     GUI backend, nothing to close -- the figure is freed with its last reference)."""
+    from matplotlib.figure import Figure  # loads late: 0.5 s of start-up otherwise
+
     fig = Figure(figsize=figsize)
     return fig, fig.subplots(*grid, **layout)
 

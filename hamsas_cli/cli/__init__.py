@@ -1,18 +1,37 @@
-"""Floor 6: the ``hamsas`` command line. Commands parse, call the library, render, write.
+"""Floor 7: the ``hamsas`` command line. Commands parse, call the library, render, write.
 
 :mod:`.app` holds the typer app and the common options; each command module registers its
 commands on it when imported here.
 """
 
+import signal
 import sys
 
+from hamsas_cli import interrupt
 from hamsas_cli.cli import commands, fit, montecarlo  # noqa: F401  (registers the commands)
 from hamsas_cli.cli.app import app
 
 
 def main() -> None:
-    """Entry point of the ``hamsas`` script."""
-    sys.exit(app())
+    """Entry point of the ``hamsas`` script.
+
+    Exit codes: 0 done, 2 a user error (one line), 130 interrupted (Ctrl-C), 143
+    terminated (SIGTERM). An interrupted run ends with one line, no traceback and no
+    temporary or partial file (:mod:`hamsas_cli.interrupt`); it never exits 0.
+    """
+    interrupt.install()
+    try:
+        app()  # standalone: ends in SystemExit with the command's code
+    except interrupt.Interrupted:
+        pass
+    except SystemExit:
+        if interrupt.received() is None:
+            raise
+    signum = interrupt.received()
+    if signum is not None:
+        print(f"hamsas: {'interrupted' if signum == signal.SIGINT else 'terminated'}",
+              file=sys.stderr)
+        sys.exit(interrupt.EXIT_CODES[signum])
 
 
 __all__ = ["app", "main"]

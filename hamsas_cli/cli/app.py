@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import errno
 import functools
 import math
 from collections.abc import Callable
@@ -52,6 +53,12 @@ SetOpt = Annotated[
 ]
 
 
+USER_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EACCES, errno.EPERM, errno.EROFS,
+                         errno.ENOTDIR, errno.EISDIR, errno.ENAMETOOLONG})
+"""OS errors the user's environment causes (a full disk, a read-only or wrong output path):
+one line and exit code 2 like any input error; any other OSError is a bug and shows."""
+
+
 def user_errors(fn: F) -> F:
     """Turn a HamsasError into one line on stderr and exit code 2 (no traceback)."""
 
@@ -62,6 +69,13 @@ def user_errors(fn: F) -> F:
         except HamsasError as exc:
             typer.echo(f"hamsas: error: {exc}", err=True)
             raise typer.Exit(exc.exit_code) from None
+        except OSError as exc:
+            if exc.errno not in USER_ERRNOS:
+                raise
+            where = f"{exc.filename}: " if exc.filename else ""
+            typer.echo(f"hamsas: error: {where}{exc.strerror}: expected a writable path "
+                       "with space left", err=True)
+            raise typer.Exit(2) from None
 
     return wrapper  # type: ignore[return-value]
 

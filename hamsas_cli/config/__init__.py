@@ -1,4 +1,4 @@
-"""Floor 1: the parameter file -- schema, strict loading, ``--set``, error lines, hash, edits.
+"""Floor 2: the parameter file -- schema, strict loading, ``--set``, error lines, hash, edits.
 
 The only room that knows YAML. ``from hamsas_cli.config import load_config, Parameters``.
 """

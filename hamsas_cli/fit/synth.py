@@ -7,7 +7,7 @@ stays unbiased and non-zero::
     H = T exp(e_m + i e_p),  e_m ~ N(0, s_m),  e_p ~ N(0, s_p),
     s_m^2 = s_band,m^2 + s_floor^2,  s_p^2 = s_band,p^2 + s_floor^2,
     s_floor^2 = (N / |T|)^2 / (2 n)          (sensor noise floor N, e.g. -110 dB),
-    coherence = 1 / (1 + 2 n s_m^2)          (the inverse of sigma(coherence) in fit.py).
+    coherence = 1 / (1 + 2 n s_m^2)          (the inverse of sigma(coherence) in fit/fitter.py).
 
 In band (``|T| >> N``) the errors are ``s_band`` (default 0.2 dB and 1 deg); where ``|T|``
 falls towards the floor the coherence falls and the scatter grows. Deterministic for a
@@ -33,7 +33,8 @@ from hamsas_cli.config.effects import (
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.dofs import dof_group
 from hamsas_cli.errors import HamsasError
-from hamsas_cli.fit.fitter import DB_PER_NEPER, active_knobs, knob_value, set_knobs
+from hamsas_cli.fit.fitter import active_knobs, knob_value, set_knobs
+from hamsas_cli.units import DB_PER_NEPER
 from hamsas_cli.fit.measurement import Measurement, validate_measurement
 from hamsas_cli.fit.sensor import measured_response
 

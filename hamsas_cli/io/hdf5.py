@@ -1,4 +1,4 @@
-"""Files out: HDF5 results (versioned schemas) and atomic writes.
+"""Files out: HDF5 results (versioned schemas), written through io.atomic.
 
 Schema ``hamsas.transmissibility`` version 1 (docs/output.md): root attributes
 ``schema``, ``schema_version``, ``hamsas_version``, ``variant``, ``ip_frequency_hz``,

@@ -17,8 +17,8 @@ filter on the output curve:
                            (config: ``gas.stiffness_scale``)
 =========================  ==================================================================
 
-:func:`assemble_with_effects` builds the extended model (``model.assemble`` calls it when
-a config has an ``effects:`` section); :func:`measured_response` adds the sensor.
+:func:`hamsas_cli.model.assembly.assemble_with_effects` builds the extended model (``assemble``
+calls it when a config has an ``effects:`` section); :mod:`hamsas_cli.fit.sensor` adds the sensor.
 """
 
 from __future__ import annotations

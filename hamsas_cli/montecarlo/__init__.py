@@ -1,2 +1,2 @@
-"""Floor 4: the tolerance study -- tolerance files, sampled variants reduced chunk by chunk,
+"""Floor 5: the tolerance study -- tolerance files, sampled variants reduced chunk by chunk,
 and scale-out (local processes or a Dask scheduler)."""

@@ -1,4 +1,4 @@
-"""Floor 3: solving a model -- the kernel (dynamic stiffness, eigenproblem, batched direct
+"""Floor 4: solving a model -- the kernel (dynamic stiffness, eigenproblem, batched direct
 solve), modes, transmissibility (modal and direct), stacked solves, state space, features."""
 
 from hamsas_cli.solve.kernel import angular_frequency, dynamic_stiffness

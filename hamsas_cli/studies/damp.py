@@ -33,7 +33,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import control
 import numpy as np
 
 from hamsas_cli.config.parameters import SensorNoise
@@ -169,6 +168,8 @@ def close_loop(plant: np.ndarray, k: np.ndarray, frequency_hz: np.ndarray) -> Lo
     closed = p_tg - (p_tf * (k * sensitivity)[:, None])[:, :, None] * p_yg[:, None, :]
     noise = -(p_tf * (k * sensitivity)[:, None])
     omega = angular_frequency(frequency_hz)
+    import control  # loads late: 1.4 s of start-up for every other command
+
     gms, pms, _, _, wgcs, _ = control.stability_margins(control.frd(loop, omega),
                                                         returnall=True)
     # Over every crossing: the smallest factor > 1 by which the gain can grow before a
@@ -188,3 +189,163 @@ def close_loop(plant: np.ndarray, k: np.ndarray, frequency_hz: np.ndarray) -> Lo
         phase_margin_deg=float(pm), crossover_hz=float(wgc / (2 * np.pi)),
         stable=encirclements(loop) == 0,
     )
+
+
+# --------------------------------------------------------------------------- the study
+@dataclass(frozen=True)
+class OpenClosed:
+    """One number without and with the loop.
+
+    Attributes
+    ----------
+    open, closed : float
+        Open loop (the passive structure) and closed loop (sensor noise included).
+    """
+
+    open: float
+    closed: float
+
+
+@dataclass(frozen=True)
+class DampVariant:
+    """The loop on one IP variant and its effect on x.
+
+    Attributes
+    ----------
+    variant : str
+        The IP variant's name.
+    ip_frequency_hz : float
+        Its IP tuning [Hz].
+    plant : (nfreq, 7, 7) complex ndarray
+        [table x..rz, reading] per [ground x..rz, force] (:func:`plant_response`) [m/m,
+        rad/m, m/N, rad/N].
+    loop : LoopResult
+        The closed loop: responses, loop gain, stability margins.
+    budget_open_x, budget_closed_x : DofBudget
+        The x noise budget without the loop, and with it (its seventh input, the
+        ``contributions_psd`` column 6, is the sensor noise).
+    sensor_noise_x_asd_m_per_rthz : (nfreq,) float ndarray
+        Table x ASD the sensor noise alone makes with the loop closed [m/sqrt(Hz)].
+    sensor_noise_rms_x_m : float
+        Its RMS over the grid [m].
+    peak_t_x_db_note_band : OpenClosed
+        Largest ``20 log10 |T_xx|`` in the note's 0.8-1.5 Hz band [dB].
+    min_margin_x_note_band : OpenClosed
+        Smallest x requirement margin in that band [1].
+    min_margin_x : OpenClosed
+        Smallest x margin over the grid [1].
+    rms_x_m : OpenClosed
+        RMS table x motion over the grid [m].
+    """
+
+    variant: str
+    ip_frequency_hz: float
+    plant: np.ndarray
+    loop: LoopResult
+    budget_open_x: DofBudget
+    budget_closed_x: DofBudget
+    sensor_noise_x_asd_m_per_rthz: np.ndarray
+    sensor_noise_rms_x_m: float
+    peak_t_x_db_note_band: OpenClosed
+    min_margin_x_note_band: OpenClosed
+    min_margin_x: OpenClosed
+    rms_x_m: OpenClosed
+
+
+@dataclass(frozen=True)
+class DampReport:
+    """``hamsas damp``: velocity damping of the spring box on every IP variant.
+
+    Attributes
+    ----------
+    sensor : str
+        ``"relative"`` or ``"inertial"``.
+    gain_n_s_m : float
+        The velocity gain g [N s/m].
+    highpass_hz, lowpass_hz : float
+        The controller's corners [Hz].
+    frequency_hz : (nfreq,) float ndarray
+        The noise grid [Hz].
+    lever_arm_m : float
+        The requirement's lever arm for the angular DOFs [m].
+    note_band_hz : (float, float)
+        The band of the ``*_note_band`` numbers [Hz] (the note's 0.8-1.5 Hz).
+    controller : (nfreq,) complex ndarray
+        ``K(i w)`` [N/m] (:func:`controller_response`).
+    sensor_response : (nfreq,) complex ndarray or None
+        The corrected geophone's reading per absolute displacement (None: relative).
+    sensor_noise_asd_m_per_rthz : (nfreq,) float ndarray
+        The sensor's displacement-equivalent noise [m/sqrt(Hz)].
+    variants : tuple of DampVariant
+        One per IP variant of the config, in its order.
+    """
+
+    sensor: str
+    gain_n_s_m: float
+    highpass_hz: float
+    lowpass_hz: float
+    frequency_hz: np.ndarray
+    lever_arm_m: float
+    note_band_hz: tuple[float, float]
+    controller: np.ndarray
+    sensor_response: np.ndarray | None
+    sensor_noise_asd_m_per_rthz: np.ndarray
+    variants: tuple[DampVariant, ...]
+
+
+def damp_study(params: Parameters, source: str | Path) -> DampReport:
+    """Close the ``feedback:`` loop on ``spring_box.x`` of every IP variant.
+
+    Parameters
+    ----------
+    params : Parameters
+        The configuration (its ``feedback:`` section: sensor, gain, corners, noise).
+    source : str or Path
+        Its config file (the noise inputs' data files resolve against it).
+    """
+    fb = params.feedback
+    inputs = config_noise_inputs(params, source)
+    f = inputs.frequency_hz
+    lever = params.noise.requirement.lever_arm_m
+    if fb.sensor == "relative":
+        reading, noise = None, fb.relative_noise
+    else:
+        reading = (geophone_response(f, fb.geophone.frequency_hz, fb.geophone.damping_ratio)
+                   * geophone_correction(f, fb.geophone.frequency_hz,
+                                         fb.geophone.damping_ratio, fb.highpass_hz))
+        noise = fb.inertial_noise
+    k = controller_response(f, fb.gain_n_s_m, fb.highpass_hz, fb.lowpass_hz)
+    n_asd = sensor_noise_asd(noise, f)
+    band = band_mask(f)  # the note's violated band
+
+    def db(t: np.ndarray) -> float:
+        return float(amplitude_db(np.abs(t).max()))
+
+    variants = []
+    for variant in params.ip_variants:
+        model = assemble(params, variant.frequency_hz)
+        plant = plant_response(model, f, "spring_box.x", reading)
+        loop = close_loop(plant, k, f)
+        before = noise_budget(f, loop.open_loop, inputs.ground_asd, inputs.requirement_asd,
+                              lever)["x"]
+        with_noise = np.concatenate([loop.closed_loop, loop.noise_to_table[:, :, None]], 2)
+        after = noise_budget(f, with_noise, np.column_stack([inputs.ground_asd, n_asd]),
+                             inputs.requirement_asd, lever)["x"]
+        sensor_part = np.sqrt(after.contributions_psd[:, 6])
+        variants.append(DampVariant(
+            variant=variant.name, ip_frequency_hz=variant.frequency_hz, plant=plant,
+            loop=loop, budget_open_x=before, budget_closed_x=after,
+            sensor_noise_x_asd_m_per_rthz=sensor_part,
+            sensor_noise_rms_x_m=float(cumulative_rms(f, sensor_part)[0]),
+            peak_t_x_db_note_band=OpenClosed(db(loop.open_loop[band, 0, 0]),
+                                             db(loop.closed_loop[band, 0, 0])),
+            min_margin_x_note_band=OpenClosed(float(before.margin[band].min()),
+                                              float(after.margin[band].min())),
+            min_margin_x=OpenClosed(float(before.margin.min()), float(after.margin.min())),
+            rms_x_m=OpenClosed(float(before.cumulative_rms[0]),
+                               float(after.cumulative_rms[0]))))
+    return DampReport(
+        sensor=fb.sensor, gain_n_s_m=fb.gain_n_s_m, highpass_hz=fb.highpass_hz,
+        lowpass_hz=fb.lowpass_hz, frequency_hz=f, lever_arm_m=lever,
+        note_band_hz=NOTE_BAND_HZ, controller=k, sensor_response=reading,
+        sensor_noise_asd_m_per_rthz=n_asd, variants=tuple(variants))

@@ -1,0 +1,90 @@
+"""Writes that cannot be redirected, and runs that stop cleanly (issue 12, items 0 and 4)."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import h5py
+import pytest
+from typer.testing import CliRunner
+
+from hamsas_cli.cli import app
+from hamsas_cli.errors import DataError
+from hamsas_cli.io.atomic import atomic_path
+
+runner = CliRunner()
+HAMSAS = [sys.executable, "-c", "from hamsas_cli.cli import main; main()"]
+
+
+def _leftovers(folder: Path) -> list[Path]:
+    return [p for p in folder.rglob("*") if p.name.startswith(".") or p.suffix == ".tmp"]
+
+
+def test_atomic_path_keeps_the_old_file_and_leaves_nothing_on_failure(tmp_path):
+    target = tmp_path / "result.h5"
+    target.write_text("old")
+    with pytest.raises(RuntimeError), atomic_path(target) as tmp:
+        tmp.write_text("half")
+        raise RuntimeError("interrupted")
+    assert target.read_text() == "old"
+    assert _leftovers(tmp_path) == []
+
+
+def test_a_planted_symlink_never_redirects_a_write(tmp_path):
+    """A symlink at the final name and at the old predictable temporary names: the run's
+    bytes land in its own file, the link's target is untouched."""
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious")
+    out = tmp_path / "out" / "ip30mhz"
+    out.mkdir(parents=True)
+    (out / "transmissibility.h5").symlink_to(victim)
+    for pid in range(os.getpid() - 5, os.getpid() + 5):  # the old `.<name>.<pid>.tmp`
+        (out / f".transmissibility.h5.{pid}.tmp").symlink_to(victim)
+    result = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", "50",
+                                 "--out", str(tmp_path / "out")])
+    assert result.exit_code == 0, result.output
+    assert victim.read_text() == "precious"
+    final = out / "transmissibility.h5"
+    assert final.is_file() and not final.is_symlink()
+    with h5py.File(final) as f:
+        assert f.attrs["schema"] == "hamsas.transmissibility"
+
+
+def test_an_existing_file_as_output_folder_is_one_line(tmp_path):
+    blocker = tmp_path / "out"
+    blocker.write_text("not a folder")
+    result = runner.invoke(app, ["transmissibility", "--points", "20", "--out", str(blocker)])
+    assert result.exit_code == 2
+    assert result.output.count("\n") == 1 and "hamsas: error:" in result.output
+    assert blocker.read_text() == "not a folder"
+
+
+def test_a_folder_given_as_a_file_is_refused(tmp_path):
+    with pytest.raises(DataError, match="is a folder"), atomic_path(tmp_path):
+        pass
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
+@pytest.mark.parametrize(("signum", "code", "word"), [(signal.SIGTERM, 143, "terminated"),
+                                                       (signal.SIGINT, 130, "interrupted")])
+def test_a_signal_mid_run_ends_it_with_its_code_and_no_temporary_file(tmp_path, signum,
+                                                                      code, word):
+    """A long transmissibility run (2e5 points, ~8 s), signalled once it is computing: the
+    documented exit code, one line on stderr, no traceback, no temporary file left."""
+    out = tmp_path / "out"
+    proc = subprocess.Popen([*HAMSAS, "transmissibility", "--points", "200000", "--out",
+                             str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    time.sleep(4.0)  # past the imports (~1-2 s), inside the solve or the write
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=60)
+    if proc.returncode == 0:
+        pytest.skip("the run finished before the signal (a fast machine)")
+    assert proc.returncode == code, err
+    assert word in err and "Traceback" not in err
+    assert _leftovers(out) == [] if out.exists() else True
