@@ -67,7 +67,7 @@ def error_for(data: dict) -> str:
         (("gas", "vertical", "notch_frequency_hz"), 0.01, r"gas\.vertical\.notch_frequency_hz = 0\.01: expected a notch above frequency_hz = 0\.03"),
         (("ip", "damping", "quality_factor"), -1.0, r"ip\.damping\.quality_factor = -1\.0: input should be greater than 0"),
         (("ip", "damping", "quality_factor"), math.nan, r"ip\.damping\.quality_factor = nan: expected a number, not NaN"),
-        (("ip", "damping", "type"), "coulomb", r"ip\.damping\.type = 'coulomb': input should be 'viscous' or 'hysteretic'"),
+        (("ip", "damping", "type"), "coulomb", r"ip\.damping\.type = 'coulomb': input should be 'viscous', 'hysteretic' or 'mixed'"),
         (("ip", "centre_of_mass_m"), 0.9, r"ip\.centre_of_mass_m = 0\.9: expected a distance below length_m = 0\.685"),
         (("frequency_grid", "points"), 1.5, r"frequency_grid\.points = 1\.5: input should be a valid integer"),
         (("gas", "stiffness_scale", "vertical"), [1, 1], r"gas\.stiffness_scale\.vertical = \[1, 1\]: list should have at least 4 items"),

@@ -203,3 +203,22 @@ def test_one_static_stability_criterion_for_every_command():
         else:
             with pytest.raises(ModelError, match="statically unstable"):
                 check_static_stability(bent)
+
+
+@pytest.mark.parametrize("alpha", [0.0, 0.3, 1.0])
+def test_mixed_damping_splits_one_loss_angle_at_the_tuned_frequency(alpha):
+    """k = 2 N/m, Q = 4, omega_ref = 3 rad/s: a dashpot alpha k/(Q omega_ref) and a loss
+    stiffness (1 - alpha) k/Q (docs/model.md 2.6); at omega_ref their loss angle is 1/Q, at
+    2 omega_ref it is (2 alpha + 1 - alpha)/Q, by hand."""
+    from hamsas_cli.config.parameters import Damping
+    from hamsas_cli.model.elements import _spring_terms
+
+    row = np.array([1.0, -1.0])
+    terms = _spring_terms("s", row, 2.0, Damping(type="mixed", quality_factor=4.0,
+                                                 viscous_fraction=alpha), 3.0)
+    c = sum(t.coefficient for t in terms if t.matrix == "damping")
+    loss = sum(t.coefficient for t in terms if t.matrix == "loss")
+    assert c == pytest.approx(alpha * 2.0 / (4.0 * 3.0), rel=1e-15, abs=0)
+    assert loss == pytest.approx((1 - alpha) * 2.0 / 4.0, rel=1e-15, abs=0)
+    for omega, angle in ((3.0, 1 / 4), (6.0, (2 * alpha + 1 - alpha) / 4)):
+        assert (loss + omega * c) / 2.0 == pytest.approx(angle, rel=1e-14)

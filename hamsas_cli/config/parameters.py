@@ -32,6 +32,7 @@ from hamsas_cli.config.effects import Effects  # the optional effects: section (
 from hamsas_cli.config.types import (
     DampingType,
     Finite,
+    Fraction,
     NonNegative,
     Positive,
     QualityFactor,
@@ -79,11 +80,14 @@ class Damping(Strict):
     a fixed dashpot gives a mode at a higher frequency a lower Q.
     ``viscous``: a dashpot ``c = k / (Q omega_0)`` (the report's choice, sec. 2);
     ``hysteretic``: a loss stiffness ``k / Q`` (structural damping, exact in the
-    frequency domain). ``quality_factor: .inf`` means lossless.
+    frequency domain); ``mixed``: both, the loss ``1/Q`` at the tuned frequency split
+    into a dashpot carrying ``viscous_fraction`` of it and a loss stiffness carrying the
+    rest (docs/model.md 2.6). ``quality_factor: .inf`` means lossless.
     """
 
     type: DampingType = "viscous"
     quality_factor: QualityFactor
+    viscous_fraction: Fraction = 0.5
 
 
 class Inertia(Strict):

@@ -31,7 +31,8 @@ Positive = Annotated[float, Field(gt=0), AfterValidator(finite)]
 NonNegative = Annotated[float, Field(ge=0), AfterValidator(finite)]
 Finite = Annotated[float, AfterValidator(finite)]
 QualityFactor = Annotated[float, AfterValidator(not_nan), Field(gt=0)]
-DampingType = Literal["viscous", "hysteretic"]
+DampingType = Literal["viscous", "hysteretic", "mixed"]
+Fraction = Annotated[float, Field(ge=0, le=1), AfterValidator(finite)]
 Dof = Literal["x", "y", "z", "rx", "ry", "rz"]
 
 

@@ -98,13 +98,16 @@ def _spring_terms(
 ) -> list[Term]:
     """A linear spring of stiffness ``k`` on ``elongation``, with its loss."""
     terms = [Term(element + ".spring", "stiffness", stiffness, elongation)]
-    if damping is not None and math.isfinite(damping.quality_factor):
-        if damping.type == "viscous":
-            c = stiffness / (damping.quality_factor * omega_ref)
-            terms.append(Term(element + ".dashpot", "damping", c, elongation))
-        else:
-            terms.append(Term(element + ".loss", "loss", stiffness / damping.quality_factor,
-                              elongation, reference_angular_frequency=omega_ref))
+    if damping is None or not math.isfinite(damping.quality_factor):
+        return terms
+    viscous = {"viscous": 1.0, "hysteretic": 0.0}.get(damping.type, damping.viscous_fraction)
+    if viscous > 0:  # a dashpot with loss angle viscous/Q at omega_ref
+        c = viscous * stiffness / (damping.quality_factor * omega_ref)
+        terms.append(Term(element + ".dashpot", "damping", c, elongation))
+    if viscous < 1:  # a loss stiffness with the rest of it, at every frequency
+        terms.append(Term(element + ".loss", "loss",
+                          (1 - viscous) * stiffness / damping.quality_factor,
+                          elongation, reference_angular_frequency=omega_ref))
     return terms
 
 
