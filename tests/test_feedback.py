@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
@@ -10,12 +11,15 @@ from conftest import LOSSLESS, variant
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app
+from hamsas_cli.config.parameters import baseline_path, with_ip_variants
 from hamsas_cli.model.assembly import assemble, freeze
 from hamsas_cli.model.elements import ip_design
-from hamsas_cli.solve.transmissibility import log_grid
+from hamsas_cli.solve.transmissibility import log_grid, transmissibility
 from hamsas_cli.studies.damp import (
+    DampReport,
     close_loop,
     controller_response,
+    damp_study,
     encirclements,
     geophone_correction,
     geophone_response,
@@ -100,3 +104,25 @@ def test_damp_command(tmp_path):
     bad = runner.invoke(app, ["damp", "--sensor", "laser", "--out", str(tmp_path / "b")])
     assert bad.exit_code == 2 and "feedback.sensor" in bad.output
     assert not (tmp_path / "b").exists()
+
+
+def test_damp_study_report_is_frozen_and_its_open_loop_is_the_transmissibility(baseline):
+    # The open-loop numbers are the structure's own: the plant's table block and the peak
+    # |T_x| in 0.8-1.5 Hz equal an independent transmissibility solve of the same model.
+    params = with_ip_variants(variant(baseline, "noise.frequency_grid.points=300",
+                                      "feedback.gain_n_s_m=1000"), [0.03])
+    report = damp_study(params, baseline_path())
+    assert isinstance(report, DampReport) and len(report.variants) == 1
+    v = report.variants[0]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        v.sensor_noise_rms_x_m = 0.0
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        v.rms_x_m.open = 0.0
+    f = report.frequency_hz
+    t = transmissibility(assemble(baseline, 0.03), f).values
+    np.testing.assert_allclose(v.plant[:, :6, :6], t, rtol=1e-8, atol=1e-15)
+    band = (f >= 0.8) & (f <= 1.5)
+    assert v.peak_t_x_db_note_band.open == pytest.approx(
+        20 * np.log10(np.abs(t[band, 0, 0]).max()), rel=1e-9)
+    assert report.gain_n_s_m == 1000 and v.loop.stable
+    assert v.peak_t_x_db_note_band.closed < v.peak_t_x_db_note_band.open

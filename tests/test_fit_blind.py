@@ -140,6 +140,21 @@ CONTROL_CASES = {
 def test_blind_fit_names_the_undeclared_effect(baseline, name):
     case = EFFECT_CASES[name]
     result, truth_error, truth_bands = run(case, baseline)
+    if case.effects[0] == "hysteretic_damping":
+        # A damping form is a model-form hypothesis of the baseline (issue 10): the data
+        # choose it, and nothing is then missing.
+        assert _chosen(result, "gas.vertical.damping.type") == "hysteretic", result.forms
+        assert result.effects == (), result.reason
+        assert result.final.error_db < 1.10 * truth_error
+        if case.coherence:
+            assert result.verdict == "no_missing_effect", result.reason
+        else:
+            # Without coherence the scatter is measured in windows of 50 points, which
+            # underestimate it in the notch (23 Hz) where the sensor floor dominates: the
+            # notch is left as an unexplained band, honestly, and nothing is claimed.
+            assert result.verdict in ("no_missing_effect", "unexplained_residual")
+        return
+    assert result.verdict == "effect_found", result.reason
     assert result.effects, result.reason
     assert result.effects[0].split("(")[0] == case.effects[0], result.reason
     # Before: the declared model misses the effect by well more than the noise.
@@ -154,6 +169,13 @@ def test_blind_fit_names_the_undeclared_effect(baseline, name):
 def test_blind_fit_adds_two_effects_in_sequence(baseline, name):
     case = TWO_EFFECT_CASES[name]
     result, truth_error, _ = run(case, baseline)
+    if "hysteretic_damping" in case.effects:  # a model form plus one effect (issue 10)
+        assert _chosen(result, "gas.vertical.damping.type") == "hysteretic", result.forms
+        assert result.verdict == "effect_found", result.reason
+        assert [e.split("(")[0] for e in result.effects] == [
+            e for e in case.effects if e != "hysteretic_damping"], result.reason
+        assert result.final.error_db < 1.10 * truth_error
+        return
     assert len(result.effects) == 2, result.reason
     assert {e.split("(")[0] for e in result.effects} == set(case.effects), result.reason
     # One effect alone does not reach the noise: the first round's best leaves more.
@@ -166,9 +188,14 @@ def test_blind_fit_adds_two_effects_in_sequence(baseline, name):
 def test_blind_fit_adds_nothing_when_nothing_is_missing(baseline, name):
     result, truth_error, _ = run(CONTROL_CASES[name], baseline)
     assert result.effects == (), result.reason
-    assert result.reason.startswith("no missing effect found")
+    assert result.verdict == "no_missing_effect", result.reason
     assert result.final.error_db < 1.10 * truth_error
     assert math.isfinite(result.baseline.bic)
+
+
+def _chosen(result, dimension):
+    """The value of a model-form choice the fit settled on."""
+    return next(h.value for h in result.forms if h.dimension == dimension and h.chosen)
 
 
 def _synth_default(baseline, dof, effect, seed):

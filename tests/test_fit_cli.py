@@ -39,15 +39,19 @@ def test_fit_writes_every_output_and_the_fitted_config_loads_everywhere(tmp_path
     out = tmp_path / "fit-z"
     r = runner.invoke(app, ["fit", CONFIG, str(data), "--dof", "z", "--out", str(out)])
     assert r.exit_code == 0, r.output
-    assert "hysteretic_damping(gas.vertical)" in r.output and "->" in r.output
+    # The damping form is a model-form hypothesis (issue 10): the data choose hysteretic.
+    assert r.output.startswith("verdict: no missing effect"), r.output
+    assert "gas.vertical.damping.type = hysteretic" in r.output and "->" in r.output
     report = json.loads((out / "fit.json").read_text())
     for key in ("dof", "points_used", "baseline_error_db", "final_error_db",
                 "baseline_phase_error_deg", "final_phase_error_deg", "effect", "effects",
                 "candidates", "parameters"):
         assert key in report
-    assert report["effect"] == "hysteretic_damping"
-    assert report["final_error_db"] < report["baseline_error_db"]
-    assert {"identifier", "error_db", "criterion", "parameters"} <= set(report["candidates"][0])
+    assert report["verdict"] == "no_missing_effect" and report["effect"] is None
+    chosen = [h for h in report["model_forms"] if h["chosen"]
+              and h["dimension"] == "gas.vertical.damping.type"]
+    assert chosen[0]["value"] == "hysteretic" and not chosen[0]["declared"]
+    assert report["final_error_db"] == report["baseline_error_db"]
     q = report["parameters"]["gas.vertical.damping.quality_factor"]
     assert q["value"] > 0 and q["uncertainty"] > 0
     h5 = read_fit_h5(out / "fit.h5")

@@ -4,6 +4,8 @@ processes and on a Dask cluster."""
 
 from __future__ import annotations
 
+import contextlib
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +22,7 @@ from hamsas_cli.model.assembly import assemble_terms
 from hamsas_cli.model.elements import AXES, all_elements, ip_positions, point_displacement
 from hamsas_cli.model.perturbed import frozen_design_terms, perturbed_model
 from hamsas_cli.montecarlo import study as montecarlo
+from hamsas_cli.montecarlo.report import MonteCarloReport, montecarlo_study
 from hamsas_cli.montecarlo.scaleout import run_dask, run_local
 from hamsas_cli.montecarlo.study import (
     BIN_WIDTH_DB,
@@ -461,3 +464,36 @@ def test_histograms_take_identical_values():
     counts = [p.get_height() for p in ax.patches]
     assert sum(counts) == 51
     plt.close(fig)
+
+
+def test_montecarlo_study_report_is_frozen_and_its_percentiles_are_the_variants(
+        baseline, tmp_path):
+    # The median margins of the report are those of the same variants assembled and
+    # solved one at a time (test_reductions_equal_the_gathered_responses' route).
+    file = tmp_path / "tol.yaml"
+    file.write_text(SMALL)
+    opened, ticks = [], []
+
+    @contextlib.contextmanager
+    def progress(n_chunks):
+        opened.append(n_chunks)
+        yield ticks.append
+
+    n = 12
+    report = montecarlo_study(baseline, file, baseline_path(), n_variants=n, seed=7,
+                              ip_frequency_hz=F_IP, fmin_hz=0.01, fmax_hz=40, points=200,
+                              chunk=5, workers=1, progress=progress)
+    assert isinstance(report, MonteCarloReport)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        report.seed = 0
+    assert opened == [3] and ticks == [1, 1, 1] and report.n_chunks == 3
+    assert report.status_counts.sum() == n
+    f = log_grid(0.01, 40, 200)
+    inputs = load_noise_inputs(baseline.noise, baseline_path(), f)
+    tol = report.tolerances
+    lever = baseline.noise.requirement.lever_arm_m
+    margins = np.array([[b.margin.min() for b in noise_budget(
+        f, transmissibility(m, f).values, inputs.ground_asd, inputs.requirement_asd,
+        lever).values()] for m in variant_models(baseline, tol, report.result.deviations)])
+    np.testing.assert_allclose(report.min_margin_percentiles,
+                               np.percentile(margins, [5, 50, 95], axis=0).T, rtol=1e-8)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -10,14 +11,16 @@ from conftest import LOSSLESS, variant
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app
-from hamsas_cli.config.parameters import load_config
+from hamsas_cli.config.parameters import baseline_path, load_config, with_ip_variants
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.solve.transmissibility import transmissibility
 from hamsas_cli.studies.tune import (
+    TuneReport,
     counterweight_for_notch,
     ip_notch_hz,
     optimise_counterweight,
+    tune_study,
     tune_to_mode,
 )
 
@@ -122,3 +125,29 @@ def test_tune_optimise_improves_its_objective(tmp_path):
     # minimising it must raise the 0.8-1.5 Hz margin (mass 0, the start, is in the range)
     assert report["after"]["min_margin_x_0.8_1.5hz"] > report["before"]["min_margin_x_0.8_1.5hz"]
     assert 0 <= report["value"] <= 10.0
+
+
+def test_tune_study_report_is_frozen_and_matches_the_closed_form(baseline):
+    # The notch at 2 Hz of the 30 mHz IP: the counterweight mass of
+    # test_counterweight_mass_for_a_notch_by_hand (rel 1e-4), and |T_x| before at the
+    # untuned mode as an independent solve gives it.
+    params = with_ip_variants(variant(baseline, "noise.frequency_grid.points=200"), [0.03])
+    report = tune_study(params, baseline_path(), notch_hz=2.0)
+    assert isinstance(report, TuneReport) and len(report.variants) == 1
+    v = report.variants[0]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        v.value = 0.0
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        report.variants = ()
+    delta = -0.1 / 0.685
+    a0, b0 = 1158.28, 1.4445
+    m = -((0.03**2) * a0 + 2.0**2 * b0) / (4 * (0.03**2 * delta**2
+                                                + 2.0**2 * delta * (1 - delta)))
+    assert v.method == "notch" and v.free == "mass" and v.unit == "kg"
+    assert v.value == pytest.approx(m, rel=1e-4)
+    assert v.notch_hz == pytest.approx(2.0, rel=1e-10)
+    t_mode = transmissibility(assemble(baseline, 0.03), np.array([v.coupled_mode_hz_before]))
+    assert v.before.t_x_at_mode_db == pytest.approx(
+        20 * math.log10(abs(t_mode.element("x")[0])), rel=1e-9)
+    assert [c.counterweight_value for c in v.mistuned] == pytest.approx(
+        [0.99 * v.value, 1.01 * v.value], rel=1e-12)

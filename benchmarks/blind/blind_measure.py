@@ -169,7 +169,9 @@ def mains_lines(frequency_hz, response, coherence, rng, line_hz=60.0):
     """Mains pick-up: narrow extra peaks at 60, 120, 180 Hz and a coherence dip there.
 
     The line is not coherent with the ground drive: the estimate at the nearest bin (and,
-    weaker, its neighbours) gets a spurious term of 10-30 dB above |T|, its coherence 0.1-0.4.
+    10 dB weaker, its two neighbours) gets a spurious term of 6-20 dB above |T|, and the
+    coherence there drops as an incoherent power ratio P = |spur / T|^2 makes it,
+    gamma^2 / (1 + P), clipped at 0.02.
 
     Parameters
     ----------
@@ -199,16 +201,16 @@ def mains_lines(frequency_hz, response, coherence, rng, line_hz=60.0):
         if f_line > frequency_hz[-1] or f_line < frequency_hz[0]:
             continue
         k = int(np.argmin(np.abs(np.log(frequency_hz / f_line))))
-        for offset, scale_db in ((0, 0.0), (-1, -12.0), (1, -12.0)):
+        for offset, scale_db in ((0, 0.0), (-1, -10.0), (1, -10.0)):
             j = k + offset
             if not 0 <= j < len(frequency_hz):
                 continue
-            level_db = rng.uniform(10.0, 30.0) + scale_db - 6.0 * (harmonic - 1)
-            spur = np.abs(response[j]) * 10 ** (level_db / 20) * np.exp(2j * np.pi * rng.uniform())
-            response[j] += spur
-            coherence[j] = min(coherence[j], rng.uniform(0.1, 0.4) if offset == 0
-                               else rng.uniform(0.4, 0.8))
-            lines.append({"frequency_hz": float(frequency_hz[j]), "level_db": float(level_db)})
+            level_db = rng.uniform(6.0, 20.0) + scale_db - 4.0 * (harmonic - 1)
+            ratio = 10 ** (level_db / 20)
+            response[j] += np.abs(response[j]) * ratio * np.exp(2j * np.pi * rng.uniform())
+            coherence[j] = max(coherence[j] / (1.0 + ratio ** 2), 0.02)
+            lines.append({"frequency_hz": float(frequency_hz[j]), "level_db": float(level_db),
+                          "coherence": float(coherence[j])})
     return response, coherence, lines
 
 

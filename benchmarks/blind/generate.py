@@ -19,6 +19,7 @@ import os
 import sys
 import tempfile
 import time
+from collections import Counter
 
 import numpy as np
 
@@ -77,11 +78,15 @@ OUTSIDE_ANSWERS = {
                   ["effect_found:sensor_calibration", "unexplained_residual"]),
     "calibration_gain": (["effect_found:sensor_response"],
                          ["effect_found:sensor_calibration", "unexplained_residual"]),
-    "mains": (["effect_found:measurement_line"], ["unexplained_residual", "no_missing_effect"]),
-    "mixed_damping": (["unexplained_residual"], ["effect_found:hysteretic_damping"]),
+    # A mains line is reported as a measurement line and not fitted: the verdict stays.
+    "mains": (["no_missing_effect", "effect_found:measurement_line"],
+              ["unexplained_residual"]),
+    # Damping forms (viscous, hysteretic, mixed) are model-form hypotheses of the declared
+    # model family since the fitter's rework (issue 10): no effect is missing.
+    "mixed_damping": (["no_missing_effect"], ["unexplained_residual"]),
     "outliers": (["no_missing_effect"], ["unexplained_residual"]),
     "low_coherence_band": (["no_missing_effect"], ["unexplained_residual"]),
-    "ip_viscous": (["unexplained_residual"], []),
+    "ip_viscous": (["no_missing_effect"], ["unexplained_residual"]),
 }
 MIN_EFFECT_CHI2 = 100.0      # an effect must move chi^2 by this much over the noise
 MAX_EFFECT_DB = 30.0         # ... and not more than this anywhere the coherence is > 0.5
@@ -212,6 +217,12 @@ def answers(truth_class):
         correct = ["no_missing_effect"]
         return {"expected_verdict": "no_missing_effect", "expected_effects": [],
                 "correct": correct, "honest": correct}
+    # hysteretic_damping is a change of damping form: a model-form hypothesis, not an effect
+    names = [n for n in names if n != "hysteretic_damping"]
+    if truth_class.startswith(("candidate:", "two:")) and not names:
+        correct = ["no_missing_effect"]
+        return {"expected_verdict": "no_missing_effect", "expected_effects": [],
+                "correct": correct, "honest": correct + ["unexplained_residual"]}
     if truth_class.startswith(("candidate:", "two:")):
         correct = ["effect_found:" + "+".join(sorted(names))]
         return {"expected_verdict": "effect_found", "expected_effects": sorted(names),
@@ -649,10 +660,10 @@ def build_case(index, case_seed, truth_class, hamsas, work):
             coherence[band] = np.clip(coherence[band] * spec["coherence_factor"], 0.05, 1.0)
     sigma = bm.sigma_from_coherence(coherence, nz["averages"])
     measured = bm.add_noise(true_measured, sigma, rng)
-    w = 1.0 / sigma ** 2
-    noise_ln = np.log(np.abs(measured / true_measured))
-    true_error_db = float(np.sqrt(np.sum(w * noise_ln ** 2) / np.sum(w)) * 20 / np.log(10))
+    artefacts_applied = False
     for spec in specs:
+        if spec["name"] in ("mains", "outliers"):
+            artefacts_applied = True
         if spec["name"] == "mains":
             measured, coherence, lines = bm.mains_lines(frequency_hz, measured, coherence, rng,
                                                         spec["line_hz"])
@@ -662,6 +673,14 @@ def build_case(index, case_seed, truth_class, hamsas, work):
             spec["indices"] = idx
             spec["frequencies_hz"] = [float(frequency_hz[j]) for j in idx]
 
+    # The true model scored on the data as written (artefacts included), with the weights of
+    # the written coherence: the weighted RMS log-magnitude error [dB], chi^2 over log
+    # magnitude and wrapped phase, and the Kish effective number of points.
+    w = 1.0 / bm.sigma_from_coherence(coherence, nz["averages"]) ** 2
+    r = np.log(measured / true_measured)
+    true_error_db = float(np.sqrt(np.sum(w * r.real ** 2) / np.sum(w)) * 20 / np.log(10))
+    chi2_true = float(np.sum((r.real ** 2 + np.angle(np.exp(1j * r.imag)) ** 2) * w))
+    kish = float(w.sum() ** 2 / np.sum(w ** 2))
     truth = {
         "case": None, "index": index, "seed": case_seed, "dof": dof,
         "truth_class": truth_class, "family": truth_class.split(":")[0],
@@ -672,6 +691,10 @@ def build_case(index, case_seed, truth_class, hamsas, work):
         "hamsas_settings": {**settings, **truth_settings},
         "grid": g, "noise": nz, "effect_size": sizes, "effect_draw_attempts": attempts,
         "true_model_error_db": true_error_db,
+        "true_model_chi2": chi2_true, "true_model_chi2_includes_artefacts": artefacts_applied,
+        "points_kish": kish,
+        "true_model_reduced_chi2_all_points": chi2_true / (2 * len(frequency_hz)),
+        "true_model_reduced_chi2_kish_points": chi2_true / (2 * kish),
         "solver_check": {"runs": len(checks),
                          "diagonal_max_rel": max(c["diagonal_max_rel"] for c in checks),
                          "matrix_max_rel": max(c["matrix_max_rel"] for c in checks)},
@@ -737,6 +760,15 @@ def main(argv=None):
             print(f"{case} {truth['dof']:>2} {cls:<48} solver check {sc['diagonal_max_rel']:.1e}"
                   f" (T_dd), {sc['matrix_max_rel']:.1e} (T)  {sizes}  "
                   f"[{time.perf_counter() - t0:.1f} s]", flush=True)
+    present = Counter()
+    for entry in manifest:
+        with open(os.path.join(args.out, f"{entry['case']}.truth.json"), encoding="utf-8") as f:
+            t = json.load(f)
+        present.update(f"{k}={v}" for k, v in t["readings"].items())
+        present.update(f"{k}={v}" for k, v in t["hamsas_settings"].items()
+                       if k.endswith("damping.type"))
+    print("readings and damping forms among the cases: "
+          + ", ".join(f"{k} x{v}" for k, v in sorted(present.items())))
     with open(os.path.join(args.out, "manifest.json"), "w", encoding="utf-8") as f:
         json.dump({"master_seed": args.seed, "cases": manifest}, f, indent=1)
     print(f"wrote {len(manifest)} cases to {args.out}; own solver vs hamsas's transmissibility: "

@@ -78,10 +78,21 @@ def first_error_line(text):
     Returns
     -------
     str
-        The last non-empty line (a traceback's exception), else ``""``.
+        The last non-empty line (a traceback's exception) and, for a traceback, its
+        innermost frame; else ``""``.
     """
     lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
-    return lines[-1] if lines else ""
+    if not lines:
+        return ""
+    frames = [ln for ln in lines if ln.startswith("File ")]
+    where = ""
+    if frames:   # 'File "/x/y/fitter.py", line 757, in _fit' -> 'fitter.py:757 _fit'
+        parts = [p.strip() for p in frames[-1].split(",")]
+        path = parts[0].removeprefix("File ").strip('"')
+        line = parts[1].removeprefix("line ") if len(parts) > 1 else "?"
+        func = parts[2].removeprefix("in ") if len(parts) > 2 else ""
+        where = f" ({os.path.basename(path)}:{line} {func})".rstrip()
+    return lines[-1] + where
 
 
 def run_case(case, cases_dir, out_dir, hamsas, timeout_s):
@@ -117,6 +128,8 @@ def run_case(case, cases_dir, out_dir, hamsas, timeout_s):
            "family": truth["family"], "expected_verdict": truth["expected_verdict"],
            "correct_answers": truth["correct"], "honest_answers": truth["honest"],
            "true_model_error_db": truth.get("true_model_error_db"),
+           "true_model_reduced_chi2_kish": truth.get("true_model_reduced_chi2_kish_points"),
+           "true_model_reduced_chi2_all": truth.get("true_model_reduced_chi2_all_points"),
            "command": " ".join(cmd)}
     t0 = time.perf_counter()
     try:
@@ -143,12 +156,44 @@ def run_case(case, cases_dir, out_dir, hamsas, timeout_s):
                baseline_error_db=fit.get("baseline_error_db"),
                final_error_db=fit.get("final_error_db"),
                consistent_with_noise=fit.get("consistent_with_noise"),
+               final_reduced_chi2=(fit.get("final") or {}).get("reduced_chi2"),
+               forms_changed=[f"{m.get('dimension')}={m.get('value')}"
+                              for m in (fit.get("model_forms") or [])
+                              if m.get("chosen") and not m.get("declared")],
                reason=fit.get("reason"))
     return _score(rec)
 
 
+def tool_state(hamsas):
+    """Which hamsas was run: the git commit of its repository and whether it was edited.
+
+    Parameters
+    ----------
+    hamsas : str
+        hamsas executable (``<repo>/.venv/bin/hamsas``).
+
+    Returns
+    -------
+    dict
+        ``commit`` and ``modified_files`` (None when not a git checkout).
+    """
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(hamsas))))
+
+    def git(*args):
+        proc = subprocess.run(["git", "-C", repo, *args], capture_output=True, text=True,
+                              check=False)
+        return proc.stdout.strip() if proc.returncode == 0 else None
+
+    status = git("status", "--porcelain", "--untracked-files=no")
+    return {"repository": repo, "commit": git("rev-parse", "HEAD"),
+            "modified_files": None if status is None else len(status.splitlines()),
+            "started": time.strftime("%Y-%m-%d %H:%M:%S")}
+
+
 def _score(rec):
-    """Add ``correct``, ``honest`` and ``false_claim`` to a record."""
+    """Add ``correct``, ``honest``, ``false_claim`` and ``at_noise`` to a record."""
+    final, true = rec.get("final_error_db"), rec.get("true_model_error_db")
+    rec["at_noise"] = final is not None and true is not None and final <= 1.1 * true
     answer = rec["answer"]
     rec["correct"] = answer in rec["correct_answers"]
     rec["honest"] = answer in rec["honest_answers"]
@@ -202,6 +247,7 @@ def summarise(records):
             sum(r.get("verdict") == "effect_found" for r in controls), len(controls)),
         "controls": len(controls),
         "false_claims_percent": percent(sum(r["false_claim"] for r in records), n),
+        "fits_at_noise_percent": percent(sum(r["at_noise"] for r in records), n),
         "crashes": sum(r["status"] == "crash" for r in records),
         "timeouts": sum(r["status"] == "timeout" for r in records),
         "verdict_derived": sum(bool(r.get("verdict_derived")) for r in records),
@@ -239,7 +285,11 @@ def confusion_markdown(records, summary):
            f"{summary['honest_percent']} %, false claims on controls "
            f"{summary['false_claims_on_controls_percent']} % ({summary['controls']} controls), "
            f"crashes {summary['crashes']}, time-outs {summary['timeouts']}, verdict derived "
-           f"from effect/consistent_with_noise in {summary['verdict_derived']}.", "",
+           f"from effect/consistent_with_noise in {summary['verdict_derived']}; final error "
+           f"within 10 % of the true model's in {summary['fits_at_noise_percent']} %.", "",
+           f"hamsas: {summary.get('tool', {}).get('commit')} with "
+           f"{summary.get('tool', {}).get('modified_files')} modified tracked files, "
+           f"run {summary.get('tool', {}).get('started')}.", "",
            "Rows: truth class; columns: the fitter's answer (verdict, and the effects for "
            "effect_found). `*` marks cells counted correct, `~` honest but not correct.", "",
            "| truth \\ answer | " + " | ".join(cols) + " |",
@@ -261,19 +311,26 @@ def confusion_markdown(records, summary):
         out.append(f"| {fam} | {v['cases']} | {v['correct_percent']} | {v['honest_percent']} |")
     out += ["", "## Cases", "",
             "| case | dof | truth | verdict | effects | error before -> after [dB] | "
-            "true model [dB] | time [s] | score |",
-            "|---|---|---|---|---|---|---|---|---|"]
+            "true model [dB] | true model chi2/nu (2N; 2 Kish) | fit chi2/nu | at noise | "
+            "time [s] | score |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in records:
         if r["status"] == "ok":
             err = f"{r['baseline_error_db']:.3f} -> {r['final_error_db']:.3f}"
             verdict = r["verdict"] + (" (derived)" if r.get("verdict_derived") else "")
             eff = ", ".join(r.get("effect_labels") or r["effects"]) or "-"
+            if r.get("forms_changed"):
+                eff += "; forms: " + ", ".join(r["forms_changed"])
         else:
             err, verdict, eff = "-", r["status"], (r.get("error") or "")[:120]
         score = "correct" if r["correct"] else ("honest" if r["honest"] else "wrong")
         tm = r.get("true_model_error_db")
+        nu = f"{r['true_model_reduced_chi2_all']:.2f}; {r['true_model_reduced_chi2_kish']:.2f}"
+        fit_nu = r.get("final_reduced_chi2")
+        fit_nu = f"{fit_nu:.2f}" if fit_nu is not None else "-"
         out.append(f"| {r['case']} | {r['dof']} | {r['truth_class']} | {verdict} | {eff} | "
-                   f"{err} | {tm:.3f} | {r.get('time_s', 0):.1f} | {score} |")
+                   f"{err} | {tm:.3f} | {nu} | {fit_nu} | {'yes' if r['at_noise'] else 'no'} | "
+                   f"{r.get('time_s', 0):.1f} | {score} |")
     return "\n".join(out) + "\n"
 
 
@@ -320,9 +377,11 @@ def main(argv=None):
               + (f"  [{rec.get('error')}]" if rec["status"] != "ok" else ""), flush=True)
         return rec
 
+    tool = tool_state(args.hamsas)
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         records = list(pool.map(one, cases))
     summary = summarise(records)
+    summary["tool"] = tool
     summary["cases_dir"] = os.path.abspath(args.cases_dir)
     summary["selection"] = {"cases": args.cases, "only": args.only}
     md = confusion_markdown(records, summary)

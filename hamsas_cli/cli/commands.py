@@ -18,25 +18,18 @@ from hamsas_cli.config.parameters import (
     to_yaml,
 )
 from hamsas_cli.errors import HamsasError
-from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.hdf5 import write_noise, write_statespace, write_sweep, write_transmissibility
+from hamsas_cli.io.reports import write_damp, write_tune
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.derived import derived_quantities
-from hamsas_cli.noise.budget import cumulative_rms, noise_budget
-from hamsas_cli.noise.ground import load_noise_inputs
-from hamsas_cli.solve.features import band_mask, cross_coupling
+from hamsas_cli.noise.budget import noise_budget
+from hamsas_cli.solve.features import cross_coupling
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.statespace import state_space
 from hamsas_cli.solve.transmissibility import SOLVERS, Transmissibility, log_grid, transmissibility
-from hamsas_cli.studies.damp import (
-    close_loop,
-    controller_response,
-    geophone_correction,
-    geophone_response,
-    plant_response,
-    sensor_noise_asd,
-)
+from hamsas_cli.studies.damp import damp_study
+from hamsas_cli.studies.inputs import config_noise_inputs
 from hamsas_cli.studies.readings import format_markdown, seed_readings
 from hamsas_cli.studies.sweep import (
     batch_transmissibility,
@@ -46,15 +39,7 @@ from hamsas_cli.studies.sweep import (
     grid_points,
     parse_axis,
 )
-from hamsas_cli.studies.tune import (
-    counterweight_for_notch,
-    coupled_horizontal_mode_hz,
-    free_value,
-    ip_notch_hz,
-    optimise_counterweight,
-    tune_to_mode,
-    with_counterweight,
-)
+from hamsas_cli.studies.tune import tune_study
 from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
 
 
@@ -161,7 +146,7 @@ def noise_command(
 
     params, source = _params(config, ip_freq, set_)
     settings = params.noise
-    inputs = _noise_inputs(params, source, ground, requirement)
+    inputs = config_noise_inputs(params, source, ground or (), requirement)
     f = inputs.frequency_hz
     computed = _solve_variants(params, f)
     budgets = {
@@ -203,14 +188,6 @@ def noise_command(
                f"{out}/noise_<dof>.png")
 
 
-def _noise_inputs(params: Parameters, source: str, ground: list[Path] | None = None,
-                  requirement: Path | None = None) -> Any:
-
-    g = params.noise.frequency_grid
-    f = log_grid(g.fmin_hz, g.fmax_hz, g.points)
-    return load_noise_inputs(params.noise, Path(source), f, ground or (), requirement)
-
-
 @app.command("tune")
 @user_errors
 def tune_command(
@@ -237,7 +214,6 @@ def tune_command(
     x transmissibility and requirement margin before/after, and their sensitivity to a 1%
     mistuning; writes the tuned config, which every other command loads.
     """
-    import json
 
     params, source = _params(config, ip_freq, set_)
     if optimise is not None and optimise not in dofs.TABLE_DOFS:
@@ -252,97 +228,34 @@ def tune_command(
                               "frequency in Hz") from None
         if not (math.isfinite(target_hz) and target_hz > 0):
             raise HamsasError(f"--notch-at = {notch_at!r}: expected a frequency in Hz > 0")
-    inputs = _noise_inputs(params, source)
-    f = inputs.frequency_hz
-    lever = params.noise.requirement.lever_arm_m
-    cw = params.ip.counterweight
-    unit = "kg" if cw.free == "mass" else "m"
-    note_band = band_mask(f)  # the note's violated band
-    in_band = (f >= band[0]) & (f <= band[1])  # the optimiser's
-    if optimise is not None and not in_band.any():
-        raise HamsasError(f"--band {band[0]:g} {band[1]:g}: no grid frequency in it")
+    report = tune_study(params, source, notch_hz=target_hz, optimise=optimise, band_hz=band)
 
-    def solved(p: Parameters, f_ip: float) -> Any:
-        return transmissibility(assemble(p, f_ip), f)
-
-    def budget(t: Any, dof: str = "x") -> Any:
-        return noise_budget(f, t.values, inputs.ground_asd, inputs.requirement_asd,
-                            lever)[dof]
-
-    def summary(t: Any, t_mode: complex) -> dict[str, float]:
-        b = budget(t)
-        return {"t_x_at_mode_db": float(amplitude_db(t_mode)),
-                "peak_t_x_db_0.8_1.5hz": float(amplitude_db(
-                    np.abs(t.values[note_band, 0, 0]).max())),
-                "min_margin_x_0.8_1.5hz": float(b.margin[note_band].min()),
-                "min_margin_x": float(b.margin.min()),
-                "rms_x_m": float(b.cumulative_rms[0])}
-
-    for variant in params.ip_variants:
-        f_ip = variant.frequency_hz
-        if optimise is not None:
-            def worst(p: Parameters, f_ip: float = f_ip, dof: str = optimise) -> float:
-                return float((1 / budget(solved(p, f_ip), dof).margin[in_band]).max())
-
-            tuned, _ = optimise_counterweight(params, worst)
-            how = (f"optimised: min over {cw.free} of the worst {optimise} violation in "
-                   f"{band[0]:g}-{band[1]:g} Hz")
-        elif target_hz is None:
-            tuning = tune_to_mode(params, f_ip)
-            tuned = tuning.params
-            how = f"notch on the coupled GAS horizontal mode ({tuning.iterations} iterations)"
-        else:
-            tuned = counterweight_for_notch(params, f_ip, target_hz)
-            how = f"notch at {target_hz:g} Hz"
-        value = free_value(tuned)
-        mode_before = coupled_horizontal_mode_hz(params, f_ip)
-        mode_after = coupled_horizontal_mode_hz(tuned, f_ip)
-        grid_and_mode = np.append(f, mode_before)  # |T| at the untuned mode, same solve
-        cases = {"before": params, "after": tuned} | {
-            f"{s:+d}%": with_counterweight(tuned, value * (1 + s / 100)) for s in (-1, 1)}
-        results = {}
-        for name, p in cases.items():  # four models, each one batched solve
-            t = transmissibility(assemble(p, f_ip), grid_and_mode)
-            grid = Transmissibility(f, t.values[:-1], solver=t.solver)
-            results[name] = (grid, summary(grid, t.values[-1, 0, 0]))
-        before, after = results["before"][1], results["after"][1]
-        sensitivity = {k: results[k][1] for k in ("-1%", "+1%")}
-        report = {
-            "variant": variant.name, "ip_frequency_hz": f_ip, "how": how,
-            "free": cw.free, "unit": unit, "value": value,
-            "notch_hz": ip_notch_hz(tuned, f_ip),
-            "coupled_mode_hz_before": mode_before, "coupled_mode_hz_after": mode_after,
-            "before": before, "after": after, "mistuned": sensitivity,
-        }
-        folder = out / variant.name
-        with atomic_path(folder / "tuned.yaml") as tmp:
-            tmp.write_text(f"# hamsas tune: {how}; from {source}\n" + to_yaml(tuned))
-        with atomic_path(folder / "tune.json") as tmp:
-            tmp.write_text(json.dumps(report, indent=2))
-        t_before, t_after = results["before"][0], results["after"][0]
+    for v in report.variants:
+        folder = out / v.variant
+        write_tune(folder, v, source)
         save_figure(plots.plot_transmissibility(
-            {"before": t_before, "tuned": t_after}, ["x"],
-            f"x, {variant.name}: IP counterweight {cw.free} {value:.4g} {unit}"),
+            {"before": v.before.transmissibility, "tuned": v.after.transmissibility}, ["x"],
+            f"x, {v.variant}: IP counterweight {v.free} {v.value:.4g} {v.unit}"),
             folder / "tune_transmissibility_x.png")
         save_figure(plots.plot_noise(
-            {"before": budget(t_before), "tuned": budget(t_after)}, "x", lever),
+            {"before": v.before.budget_x, "tuned": v.after.budget_x}, "x", report.lever_arm_m),
             folder / "tune_noise_x.png")
 
-        typer.echo(f"# {variant.name}: {how}")
-        notch = report["notch_hz"]
-        typer.echo(f"counterweight {cw.free} = {value:.6g} {unit} per leg; IP notch "
-                   + ("none" if notch is None else f"{notch:.5g} Hz")
-                   + f"; coupled mode {report['coupled_mode_hz_before']:.5g} -> "
-                     f"{report['coupled_mode_hz_after']:.5g} Hz")
+        typer.echo(f"# {v.variant}: {v.how}")
+        typer.echo(f"counterweight {v.free} = {v.value:.6g} {v.unit} per leg; IP notch "
+                   + ("none" if v.notch_hz is None else f"{v.notch_hz:.5g} Hz")
+                   + f"; coupled mode {v.coupled_mode_hz_before:.5g} -> "
+                     f"{v.coupled_mode_hz_after:.5g} Hz")
         typer.echo(f"{'x':<20} {'|T| at mode':>12} {'max|T| 0.8-1.5':>15} "
                    f"{'margin 0.8-1.5':>15} {'margin (all)':>13} {'rms [m]':>9}")
-        rows = [("before", before), ("tuned", after)] + [
-            (f"tuned, {cw.free} {k}", v) for k, v in sensitivity.items()]
-        for label, row in rows:
-            typer.echo(f"{label:<20} {row['t_x_at_mode_db']:>9.1f} dB "
-                       f"{row['peak_t_x_db_0.8_1.5hz']:>12.1f} dB "
-                       f"{row['min_margin_x_0.8_1.5hz']:>15.3g} {row['min_margin_x']:>13.3g} "
-                       f"{row['rms_x_m']:>9.3g}")
+        rows = [("before", v.before), ("tuned", v.after)] + [
+            (f"tuned, {v.free} {s:+d}%", c)
+            for s, c in zip(v.mistuning_pct, v.mistuned, strict=True)]
+        for label, c in rows:
+            typer.echo(f"{label:<20} {c.t_x_at_mode_db:>9.1f} dB "
+                       f"{c.peak_t_x_db_note_band:>12.1f} dB "
+                       f"{c.min_margin_x_note_band:>15.3g} {c.min_margin_x:>13.3g} "
+                       f"{c.rms_x_m:>9.3g}")
         typer.echo(f"wrote {folder}/tuned.yaml, tune.json and 2 PNG files")
 
 
@@ -367,7 +280,6 @@ def damp_command(
     exact model, and prints the loop's stability margins, the x transmissibility and the x
     noise budget before and after, including the sensor noise the loop injects.
     """
-    import json
 
     overrides = list(set_ or [])
     if sensor is not None:
@@ -375,68 +287,27 @@ def damp_command(
     if gain is not None:
         overrides.append(f"feedback.gain_n_s_m={gain!r}")
     params, source = _params(config, ip_freq, overrides)
-    fb = params.feedback
-    inputs = _noise_inputs(params, source)
-    f = inputs.frequency_hz
-    lever = params.noise.requirement.lever_arm_m
-    if fb.sensor == "relative":
-        reading, noise = None, fb.relative_noise
-    else:
-        reading = (geophone_response(f, fb.geophone.frequency_hz, fb.geophone.damping_ratio)
-                   * geophone_correction(f, fb.geophone.frequency_hz,
-                                         fb.geophone.damping_ratio, fb.highpass_hz))
-        noise = fb.inertial_noise
-    k = controller_response(f, fb.gain_n_s_m, fb.highpass_hz, fb.lowpass_hz)
-    n_asd = sensor_noise_asd(noise, f)
-    band = band_mask(f)  # the note's violated band
+    report = damp_study(params, source)
+    f = report.frequency_hz
 
-    for variant in params.ip_variants:
-        model = assemble(params, variant.frequency_hz)
-        loop = close_loop(plant_response(model, f, "spring_box.x", reading), k, f)
-        before = noise_budget(f, loop.open_loop, inputs.ground_asd, inputs.requirement_asd,
-                              lever)["x"]
-        with_noise = np.concatenate([loop.closed_loop, loop.noise_to_table[:, :, None]], 2)
-        after = noise_budget(f, with_noise, np.column_stack([inputs.ground_asd, n_asd]),
-                             inputs.requirement_asd, lever)["x"]
-        sensor_part = np.sqrt(after.contributions_psd[:, 6])
-
-        def db(t: Any) -> float:
-            return float(amplitude_db(np.abs(t).max()))
-
-        report = {
-            "variant": variant.name, "sensor": fb.sensor, "gain_n_s_m": fb.gain_n_s_m,
-            "highpass_hz": fb.highpass_hz, "lowpass_hz": fb.lowpass_hz,
-            "stable": loop.stable, "gain_margin": loop.gain_margin,
-            "gain_reduction_margin": (loop.gain_reduction_margin
-                                      if math.isfinite(loop.gain_reduction_margin) else None),
-            "phase_margin_deg": loop.phase_margin_deg, "crossover_hz": loop.crossover_hz,
-            "peak_t_x_db_0.8_1.5hz": {"open": db(loop.open_loop[band, 0, 0]),
-                                      "closed": db(loop.closed_loop[band, 0, 0])},
-            "min_margin_x_0.8_1.5hz": {"open": float(before.margin[band].min()),
-                                       "closed": float(after.margin[band].min())},
-            "min_margin_x": {"open": float(before.margin.min()),
-                             "closed": float(after.margin.min())},
-            "rms_x_m": {"open": float(before.cumulative_rms[0]),
-                        "closed": float(after.cumulative_rms[0])},
-            "sensor_noise_rms_x_m": float(cumulative_rms(f, sensor_part)[0]),
-            "bands_closed": [vars(b) for b in after.bands],
-        }
-        folder = out / variant.name
-        with atomic_path(folder / "damp.json") as tmp:
-            tmp.write_text(json.dumps(report, indent=2, default=float))
-        label = f"{fb.sensor}, g = {fb.gain_n_s_m:g} N s/m"
+    for v in report.variants:
+        loop = v.loop
+        folder = out / v.variant
+        write_damp(folder, report, v)
+        label = f"{report.sensor}, g = {report.gain_n_s_m:g} N s/m"
         save_figure(plots.plot_transmissibility(
             {"open loop": Transmissibility(f, loop.open_loop),
              f"closed ({label})": Transmissibility(f, loop.closed_loop)}, ["x"],
-            f"x, {variant.name}: velocity damping of the spring box"),
+            f"x, {v.variant}: velocity damping of the spring box"),
             folder / "damp_transmissibility_x.png")
-        save_figure(plots.plot_noise({"open loop": before, f"closed ({label})": after},
-                                           "x", lever), folder / "damp_noise_x.png")
+        save_figure(plots.plot_noise({"open loop": v.budget_open_x,
+                                      f"closed ({label})": v.budget_closed_x},
+                                     "x", report.lever_arm_m), folder / "damp_noise_x.png")
         save_figure(plots.plot_loop_gain(f, loop.loop_gain, f"loop gain, {label}"),
-                          folder / "damp_loop_gain.png")
+                    folder / "damp_loop_gain.png")
 
-        typer.echo(f"# {variant.name}: {label}, high-pass {fb.highpass_hz:g} Hz, low-pass "
-                   f"{fb.lowpass_hz:g} Hz")
+        typer.echo(f"# {v.variant}: {label}, high-pass {report.highpass_hz:g} Hz, low-pass "
+                   f"{report.lowpass_hz:g} Hz")
         if loop.stable:
             typer.echo(f"loop: stable; gain margin x{loop.gain_margin:.3g}; phase margin "
                        f"{loop.phase_margin_deg:.3g} deg at {loop.crossover_hz:.3g} Hz")
@@ -444,12 +315,12 @@ def damp_command(
             typer.echo("loop: UNSTABLE (its Nyquist plot encircles -1)"
                        + (f"; |L| > 1 at a phase crossing: x{loop.gain_reduction_margin:.3g}"
                           " there" if math.isfinite(loop.gain_reduction_margin) else ""))
-        for key in ("peak_t_x_db_0.8_1.5hz", "min_margin_x_0.8_1.5hz", "min_margin_x",
-                    "rms_x_m"):
-            typer.echo(f"{key:<24} open {report[key]['open']:>10.4g}   closed "
-                       f"{report[key]['closed']:>10.4g}")
-        typer.echo(f"{'sensor noise rms x [m]':<24} {report['sensor_noise_rms_x_m']:.3g}; "
-                   f"closed-loop x: {_verdict(after)}")
+        for key, pair in (("peak_t_x_db_0.8_1.5hz", v.peak_t_x_db_note_band),
+                          ("min_margin_x_0.8_1.5hz", v.min_margin_x_note_band),
+                          ("min_margin_x", v.min_margin_x), ("rms_x_m", v.rms_x_m)):
+            typer.echo(f"{key:<24} open {pair.open:>10.4g}   closed {pair.closed:>10.4g}")
+        typer.echo(f"{'sensor noise rms x [m]':<24} {v.sensor_noise_rms_x_m:.3g}; "
+                   f"closed-loop x: {_verdict(v.budget_closed_x)}")
         typer.echo(f"wrote {folder}/damp.json and 3 PNG files")
 
 
@@ -514,7 +385,7 @@ def sweep_command(
     points = grid_points(axes)
     configured = [configure(base, axes, point, source) for point in points]
     models = [assemble(p, f_ip) for p, f_ip in configured]
-    inputs = _noise_inputs(base, source)
+    inputs = config_noise_inputs(base, source)
     t = batch_transmissibility(models, inputs.frequency_hz)
     result = features(inputs.frequency_hz, t, inputs.ground_asd, inputs.requirement_asd,
                       base.noise.requirement.lever_arm_m)

@@ -14,12 +14,12 @@ import typer
 from hamsas_cli import dofs, plots
 from hamsas_cli.cli.app import SetOpt, _params, app, user_errors
 from hamsas_cli.errors import HamsasError
-from hamsas_cli.fit.fitter import fit_measurement
+from hamsas_cli.fit.fitter import fit_measurement, forms_summary
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import write_fit
-from hamsas_cli.io.measured import read_measurement, write_csv
+from hamsas_cli.io.measured import dtt_channel_listing, read_measurement, write_csv
 
 DofOpt = Annotated[str, typer.Option("--dof", help="DOF measured: x, y, z, rx, ry or rz.")]
 
@@ -60,6 +60,9 @@ def fit_command(
         help="DTT XML: the ground sensor channel (DTT's A).")] = None,
     output_channel: Annotated[str | None, typer.Option(
         help="DTT XML: the table sensor channel (DTT's B).")] = None,
+    list_channels: Annotated[bool, typer.Option(
+        "--list-channels", help="DTT XML: print the file's transfer functions, CSD pairs "
+        "and ASDs with their averages, one per line, and exit without fitting.")] = False,
     set_: SetOpt = None,
 ) -> None:
     """Fit the model to a measured transmissibility, find the missing effect, add it.
@@ -68,6 +71,9 @@ def fit_command(
     loadable by every other command) into --out, and prints the error before -> after.
     """
 
+    if list_channels:  # `hamsas fit --list-channels FILE.xml`: what the file holds, no fit
+        typer.echo(dtt_channel_listing(measured if measured is not None else config))
+        return
     if measured is None:  # `hamsas fit measured.csv`: the shipped baseline is the model
         config, measured = None, config
     params, _ = _params(config, None, set_)
@@ -83,19 +89,29 @@ def fit_command(
     paths = write_fit(out, result, str(measured))
     save_figure(plots.plot_fit(result), out / "fit.png")
 
+    typer.echo(f"verdict: {result.verdict.replace('_', ' ')}"
+               + (f" ({', '.join(result.effects)})" if result.effects else "")
+               + (f"; partial: {', '.join(result.partial)}" if result.partial else ""))
+    for dimension, chosen, gain in forms_summary(result):
+        typer.echo(f"model form: {dimension} = {chosen} ({gain})")
+    for line in result.lines:
+        typer.echo(f"measurement line: {line.label} at {line.frequency_hz:.4g} Hz "
+                   f"({line.deviation_db:+.2g} dB, not fitted)")
     typer.echo(f"{measured} ({dof}): {result.points_total} points, {result.points_used:.0f} "
                f"carrying weight ({result.points_down_weighted} down-weighted); noise from "
-               f"{result.sigma_source}, scale {result.noise_scale:.2f}")
+               f"{result.sigma_source}, scale {result.noise_scale:.2g}")
     typer.echo(f"{'model':<44} {'error_dB':>9} {'phase_deg':>9} {'BIC':>11} {'noise?':>6}")
     rows = [result.baseline] + ([result.final] if result.final is not result.baseline else [])
+    if result.best is not None and result.best is not result.final:
+        rows.append(result.best)
     for fit in rows:
         label = "baseline" if not fit.effects else "+ " + " + ".join(fit.effects)
         typer.echo(f"{label:<44} {fit.error_db:>9.3f} {fit.phase_error_deg:>9.2f} "
                    f"{fit.bic:>11.1f} {'yes' if fit.consistent_with_noise else 'no':>6}")
     typer.echo(f"error {result.baseline.error_db:.3g} dB -> {result.final.error_db:.3g} dB; "
-               f"effect: {', '.join(result.effects) or 'none'}")
+               f"effect claimed: {', '.join(result.effects) or 'none'}")
     typer.echo(f"why: {result.reason}")
-    for band in result.final.bands:
+    for band in (result.best or result.final).bands:
         typer.echo(f"residual left: {band.description}")
     names = ", ".join(p.name for p in paths.values())
     typer.echo(f"wrote {names} and fit.png in {out}")

@@ -1,11 +1,13 @@
-"""``hamsas montecarlo``: parse, call montecarlo/scaleout, write files (registered on the app
-of :mod:`hamsas_cli.cli`). Nothing physical here."""
+"""``hamsas montecarlo``: parse, call :func:`hamsas_cli.montecarlo.report.montecarlo_study`,
+render, write files (registered on the app of :mod:`hamsas_cli.cli`). Nothing physical
+here."""
 
 from __future__ import annotations
 
+import contextlib
 import math
-import os
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Annotated
 
@@ -17,28 +19,20 @@ from hamsas_cli.cli.app import SetOpt, _params, app, user_errors
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.montecarlo import write_montecarlo
-from hamsas_cli.montecarlo.scaleout import run_dask, run_local
-from hamsas_cli.montecarlo.study import (
-    STATUS_NAMES,
-    chunk_ranges,
-    plan_montecarlo,
-    summarize,
+from hamsas_cli.montecarlo.report import (
+    COUPLING_LIMIT_DB,
+    POOL_FROM_VARIANTS,
+    montecarlo_study,
 )
-from hamsas_cli.montecarlo.tolerances import load_tolerances
-from hamsas_cli.noise.ground import load_noise_inputs
-from hamsas_cli.solve.transmissibility import log_grid
-from hamsas_cli.units import amplitude_db
-
-POOL_FROM_VARIANTS = 2000
-"""From this many variants on, the default runs a local process pool (~1 ms per variant
-of work against ~1 s of pool start-up)."""
+from hamsas_cli.montecarlo.scaleout import Progress
+from hamsas_cli.montecarlo.study import STATUS_NAMES
 
 
 def _percentiles(values: np.ndarray) -> str:
-    finite = values[np.isfinite(values)]
-    if not finite.size:
+    """The 5/50/95 % of a report, or n/a (NaN: no finite value)."""
+    if np.isnan(values).all():
         return "      n/a"
-    return " ".join(f"{v:>9.3g}" for v in np.percentile(finite, [5, 50, 95]))
+    return " ".join(f"{v:>9.3g}" for v in values)
 
 
 @app.command("montecarlo")
@@ -100,59 +94,50 @@ def montecarlo_command(
     f_ip = params.ip_variants[0].frequency_hz if ip_freq is None else ip_freq
     if not (math.isfinite(f_ip) and f_ip > 0):
         raise HamsasError(f"--ip-freq = {f_ip!r}: expected a frequency in Hz > 0")
-    tol = load_tolerances(tolerances, params)
-    f = log_grid(lo, hi, points)
-    inputs = load_noise_inputs(params.noise, Path(source), f)
-    plan = plan_montecarlo(params, tol, seed=seed, frequency_hz=f,
-                           ground_asd=inputs.ground_asd,
-                           requirement_asd=inputs.requirement_asd,
-                           lever_arm_m=params.noise.requirement.lever_arm_m,
-                           ip_frequency_hz=f_ip, band_hz=band)
-    ranges = chunk_ranges(n, chunk)
-    label = f"{n} variants, {len(ranges)} chunks" + (f" on {scheduler}" if scheduler else "")
-    with typer.progressbar(length=len(ranges), label=label, file=sys.stderr) as bar:
-        if scheduler:
-            partial = run_dask(plan, ranges, scheduler, progress=bar.update)
-        else:
-            default = (os.cpu_count() or 1) if n >= POOL_FROM_VARIANTS else 1
-            partial = run_local(plan, ranges, workers or default, progress=bar.update)
-    result = summarize(plan, partial, n)
+
+    @contextlib.contextmanager
+    def progress(n_chunks: int) -> Iterator[Progress]:
+        label = (f"{n} variants, {n_chunks} chunks"
+                 + (f" on {scheduler}" if scheduler else ""))
+        with typer.progressbar(length=n_chunks, label=label, file=sys.stderr) as bar:
+            yield bar.update
+
+    report = montecarlo_study(params, tolerances, source, n_variants=n, seed=seed,
+                              ip_frequency_hz=f_ip, fmin_hz=lo, fmax_hz=hi, points=points,
+                              band_hz=band, chunk=chunk, workers=workers,
+                              scheduler=scheduler, progress=progress)
+    result, tol = report.result, report.tolerances
 
     write_montecarlo(out / "montecarlo.h5", result, tol, params, seed=seed,
                      ip_frequency_hz=f_ip, source=source)
     name = f"{params.name}, IP {f_ip:g} Hz, {n} variants (seed {seed})"
     save_figure(plots.plot_montecarlo_bands(result, f"|T_ii|: {name}"),
-                      out / "montecarlo_bands.png")
+                out / "montecarlo_bands.png")
     save_figure(plots.plot_cross_coupling_histogram(result, f"cross-coupling: {name}"),
-                      out / "montecarlo_cross_coupling.png")
+                out / "montecarlo_cross_coupling.png")
     save_figure(plots.plot_montecarlo_margins(result, f"margins: {name}"),
-                      out / "montecarlo_margins.png")
+                out / "montecarlo_margins.png")
 
-    counts = np.bincount(result.status, minlength=len(STATUS_NAMES))
     typer.echo(f"# {name}: {len(tol.keys)} keys varied ({tol.source}); grid {points} points "
                f"{lo:g}-{hi:g} Hz")
-    typer.echo("# solved: " + ", ".join(f"{c} {s}" for s, c in zip(STATUS_NAMES, counts,
-                                                                       strict=True)))
+    typer.echo("# solved: " + ", ".join(f"{c} {s}" for s, c in zip(
+        STATUS_NAMES, report.status_counts, strict=True)))
     typer.echo(f"{'dof':<4} {'P(met)':>7} {f'P({band[0]:g}-{band[1]:g}Hz)':>12} "
                f"{'margin 5%':>9} {'50%':>9} {'95%':>9} {'nominal':>9}   "
                f"{'band 5%':>9} {'50%':>9} {'95%':>9} {'nominal':>9}")
     for i, dof in enumerate(dofs.TABLE_DOFS):
         typer.echo(f"{dof:<4} {result.probability_met[i]:>7.3f} "
                    f"{result.probability_met_band[i]:>12.3f} "
-                   f"{_percentiles(result.min_margin[:, i])} "
+                   f"{_percentiles(report.min_margin_percentiles[i])} "
                    f"{result.nominal_min_margin[i]:>9.3g}   "
-                   f"{_percentiles(result.band_margin[:, i])} "
+                   f"{_percentiles(report.band_margin_percentiles[i])} "
                    f"{result.nominal_band_margin[i]:>9.3g}")
-    worst = result.worst_cross_coupling_db
-    off = ~np.eye(6, dtype=bool)
-    with np.errstate(divide="ignore"):
-        nominal_worst = amplitude_db(result.nominal_cross_coupling[off].max())
-    typer.echo(f"largest cross-coupling per variant [dB]: 5/50/95 % {_percentiles(worst)} "
-               f"(nominal {nominal_worst:.1f}); P(<= -40 dB, the note's 1 %) = "
-               f"{np.mean(worst <= -40):.3f}")
-    median = np.nanmedian(result.cross_coupling_db, axis=0)
-    median[~off] = -np.inf
-    i, j = np.unravel_index(np.argmax(median), median.shape)
-    typer.echo(f"largest median pair: {dofs.TABLE_DOFS[i]} <- ground {dofs.TABLE_DOFS[j]} "
-               f"{median[i, j]:.1f} dB")
+    typer.echo(f"largest cross-coupling per variant [dB]: 5/50/95 % "
+               f"{_percentiles(report.worst_cross_coupling_percentiles_db)} "
+               f"(nominal {report.nominal_worst_cross_coupling_db:.1f}); "
+               f"P(<= {COUPLING_LIMIT_DB:g} dB, the note's 1 %) = "
+               f"{report.probability_coupling_within_limit:.3f}")
+    table, ground = report.largest_median_pair
+    typer.echo(f"largest median pair: {table} <- ground {ground} "
+               f"{report.largest_median_pair_db:.1f} dB")
     typer.echo(f"wrote {out}/montecarlo.h5 and 3 PNG files")

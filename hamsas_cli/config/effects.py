@@ -90,6 +90,36 @@ class TiltCoupling(Strict):
     height_m: Annotated[float, Field(ge=-1.0, le=1.0), AfterValidator(finite)]
 
 
+class TimeDelay(Strict):
+    """A pure delay in the readout chain of ``dof`` (ADC, digital filters, a sample of
+    latency): the measurement is multiplied by ``exp(-i omega delay_s)``, a phase lag
+    growing in proportion to frequency with no change of magnitude."""
+
+    dof: Dof
+    delay_s: Annotated[float, Field(ge=0, le=1.0), AfterValidator(finite)]
+
+
+class AntiAlias(Strict):
+    """An anti-alias low-pass on the table sensor's channel (not on the ground's): an
+    analog Butterworth of ``order`` poles at ``corner_hz``, ``|H|^2 = 1 / (1 + (f/f_c)^2n)``,
+    phase lag from the poles ``f_c exp(i pi (2k + n - 1) / 2n)``."""
+
+    dof: Dof
+    order: Annotated[int, Field(ge=1, le=8)]
+    corner_hz: Positive
+
+
+class SensorResponse(Strict):
+    """The table sensor's low-frequency response is not the flat one assumed: a
+    Butterworth high-pass of ``order`` poles at ``corner_hz`` left uncompensated (a
+    seismometer's or geophone's corner, an AC coupling). Generalises
+    :class:`SensorCalibration`, which is a second-order mis-calibration only."""
+
+    dof: Dof
+    order: Annotated[int, Field(ge=1, le=8)]
+    corner_hz: Positive
+
+
 class Effects(Strict):
     """Model extensions switched on in a configuration (all off by default)."""
 
@@ -97,16 +127,22 @@ class Effects(Strict):
     internal_resonance: list[InternalResonance] = []
     sensor_calibration: list[SensorCalibration] = []
     tilt_coupling: TiltCoupling | None = None
+    time_delay: list[TimeDelay] = []
+    anti_alias: list[AntiAlias] = []
+    sensor_response: list[SensorResponse] = []
 
 
 EffectName = Literal[
     "hysteretic_damping", "little_pendulum_vertical", "internal_resonance",
-    "sensor_calibration", "tilt_coupling", "cross_coupling",
+    "sensor_calibration", "tilt_coupling", "cross_coupling", "time_delay", "anti_alias",
+    "sensor_response",
 ]
 
 
 EFFECTS: tuple[str, ...] = (
     "hysteretic_damping", "little_pendulum_vertical", "internal_resonance",
-    "sensor_calibration", "tilt_coupling", "cross_coupling",
+    "sensor_calibration", "tilt_coupling", "cross_coupling", "time_delay", "anti_alias",
+    "sensor_response",
 )
-"""Identifiers of the candidate effects, in the order they are tried."""
+"""Identifiers of the effects ``hamsas synth`` can add (``hysteretic_damping`` is a change
+of the declared damping form, which ``hamsas fit`` treats as a model-form hypothesis)."""

@@ -44,17 +44,19 @@ from hamsas_cli.config.edits import (
     CROSS_COUPLINGS,
     DAMPED_ELEMENTS,
     cross_coupled,
-    hysteretic,
     knob_path_damping,
     updated,
     with_effects,
 )
 from hamsas_cli.config.effects import (
+    AntiAlias,
     EffectDamping,
     InternalResonance,
     LittlePendulumVertical,
     SensorCalibration,
+    SensorResponse,
     TiltCoupling,
+    TimeDelay,
 )
 from hamsas_cli.config.parameters import Parameters, validate, with_ip_variants
 from hamsas_cli.dofs import dof_group
@@ -69,6 +71,11 @@ from hamsas_cli.units import DB_PER_NEPER
 
 BIC_THRESHOLD = 10.0
 """Smallest BIC decrease that adds an effect ("very strong" evidence, Kass & Raftery 1995)."""
+SIGMA_FLOOR = 1e-7
+"""Smallest standard error of ``ln|H|`` used [neper]: the model's own precision (the
+solvers agree to ~1e-10 relative), so that a noise-free input is fitted, not divided by 0."""
+NOISE_FREE_SIGMA = 1e-6
+"""A median standard error below this [neper] (1e-5 dB) marks the input as noise-free."""
 SIGNIFICANCE = 4.0
 """A residual band is significant where its running mean exceeds this many standard errors."""
 COHERENCE_CLIP = 1e-6
@@ -110,6 +117,7 @@ _HORIZONTAL = (
     Knob("gas.horizontal.notch_frequency_hz", 2.0, 500.0, "Hz"),
     Knob("gas.horizontal.damping.quality_factor", 0.3, 1000.0, "1"),
     Knob("little_pendulum.length_m", 0.003, 0.3, "m"),
+    Knob("little_pendulum.damping.quality_factor", 1.0, 1e5, "1"),
 )
 KNOBS: dict[str, tuple[Knob, ...]] = {
     "z": _VERTICAL,
@@ -143,12 +151,17 @@ def set_knobs(params: Parameters, ip_frequency_hz: float, values: dict[str, floa
 
 
 def active_knobs(params: Parameters, dof: str) -> tuple[Knob, ...]:
-    """The DOF's knobs that the configuration makes meaningful (a Q of ``inf`` stays)."""
+    """The DOF's knobs that the configuration makes meaningful (a Q of ``inf`` stays), and
+    the viscous fraction of every element whose loss is ``mixed``."""
     out = []
     for k in KNOBS[dof]:
         value = knob_value(params, 1.0, k.name) if k.name != "ip_frequency_hz" else 1.0
         if math.isfinite(value):
             out.append(k)
+    for element in DAMPED_ELEMENTS[dof_group(dof)]:
+        damping = knob_path_damping(params, element)
+        if damping.type == "mixed" and math.isfinite(damping.quality_factor):
+            out.append(Knob(f"{element}.damping.viscous_fraction", 0.0, 1.0, "1", log=False))
     return tuple(out)
 
 
@@ -255,6 +268,7 @@ class CandidateScore:
     fit: ModelFit
     delta_bic: float  # BIC of the model it was added to minus its own (> 0: better)
     refitted: bool  # all knobs refitted (else: screening fit of its own parameters only)
+    refusal: str = ""  # why it is not claimed ("" = admissible)
 
 
 @dataclass(frozen=True)
@@ -270,10 +284,16 @@ class FitResult:
     points_total: int
     points_used: float  # effective number of points carrying weight (Kish)
     points_down_weighted: int
-    baseline: ModelFit
-    final: ModelFit
+    baseline: ModelFit  # the declared model refitted, in the model forms the data chose
+    final: ModelFit  # baseline plus the claimed effects (the baseline when none is claimed)
     candidates: tuple[CandidateScore, ...]
     reason: str
+    verdict: str = "no_missing_effect"  # see :func:`_verdict`
+    noise_free: bool = False
+    forms: tuple[FormHypothesis, ...] = ()
+    lines: tuple[MeasurementLine, ...] = ()
+    partial: tuple[str, ...] = ()  # effects that helped but did not reach the noise
+    best: ModelFit | None = None  # the best model tried (with partial effects)
 
     @property
     def effects(self) -> tuple[str, ...]:
@@ -338,22 +358,56 @@ def _distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:
     return kept
 
 
-def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = ()
-               ) -> list[Candidate]:
+def _readout(kind: str, dof: str, order: int | None = None) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(getattr(p.effects, kind)) if p.effects else []
+        element = (TimeDelay(dof=dof, delay_s=v["delay_s"]) if kind == "time_delay" else
+                   (AntiAlias if kind == "anti_alias" else SensorResponse)(
+                       dof=dof, order=order, corner_hz=v["corner_hz"]))
+        return with_effects(p, **{kind: existing + [element]})
+    return build
+
+
+def readout_candidates(params: Parameters, dof: str, f_max_hz: float) -> list[Candidate]:
+    """The readout chain's candidates (docs/fitting.md): a delay, an anti-alias low-pass of
+    2 or 4 poles, an uncompensated sensor high-pass of 1 or 3 poles (2 is
+    ``sensor_calibration``'s). Each only once per DOF."""
+    effects = params.effects
+    have = {kind for kind in ("time_delay", "anti_alias", "sensor_response")
+            if effects and any(e.dof == dof for e in getattr(effects, kind))}
+    out: list[Candidate] = []
+    if "time_delay" not in have:
+        out.append(Candidate("time_delay", f"time_delay({dof})",
+                             (Knob("delay_s", 1e-5, 0.05, "s"),), _readout("time_delay", dof),
+                             tuple({"delay_s": t} for t in (1e-3, 5e-3))))
+    if "anti_alias" not in have:
+        for order in (2, 4):
+            out.append(Candidate(
+                "anti_alias", f"anti_alias({dof}, {order} poles)",
+                (Knob("corner_hz", 0.3 * f_max_hz, 30 * f_max_hz, "Hz"),),
+                _readout("anti_alias", dof, order),
+                tuple({"corner_hz": r * f_max_hz} for r in (1.0, 3.0))))
+    if "sensor_response" not in have:
+        for order in (1, 3):
+            out.append(Candidate(
+                "sensor_response", f"sensor_response({dof}, {order} poles)",
+                (Knob("corner_hz", 1e-4, 1.0, "Hz"),), _readout("sensor_response", dof, order),
+                tuple({"corner_hz": c} for c in (3e-3, 3e-2))))
+    return out
+
+
+def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
+               f_max_hz: float = 100.0) -> list[Candidate]:
     """The candidate effects that apply to ``dof`` given the current model.
 
     Starting points come from the residual's bands (their peak frequencies) and from
     a few physically typical values, so that a screening fit finds the right basin.
+    (A change of damping form is not a candidate: it is a model-form hypothesis of the
+    baseline, :func:`model_forms`.)
     """
     group = dof_group(dof)
     peaks = sorted({round(b.peak_hz, 6) for b in bands})[:4]
     out: list[Candidate] = []
-    for element in DAMPED_ELEMENTS[group]:
-        damping = knob_path_damping(params, element)
-        if damping.type == "viscous" and math.isfinite(damping.quality_factor):
-            out.append(Candidate("hysteretic_damping", f"hysteretic_damping({element})", (),
-                                 lambda p, v, e=element: hysteretic(p, e),
-                                 related=(f"{element}.damping.quality_factor",)))
     effects = params.effects
     if group == "vertical" and (effects is None or effects.little_pendulum_vertical is None):
         freqs = _distinct([f for f in peaks if 1 <= f <= 300] + [8.0, 25.0, 70.0])
@@ -385,6 +439,7 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = ()
             "tilt_coupling", "tilt_coupling",
             (Knob("height_m", -0.2, 0.2, "m", log=False),), _tilt,
             tuple({"height_m": h} for h in (-1e-3, 1e-3))))
+    out += readout_candidates(params, dof, f_max_hz)
     for partner, direction, _ in CROSS_COUPLINGS[dof]:
         scale = getattr(params.gas.stiffness_scale, direction)
         if all(s == scale[0] for s in scale):
@@ -401,9 +456,14 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = ()
 class _Problem:
     f: np.ndarray
     data_log: np.ndarray
-    sigma: np.ndarray
+    sigma: np.ndarray  # standard error of ln|H|
     dof: str
     n_effective: float
+    sigma_phase: np.ndarray | None = None  # of the phase [rad], when it differs (no coherence)
+
+    @property
+    def phase_sigma(self) -> np.ndarray:
+        return self.sigma if self.sigma_phase is None else self.sigma_phase
 
 
 def _log_ratio(problem: _Problem, response: np.ndarray) -> np.ndarray:
@@ -417,7 +477,7 @@ def _log_ratio(problem: _Problem, response: np.ndarray) -> np.ndarray:
 
 
 def _weighted(problem: _Problem, r: np.ndarray) -> np.ndarray:
-    return np.concatenate([r.real / problem.sigma, r.imag / problem.sigma])
+    return np.concatenate([r.real / problem.sigma, r.imag / problem.phase_sigma])
 
 
 def _response(params: Parameters, f_ip: float, problem: _Problem) -> np.ndarray:
@@ -462,7 +522,8 @@ def _solve(problem: _Problem, knobs: Sequence[Knob], start: Sequence[float],
 
     def jacobian(x: np.ndarray) -> np.ndarray:
         d = -forward.log_jacobian(x, upper)  # d r / d x, r = ln(data / model)
-        return np.concatenate([d.real, d.imag]) / np.concatenate([problem.sigma] * 2)[:, None]
+        return (np.concatenate([d.real, d.imag])
+                / np.concatenate([problem.sigma, problem.phase_sigma])[:, None])
 
     options = dict(bounds=(lower, upper), method="trf", x_scale="jac", jac=jacobian,
                    ftol=1e-6, xtol=1e-6, gtol=1e-8)
@@ -544,14 +605,23 @@ def _score(problem: _Problem, label: str, effects: tuple[str, ...], params: Para
     r = _log_ratio(problem, response)
     z = _weighted(problem, r)
     chi2 = float(z @ z)
-    n = 2 * problem.n_effective
-    w = 1 / problem.sigma**2
+    # Every normalised residual has unit variance whatever its weight, so the chi^2 test
+    # counts the residuals (two per point), not Kish's effective number (which measures
+    # how unequal the weights are); a measurement line's points (sigma LINE_SIGMA) do not
+    # count.
+    n = 2 * float(np.count_nonzero(problem.sigma < LINE_SIGMA / 10))
+    w, wp = 1 / problem.sigma**2, 1 / problem.phase_sigma**2
     error_db = float(np.sqrt(np.sum(w * (DB_PER_NEPER * r.real) ** 2) / np.sum(w)))
-    phase_deg = float(np.sqrt(np.sum(w * np.degrees(r.imag) ** 2) / np.sum(w)))
+    phase_deg = float(np.sqrt(np.sum(wp * np.degrees(r.imag) ** 2) / np.sum(wp)))
     dof_free = max(n - n_parameters, 1.0)
     reduced = chi2 / dof_free
-    bands = tuple(residual_bands(problem.f, r, problem.sigma, other_modes))
-    consistent = reduced <= 1 + 3 * math.sqrt(2 / dof_free) and not bands
+    bands = tuple(residual_bands(problem.f, r, problem.sigma, other_modes,
+                                 problem.sigma_phase))
+    # A band narrower than 3 grid points is a spike of the running mean, not a feature of
+    # the response (a missing resonance or slope spans several): reported, not counted.
+    wide = [b for b in bands if np.count_nonzero((problem.f >= b.start_hz)
+                                                 & (problem.f <= b.stop_hz)) >= 3]
+    consistent = reduced <= 1 + 3 * math.sqrt(2 / dof_free) and not wide
     return ModelFit(label, effects, params, f_ip, fitted, response, r, chi2, n_parameters,
                     chi2 + n_parameters * math.log(n), chi2 + 2 * n_parameters, error_db,
                     phase_deg, reduced, consistent, bands)
@@ -695,41 +765,76 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
         start = measured_response(params, ip_frequency_hz, f, dof)
         sigma = local_scatter(data_log - np.log(start))
         sigma_source = "scatter of the data (no coherence given)"
+    lines = measurement_lines(f, data_log, sigma, measurement.coherence)
+    if lines:  # reported, not fitted: their points carry (almost) no weight
+        sigma = sigma.copy()
+        for line in lines:
+            sigma[list(line.points)] = LINE_SIGMA
     w = 1 / sigma**2
     n_eff = float(w.sum() ** 2 / np.sum(w**2))
     problem = _Problem(f, data_log, sigma, dof, n_eff)
 
     def mode_list(p: Parameters, fi: float) -> list[tuple[float, str]]:
-
         return [(m.frequency_hz, m.dominant_dof) for m in modes(assemble(p, fi))
                 if m.dominant_dof.split(".")[-1] != dof]  # "internal[0]" has no body
 
     other = mode_list(params, ip_frequency_hz)
     baseline = _fit_model(problem, params, ip_frequency_hz, knobs, None, (), 0, other,
                           scan="full")
-    # Noise scale from the baseline residual's second differences; never below 1 when
-    # the coherence gives sigma (it may only inflate it), the measured scale otherwise.
-    z = _weighted(problem, baseline.log_ratio)
-    half = len(z) // 2
-    scale = math.sqrt(np.mean([_second_difference_scatter(z[:half]) ** 2,
-                               _second_difference_scatter(z[half:]) ** 2]))
-    if not math.isfinite(scale):
-        scale = 1.0
-    applied = max(scale, 1.0) if measurement.coherence is not None else scale
-    if applied != 1.0:
-        problem = replace(problem, sigma=sigma * applied)
-        baseline = _score(problem, "baseline", (), baseline.params, baseline.ip_frequency_hz,
-                          baseline.parameters, baseline.n_parameters, other)
+    coherent = measurement.coherence is not None
+
+    def noise(baseline: ModelFit, sigma: np.ndarray
+              ) -> tuple[np.ndarray, np.ndarray | None, float]:
+        # Noise scale from the baseline residual's second differences; never below 1 when
+        # the coherence gives sigma (it may only inflate it; one scale for magnitude and
+        # phase, which share sigma); without coherence, measured for each part alone (the
+        # magnitude and the phase of a measurement scatter differently); never below the
+        # model's own precision (a noise-free input).
+        z = _weighted(replace(problem, sigma=sigma, sigma_phase=None), baseline.log_ratio)
+        half = len(z) // 2
+        parts = [_second_difference_scatter(z[:half]), _second_difference_scatter(z[half:])]
+        parts = [s if math.isfinite(s) else 1.0 for s in parts]
+        scale = math.sqrt(np.mean(np.square(parts)))
+        if coherent:
+            return np.maximum(sigma * max(scale, 1.0), SIGMA_FLOOR), None, scale
+        return (np.maximum(sigma * parts[0], SIGMA_FLOOR),
+                np.maximum(sigma * parts[1], SIGMA_FLOOR), scale)
+
+    scaled, scaled_phase, scale = noise(baseline, sigma)
+    problem = replace(problem, sigma=scaled, sigma_phase=scaled_phase)
+    baseline = _score(problem, "baseline", (), baseline.params, baseline.ip_frequency_hz,
+                      baseline.parameters, baseline.n_parameters, other)
+    declared = baseline
+    baseline, forms = choose_model_forms(problem, baseline, dof, other)
+    if baseline is not declared:
+        other = mode_list(baseline.params, baseline.ip_frequency_hz)
+        knobs = active_knobs(baseline.params, dof)
+        if not coherent:  # the scatter is measured again about the model the data chose
+            sigma = local_scatter(data_log - np.log(baseline.response))
+            for line in lines:
+                sigma[list(line.points)] = LINE_SIGMA
+            scaled, scaled_phase, scale = noise(baseline, sigma)
+            problem = replace(problem, sigma=scaled, sigma_phase=scaled_phase)
+            baseline = _score(problem, "baseline", (), baseline.params,
+                              baseline.ip_frequency_hz, baseline.parameters,
+                              baseline.n_parameters, other)
+    noise_free = bool(np.median(problem.sigma) <= NOISE_FREE_SIGMA)
+    if noise_free:
+        sigma_source = (f"noise-free input (scatter {np.median(sigma * scale):.1g} of "
+                        f"ln|H|): sigma floored at {SIGMA_FLOOR:g}, the model's precision")
 
     names = {k.name for k in knobs}
     current = baseline
     tried: list[CandidateScore] = []
     reason = ""
+    accepted: list[CandidateScore] = []
     for round_ in range(1, max_effects + 1):
+        if current.consistent_with_noise:
+            break
         done = {c.split("(")[0] for c in current.effects}
         screened = []
         extra = current.n_parameters - len(knobs) + 1  # earlier effects' + this choice
-        for cand in candidates(current.params, dof, current.bands):
+        for cand in candidates(current.params, dof, current.bands, float(f[-1])):
             if cand.effect in done:
                 continue
             fit = _fit_model(problem, current.params, current.ip_frequency_hz, knobs, cand,
@@ -750,7 +855,7 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
         if not scores:
             break
         best = max(scores, key=lambda s: s.delta_bic)
-        if best.delta_bic > BIC_THRESHOLD:
+        if _significant(best.delta_bic, current):
             # Fair comparison: the model without the candidate, refitted from the knob
             # values the candidate's fit found. If that alone closes the gap, the gain came
             # from a better start, not from the effect.
@@ -764,28 +869,286 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
                     baseline = again
                 current = again
                 scores = [replace(c, delta_bic=current.bic - c.fit.bic) for c in scores]
-                best = max(scores, key=lambda s: s.delta_bic)
+        scores = [replace(s, refusal=refusal(s, current, problem)) for s in scores]
         tried += scores
-        if best.delta_bic <= BIC_THRESHOLD:
-            reason += (f"{'no missing effect found' if round_ == 1 else 'no second effect'}: "
-                       f"the best candidate, {best.label}, lowers the BIC by "
-                       f"{best.delta_bic:.1f} (< {BIC_THRESHOLD:g})")
+        admissible = sorted((s for s in scores if not s.refusal),
+                            key=lambda s: -s.delta_bic)
+        if not admissible:
+            best = max(scores, key=lambda s: s.delta_bic)
+            reason += (f"{'; ' if reason else ''}no {'further ' if round_ > 1 else ''}"
+                       f"effect claimed: the best candidate, {best.label}, is refused "
+                       f"({best.refusal})")
             break
+        best = admissible[0]
         reason += (f"{'; then ' if round_ > 1 else ''}{best.label} lowers the BIC by "
                    f"{best.delta_bic:.1f} (error {current.error_db:.3g} -> "
                    f"{best.fit.error_db:.3g} dB)")
+        accepted.append(best)
         current = best.fit
-        if current.consistent_with_noise:
-            reason += "; the residual is consistent with noise"
-            break
+    if accepted:
+        # The forms were chosen without the effects; with them another form may fit (a
+        # mixed loss that mimicked a sensor error before the sensor error was there).
+        again, forms_again = choose_model_forms(problem, current, dof, other,
+                                                current.n_parameters - len(knobs), params)
+        if again is not current:
+            current, forms = again, forms_again
+    verdict = _verdict(baseline, current)
+    if verdict == "no_missing_effect":
+        reason = ("the declared model, refitted, is consistent with the noise"
+                  + (f" ({reason})" if reason else ""))
+    elif verdict == "effect_found":
+        reason += "; the residual is then consistent with noise"
+    else:
+        where = ", ".join(b.description for b in current.bands[:3]) or (
+            f"reduced chi^2 {current.reduced_chi2:.3g} over the whole band")
+        reason = (f"no candidate explains the residual ({where})"
+                  + (f"; partial: {reason}" if reason else ""))
+    final = current if verdict == "effect_found" else baseline
+    partial = tuple(s.label for s in accepted) if verdict == "unexplained_residual" else ()
     return FitResult(dof, f, measurement.values, problem.sigma, sigma_source, scale, len(f),
-                     n_eff, int(np.sum(w < 0.1 * np.median(w))), baseline, current,
-                     tuple(tried), reason)
+                     n_eff, int(np.sum(w < 0.1 * np.median(w))), baseline, final,
+                     tuple(tried), reason, verdict, noise_free, tuple(forms), tuple(lines),
+                     partial, current)
+
+
+Verdict = Literal["no_missing_effect", "effect_found", "unexplained_residual"]
+
+
+def _verdict(baseline: ModelFit, current: ModelFit) -> Verdict:
+    """The honest verdict (docs/fitting.md, "Verdict")."""
+    if baseline.consistent_with_noise:
+        return "no_missing_effect"
+    if current is not baseline and current.consistent_with_noise:
+        return "effect_found"
+    return "unexplained_residual"
+
+
+def _significant(delta_bic: float, model: ModelFit) -> bool:
+    """A BIC gain counts when it exceeds :data:`BIC_THRESHOLD` after dividing by the
+    reduced chi^2 of the model it improves (a model far from the noise gains large BICs
+    from any extra freedom: the gain is measured in units of its own misfit)."""
+    return delta_bic / max(1.0, model.reduced_chi2) > BIC_THRESHOLD
+
+
+MAX_MODAL_MASS_FRACTION = 0.3
+"""Largest plausible modal mass of an internal resonance, as a fraction of its body's."""
+MAX_ASYMMETRY = 0.4
+"""Largest plausible filter-to-filter stiffness asymmetry: each GAS filter is tuned on its
+own working point, and +-20 % in frequency (+-40 % in stiffness) is the range a tuning
+leaves; beyond it the filters would not hold the same payload."""
+MAX_TILT_HEIGHT_M = 0.1
+"""Largest plausible offset of the GAS springs' plane from the table's centre of mass."""
+
+
+def refusal(score: CandidateScore, model: ModelFit, problem: _Problem) -> str:
+    """Why a candidate is not claimed, or "" (docs/fitting.md, "Verdict")."""
+    fit = score.fit
+    own = [p for p in fit.parameters if p.name.startswith(score.effect + ".")]
+    at_bound = [p.name.split(".", 1)[1] for p in own if p.at_bound]
+    if at_bound:
+        return f"{', '.join(at_bound)} at its bound"
+    values = {p.name.split(".", 1)[1]: p.value for p in own}
+    f = problem.f
+    if "modal_mass_fraction" in values and values["modal_mass_fraction"] > MAX_MODAL_MASS_FRACTION:
+        return (f"modal mass {values['modal_mass_fraction']:.0%} of the body "
+                f"(> {MAX_MODAL_MASS_FRACTION:.0%})")
+    if "asymmetry" in values and values["asymmetry"] > MAX_ASYMMETRY:
+        return f"asymmetry {values['asymmetry']:.0%} (> {MAX_ASYMMETRY:.0%})"
+    if "height_m" in values and abs(values["height_m"]) > MAX_TILT_HEIGHT_M:
+        return f"spring plane {values['height_m']:+.3g} m off the table (> {MAX_TILT_HEIGHT_M} m)"
+    if score.effect in ("internal_resonance", "little_pendulum_vertical") and not (
+            f[1] <= values.get("frequency_hz", f[1]) <= f[-2]):
+        return (f"its mode at {values['frequency_hz']:.3g} Hz is outside the measured band's "
+                "resolution")
+    if fit.error_db > model.error_db * (1 + 1e-3) or (
+            fit.phase_error_deg > model.phase_error_deg * (1 + 1e-3)):
+        return (f"it makes the error worse ({model.error_db:.3g} -> {fit.error_db:.3g} dB, "
+                f"{model.phase_error_deg:.3g} -> {fit.phase_error_deg:.3g} deg)")
+    if not _significant(score.delta_bic, model):
+        return (f"BIC gain {score.delta_bic:.1f} not significant at reduced chi^2 "
+                f"{model.reduced_chi2:.3g} (needs > {BIC_THRESHOLD:g} x max(1, chi^2_red))")
+    return ""
+
+
+# --------------------------------------------------------------------------- model forms
+@dataclass(frozen=True)
+class FormHypothesis:
+    """One value of one discrete model-form choice, fitted: how much the data like it."""
+
+    dimension: str  # the config key decided ("ip.damping.type", ...)
+    value: str
+    bic: float
+    reduced_chi2: float
+    declared: bool  # the configuration's own value
+    chosen: bool  # the value the final baseline uses
+
+
+def model_forms(params: Parameters, dof: str) -> list[tuple[str, str, list[tuple[str, dict]]]]:
+    """The discrete model-form choices the data of ``dof`` decide between.
+
+    Each is ``(dimension, declared value, [(value, edits), ...])``: the damping form of every
+    lossy element the DOF sees (viscous, hysteretic, mixed), and the note's contested
+    readings that change this DOF's response (docs/seed-notes.md): where the IP leg's
+    centre of mass is measured from (horizontal DOFs) and the IP legs' x spacing (yaw).
+    """
+    group = dof_group(dof)
+    out: list[tuple[str, str, list[tuple[str, dict]]]] = []
+    for element in DAMPED_ELEMENTS[group]:
+        damping = knob_path_damping(params, element)
+        if not math.isfinite(damping.quality_factor):
+            continue
+        key = f"{element}.damping"
+        out.append((f"{key}.type", damping.type, [
+            (kind, {f"{key}.type": kind, f"{key}.viscous_fraction": 0.5} if kind == "mixed"
+             else {f"{key}.type": kind}) for kind in ("viscous", "hysteretic", "mixed")]))
+    if group == "horizontal":
+        out.append(("ip.centre_of_mass_measured_from", params.ip.centre_of_mass_measured_from,
+                    [(v, {"ip.centre_of_mass_measured_from": v}) for v in ("top", "bottom")]))
+    if dof == "rz":
+        declared = f"{params.ip.spacing_x_m:g}"
+        values = dict.fromkeys([declared, "0.1", "1.1"])
+        out.append(("ip.spacing_x_m", declared,
+                    [(v, {"ip.spacing_x_m": float(v)}) for v in values]))
+    return out
+
+
+def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
+                       other: Sequence[tuple[float, str]], n_extra: int = 0,
+                       declared_params: Parameters | None = None,
+                       ) -> tuple[ModelFit, list[FormHypothesis]]:
+    """Decide each discrete model-form choice by the data, one at a time (greedy).
+
+    For each choice, every other value is fitted (all knobs, from the current fit's values;
+    coarse profile scans when the current model is not yet at the noise) and the lowest BIC
+    wins if its gain over the current one is significant (:func:`_significant`); else the
+    declared value stays. The ``mixed`` damping form, which contains both pure ones, is
+    tried only when neither pure form reaches the noise (with one more parameter it cannot
+    then win significantly). Returns the chosen baseline and the table of every value tried.
+    """
+    current = baseline
+    table: list[FormHypothesis] = []
+    config_values = {d: v for d, v, _ in model_forms(declared_params or baseline.params, dof)}
+    for dimension, declared, options in model_forms(current.params, dof):
+        fits: dict[str, ModelFit] = {}
+        for value, edits in options:
+            if value == declared:
+                fits[value] = current
+                continue
+            if value == "mixed" and any(m.consistent_with_noise for m in fits.values()):
+                continue
+            p = updated(current.params, edits)
+            try:
+                fits[value] = _fit_model(
+                    problem, p, current.ip_frequency_hz, active_knobs(p, dof), None,
+                    current.effects, n_extra, other,
+                    scan=None if current.consistent_with_noise else "coarse")
+            except (ModelError, ValueError, np.linalg.LinAlgError):
+                continue
+        best = min(fits, key=lambda v: fits[v].bic)
+        chosen = declared
+        simpler = fits[best].n_parameters < current.n_parameters
+        if best != declared and (_significant(current.bic - fits[best].bic, current)
+                                 or (simpler and fits[best].bic < current.bic)):
+            chosen = best  # a significant gain, or as good with fewer parameters
+        table += [FormHypothesis(dimension, v, m.bic, m.reduced_chi2,
+                                 v == config_values.get(dimension, declared), v == chosen)
+                  for v, m in fits.items()]
+        current = fits[chosen]
+    return replace(current, label=baseline.label), table
+
+
+def forms_summary(result: FitResult) -> list[tuple[str, str, str]]:
+    """Per model-form choice: (dimension, chosen value, how strongly the data prefer it)."""
+    out = []
+    for dimension in dict.fromkeys(h.dimension for h in result.forms):
+        rows = sorted((h for h in result.forms if h.dimension == dimension),
+                      key=lambda h: h.bic)
+        chosen = next(h for h in rows if h.chosen)
+        others = [h for h in rows if h is not chosen]
+        if not others:
+            continue
+        runner = others[0]
+        gain = runner.bic - chosen.bic
+        how = (f"BIC lower by {gain:.4g} than {runner.value}" if gain > 0 else
+               f"declared; {runner.value} lowers the BIC by {-gain:.1f}, not significant")
+        out.append((dimension, chosen.value + (" (declared)" if chosen.declared else ""), how))
+    return out
+
+
+# --------------------------------------------------------------------------- lines
+@dataclass(frozen=True)
+class MeasurementLine:
+    """A narrow line in the measurement (mains and its harmonics, an injected line): a few
+    points far off their neighbours, reported and given no weight -- not a resonance."""
+
+    frequency_hz: float
+    points: tuple[int, ...]
+    deviation_db: float  # data minus the running median of its neighbours, at the line
+    label: str  # "60 Hz mains (harmonic 1)", "coherence dip", ...
+
+
+LINE_SIGMA = 1e3
+"""Standard error given to a measurement line's points (weight ~ 0, no NaN in the sums)."""
+_MAINS_HZ = (50.0, 60.0)
+LINE_SIGNIFICANCE = 6.0
+"""Standard errors off the neighbours' median that make a point part of a line."""
+
+
+def measurement_lines(frequency_hz: np.ndarray, data_log: np.ndarray, sigma: np.ndarray,
+                      coherence: np.ndarray | None) -> list[MeasurementLine]:
+    """Narrow lines: runs of at most 3 points whose log response departs from the running
+    median of its 9 neighbours by > :data:`LINE_SIGNIFICANCE` standard errors (``sigma``,
+    per point: 6 has a chance ~1e-8 per point for noise), *and* that sit within
+    1 % of a mains harmonic (50 or 60 Hz times 1..10) or on a local coherence dip (below
+    the neighbours' median by 0.2). A mechanical resonance is neither, and stays fitted."""
+    n = len(frequency_hz)
+    if n < 15:
+        return []
+    half = 4
+    padded = np.pad(data_log, half, mode="edge")
+    window = np.lib.stride_tricks.sliding_window_view(padded, 2 * half + 1)
+    median = np.median(window.real, axis=1) + 1j * np.median(window.imag, axis=1)
+    dev = np.abs(data_log - median)
+    hot = dev > LINE_SIGNIFICANCE * np.maximum(sigma, SIGMA_FLOOR)
+    if coherence is not None:
+        cpad = np.pad(coherence, half, mode="edge")
+        cmed = np.median(np.lib.stride_tricks.sliding_window_view(cpad, 2 * half + 1), axis=1)
+        dip = coherence < cmed - 0.2
+    else:
+        dip = np.zeros(n, bool)
+    lines: list[MeasurementLine] = []
+    i = 0
+    while i < n:
+        if not (hot[i] or dip[i]):
+            i += 1
+            continue
+        j = i
+        while j + 1 < n and (hot[j + 1] or dip[j + 1]):
+            j += 1
+        if j - i < 3 and i > 0 and j < n - 1:
+            k = i + int(np.argmax(dev[i:j + 1]))
+            fk = float(frequency_hz[k])
+            mains = [(base, h) for base in _MAINS_HZ for h in range(1, 11)
+                     if abs(fk / (base * h) - 1) < 0.01]
+            if mains and hot[i:j + 1].any():
+                base, h = mains[0]
+                label = f"{base:g} Hz mains" + (f" (harmonic {h})" if h > 1 else "")
+            elif dip[i:j + 1].any() and hot[i:j + 1].any():
+                label = "line with a coherence dip"
+            else:
+                label = ""
+            if label:
+                lines.append(MeasurementLine(fk, tuple(range(i, j + 1)),
+                                             float(DB_PER_NEPER * (data_log[k] - median[k]).real),
+                                             label))
+        i = j + 1
+    return lines
 
 
 # --------------------------------------------------------------------------- residual
 def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.ndarray,
-                   other_modes: Sequence[tuple[float, str]] = ()) -> list[ResidualBand]:
+                   other_modes: Sequence[tuple[float, str]] = (),
+                   sigma_phase: np.ndarray | None = None) -> list[ResidualBand]:
     """Bands where the residual is significant, each described in words.
 
     A running mean over ``w`` points (about a twentieth of a decade, at least 5) of the
@@ -800,7 +1163,8 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
     w = int(max(5, min(n // 4, round(n / decades / 20))))
     kernel = np.ones(w) / w
     zm = np.convolve(log_ratio.real / sigma, kernel, mode="same") * math.sqrt(w)
-    zp = np.convolve(log_ratio.imag / sigma, kernel, mode="same") * math.sqrt(w)
+    sp = sigma if sigma_phase is None else sigma_phase
+    zp = np.convolve(log_ratio.imag / sp, kernel, mode="same") * math.sqrt(w)
     # Edges: the "same" convolution pads with zeros; rescale to the points really averaged.
     counts = np.convolve(np.ones(n), np.ones(w), mode="same")
     zm *= np.sqrt(w / counts)

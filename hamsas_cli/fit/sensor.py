@@ -28,13 +28,50 @@ def sensor_ratio(frequency_hz: np.ndarray, cal: SensorCalibration) -> np.ndarray
     return nominal / true
 
 
+def butterworth(frequency_hz: np.ndarray, order: int, corner_hz: float,
+                kind: str = "low") -> np.ndarray:
+    """Analog Butterworth response of ``order`` poles at ``corner_hz`` (e^{+i omega t}).
+
+    ``H(s) = prod_k p_k / (s - p_k)`` (low-pass, unit gain at DC) or
+    ``prod_k s / (s - p_k)`` (high-pass), poles ``p_k = w_c exp(i pi (2k + n - 1) / 2n)``,
+    ``k = 1..n`` (the left half-plane): ``|H|^2 = 1 / (1 + (w/w_c)^(+-2n))``.
+    """
+    s = 1j * angular_frequency(frequency_hz)[:, None]
+    k = np.arange(1, order + 1)
+    poles = 2 * math.pi * corner_hz * np.exp(1j * math.pi * (2 * k + order - 1) / (2 * order))
+    numerator = -poles if kind == "low" else s
+    return np.prod(numerator / (s - poles), axis=1)
+
+
+def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.ndarray:
+    """The readout chain of ``dof``'s measurement, ``(nfreq,)`` complex: the product of
+    its time delays, anti-alias low-passes and uncompensated sensor high-passes (1 with
+    none)."""
+    out = np.ones(len(frequency_hz), dtype=complex)
+    effects = params.effects
+    if effects is None:
+        return out
+    w = angular_frequency(frequency_hz)
+    for d in effects.time_delay:
+        if d.dof == dof:
+            out = out * np.exp(-1j * w * d.delay_s)
+    for a in effects.anti_alias:
+        if a.dof == dof:
+            out = out * butterworth(frequency_hz, a.order, a.corner_hz, "low")
+    for r in effects.sensor_response:
+        if r.dof == dof:
+            out = out * butterworth(frequency_hz, r.order, r.corner_hz, "high")
+    return out
+
+
 def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarray,
                    dof: str) -> np.ndarray:
     """What the table sensor of ``dof`` reads, per unit ground motion.
 
     A horizontal inertial sensor reads its translation plus ``g / omega^2`` times the
     table tilt about the perpendicular axis (x: ``+ g ry / w^2``, y: ``- g rx / w^2``);
-    zero tilt in the decoupled model. Then any ``sensor_calibration`` of that DOF.
+    zero tilt in the decoupled model. Then any ``sensor_calibration`` of that DOF and its
+    readout chain (:func:`readout_chain`).
     """
     i = dofs.TABLE_DOFS.index
     reading = column[:, i(dof)]
@@ -46,6 +83,7 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
         for cal in params.effects.sensor_calibration:
             if cal.dof == dof:
                 reading = reading * sensor_ratio(frequency_hz, cal)
+        reading = reading * readout_chain(params, frequency_hz, dof)
     return reading
 
 

@@ -34,9 +34,9 @@ from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.dofs import dof_group
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.fitter import active_knobs, knob_value, set_knobs
-from hamsas_cli.units import DB_PER_NEPER
 from hamsas_cli.fit.measurement import Measurement, validate_measurement
 from hamsas_cli.fit.sensor import measured_response
+from hamsas_cli.units import DB_PER_NEPER
 
 
 @dataclass(frozen=True)

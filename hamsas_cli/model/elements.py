@@ -100,7 +100,8 @@ def _spring_terms(
     terms = [Term(element + ".spring", "stiffness", stiffness, elongation)]
     if damping is None or not math.isfinite(damping.quality_factor):
         return terms
-    viscous = {"viscous": 1.0, "hysteretic": 0.0}.get(damping.type, damping.viscous_fraction)
+    viscous = (1.0 if damping.type == "viscous" else 0.0 if damping.type == "hysteretic"
+               else damping.viscous_fraction)
     if viscous > 0:  # a dashpot with loss angle viscous/Q at omega_ref
         c = viscous * stiffness / (damping.quality_factor * omega_ref)
         terms.append(Term(element + ".dashpot", "damping", c, elongation))

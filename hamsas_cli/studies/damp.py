@@ -27,17 +27,25 @@ plot of ``L`` does not encircle -1: :func:`encirclements` counts it. (The consta
 angle of the hysteretic model is not causal and formally has a right-half-plane pole; the
 structure it stands for is passive and stable, and for w > 0 its response is what the
 model gives, so the Nyquist plot drawn from w > 0 and its mirror is the structure's.)
+
+:func:`damp_study` is ``hamsas damp``: the loop on every IP variant and the x numbers with
+and without it (:class:`DampReport`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
-from hamsas_cli.config.parameters import SensorNoise
-from hamsas_cli.model.assembly import Model, check_static_stability
+from hamsas_cli.config.parameters import Parameters, SensorNoise
+from hamsas_cli.model.assembly import Model, assemble, check_static_stability
+from hamsas_cli.noise.budget import DofBudget, cumulative_rms, noise_budget
+from hamsas_cli.solve.features import NOTE_BAND_HZ, band_mask
 from hamsas_cli.solve.kernel import angular_frequency, dynamic_stiffness
+from hamsas_cli.studies.inputs import config_noise_inputs
+from hamsas_cli.units import amplitude_db
 
 
 def controller_response(frequency_hz: np.ndarray, gain_n_s_m: float, highpass_hz: float,
