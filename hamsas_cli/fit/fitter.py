@@ -368,10 +368,24 @@ def _readout(kind: str, dof: str, order: int | None = None) -> Builder:
     return build
 
 
-def readout_candidates(params: Parameters, dof: str, f_max_hz: float) -> list[Candidate]:
+def delay_estimate_s(frequency_hz: np.ndarray, log_ratio: np.ndarray) -> float | None:
+    """The delay the residual's phase suggests: minus the slope of its unwrapped phase
+    against omega over the top decade of the band [s] (None if it leads or is flat)."""
+    f = np.asarray(frequency_hz)
+    top = f >= f[-1] / 10
+    if np.count_nonzero(top) < 5:
+        return None
+    phase = np.unwrap(log_ratio.imag[top])
+    slope = np.polyfit(2 * math.pi * f[top], phase, 1)[0]
+    return float(-slope) if slope < 0 else None
+
+
+def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
+                       delay_s: float | None = None) -> list[Candidate]:
     """The readout chain's candidates (docs/fitting.md): a delay, an anti-alias low-pass of
     2 or 4 poles, an uncompensated sensor high-pass of 1 or 3 poles (2 is
-    ``sensor_calibration``'s). Each only once per DOF."""
+    ``sensor_calibration``'s). Each only once per DOF. ``delay_s``: the residual's own
+    estimate (:func:`delay_estimate_s`), tried first."""
     effects = params.effects
     have = {kind for kind in ("time_delay", "anti_alias", "sensor_response")
             if effects and any(e.dof == dof for e in getattr(effects, kind))}
@@ -379,7 +393,9 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float) -> list[Ca
     if "time_delay" not in have:
         out.append(Candidate("time_delay", f"time_delay({dof})",
                              (Knob("delay_s", 1e-5, 0.05, "s"),), _readout("time_delay", dof),
-                             tuple({"delay_s": t} for t in (1e-3, 5e-3))))
+                             tuple({"delay_s": t} for t in _distinct(
+                                 ([delay_s] if delay_s and 2e-5 < delay_s < 0.04 else [])
+                                 + [1e-3, 5e-3]))))
     if "anti_alias" not in have:
         for order in (2, 4):
             out.append(Candidate(
@@ -397,7 +413,7 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float) -> list[Ca
 
 
 def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
-               f_max_hz: float = 100.0) -> list[Candidate]:
+               f_max_hz: float = 100.0, delay_s: float | None = None) -> list[Candidate]:
     """The candidate effects that apply to ``dof`` given the current model.
 
     Starting points come from the residual's bands (their peak frequencies) and from
@@ -439,7 +455,7 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
             "tilt_coupling", "tilt_coupling",
             (Knob("height_m", -0.2, 0.2, "m", log=False),), _tilt,
             tuple({"height_m": h} for h in (-1e-3, 1e-3))))
-    out += readout_candidates(params, dof, f_max_hz)
+    out += readout_candidates(params, dof, f_max_hz, delay_s)
     for partner, direction, _ in CROSS_COUPLINGS[dof]:
         scale = getattr(params.gas.stiffness_scale, direction)
         if all(s == scale[0] for s in scale):
@@ -834,22 +850,36 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
         done = {c.split("(")[0] for c in current.effects}
         screened = []
         extra = current.n_parameters - len(knobs) + 1  # earlier effects' + this choice
-        for cand in candidates(current.params, dof, current.bands, float(f[-1])):
+        for cand in candidates(current.params, dof, current.bands, float(f[-1]),
+                               delay_estimate_s(f, current.log_ratio)):
             if cand.effect in done:
                 continue
             fit = _fit_model(problem, current.params, current.ip_frequency_hz, knobs, cand,
                              current.effects + (cand.label,), extra, other, screen_only=True)
             screened.append((cand, fit))
         screened.sort(key=lambda cf: cf[1].bic)
+        # Knobs the current model pushed to a bound to mimic the missing effect (a wand
+        # notch sent to 500 Hz to copy a delay's phase): the refits also start from their
+        # declared values, since the effect and the knob then have to move together.
+        stuck = {p.name: knob_value(params, ip_frequency_hz, p.name)
+                 for p in current.parameters if p.at_bound and p.name in names}
         scores = []
         for rank, (cand, fit) in enumerate(screened):
             if rank < REFIT_TOP:
                 # Coarse scans find a knob the baseline pushed to a bound to mimic the
                 # missing effect (a wand notch sent to 500 Hz to copy the extra
                 # attenuation of an axial spring).
+                screening = fit
                 fit = _fit_model(problem, current.params, current.ip_frequency_hz, knobs, cand,
                                  current.effects + (cand.label,), extra, other, scan="coarse",
-                                 screening=fit)
+                                 screening=screening)
+                if stuck:
+                    reset, ri = set_knobs(current.params, current.ip_frequency_hz, stuck)
+                    again = _fit_model(problem, reset, ri, knobs, cand,
+                                       current.effects + (cand.label,), extra, other,
+                                       scan="coarse")
+                    if again.bic < fit.bic:
+                        fit = again
             scores.append(CandidateScore(round_, cand.effect, cand.label, fit,
                                          current.bic - fit.bic, rank < REFIT_TOP))
         if not scores:

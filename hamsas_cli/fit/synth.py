@@ -24,11 +24,14 @@ import numpy as np
 from hamsas_cli.config.edits import CROSS_COUPLINGS, cross_coupled, hysteretic, with_effects
 from hamsas_cli.config.effects import (
     EFFECTS,
+    AntiAlias,
     EffectDamping,
     InternalResonance,
     LittlePendulumVertical,
     SensorCalibration,
+    SensorResponse,
     TiltCoupling,
+    TimeDelay,
 )
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.dofs import dof_group
@@ -84,7 +87,8 @@ def with_default_effect(params: Parameters, dof: str, effect: str) -> Parameters
     vertical at 15 Hz, Q 30; a table internal mode at 25 Hz, Q 30, 5 % modal mass; the
     table sensor's corner 15 % above its nominal 0.2 Hz (-1.2 dB below it); GAS horizontal
     springs 2 mm below the table's centre of mass; 25 % filter-stiffness asymmetry
-    coupling the first partner DOF.
+    coupling the first partner DOF; a 3 ms readout delay; a 4-pole anti-alias low-pass at
+    150 Hz; an uncompensated 3-pole sensor high-pass at 20 mHz.
     """
     group = dof_group(dof)
     if effect == "hysteretic_damping":
@@ -110,4 +114,11 @@ def with_default_effect(params: Parameters, dof: str, effect: str) -> Parameters
     if effect == "cross_coupling":
         partner = CROSS_COUPLINGS[dof][0][0]
         return cross_coupled(params, dof, partner, 0.25)
+    if effect == "time_delay":
+        return with_effects(params, time_delay=[TimeDelay(dof=dof, delay_s=3e-3)])
+    if effect == "anti_alias":
+        return with_effects(params, anti_alias=[AntiAlias(dof=dof, order=4, corner_hz=150.0)])
+    if effect == "sensor_response":
+        return with_effects(params, sensor_response=[SensorResponse(dof=dof, order=3,
+                                                                    corner_hz=0.02)])
     raise HamsasError(f"--effect {effect!r}: expected one of {', '.join(EFFECTS)} or none")
