@@ -1,0 +1,224 @@
+"""The honest verdict, the readout chain and measurement lines (issue 10).
+
+Closed forms first (Butterworth, a delay), then the fitter's rules on hand-made inputs,
+then the command end to end on the inputs that used to break it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from hamsas_cli.cli import app
+from hamsas_cli.config import load_config
+from hamsas_cli.config.effects import AntiAlias, Effects, SensorResponse, TimeDelay
+from hamsas_cli.fit.fitter import (
+    LINE_SIGMA,
+    MAX_MODAL_MASS_FRACTION,
+    CandidateScore,
+    FittedParameter,
+    measurement_lines,
+    refusal,
+)
+from hamsas_cli.fit.sensor import butterworth, readout_chain
+
+runner = CliRunner()
+EXAMPLES = int(os.environ.get("HAMSAS_FUZZ_EXAMPLES", 6))
+
+
+# --------------------------------------------------------------------------- closed forms
+@pytest.mark.parametrize("order", [1, 2, 3, 4])
+def test_butterworth_magnitude_is_the_textbook_one(order):
+    """|H|^2 = 1 / (1 + (f/f_c)^(+-2n)) for the low- and high-pass, -3 dB at the corner."""
+    f = np.array([0.1, 1.0, 3.0, 10.0, 100.0])
+    low = butterworth(f, order, 3.0, "low")
+    high = butterworth(f, order, 3.0, "high")
+    np.testing.assert_allclose(np.abs(low) ** 2, 1 / (1 + (f / 3.0) ** (2 * order)),
+                               rtol=1e-12)
+    np.testing.assert_allclose(np.abs(high) ** 2, 1 / (1 + (3.0 / f) ** (2 * order)),
+                               rtol=1e-12)
+    # Phase at the corner: -n 45 deg for the low-pass (each pole pair adds 90 deg).
+    assert low[2] / abs(low[2]) == pytest.approx(np.exp(-1j * math.radians(45.0 * order)),
+                                                 abs=1e-12)
+
+
+def test_readout_chain_multiplies_a_delay_a_low_pass_and_a_high_pass():
+    """A 2 ms delay is a phase of -omega tau at unit magnitude; the chain is the product."""
+    params = load_config()
+    f = np.array([1.0, 10.0, 50.0])
+    p = params.model_copy(update={"effects": Effects(
+        time_delay=[TimeDelay(dof="x", delay_s=2e-3)],
+        anti_alias=[AntiAlias(dof="x", order=2, corner_hz=80.0)],
+        sensor_response=[SensorResponse(dof="z", order=3, corner_hz=0.02)])})
+    chain = readout_chain(p, f, "x")
+    expected = np.exp(-2j * np.pi * f * 2e-3) * butterworth(f, 2, 80.0)
+    np.testing.assert_allclose(chain, expected, rtol=1e-14)
+    np.testing.assert_allclose(readout_chain(p, f, "y"), 1.0)  # other DOFs untouched
+
+
+# --------------------------------------------------------------------------- lines
+def _smooth_log(f):
+    return np.log(1 / (1 + (f / 2.0) ** 2)) + 0j
+
+
+def test_a_mains_line_is_reported_and_a_lone_spike_elsewhere_is_not():
+    f = np.geomspace(1, 200, 400)
+    data = _smooth_log(f)
+    sigma = np.full(len(f), 0.01)
+    k60 = int(np.argmin(np.abs(f - 60)))
+    k37 = int(np.argmin(np.abs(f - 37)))
+    data[k60] += 0.5  # +4.3 dB on one bin, 50 sigma
+    data[k37] += 0.5
+    lines = measurement_lines(f, data, sigma, None)
+    assert [line.label for line in lines] == ["60 Hz mains"]
+    # +4.34 dB on the bin, less the slope of the neighbours' median (-0.2 dB here)
+    assert lines[0].points == (k60,) and lines[0].deviation_db == pytest.approx(4.34, abs=0.3)
+    # The spike at 37 Hz comes with a coherence dip: then it is a line too.
+    coherence = np.full(len(f), 0.95)
+    coherence[k37] = 0.3
+    labels = {line.label for line in measurement_lines(f, data, sigma, coherence)}
+    assert labels == {"60 Hz mains", "line with a coherence dip"}
+    assert LINE_SIGMA > 100 * sigma.max()
+
+
+def test_noise_alone_makes_no_line():
+    rng = np.random.default_rng(7)
+    f = np.geomspace(0.01, 100, 600)
+    sigma = np.full(len(f), 0.02)
+    data = _smooth_log(f) + sigma * (rng.normal(size=len(f)) + 1j * rng.normal(size=len(f)))
+    assert measurement_lines(f, data, sigma, None) == []
+
+
+# --------------------------------------------------------------------------- refusals
+def _score(effect, values, error_db=0.2, phase_deg=1.0, delta_bic=500.0, at_bound=False):
+    from hamsas_cli.fit.fitter import ModelFit
+
+    params = tuple(FittedParameter(f"{effect}.{k}", v, 0.0, "1", v,
+                                   v if at_bound else v / 10, v * 10)
+                   for k, v in values.items())
+    fit = ModelFit(effect, (effect,), load_config(), 0.03, params, np.zeros(3), np.zeros(3),
+                   100.0, 3, 110.0, 106.0, error_db, phase_deg, 1.0, True, ())
+    return CandidateScore(1, effect, effect, fit, delta_bic, True)
+
+
+def _model(error_db=0.5, phase_deg=3.0, reduced=2.0):
+    from hamsas_cli.fit.fitter import ModelFit
+
+    return ModelFit("baseline", (), load_config(), 0.03, (), np.zeros(3), np.zeros(3), 600.0,
+                    7, 650.0, 614.0, error_db, phase_deg, reduced, False, ())
+
+
+class _P:
+    f = np.geomspace(0.01, 100, 50)
+
+
+def test_refusal_rules():
+    model = _model()
+    ok = _score("internal_resonance", {"frequency_hz": 25.0, "quality_factor": 30.0,
+                                       "modal_mass_fraction": 0.05})
+    assert refusal(ok, model, _P) == ""
+    heavy = _score("internal_resonance", {"frequency_hz": 25.0, "quality_factor": 30.0,
+                                          "modal_mass_fraction": 0.39})
+    assert f"> {MAX_MODAL_MASS_FRACTION:.0%}" in refusal(heavy, model, _P)
+    assert "at its bound" in refusal(_score("time_delay", {"delay_s": 1e-5}, at_bound=True),
+                                     model, _P)
+    worse = _score("time_delay", {"delay_s": 1e-3}, error_db=0.6)
+    assert "worse" in refusal(worse, model, _P)
+    # A BIC gain of 500 on a model at reduced chi^2 80 is 6 in units of its misfit: refused.
+    assert "not significant" in refusal(ok, _model(reduced=80.0), _P)
+    below = _score("internal_resonance", {"frequency_hz": 0.005, "quality_factor": 30.0,
+                                          "modal_mass_fraction": 0.05})
+    assert "outside the measured band" in refusal(below, model, _P)
+
+
+# --------------------------------------------------------------------------- end to end
+def _synth(tmp_path, *args):
+    data = tmp_path / "data.csv"
+    r = runner.invoke(app, ["synth", *args, "-o", str(data)])
+    assert r.exit_code == 0, r.output
+    return data
+
+
+def test_the_little_pendulum_q_is_a_knob_and_the_fit_runs_in_the_notes_reading(tmp_path):
+    """Issue 10: `fit --dof x --set little_pendulum.damping.quality_factor=100` ended in a
+    traceback (a candidate with no knob to screen)."""
+    data = _synth(tmp_path, "--dof", "x", "--seed", "1", "--points", "150")
+    out = tmp_path / "fit"
+    r = runner.invoke(app, ["fit", str(data), "--dof", "x", "--out", str(out), "--set",
+                            "little_pendulum.damping.quality_factor=100"])
+    assert r.exit_code == 0, r.output
+    report = json.loads((out / "fit.json").read_text())
+    assert "little_pendulum.damping.quality_factor" in report["baseline"]["parameters"]
+
+
+def test_a_noise_free_hamsas_file_is_fitted_without_nonsense(tmp_path):
+    """Issue 10: a noise-free transmissibility.h5 printed a noise scale 0.00, a BIC gain of
+    -1.27e20 and an extra resonance of +1.9e-14 dB. Now: recognised, nothing claimed."""
+    r = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", "200",
+                            "--out", str(tmp_path / "t")])
+    assert r.exit_code == 0, r.output
+    out = tmp_path / "fit"
+    r = runner.invoke(app, ["fit", str(tmp_path / "t" / "ip30mhz" / "transmissibility.h5"),
+                            "--dof", "z", "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    report = json.loads((out / "fit.json").read_text())  # strict JSON: no NaN or inf
+    assert report["noise_free"] and report["verdict"] == "no_missing_effect"
+    assert report["effects"] == [] and report["baseline"]["bands"] == []
+    assert report["final_error_db"] < 1e-6
+    assert "noise-free" in r.output
+
+
+def test_a_readout_delay_is_named_as_one(tmp_path):
+    """A 3 ms delay on z data: the time_delay element, within 10 % of the truth."""
+    data = _synth(tmp_path, "--dof", "z", "--effect", "time_delay", "--seed", "2",
+                  "--points", "300")
+    out = tmp_path / "fit"
+    r = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    report = json.loads((out / "fit.json").read_text())
+    assert report["verdict"] == "effect_found" and report["effects"] == ["time_delay"]
+    assert report["parameters"]["time_delay.delay_s"]["value"] == pytest.approx(3e-3, rel=0.1)
+    assert r.output.startswith("verdict: effect found")
+
+
+DAMPING = st.sampled_from(["viscous", "hysteretic", "mixed"])
+QUALITY = st.sampled_from([2.0, 10.0, 300.0, ".inf"])
+
+
+@settings(max_examples=EXAMPLES, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(dof=st.sampled_from(["x", "y", "z", "rx", "ry", "rz"]),
+       forms=st.lists(st.tuples(DAMPING, QUALITY), min_size=4, max_size=4))
+def test_the_fit_never_crashes_whatever_the_damping(tmp_path, dof, forms):
+    """Issue 10 item 6: every combination of damping types and Q (finite or infinite) on
+    every DOF runs: exit 0 with fit.json, or exit 2 with one line."""
+    elements = ("ip", "gas.horizontal", "gas.vertical", "little_pendulum")
+    sets = []
+    for element, (kind, q) in zip(elements, forms, strict=True):
+        sets += ["--set", f"{element}.damping.type={kind}",
+                 "--set", f"{element}.damping.quality_factor={q}"]
+    data = tmp_path / f"d_{dof}.csv"
+    r = runner.invoke(app, ["synth", "--dof", dof, "--seed", "3", "--points", "80",
+                            "-o", str(data), *sets])
+    if r.exit_code == 2:
+        assert r.output.count("\n") == 1 and r.output.startswith("hamsas: error:")
+        return
+    assert r.exit_code == 0, r.output
+    out = tmp_path / f"fit_{dof}"
+    r = runner.invoke(app, ["fit", str(data), "--dof", dof, "--max-effects", "1",
+                            "--out", str(out), *sets])
+    assert r.exception is None or isinstance(r.exception, SystemExit), r.output
+    if r.exit_code == 2:
+        assert r.output.count("\n") == 1 and r.output.startswith("hamsas: error:")
+    else:
+        assert r.exit_code == 0, r.output
+        report = json.loads((out / "fit.json").read_text())
+        assert report["verdict"] in ("no_missing_effect", "effect_found",
+                                     "unexplained_residual")
