@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -81,8 +82,11 @@ def test_a_fitted_config_with_extra_coordinates_exports_to_state_space(tmp_path)
     r = runner.invoke(app, ["statespace", str(out / "fitted.yaml"), "--output",
                             str(tmp_path / "ss.h5")])
     assert r.exit_code == 0, r.output
-    # 12 + 3 free coordinates (the spring box's z, roll, pitch), two states each.
-    assert "30 states" in r.output
+    # 12 + 3 free coordinates (the spring box's z, roll, pitch), two states each, plus the
+    # Maxwell states of the hysteretic losses (docs/model.md 8), which the line counts.
+    total, maxwell = map(int, re.search(r"(\d+) states, .*?\((\d+) states\)",
+                                        r.output).groups())
+    assert total - maxwell == 30, r.output
 
 
 @pytest.mark.parametrize("args, message", [

@@ -142,9 +142,11 @@ def test_an_extended_model_exports_to_state_space(baseline):
     from hamsas_cli.solve.statespace import frequency_response, state_space, viscous_equivalent
 
     model = assemble(_variants(baseline)["all"], 0.03)
-    ss = state_space(model)
-    assert len(ss.states) == 2 * model.n_free  # the extra coordinates have their states
+    # Hysteretic loss gets fitted Maxwell states (docs/model.md 8); the exact realisation
+    # of the extended model is checked on its viscous equivalent, which needs none.
     equivalent, _ = viscous_equivalent(model)
+    ss = state_space(equivalent)
+    assert len(ss.states) == 2 * model.n_free  # the extra coordinates have their states
     h = frequency_response(ss, F)[:, :6, :6]
     direct = transmissibility(equivalent, F, solver="direct").values
     significant = np.abs(direct) > 1e-12 * np.abs(direct).max()

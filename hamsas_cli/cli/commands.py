@@ -419,14 +419,22 @@ def statespace_command(
     = Path("ss.h5"),
     file_format: Annotated[str, typer.Option("--format", help="h5 (HDF5) or mat (Matlab, "
                                              "scipy.io).")] = "h5",
+    fmin: Annotated[float, typer.Option(help="Lowest frequency [Hz] of the hysteretic fit "
+                                        "and of the error measured.")] = 0.01,
+    fmax: Annotated[float, typer.Option(help="Highest frequency [Hz] of the hysteretic fit "
+                                        "and of the error measured.")] = 100.0,
+    branches: Annotated[int | None, typer.Option(
+        help="Maxwell branches per loss direction (default: the fewest that meet 0.5 dB/3 deg,"
+             " or else come within 2 % of the best passive fit; 3 on the baseline).")] = None,
     set_: SetOpt = None,
 ) -> None:
     """State-space model (A, B, C, D; named states, inputs, outputs) for time-domain work.
 
-    Inputs: ground x y z rx ry rz [m, rad], then a generalised force on every free
-    coordinate [N, N m]. Outputs: table x..rz, then every free coordinate. Exact for viscous
-    damping; hysteretic loss becomes the equivalent dashpot at each element's tuned
-    frequency (printed).
+    Inputs: ground_x .. ground_rz [m, rad], then force_<coordinate> on every free
+    coordinate [N, N m]. Outputs: table_x .. table_rz, then q_<coordinate>. Exact for
+    viscous damping; hysteretic loss (not causal) becomes a fitted Maxwell series over
+    --fmin..--fmax; the line printed, and the file, give its error measured against the
+    direct solve.
     """
 
     if file_format not in ("h5", "mat"):
@@ -435,7 +443,7 @@ def statespace_command(
     variants = params.ip_variants
     chash, yaml_text = config_hash(params), to_yaml(params)
     for variant in variants:
-        ss = state_space(assemble(params, variant.frequency_hz))
+        ss = state_space(assemble(params, variant.frequency_hz), (fmin, fmax), branches)
         path = output if len(variants) == 1 else output.with_name(
             f"{output.stem}_{variant.name}{output.suffix}")
         write_statespace(path, ss, file_format=file_format, variant=variant.name,

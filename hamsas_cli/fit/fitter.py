@@ -33,9 +33,11 @@ Pure: arrays and parameters in, result objects out (no files, no printing).
 from __future__ import annotations
 
 import math
+import multiprocessing
 from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
-from typing import Literal
+from typing import Literal, TypeVar
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -850,36 +852,44 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
         done = {c.split("(")[0] for c in current.effects}
         screened = []
         extra = current.n_parameters - len(knobs) + 1  # earlier effects' + this choice
-        for cand in candidates(current.params, dof, current.bands, float(f[-1]),
-                               delay_estimate_s(f, current.log_ratio)):
-            if cand.effect in done:
-                continue
-            fit = _fit_model(problem, current.params, current.ip_frequency_hz, knobs, cand,
-                             current.effects + (cand.label,), extra, other, screen_only=True)
-            screened.append((cand, fit))
+        pool = [c for c in candidates(current.params, dof, current.bands, float(f[-1]),
+                                      delay_estimate_s(f, current.log_ratio))
+                if c.effect not in done and _signature_present(c.effect, current, f)]
+
+        def screen(cand: Candidate, current: ModelFit = current, extra: int = extra
+                   ) -> Callable[[], ModelFit]:
+            return lambda: _fit_model(problem, current.params, current.ip_frequency_hz,
+                                      knobs, cand, current.effects + (cand.label,), extra,
+                                      other, screen_only=True)
+
+        screened = list(zip(pool, _parallel([screen(c) for c in pool]), strict=True))
         screened.sort(key=lambda cf: cf[1].bic)
         # Knobs the current model pushed to a bound to mimic the missing effect (a wand
         # notch sent to 500 Hz to copy a delay's phase): the refits also start from their
         # declared values, since the effect and the knob then have to move together.
         stuck = {p.name: knob_value(params, ip_frequency_hz, p.name)
                  for p in current.parameters if p.at_bound and p.name in names}
+        # Coarse scans find a knob the baseline pushed to a bound to mimic the missing
+        # effect (a wand notch sent to 500 Hz to copy the extra attenuation of an axial
+        # spring); with `stuck` knobs the refit also starts from their declared values.
+        refits: list[Callable[[], ModelFit]] = []
+        for cand, fit in screened[:REFIT_TOP]:
+            labels = current.effects + (cand.label,)
+            refits.append(lambda c=cand, s=fit, labels=labels, cur=current, e=extra: _fit_model(
+                problem, cur.params, cur.ip_frequency_hz, knobs, c, labels, e, other,
+                scan="coarse", screening=s))
+            if stuck:
+                reset, ri = set_knobs(current.params, current.ip_frequency_hz, stuck)
+                refits.append(lambda c=cand, labels=labels, p=reset, fi=ri, e=extra: _fit_model(
+                    problem, p, fi, knobs, c, labels, e, other, scan="coarse"))
+        done_refits = iter(_parallel(refits))
         scores = []
         for rank, (cand, fit) in enumerate(screened):
             if rank < REFIT_TOP:
-                # Coarse scans find a knob the baseline pushed to a bound to mimic the
-                # missing effect (a wand notch sent to 500 Hz to copy the extra
-                # attenuation of an axial spring).
-                screening = fit
-                fit = _fit_model(problem, current.params, current.ip_frequency_hz, knobs, cand,
-                                 current.effects + (cand.label,), extra, other, scan="coarse",
-                                 screening=screening)
+                fit = next(done_refits)
                 if stuck:
-                    reset, ri = set_knobs(current.params, current.ip_frequency_hz, stuck)
-                    again = _fit_model(problem, reset, ri, knobs, cand,
-                                       current.effects + (cand.label,), extra, other,
-                                       scan="coarse")
-                    if again.bic < fit.bic:
-                        fit = again
+                    again = next(done_refits)
+                    fit = again if again.bic < fit.bic else fit
             scores.append(CandidateScore(round_, cand.effect, cand.label, fit,
                                          current.bic - fit.bic, rank < REFIT_TOP))
         if not scores:
@@ -915,13 +925,17 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
                    f"{best.fit.error_db:.3g} dB)")
         accepted.append(best)
         current = best.fit
-    if accepted:
+    changed = [h.dimension for h in forms if h.chosen and not h.declared]
+    if accepted and (changed or not current.consistent_with_noise):
         # The forms were chosen without the effects; with them another form may fit (a
         # mixed loss that mimicked a sensor error before the sensor error was there).
-        again, forms_again = choose_model_forms(problem, current, dof, other,
-                                                current.n_parameters - len(knobs), params)
+        again, forms_again = choose_model_forms(
+            problem, current, dof, other, current.n_parameters - len(knobs), params,
+            only=None if not current.consistent_with_noise else changed)
         if again is not current:
-            current, forms = again, forms_again
+            kept = {h.dimension for h in forms_again}
+            current = again
+            forms = [h for h in forms if h.dimension not in kept] + forms_again
     verdict = _verdict(baseline, current)
     if verdict == "no_missing_effect":
         reason = ("the declared model, refitted, is consistent with the noise"
@@ -942,6 +956,19 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
 
 
 Verdict = Literal["no_missing_effect", "effect_found", "unexplained_residual"]
+
+
+def _signature_present(effect: str, model: ModelFit, f: np.ndarray) -> bool:
+    """Whether the residual has what the effect could explain (a cheap gate before its
+    screening): a readout low-pass or delay acts at the top of the band, a sensor's
+    corner at the bottom; the others may act anywhere."""
+    top = any(b.stop_hz >= f[-1] / 2 for b in model.bands)
+    bottom = any(b.start_hz <= 2 * f[0] for b in model.bands)
+    if effect in ("time_delay", "anti_alias"):
+        return top or not model.bands
+    if effect in ("sensor_response", "sensor_calibration"):
+        return bottom or not model.bands
+    return True
 
 
 def _verdict(baseline: ModelFit, current: ModelFit) -> Verdict:
@@ -1045,11 +1072,12 @@ def model_forms(params: Parameters, dof: str) -> list[tuple[str, str, list[tuple
 def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
                        other: Sequence[tuple[float, str]], n_extra: int = 0,
                        declared_params: Parameters | None = None,
+                       only: Sequence[str] | None = None,
                        ) -> tuple[ModelFit, list[FormHypothesis]]:
     """Decide each discrete model-form choice by the data, one at a time (greedy).
 
     For each choice, every other value is fitted (all knobs, from the current fit's values;
-    coarse profile scans when the current model is not yet at the noise) and the lowest BIC
+    local fits) and the lowest BIC
     wins if its gain over the current one is significant (:func:`_significant`); else the
     declared value stays. The ``mixed`` damping form, which contains both pure ones, is
     tried only when neither pure form reaches the noise (with one more parameter it cannot
@@ -1058,7 +1086,22 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
     current = baseline
     table: list[FormHypothesis] = []
     config_values = {d: v for d, v, _ in model_forms(declared_params or baseline.params, dof)}
-    for dimension, declared, options in model_forms(current.params, dof):
+    forms = [form for form in model_forms(current.params, dof)
+             if only is None or form[0] in only]
+
+    def job(fit: ModelFit, edits: dict) -> tuple:
+        p = updated(fit.params, edits)
+        return (problem, p, fit.ip_frequency_hz, active_knobs(p, dof), None, fit.effects,
+                n_extra, other, None)
+
+    # The pure alternatives of every choice, each from the same baseline, at once (in
+    # two processes); a choice after one that changed the model is refitted from it.
+    first = [(d, v) for d, declared, options in forms for v, _ in options
+             if v not in (declared, "mixed")]
+    edits_of = {(d, v): e for d, _, options in forms for v, e in options}
+    ahead = dict(zip(first, _fit_all([job(baseline, edits_of[k]) for k in first]),
+                     strict=True))
+    for dimension, declared, options in forms:
         fits: dict[str, ModelFit] = {}
         for value, edits in options:
             if value == declared:
@@ -1066,14 +1109,11 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
                 continue
             if value == "mixed" and any(m.consistent_with_noise for m in fits.values()):
                 continue
-            p = updated(current.params, edits)
-            try:
-                fits[value] = _fit_model(
-                    problem, p, current.ip_frequency_hz, active_knobs(p, dof), None,
-                    current.effects, n_extra, other,
-                    scan=None if current.consistent_with_noise else "coarse")
-            except (ModelError, ValueError, np.linalg.LinAlgError):
-                continue
+            fit = ahead.get((dimension, value)) if current is baseline else None
+            if fit is None and not (current is baseline and (dimension, value) in ahead):
+                fit = _fit_all([job(current, edits)])[0]
+            if fit is not None:
+                fits[value] = fit
         best = min(fits, key=lambda v: fits[v].bic)
         chosen = declared
         simpler = fits[best].n_parameters < current.n_parameters
@@ -1085,6 +1125,51 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
                   for v, m in fits.items()]
         current = fits[chosen]
     return replace(current, label=baseline.label), table
+
+
+T = TypeVar("T")
+PROCESSES = 2
+"""Processes across the model-form hypotheses (the machine's two cores; 1: in process)."""
+
+
+def _fit_one(args: tuple) -> ModelFit | None:
+    """One baseline-structure fit of :func:`choose_model_forms` (None if it cannot be made)."""
+    problem, p, f_ip, knobs, candidate, effects, n_extra, other, scan = args
+    try:
+        return _fit_model(problem, p, f_ip, knobs, candidate, effects, n_extra, other,
+                          scan=scan)
+    except (ModelError, ValueError, np.linalg.LinAlgError):
+        return None
+
+
+def _fit_all(jobs: list[tuple]) -> list[ModelFit | None]:
+    """:func:`_fit_one` of each job, in parallel (:func:`_parallel`)."""
+    return _parallel([lambda j=j: _fit_one(j) for j in jobs])
+
+
+_CALLS: list[Callable[[], object]] = []
+
+
+def _call(i: int) -> object:
+    return _CALLS[i]()
+
+
+def _parallel(calls: list[Callable[[], T]]) -> list[T]:
+    """Each call's result, in :data:`PROCESSES` forked processes when there are two or more
+    calls (each a fit of ~0.1-1 s; a fork costs ~30 ms), else here, in order.
+
+    The calls are closures (not picklable): the forked workers inherit them from
+    ``_CALLS``; only their results travel back.
+    """
+    if len(calls) < 2 or PROCESSES < 2:
+        return [c() for c in calls]
+    _CALLS[:] = calls
+    try:
+        context = multiprocessing.get_context("fork")
+        with ProcessPoolExecutor(min(PROCESSES, len(calls)), mp_context=context) as pool:
+            return list(pool.map(_call, range(len(calls))))
+    finally:
+        _CALLS.clear()
 
 
 def forms_summary(result: FitResult) -> list[tuple[str, str, str]]:

@@ -11,7 +11,7 @@ Schema ``hamsas.transmissibility`` version 1 (docs/output.md): root attributes
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import h5py
@@ -24,7 +24,7 @@ from hamsas_cli.model.assembly import Model
 from hamsas_cli.noise.budget import DofBudget
 from hamsas_cli.noise.ground import NoiseInputs
 from hamsas_cli.solve.modes import Mode
-from hamsas_cli.solve.statespace import StateSpace
+from hamsas_cli.solve.statespace import ERROR_COVERS, Approximation, StateSpace
 from hamsas_cli.solve.transmissibility import Transmissibility
 from hamsas_cli.version import __version__
 
@@ -211,7 +211,40 @@ def write_noise(
 
 
 STATESPACE_SCHEMA = "hamsas.statespace"
-STATESPACE_SCHEMA_VERSION = 1
+STATESPACE_SCHEMA_VERSION = 2  # 2: signal names without '.', approx_* attributes
+
+
+def _approximation_meta(ss: StateSpace) -> dict[str, object]:
+    """``approx_<field>`` of the state space's :class:`Approximation` (tuples as arrays)."""
+    if ss.approximation is None:
+        return {}
+    out: dict[str, object] = {"approx_covers": ERROR_COVERS}
+    for item in fields(Approximation):
+        value = getattr(ss.approximation, item.name)
+        out[f"approx_{item.name}"] = (np.asarray(value, dtype=float)
+                                      if isinstance(value, tuple) else value)
+    return out
+
+
+def _approximation(stored: dict[str, object]) -> Approximation | None:
+    """The :class:`Approximation` back from ``approx_<field>`` values (None if absent)."""
+    if stored.get("approx_method") is None:
+        return None
+    values: dict[str, object] = {}
+    for item in fields(Approximation):
+        raw = stored.get(f"approx_{item.name}")
+        if raw is None:
+            continue
+        flat = np.ravel(np.asarray(raw))
+        if str(item.type).startswith("tuple"):
+            values[item.name] = tuple(float(v) for v in flat)
+        elif item.type == "str":
+            values[item.name] = str(flat[0]).strip() if flat.size else ""
+        elif item.type == "int":
+            values[item.name] = int(flat[0])
+        else:
+            values[item.name] = float(flat[0])
+    return Approximation(**values)
 
 
 def write_statespace(
@@ -225,12 +258,20 @@ def write_statespace(
     config_hash: str,
     source: str,
 ) -> None:
-    """Write A, B, C, D with state, input and output names (HDF5 or Matlab .mat), atomically."""
+    """Write A, B, C, D with state, input and output names (HDF5 or Matlab .mat), atomically.
+
+    Both formats carry the same metadata: root attributes (HDF5) or variables (.mat)
+    ``damping`` (one line: method and measured error) and ``approx_<field>`` for every
+    field of :class:`~hamsas_cli.solve.statespace.Approximation` (method, band [Hz],
+    branches, directions, the fitted ``h(s)``, the measured max error [dB, deg] and where),
+    plus ``approx_covers`` (which entries the error covers). The MAT writer is here too.
+    """
     meta = dict(schema=STATESPACE_SCHEMA, schema_version=STATESPACE_SCHEMA_VERSION,
                 hamsas_version=__version__, variant=variant, ip_frequency_hz=ip_frequency_hz,
                 damping=ss.damping_note, time_convention=TIME_CONVENTION,
                 config_yaml=config_yaml, config_hash=config_hash, source=source,
-                units="inputs: ground m | rad, forces N | N m; outputs and states: m | rad")
+                units="inputs: ground m | rad, forces N | N m; outputs and states: m | rad",
+                **_approximation_meta(ss))
     with atomic_path(path) as tmp:
         if file_format == "mat":
             from scipy.io import savemat
@@ -253,7 +294,10 @@ def write_statespace(
 
 
 def read_statespace(path: str | Path) -> StateSpace:
-    """Read a state space written by :func:`write_statespace` (HDF5 or .mat)."""
+    """Read a state space written by :func:`write_statespace` (HDF5 or .mat).
+
+    Version-1 files (before the fitted hysteresis) read with ``approximation=None``.
+    """
     path = Path(path)
     if path.suffix == ".mat":
         from scipy.io import loadmat
@@ -264,7 +308,8 @@ def read_statespace(path: str | Path) -> StateSpace:
             return tuple(str(np.ravel(x)[0]).strip() for x in np.ravel(d[key]))
 
         return StateSpace(d["A"], d["B"], d["C"], d["D"], names("state_names"),
-                          names("input_names"), names("output_names"), str(d["damping"][0]))
+                          names("input_names"), names("output_names"), str(d["damping"][0]),
+                          _approximation(d))
     with h5py.File(path, "r") as f:
         if f.attrs.get("schema") != STATESPACE_SCHEMA:
             raise DataError(f"{path}: schema = {f.attrs.get('schema')!r}, expected "
@@ -274,7 +319,8 @@ def read_statespace(path: str | Path) -> StateSpace:
             return tuple(s.decode() if isinstance(s, bytes) else s for s in f[key][()])
 
         return StateSpace(f["A"][()], f["B"][()], f["C"][()], f["D"][()], strs("states"),
-                          strs("inputs"), strs("outputs"), str(f.attrs["damping"]))
+                          strs("inputs"), strs("outputs"), str(f.attrs["damping"]),
+                          _approximation(dict(f.attrs)))
 
 
 SWEEP_SCHEMA = "hamsas.sweep"
