@@ -20,6 +20,7 @@ from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.fitter import FitResult, ModelFit
 from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.provenance import provenance
 from hamsas_cli.version import __version__
 
 SCHEMA = "hamsas.fit"
@@ -108,11 +109,10 @@ def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, P
     with atomic_path(paths["fitted.yaml"]) as tmp:
         tmp.write_text(header + yaml_text, encoding="utf-8")
     with atomic_path(paths["fit.h5"]) as tmp, h5py.File(tmp, "w") as f:
-        f.attrs.update(schema=SCHEMA, schema_version=SCHEMA_VERSION, hamsas_version=__version__,
-                       source=source, dof=result.dof, config_yaml=yaml_text,
-                       config_hash=report["fitted_config_hash"],
-                       fit_json=json.dumps(report, allow_nan=False),
-                       time_convention="exp(+i omega t): a lag has negative phase")
+        f.attrs.update(provenance(SCHEMA, SCHEMA_VERSION, config_yaml=yaml_text,
+                                  config_hash=report["fitted_config_hash"], source=source,
+                                  dof=result.dof, fit_json=json.dumps(report, allow_nan=False),
+                                  time_convention="exp(+i omega t): a lag has negative phase"))
         unit = dofs.transmissibility_unit(result.dof)
         datasets: list[tuple[str, np.ndarray, str]] = [
             ("frequency_hz", result.frequency_hz, "Hz"),

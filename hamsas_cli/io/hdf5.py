@@ -20,13 +20,13 @@ import numpy as np
 from hamsas_cli import dofs
 from hamsas_cli.errors import DataError
 from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.provenance import provenance, strings
 from hamsas_cli.model.assembly import Model
 from hamsas_cli.noise.budget import DofBudget
 from hamsas_cli.noise.ground import NoiseInputs
 from hamsas_cli.solve.modes import Mode
 from hamsas_cli.solve.statespace import ERROR_COVERS, Approximation, StateSpace
 from hamsas_cli.solve.transmissibility import Transmissibility
-from hamsas_cli.version import __version__
 
 SCHEMA = "hamsas.transmissibility"
 SCHEMA_VERSION = 1
@@ -40,10 +40,6 @@ def input_hash(config_hash: str, variant: str, frequency_hz: np.ndarray) -> str:
     h.update(variant.encode())
     h.update(np.ascontiguousarray(frequency_hz, dtype=float).tobytes())
     return h.hexdigest()
-
-
-def _strings(values: tuple[str, ...] | list[str]) -> np.ndarray:
-    return np.array(values, dtype=h5py.string_dtype())
 
 
 def _matrix_units(model: Model) -> str:
@@ -68,24 +64,23 @@ def write_transmissibility(
 ) -> None:
     """Write one variant's transmissibility, model and modes to HDF5, atomically."""
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
-        f.attrs.update(
-            schema=SCHEMA, schema_version=SCHEMA_VERSION, hamsas_version=__version__,
-            variant=variant, ip_frequency_hz=ip_frequency_hz, time_convention=TIME_CONVENTION,
-            solver=result.solver, config_yaml=config_yaml, config_hash=config_hash,
-            input_hash=input_hash(config_hash, variant, result.frequency_hz), source=source,
-        )
+        f.attrs.update(provenance(
+            SCHEMA, SCHEMA_VERSION, config_yaml=config_yaml, config_hash=config_hash,
+            source=source, variant=variant, ip_frequency_hz=ip_frequency_hz,
+            time_convention=TIME_CONVENTION, solver=result.solver,
+            input_hash=input_hash(config_hash, variant, result.frequency_hz)))
         f.create_dataset("frequency_hz", data=result.frequency_hz).attrs["units"] = "Hz"
         t = f.create_dataset("transmissibility", data=result.values, compression="gzip")
         t.attrs["units"] = "m/m (translations), rad/rad (rotations): see dof_units"
         t.attrs["axes"] = "frequency, output (table DOF), input (ground DOF)"
         for name, values in (("output_dofs", result.outputs), ("input_dofs", result.inputs)):
-            f.create_dataset(name, data=_strings(values)).attrs["units"] = ""
-        f.create_dataset("dof_units", data=_strings(
+            f.create_dataset(name, data=strings(values)).attrs["units"] = ""
+        f.create_dataset("dof_units", data=strings(
             [dofs.transmissibility_unit(d) for d in result.outputs])).attrs["units"] = ""
         g = f.create_group("model")
         g.attrs["n_free"] = model.n_free
-        g.create_dataset("coordinates", data=_strings(model.coordinates)).attrs["units"] = ""
-        g.create_dataset("coordinate_units", data=_strings(
+        g.create_dataset("coordinates", data=strings(model.coordinates)).attrs["units"] = ""
+        g.create_dataset("coordinate_units", data=strings(
             [dofs.UNITS.get(c, "") for c in model.coordinates])).attrs["units"] = ""
         for name, matrix in (("mass_matrix", model.mass), ("stiffness_matrix", model.stiffness),
                              ("damping_matrix", model.damping),
@@ -98,7 +93,7 @@ def write_transmissibility(
                          ).attrs["units"] = "Hz"
         m.create_dataset("quality_factor", data=[x.quality_factor for x in mode_list]
                          ).attrs["units"] = "1"
-        m.create_dataset("dominant_dof", data=_strings([x.dominant_dof for x in mode_list])
+        m.create_dataset("dominant_dof", data=strings([x.dominant_dof for x in mode_list])
                          ).attrs["units"] = ""
 
 
@@ -169,14 +164,13 @@ def write_noise(
     """
     f_hz = inputs.frequency_hz
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
-        f.attrs.update(
-            schema=NOISE_SCHEMA, schema_version=NOISE_SCHEMA_VERSION,
-            hamsas_version=__version__, variant=variant, ip_frequency_hz=ip_frequency_hz,
-            noise_settings=settings_text, config_yaml=config_yaml, config_hash=config_hash,
-            input_hash=input_hash(config_hash, variant, f_hz), source=source,
+        f.attrs.update(provenance(
+            NOISE_SCHEMA, NOISE_SCHEMA_VERSION, config_yaml=config_yaml,
+            config_hash=config_hash, source=source, variant=variant,
+            ip_frequency_hz=ip_frequency_hz, noise_settings=settings_text,
+            input_hash=input_hash(config_hash, variant, f_hz),
             ground_inputs="incoherent: total PSD = sum over ground DOFs of |T_ij|^2 S_j",
-            **{f"source_{k}": v for k, v in inputs.sources.items()},
-        )
+            **{f"source_{k}": v for k, v in inputs.sources.items()}))
         f.create_dataset("frequency_hz", data=f_hz).attrs["units"] = "Hz"
         g = f.create_group("ground")
         for j, dof in enumerate(dofs.TABLE_DOFS):
@@ -266,10 +260,10 @@ def write_statespace(
     branches, directions, the fitted ``h(s)``, the measured max error [dB, deg] and where),
     plus ``approx_covers`` (which entries the error covers). The MAT writer is here too.
     """
-    meta = dict(schema=STATESPACE_SCHEMA, schema_version=STATESPACE_SCHEMA_VERSION,
-                hamsas_version=__version__, variant=variant, ip_frequency_hz=ip_frequency_hz,
-                damping=ss.damping_note, time_convention=TIME_CONVENTION,
-                config_yaml=config_yaml, config_hash=config_hash, source=source,
+    meta = provenance(STATESPACE_SCHEMA, STATESPACE_SCHEMA_VERSION, config_yaml=config_yaml,
+                      config_hash=config_hash, source=source, variant=variant,
+                      ip_frequency_hz=ip_frequency_hz, damping=ss.damping_note,
+                      time_convention=TIME_CONVENTION,
                 units="inputs: ground m | rad, forces N | N m; outputs and states: m | rad",
                 **_approximation_meta(ss))
     with atomic_path(path) as tmp:
@@ -290,7 +284,7 @@ def write_statespace(
                 f.create_dataset(name, data=matrix).attrs["units"] = "SI (see root 'units')"
             for name, values in (("states", ss.states), ("inputs", ss.inputs),
                                  ("outputs", ss.outputs)):
-                f.create_dataset(name, data=_strings(values)).attrs["units"] = ""
+                f.create_dataset(name, data=strings(values)).attrs["units"] = ""
 
 
 def read_statespace(path: str | Path) -> StateSpace:
@@ -341,13 +335,12 @@ def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
                 source: str) -> None:
     """Write a sweep: the grid (one column per swept key) and each feature, atomically."""
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
-        f.attrs.update(schema=SWEEP_SCHEMA, schema_version=SWEEP_SCHEMA_VERSION,
-                       hamsas_version=__version__, config_yaml=config_yaml,
-                       config_hash=config_hash, source=source)
-        f.create_dataset("keys", data=_strings(keys)).attrs["units"] = ""
+        f.attrs.update(provenance(SWEEP_SCHEMA, SWEEP_SCHEMA_VERSION, config_yaml=config_yaml,
+                                  config_hash=config_hash, source=source))
+        f.create_dataset("keys", data=strings(keys)).attrs["units"] = ""
         f.create_dataset("points", data=points).attrs["units"] = \
             "config units of each key (Hz for ip_frequency_hz)"
-        f.create_dataset("table_dofs", data=_strings(list(dofs.TABLE_DOFS))).attrs["units"] = ""
+        f.create_dataset("table_dofs", data=strings(list(dofs.TABLE_DOFS))).attrs["units"] = ""
         g = f.create_group("features")
         for name, values in features.items():
             g.create_dataset(name, data=values).attrs["units"] = FEATURE_UNITS.get(name, "")

@@ -19,6 +19,7 @@ from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError
 from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.provenance import provenance, strings
 from hamsas_cli.montecarlo.study import (
     BIN_WIDTH_DB,
     N_BINS,
@@ -29,14 +30,9 @@ from hamsas_cli.montecarlo.study import (
 from hamsas_cli.montecarlo.tolerances import SAMPLE_BLOCK, Tolerances
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT
 from hamsas_cli.units import amplitude_db
-from hamsas_cli.version import __version__
 
 SCHEMA = "hamsas.montecarlo"
 SCHEMA_VERSION = 1
-
-
-def _strings(values: list[str] | tuple[str, ...]) -> np.ndarray:
-    return np.array(values, dtype=h5py.string_dtype())
 
 
 def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tolerances,
@@ -44,15 +40,14 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
                      source: str) -> None:
     """Write a reduced Monte Carlo (bands, histogram, per-variant scalars), atomically."""
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
-        f.attrs.update(
-            schema=SCHEMA, schema_version=SCHEMA_VERSION, hamsas_version=__version__,
-            config_yaml=to_yaml(params), config_hash=config_hash(params), source=source,
+        f.attrs.update(provenance(
+            SCHEMA, SCHEMA_VERSION, config_yaml=to_yaml(params),
+            config_hash=config_hash(params), source=source,
             tolerances_yaml=tolerances.text, tolerances_source=tolerances.source, seed=seed,
             sample_block=SAMPLE_BLOCK, n_variants=result.n_variants,
             ip_frequency_hz=ip_frequency_hz, band_hz=list(result.band_hz),
             bin_width_db=BIN_WIDTH_DB, range_db=RANGE_DB,
-            modal_condition_limit=MODAL_CONDITION_LIMIT, status_names=list(STATUS_NAMES),
-        )
+            modal_condition_limit=MODAL_CONDITION_LIMIT, status_names=list(STATUS_NAMES)))
 
         def put(group: h5py.Group | h5py.File, name: str, data: Any, units: str,
                 **attrs: Any) -> None:
@@ -62,14 +57,14 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
             ds.attrs.update(attrs)
 
         put(f, "frequency_hz", result.frequency_hz, "Hz")
-        put(f, "table_dofs", _strings(list(dofs.TABLE_DOFS)), "")
+        put(f, "table_dofs", strings(list(dofs.TABLE_DOFS)), "")
         k = f.create_group("tolerances")
-        put(k, "keys", _strings(list(result.keys)), "")
+        put(k, "keys", strings(list(result.keys)), "")
         put(k, "nominal", np.array([p.nominal for p in tolerances.perturbations]),
             "config units of each key (kg, kg m^2, m, 1)")
         put(k, "width", tolerances.widths, "config units of each key",
             meaning="standard deviation (normal) or half-width (uniform), absolute")
-        put(k, "distribution", _strings([p.distribution for p in tolerances.perturbations]),
+        put(k, "distribution", strings([p.distribution for p in tolerances.perturbations]),
             "")
         b = f.create_group("bands")
         put(b, "percentiles", np.array(result.percentiles), "%")
