@@ -1084,7 +1084,6 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
     then win significantly). Returns the chosen baseline and the table of every value tried.
     """
     current = baseline
-    table: list[FormHypothesis] = []
     config_values = {d: v for d, v, _ in model_forms(declared_params or baseline.params, dof)}
     forms = [form for form in model_forms(current.params, dof)
              if only is None or form[0] in only]
@@ -1101,29 +1100,42 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
     edits_of = {(d, v): e for d, _, options in forms for v, e in options}
     ahead = dict(zip(first, _fit_all([job(baseline, edits_of[k]) for k in first]),
                      strict=True))
-    for dimension, declared, options in forms:
-        fits: dict[str, ModelFit] = {}
-        for value, edits in options:
-            if value == declared:
-                fits[value] = current
-                continue
-            if value == "mixed" and any(m.consistent_with_noise for m in fits.values()):
-                continue
-            fit = ahead.get((dimension, value)) if current is baseline else None
-            if fit is None and not (current is baseline and (dimension, value) in ahead):
-                fit = _fit_all([job(current, edits)])[0]
-            if fit is not None:
-                fits[value] = fit
-        best = min(fits, key=lambda v: fits[v].bic)
-        chosen = declared
-        simpler = fits[best].n_parameters < current.n_parameters
-        if best != declared and (_significant(current.bic - fits[best].bic, current)
-                                 or (simpler and fits[best].bic < current.bic)):
-            chosen = best  # a significant gain, or as good with fewer parameters
-        table += [FormHypothesis(dimension, v, m.bic, m.reduced_chi2,
-                                 v == config_values.get(dimension, declared), v == chosen)
-                  for v, m in fits.items()]
-        current = fits[chosen]
+    rows: dict[str, list[FormHypothesis]] = {}
+    last_changed = None
+    for sweep in range(2):  # a second sweep re-decides the others after a change
+        changed = None
+        todo = forms if sweep == 0 else [
+            form for form in model_forms(current.params, dof)
+            if (only is None or form[0] in only) and form[0] != last_changed]
+        for dimension, declared, options in todo:
+            fits: dict[str, ModelFit] = {}
+            for value, edits in options:
+                if value == declared:
+                    fits[value] = current
+                    continue
+                if value == "mixed" and any(m.consistent_with_noise for m in fits.values()):
+                    continue
+                fresh = sweep == 0 and current is baseline
+                fit = ahead.get((dimension, value)) if fresh else None
+                if fit is None and not (fresh and (dimension, value) in ahead):
+                    fit = _fit_all([job(current, edits)])[0]
+                if fit is not None:
+                    fits[value] = fit
+            best = min(fits, key=lambda v: fits[v].bic)
+            chosen = declared
+            simpler = fits[best].n_parameters < current.n_parameters
+            if best != declared and (_significant(current.bic - fits[best].bic, current)
+                                     or (simpler and fits[best].bic < current.bic)):
+                chosen = best  # a significant gain, or as good with fewer parameters
+                changed = dimension
+            rows[dimension] = [FormHypothesis(dimension, v, m.bic, m.reduced_chi2,
+                                              v == config_values.get(dimension, declared),
+                                              v == chosen) for v, m in fits.items()]
+            current = fits[chosen]
+        if changed is None:
+            break
+        last_changed = changed
+    table = [h for hs in rows.values() for h in hs]
     return replace(current, label=baseline.label), table
 
 
