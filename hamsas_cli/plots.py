@@ -39,6 +39,16 @@ def _subplots(*grid: int, figsize: tuple[float, float], **layout):
     return fig, fig.subplots(*grid, **layout)
 
 
+def wrapped_phase_deg(values: np.ndarray) -> np.ndarray:
+    """Phase in (-180, 180] deg, NaN at each wrap so that a line is broken, not drawn
+    across the figure."""
+    phase = np.degrees(np.angle(values))
+    jump = np.abs(np.diff(phase)) > 180
+    out = phase.astype(float).copy()
+    out[1:][jump] = np.nan
+    return out
+
+
 def plot_transmissibility(
     results: Mapping[str, Transmissibility],
     dof_names: Sequence[str],
@@ -60,14 +70,19 @@ def plot_transmissibility(
     for v, (variant, result) in enumerate(results.items()):
         for d, dof in enumerate(dof_names):
             t = result.element(dof)
-            label = f"{DOF_LABELS[dof]}0 -> {DOF_LABELS[dof]}, {variant}"
+            label = f"ground {DOF_LABELS[dof]} \u2192 table {DOF_LABELS[dof]}"
+            if len(results) > 1:
+                label += f", {variant}"
             color = f"C{d}"
             ls = styles[v % len(styles)]
             ax_mag.semilogx(result.frequency_hz, _db(t), color=color, ls=ls, label=label)
-            ax_phase.semilogx(result.frequency_hz, np.degrees(np.unwrap(np.angle(t))),
-                              color=color, ls=ls)
-    ax_mag.set_ylabel("magnitude [dB]")
+            ax_phase.semilogx(result.frequency_hz, wrapped_phase_deg(t), color=color, ls=ls)
+    ax_mag.set_ylabel(f"magnitude [dB re 1 {dofs.transmissibility_unit(dof_names[0])}]"
+                      if len({dofs.transmissibility_unit(d) for d in dof_names}) == 1
+                      else "magnitude [dB re 1 m/m, rad/rad]")
     ax_phase.set_ylabel("phase [deg]")
+    ax_phase.set_ylim(-185, 185)
+    ax_phase.set_yticks([-180, -90, 0, 90, 180])
     ax_phase.set_xlabel("frequency [Hz]")
     ax_mag.grid(True, which="both", alpha=0.3)
     ax_phase.grid(True, which="both", alpha=0.3)

@@ -27,7 +27,13 @@ from hamsas_cli.noise.budget import noise_budget
 from hamsas_cli.solve.features import cross_coupling
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.statespace import state_space
-from hamsas_cli.solve.transmissibility import SOLVERS, Transmissibility, log_grid, transmissibility
+from hamsas_cli.solve.transmissibility import (
+    SOLVERS,
+    Transmissibility,
+    log_grid,
+    plotting_grid,
+    transmissibility,
+)
 from hamsas_cli.studies.damp import damp_study
 from hamsas_cli.studies.inputs import config_noise_inputs
 from hamsas_cli.studies.readings import format_markdown, seed_readings
@@ -76,6 +82,7 @@ def transmissibility_command(
     yaml_text = to_yaml(params)
 
     computed = [(v, m, r, modes(m)) for v, m, r in _solve_variants(params, f, solver)]
+    name = Path(source).stem + (" + --set " + ", ".join(set_) if set_ else "")
 
     for variant, model, result, mode_list in computed:
         folder = out / variant.name
@@ -84,19 +91,22 @@ def transmissibility_command(
             ip_frequency_hz=variant.frequency_hz, config_yaml=yaml_text, config_hash=chash,
             source=source,
         )
-        label = {variant.name: result}
+        # Drawn on the grid plus the resonances, so a high-Q peak shows at its height.
+        label = {variant.name: transmissibility(model, plotting_grid(model, f), solver)}
         save_figure(plots.plot_transmissibility(
-            label, ["x", "rz"], f"x and yaw, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
+            label, ["x", "rz"],
+            f"x and yaw: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
             folder / "transmissibility_x_yaw.png")
         save_figure(plots.plot_transmissibility(
             label, ["z", "rx", "ry"],
-            f"z, roll and pitch, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
+            f"z, roll and pitch: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
             folder / "transmissibility_z_roll_pitch.png")
         typer.echo(f"{variant.name}: wrote {folder}/transmissibility.h5 and 2 PNG files "
                    f"(solver: {result.solver})")
     if len(computed) > 1:
-        both = {v.name: r for v, _, r, _ in computed}
-        save_figure(plots.plot_transmissibility(both, ["x"], "x, all IP variants"),
+        both = {v.name: transmissibility(m, plotting_grid(m, f), solver)
+                for v, m, _, _ in computed}
+        save_figure(plots.plot_transmissibility(both, ["x"], f"x: {name}, all IP variants"),
                           out / "transmissibility_x_variants.png")
         typer.echo(f"wrote {out}/transmissibility_x_variants.png")
 

@@ -391,6 +391,16 @@ def resonance_points(model: Model) -> np.ndarray:
     return np.concatenate([f0, damped, f0 * (1 + 0.5 / q), f0 * (1 - 0.5 / q)])
 
 
+def plotting_grid(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
+    """``frequency_hz`` with the model's resonances and half-power points inside its range
+    added (sorted, unique): a curve drawn on it shows every peak at its height, whatever
+    the grid (a Q = 2e4 line is narrower than a step of a 3000-point grid)."""
+    f = np.asarray(frequency_hz, dtype=float)
+    extra = resonance_points(model)
+    extra = extra[(extra > f[0]) & (extra < f[-1])]
+    return np.union1d(f, extra)
+
+
 def off_resonance(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
     """Which frequencies lie farther than 3 half-widths (3 f0 / 2Q, at least 1 %) from every
     mode (bool, same shape)."""

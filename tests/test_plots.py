@@ -1,0 +1,48 @@
+"""Figures carry what a slide needs: labelled axes with units, legends, peaks at height."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hamsas_cli import plots
+from hamsas_cli.config import load_config
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.transmissibility import log_grid, plotting_grid, transmissibility
+
+
+def test_a_high_q_peak_is_drawn_at_its_height_on_any_grid():
+    """Issue 11: the 94.6 Hz little-pendulum line (Q ~ 2e4) was drawn at -48 dB on 3000
+    points and -56 dB on 4000; its height is |T_xx| at the mode, -18.8 dB. With the
+    resonances in the plotting grid the drawn peak is within 1 dB of it on both."""
+    model = assemble(load_config(), 0.03)
+    line = next(m for m in modes(model)
+                if 90 < m.frequency_hz < 100 and m.dominant_dof.endswith(".x"))
+    # The true height: |T_xx| on a dense grid of +-5 half-widths around the mode (20001
+    # points, a step of 1/2000 of a half-width), independent of the plotting grid.
+    half = line.frequency_hz / (2 * line.quality_factor)
+    dense = line.frequency_hz + np.linspace(-5, 5, 20001) * half
+    height = 20 * np.log10(np.abs(transmissibility(model, dense).element("x")).max())
+    for points in (3000, 4000):
+        f = log_grid(1e-3, 1e3, points)
+        fig = plots.plot_transmissibility({"v": transmissibility(model, plotting_grid(model, f))},
+                                          ["x"])
+        mag = fig.axes[0].lines[0]
+        x, y = mag.get_xdata(), mag.get_ydata()
+        near = (x > 90) & (x < 100)
+        assert abs(y[near].max() - height) < 1.0, (points, y[near].max(), height)
+
+
+def test_transmissibility_figure_has_units_a_legend_and_a_bounded_phase():
+    model = assemble(load_config(), 0.03)
+    f = log_grid(1e-2, 1e2, 300)
+    fig = plots.plot_transmissibility({"ip30mhz": transmissibility(model, f)}, ["x", "rz"],
+                                      "x and yaw: baseline")
+    mag, phase = fig.axes[:2]
+    assert "[dB" in mag.get_ylabel() and "[deg]" in phase.get_ylabel()
+    assert "[Hz]" in phase.get_xlabel()
+    labels = [t.get_text() for t in mag.get_legend().get_texts()]
+    assert labels == ["ground x \u2192 table x", "ground yaw $\\theta_z$ \u2192 table yaw $\\theta_z$"]
+    for line in phase.lines:
+        y = line.get_ydata()
+        assert np.nanmax(np.abs(y)) <= 180  # wrapped, never -400 deg
