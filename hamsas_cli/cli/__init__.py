@@ -7,6 +7,8 @@ commands on it when imported here.
 import signal
 import sys
 
+import typer
+
 from hamsas_cli import interrupt
 from hamsas_cli.cli import commands, fit, montecarlo  # noqa: F401  (registers the commands)
 from hamsas_cli.cli.app import app
@@ -20,10 +22,22 @@ def main() -> None:
     temporary or partial file (:mod:`hamsas_cli.interrupt`); it never exits 0.
     """
     interrupt.install()
+    code: object = 0
     try:
-        app()  # standalone: ends in SystemExit with the command's code
+        code = app(standalone_mode=False)
     except interrupt.Interrupted:
         pass
+    except typer.TyperException as exc:  # a usage error (option type, unknown option): 1 line
+        if type(exc).__name__ == "NoArgsIsHelpError":  # plain `hamsas`: the help
+            exc.show()
+            sys.exit(0)
+        message = " ".join(exc.format_message().split())
+        where = f"{exc.ctx.command_path}: " if getattr(exc, "ctx", None) else ""
+        print(f"hamsas: error: {where}{message}", file=sys.stderr)
+        sys.exit(2)
+    except typer.Abort:
+        print("hamsas: interrupted", file=sys.stderr)
+        sys.exit(130)
     except SystemExit:
         if interrupt.received() is None:
             raise
@@ -32,6 +46,7 @@ def main() -> None:
         print(f"hamsas: {'interrupted' if signum == signal.SIGINT else 'terminated'}",
               file=sys.stderr)
         sys.exit(interrupt.EXIT_CODES[signum])
+    sys.exit(code if isinstance(code, int) else 0)
 
 
 __all__ = ["app", "main"]
