@@ -21,6 +21,16 @@ fewer than 20 truths a rate says little: at most one failure of each kind is all
 ``HAMSAS_FAMILY_CASES`` sets the number of truths (default 8, for ``make test``); the
 seeds are 1000, 1001, ... (fixed before the first run). ``pytest -s`` prints one line
 per truth.
+
+Measured with ``HAMSAS_FAMILY_CASES=50`` (2026-12-18, this 2-core machine, 4 min 50 s;
+median fit 1.2 s): the baseline reaches the noise in 47/50 (94 %: the 95 % target is
+missed by one) and no effect is claimed in 49/50 (98 %). The three failures are
+horizontal: seeds 1001 (y) and 1036 (x) pick the right model forms but stop with a knob
+at its bound (the little-pendulum length, the leg inertia; reduced chi^2 765 and 338);
+1013 (rz) leaves a mixed loss at the search's start fraction 0.5 against a true 0.76 and
+explains the rest by an internal mode (the one claim). Refitted from the shipped knobs
+with the true forms declared, all three reach the noise: a basin problem of the
+combined form-and-knob search, not of the model.
 """
 
 from __future__ import annotations
