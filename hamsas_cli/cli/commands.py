@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 from typing import Annotated, Any
@@ -19,7 +20,14 @@ from hamsas_cli.config.parameters import (
 )
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.figures import save_figure
-from hamsas_cli.io.hdf5 import write_noise, write_statespace, write_sweep, write_transmissibility
+from hamsas_cli.io.hdf5 import (
+    FEATURE_UNIT,
+    key_unit,
+    write_noise,
+    write_statespace,
+    write_sweep,
+    write_transmissibility,
+)
 from hamsas_cli.io.reports import write_damp, write_tune
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.derived import derived_quantities
@@ -47,6 +55,32 @@ from hamsas_cli.studies.sweep import (
 )
 from hamsas_cli.studies.tune import tune_study
 from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
+
+JsonOpt = Annotated[bool, typer.Option(
+    "--json", help="Print one JSON document instead of the table (units in the key names or "
+    "a 'units' field; NaN and infinity as null); files are still written.")]
+
+
+def _plain(value: Any) -> Any:
+    """``value`` as JSON types: numpy scalars and arrays unpacked, NaN and +-inf as None."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in value]
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        return float(value) if math.isfinite(value) else None
+    if isinstance(value, Path):
+        return str(value)
+    return value
+
+
+def _echo_json(document: dict[str, Any]) -> None:
+    """Print ``document`` as one strict JSON document (no NaN or Infinity tokens)."""
+    typer.echo(json.dumps(_plain(document), indent=2, allow_nan=False))
 
 
 @app.command("transmissibility")
@@ -121,6 +155,17 @@ def _solve_variants(params: Parameters, frequency_hz: Any, solver: str = "auto"
     return out
 
 
+def _budget_json(budget: Any) -> dict[str, Any]:
+    """One DOF's noise budget summary for ``hamsas noise --json``."""
+    k = int(budget.margin.argmin())
+    return {"rms": budget.cumulative_rms[0], "unit": budget.unit, "met": budget.met,
+            "min_margin": budget.margin[k], "min_margin_frequency_hz": budget.frequency_hz[k],
+            "bands": [{"start_hz": b.start_hz, "stop_hz": b.stop_hz,
+                       "worst_factor": b.worst_factor,
+                       "worst_frequency_hz": b.worst_frequency_hz} for b in budget.bands],
+            "verdict": _verdict(budget)}
+
+
 def _verdict(budget: Any) -> str:
     if budget.met:
         k = int(budget.margin.argmin())
@@ -146,6 +191,7 @@ def noise_command(
     out: Annotated[Path, typer.Option(help="Output folder; noise.h5 per variant, PNGs per "
                                            "DOF.")] = Path("out"),
     set_: SetOpt = None,
+    json_: JsonOpt = False,
 ) -> None:
     """Seismic noise budget per DOF and IP variant: ground through T, against the requirement.
 
@@ -177,6 +223,22 @@ def noise_command(
         per_variant = {name: b[dof] for name, b in budgets.items()}
         save_figure(plots.plot_noise(per_variant, dof, settings.requirement.lever_arm_m),
                           out / f"noise_{dof}.png")
+    if json_:
+        _echo_json({
+            "command": "noise",
+            "units": {"rms": "the DOF's 'unit' (m or rad)", "min_margin": "",
+                      "bands": {"start_hz": "Hz", "stop_hz": "Hz", "worst_factor": "",
+                                "worst_frequency_hz": "Hz"}},
+            "sources": inputs.sources,
+            "lever_arm_m": settings.requirement.lever_arm_m,
+            "figures": [out / f"noise_{dof}.png" for dof in dofs.TABLE_DOFS],
+            "variants": {v.name: {
+                "ip_frequency_hz": v.frequency_hz,
+                "file": out / v.name / "noise.h5",
+                "dofs": {dof: _budget_json(b) for dof, b in budgets[v.name].items()},
+            } for v, _, _ in computed},
+        })
+        return
 
     tilt = settings.tilt
     typer.echo(f"# ground: envelope of {inputs.sources['site_spectra']} above "
@@ -343,6 +405,7 @@ def coupling_command(
     fmax: Annotated[float, typer.Option(help="Band end [Hz].")] = 40.0,
     points: Annotated[int, typer.Option(help="Log-spaced frequencies in the band.")] = 2000,
     set_: SetOpt = None,
+    json_: JsonOpt = False,
 ) -> None:
     """Cross-couplings of the 6x6 transmissibility in dB: max over the band of |T_ij|/|T_jj|.
 
@@ -356,9 +419,24 @@ def coupling_command(
                           "0 < fmin < fmax and at least 2 points")
     params, _ = _params(config, ip_freq, set_)
     f = log_grid(fmin, fmax, points)
-    for variant, _, result in _solve_variants(params, f):
-        c = amplitude_db(cross_coupling(result.values, params.noise.requirement.lever_arm_m),
-                         COUPLING_FLOOR_DB)
+    lever_arm_m = params.noise.requirement.lever_arm_m
+    solved = [(variant, amplitude_db(cross_coupling(result.values, lever_arm_m),
+                                     COUPLING_FLOOR_DB))
+              for variant, _, result in _solve_variants(params, f)]
+    if json_:
+        off_diagonal = ~np.eye(6, dtype=bool)
+        _echo_json({
+            "command": "coupling", "fmin_hz": fmin, "fmax_hz": fmax, "points": points,
+            "lever_arm_m": lever_arm_m, "floor_db": COUPLING_FLOOR_DB,
+            "rows": "table DOF i", "columns": "ground DOF j", "dofs": dofs.TABLE_DOFS,
+            "units": {"coupling_db": "dB", "largest_cross_coupling_db": "dB"},
+            "variants": {v.name: {
+                "ip_frequency_hz": v.frequency_hz, "coupling_db": c,
+                "largest_cross_coupling_db": c[off_diagonal].max(),
+                "meets_1_percent": bool(c[off_diagonal].max() <= -40)} for v, c in solved},
+        })
+        return
+    for variant, c in solved:
         typer.echo(f"# {variant.name}: max over {fmin:g}-{fmax:g} Hz of |T_ij|/|T_jj| [dB] "
                    "(row: table DOF i, column: ground DOF j)")
         typer.echo("     " + "".join(f"{d:>8}" for d in dofs.TABLE_DOFS))
@@ -381,6 +459,7 @@ def sweep_command(
         "--fix", help="A fixed override KEY.PATH=VALUE applied to every point.")] = None,
     out: Annotated[Path, typer.Option(help="Output folder: sweep.h5, sweep_margin.png.")]
     = Path("out/sweep"),
+    json_: JsonOpt = False,
 ) -> None:
     """Sweep parameters: mode, saturation, requirement margins, couplings per grid point.
 
@@ -406,6 +485,20 @@ def sweep_command(
     first = points[:, 0]
     save_figure(plots.plot_sweep(first, result["min_margin"], keys[0]),
                       out / "sweep_margin.png")
+    if json_:
+        def per_dof(value: Any) -> Any:
+            return dict(zip(dofs.TABLE_DOFS, value, strict=True)) if np.ndim(value) else value
+
+        _echo_json({
+            "command": "sweep", "keys": keys, "file": out / "sweep.h5",
+            "figure": out / "sweep_margin.png",
+            "units": {"values": {k: key_unit(k) for k in keys},
+                      **{name: per_dof(FEATURE_UNIT.get(name, "")) for name in result}},
+            "points": [{"values": dict(zip(keys, point, strict=True)),
+                        **{name: per_dof(values[k]) for name, values in result.items()}}
+                       for k, point in enumerate(points)],
+        })
+        return
     header = "".join(f"{k:>16}" for k in keys)
     typer.echo(f"{header} {'mode_hz':>8} {'T_x10Hz':>8} "
                + "".join(f"{'margin_' + d:>10}" for d in dofs.TABLE_DOFS)
@@ -470,10 +563,25 @@ def modes_command(
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
     set_: SetOpt = None,
+    json_: JsonOpt = False,
 ) -> None:
     """Modal table for each IP variant: frequency, Q, dominant DOF and body."""
     params, _ = _params(config, ip_freq, set_)
     tables = [(v, modes(assemble(params, v.frequency_hz))) for v in params.ip_variants]
+    if json_:
+        _echo_json({
+            "command": "modes",
+            "units": {"frequency_hz": "Hz", "quality_factor": "", "energy_fraction": ""},
+            "notes": {"quality_factor": "null: infinite (a lossless mode)"},
+            "variants": {v.name: {
+                "ip_frequency_hz": v.frequency_hz,
+                "modes": [{"mode": i, "frequency_hz": m.frequency_hz,
+                           "quality_factor": m.quality_factor, "dominant_dof": m.dominant_dof,
+                           "body": m.body, "energy_fraction": m.energy_fraction}
+                          for i, m in enumerate(mode_list, start=1)],
+            } for v, mode_list in tables},
+        })
+        return
     for variant, mode_list in tables:
         typer.echo(f"# {variant.name}: IP tuned to {variant.frequency_hz:g} Hz")
         typer.echo(f"{'mode':>4} {'frequency_hz':>13} {'Q':>9}  {'dominant_dof':<15} "
@@ -490,9 +598,22 @@ def derived_command(
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
     set_: SetOpt = None,
+    json_: JsonOpt = False,
 ) -> None:
     """Quantities the model derives from the table: wand arms, stiffnesses, saturations."""
     params, _ = _params(config, ip_freq, set_)
+    if json_:
+        _echo_json({
+            "command": "derived",
+            "units": "each quantity's 'unit'",
+            "variants": {v.name: {
+                "ip_frequency_hz": v.frequency_hz,
+                "quantities": {name: {"value": value, "unit": unit, "note": note}
+                               for name, value, unit, note in
+                               derived_quantities(params, v.frequency_hz)},
+            } for v in params.ip_variants},
+        })
+        return
     for variant in params.ip_variants:
         typer.echo(f"# {variant.name}: IP tuned to {variant.frequency_hz:g} Hz")
         for name, value, unit, note in derived_quantities(params, variant.frequency_hz):

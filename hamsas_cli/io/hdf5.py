@@ -5,12 +5,23 @@ Schema ``hamsas.transmissibility`` version 1 (docs/output.md): root attributes
 ``time_convention``, ``solver``, ``config_yaml``, ``config_hash``, ``input_hash``,
 ``source``; datasets ``frequency_hz``, ``transmissibility``, ``output_dofs``,
 ``input_dofs``, ``dof_units``, group ``model`` (matrices and coordinates) and group
-``modes``. Every dataset has a ``units`` attribute.
+``modes``; group ``gwpy`` (the diagonal as gwpy FrequencySeries).
+
+The attribute contract of every hamsas file written here (docs/output.md, "For other
+tools"): every dataset outside ``gwpy/`` has ``units``, an astropy-parsable unit string
+(or, where entries differ, an array of them broadcasting to the trailing axes), prose in
+``description``; ``frequency_hz`` is an HDF5 dimension scale attached to axis 0 of every
+dataset on the grid. The datasets under ``gwpy/`` carry exactly what
+``gwpy.frequencyseries.FrequencySeries.read`` passes to the constructor (``unit``,
+``xunit``, ``xindex``, ``x0``, ``name``) and nothing else: gwpy hands *every* attribute to
+the constructor, so ``units``, ``description`` or a dimension scale would make it fail.
+Strings are variable-length UTF-8.
 """
 
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
 
@@ -42,12 +53,89 @@ def input_hash(config_hash: str, variant: str, frequency_hz: np.ndarray) -> str:
     return h.hexdigest()
 
 
-def _matrix_units(model: Model) -> str:
-    return (
-        "entry (i, j) in SI per coordinate pair: mass [kg | kg m | kg m^2], stiffness "
-        "[N/m | N/rad | N m/rad], damping [N s/m | N s/rad | N m s/rad]; coordinate units in "
-        "'coordinate_units'"
-    )
+UTF8 = h5py.string_dtype("utf-8")
+"""Every string hamsas writes: variable-length UTF-8 (read back as str with ``.asstr()``)."""
+
+GWPY_GROUP = "gwpy"
+"""Group of the datasets that follow gwpy's FrequencySeries contract (and only it)."""
+
+DENSE_ATTRIBUTES_ABOVE = 4000
+"""Grids longer than this [points] are written in the HDF5 1.8 format (``libver='v108'``):
+an ``xindex`` attribute above 64 KiB needs its dense attribute storage."""
+
+#: Unit of an entry (row unit, column unit) of each model matrix: generalised force per
+#: coordinate (stiffness), per velocity (damping), per acceleration (mass); rad kept.
+_MATRIX_ENTRY_UNITS = {
+    "mass": {("m", "m"): "kg", ("m", "rad"): "kg m/rad", ("rad", "m"): "kg m",
+             ("rad", "rad"): "kg m^2/rad"},
+    "stiffness": {("m", "m"): "N/m", ("m", "rad"): "N/rad", ("rad", "m"): "N",
+                  ("rad", "rad"): "N m/rad"},
+    "damping": {("m", "m"): "N s/m", ("m", "rad"): "N s/rad", ("rad", "m"): "N s",
+                ("rad", "rad"): "N m s/rad"},
+}
+
+#: Unit of a config key from its name's suffix (the config puts the SI unit in each key
+#: name; a key without one is dimensionless). Longest suffixes first.
+_KEY_SUFFIX_UNITS = (
+    ("_m_per_rthz", "m/Hz^(1/2)"), ("_kg_m2", "kg m^2"), ("_m_s2", "m/s^2"),
+    ("_n_s_m", "N s/m"), ("_m_s", "m/s"), ("_hz", "Hz"), ("_kg", "kg"), ("_m", "m"),
+    ("_s", "s"), ("_rad", "rad"), ("_db", "dB"),
+)
+
+
+def key_unit(key: str) -> str:
+    """Astropy unit string of a config key, read from its name (``""``: dimensionless)."""
+    name = key.split(".")[-1]
+    return next((unit for suffix, unit in _KEY_SUFFIX_UNITS if name.endswith(suffix)), "")
+
+
+def _utf8(values: object) -> np.ndarray:
+    """An array of UTF-8 strings (a dataset's values or an array attribute)."""
+    return np.array(values, dtype=UTF8)
+
+
+def _units(obj: h5py.HLObject, units: str | Sequence[object], description: str = "") -> None:
+    """``units`` (an astropy unit string, or an array of them) and ``description``."""
+    obj.attrs["units"] = units if isinstance(units, str) else _utf8(units)
+    if description:
+        obj.attrs["description"] = description
+
+
+def _libver(n_points: int) -> str | tuple[str, str]:
+    """HDF5 format bounds for a file whose gwpy datasets carry an ``xindex`` of n points."""
+    return ("v108", "latest") if n_points > DENSE_ATTRIBUTES_ABOVE else "earliest"
+
+
+def _frequency_axis(f: h5py.File, frequency_hz: np.ndarray) -> h5py.Dataset:
+    """The root ``frequency_hz`` dataset, made the dimension scale ``frequency``."""
+    ds = f.create_dataset("frequency_hz", data=frequency_hz)
+    _units(ds, "Hz")
+    ds.make_scale("frequency")
+    return ds
+
+
+def _on_grid(ds: h5py.Dataset, scale: h5py.Dataset) -> h5py.Dataset:
+    """Attach the frequency scale to axis 0 of ``ds``."""
+    ds.dims[0].attach_scale(scale)
+    ds.dims[0].label = "frequency"
+    return ds
+
+
+def _gwpy_series(group: h5py.Group, key: str, values: np.ndarray, unit: str,
+                 frequency_hz: np.ndarray, name: str) -> None:
+    """A dataset gwpy's ``FrequencySeries.read(path, path=...)`` reads: only its attributes.
+
+    What gwpy 4.1 writes for a FrequencySeries on an irregular grid (``unit``, ``name``,
+    ``x0``, ``xindex``), plus ``xunit``, which its reader accepts (it writes it on a
+    regular grid). No ``units``, no dimension scale: gwpy passes every attribute to the
+    constructor, which refuses unknown ones.
+    """
+    ds = group.create_dataset(key, data=values)
+    ds.attrs["unit"] = unit
+    ds.attrs["xunit"] = "Hz"
+    ds.attrs["x0"] = float(frequency_hz[0])
+    ds.attrs["xindex"] = np.asarray(frequency_hz, dtype=float)
+    ds.attrs["name"] = name
 
 
 def write_transmissibility(
@@ -62,39 +150,71 @@ def write_transmissibility(
     config_hash: str,
     source: str,
 ) -> None:
-    """Write one variant's transmissibility, model and modes to HDF5, atomically."""
-    with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
+    """Write one variant's transmissibility, model and modes to HDF5, atomically.
+
+    Units per entry (``units`` arrays): ``transmissibility`` ``[i, j]`` in output unit per
+    input unit (``m/m``, ``rad/rad``, mixed pairs ``m/rad``, ``rad/m``); the model
+    matrices in generalised force (N, N m) per coordinate, velocity or acceleration.
+    ``gwpy/<dof>``: the diagonal ``T[dof, dof]`` as a gwpy FrequencySeries (complex).
+    """
+    out_units = [dofs.unit(d) for d in result.outputs]
+    in_units = [dofs.unit(d) for d in result.inputs]
+    coord_units = [dofs.unit(c) for c in model.coordinates]
+    with (atomic_path(path) as tmp,
+          h5py.File(tmp, "w", libver=_libver(len(result.frequency_hz))) as f):
         f.attrs.update(provenance(
             SCHEMA, SCHEMA_VERSION, config_yaml=config_yaml, config_hash=config_hash,
             source=source, variant=variant, ip_frequency_hz=ip_frequency_hz,
             time_convention=TIME_CONVENTION, solver=result.solver,
             input_hash=input_hash(config_hash, variant, result.frequency_hz)))
-        f.create_dataset("frequency_hz", data=result.frequency_hz).attrs["units"] = "Hz"
+        scale = _frequency_axis(f, result.frequency_hz)
         t = f.create_dataset("transmissibility", data=result.values, compression="gzip")
-        t.attrs["units"] = "m/m (translations), rad/rad (rotations): see dof_units"
+        _units(t, [[f"{o}/{i}" for i in in_units] for o in out_units],
+               "ground-to-table transmissibility; entry [k, i, j] in units[i, j]: m/m "
+               "(translations), rad/rad (rotations), m/rad or rad/m (mixed pairs)")
         t.attrs["axes"] = "frequency, output (table DOF), input (ground DOF)"
-        for name, values in (("output_dofs", result.outputs), ("input_dofs", result.inputs)):
-            f.create_dataset(name, data=strings(values)).attrs["units"] = ""
-        f.create_dataset("dof_units", data=strings(
-            [dofs.transmissibility_unit(d) for d in result.outputs])).attrs["units"] = ""
+        _on_grid(t, scale)
+        for axis, (name, values) in enumerate((("output_dofs", result.outputs),
+                                               ("input_dofs", result.inputs)), start=1):
+            names = f.create_dataset(name, data=_utf8(values))
+            _units(names, "")
+            names.make_scale(name.removesuffix("_dofs"))
+            t.dims[axis].attach_scale(names)
+            t.dims[axis].label = name.removesuffix("_dofs")
+        _units(f.create_dataset("dof_units", data=_utf8(
+            [dofs.transmissibility_unit(d) for d in result.outputs])), "",
+            "unit of the diagonal element of each output DOF")
         g = f.create_group("model")
         g.attrs["n_free"] = model.n_free
-        g.create_dataset("coordinates", data=strings(model.coordinates)).attrs["units"] = ""
-        g.create_dataset("coordinate_units", data=strings(
-            [dofs.UNITS.get(c, "") for c in model.coordinates])).attrs["units"] = ""
-        for name, matrix in (("mass_matrix", model.mass), ("stiffness_matrix", model.stiffness),
-                             ("damping_matrix", model.damping),
-                             ("loss_stiffness_matrix", model.loss),
-                             ("output_map", model.output)):
-            ds = g.create_dataset(name, data=matrix)
-            ds.attrs["units"] = "1" if name == "output_map" else _matrix_units(model)
+        _units(g.create_dataset("coordinates", data=_utf8(model.coordinates)), "")
+        _units(g.create_dataset("coordinate_units", data=_utf8(coord_units)), "")
+        for name, kind, matrix in (("mass_matrix", "mass", model.mass),
+                                   ("stiffness_matrix", "stiffness", model.stiffness),
+                                   ("damping_matrix", "damping", model.damping),
+                                   ("loss_stiffness_matrix", "stiffness", model.loss)):
+            table = _MATRIX_ENTRY_UNITS[kind]
+            _units(g.create_dataset(name, data=matrix),
+                   [[table[(r, c)] for c in coord_units] for r in coord_units],
+                   f"{kind} matrix over all coordinates: entry (i, j) in units[i, j], "
+                   "generalised force of coordinate i (N or N m) per coordinate j "
+                   + {"mass": "acceleration", "stiffness": "displacement",
+                      "damping": "velocity"}[kind])
+        _units(g.create_dataset("output_map", data=model.output),
+               [[f"{dofs.unit(r)}/{c}" for c in coord_units] for r in dofs.TABLE_DOFS],
+               "table motion (x y z rx ry rz) from the coordinates")
         m = f.create_group("modes")
-        m.create_dataset("frequency_hz", data=[x.frequency_hz for x in mode_list]
-                         ).attrs["units"] = "Hz"
-        m.create_dataset("quality_factor", data=[x.quality_factor for x in mode_list]
-                         ).attrs["units"] = "1"
-        m.create_dataset("dominant_dof", data=strings([x.dominant_dof for x in mode_list])
-                         ).attrs["units"] = ""
+        _units(m.create_dataset("frequency_hz", data=[x.frequency_hz for x in mode_list]),
+               "Hz", "undamped natural frequency of each mode")
+        _units(m.create_dataset("quality_factor", data=[x.quality_factor for x in mode_list]),
+               "", "modal quality factor (inf: lossless)")
+        _units(m.create_dataset("dominant_dof", data=_utf8([x.dominant_dof
+                                                            for x in mode_list])), "")
+        gw = f.create_group(GWPY_GROUP)
+        for dof in result.outputs:
+            if dof in result.inputs:
+                _gwpy_series(gw, dof, result.element(dof, dof),
+                             dofs.transmissibility_unit(dof), result.frequency_hz,
+                             f"T {dof} from ground {dof} ({variant})")
 
 
 @dataclass(frozen=True)
@@ -125,7 +245,7 @@ def read_transmissibility(path: str | Path) -> StoredTransmissibility:
             raise DataError(f"{path}: schema_version = {version}, this hamsas reads 1")
 
         def names(key: str) -> tuple[str, ...]:
-            return tuple(s.decode() if isinstance(s, bytes) else s for s in f[key][()])
+            return tuple(f[key].asstr()[()])
 
         result = Transmissibility(
             f["frequency_hz"][()], f["transmissibility"][()], names("output_dofs"),
@@ -161,9 +281,11 @@ def write_noise(
     ``budget/<dof>/terms/<ground dof>`` (PSD from each ground DOF); violation bands as
     ``budget/<dof>/bands`` rows ``(start_hz, stop_hz, worst_factor, worst_frequency_hz)``.
     PSDs are in unit^2/Hz, the requirement as a PSD too, so every curve adds.
+    ``gwpy/{asd, requirement_asd, ground_asd}/<dof>``: the table ASD, the requirement and
+    the ground ASD of each DOF as gwpy FrequencySeries [unit/Hz^(1/2)].
     """
     f_hz = inputs.frequency_hz
-    with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
+    with (atomic_path(path) as tmp, h5py.File(tmp, "w", libver=_libver(len(f_hz))) as f):
         f.attrs.update(provenance(
             NOISE_SCHEMA, NOISE_SCHEMA_VERSION, config_yaml=config_yaml,
             config_hash=config_hash, source=source, variant=variant,
@@ -171,37 +293,48 @@ def write_noise(
             input_hash=input_hash(config_hash, variant, f_hz),
             ground_inputs="incoherent: total PSD = sum over ground DOFs of |T_ij|^2 S_j",
             **{f"source_{k}": v for k, v in inputs.sources.items()}))
-        f.create_dataset("frequency_hz", data=f_hz).attrs["units"] = "Hz"
+        scale = _frequency_axis(f, f_hz)
         g = f.create_group("ground")
         for j, dof in enumerate(dofs.TABLE_DOFS):
-            unit = dofs.unit(dof)
-            g.create_dataset(dof, data=inputs.ground_asd[:, j] ** 2).attrs["units"] = \
-                f"{unit}^2/Hz"
-        g.create_dataset("phase_velocity_m_s", data=inputs.phase_velocity_m_s
-                         ).attrs["units"] = "m/s"
+            _units(_on_grid(g.create_dataset(dof, data=inputs.ground_asd[:, j] ** 2), scale),
+                   f"{dofs.unit(dof)}^2/Hz", f"ground PSD, {dof}")
+        _units(_on_grid(g.create_dataset("phase_velocity_m_s",
+                                         data=inputs.phase_velocity_m_s), scale),
+               "m/s", "surface-wave phase velocity used for tilt and yaw (NaN outside its "
+               "table)")
         b = f.create_group("budget")
+        gw = f.create_group(GWPY_GROUP)
         for dof, budget in budgets.items():
             d = b.create_group(dof)
             psd_unit = f"{budget.unit}^2/Hz"
             d.attrs["met"] = budget.met
             d.attrs["rms"] = float(budget.cumulative_rms[0])
             d.attrs["rms_units"] = budget.unit
-            d.create_dataset("total", data=budget.filtered_asd**2).attrs["units"] = psd_unit
-            d.create_dataset("requirement", data=budget.requirement_asd**2
-                             ).attrs["units"] = psd_unit
-            d.create_dataset("margin", data=budget.margin).attrs["units"] = \
-                "1 (requirement ASD / filtered ASD)"
-            d.create_dataset("cumulative_rms", data=budget.cumulative_rms
-                             ).attrs["units"] = budget.unit
+            for name, values, unit, text in (
+                    ("total", budget.filtered_asd**2, psd_unit,
+                     "table PSD: sum over ground DOFs j of |T_ij|^2 S_j"),
+                    ("requirement", budget.requirement_asd**2, psd_unit,
+                     "requirement as a PSD (angular DOFs: divided by the lever arm^2)"),
+                    ("margin", budget.margin, "", "requirement ASD / filtered ASD (> 1: met)"),
+                    ("cumulative_rms", budget.cumulative_rms, budget.unit,
+                     "RMS of the table motion above each frequency")):
+                _units(_on_grid(d.create_dataset(name, data=values), scale), unit, text)
             t = d.create_group("terms")
             for j, ground_dof in enumerate(dofs.TABLE_DOFS):
-                t.create_dataset(ground_dof, data=budget.contributions_psd[:, j]
-                                 ).attrs["units"] = psd_unit
+                _units(_on_grid(t.create_dataset(ground_dof, data=budget.contributions_psd[:, j]),
+                                scale), psd_unit, f"table {dof} PSD from ground {ground_dof}")
             rows = np.array([(x.start_hz, x.stop_hz, x.worst_factor, x.worst_frequency_hz)
                              for x in budget.bands], dtype=float).reshape(-1, 4)
             bands = d.create_dataset("bands", data=rows)
-            bands.attrs["units"] = "Hz, Hz, 1, Hz"
+            _units(bands, ["Hz", "Hz", "", "Hz"], "requirement violation bands, one a row")
             bands.attrs["columns"] = "start_hz, stop_hz, worst_factor, worst_frequency_hz"
+            asd_unit = f"{budget.unit}/Hz^(1/2)"
+            for group, values, what in (
+                    ("asd", budget.filtered_asd, "table ASD"),
+                    ("requirement_asd", budget.requirement_asd, "requirement ASD"),
+                    ("ground_asd", budget.ground_asd, "ground ASD")):
+                _gwpy_series(gw.require_group(group), dof, values, asd_unit, f_hz,
+                             f"{what} {dof} ({variant})")
 
 
 STATESPACE_SCHEMA = "hamsas.statespace"
@@ -328,19 +461,50 @@ FEATURE_UNITS = {
     "max_cross_coupling_db": "dB (max over pairs and frequency of |T_ij|/|T_jj|)",
     "coupled_mode_hz": "Hz (undamped, the mode dominated by spring_box.x)",
 }
+"""Each sweep feature's unit and meaning, in words (the ``description`` attribute)."""
+
+FEATURE_UNIT: dict[str, str | tuple[str, ...]] = {
+    "min_margin": "",
+    "rms_m_or_rad": tuple(dofs.unit(d) for d in dofs.TABLE_DOFS),
+    "min_margin_x_0.8_1.5hz": "",
+    "t_x_10hz_db": "dB",
+    "t_z_10hz_db": "dB",
+    "max_cross_coupling_db": "dB",
+    "coupled_mode_hz": "Hz",
+}
+"""Each sweep feature's astropy unit string (per table DOF where a tuple): ``units``."""
 
 
 def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
                 features: dict[str, np.ndarray], *, config_yaml: str, config_hash: str,
                 source: str) -> None:
-    """Write a sweep: the grid (one column per swept key) and each feature, atomically."""
+    """Write a sweep: the grid (one column per swept key) and each feature, atomically.
+
+    ``points`` has one unit per column (:func:`key_unit` of its key); ``keys`` is the
+    dimension scale of its axis 1 and ``table_dofs`` that of axis 1 of per-DOF features.
+    """
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
         f.attrs.update(provenance(SWEEP_SCHEMA, SWEEP_SCHEMA_VERSION, config_yaml=config_yaml,
                                   config_hash=config_hash, source=source))
-        f.create_dataset("keys", data=strings(keys)).attrs["units"] = ""
-        f.create_dataset("points", data=points).attrs["units"] = \
-            "config units of each key (Hz for ip_frequency_hz)"
-        f.create_dataset("table_dofs", data=strings(list(dofs.TABLE_DOFS))).attrs["units"] = ""
+        key_scale = f.create_dataset("keys", data=_utf8(keys))
+        _units(key_scale, "")
+        key_scale.make_scale("key")
+        grid = f.create_dataset("points", data=points)
+        _units(grid, [key_unit(k) for k in keys],
+               "grid points, one column per key, in the config's unit of each key (the unit "
+               "its name ends in; none: dimensionless)")
+        grid.dims[1].attach_scale(key_scale)
+        grid.dims[0].label, grid.dims[1].label = "point", "key"
+        dof_scale = f.create_dataset("table_dofs", data=_utf8(list(dofs.TABLE_DOFS)))
+        _units(dof_scale, "")
+        dof_scale.make_scale("table_dof")
         g = f.create_group("features")
         for name, values in features.items():
-            g.create_dataset(name, data=values).attrs["units"] = FEATURE_UNITS.get(name, "")
+            ds = g.create_dataset(name, data=values)
+            unit = FEATURE_UNIT.get(name, "")
+            _units(ds, unit if isinstance(unit, str) else list(unit),
+                   FEATURE_UNITS.get(name, ""))
+            ds.dims[0].label = "point"
+            if ds.ndim == 2 and ds.shape[1] == len(dofs.TABLE_DOFS):
+                ds.dims[1].attach_scale(dof_scale)
+                ds.dims[1].label = "table_dof"
