@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import csv
 import math
+import os
+import stat
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -48,8 +50,18 @@ class Table:
         return self.values[name]
 
 
-def read_text(path: str | Path, what: str, error: type[Exception] = DataError) -> str:
+MAX_TEXT_BYTES = 10_000_000
+"""Largest text input file [bytes] by default (the largest hamsas ships is ~0.6 MB)."""
+
+
+def read_text(path: str | Path, what: str, error: type[Exception] = DataError,
+              max_bytes: int = MAX_TEXT_BYTES) -> str:
     """A text file's contents (UTF-8), or a one-line error naming the file.
+
+    The one "read the file or give one line" helper of hamsas. Only a regular file is
+    read: it is opened without blocking and checked on the open descriptor, so a FIFO
+    (which would wait for a writer forever), a device (``/dev/zero``, endless) or a
+    directory is refused before a byte is read; so is a file above ``max_bytes``.
 
     Parameters
     ----------
@@ -60,21 +72,66 @@ def read_text(path: str | Path, what: str, error: type[Exception] = DataError) -
     error : type of Exception
         The error raised (:class:`~hamsas_cli.errors.DataError`,
         :class:`~hamsas_cli.errors.ConfigError`).
+    max_bytes : int
+        Largest size accepted [bytes] (default :data:`MAX_TEXT_BYTES`, 10 MB).
 
     Raises
     ------
     error
-        ``<path>: file not found (expected <what>)``, or ``<path>: cannot read as a text
-        file (<reason>)`` for a directory, a file without read permission or one that is
-        not UTF-8.
+        ``<path>: file not found (expected <what>)``; ``<path>: is a FIFO, not a regular
+        file (expected <what>)``; ``<path>: 12345678 bytes: expected <what> of at most
+        10000000 bytes``; or ``<path>: cannot read as a text file (<reason>)`` for a file
+        without read permission or one that is not UTF-8.
     """
     path = Path(path)
     try:
-        return path.read_text(encoding="utf-8")
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except FileNotFoundError:
         raise error(f"{path}: file not found (expected {what})") from None
-    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as exc:
-        raise error(f"{path}: cannot read as a text file ({type(exc).__name__})") from None
+    except OSError as exc:  # no permission, not a directory on the way, name too long
+        reason = exc.strerror or type(exc).__name__
+        raise error(f"{path}: cannot read as a text file ({reason})") from None
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            raise error(f"{path}: is {_file_kind(info.st_mode)}, not a regular file "
+                        f"(expected {what})")
+        if info.st_size > max_bytes:
+            raise error(f"{path}: {info.st_size} bytes: expected {what} of at most "
+                        f"{max_bytes} bytes")
+        chunks: list[bytes] = []
+        size = 0
+        while size <= max_bytes:
+            try:
+                chunk = os.read(fd, max_bytes + 1 - size)
+            except OSError as exc:
+                raise error(f"{path}: cannot read as a text file "
+                            f"({exc.strerror or type(exc).__name__})") from None
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+    finally:
+        os.close(fd)
+    data = b"".join(chunks)
+    if len(data) > max_bytes:  # grew while being read
+        raise error(f"{path}: more than {max_bytes} bytes: expected {what} of at most "
+                    f"{max_bytes} bytes")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise error(f"{path}: cannot read as a text file (UnicodeDecodeError: expected "
+                    "UTF-8)") from None
+
+
+def _file_kind(mode: int) -> str:
+    """What a non-regular file is, for a message."""
+    for test, name in ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
+                       (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                       (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return name
+    return "a special file"
 
 
 def read_table(path: str | Path, required: Sequence[str] = ()) -> Table:

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import copy
 import math
+import os
 import re
+import time
 from pathlib import Path
 
 import pytest
@@ -13,14 +15,21 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hamsas_cli.config.parameters import (
+    MAX_ALIASES,
+    MAX_DEPTH,
+    MAX_NODES,
     baseline_path,
     config_hash,
+    format_value,
     load_config,
     parse_yaml,
     read_yaml,
     validate,
+    with_ip_variants,
 )
-from hamsas_cli.errors import ConfigError
+from hamsas_cli.errors import ConfigError, DataError
+from hamsas_cli.montecarlo.tolerances import load_tolerances
+from hamsas_cli.tables import read_text
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -187,3 +196,154 @@ def test_resolved_yaml_round_trips(baseline):
     from hamsas_cli.config.parameters import to_yaml
     again = validate(yaml.safe_load(to_yaml(baseline)), "roundtrip")
     assert again == baseline
+
+
+# --------------------------------------------------------------------------- issue 12
+def refused(text: str) -> str:
+    with pytest.raises(ConfigError) as info:
+        parse_yaml(text, "h.yaml")
+    message = str(info.value)
+    assert message.startswith("h.yaml:") and "\n" not in message and len(message) < 400
+    return message
+
+
+def test_nesting_up_to_the_limit_and_not_beyond():
+    lists = MAX_DEPTH - 1  # the top-level mapping is the first level
+    assert parse_yaml("a: " + "[" * lists + "]" * lists)["a"] is not None
+    assert f"nesting deeper than {MAX_DEPTH} levels" in refused(
+        "a: " + "[" * (lists + 1) + "]" * (lists + 1))
+    assert "nesting deeper" in refused("a: " + "[" * 900)  # unclosed, too: still one line
+
+
+def test_alias_budget_and_expansion_budget():
+    ok = "a: &x [1, 2]\nb: [" + ", ".join(["*x"] * MAX_ALIASES) + "]\n"
+    assert len(parse_yaml(ok)["b"]) == MAX_ALIASES
+    assert f"more than {MAX_ALIASES} alias uses" in refused(
+        "a: &x 1\nb: [" + ", ".join(["*x"] * (MAX_ALIASES + 1)) + "]\n")
+    bomb = ["l0: &l0 [a, a, a, a, a, a, a, a, a, a]"]
+    bomb += [f"l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 10) + "]" for i in range(1, 7)]
+    start = time.perf_counter()
+    assert f"expands to more than {MAX_NODES} values" in refused("\n".join(bomb))
+    assert time.perf_counter() - start < 2.0
+    assert "used inside its own anchor" in refused("a: &x [1, *x]")
+
+
+def test_duplicate_keys_are_refused_with_both_lines():
+    assert refused("schema_version: 1\ngravity_m_s2: 9.81\nname: a\ngravity_m_s2: 1.62\n") == (
+        "h.yaml: gravity_m_s2 given twice (lines 2 and 4): expected each key once")
+    nested = "gas:\n  vertical:\n    frequency_hz: 0.03\n    frequency_hz: 0.04\n"
+    assert "gas.vertical.frequency_hz given twice (lines 3 and 4)" in refused(nested)
+    assert "ip_variants.1.name given twice on line 3" in refused(
+        "ip_variants:\n- {name: a}\n- {name: b, name: c}\n")
+    # a merge key is no duplicate: the explicit key overrides the merged one, as YAML says
+    assert parse_yaml("b: &b {x: 1, y: 2}\nc:\n  <<: *b\n  x: 3\n")["c"] == {"x": 3, "y": 2}
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("a: !!float abc", "could not convert string to float: 'abc' (expected valid YAML)"),
+    ("a: !!timestamp 2020-13-45", "month must be in 1..12"),
+    ("a: !!python/object:os.system x", "could not determine a constructor"),
+    ("a: \x1f", "unacceptable character #x001f"),
+    ("{[1]: 2}", "found unhashable key"),
+])
+def test_constructor_errors_are_one_line(text, expected):
+    assert expected in refused(text)
+
+
+def test_error_lines_never_repr_a_huge_value():
+    shared: list = ["lol"] * 10
+    for _ in range(8):
+        shared = [shared] * 10  # 10^9 leaves, a few hundred objects
+    start = time.perf_counter()
+    shown = format_value(shared)
+    assert len(shown) <= 80 and time.perf_counter() - start < 0.1
+    data = raw_baseline()
+    data["optical_table"]["mass_kg"] = shared
+    message = error_for(data)
+    assert len(message) < 300
+
+
+def test_read_text_takes_regular_files_within_the_size_limit(tmp_path):
+    small = tmp_path / "small.txt"
+    small.write_text("é\n")
+    assert read_text(small, "a text") == "é\n"
+    big = tmp_path / "big.txt"
+    big.write_bytes(b"#" * 101)
+    with pytest.raises(DataError, match=r"big\.txt: 101 bytes: expected a text of at most "
+                                        r"100 bytes"):
+        read_text(big, "a text", max_bytes=100)
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    with pytest.raises(ConfigError, match=r"pipe: is a FIFO \(named pipe\), not a regular file"):
+        read_text(fifo, "a YAML file", ConfigError)
+    with pytest.raises(DataError, match="is a directory, not a regular file"):
+        read_text(tmp_path, "a text")
+    with pytest.raises(DataError, match="is a character device"):
+        read_text("/dev/zero", "a text")
+    bad = tmp_path / "latin1.txt"
+    bad.write_bytes(b"\xe9\n")
+    with pytest.raises(DataError, match=r"cannot read as a text file \(UnicodeDecodeError"):
+        read_text(bad, "a text")
+
+
+@pytest.mark.parametrize(("key", "low", "high"), [
+    ("feedback.highpass_hz", 1e-4, 1e4),
+    ("ip_variants.0.frequency_hz", 1e-4, 1e4),
+    ("spring_box.mass_kg", 1e-6, 1e6),
+    ("ip.spacing_x_m", 1e-6, 1e3),
+    ("gas.spacing_y_m", 1e-6, 1e3),
+    ("little_pendulum.length_m", 1e-6, 1e3),
+    ("optical_table.inertia_kg_m2.xx", 1e-12, 1e12),
+    ("gravity_m_s2", 1e-3, 1e3),
+    ("gas.stiffness_scale.vertical.0", 1e-3, 1e3),
+    ("ip.counterweight.position_m", -1e3, 1e3),
+    ("ip.damping.quality_factor", 1e-3, math.inf),
+])
+def test_ranges_accept_their_bounds_and_refuse_beyond(key, low, high):
+    for value, ok in ((low, True), (low * (1 - 1e-9) if low > 0 else low * (1 + 1e-9), False),
+                      (high, True), (None if math.isinf(high) else high * (1 + 1e-9), False)):
+        if value is None:
+            continue
+        item = f"{key}={'.inf' if value == math.inf else repr(value)}"
+        if ok:
+            load_config(None, [item])
+        else:
+            with pytest.raises(ConfigError, match=rf"^--set {re.escape(key)} = .*: expected a "
+                               r"number .*from .* \("):
+                load_config(None, [item])
+
+
+def test_set_errors_blame_the_set_or_name_the_file_with_it():
+    with pytest.raises(ConfigError) as info:
+        load_config(None, ["gas.vertical.frequency_hz=abc"])
+    assert str(info.value) == ("--set gas.vertical.frequency_hz = 'abc': input should be a "
+                               "valid number; expected a number [Hz] from 0.0001 to 10000")
+    with pytest.raises(ConfigError, match=r"^--set gas\.vertical\.frequency_hz=\[1: column 3: "):
+        load_config(None, ["gas.vertical.frequency_hz=[1"])
+    with pytest.raises(ConfigError, match=r"baseline\.yaml with --set ip\.length_m=0\.1: "
+                                          r"ip\.centre_of_mass_m = 0\.534: expected a distance"):
+        load_config(None, ["ip.length_m=0.1"])
+    with pytest.raises(ConfigError, match=r"^--set 'x': expected KEY\.PATH=VALUE$"):
+        load_config(None, ["x"])
+
+
+def test_a_wand_without_physical_size_is_refused():
+    with pytest.raises(ConfigError, match=r"gas\.vertical: a notch at 10000 Hz over the 0\.03 Hz "
+                                          r"resonance.* needs a wand payload arm b/r = "):
+        load_config(None, ["gas.vertical.notch_frequency_hz=1e4"])
+    with pytest.raises(ConfigError, match=r"expected a notch above frequency_hz = 0\.03"):
+        load_config(None, ["gas.vertical.notch_frequency_hz=0.0300000000001"])
+
+
+def test_ip_freq_words_the_range(baseline):
+    with pytest.raises(ConfigError, match=r"^--ip-freq = 1e\+20: expected a number \[Hz\] from "
+                                          r"0\.0001 to 10000 \(below 0\.1 mHz"):
+        with_ip_variants(baseline, [1e20])
+    assert with_ip_variants(baseline, [1e4]).ip_variants[0].name == "ip1e07mhz"
+
+
+def test_shipped_baseline_and_tolerances_are_within_the_ranges(baseline):
+    for path in (baseline_path(), REPO / "configs" / "baseline.yaml"):
+        assert load_config(path) == baseline
+    for path in (None, REPO / "configs" / "tolerances.yaml"):
+        assert load_tolerances(path, baseline).keys

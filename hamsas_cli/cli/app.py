@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import errno
 import functools
-import math
 from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any, TypeVar
@@ -16,6 +15,7 @@ from hamsas_cli.config.parameters import (
     Parameters,
     baseline_path,
     load_config,
+    one_line,
     with_ip_variants,
 )
 from hamsas_cli.errors import HamsasError
@@ -82,13 +82,21 @@ def user_errors(fn: F) -> F:
 
 def _params(config: Path | None, ip_freq: list[float] | None, overrides: list[str] | None
             ) -> tuple[Parameters, str]:
+    """The validated parameters of a command and their source (for the outputs).
+
+    Every failure is a one-line HamsasError: the file (not found, not a regular file,
+    too large, invalid YAML, beyond the loader's limits, a duplicate key, a value out of
+    its physical range), a ``--set`` (blamed on the ``--set``) or an ``--ip-freq`` (out of
+    the frequency range, with the reason).
+    """
     source = str(config) if config is not None else str(baseline_path())
-    params = load_config(config, overrides or ())
-    if ip_freq:
-        for f in ip_freq:
-            if not (math.isfinite(f) and f > 0):
-                raise HamsasError(f"--ip-freq = {f!r}: expected a frequency in Hz > 0")
-        params = with_ip_variants(params, ip_freq)
+    try:
+        params = load_config(config, overrides or ())
+        if ip_freq:
+            params = with_ip_variants(params, ip_freq)
+    except HamsasError as exc:  # a file name or key with a newline must not break the line
+        exc.args = (one_line(str(exc)),)
+        raise
     return params, source
 
 

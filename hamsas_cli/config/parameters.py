@@ -11,15 +11,16 @@ import copy
 import difflib
 import hashlib
 import json
+import math
 import re
+import reprlib
 from collections.abc import Callable, Sequence
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, get_args, get_origin
 
 import yaml
 from pydantic import (
-    AfterValidator,
     BaseModel,
     Field,
     ValidationError,
@@ -30,14 +31,26 @@ from pydantic import (
 
 from hamsas_cli.config.effects import Effects  # the optional effects: section (hamsas fit)
 from hamsas_cli.config.types import (
+    LENGTH,
+    MASS,
+    CounterweightMass,
+    DampingRatio,
     DampingType,
-    Finite,
     Fraction,
-    NonNegative,
-    Positive,
+    Frequency,
+    Gravity,
+    Length,
+    Mass,
+    MomentOfInertia,
+    NoiseASD,
+    Offset,
     QualityFactor,
+    Range,
+    Slope,
+    StiffnessScale,
     Strict,
-    finite,
+    TiltScale,
+    VelocityGain,
 )
 from hamsas_cli.errors import ConfigError
 from hamsas_cli.tables import read_text
@@ -46,13 +59,114 @@ SCHEMA_VERSION = 1
 
 
 # --------------------------------------------------------------------------- YAML
+MAX_DEPTH = 50
+"""Deepest nesting of mappings and lists a YAML input may have (the baseline: 4)."""
+
+MAX_ALIASES = 1000
+"""Most alias uses (``*name``) in one YAML input (the baseline: none)."""
+
+MAX_NODES = 100_000
+"""Most nodes a YAML input may expand to, aliases expanded (the baseline: ~250); a
+"billion laughs" file of a few KB expands to 10^9 and is refused while it is read."""
+
+MAX_YAML_BYTES = 1_000_000
+"""Largest YAML input file [bytes] (the baseline: ~8 KB)."""
+
+MAX_SHOWN = 80
+"""Longest value (or key) an error line shows; the rest is cut to ``...``."""
+
+
+class _Refused(Exception):
+    """A YAML input beyond a resource limit or with a duplicate key (a one-line error)."""
+
+    def __init__(self, problem: str, mark: Any = None) -> None:
+        super().__init__(problem)
+        self.problem = problem
+        self.mark = mark
+
+
 class _FloatSafeLoader(yaml.SafeLoader):
-    """SafeLoader that reads ``1e4`` and ``.inf`` style numbers as floats.
+    """SafeLoader that reads ``1e4`` and ``.inf`` style numbers as floats, within limits.
 
     PyYAML follows YAML 1.1, where ``1e4`` (no dot) is a *string*; pygwinc
-    installs the same resolver for the same reason.
+    installs the same resolver for the same reason. While composing, it refuses nesting
+    deeper than :data:`MAX_DEPTH`, more than :data:`MAX_ALIASES` aliases, a document
+    that expands to more than :data:`MAX_NODES` nodes, and an alias inside its own
+    anchor (a recursive structure); once composed, a key given twice in a mapping.
     """
 
+    def __init__(self, stream: str) -> None:
+        super().__init__(stream)
+        self._depth = 0
+        self._aliases = 0
+        self._sizes: dict[int, int] = {}  # id(node) -> its node count, aliases expanded
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent):
+            self._aliases += 1
+            if self._aliases > MAX_ALIASES:
+                raise _Refused(f"more than {MAX_ALIASES} alias uses (*name): expected a "
+                               "parameter file, not an alias expansion", event.start_mark)
+            node = super().compose_node(parent, index)
+            if id(node) not in self._sizes:
+                raise _Refused(f"alias *{_shown(event.anchor)} is used inside its own "
+                               "anchor (a recursive structure)", event.start_mark)
+            return node
+        self._depth += 1
+        if self._depth > MAX_DEPTH:
+            raise _Refused(f"nesting deeper than {MAX_DEPTH} levels: expected a parameter "
+                           "file", event.start_mark)
+        try:
+            node = super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+        if isinstance(node, yaml.MappingNode):
+            children = [n for pair in node.value for n in pair]
+        elif isinstance(node, yaml.SequenceNode):
+            children = node.value
+        else:
+            children = []
+        size = 1 + sum(self._sizes[id(child)] for child in children)
+        if size > MAX_NODES:
+            raise _Refused(f"expands to more than {MAX_NODES} values (aliases expanded): "
+                           "expected a parameter file", node.start_mark)
+        self._sizes[id(node)] = size
+        return node
+
+    def get_single_node(self) -> Any:
+        node = super().get_single_node()
+        if node is not None:
+            self._check_keys(node, (), set())
+        return node
+
+    def _check_keys(self, node: Any, path: tuple[str, ...], seen: set[int]) -> None:
+        """Refuse a key given twice in one mapping (YAML keeps the last one silently)."""
+        if id(node) in seen:  # an aliased node: checked where it was defined
+            return
+        seen.add(id(node))
+        if isinstance(node, yaml.SequenceNode):
+            for i, child in enumerate(node.value):
+                self._check_keys(child, (*path, str(i)), seen)
+        elif isinstance(node, yaml.MappingNode):
+            lines: dict[Any, int] = {}
+            for key_node, value_node in node.value:
+                here = path
+                if isinstance(key_node, yaml.ScalarNode) and key_node.tag != MERGE_TAG:
+                    key = self.construct_object(key_node, deep=True)
+                    line = key_node.start_mark.line + 1
+                    here = (*path, _shown(str(key)))
+                    first = lines.get(key)
+                    if first is not None:
+                        twice = f"on line {line}" if first == line else \
+                            f"(lines {first} and {line})"
+                        raise _Refused(f"{'.'.join(here)} given twice {twice}: expected "
+                                       "each key once")
+                    lines[key] = line
+                self._check_keys(value_node, here, seen)
+
+
+MERGE_TAG = "tag:yaml.org,2002:merge"
 
 _FloatSafeLoader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
@@ -66,6 +180,61 @@ _FloatSafeLoader.add_implicit_resolver(
     ),
     list("-+0123456789."),
 )
+
+
+def _shown(text: str, limit: int = MAX_SHOWN) -> str:
+    """``text`` as an error line shows it: control characters escaped (a ``\\r`` or
+    ``\\n`` in a key must not break the line), cut to ``limit`` characters."""
+    text = one_line(text[: 4 * limit])
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def one_line(text: str) -> str:
+    """``text`` with every non-printable character (newlines, ``\\r``, NUL, ...) escaped
+    as in a Python literal: an error message is one line whatever the input held."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
+def format_value(value: Any, limit: int = MAX_SHOWN) -> str:
+    """A value as an error line shows it: its repr, bounded in size and time.
+
+    ``reprlib`` stops at a few levels and items, so a huge (or alias-shared) structure
+    costs no more than a small one; the result is cut to ``limit`` characters.
+    """
+    return _shown(_REPR.repr(value), limit)
+
+
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxlist, _REPR.maxdict, _REPR.maxtuple = 3, 6, 6, 6
+_REPR.maxstring = _REPR.maxother = _REPR.maxlong = MAX_SHOWN
+
+
+def load_yaml(text: str, source: str, expected: str = "expected valid YAML") -> Any:
+    """Parse YAML text with :class:`_FloatSafeLoader`; any failure is a one-line ConfigError
+    ``<source>: line L, column C: <problem> (<expected>)``."""
+    single_line = "\n" not in text
+    loader = None
+    try:
+        loader = _FloatSafeLoader(text)  # its reader already refuses control characters
+        return loader.get_single_data()
+    except (_Refused, yaml.YAMLError) as exc:
+        mark = getattr(exc, "mark", None) if isinstance(exc, _Refused) else getattr(
+            exc, "problem_mark", None)
+        where = ""
+        if mark is not None:
+            where = (f" column {mark.column + 1}:" if single_line
+                     else f" line {mark.line + 1}, column {mark.column + 1}:")
+        problem = (getattr(exc, "problem", None) or str(exc).split("\n")[0]
+                   or "invalid YAML")
+        suffix = "" if isinstance(exc, _Refused) else f" ({expected})"
+        raise ConfigError(f"{source}:{where} {_shown(problem, 160)}{suffix}") from None
+    except (ValueError, TypeError, OverflowError) as exc:  # an explicit tag's constructor
+        raise ConfigError(f"{source}: {_shown(str(exc), 160)} ({expected})") from None
+    finally:
+        if loader is not None:
+            loader.dispose()
 
 
 # --------------------------------------------------------------------------- types
@@ -93,16 +262,16 @@ class Damping(Strict):
 class Inertia(Strict):
     """Principal moments of inertia about the body's centre of mass [kg m^2]."""
 
-    xx: Positive
-    yy: Positive
-    zz: Positive
+    xx: MomentOfInertia
+    yy: MomentOfInertia
+    zz: MomentOfInertia
 
 
 class FrequencyGrid(Strict):
     """Log-spaced frequency grid [Hz]."""
 
-    fmin_hz: Positive
-    fmax_hz: Positive
+    fmin_hz: Frequency
+    fmax_hz: Frequency
     points: Annotated[int, Field(ge=2, le=10_000_000)]
 
     @field_validator("fmax_hz")
@@ -118,17 +287,17 @@ class IPVariant(Strict):
     """One tuning of the inverted pendula."""
 
     name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]+$", max_length=64)]
-    frequency_hz: Positive
+    frequency_hz: Frequency
 
 
-Offset3 = Annotated[list[Finite], Field(min_length=3, max_length=3)]
+Offset3 = Annotated[list[Offset], Field(min_length=3, max_length=3)]
 Offsets4 = Annotated[list[Offset3], Field(min_length=4, max_length=4)]
-Scales4 = Annotated[list[Positive], Field(min_length=4, max_length=4)]
+Scales4 = Annotated[list[StiffnessScale], Field(min_length=4, max_length=4)]
 NO_OFFSETS = [[0.0, 0.0, 0.0]] * 4
 
 
 class OpticalTable(Strict):
-    mass_kg: Positive
+    mass_kg: Mass
     inertia_kg_m2: Inertia
     # asymmetry: centre of mass away from the table's reference point (its nominal COM,
     # where the GAS and IP layouts are centred and the outputs are taken) [m]
@@ -136,27 +305,29 @@ class OpticalTable(Strict):
 
 
 class SpringBox(Strict):
-    mass_kg: Positive
-    inertia_zz_kg_m2: Positive
+    mass_kg: Mass
+    inertia_zz_kg_m2: MomentOfInertia
 
 
 class GASDirection(Strict):
     """One direction (vertical or horizontal) of the GAS filters, per filter."""
 
-    frequency_hz: Positive
-    notch_frequency_hz: Positive
-    wand_counterweight_distance_m: Positive
-    counterweight_mass_kg: NonNegative
+    frequency_hz: Frequency
+    notch_frequency_hz: Frequency
+    wand_counterweight_distance_m: Length
+    counterweight_mass_kg: CounterweightMass
     damping: Damping
 
     @field_validator("notch_frequency_hz")
     @classmethod
     def _notch_above_resonance(cls, v: float, info: ValidationInfo) -> float:
+        # 1 ppm above at least: the wand's arm ratio solves a quadratic whose leading
+        # coefficient m_c (1 - (f0/fn)^2) must not round to zero
         f0 = info.data.get("frequency_hz")
-        if f0 is not None and v <= f0:
+        if f0 is not None and v <= f0 * (1 + NOTCH_MARGIN):
             raise ValueError(
                 f"expected a notch above frequency_hz = {f0:g} (a wand notch lies above its "
-                "resonance)"
+                f"resonance, by {NOTCH_MARGIN:g} of it at least)"
             )
         return v
 
@@ -164,15 +335,15 @@ class GASDirection(Strict):
 class FilterScales(Strict):
     """Per-filter stiffness multipliers (1 = nominal), for asymmetry studies."""
 
-    vertical: Annotated[list[Positive], Field(min_length=4, max_length=4)] = [1.0] * 4
-    horizontal: Annotated[list[Positive], Field(min_length=4, max_length=4)] = [1.0] * 4
+    vertical: Scales4 = [1.0] * 4
+    horizontal: Scales4 = [1.0] * 4
 
 
 class GAS(Strict):
     """The four GAS filters between spring box (frame) and optical table (payload)."""
 
-    spacing_x_m: Positive
-    spacing_y_m: Positive
+    spacing_x_m: Length
+    spacing_y_m: Length
     vertical: GASDirection
     horizontal: GASDirection
     stiffness_scale: FilterScales = FilterScales()
@@ -185,22 +356,22 @@ class IPCounterweight(Strict):
     (negative: below it, as a counterweight bell). Zero by default: the table's
     leg mass and centre of mass already include the bell."""
 
-    mass_kg: NonNegative
-    position_m: Finite
+    mass_kg: CounterweightMass
+    position_m: Offset
     # What `hamsas tune` may change, and within which physical bounds.
     free: Literal["mass", "position"] = "mass"
-    max_mass_kg: Positive = 10.0
-    min_position_m: Annotated[float, Field(lt=0), AfterValidator(finite)] = -0.3
+    max_mass_kg: Mass = 10.0
+    min_position_m: Annotated[Offset, Field(lt=0)] = -0.3
 
 
 class IP(Strict):
     """The four inverted-pendulum legs (identical), at the corners of a rectangle."""
 
-    spacing_x_m: Positive
-    spacing_y_m: Positive
-    length_m: Positive
-    mass_kg: Positive
-    centre_of_mass_m: Positive
+    spacing_x_m: Length
+    spacing_y_m: Length
+    length_m: Length
+    mass_kg: Mass
+    centre_of_mass_m: Length
     centre_of_mass_measured_from: Literal["bottom", "top"]
     inertia_kg_m2: Inertia
     counterweight: IPCounterweight
@@ -228,7 +399,7 @@ class IP(Strict):
 
 
 class LittlePendulum(Strict):
-    length_m: Positive
+    length_m: Length
     damping: Damping
 
 
@@ -244,15 +415,15 @@ class GroundNoise(Strict):
 
     site_spectra: Annotated[list[DataFile], Field(min_length=1)]
     low_noise_model: DataFile
-    join_frequency_hz: Positive
+    join_frequency_hz: Frequency
 
 
 class TiltNoise(Strict):
     """Ground tilt (roll, pitch) from Rayleigh waves, yaw from Love waves or zero."""
 
     phase_velocity: DataFile
-    band_hz: Annotated[list[Positive], Field(min_length=2, max_length=2)]
-    scale: NonNegative = 1.0
+    band_hz: Annotated[list[Frequency], Field(min_length=2, max_length=2)]
+    scale: TiltScale = 1.0
     yaw: Literal["love", "zero"] = "love"
 
     @field_validator("band_hz")
@@ -268,7 +439,7 @@ class Requirement(Strict):
 
     file: DataFile
     column: Annotated[str, Field(min_length=1)]
-    lever_arm_m: Positive
+    lever_arm_m: Length
 
 
 class Noise(Strict):
@@ -283,15 +454,15 @@ class Noise(Strict):
 class SensorNoise(Strict):
     """A sensor's noise as a displacement-equivalent ASD ``asd_at_1hz (f / 1 Hz)^slope``."""
 
-    asd_at_1hz_m_per_rthz: Positive
-    slope: Finite
+    asd_at_1hz_m_per_rthz: NoiseASD
+    slope: Slope
 
 
 class Geophone(Strict):
     """An inertial velocity sensor: proof-mass resonance and damping ratio."""
 
-    frequency_hz: Positive
-    damping_ratio: Positive
+    frequency_hz: Frequency
+    damping_ratio: DampingRatio
 
 
 class Feedback(Strict):
@@ -303,9 +474,9 @@ class Feedback(Strict):
     """
 
     sensor: Literal["relative", "inertial"]
-    gain_n_s_m: Positive
-    highpass_hz: Positive
-    lowpass_hz: Positive
+    gain_n_s_m: VelocityGain
+    highpass_hz: Frequency
+    lowpass_hz: Frequency
     geophone: Geophone
     relative_noise: SensorNoise
     inertial_noise: SensorNoise
@@ -317,7 +488,7 @@ class Parameters(Strict):
     schema_version: Literal[1]
     name: str
     description: str = ""
-    gravity_m_s2: Positive
+    gravity_m_s2: Gravity
     frequency_grid: FrequencyGrid
     ip_variants: Annotated[list[IPVariant], Field(min_length=1)]
     optical_table: OpticalTable
@@ -333,8 +504,53 @@ class Parameters(Strict):
     def _unique_variant_names(self) -> Parameters:
         names = [v.name for v in self.ip_variants]
         if len(set(names)) != len(names):
-            raise ValueError(f"variant names must be unique, got {names}")
+            raise ValueError(f"ip_variants: names must be unique, got {format_value(names)}")
         return self
+
+    @model_validator(mode="after")
+    def _wands_buildable(self) -> Parameters:
+        for name in ("vertical", "horizontal"):
+            problem = wand_problem(getattr(self.gas, name), self.optical_table.mass_kg / 4)
+            if problem:
+                raise ValueError(f"gas.{name}: {problem}")
+        return self
+
+
+NOTCH_MARGIN = 1e-6
+"""Least relative distance of a wand notch above its resonance."""
+
+
+def wand_problem(direction: GASDirection, payload_mass_kg: float) -> str:
+    """Why no wand of physical size puts ``direction``'s notch where it is asked ("" if one does).
+
+    The arm ratio ``r = b/a`` solves ``m_c (1 - rho) r^2 + m_c r - rho M = 0``
+    (``rho = (f0/fn)^2``, :func:`hamsas_cli.model.elements.wand_arm_ratio`), here in the
+    form without cancellation. The payload arm ``a = b / r`` must be a length of the
+    schema's range (a far notch over a heavy counterweight asks for a kilometre lever; a
+    light counterweight under a heavy payload for a sub-micron one), and the wand's
+    effective mass ``M + m_c r^2`` a mass of its range (it enters the mass matrix).
+    """
+    m_c = direction.counterweight_mass_kg
+    if m_c == 0:
+        return ""
+    rho = (direction.frequency_hz / direction.notch_frequency_hz) ** 2
+    m = payload_mass_kg
+    r = 2 * rho * m / (m_c + math.sqrt(m_c * m_c + 4 * m_c * (1 - rho) * rho * m))
+    b = direction.wand_counterweight_distance_m
+    what = (f"a notch at {direction.notch_frequency_hz:g} Hz over the "
+            f"{direction.frequency_hz:g} Hz resonance, with {m_c:g} kg at "
+            f"{b:g} m against {m:g} kg of payload per filter,")
+    arm = b / r if r > 0 else math.inf
+    if not LENGTH.low <= arm <= LENGTH.high:
+        return (f"{what} needs a wand payload arm b/r = {arm:.3g} m: expected "
+                f"{LENGTH.low:g} to {LENGTH.high:g} m (change the counterweight or move the "
+                "notch)")
+    m_eff = m + m_c * r * r
+    if m_eff > MASS.high:
+        return (f"{what} gives the wand an effective mass M + m_c r^2 = {m_eff:.3g} kg: "
+                f"expected at most {MASS.high:g} kg (a lighter counterweight or a farther "
+                "notch)")
+    return ""
 
 
 # --------------------------------------------------------------------------- loading
@@ -344,20 +560,19 @@ def baseline_path() -> Path:
 
 
 def read_yaml(path: str | Path) -> dict[str, Any]:
-    """Read a YAML mapping with the float-safe loader; errors are one-line ConfigErrors."""
+    """Read a YAML mapping with the float-safe loader; errors are one-line ConfigErrors.
+
+    The file must be a regular file of at most :data:`MAX_YAML_BYTES` (a FIFO or a device
+    would block or never end), and within the loader's limits (:class:`_FloatSafeLoader`).
+    """
     path = Path(path)
-    return parse_yaml(read_text(path, "a YAML parameter file", ConfigError), source=str(path))
+    text = read_text(path, "a YAML parameter file", ConfigError, max_bytes=MAX_YAML_BYTES)
+    return parse_yaml(text, source=str(path))
 
 
 def parse_yaml(text: str, source: str = "<string>") -> dict[str, Any]:
     """Parse YAML text into a mapping (see :func:`read_yaml`)."""
-    try:
-        data = yaml.load(text, Loader=_FloatSafeLoader)  # noqa: S506 (SafeLoader subclass)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or "invalid YAML"
-        raise ConfigError(f"{source}:{where}: {problem} (expected valid YAML)") from None
+    data = load_yaml(text, source)
     if not isinstance(data, dict):
         raise ConfigError(
             f"{source}: top level is {type(data).__name__}, expected a mapping of keys"
@@ -365,47 +580,81 @@ def parse_yaml(text: str, source: str = "<string>") -> dict[str, Any]:
     return data
 
 
-def _format_value(value: Any) -> str:
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
+def _strip(annotation: Any) -> tuple[Any, list[Any]]:
+    """``Annotated[T, *meta]`` -> ``(T, meta)`` (nested ones flattened)."""
+    meta: list[Any] = []
+    while get_origin(annotation) is Annotated:
+        annotation, *more = get_args(annotation)
+        meta += more
+    return annotation, meta
+
+
+def _leaf_at(loc: Sequence[int | str]) -> tuple[type[BaseModel] | None, list[Any]]:
+    """The pydantic model class and the field metadata found at a key path: the model for
+    key suggestions, the metadata for the :class:`Range` of a number."""
+    model: Any = Parameters
+    annotation: Any = Parameters
+    meta: list[Any] = []
+    for part in loc:
+        if isinstance(part, int):  # an element of a list field
+            args = get_args(annotation)
+            if get_origin(annotation) is not list or not args:
+                return None, []
+            annotation, meta = _strip(args[0])
+        else:
+            field = model.model_fields.get(part) if hasattr(model, "model_fields") else None
+            if field is None:
+                return None, []
+            annotation, meta = _strip(field.annotation)
+            meta = [*field.metadata, *meta]
+        candidates = (annotation, *get_args(annotation))
+        model = next((a for a in candidates
+                      if isinstance(a, type) and issubclass(a, BaseModel)), None)
+    return model, meta
 
 
 def _model_at(loc: Sequence[int | str]) -> type[BaseModel] | None:
     """The pydantic model class found at a key path (for key suggestions)."""
-    model: Any = Parameters
-    for part in loc:
-        if isinstance(part, int):
-            continue
-        field = model.model_fields.get(part) if hasattr(model, "model_fields") else None
-        if field is None:
-            return None
-        ann = field.annotation
-        args = getattr(ann, "__args__", ())
-        candidates = (ann, *args)
-        model = next((a for a in candidates
-                      if isinstance(a, type) and issubclass(a, BaseModel)), None)
-        if model is None:
-            return None
-    return model
+    return _leaf_at(loc)[0]
+
+
+def _range_at(loc: Sequence[int | str]) -> Range | None:
+    """The physical :class:`Range` of the number at a key path, if it has one."""
+    for item in _leaf_at(loc)[1]:
+        func = getattr(item, "func", None)
+        if isinstance(func, Range):
+            return func
+    return None
 
 
 def _key(part: int | str) -> str:
-    text = str(part)
+    text = _shown(str(part), 40)
     return text if text.isprintable() and text.strip() == text and text else repr(text)
 
 
-def _describe(error: dict[str, Any], source: str) -> str:
+# pydantic error types that a number's range explains better than their own message
+_NUMBER_ERRORS = frozenset({"float_type", "float_parsing", "int_type", "int_parsing",
+                            "greater_than", "greater_than_equal", "less_than",
+                            "less_than_equal", "finite_number"})
+
+
+def _describe(error: dict[str, Any], source: str, shown_path: str | None = None) -> str:
+    """One error as ``<source>: <key.path> = <value>: <what was expected>``
+    (``shown_path`` replaces the key path; empty: ``<source> = <value>: ...``)."""
     loc = tuple(error["loc"])
-    path = ".".join(_key(p) for p in loc) or "<top level>"
+    path = (".".join(_key(p) for p in loc) or "<top level>") if shown_path is None \
+        else shown_path
     kind = error["type"]
     msg = error["msg"]
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
+    msg = _shown(msg[0].lower() + msg[1:], 400) if msg else "invalid"
     if kind == "extra_forbidden":
         parent = _model_at(loc[:-1])
         hint = ""
         if parent is not None:
-            close = difflib.get_close_matches(str(loc[-1]), list(parent.model_fields), n=1)
+            close = difflib.get_close_matches(_shown(str(loc[-1]), 40),
+                                              list(parent.model_fields), n=1)
             if close:
                 hint = f"; did you mean '{close[0]}'?"
             else:
@@ -413,7 +662,14 @@ def _describe(error: dict[str, Any], source: str) -> str:
         return f"{source}: {path}: unknown key{hint}"
     if kind == "missing":
         return f"{source}: {path}: missing key (required)"
-    return f"{source}: {path} = {_format_value(error.get('input'))}: {msg[0].lower() + msg[1:]}"
+    if not loc and kind == "value_error":  # a check across sections, worded with its keys
+        return f"{source}: {msg}"
+    if kind in _NUMBER_ERRORS:
+        ranged = _range_at(loc)
+        if ranged is not None and ranged.expected not in msg:
+            msg = f"{msg}; {ranged.expected}"
+    where = f"{source}: {path}" if path else source
+    return f"{where} = {format_value(error.get('input'))}: {msg}"
 
 
 def error_line(exc: ValidationError, source: str,
@@ -431,36 +687,73 @@ def error_line(exc: ValidationError, source: str,
     return line
 
 
-def validate(data: dict[str, Any], source: str = "<config>") -> Parameters:
-    """Validate a raw mapping into :class:`Parameters`; one-line ConfigError on failure."""
+def validate(data: dict[str, Any], source: str = "<config>",
+             overrides: Sequence[str] = ()) -> Parameters:
+    """Validate a raw mapping into :class:`Parameters`; one-line ConfigError on failure.
+
+    With ``overrides`` (the ``--set KEY=VALUE`` items applied to ``data``), an error at or
+    below a key they set is blamed on ``--set``; any other names the file *with* them
+    (a ``--set`` can make another key invalid: ``ip.length_m`` below the leg's centre of
+    mass).
+    """
     try:
         return Parameters.model_validate(data)
     except ValidationError as exc:
-        raise ConfigError(error_line(exc, source)) from None
+        describe = _blame_overrides(overrides) if overrides else None
+        raise ConfigError(error_line(exc, source, describe)) from None
+
+
+def _blame_overrides(overrides: Sequence[str]) -> Callable[[dict[str, Any], str], str]:
+    keys = [item.partition("=")[0].strip() for item in overrides]
+    shown = _shown(" ".join(_shown(item, 40) for item in overrides), 120)
+
+    def describe(error: dict[str, Any], source: str) -> str:
+        path = ".".join(str(p) for p in error["loc"])
+        if any(path == key or path.startswith(key + ".") for key in keys):
+            return "--set " + _describe(error, "--set").removeprefix("--set: ")
+        return _describe(error, f"{source} with --set {shown}")
+
+    return describe
 
 
 def apply_overrides(data: dict[str, Any], overrides: Sequence[str], source: str) -> dict[str, Any]:
-    """Apply dotted ``key.path=value`` overrides (value parsed as YAML) to a copy of ``data``."""
+    """Apply dotted ``key.path=value`` overrides (value parsed as YAML) to a copy of ``data``.
+
+    A value that is not valid YAML (or beyond the loader's limits) is a one-line
+    ConfigError naming the ``--set`` item; ``source`` (the file) is kept for the caller's
+    :func:`validate`.
+    """
     data = copy.deepcopy(data)
     for item in overrides:
         if "=" not in item:
-            raise ConfigError(f"--set {item!r}: expected KEY.PATH=VALUE")
+            raise ConfigError(f"--set {format_value(item)}: expected KEY.PATH=VALUE")
         key, _, raw = item.partition("=")
-        set_dotted(data, key.strip(), yaml.load(raw, Loader=_FloatSafeLoader),  # noqa: S506
-                   f"{source}: --set {key}")
+        where = f"--set {_shown(item)}"
+        value = load_yaml(raw, where, "expected a YAML value, e.g. 0.03, [1, 1, 1, 1], "
+                          "viscous or '1e3' for a string")
+        set_dotted(data, key.strip(), value, f"--set {_shown(key.strip())}")
     return data
+
+
+def _index(node: Any, part: str) -> int | None:
+    """``part`` as an index into the list ``node`` (None if it is not one)."""
+    if isinstance(node, list) and part.isascii() and part.isdigit() and int(part) < len(node):
+        return int(part)
+    return None
 
 
 def _walk(data: Any, parts: Sequence[str], where: str) -> Any:
     """The node of a config dump at the path ``parts`` (list indices as numbers)."""
     node = data
     for i, part in enumerate(parts):
-        if isinstance(node, list) and part.isdigit() and int(part) < len(node):
-            node = node[int(part)]
+        index = _index(node, part)
+        if index is not None:
+            node = node[index]
         elif isinstance(node, dict) and part in node:
             node = node[part]
         else:
-            raise ConfigError(f"{where}: no key '{'.'.join(parts[: i + 1])}' in the configuration")
+            missing = _shown(".".join(parts[: i + 1]))
+            raise ConfigError(f"{where}: no key '{missing}' in the configuration")
     return node
 
 
@@ -478,12 +771,17 @@ def set_dotted(data: dict[str, Any], key: str, value: Any, where: str) -> None:
     """
     *path, last = key.split(".")
     node = _walk(data, path, where)
-    if isinstance(node, list) and last.isdigit() and int(last) < len(node):
-        node[int(last)] = value
+    index = _index(node, last)
+    if index is not None:
+        node[index] = value
     elif isinstance(node, dict):
         node[last] = value  # unknown keys are then rejected by validate()
+    elif isinstance(node, list):
+        raise ConfigError(f"{where}: '{_shown(last)}': expected an index 0-{len(node) - 1} "
+                          f"(a list of {len(node)})")
     else:
-        raise ConfigError(f"{where}: '{last}' is not a key of a mapping")
+        raise ConfigError(f"{where}: '{_shown(last)}' cannot follow a value "
+                          f"({format_value(node)}): expected a key of a mapping")
 
 
 def load_config(
@@ -494,7 +792,7 @@ def load_config(
     path = baseline_path() if path is None else Path(path)
     data = read_yaml(path)
     data = apply_overrides(data, overrides, str(path))
-    return validate(data, str(path))
+    return validate(data, str(path), overrides)
 
 
 def config_hash(params: Parameters) -> str:
@@ -511,12 +809,26 @@ def to_yaml(params: BaseModel) -> str:
 
 def variant_name(frequency_hz: float) -> str:
     """Conventional variant name for an IP frequency, e.g. 0.03 -> ``ip30mhz``."""
-    return f"ip{frequency_hz * 1e3:g}mhz".replace(".", "p")
+    return f"ip{frequency_hz * 1e3:g}mhz".replace(".", "p").replace("+", "")
 
 
 def with_ip_variants(params: Parameters, frequencies_hz: Sequence[float]) -> Parameters:
-    """Replace the IP variants by the given frequencies (the CLI's ``--ip-freq``)."""
+    """Replace the IP variants by the given frequencies (the CLI's ``--ip-freq``).
+
+    An invalid frequency is a one-line ConfigError ``--ip-freq = <value>: <expected>``
+    (the range of ``ip_variants.*.frequency_hz``).
+    """
     data = params.model_dump(mode="python")
     set_dotted(data, "ip_variants",
                [{"name": variant_name(f), "frequency_hz": f} for f in frequencies_hz], "--ip-freq")
-    return validate(data, "--ip-freq")
+
+    def describe(error: dict[str, Any], source: str) -> str:
+        loc = tuple(error["loc"])
+        if loc[:1] == ("ip_variants",) and loc[2:] == ("frequency_hz",):
+            return _describe(error, source, shown_path="")
+        return _describe(error, source)
+
+    try:
+        return Parameters.model_validate(data)
+    except ValidationError as exc:
+        raise ConfigError(error_line(exc, "--ip-freq", describe)) from None

@@ -1,13 +1,22 @@
 """The validated number types and the strict base model of every hamsas input file.
 
-One home for what "strict" means (unknown keys refused, no type coercion, frozen) and for
+One home for what "strict" means (unknown keys refused, no type coercion, frozen), for
 the finite / positive / quality-factor checks, shared by the parameter file, its
-``effects:`` section and the tolerance file.
+``effects:`` section and the tolerance file, and for the physical ranges of the
+parameter file's quantities (:class:`Range`, docs/reliability.md).
+
+Why ranges: a positive, finite number is not yet a value the model can use.
+``gas.vertical.frequency_hz: 5e-324`` passes ``> 0`` and then divides by zero in the wand
+design; ``optical_table.mass_kg: 1e100`` makes the mass matrix numerically indefinite and
+the eigen-solve fails. Each range below is wide enough for any suspension a lumped model
+describes (six or more decades around HAM-SAS's values) and narrow enough that every
+product and ratio the model forms stays a normal float.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
@@ -27,13 +36,112 @@ def not_nan(v: float) -> float:
     return v
 
 
+@dataclass(frozen=True)
+class Range:
+    """A physical range ``[low, high]`` of a quantity, its unit and the reason for it.
+
+    Used as a pydantic ``AfterValidator`` (it is callable); the error wording
+    (:mod:`hamsas_cli.config.parameters`) finds it in a field's metadata to say what was
+    expected, also when the input was not a number at all.
+    """
+
+    low: float
+    high: float
+    unit: str
+    reason: str
+
+    @property
+    def expected(self) -> str:
+        """``expected a number [Hz] from 0.0001 to 10000``."""
+        unit = f" [{self.unit}]" if self.unit else ""
+        return f"expected a number{unit} from {self.low:g} to {self.high:g}"
+
+    def __call__(self, v: float) -> float:
+        if math.isnan(v) or (math.isinf(v) and not math.isinf(self.high)):
+            raise ValueError(f"{self.expected} (a finite number)")
+        if not self.low <= v <= self.high:
+            raise ValueError(f"{self.expected} ({self.reason})")
+        return v
+
+
+# The ranges. Reasons are the ones the error line gives.
+FREQUENCY = Range(1e-4, 1e4, "Hz", "below 0.1 mHz a stage's stiffness (2 pi f)^2 m vanishes "
+                  "and the wand and IP designs divide by it; above 10 kHz lies no resonance "
+                  "of a suspension")
+"""Resonances, notches, IP tunings, filter corners and frequency grids [Hz]."""
+
+MASS = Range(1e-6, 1e6, "kg", "a milligram to a thousand tonnes: all masses share one mass "
+             "matrix, and a wider spread makes it numerically singular")
+"""Rigid-body and leg masses [kg] (counterweights: the same upper bound, 0 allowed)."""
+
+LENGTH = Range(1e-6, 1e3, "m", "a micrometre to a kilometre: lengths are squared and "
+               "divided by (tensions W/l, anti-springs W L/L^2, lever arms)")
+"""Spacings, leg and pendulum lengths, lever arms [m]."""
+
+OFFSET = Range(-1e3, 1e3, "m", "a displacement of an attachment point or centre of mass "
+               "within the kilometre the lengths allow")
+"""Position offsets and the counterweight position [m] (either sign)."""
+
+INERTIA = Range(1e-12, 1e12, "kg m^2", "a body of 1e-6 to 1e6 kg and 1 mm to 1 km in size: "
+                "the inertias sit in the mass matrix with the masses")
+"""Principal moments of inertia [kg m^2]."""
+
+GRAVITY = Range(1e-3, 1e3, "m/s^2", "the load W = m g sets the pendulum tensions and IP "
+                "anti-springs; from a small asteroid to 100 g")
+"""The gravitational acceleration [m/s^2]."""
+
+SCALE = Range(1e-3, 1e3, "", "a multiplier of a designed stiffness (1 = nominal); beyond a "
+              "factor 1000 the design it scales no longer describes the part")
+"""Stiffness multipliers (dimensionless)."""
+
+QUALITY = Range(1e-3, math.inf, "", "below 1e-3 the loss k/Q or the dashpot k/(Q omega) "
+                "outgrows the stiffness it damps a thousandfold; .inf is lossless")
+"""Quality factors (inf allowed)."""
+
+DAMPING_RATIO = Range(1e-4, 1e4, "", "a sensor's damping ratio zeta from a ringing "
+                      "1e-4 to an overdamped 1e4")
+"""Damping ratios (dimensionless)."""
+
+ASD = Range(1e-30, 1.0, "m/sqrt(Hz)", "a displacement noise from far below any sensor to "
+            "1 m/sqrt(Hz); it is interpolated in log-log")
+"""Sensor noise at 1 Hz [m/sqrt(Hz)]."""
+
+SLOPE = Range(-10.0, 10.0, "", "a power law f^slope over the 1e-4 to 1e4 Hz band stays "
+              "within the float range for |slope| <= 10")
+"""Power-law slopes of sensor noises."""
+
+GAIN = Range(1e-6, 1e9, "N s/m", "a velocity gain from a negligible dashpot to one that "
+             "would hold a thousand tonnes at 1 mHz")
+"""Feedback velocity gains [N s/m]."""
+
+TILT_SCALE = Range(0.0, 1e6, "", "a multiplier of the Rayleigh-wave tilt model (1 = the model)")
+"""Tilt scale (dimensionless, 0 allowed)."""
+
+
 Positive = Annotated[float, Field(gt=0), AfterValidator(finite)]
 NonNegative = Annotated[float, Field(ge=0), AfterValidator(finite)]
 Finite = Annotated[float, AfterValidator(finite)]
-QualityFactor = Annotated[float, AfterValidator(not_nan), Field(gt=0)]
+QualityFactor = Annotated[float, AfterValidator(not_nan), Field(gt=0), AfterValidator(QUALITY)]
 DampingType = Literal["viscous", "hysteretic", "mixed"]
 Fraction = Annotated[float, Field(ge=0, le=1), AfterValidator(finite)]
 Dof = Literal["x", "y", "z", "rx", "ry", "rz"]
+
+# Ranged quantities of the parameter file. ``> 0`` (or ``>= 0``) is checked first, so a
+# sign error keeps pydantic's plain "input should be greater than 0".
+Frequency = Annotated[float, Field(gt=0), AfterValidator(FREQUENCY)]
+Mass = Annotated[float, Field(gt=0), AfterValidator(MASS)]
+CounterweightMass = Annotated[float, Field(ge=0), AfterValidator(
+    Range(0.0, MASS.high, "kg", "0 (none) up to the masses' upper bound, 1e6 kg"))]
+Length = Annotated[float, Field(gt=0), AfterValidator(LENGTH)]
+Offset = Annotated[float, AfterValidator(OFFSET)]
+MomentOfInertia = Annotated[float, Field(gt=0), AfterValidator(INERTIA)]
+Gravity = Annotated[float, Field(gt=0), AfterValidator(GRAVITY)]
+StiffnessScale = Annotated[float, Field(gt=0), AfterValidator(SCALE)]
+DampingRatio = Annotated[float, Field(gt=0), AfterValidator(DAMPING_RATIO)]
+NoiseASD = Annotated[float, Field(gt=0), AfterValidator(ASD)]
+Slope = Annotated[float, AfterValidator(SLOPE)]
+VelocityGain = Annotated[float, Field(gt=0), AfterValidator(GAIN)]
+TiltScale = Annotated[float, Field(ge=0), AfterValidator(TILT_SCALE)]
 
 
 class Strict(BaseModel):

@@ -44,7 +44,14 @@ from pydantic import (
     model_validator,
 )
 
-from hamsas_cli.config.parameters import Parameters, error_line, parse_yaml
+from hamsas_cli.config.parameters import (
+    MAX_YAML_BYTES,
+    Parameters,
+    error_line,
+    format_value,
+    one_line,
+    parse_yaml,
+)
 from hamsas_cli.config.types import Strict, finite
 from hamsas_cli.errors import ConfigError
 from hamsas_cli.tables import read_text
@@ -81,6 +88,11 @@ then goes negative with probability < 1e-15 (a uniform half-width must stay belo
 
 
 Width = Annotated[float, Field(gt=0), AfterValidator(finite)]
+
+MAX_POSITION_WIDTH_M = 1.0
+"""Widest tolerance of a position offset [m]: an alignment error of HAM-SAS's parts is
+millimetres; one metre is already the size of the whole table (and keeps every draw far
+inside the configuration's offset range, 1 km)."""
 
 
 class Tolerance(Strict):
@@ -167,18 +179,23 @@ class Tolerances:
 # --------------------------------------------------------------------------- loading
 def _describe(error: dict[str, Any], source: str) -> str:
     loc = tuple(error["loc"])
-    path = ".".join(str(p) for p in loc) or "<top level>"
+    path = ".".join(format_value(p, 40) if not isinstance(p, str) else _short(p)
+                    for p in loc) or "<top level>"
     msg = error["msg"].removeprefix("Value error, ")
     if error["type"] == "extra_forbidden":
         fields = list((Tolerance if "parameters" in loc[:-1] else ToleranceFile).model_fields)
-        close = difflib.get_close_matches(str(loc[-1]), fields, n=1)
+        close = difflib.get_close_matches(_short(str(loc[-1])), fields, n=1)
         hint = f"; did you mean '{close[0]}'?" if close else f"; expected one of {fields}"
         return f"{source}: {path}: unknown key{hint}"
     if error["type"] == "missing":
         return f"{source}: {path}: missing key (required)"
-    value = repr(error.get("input"))
-    value = value if len(value) <= 60 else value[:57] + "..."
-    return f"{source}: {path} = {value}: {msg[0].lower() + msg[1:]}"
+    msg = msg[0].lower() + msg[1:] if msg else "invalid"
+    return f"{source}: {path} = {format_value(error.get('input'))}: {msg}"
+
+
+def _short(text: str, limit: int = 60) -> str:
+    """A key as an error line shows it: cut to ``limit`` characters."""
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def parse_tolerances(text: str, params: Parameters, source: str = "<tolerances>"
@@ -202,17 +219,23 @@ def parse_tolerances(text: str, params: Parameters, source: str = "<tolerances>"
     seen: dict[str, str] = {}
     perturbations = []
     for entry, tol in spec.parameters.items():
-        where = f"{source}: parameters.{entry}"
+        where = f"{source}: parameters.{_short(entry)}"
         for key, nominal in _expand(config, entry, where):
             kind, positive = _supported(key, where)
             if key in seen:
                 raise ConfigError(f"{where}: {key} is given twice (also by "
-                                  f"parameters.{seen[key]}); expected one tolerance per key")
+                                  f"parameters.{_short(seen[key])}); expected one tolerance "
+                                  "per key")
             seen[key] = entry
             width = tol.absolute if tol.absolute is not None else tol.relative * abs(nominal)
             if width == 0:
                 raise ConfigError(f"{where}.relative = {tol.relative!r}: {key} is 0 nominally, "
                                   "so a relative width is 0; expected an absolute width")
+            if kind == "position" and width > MAX_POSITION_WIDTH_M:
+                raise ConfigError(
+                    f"{where}: width {width:g} m for {key}: expected at most "
+                    f"{MAX_POSITION_WIDTH_M:g} m (an alignment tolerance: the parts are "
+                    "placed to millimetres, and a metre is the size of the whole table)")
             if positive:
                 limit = (NORMAL_MAX_RELATIVE if tol.distribution == "normal" else 1.0) * nominal
                 if not width < limit:
@@ -234,8 +257,12 @@ def load_tolerances(path: str | Path | None, params: Parameters) -> Tolerances:
     """Read and validate a tolerance file (the shipped one if ``path`` is None; see
     :func:`parse_tolerances`)."""
     path = shipped_tolerances_path() if path is None else Path(path)
-    text = read_text(path, "a YAML tolerance file", ConfigError)
-    return parse_tolerances(text, params, str(path))
+    try:
+        text = read_text(path, "a YAML tolerance file", ConfigError, max_bytes=MAX_YAML_BYTES)
+        return parse_tolerances(text, params, str(path))
+    except ConfigError as exc:  # a file name with a newline must not break the line
+        exc.args = (one_line(str(exc)),)
+        raise
 
 
 def _expand(config: Any, entry: str, where: str) -> list[tuple[str, float]]:
@@ -282,7 +309,7 @@ def _kind(value: Any) -> str:
         return "null"
     if isinstance(value, (dict, list)):
         return f"a {'mapping' if isinstance(value, dict) else 'list'}"
-    return f"{type(value).__name__} {value!r}"
+    return f"{type(value).__name__} {format_value(value)}"
 
 
 def _supported(key: str, where: str) -> tuple[str, bool]:
