@@ -1095,8 +1095,9 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
 
     # The pure alternatives of every choice, each from the same baseline, at once (in
     # two processes); a choice after one that changed the model is refitted from it.
+    # (with the mixed ones too when the baseline is not at the noise: it would need them)
     first = [(d, v) for d, declared, options in forms for v, _ in options
-             if v not in (declared, "mixed")]
+             if v != declared and (v != "mixed" or not baseline.consistent_with_noise)]
     edits_of = {(d, v): e for d, _, options in forms for v, e in options}
     ahead = dict(zip(first, _fit_all([job(baseline, edits_of[k]) for k in first]),
                      strict=True))
