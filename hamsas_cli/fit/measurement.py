@@ -1,4 +1,7 @@
 """A measured ground-to-table transmissibility of one DOF, validated.
+
+Two limits bound what a measurement may be (:data:`MAX_POINTS`, :data:`MIN_USABLE_POINTS`):
+the readers hold every source to them, and the messages state them.
 """
 
 from __future__ import annotations
@@ -10,6 +13,17 @@ import numpy as np
 
 from hamsas_cli import dofs
 from hamsas_cli.errors import DataError
+
+MAX_POINTS = 20000
+"""Most frequencies a measurement may have. The fit's cost grows with every point: each
+residual evaluation solves the model at every frequency, a fit takes hundreds of them, and
+the Jacobian holds points x parameters numbers (a 10^6-point CSV ran past 600 s and 3.6 GB).
+20000 is 30 times a dense swept sine (600 points); decimate or cut the band beyond it."""
+
+MIN_USABLE_POINTS = 10
+"""Fewest points with information (coherence > 0, or every point without a coherence) a
+measurement must have to be fitted: more than the 8 physical knobs of the largest DOF (x, y)
+plus one effect's parameter. A coherence of 0 weighs a point out of the fit."""
 
 
 @dataclass(frozen=True)
@@ -73,6 +87,8 @@ def validate_measurement(
              else tuple(f"point {i + 1}" for i in range(len(f))))
     if len(f) == 0:
         raise DataError(f"{source}: no data points: expected at least one frequency")
+    if len(f) > MAX_POINTS:
+        raise DataError(f"{source}: {len(f)} points: {too_many_points()}")
     if len(h) != len(f):
         raise DataError(f"{source}: {len(h)} values for {len(f)} frequencies: expected one each")
 
@@ -116,3 +132,24 @@ def validate_measurement(
     if averages is not None and averages < 1:
         raise DataError(f"{source}: averages: {averages}: expected >= 1")
     return Measurement(f, h, coh, dof, source, averages, where)
+
+
+def too_many_points() -> str:
+    """The end of the message refusing more than :data:`MAX_POINTS` points (one wording for
+    every reader)."""
+    return (f"expected at most {MAX_POINTS} points (the fit solves the model at every point "
+            "for each of its hundreds of evaluations); decimate or cut the band")
+
+
+def require_usable_points(m: Measurement) -> Measurement:
+    """``m`` if it has at least :data:`MIN_USABLE_POINTS` points carrying information
+    (coherence > 0; every point when no coherence is given), else a one-line DataError."""
+    usable = len(m) if m.coherence is None else int(np.count_nonzero(m.coherence > 0))
+    if usable < MIN_USABLE_POINTS and m.coherence is None:
+        raise DataError(f"{m.source}: {len(m)} points: expected at least {MIN_USABLE_POINTS} "
+                        "to fit")
+    if usable < MIN_USABLE_POINTS:
+        raise DataError(f"{m.source}: coherence > 0 at {usable} of {len(m)} points: expected "
+                        f"at least {MIN_USABLE_POINTS} points with information to fit (a "
+                        "coherence of 0 carries none)")
+    return m

@@ -18,24 +18,53 @@ optionally ``coherence`` (0..1), in any order.
 DTT XML is read through dttxml's ``DiagAccess.xfer(B, A)``: a swept-sine transfer function
 as stored, or an FFT one from the CSD and the ASD of A (:func:`read_dtt_xml`); DTT's text
 export of a transfer function is ``f Re Im`` rows (:func:`parse_dtt_text`).
+
+Hostile files (issue 12): only a regular file of at most :data:`MAX_FILE_BYTES` is read; a
+UTF-8 byte-order mark is dropped; text parsing stops at the first row past
+:data:`~hamsas_cli.fit.measurement.MAX_POINTS`; :func:`read_measurement` asks for
+:data:`~hamsas_cli.fit.measurement.MIN_USABLE_POINTS` points with coherence > 0; a hamsas
+HDF5 file is checked against its schema before use, and read in a process of its own
+(:func:`read_hamsas_h5`); DTT XML is parsed from the bytes read, by expat, which fetches no
+external entity and caps entity expansion.
 """
 
 from __future__ import annotations
 
 import difflib
+import io
 import math
+import multiprocessing
+import os
+import signal
+import stat
+import sys
+import traceback
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
+from multiprocessing.connection import Connection
 from pathlib import Path
 
+import h5py
 import numpy as np
 
+from hamsas_cli import dofs
 from hamsas_cli.errors import DataError
-from hamsas_cli.fit.measurement import Measurement, validate_measurement
+from hamsas_cli.fit.measurement import (
+    MAX_POINTS,
+    Measurement,
+    require_usable_points,
+    too_many_points,
+    validate_measurement,
+)
 from hamsas_cli.io.atomic import atomic_path
-from hamsas_cli.io.hdf5 import read_transmissibility
+from hamsas_cli.io.hdf5 import SCHEMA, SCHEMA_VERSION
 from hamsas_cli.tables import read_text
+
+try:
+    import resource  # Unix: the memory cap of the HDF5 reader process
+except ImportError:  # pragma: no cover - Windows
+    resource = None
 
 CSV_COLUMNS: tuple[str, ...] = (
     "frequency_hz", "real", "imag", "magnitude_db", "phase_deg", "coherence",
@@ -43,7 +72,81 @@ CSV_COLUMNS: tuple[str, ...] = (
 """Every column name the CSV reader knows."""
 
 
-# --------------------------------------------------------------------------- validation
+MAX_FILE_BYTES = 64 * 2**20
+"""Largest measured file read at all [bytes]: 20000 points (:data:`MAX_POINTS`) of any
+format take a few MB; a bigger file is refused before it is read into memory."""
+
+
+def _one_line(text: object) -> str:
+    """A foreign message (a parser's exception) on one line, at most 200 characters."""
+    flat = " ".join(str(text).split())
+    return flat if len(flat) <= 200 else flat[:197] + "..."
+
+
+def _printable(message: str) -> str:
+    """``message`` with every line break or control character escaped (a channel name
+    read from a file may hold one): a DataError stays one line whatever the file says."""
+    if message.isprintable():
+        return message
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in message)
+
+
+def _read_bytes(path: Path, what: str) -> bytes:
+    """The bytes of a regular file of at most :data:`MAX_FILE_BYTES`, or one line.
+
+    Opened without blocking and checked on the descriptor (as
+    :func:`~hamsas_cli.tables.read_text` does for text): a FIFO, a device or a directory is
+    refused before a byte is read, and no more than the limit is ever read.
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except FileNotFoundError:
+        raise DataError(f"{path}: file not found (expected {what})") from None
+    except OSError as exc:
+        raise DataError(f"{path}: cannot read ({exc.strerror or type(exc).__name__}; "
+                        f"expected {what})") from None
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            raise DataError(f"{path}: not a regular file (expected {what})")
+        if info.st_size > MAX_FILE_BYTES:
+            raise DataError(f"{path}: {info.st_size} bytes: expected {what} of at most "
+                            f"{MAX_FILE_BYTES} bytes")
+        chunks: list[bytes] = []
+        size = 0
+        while size <= MAX_FILE_BYTES:
+            try:
+                chunk = os.read(fd, MAX_FILE_BYTES + 1 - size)
+            except OSError as exc:
+                raise DataError(f"{path}: cannot read ({exc.strerror or type(exc).__name__}; "
+                                f"expected {what})") from None
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+    finally:
+        os.close(fd)
+    if size > MAX_FILE_BYTES:  # grew while being read
+        raise DataError(f"{path}: more than {MAX_FILE_BYTES} bytes: expected {what} of at most "
+                        f"{MAX_FILE_BYTES} bytes")
+    return b"".join(chunks)
+
+
+def _measured_text(path: Path, what: str) -> str:
+    """A measured text file's contents (regular, UTF-8, at most :data:`MAX_FILE_BYTES`)."""
+    return read_text(path, what, max_bytes=MAX_FILE_BYTES)
+
+
+def _data_lines(lines: Sequence[str]) -> int:
+    """How many lines are neither blank nor ``#`` comments."""
+    return sum(1 for raw in lines if (line := raw.strip()) and not line.startswith("#"))
+
+
+def _refuse_too_many(source: str, number: int, lines: Sequence[str], before: int) -> None:
+    """Stop parsing at line ``number``, the first row past :data:`MAX_POINTS`: count the
+    remaining rows (no parsing) for the message."""
+    total = before + _data_lines(lines[number - 1:])
+    raise DataError(f"{source}: line {number}: {total} data rows: {too_many_points()}")
 
 
 # --------------------------------------------------------------------------- CSV
@@ -79,7 +182,8 @@ def parse_csv(text: str, dof: str, source: str = "<csv>") -> Measurement:
     names: list[str] | None = None
     rows: list[list[float]] = []
     lines: list[str] = []
-    for number, raw in enumerate(text.splitlines(), start=1):
+    text_lines = text.removeprefix("\ufeff").splitlines()  # a BOM is not part of a name
+    for number, raw in enumerate(text_lines, start=1):
         stripped = raw.strip()
         if not stripped or stripped.startswith("#"):
             continue
@@ -87,6 +191,8 @@ def parse_csv(text: str, dof: str, source: str = "<csv>") -> Measurement:
         if names is None:
             names = _parse_header(cells, source, number)
             continue
+        if len(rows) == MAX_POINTS:
+            _refuse_too_many(source, number, text_lines, len(rows))
         if len(cells) != len(names):
             raise DataError(f"{source}: line {number}: {len(cells)} cells: expected "
                             f"{len(names)} ({','.join(names)})")
@@ -120,7 +226,7 @@ def parse_csv(text: str, dof: str, source: str = "<csv>") -> Measurement:
 def read_csv(path: str | Path, dof: str) -> Measurement:
     """Read a measured-transmissibility CSV file (see :func:`parse_csv`)."""
     path = Path(path)
-    return parse_csv(read_text(path, "a measured-transmissibility file"), dof, str(path))
+    return parse_csv(_measured_text(path, "a measured-transmissibility file"), dof, str(path))
 
 
 def format_csv(m: Measurement, comments: Sequence[str] = ()) -> str:
@@ -145,14 +251,291 @@ def write_csv(path: str | Path, m: Measurement, comments: Sequence[str] = ()) ->
 
 
 # --------------------------------------------------------------------------- HDF5
-def read_hamsas_h5(path: str | Path, dof: str) -> Measurement:
-    """The diagonal element ``dof`` of a ``transmissibility.h5`` written by hamsas."""
+_H5_ERRORS = (OSError, KeyError, ValueError, TypeError, RuntimeError, IndexError,
+              OverflowError, MemoryError)
+"""What h5py raises on a damaged file (HDF5's error stack as OSError, KeyError, ...)."""
 
-    stored = read_transmissibility(path)
-    if dof not in stored.result.outputs:
-        raise DataError(f"{path}: dof: {dof!r}: expected one of {stored.result.outputs}")
-    return validate_measurement(stored.result.frequency_hz, stored.result.element(dof), None,
-                                dof, str(path))
+H5_READ_TIMEOUT_S = 30.0
+"""Longest an HDF5 read may take [s]: a 20000-point file reads in well under a second."""
+
+H5_READ_MEMORY_BYTES = 2**30
+"""Memory the HDF5 read may take beyond what the process holds [bytes]: a damaged string
+length makes HDF5 allocate and clear 4 GB before it notices the mismatch."""
+
+_GCOL = b"GCOL\x01\x00\x00\x00"
+"""Signature and version 1 of an HDF5 global heap collection (variable-length strings)."""
+
+_HEAP_ID = 16
+"""Bytes of a variable-length string as stored: length (4), collection address (8), index
+(4), for h5py's 8-byte file addresses."""
+
+_MAX_NAME = 64
+"""Longest DOF name accepted in ``output_dofs``/``input_dofs`` [bytes] (they have 1 or 2)."""
+
+
+def _global_heap_fault(data: bytes) -> str | None:
+    """Where a global heap collection of ``data`` is damaged so that HDF5 would loop, or None.
+
+    HDF5 walks the objects of a collection (16-byte header: index, references, reserved,
+    size; the data padded to 8 bytes) by their sizes; the free-space object (index 0) counts
+    its own header. A damaged size can stop the walk in place, and HDF5 2.0 then spins for
+    ever: the hang of issue 12, a byte flipped in a string's size or in the collection's
+    own. This walk is the same, bounded, and asks each collection to end exactly where its
+    header says. It assumes 8-byte lengths (h5py's default: every file hamsas writes).
+    """
+    start = data.find(_GCOL)
+    while start >= 0:
+        size = int.from_bytes(data[start + 8:start + 16], "little")
+        end = start + size
+        where = f"global heap collection at byte {start}"
+        if size < 4096 or end > len(data):
+            return (f"{where}: size {size}: expected at least 4096 bytes ending inside the "
+                    f"file ({len(data)} bytes; truncated?)")
+        p = start + 16
+        while end - p >= 16:
+            index = int.from_bytes(data[p:p + 2], "little")
+            length = int.from_bytes(data[p + 8:p + 16], "little")
+            need = 16 + -(-length // 8) * 8 if index else length
+            if need == 0 or p + need > end:
+                return (f"{where}: object at byte {p}: size {length}: expected one ending "
+                        f"inside the collection (byte {end})")
+            p += need
+        start = data.find(_GCOL, end)
+    return None
+
+
+def _h5_not_ours(path: Path, what: str) -> DataError:
+    return DataError(f"{path}: {what}: not a hamsas transmissibility file (schema "
+                     f"{SCHEMA!r} version {SCHEMA_VERSION}: expected datasets frequency_hz (N,), "
+                     "transmissibility (N, outputs, inputs) complex, output_dofs, input_dofs)")
+
+
+def _h5_dataset(f: h5py.File, path: Path, name: str, size: int) -> h5py.Dataset:
+    """Dataset ``name`` of ``f``, its declared storage checked against the file's ``size``
+    (every byte it says it has inside the file; no more chunks than its shape needs)."""
+    if name not in f:
+        raise _h5_not_ours(path, f"no dataset {name!r}")
+    ds = f.get(name, getclass=False)
+    if ds is None:
+        raise DataError(f"{path}: dataset {name!r}: its link is there, the object cannot be "
+                        "opened: damaged HDF5 file")
+    if not isinstance(ds, h5py.Dataset):
+        raise _h5_not_ours(path, f"{name!r} is a {type(ds).__name__}")
+    if ds.chunks is None:
+        offset = ds.id.get_offset()
+        stored = ds.id.get_storage_size()
+        if offset is None or offset + stored > size:
+            raise DataError(f"{path}: dataset {name!r}: stored at byte {offset} ({stored} "
+                            f"bytes): expected inside the file ({size} bytes; truncated?)")
+        return ds
+    needed = math.prod(-(-n // c) for n, c in zip(ds.shape, ds.chunks, strict=True))
+    chunks = ds.id.get_num_chunks()
+    if chunks > needed:
+        raise DataError(f"{path}: dataset {name!r}: {chunks} chunks: expected at most {needed} "
+                        f"for shape {ds.shape}")
+    for k in range(chunks):
+        chunk = ds.id.get_chunk_info(k)
+        if chunk.byte_offset is None or chunk.byte_offset + chunk.size > size:
+            raise DataError(f"{path}: dataset {name!r}: chunk {k} at byte {chunk.byte_offset} "
+                            f"({chunk.size} bytes): expected inside the file ({size} bytes; "
+                            "truncated?)")
+    return ds
+
+
+def _h5_names(f: h5py.File, path: Path, name: str, data: bytes) -> tuple[str, ...]:
+    """The DOF names of ``output_dofs``/``input_dofs``: a 1-D dataset of strings, each
+    variable-length one's stored length checked in the raw bytes before HDF5 reads it."""
+    ds = _h5_dataset(f, path, name, len(data))
+    string = h5py.check_string_dtype(ds.dtype)
+    if ds.ndim != 1 or not 1 <= ds.shape[0] <= len(dofs.TABLE_DOFS) or string is None:
+        raise _h5_not_ours(path, f"{name!r} of shape {ds.shape} and type {ds.dtype}")
+    if string.length is None:  # variable length: contiguous heap IDs (h5py writes no other)
+        offset = ds.id.get_offset()
+        if ds.chunks is not None or offset is None or \
+                ds.id.get_storage_size() != _HEAP_ID * ds.shape[0]:
+            raise _h5_not_ours(path, f"{name!r} stored as {ds.chunks or 'contiguous'} "
+                               f"({ds.id.get_storage_size()} bytes)")
+        for k in range(ds.shape[0]):
+            at = offset + _HEAP_ID * k
+            length = int.from_bytes(data[at:at + 4], "little")
+            if length > _MAX_NAME:
+                raise DataError(f"{path}: {name}[{k}]: stored length {length}: expected a DOF "
+                                f"name of at most {_MAX_NAME} bytes (damaged file?)")
+    out = []
+    for raw in ds[()]:
+        value = raw.decode("utf-8") if isinstance(raw, bytes) else str(raw)
+        if value not in dofs.TABLE_DOFS or value in out:
+            raise DataError(f"{path}: {name}: {value[:20]!r}: expected each of "
+                            f"{', '.join(dofs.TABLE_DOFS)} at most once")
+        out.append(value)
+    return tuple(out)
+
+
+def _h5_attribute(f: h5py.File, name: str) -> object:
+    """Root attribute ``name`` if it is a scalar string or integer (None otherwise), its
+    declared shape and type checked before it is read."""
+    if name not in f.attrs:
+        return None
+    aid = f.attrs.get_id(name)
+    dtype = aid.dtype
+    if aid.shape != () or not (h5py.check_string_dtype(dtype) or dtype.kind in "iu"):
+        return None
+    value = f.attrs[name]
+    return value.decode("utf-8") if isinstance(value, bytes) else value
+
+
+def _h5_element(f: h5py.File, path: Path, dof: str, data: bytes
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """Frequencies and the diagonal element ``dof`` of a checked hamsas file."""
+    schema = _h5_attribute(f, "schema")
+    version = _h5_attribute(f, "schema_version")
+    if schema != SCHEMA:
+        raise _h5_not_ours(path, f"schema = {_one_line(schema)[:60]!r}")
+    if not isinstance(version, (int, np.integer)) or int(version) != SCHEMA_VERSION:
+        raise _h5_not_ours(path, f"schema_version = {_one_line(version)[:20]}: this hamsas "
+                           f"reads {SCHEMA_VERSION}")
+    outputs = _h5_names(f, path, "output_dofs", data)
+    inputs = _h5_names(f, path, "input_dofs", data)
+    freq = _h5_dataset(f, path, "frequency_hz", len(data))
+    values = _h5_dataset(f, path, "transmissibility", len(data))
+    if freq.ndim != 1 or freq.dtype.kind != "f" or not 1 <= freq.shape[0] <= MAX_POINTS:
+        if freq.ndim == 1 and freq.shape[0] > MAX_POINTS:
+            raise DataError(f"{path}: frequency_hz: {freq.shape[0]} points: "
+                            f"{too_many_points()}")
+        raise _h5_not_ours(path, f"frequency_hz of shape {freq.shape} and type {freq.dtype}")
+    expected = (freq.shape[0], len(outputs), len(inputs))
+    if values.shape != expected or values.dtype.kind != "c":
+        raise _h5_not_ours(path, f"transmissibility of shape {values.shape} and type "
+                           f"{values.dtype} (expected {expected} complex)")
+    if dof not in outputs or dof not in inputs:
+        raise DataError(f"{path}: dof: {dof!r}: expected one of {outputs}")
+    return freq[()], values[:, outputs.index(dof), inputs.index(dof)]
+
+
+def _h5_read(data: bytes, path: Path, dof: str) -> tuple[np.ndarray, np.ndarray]:
+    """Check and read the bytes of a hamsas file (in the reader process): frequencies and
+    the element ``dof``, or a one-line DataError."""
+    if not data.startswith(b"\x89HDF\r\n\x1a\n"):
+        raise DataError(f"{path}: cannot open as HDF5 (no HDF5 signature at byte 0; expected a "
+                        "hamsas result file)")
+    try:  # the superblock and the root group: a truncated file is found here
+        f = h5py.File(io.BytesIO(data), "r")
+    except _H5_ERRORS as exc:
+        raise DataError(f"{path}: cannot open as HDF5 ({_one_line(exc)}; expected a hamsas "
+                        "result file)") from None
+    try:
+        with f:
+            fault = _global_heap_fault(data)  # before any string is read
+            if fault is not None:
+                raise DataError(f"{path}: {fault} (a damaged HDF5 file)")
+            return _h5_element(f, path, dof, data)
+    except DataError:
+        raise
+    except _H5_ERRORS as exc:
+        raise DataError(f"{path}: damaged HDF5 file ({type(exc).__name__}: {_one_line(exc)}); "
+                        "expected a hamsas transmissibility file") from None
+
+
+def _limit_memory(extra: int) -> None:
+    """Cap this process's address space at its present size plus ``extra`` bytes (Linux;
+    elsewhere nothing is capped)."""
+    if resource is None:
+        return
+    try:
+        with open("/proc/self/statm", encoding="ascii") as statm:
+            now = int(statm.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+        _, hard = resource.getrlimit(resource.RLIMIT_AS)
+        cap = now + extra if hard == resource.RLIM_INFINITY else min(now + extra, hard)
+        resource.setrlimit(resource.RLIMIT_AS, (cap, hard))
+    except (OSError, ValueError, IndexError):
+        pass
+
+
+def _h5_child(send: Connection, data: bytes, path: Path, dof: str) -> None:
+    """The reader process: ``("ok", arrays)``, ``("error", message)`` or ``("bug",
+    traceback)`` through ``send``; an interrupt ends it without a word."""
+    try:
+        _limit_memory(H5_READ_MEMORY_BYTES)
+        send.send(("ok", _h5_read(data, path, dof)))
+    except DataError as exc:
+        send.send(("error", str(exc)))
+    except Exception:  # a bug of this reader: shown, not turned into a data error
+        send.send(("bug", traceback.format_exc()))
+    except BaseException:  # interrupted (SIGINT, SIGTERM): the parent reports it
+        pass
+    finally:
+        send.close()
+
+
+def _ending(code: int | None) -> str:
+    """How a process ended, for a message: ``SIGSEGV`` or ``exit code 1``."""
+    if code is not None and code < 0:
+        try:
+            return signal.Signals(-code).name
+        except ValueError:
+            pass
+    return f"exit code {code}"
+
+
+def _h5_isolated(data: bytes, path: Path, dof: str) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_h5_read` in a forked process, so that what HDF5's C code does on a damaged
+    file (loop for ever, allocate gigabytes, crash: all seen with HDF5 2.0) ends in one line
+    after at most :data:`H5_READ_TIMEOUT_S`. Without fork (Windows), or inside a daemonic
+    process (which may have no children), in this process."""
+    if ("fork" not in multiprocessing.get_all_start_methods()
+            or multiprocessing.current_process().daemon):
+        return _h5_read(data, path, dof)
+    context = multiprocessing.get_context("fork")
+    receive, send = context.Pipe(duplex=False)
+    for stream in (sys.stdout, sys.stderr):  # else the child flushes their copy too
+        if stream is not None:
+            stream.flush()
+    with warnings.catch_warnings():  # Python >= 3.12 warns of fork with threads (BLAS's)
+        warnings.simplefilter("ignore", DeprecationWarning)
+        process = context.Process(target=_h5_child, args=(send, data, path, dof), daemon=True)
+        process.start()
+    send.close()
+    try:
+        if not receive.poll(H5_READ_TIMEOUT_S):
+            raise DataError(f"{path}: HDF5 did not finish reading it in {H5_READ_TIMEOUT_S:g} "
+                            "s (a damaged file can make it loop): expected a hamsas "
+                            "transmissibility file")
+        try:
+            kind, payload = receive.recv()
+        except EOFError:
+            process.join(H5_READ_TIMEOUT_S)
+            how = _ending(process.exitcode)
+            raise DataError(f"{path}: the HDF5 library crashed reading it ({how}): a damaged "
+                            "file; expected a hamsas transmissibility file") from None
+    finally:
+        if process.is_alive():
+            process.kill()
+        process.join()
+        receive.close()
+    if kind == "error":
+        raise DataError(payload)
+    if kind == "bug":
+        raise RuntimeError(f"the HDF5 reader process failed on {path}:\n{payload}")
+    return payload
+
+
+def read_hamsas_h5(path: str | Path, dof: str) -> Measurement:
+    """The diagonal element ``dof`` of a ``transmissibility.h5`` written by hamsas.
+
+    The file is read into memory once (a regular file of at most :data:`MAX_FILE_BYTES`)
+    and checked before HDF5 decodes what the fit needs: the global heap (the strings) is
+    walked first (:func:`_global_heap_fault`); the root attributes ``schema`` and
+    ``schema_version``; the datasets ``output_dofs``, ``input_dofs`` (known DOFs, their
+    stored lengths bounded), ``frequency_hz`` (N,) float and ``transmissibility`` (N,
+    outputs, inputs) complex, each stored inside the file, N at most
+    :data:`~hamsas_cli.fit.measurement.MAX_POINTS`. The model and mode groups are not read.
+    HDF5 itself runs in a separate process with a time and memory limit
+    (:func:`_h5_isolated`). Any failure on the way is one line.
+    """
+    path = Path(path)
+    data = _read_bytes(path, "a hamsas transmissibility.h5")
+    frequency, values = _h5_isolated(data, path, dof)
+    return validate_measurement(frequency, values, None, dof, str(path))
 
 
 # --------------------------------------------------------------------------- DTT XML
@@ -165,13 +548,13 @@ def _dtt_access(path: Path):
         except ImportError:  # pragma: no cover - dttxml is a dependency
             raise DataError(f"{path}: reading DTT XML needs the 'dttxml' package "
                             "(pip install dttxml)") from None
-        if not path.exists():
-            raise DataError(f"{path}: file not found (expected a DTT XML export)")
-        try:
-            return dttxml.DiagAccess(str(path))
+        data = _read_bytes(path, "a DTT XML export")
+        try:  # from the bytes read: no second open, no entity or DTD fetched (ElementTree)
+            return dttxml.DiagAccess(io.BytesIO(data))
         except Exception as exc:  # a foreign parser at the data boundary: any failure is bad data
             raise DataError(f"{path}: cannot parse as DTT (diaggui) XML "
-                            f"({type(exc).__name__}); expected a diaggui .xml file") from None
+                            f"({type(exc).__name__}: {_one_line(exc)}); expected a diaggui "
+                            ".xml file") from None
 
 
 @dataclass(frozen=True)
@@ -289,7 +672,17 @@ def read_dtt_xml(
     The 0 Hz (DC) bin of an FFT measurement is dropped. A coherence outside [0, 1] is an
     error naming the pair, the frequency and the value (as for CSV).
     """
-    path = Path(path)
+    try:
+        return _read_dtt_xml(Path(path), dof, input_channel, output_channel)
+    except DataError as exc:
+        message = _printable(str(exc))  # channel names come from the file
+        if message == str(exc):
+            raise
+        raise DataError(message) from None
+
+
+def _read_dtt_xml(path: Path, dof: str, input_channel: str | None,
+                  output_channel: str | None) -> Measurement:
     access = _dtt_access(path)
     pairs = dtt_transfer_functions(access)
     contents = dtt_contents(access)
@@ -350,7 +743,7 @@ def _numbers(line: str) -> list[float] | None:
 def is_dtt_text(text: str) -> bool:
     """Whether text is a DTT text export: its first line that is not blank nor a ``#``
     comment is numbers separated by blanks (a hamsas CSV starts with a header instead)."""
-    for raw in text.splitlines():
+    for raw in text.removeprefix("\ufeff").splitlines():
         line = raw.strip()
         if line and not line.startswith("#"):
             return _numbers(line) is not None
@@ -363,10 +756,13 @@ def parse_dtt_text(text: str, dof: str, source: str = "<txt>") -> Measurement:
     bin of an FFT export) is dropped. DTT's export of a spectrum (``f  ASD``) is refused."""
     rows: list[list[float]] = []
     lines: list[str] = []
-    for number, raw in enumerate(text.splitlines(), start=1):
+    text_lines = text.removeprefix("\ufeff").splitlines()
+    for number, raw in enumerate(text_lines, start=1):
         line = raw.strip()
         if not line or line.startswith("#"):
             continue
+        if len(rows) == MAX_POINTS:
+            _refuse_too_many(source, number, text_lines, len(rows))
         row = _numbers(line)
         if row is None:
             raise DataError(f"{source}: line {number}: {line[:40]!r}: expected numbers "
@@ -399,19 +795,25 @@ def read_measurement(
     output_channel: str | None = None,
 ) -> Measurement:
     """Read measured data by file type: ``.csv``, ``.txt`` (a DTT text export when it starts
-    with numbers, else CSV), ``.h5``/``.hdf5``, ``.xml``."""
+    with numbers, else CSV), ``.h5``/``.hdf5``, ``.xml``.
+
+    Whatever the type, the measurement must have at least
+    :data:`~hamsas_cli.fit.measurement.MIN_USABLE_POINTS` points with information
+    (:func:`~hamsas_cli.fit.measurement.require_usable_points`) and at most
+    :data:`~hamsas_cli.fit.measurement.MAX_POINTS`.
+    """
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix in (".h5", ".hdf5"):
-        return read_hamsas_h5(path, dof)
+        return require_usable_points(read_hamsas_h5(path, dof))
     if suffix == ".xml":
-        return read_dtt_xml(path, dof, input_channel, output_channel)
+        return require_usable_points(read_dtt_xml(path, dof, input_channel, output_channel))
     if suffix == ".txt":
-        text = read_text(path, "a measured transfer function (DTT text export or CSV)")
+        text = _measured_text(path, "a measured transfer function (DTT text export or CSV)")
         if is_dtt_text(text):
-            return parse_dtt_text(text, dof, str(path))
-        return parse_csv(text, dof, str(path))
+            return require_usable_points(parse_dtt_text(text, dof, str(path)))
+        return require_usable_points(parse_csv(text, dof, str(path)))
     if suffix == ".csv":
-        return read_csv(path, dof)
+        return require_usable_points(read_csv(path, dof))
     raise DataError(f"{path}: file type {suffix or '(none)'!r}: expected .csv, .h5 (hamsas), "
                     ".xml (DTT) or .txt (CSV or DTT text export)")
