@@ -83,6 +83,22 @@ def read_text(path: str | Path, what: str, error: type[Exception] = DataError,
         10000000 bytes``; or ``<path>: cannot read as a text file (<reason>)`` for a file
         without read permission or one that is not UTF-8.
     """
+    data = read_bytes(path, what, error, max_bytes)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise error(f"{path}: cannot read as a text file (UnicodeDecodeError: expected "
+                    "UTF-8)") from None
+
+
+def read_bytes(path: str | Path, what: str, error: type[Exception] = DataError,
+               max_bytes: int = MAX_TEXT_BYTES) -> bytes:
+    """The bytes of a regular file of at most ``max_bytes``, or one line (``error``).
+
+    Opened without blocking and checked on the open descriptor: a FIFO, a device or a
+    directory is refused before a byte is read, and no more than the limit is ever read
+    (:func:`read_text` decodes them; the measured-data readers use them as they are).
+    """
     path = Path(path)
     try:
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
@@ -90,7 +106,7 @@ def read_text(path: str | Path, what: str, error: type[Exception] = DataError,
         raise error(f"{path}: file not found (expected {what})") from None
     except OSError as exc:  # no permission, not a directory on the way, name too long
         reason = exc.strerror or type(exc).__name__
-        raise error(f"{path}: cannot read as a text file ({reason})") from None
+        raise error(f"{path}: cannot read ({reason})") from None
     try:
         info = os.fstat(fd)
         if not stat.S_ISREG(info.st_mode):
@@ -105,7 +121,7 @@ def read_text(path: str | Path, what: str, error: type[Exception] = DataError,
             try:
                 chunk = os.read(fd, max_bytes + 1 - size)
             except OSError as exc:
-                raise error(f"{path}: cannot read as a text file "
+                raise error(f"{path}: cannot read "
                             f"({exc.strerror or type(exc).__name__})") from None
             if not chunk:
                 break
@@ -117,11 +133,7 @@ def read_text(path: str | Path, what: str, error: type[Exception] = DataError,
     if len(data) > max_bytes:  # grew while being read
         raise error(f"{path}: more than {max_bytes} bytes: expected {what} of at most "
                     f"{max_bytes} bytes")
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise error(f"{path}: cannot read as a text file (UnicodeDecodeError: expected "
-                    "UTF-8)") from None
+    return data
 
 
 def _file_kind(mode: int) -> str:

@@ -36,7 +36,6 @@ import math
 import multiprocessing
 import os
 import signal
-import stat
 import sys
 import traceback
 import warnings
@@ -59,7 +58,7 @@ from hamsas_cli.fit.measurement import (
 )
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.hdf5 import SCHEMA, SCHEMA_VERSION
-from hamsas_cli.tables import read_text
+from hamsas_cli.tables import read_bytes, read_text
 
 try:
     import resource  # Unix: the memory cap of the HDF5 reader process
@@ -92,44 +91,10 @@ def _printable(message: str) -> str:
 
 
 def _read_bytes(path: Path, what: str) -> bytes:
-    """The bytes of a regular file of at most :data:`MAX_FILE_BYTES`, or one line.
-
-    Opened without blocking and checked on the descriptor (as
-    :func:`~hamsas_cli.tables.read_text` does for text): a FIFO, a device or a directory is
-    refused before a byte is read, and no more than the limit is ever read.
-    """
-    try:
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-    except FileNotFoundError:
-        raise DataError(f"{path}: file not found (expected {what})") from None
-    except OSError as exc:
-        raise DataError(f"{path}: cannot read ({exc.strerror or type(exc).__name__}; "
-                        f"expected {what})") from None
-    try:
-        info = os.fstat(fd)
-        if not stat.S_ISREG(info.st_mode):
-            raise DataError(f"{path}: not a regular file (expected {what})")
-        if info.st_size > MAX_FILE_BYTES:
-            raise DataError(f"{path}: {info.st_size} bytes: expected {what} of at most "
-                            f"{MAX_FILE_BYTES} bytes")
-        chunks: list[bytes] = []
-        size = 0
-        while size <= MAX_FILE_BYTES:
-            try:
-                chunk = os.read(fd, MAX_FILE_BYTES + 1 - size)
-            except OSError as exc:
-                raise DataError(f"{path}: cannot read ({exc.strerror or type(exc).__name__}; "
-                                f"expected {what})") from None
-            if not chunk:
-                break
-            chunks.append(chunk)
-            size += len(chunk)
-    finally:
-        os.close(fd)
-    if size > MAX_FILE_BYTES:  # grew while being read
-        raise DataError(f"{path}: more than {MAX_FILE_BYTES} bytes: expected {what} of at most "
-                        f"{MAX_FILE_BYTES} bytes")
-    return b"".join(chunks)
+    """The bytes of a regular file of at most :data:`MAX_FILE_BYTES`, or one line
+    (:func:`hamsas_cli.tables.read_bytes`: a FIFO, a device or a directory is refused
+    before a byte is read, and no more than the limit is ever read)."""
+    return read_bytes(path, what, DataError, MAX_FILE_BYTES)
 
 
 def _measured_text(path: Path, what: str) -> str:
