@@ -3,7 +3,6 @@ the app of :mod:`hamsas_cli.cli`). Nothing physical here."""
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Annotated
@@ -16,10 +15,9 @@ from hamsas_cli.cli.app import SetOpt, _params, app, user_errors
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.fitter import fit_measurement, forms_summary
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
-from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import write_fit
-from hamsas_cli.io.measured import dtt_channel_listing, read_measurement, write_csv
+from hamsas_cli.io.measured import dtt_channel_listing, read_measurement, write_csv, write_json
 
 DofOpt = Annotated[str, typer.Option("--dof", help="DOF measured: x, y, z, rx, ry or rz.")]
 
@@ -179,7 +177,6 @@ def synth_command(
              "noise": noise.__dict__}
 
     truth_path = output.with_name(output.stem + ".truth.json")
-    with atomic_path(truth_path) as tmp:
-        tmp.write_text(json.dumps(truth, indent=2) + "\n", encoding="utf-8")
+    write_json(truth_path, truth)
     typer.echo(f"wrote {output} ({points} points, {fmin:g}-{fmax:g} Hz, effect "
                f"{effect}) and {truth_path}")

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import difflib
 import io
+import json
 import math
 import multiprocessing
 import os
@@ -213,6 +214,25 @@ def write_csv(path: str | Path, m: Measurement, comments: Sequence[str] = ()) ->
 
     with atomic_path(path) as tmp:
         tmp.write_text(format_csv(m, comments), encoding="utf-8")
+
+
+def _strict(value: object) -> object:
+    """``value`` with every non-finite float as None (strict JSON has no NaN or inf)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _strict(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_strict(v) for v in value]
+    return value
+
+
+def write_json(path: str | Path, content: object) -> None:
+    """Write ``content`` as strict JSON (a non-finite number as null) to ``path``
+    atomically (the ``.truth.json`` beside a ``hamsas synth`` CSV)."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(_strict(content), indent=2, allow_nan=False) + "\n",
+                       encoding="utf-8")
 
 
 # --------------------------------------------------------------------------- HDF5
