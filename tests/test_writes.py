@@ -88,3 +88,50 @@ def test_a_signal_mid_run_ends_it_with_its_code_and_no_temporary_file(tmp_path, 
     assert proc.returncode == code, err
     assert word in err and "Traceback" not in err
     assert _leftovers(out) == [] if out.exists() else True
+
+
+def _marked(marker: str) -> list[int]:
+    """Processes whose environment carries ``marker`` (the run and everything it started)."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            if marker.encode() in (entry / "environ").read_bytes():
+                found.append(int(entry.name))
+        except OSError:
+            continue
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/environ").exists(), reason="needs /proc")
+@pytest.mark.parametrize("signum", [signal.SIGKILL, signal.SIGTERM])
+def test_montecarlo_workers_end_with_their_parent(tmp_path, signum):
+    """Issue 12: SIGTERM or SIGKILL of `hamsas montecarlo` left the forkserver, the
+    resource tracker and the workers running for minutes. Workers watch their parent
+    (every 0.5 s) and the parent ends the pool on SIGTERM: within 5 s nothing is left."""
+    marker = f"HAMSAS_TEST_RUN={os.getpid()}_{signum}"
+    env = {**os.environ, "HAMSAS_TEST_RUN": marker.split("=", 1)[1], "MPLBACKEND": "Agg"}
+    err_file = open(tmp_path / "stderr.txt", "w")  # noqa: SIM115 (children inherit it)
+    proc = subprocess.Popen([*HAMSAS, "montecarlo", "-n", "6000", "--workers", "2",
+                             "--seed", "1", "--out", str(tmp_path / "mc")],
+                            stdout=subprocess.DEVNULL, stderr=err_file, env=env)
+    deadline = time.monotonic() + 60
+    # the run, the forkserver, the resource tracker and the two workers
+    while len(_marked(marker)) < 5 and time.monotonic() < deadline:
+        time.sleep(0.2)
+    if proc.poll() is not None:
+        err_file.close()
+        pytest.skip("the run ended before its pool started")
+    time.sleep(1.0)
+    proc.send_signal(signum)
+    proc.wait(timeout=30)
+    err_file.close()
+    err = (tmp_path / "stderr.txt").read_text()
+    deadline = time.monotonic() + 5
+    while _marked(marker) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert _marked(marker) == [], "processes left behind"
+    if signum == signal.SIGTERM:
+        assert proc.returncode == 143 and "terminated" in err and "Traceback" not in err
+        assert not (tmp_path / "mc").exists()

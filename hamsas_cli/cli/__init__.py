@@ -4,6 +4,7 @@
 commands on it when imported here.
 """
 
+import os
 import signal
 import sys
 
@@ -45,7 +46,11 @@ def main() -> None:
     if signum is not None:
         print(f"hamsas: {'interrupted' if signum == signal.SIGINT else 'terminated'}",
               file=sys.stderr)
-        sys.exit(interrupt.EXIT_CODES[signum])
+        # Every `finally` has run (temporary files removed, worker pools killed); exit now,
+        # without the interpreter's exit hooks, which would join a killed pool's threads.
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(interrupt.EXIT_CODES[signum])
     sys.exit(code if isinstance(code, int) else 0)
 
 

@@ -24,6 +24,10 @@ are the parallelism. Dask's worker processes are started with one BLAS thread al
 from __future__ import annotations
 
 import multiprocessing
+import os
+import signal
+import threading
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any
@@ -36,9 +40,38 @@ Progress = Callable[[int], None]
 """Called with the number of chunks just finished."""
 
 
-def _init_worker() -> None:
-    """A worker process keeps BLAS on one thread for its life (the limit is not undone)."""
+PARENT_POLL_S = 0.5
+"""How often a worker checks that the process that started the pool is alive [s]."""
+
+
+def _init_worker(parent_pid: int) -> None:
+    """A worker keeps BLAS on one thread for its life (the limit is not undone), ignores
+    Ctrl-C (the parent handles it and ends the pool), and ends itself within
+    :data:`PARENT_POLL_S` when the parent is gone -- even on SIGKILL, which the parent
+    cannot handle (a daemon thread polls it)."""
     one_blas_thread()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+    def watch() -> None:
+        while True:
+            time.sleep(PARENT_POLL_S)
+            try:
+                os.kill(parent_pid, 0)
+            except ProcessLookupError:
+                os._exit(1)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
+def _terminate(pool: ProcessPoolExecutor) -> None:
+    """Cancel what has not started and kill the workers (their chunks are lost anyway)."""
+    processes = list(getattr(pool, "_processes", {}).values())  # the executor's own list
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        process.kill()
+    for process in processes:
+        process.join(timeout=5)
 
 
 def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: int = 1,
@@ -56,8 +89,9 @@ def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: 
                     progress(1)
     else:
         context = multiprocessing.get_context("forkserver")
-        with ProcessPoolExecutor(min(workers, len(ranges)), mp_context=context,
-                                 initializer=_init_worker) as pool:
+        pool = ProcessPoolExecutor(min(workers, len(ranges)), mp_context=context,
+                                   initializer=_init_worker, initargs=(os.getpid(),))
+        try:
             pending = {pool.submit(run_chunk, plan, start, stop) for start, stop in ranges}
             while pending:  # merge each partial as it arrives, then drop it (and its future)
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
@@ -67,6 +101,10 @@ def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: 
                     if progress is not None:
                         progress(1)
                 del done, future, part
+        except BaseException:  # Ctrl-C, SIGTERM, an error: end the workers now, not later
+            _terminate(pool)
+            raise
+        pool.shutdown()
     assert result is not None  # ranges is not empty (chunk_ranges guarantees it)
     return result
 
