@@ -123,7 +123,9 @@ def plot_noise(
         color = ["tab:red", "tab:blue", "tab:purple", "tab:brown"][v % 4]
         ax.loglog(f_grid, budget.filtered_asd, color=color, lw=1.5,
                   label=f"table {DOF_LABELS[dof]}, {variant}")
-        ax.loglog(f_grid, budget.cumulative_rms, color=color, lw=1, ls="--",
+        # the RMS above the last grid point is exactly 0: not drawn on a log axis
+        rms = np.where(budget.cumulative_rms > 0, budget.cumulative_rms, np.nan)
+        ax.loglog(f_grid, rms, color=color, lw=1, ls="--",
                   label=f"cumulative RMS [{unit}], {variant}")
         for band in budget.bands:
             ax.axvspan(band.start_hz, band.stop_hz, color=color, alpha=0.08)

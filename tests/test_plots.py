@@ -46,3 +46,18 @@ def test_transmissibility_figure_has_units_a_legend_and_a_bounded_phase():
     for line in phase.lines:
         y = line.get_ydata()
         assert np.nanmax(np.abs(y)) <= 180  # wrapped, never -400 deg
+
+
+def test_the_cumulative_rms_never_drops_to_zero_on_the_log_axis():
+    """Issue 11: the RMS above the last point is 0 and was drawn as a cliff to the axis."""
+    from hamsas_cli.noise.budget import noise_budget
+
+    model = assemble(load_config(), 0.03)
+    f = log_grid(1e-2, 40, 200)
+    t = transmissibility(model, f).values
+    ground = np.full((len(f), 6), 1e-8)
+    budgets = noise_budget(f, t, ground, np.full(len(f), 1e-9), 1.0)
+    fig = plots.plot_noise({"ip30mhz": budgets["x"]}, "x", 1.0)
+    rms = [line for line in fig.axes[0].lines if "cumulative" in line.get_label()][0]
+    y = np.asarray(rms.get_ydata(), float)
+    assert np.all(np.isnan(y) | (y > 0)) and np.isnan(y[-1])
