@@ -2,7 +2,7 @@
 
 Usage::
 
-    python benchmarks/blind/generate.py --out /tmp/blind --seed 2024 --n 48
+    python benchmarks/blind/generate.py --out out/blind --seed 2024 --n 48
 
 Each case: ``<out>/<case>.csv`` (what the fitter reads) and ``<out>/<case>.truth.json``
 (what it must never read), plus ``<out>/manifest.json``. The truth plant comes from the

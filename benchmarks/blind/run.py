@@ -2,9 +2,9 @@
 
 Usage::
 
-    python benchmarks/blind/run.py /tmp/blind --out /tmp/blind-run
-    python benchmarks/blind/run.py /tmp/blind --out /tmp/blind-run --cases 12
-    python benchmarks/blind/run.py /tmp/blind --out /tmp/blind-run --only candidate:tilt
+    python benchmarks/blind/run.py out/blind --out out/blind-run
+    python benchmarks/blind/run.py out/blind --out out/blind-run --cases 12
+    python benchmarks/blind/run.py out/blind --out out/blind-run --only candidate:tilt
 
 The fitter gets the CSV and the DOF only (``hamsas fit CASE.csv --dof D``: the shipped
 baseline config, no ``--set``, nothing from the truth). Writes ``<out>/confusion.md`` and
@@ -86,7 +86,7 @@ def first_error_line(text):
         return ""
     frames = [ln for ln in lines if ln.startswith("File ")]
     where = ""
-    if frames:   # 'File "/x/y/fitter.py", line 757, in _fit' -> 'fitter.py:757 _fit'
+    if frames:   # 'File ".../fitter.py", line 757, in _fit' -> 'fitter.py:757 _fit'
         parts = [p.strip() for p in frames[-1].split(",")]
         path = parts[0].removeprefix("File ").strip('"')
         line = parts[1].removeprefix("line ") if len(parts) > 1 else "?"
