@@ -476,7 +476,6 @@ class _Problem:
     data_log: np.ndarray
     sigma: np.ndarray  # standard error of ln|H|
     dof: str
-    n_effective: float
     sigma_phase: np.ndarray | None = None  # of the phase [rad], when it differs (no coherence)
 
     @property
@@ -790,7 +789,7 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
             sigma[list(line.points)] = LINE_SIGMA
     w = 1 / sigma**2
     n_eff = float(w.sum() ** 2 / np.sum(w**2))
-    problem = _Problem(f, data_log, sigma, dof, n_eff)
+    problem = _Problem(f, data_log, sigma, dof)
 
     def mode_list(p: Parameters, fi: float) -> list[tuple[float, str]]:
         return [(m.frequency_hz, m.dominant_dof) for m in modes(assemble(p, fi))
@@ -1088,10 +1087,18 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
     forms = [form for form in model_forms(current.params, dof)
              if only is None or form[0] in only]
 
-    def job(fit: ModelFit, edits: dict) -> tuple:
+    def job(fit: ModelFit, edits: dict) -> Callable[[], ModelFit | None]:
+        """The baseline-structure fit of ``fit``'s model with ``edits`` (None if it cannot
+        be made: an edit that breaks the model is a value the data cannot choose)."""
         p = updated(fit.params, edits)
-        return (problem, p, fit.ip_frequency_hz, active_knobs(p, dof), None, fit.effects,
-                n_extra, other, None)
+
+        def run() -> ModelFit | None:
+            try:
+                return _fit_model(problem, p, fit.ip_frequency_hz, active_knobs(p, dof), None,
+                                  fit.effects, n_extra, other)
+            except (ModelError, ValueError, np.linalg.LinAlgError):
+                return None
+        return run
 
     # The pure alternatives of every choice, each from the same baseline, at once (in
     # two processes); a choice after one that changed the model is refitted from it.
@@ -1099,7 +1106,7 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
     first = [(d, v) for d, declared, options in forms for v, _ in options
              if v != declared and (v != "mixed" or not baseline.consistent_with_noise)]
     edits_of = {(d, v): e for d, _, options in forms for v, e in options}
-    ahead = dict(zip(first, _fit_all([job(baseline, edits_of[k]) for k in first]),
+    ahead = dict(zip(first, _parallel([job(baseline, edits_of[k]) for k in first]),
                      strict=True))
     rows: dict[str, list[FormHypothesis]] = {}
     last_changed = None
@@ -1119,7 +1126,7 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
                 fresh = sweep == 0 and current is baseline
                 fit = ahead.get((dimension, value)) if fresh else None
                 if fit is None and not (fresh and (dimension, value) in ahead):
-                    fit = _fit_all([job(current, edits)])[0]
+                    fit = job(current, edits)()
                 if fit is not None:
                     fits[value] = fit
             best = min(fits, key=lambda v: fits[v].bic)
@@ -1143,21 +1150,6 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
 T = TypeVar("T")
 PROCESSES = 2
 """Processes across the model-form hypotheses (the machine's two cores; 1: in process)."""
-
-
-def _fit_one(args: tuple) -> ModelFit | None:
-    """One baseline-structure fit of :func:`choose_model_forms` (None if it cannot be made)."""
-    problem, p, f_ip, knobs, candidate, effects, n_extra, other, scan = args
-    try:
-        return _fit_model(problem, p, f_ip, knobs, candidate, effects, n_extra, other,
-                          scan=scan)
-    except (ModelError, ValueError, np.linalg.LinAlgError):
-        return None
-
-
-def _fit_all(jobs: list[tuple]) -> list[ModelFit | None]:
-    """:func:`_fit_one` of each job, in parallel (:func:`_parallel`)."""
-    return _parallel([lambda j=j: _fit_one(j) for j in jobs])
 
 
 _CALLS: list[Callable[[], object]] = []
