@@ -1237,31 +1237,26 @@ def measurement_lines(frequency_hz: np.ndarray, data_log: np.ndarray, sigma: np.
     else:
         dip = np.zeros(n, bool)
     lines: list[MeasurementLine] = []
-    i = 0
-    while i < n:
-        if not (hot[i] or dip[i]):
-            i += 1
+    # runs of flagged points, found on the whole mask at once: (start, stop inclusive)
+    flagged = np.concatenate([[False], hot | dip, [False]]).astype(np.int8)
+    edges = np.flatnonzero(np.diff(flagged))
+    for i, j in zip(edges[::2], edges[1::2] - 1, strict=True):  # a few runs, not points
+        if not (j - i < 3 and i > 0 and j < n - 1):
             continue
-        j = i
-        while j + 1 < n and (hot[j + 1] or dip[j + 1]):
-            j += 1
-        if j - i < 3 and i > 0 and j < n - 1:
-            k = i + int(np.argmax(dev[i:j + 1]))
-            fk = float(frequency_hz[k])
-            mains = [(base, h) for base in _MAINS_HZ for h in range(1, 11)
-                     if abs(fk / (base * h) - 1) < 0.01]
-            if mains and hot[i:j + 1].any():
-                base, h = mains[0]
-                label = f"{base:g} Hz mains" + (f" (harmonic {h})" if h > 1 else "")
-            elif dip[i:j + 1].any() and hot[i:j + 1].any():
-                label = "line with a coherence dip"
-            else:
-                label = ""
-            if label:
-                lines.append(MeasurementLine(fk, tuple(range(i, j + 1)),
-                                             float(DB_PER_NEPER * (data_log[k] - median[k]).real),
-                                             label))
-        i = j + 1
+        k = i + int(np.argmax(dev[i:j + 1]))
+        fk = float(frequency_hz[k])
+        mains = [(base, h) for base in _MAINS_HZ for h in range(1, 11)
+                 if abs(fk / (base * h) - 1) < 0.01]
+        if mains and hot[i:j + 1].any():
+            base, h = mains[0]
+            label = f"{base:g} Hz mains" + (f" (harmonic {h})" if h > 1 else "")
+        elif dip[i:j + 1].any() and hot[i:j + 1].any():
+            label = "line with a coherence dip"
+        else:
+            continue
+        lines.append(MeasurementLine(fk, tuple(range(int(i), int(j) + 1)),
+                                     float(DB_PER_NEPER * (data_log[k] - median[k]).real),
+                                     label))
     return lines
 
 
