@@ -1,4 +1,4 @@
-# make run   -- create .venv if missing, install, run the baseline job (writes out/)
+# make run   -- create .venv if missing, install, run the baseline job (writes out/baseline/)
 # make test  -- create .venv if missing, install, run the whole test suite
 PYTHON ?= python3
 VENV   := .venv
@@ -17,8 +17,8 @@ $(STAMP): pyproject.toml
 
 run: $(STAMP)
 	$(BIN)/hamsas modes configs/baseline.yaml
-	$(BIN)/hamsas transmissibility configs/baseline.yaml --out out
-	$(BIN)/hamsas noise configs/baseline.yaml --out out
+	$(BIN)/hamsas transmissibility configs/baseline.yaml
+	$(BIN)/hamsas noise configs/baseline.yaml
 
 test: $(STAMP)
 	$(BIN)/ruff check .

@@ -421,9 +421,10 @@ def test_cli_montecarlo(tmp_path):
     tol.write_text("schema_version: 1\nparameters: {gas.vertical.frequency_hz: "
                    "{distribution: normal, relative: 0.01}}\n")
     result = CliRunner().invoke(app, ["montecarlo", "--tolerances", str(tol), "-n", "10",
-                                      "--out", str(out)])
+                                      "--out", str(tmp_path / "bad")])
     assert result.exit_code == 2
     assert result.output.count("\n") == 1 and "cannot vary in hamsas montecarlo" in result.output
+    assert not (tmp_path / "bad").exists()
 
 
 def test_elements_module_names_the_terms_frozen_design_relies_on(baseline):

@@ -144,7 +144,8 @@ def test_reported_error_equals_the_error_measured_here(hysteretic):
     db, deg = _errors(model, ss, error_grid(model, BAND))
     assert fit.max_error_db == pytest.approx(db, rel=1e-9)
     assert fit.max_error_deg == pytest.approx(deg, rel=1e-9)
-    assert fit.worst_db_entry == "x/x" and 0.02 < fit.worst_db_hz < 0.05
+    # x and y are symmetric: their errors tie, and round-off picks which one is reported.
+    assert fit.worst_db_entry in ("x/x", "y/y") and 0.02 < fit.worst_db_hz < 0.05
     # A grid the export did not use (4x denser, wider windows at the modes) finds nothing
     # the reported numbers miss.
     extra = [m.frequency_hz * (1 + np.linspace(-10, 10, 401) / (2 * m.quality_factor))
@@ -241,8 +242,9 @@ def test_statespace_command_round_trips(tmp_path, fmt, baseline):
     fit = direct.approximation
     assert f"max {fit.max_error_db:.3g} dB" in result.output
     assert f"{fit.max_error_deg:.3g} deg" in result.output and "2 branches" in result.output
-    bad = runner.invoke(app, ["statespace", "--format", "txt", "-o", str(tmp_path / "x")])
+    bad = runner.invoke(app, ["statespace", "--format", "txt", "--ip-freq", "0.02", "-o",
+                              str(tmp_path / "x")])
     assert bad.exit_code == 2 and "expected h5 or mat" in bad.output
-    bad = runner.invoke(app, ["statespace", "--fmin", "10", "--fmax", "1", "-o",
-                              str(tmp_path / "x.h5")])
+    bad = runner.invoke(app, ["statespace", "--fmin", "10", "--fmax", "1", "--ip-freq",
+                              "0.02", "-o", str(tmp_path / "x.h5")])
     assert bad.exit_code == 2 and "fmin < fmax" in bad.output

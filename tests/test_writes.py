@@ -36,21 +36,25 @@ def test_atomic_path_keeps_the_old_file_and_leaves_nothing_on_failure(tmp_path):
 
 
 def test_a_planted_symlink_never_redirects_a_write(tmp_path):
-    """A symlink at the final name and at the old predictable temporary names: the run's
-    bytes land in its own file, the link's target is untouched."""
+    """Symlinks planted in an earlier run folder, at the final name and at the old
+    predictable temporary names: the new run's bytes land in its own file, the links'
+    target is untouched."""
     victim = tmp_path / "victim.txt"
     victim.write_text("precious")
+    args = ["transmissibility", "--ip-freq", "0.03", "--points", "50",
+            "--out", str(tmp_path / "out")]
+    assert runner.invoke(app, args).exit_code == 0
     out = tmp_path / "out" / "ip30mhz"
-    out.mkdir(parents=True)
+    (out / "transmissibility.h5").unlink()
     (out / "transmissibility.h5").symlink_to(victim)
     for pid in range(os.getpid() - 5, os.getpid() + 5):  # the old `.<name>.<pid>.tmp`
         (out / f".transmissibility.h5.{pid}.tmp").symlink_to(victim)
-    result = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", "50",
-                                 "--out", str(tmp_path / "out")])
+    result = runner.invoke(app, args)
     assert result.exit_code == 0, result.output
     assert victim.read_text() == "precious"
     final = out / "transmissibility.h5"
     assert final.is_file() and not final.is_symlink()
+    assert not list(out.glob(".*"))  # the run folder was replaced as a set
     with h5py.File(final) as f:
         assert f.attrs["schema"] == "hamsas.transmissibility"
 

@@ -11,7 +11,7 @@ import sys
 import typer
 
 from hamsas_cli import interrupt
-from hamsas_cli.cli import commands, fit, montecarlo  # noqa: F401  (registers the commands)
+from hamsas_cli.cli import commands, config_command, fit, montecarlo  # noqa: F401  (registers the commands)
 from hamsas_cli.cli.app import app
 
 

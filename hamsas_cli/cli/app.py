@@ -3,9 +3,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import functools
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, TypeVar
 
@@ -14,11 +16,13 @@ import typer
 from hamsas_cli.config.parameters import (
     Parameters,
     baseline_path,
+    config_hash,
     load_config,
     one_line,
     with_ip_variants,
 )
 from hamsas_cli.errors import HamsasError
+from hamsas_cli.io.run import RunIdentity, RunInput, file_sha256, read_manifest, run_folder
 from hamsas_cli.version import __version__
 
 app = typer.Typer(
@@ -50,6 +54,21 @@ SetOpt = Annotated[
     list[str] | None,
     typer.Option("--set", help="Override a config value, KEY.PATH=VALUE "
                  "(e.g. gas.vertical.damping.quality_factor=10); repeatable."),
+]
+
+
+OutOpt = Annotated[
+    Path | None,
+    typer.Option("--out", help="Run folder to write (default: out/<config name>/<command>, "
+                 "with -<hash> when options or --set change the run); its manifest.json "
+                 "says what made it. A folder holding a different run is refused."),
+]
+
+
+ForceOpt = Annotated[
+    bool,
+    typer.Option("--force", help="Replace a run folder that holds a different hamsas run "
+                 "(never a folder hamsas did not write)."),
 ]
 
 
@@ -112,3 +131,102 @@ def _main(
                                           help="Print the version and exit.")] = False,
 ) -> None:
     """HAM-SAS lumped-element model (LIGO-T060037)."""
+
+
+NOT_IN_IDENTITY = frozenset({"config", "out", "force", "json_", "workers", "scheduler",
+                             "chunk", "list_channels", "output", "max_memory"})
+"""Options that do not change a run's result (where it goes, how it is printed or
+spread over processes); every other option given makes the run a different one."""
+
+
+def _given(ctx: typer.Context) -> Iterator[tuple[Any, Any]]:
+    """The command's parameters given on the command line, in order, with their values."""
+    for param in ctx.command.params:
+        source = ctx.get_parameter_source(param.name) if param.name else None
+        if source is not None and source.name == "COMMANDLINE":
+            yield param, ctx.params[param.name]
+
+
+def command_line(ctx: typer.Context) -> list[str]:
+    """The command as given, rebuilt from what click parsed (``hamsas <command> ...``)."""
+    words = ["hamsas", *ctx.command_path.split()[1:]]
+    for param, value in _given(ctx):
+        values = list(value) if isinstance(value, (list, tuple)) else [value]
+        if param.param_type_name == "argument":
+            words += [str(v) for v in values]
+        elif getattr(param, "is_flag", False):
+            words.append(param.opts[0] if value else (param.secondary_opts or ["?"])[0])
+        elif getattr(param, "multiple", False):
+            for v in values:
+                words += [param.opts[0], *(map(str, v) if isinstance(v, tuple) else [str(v)])]
+        else:
+            words += [param.opts[0], *map(str, values)]
+    return words
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    return value if isinstance(value, (bool, int, float, str, type(None))) else str(value)
+
+
+def run_identity(ctx: typer.Context, command: str, params: Parameters, config: Path | None,
+                 inputs: Sequence[tuple[str, Path]] = (), exclude: Sequence[str] = ()
+                 ) -> RunIdentity:
+    """The identity of this command's run (:class:`hamsas_cli.io.run.RunIdentity`).
+
+    The options given on the command line (except :data:`NOT_IN_IDENTITY` and
+    ``exclude``) become its options, their file values its inputs (by SHA-256), plus
+    ``inputs`` given explicitly as (role, path).
+    """
+    options: dict[str, Any] = {}
+    files = [RunInput(role, str(path), file_sha256(path)) for role, path in inputs]
+    for param, value in _given(ctx):
+        if param.name in NOT_IN_IDENTITY or param.name in exclude:
+            continue
+        values = list(value) if isinstance(value, (list, tuple)) else [value]
+        if values and all(isinstance(v, Path) for v in values):
+            files += [RunInput(param.name, str(v), file_sha256(v)) for v in values]
+        else:
+            options[param.name.rstrip("_")] = _jsonable(value)
+    source = "the baseline shipped with hamsas" if config is None else str(config)
+    return RunIdentity(command=command, config_name=params.name,
+                       config_hash=config_hash(params), config_source=source,
+                       inputs=tuple(files), options=options, plain=not (options or files))
+
+
+@dataclass(frozen=True)
+class Run:
+    """Where a command writes (``staging``, private until published) and where its files
+    will be (``folder``): write to :meth:`path`, name in messages with :meth:`shown`."""
+
+    staging: Path
+    folder: Path
+
+    def path(self, *parts: str) -> Path:
+        """A file's path in the staging folder (its sub-folders created)."""
+        path = self.staging.joinpath(*parts)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        return path
+
+    def shown(self, *parts: str) -> Path:
+        """The path the file will have once the run is published."""
+        return self.folder.joinpath(*parts)
+
+
+@contextlib.contextmanager
+def run_output(ctx: typer.Context, command: str, params: Parameters, config: Path | None,
+               out: Path | None, force: bool, inputs: Sequence[tuple[str, Path]] = (),
+               exclude: Sequence[str] = (), quiet: bool = False) -> Iterator[Run]:
+    """The command's run folder (:func:`hamsas_cli.io.run.run_folder`), then one line
+    saying what was written (unless ``quiet``: ``--json`` prints the paths itself)."""
+    identity = run_identity(ctx, command, params, config, inputs, exclude)
+    folder = out if out is not None else identity.default_folder()
+    with run_folder(folder, identity, command_line(ctx), force) as staging:
+        yield Run(staging, folder)
+    if not quiet:
+        manifest = read_manifest(folder) or {}
+        files = [f["path"] for f in manifest.get("files", [])]
+        shown = ", ".join(files[:4]) + (f", ... ({len(files)} files)" if len(files) > 4
+                                        else "")
+        typer.echo(f"wrote {folder}/: {shown} and manifest.json")

@@ -11,7 +11,17 @@ import numpy as np
 import typer
 
 from hamsas_cli import dofs, plots
-from hamsas_cli.cli.app import ConfigArg, IPFreqOpt, SetOpt, _params, app, user_errors
+from hamsas_cli.cli.app import (
+    ConfigArg,
+    ForceOpt,
+    IPFreqOpt,
+    OutOpt,
+    SetOpt,
+    _params,
+    app,
+    run_output,
+    user_errors,
+)
 from hamsas_cli.config.edits import with_values
 from hamsas_cli.config.parameters import (
     Parameters,
@@ -86,10 +96,11 @@ def _echo_json(document: dict[str, Any]) -> None:
 @app.command("transmissibility")
 @user_errors
 def transmissibility_command(
+    ctx: typer.Context,
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
-    out: Annotated[Path, typer.Option(help="Output folder; one sub-folder per IP variant.")]
-    = Path("out"),
+    out: OutOpt = None,
+    force: ForceOpt = False,
     fmin: Annotated[float | None, typer.Option(help="Lowest frequency [Hz] (default: config).")]
     = None,
     fmax: Annotated[float | None, typer.Option(help="Highest frequency [Hz] (default: config).")]
@@ -102,7 +113,11 @@ def transmissibility_command(
     = "auto",
     set_: SetOpt = None,
 ) -> None:
-    """Ground-to-table 6x6 transmissibility for every IP variant: HDF5 + PNG per variant."""
+    """Ground-to-table 6x6 transmissibility for every IP variant: HDF5 + PNG per variant.
+
+    Writes <run>/<variant>/transmissibility.h5 and two PNG files per variant, and
+    <run>/transmissibility_x_variants.png with several variants.
+    """
 
     if solver not in SOLVERS:
         raise HamsasError(f"--solver = {solver!r}: expected one of {', '.join(SOLVERS)}")
@@ -115,34 +130,33 @@ def transmissibility_command(
     chash = config_hash(params)
     yaml_text = to_yaml(params)
 
-    computed = [(v, m, r, modes(m)) for v, m, r in _solve_variants(params, f, solver)]
     name = Path(source).stem + (" + --set " + ", ".join(set_) if set_ else "")
 
-    for variant, model, result, mode_list in computed:
-        folder = out / variant.name
-        write_transmissibility(
-            folder / "transmissibility.h5", result, model, mode_list, variant=variant.name,
-            ip_frequency_hz=variant.frequency_hz, config_yaml=yaml_text, config_hash=chash,
-            source=source,
-        )
-        # Drawn on the grid plus the resonances, so a high-Q peak shows at its height.
-        label = {variant.name: transmissibility(model, plotting_grid(model, f), solver)}
-        save_figure(plots.plot_transmissibility(
-            label, ["x", "rz"],
-            f"x and yaw: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
-            folder / "transmissibility_x_yaw.png")
-        save_figure(plots.plot_transmissibility(
-            label, ["z", "rx", "ry"],
-            f"z, roll and pitch: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
-            folder / "transmissibility_z_roll_pitch.png")
-        typer.echo(f"{variant.name}: wrote {folder}/transmissibility.h5 and 2 PNG files "
-                   f"(solver: {result.solver})")
-    if len(computed) > 1:
-        both = {v.name: transmissibility(m, plotting_grid(m, f), solver)
-                for v, m, _, _ in computed}
-        save_figure(plots.plot_transmissibility(both, ["x"], f"x: {name}, all IP variants"),
-                          out / "transmissibility_x_variants.png")
-        typer.echo(f"wrote {out}/transmissibility_x_variants.png")
+    with run_output(ctx, "transmissibility", params, config, out, force) as run:
+        computed = [(v, m, r, modes(m)) for v, m, r in _solve_variants(params, f, solver)]
+        for variant, model, result, mode_list in computed:
+            write_transmissibility(
+                run.path(variant.name, "transmissibility.h5"), result, model, mode_list,
+                variant=variant.name, ip_frequency_hz=variant.frequency_hz,
+                config_yaml=yaml_text, config_hash=chash, source=source,
+            )
+            # Drawn on the grid plus the resonances, so a high-Q peak shows at its height.
+            label = {variant.name: transmissibility(model, plotting_grid(model, f), solver)}
+            save_figure(plots.plot_transmissibility(
+                label, ["x", "rz"],
+                f"x and yaw: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
+                run.path(variant.name, "transmissibility_x_yaw.png"))
+            save_figure(plots.plot_transmissibility(
+                label, ["z", "rx", "ry"],
+                f"z, roll and pitch: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
+                run.path(variant.name, "transmissibility_z_roll_pitch.png"))
+            typer.echo(f"{variant.name}: transmissibility solved ({result.solver} solver, "
+                       f"{len(f)} points)")
+        if len(computed) > 1:
+            both = {v.name: transmissibility(m, plotting_grid(m, f), solver)
+                    for v, m, _, _ in computed}
+            save_figure(plots.plot_transmissibility(both, ["x"], f"x: {name}, all IP variants"),
+                        run.path("transmissibility_x_variants.png"))
 
 
 def _solve_variants(params: Parameters, frequency_hz: Any, solver: str = "auto"
@@ -180,6 +194,7 @@ def _verdict(budget: Any) -> str:
 @app.command("noise")
 @user_errors
 def noise_command(
+    ctx: typer.Context,
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
     ground: Annotated[list[Path] | None, typer.Option(
@@ -188,8 +203,8 @@ def noise_command(
     requirement: Annotated[Path | None, typer.Option(
         help="Requirement CSV (frequency_hz and the config's requirement column, or one "
         "other column) replacing the config's.")] = None,
-    out: Annotated[Path, typer.Option(help="Output folder; noise.h5 per variant, PNGs per "
-                                           "DOF.")] = Path("out"),
+    out: OutOpt = None,
+    force: ForceOpt = False,
     set_: SetOpt = None,
     json_: JsonOpt = False,
 ) -> None:
@@ -197,49 +212,55 @@ def noise_command(
 
     Ground translation: envelope of the site spectra above the join frequency, Peterson's
     NLNM shape below it (horizontal = vertical); tilt from Rayleigh waves; the six ground
-    inputs incoherent. Writes <out>/<variant>/noise.h5 and <out>/noise_<dof>.png.
+    inputs incoherent. Writes <run>/<variant>/noise.h5 and <run>/noise_<dof>.png.
     """
 
     params, source = _params(config, ip_freq, set_)
     settings = params.noise
-    inputs = config_noise_inputs(params, source, ground or (), requirement)
-    f = inputs.frequency_hz
-    computed = _solve_variants(params, f)
-    budgets = {
-        variant.name: noise_budget(f, result.values, inputs.ground_asd,
-                                   inputs.requirement_asd, settings.requirement.lever_arm_m)
-        for variant, _, result in computed
-    }
-
     chash = config_hash(params)
     yaml_text = to_yaml(params)
     settings_text = to_yaml(settings)
-    for variant, _, _ in computed:
-        write_noise(out / variant.name / "noise.h5", budgets[variant.name], inputs,
-                       variant=variant.name, ip_frequency_hz=variant.frequency_hz,
-                       settings_text=settings_text, config_yaml=yaml_text, config_hash=chash,
-                       source=source)
-    for dof in dofs.TABLE_DOFS:
-        per_variant = {name: b[dof] for name, b in budgets.items()}
-        save_figure(plots.plot_noise(per_variant, dof, settings.requirement.lever_arm_m),
-                          out / f"noise_{dof}.png")
+    with run_output(ctx, "noise", params, config, out, force, quiet=json_) as run:
+        inputs = config_noise_inputs(params, source, ground or (), requirement)
+        f = inputs.frequency_hz
+        computed = _solve_variants(params, f)
+        budgets = {
+            variant.name: noise_budget(f, result.values, inputs.ground_asd,
+                                       inputs.requirement_asd,
+                                       settings.requirement.lever_arm_m)
+            for variant, _, result in computed
+        }
+        for variant, _, _ in computed:
+            write_noise(run.path(variant.name, "noise.h5"), budgets[variant.name], inputs,
+                        variant=variant.name, ip_frequency_hz=variant.frequency_hz,
+                        settings_text=settings_text, config_yaml=yaml_text,
+                        config_hash=chash, source=source)
+        for dof in dofs.TABLE_DOFS:
+            per_variant = {name: b[dof] for name, b in budgets.items()}
+            save_figure(plots.plot_noise(per_variant, dof, settings.requirement.lever_arm_m),
+                        run.path(f"noise_{dof}.png"))
+        if not json_:
+            _echo_noise_table(settings, inputs, budgets)
     if json_:
         _echo_json({
             "command": "noise",
+            "run_folder": run.folder,
             "units": {"rms": "the DOF's 'unit' (m or rad)", "min_margin": "",
                       "bands": {"start_hz": "Hz", "stop_hz": "Hz", "worst_factor": "",
                                 "worst_frequency_hz": "Hz"}},
             "sources": inputs.sources,
             "lever_arm_m": settings.requirement.lever_arm_m,
-            "figures": [out / f"noise_{dof}.png" for dof in dofs.TABLE_DOFS],
+            "figures": [run.shown(f"noise_{dof}.png") for dof in dofs.TABLE_DOFS],
             "variants": {v.name: {
                 "ip_frequency_hz": v.frequency_hz,
-                "file": out / v.name / "noise.h5",
+                "file": run.shown(v.name, "noise.h5"),
                 "dofs": {dof: _budget_json(b) for dof, b in budgets[v.name].items()},
             } for v, _, _ in computed},
         })
-        return
 
+
+def _echo_noise_table(settings: Any, inputs: Any, budgets: dict[str, Any]) -> None:
+    """The console table of ``hamsas noise``: the inputs, then rms and verdict per DOF."""
     tilt = settings.tilt
     typer.echo(f"# ground: envelope of {inputs.sources['site_spectra']} above "
                f"{settings.ground.join_frequency_hz:g} Hz, {inputs.sources['low_noise_model']} "
@@ -256,13 +277,12 @@ def noise_command(
             budget = b[dof]
             typer.echo(f"{dof:<4} {name:<10} {budget.cumulative_rms[0]:>10.3g} "
                        f"{budget.unit:<4}  {_verdict(budget)}")
-    typer.echo(f"wrote {out}/<variant>/noise.h5 for {', '.join(budgets)} and "
-               f"{out}/noise_<dof>.png")
 
 
 @app.command("tune")
 @user_errors
 def tune_command(
+    ctx: typer.Context,
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
     notch_at: Annotated[str, typer.Option(
@@ -275,8 +295,8 @@ def tune_command(
     band: Annotated[tuple[float, float], typer.Option(
         help="Frequency band [Hz] of --optimise (default 0.5-40 Hz: above the microseism, "
         "which the counterweight cannot change).")] = (0.5, 40.0),
-    out: Annotated[Path, typer.Option(help="Output folder: <variant>/tuned.yaml, tune.json, "
-                                           "PNGs.")] = Path("out/tune"),
+    out: OutOpt = None,
+    force: ForceOpt = False,
     set_: SetOpt = None,
 ) -> None:
     """Tune the IP counterweight (mass or position, as ip.counterweight.free says).
@@ -284,7 +304,8 @@ def tune_command(
     The note's "most elegant" remedy: the IP's transmissibility zero omega^2 = k/|B| placed
     on the GAS horizontal (coupled ~1.2 Hz) mode. Prints the counterweight, the notch, the
     x transmissibility and requirement margin before/after, and their sensitivity to a 1%
-    mistuning; writes the tuned config, which every other command loads.
+    mistuning; writes <run>/<variant>/tuned.yaml (the tuned config, which every other
+    command loads), tune.json and two PNG files.
     """
 
     params, source = _params(config, ip_freq, set_)
@@ -300,40 +321,44 @@ def tune_command(
                               "frequency in Hz") from None
         if not (math.isfinite(target_hz) and target_hz > 0):
             raise HamsasError(f"--notch-at = {notch_at!r}: expected a frequency in Hz > 0")
-    report = tune_study(params, source, notch_hz=target_hz, optimise=optimise, band_hz=band)
+    with run_output(ctx, "tune", params, config, out, force) as run:
+        report = tune_study(params, source, notch_hz=target_hz, optimise=optimise,
+                            band_hz=band)
+        for v in report.variants:
+            write_tune(run.path(v.variant), v, source)
+            save_figure(plots.plot_transmissibility(
+                {"before": v.before.transmissibility, "tuned": v.after.transmissibility},
+                ["x"], f"x, {v.variant}: IP counterweight {v.free} {v.value:.4g} {v.unit}"),
+                run.path(v.variant, "tune_transmissibility_x.png"))
+            save_figure(plots.plot_noise(
+                {"before": v.before.budget_x, "tuned": v.after.budget_x}, "x",
+                report.lever_arm_m), run.path(v.variant, "tune_noise_x.png"))
+            _echo_tune(v)
 
-    for v in report.variants:
-        folder = out / v.variant
-        write_tune(folder, v, source)
-        save_figure(plots.plot_transmissibility(
-            {"before": v.before.transmissibility, "tuned": v.after.transmissibility}, ["x"],
-            f"x, {v.variant}: IP counterweight {v.free} {v.value:.4g} {v.unit}"),
-            folder / "tune_transmissibility_x.png")
-        save_figure(plots.plot_noise(
-            {"before": v.before.budget_x, "tuned": v.after.budget_x}, "x", report.lever_arm_m),
-            folder / "tune_noise_x.png")
 
-        typer.echo(f"# {v.variant}: {v.how}")
-        typer.echo(f"counterweight {v.free} = {v.value:.6g} {v.unit} per leg; IP notch "
-                   + ("none" if v.notch_hz is None else f"{v.notch_hz:.5g} Hz")
-                   + f"; coupled mode {v.coupled_mode_hz_before:.5g} -> "
-                     f"{v.coupled_mode_hz_after:.5g} Hz")
-        typer.echo(f"{'x':<20} {'|T| at mode':>12} {'max|T| 0.8-1.5':>15} "
-                   f"{'margin 0.8-1.5':>15} {'margin (all)':>13} {'rms [m]':>9}")
-        rows = [("before", v.before), ("tuned", v.after)] + [
-            (f"tuned, {v.free} {s:+d}%", c)
-            for s, c in zip(v.mistuning_pct, v.mistuned, strict=True)]
-        for label, c in rows:
-            typer.echo(f"{label:<20} {c.t_x_at_mode_db:>9.1f} dB "
-                       f"{c.peak_t_x_db_note_band:>12.1f} dB "
-                       f"{c.min_margin_x_note_band:>15.3g} {c.min_margin_x:>13.3g} "
-                       f"{c.rms_x_m:>9.3g}")
-        typer.echo(f"wrote {folder}/tuned.yaml, tune.json and 2 PNG files")
+def _echo_tune(v: Any) -> None:
+    """The console table of one variant of ``hamsas tune``."""
+    typer.echo(f"# {v.variant}: {v.how}")
+    typer.echo(f"counterweight {v.free} = {v.value:.6g} {v.unit} per leg; IP notch "
+               + ("none" if v.notch_hz is None else f"{v.notch_hz:.5g} Hz")
+               + f"; coupled mode {v.coupled_mode_hz_before:.5g} -> "
+                 f"{v.coupled_mode_hz_after:.5g} Hz")
+    typer.echo(f"{'x':<20} {'|T| at mode':>12} {'max|T| 0.8-1.5':>15} "
+               f"{'margin 0.8-1.5':>15} {'margin (all)':>13} {'rms [m]':>9}")
+    rows = [("before", v.before), ("tuned", v.after)] + [
+        (f"tuned, {v.free} {s:+d}%", c)
+        for s, c in zip(v.mistuning_pct, v.mistuned, strict=True)]
+    for label, c in rows:
+        typer.echo(f"{label:<20} {c.t_x_at_mode_db:>9.1f} dB "
+                   f"{c.peak_t_x_db_note_band:>12.1f} dB "
+                   f"{c.min_margin_x_note_band:>15.3g} {c.min_margin_x:>13.3g} "
+                   f"{c.rms_x_m:>9.3g}")
 
 
 @app.command("damp")
 @user_errors
 def damp_command(
+    ctx: typer.Context,
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
     sensor: Annotated[str | None, typer.Option(
@@ -342,15 +367,16 @@ def damp_command(
     gain: Annotated[float | None, typer.Option(
         help="Velocity gain g [N s/m] (the dashpot the loop makes in its band); default: "
         "the config's feedback.gain_n_s_m.")] = None,
-    out: Annotated[Path, typer.Option(help="Output folder: <variant>/damp.json, PNGs.")]
-    = Path("out/damp"),
+    out: OutOpt = None,
+    force: ForceOpt = False,
     set_: SetOpt = None,
 ) -> None:
     """Velocity damping of the 1.2 Hz mode: a loop on the spring box (the note's third remedy).
 
     Closes F = -K(s) (y + n) on the spring box along x (y is the same by symmetry) with the
     exact model, and prints the loop's stability margins, the x transmissibility and the x
-    noise budget before and after, including the sensor noise the loop injects.
+    noise budget before and after, including the sensor noise the loop injects. Writes
+    <run>/<variant>/damp.json and three PNG files.
     """
 
     overrides = list(set_ or [])
@@ -359,41 +385,41 @@ def damp_command(
     if gain is not None:
         overrides.append(f"feedback.gain_n_s_m={gain!r}")
     params, source = _params(config, ip_freq, overrides)
-    report = damp_study(params, source)
-    f = report.frequency_hz
+    with run_output(ctx, "damp", params, config, out, force) as run:
+        report = damp_study(params, source)
+        f = report.frequency_hz
 
-    for v in report.variants:
-        loop = v.loop
-        folder = out / v.variant
-        write_damp(folder, report, v)
-        label = f"{report.sensor}, g = {report.gain_n_s_m:g} N s/m"
-        save_figure(plots.plot_transmissibility(
-            {"open loop": Transmissibility(f, loop.open_loop),
-             f"closed ({label})": Transmissibility(f, loop.closed_loop)}, ["x"],
-            f"x, {v.variant}: velocity damping of the spring box"),
-            folder / "damp_transmissibility_x.png")
-        save_figure(plots.plot_noise({"open loop": v.budget_open_x,
-                                      f"closed ({label})": v.budget_closed_x},
-                                     "x", report.lever_arm_m), folder / "damp_noise_x.png")
-        save_figure(plots.plot_loop_gain(f, loop.loop_gain, f"loop gain, {label}"),
-                    folder / "damp_loop_gain.png")
+        for v in report.variants:
+            loop = v.loop
+            write_damp(run.path(v.variant), report, v)
+            label = f"{report.sensor}, g = {report.gain_n_s_m:g} N s/m"
+            save_figure(plots.plot_transmissibility(
+                {"open loop": Transmissibility(f, loop.open_loop),
+                 f"closed ({label})": Transmissibility(f, loop.closed_loop)}, ["x"],
+                f"x, {v.variant}: velocity damping of the spring box"),
+                run.path(v.variant, "damp_transmissibility_x.png"))
+            save_figure(plots.plot_noise({"open loop": v.budget_open_x,
+                                          f"closed ({label})": v.budget_closed_x},
+                                         "x", report.lever_arm_m),
+                        run.path(v.variant, "damp_noise_x.png"))
+            save_figure(plots.plot_loop_gain(f, loop.loop_gain, f"loop gain, {label}"),
+                        run.path(v.variant, "damp_loop_gain.png"))
 
-        typer.echo(f"# {v.variant}: {label}, high-pass {report.highpass_hz:g} Hz, low-pass "
-                   f"{report.lowpass_hz:g} Hz")
-        if loop.stable:
-            typer.echo(f"loop: stable; gain margin x{loop.gain_margin:.3g}; phase margin "
-                       f"{loop.phase_margin_deg:.3g} deg at {loop.crossover_hz:.3g} Hz")
-        else:
-            typer.echo("loop: UNSTABLE (its Nyquist plot encircles -1)"
-                       + (f"; |L| > 1 at a phase crossing: x{loop.gain_reduction_margin:.3g}"
-                          " there" if math.isfinite(loop.gain_reduction_margin) else ""))
-        for key, pair in (("peak_t_x_db_0.8_1.5hz", v.peak_t_x_db_note_band),
-                          ("min_margin_x_0.8_1.5hz", v.min_margin_x_note_band),
-                          ("min_margin_x", v.min_margin_x), ("rms_x_m", v.rms_x_m)):
-            typer.echo(f"{key:<24} open {pair.open:>10.4g}   closed {pair.closed:>10.4g}")
-        typer.echo(f"{'sensor noise rms x [m]':<24} {v.sensor_noise_rms_x_m:.3g}; "
-                   f"closed-loop x: {_verdict(v.budget_closed_x)}")
-        typer.echo(f"wrote {folder}/damp.json and 3 PNG files")
+            typer.echo(f"# {v.variant}: {label}, high-pass {report.highpass_hz:g} Hz, low-pass "
+                       f"{report.lowpass_hz:g} Hz")
+            if loop.stable:
+                typer.echo(f"loop: stable; gain margin x{loop.gain_margin:.3g}; phase margin "
+                           f"{loop.phase_margin_deg:.3g} deg at {loop.crossover_hz:.3g} Hz")
+            else:
+                typer.echo("loop: UNSTABLE (its Nyquist plot encircles -1)"
+                           + (f"; |L| > 1 at a phase crossing: x{loop.gain_reduction_margin:.3g}"
+                              " there" if math.isfinite(loop.gain_reduction_margin) else ""))
+            for key, pair in (("max |T_x| 0.8-1.5 Hz [dB]", v.peak_t_x_db_note_band),
+                              ("x margin 0.8-1.5 Hz", v.min_margin_x_note_band),
+                              ("x margin (all)", v.min_margin_x), ("rms x [m]", v.rms_x_m)):
+                typer.echo(f"{key:<26} open {pair.open:>10.4g}   closed {pair.closed:>10.4g}")
+            typer.echo(f"{'sensor noise rms x [m]':<26} {v.sensor_noise_rms_x_m:.3g}; "
+                       f"closed-loop x: {_verdict(v.budget_closed_x)}")
 
 
 @app.command("coupling")
@@ -450,6 +476,7 @@ def coupling_command(
 @app.command("sweep")
 @user_errors
 def sweep_command(
+    ctx: typer.Context,
     config: ConfigArg = None,
     set_: Annotated[list[str] | None, typer.Option(
         "--set", help="A swept parameter: KEY=start:stop:n, KEY=log:start:stop:n or "
@@ -457,14 +484,15 @@ def sweep_command(
         "tuning); several make a product grid.")] = None,
     fix: Annotated[list[str] | None, typer.Option(
         "--fix", help="A fixed override KEY.PATH=VALUE applied to every point.")] = None,
-    out: Annotated[Path, typer.Option(help="Output folder: sweep.h5, sweep_margin.png.")]
-    = Path("out/sweep"),
+    out: OutOpt = None,
+    force: ForceOpt = False,
     json_: JsonOpt = False,
 ) -> None:
     """Sweep parameters: mode, saturation, requirement margins, couplings per grid point.
 
     Without an ip.frequency_hz axis, the config's first IP variant is used. The noise
-    budget's grid and inputs (the noise: section) give the margins.
+    budget's grid and inputs (the noise: section) give the margins. Writes <run>/sweep.h5
+    and <run>/sweep_margin.png.
     """
 
     if not set_:
@@ -472,33 +500,38 @@ def sweep_command(
     base, source = _params(config, None, fix)
     axes = [parse_axis(spec) for spec in set_]
     points = grid_points(axes)
-    configured = [configure(base, axes, point, source) for point in points]
-    models = [assemble(p, f_ip) for p, f_ip in configured]
-    inputs = config_noise_inputs(base, source)
-    t = batch_transmissibility(models, inputs.frequency_hz)
-    result = features(inputs.frequency_hz, t, inputs.ground_asd, inputs.requirement_asd,
-                      base.noise.requirement.lever_arm_m)
-    result["coupled_mode_hz"] = np.array([coupled_mode_hz(m) for m in models])
     keys = [a.key for a in axes]
-    write_sweep(out / "sweep.h5", keys, points, result, config_yaml=to_yaml(base),
-                   config_hash=config_hash(base), source=source)
-    first = points[:, 0]
-    save_figure(plots.plot_sweep(first, result["min_margin"], keys[0]),
-                      out / "sweep_margin.png")
+    with run_output(ctx, "sweep", base, config, out, force, quiet=json_) as run:
+        configured = [configure(base, axes, point, source) for point in points]
+        models = [assemble(p, f_ip) for p, f_ip in configured]
+        inputs = config_noise_inputs(base, source)
+        t = batch_transmissibility(models, inputs.frequency_hz)
+        result = features(inputs.frequency_hz, t, inputs.ground_asd, inputs.requirement_asd,
+                          base.noise.requirement.lever_arm_m)
+        result["coupled_mode_hz"] = np.array([coupled_mode_hz(m) for m in models])
+        write_sweep(run.path("sweep.h5"), keys, points, result, config_yaml=to_yaml(base),
+                    config_hash=config_hash(base), source=source)
+        save_figure(plots.plot_sweep(points[:, 0], result["min_margin"], keys[0]),
+                    run.path("sweep_margin.png"))
+        if not json_:
+            _echo_sweep(keys, points, result)
     if json_:
         def per_dof(value: Any) -> Any:
             return dict(zip(dofs.TABLE_DOFS, value, strict=True)) if np.ndim(value) else value
 
         _echo_json({
-            "command": "sweep", "keys": keys, "file": out / "sweep.h5",
-            "figure": out / "sweep_margin.png",
+            "command": "sweep", "keys": keys, "file": run.shown("sweep.h5"),
+            "figure": run.shown("sweep_margin.png"),
             "units": {"values": {k: key_unit(k) for k in keys},
                       **{name: per_dof(FEATURE_UNIT.get(name, "")) for name in result}},
             "points": [{"values": dict(zip(keys, point, strict=True)),
                         **{name: per_dof(values[k]) for name, values in result.items()}}
                        for k, point in enumerate(points)],
         })
-        return
+
+
+def _echo_sweep(keys: list[str], points: np.ndarray, result: dict[str, Any]) -> None:
+    """The console table of ``hamsas sweep``: one row per grid point."""
     header = "".join(f"{k:>16}" for k in keys)
     typer.echo(f"{header} {'mode_hz':>8} {'T_x10Hz':>8} "
                + "".join(f"{'margin_' + d:>10}" for d in dofs.TABLE_DOFS)
@@ -509,19 +542,26 @@ def sweep_command(
                    + "".join(f"{m:>10.3g}" for m in result["min_margin"][k])
                    + f" {result['min_margin_x_0.8_1.5hz'][k]:>10.3g}"
                    + f" {result['max_cross_coupling_db'][k]:>9.1f}")
-    typer.echo(f"wrote {out}/sweep.h5 ({len(points)} points) and {out}/sweep_margin.png")
+
+
+STATESPACE_SUFFIXES = {".h5": "h5", ".hdf5": "h5", ".mat": "mat"}
+"""File suffix -> state-space export format (``-o FILE`` decides the format by its name)."""
 
 
 @app.command("statespace")
 @user_errors
 def statespace_command(
+    ctx: typer.Context,
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
-    output: Annotated[Path, typer.Option("-o", "--output", help="Output file; with several "
-                                         "IP variants, one file per variant (name suffixed).")]
-    = Path("ss.h5"),
-    file_format: Annotated[str, typer.Option("--format", help="h5 (HDF5) or mat (Matlab, "
-                                             "scipy.io).")] = "h5",
+    output: Annotated[Path | None, typer.Option(
+        "-o", "--output", help="Write exactly this file (.h5, .hdf5 or .mat; one IP variant: "
+        "--ip-freq F with a two-variant config). Default: a run folder (--out).")] = None,
+    out: OutOpt = None,
+    force: ForceOpt = False,
+    file_format: Annotated[str | None, typer.Option(
+        "--format", help="h5 (HDF5) or mat (Matlab, scipy.io); default: from the -o file's "
+        "suffix, else h5.")] = None,
     fmin: Annotated[float, typer.Option(help="Lowest frequency [Hz] of the hysteretic fit "
                                         "and of the error measured.")] = 0.01,
     fmax: Annotated[float, typer.Option(help="Highest frequency [Hz] of the hysteretic fit "
@@ -537,24 +577,48 @@ def statespace_command(
     coordinate [N, N m]. Outputs: table_x .. table_rz, then q_<coordinate>. Exact for
     viscous damping; hysteretic loss (not causal) becomes a fitted Maxwell series over
     --fmin..--fmax; the line printed, and the file, give its error measured against the
-    direct solve.
+    direct solve. Writes -o FILE exactly, or <run>/<variant>/statespace.h5 (or .mat).
     """
 
-    if file_format not in ("h5", "mat"):
+    if file_format not in (None, "h5", "mat"):
         raise HamsasError(f"--format = {file_format!r}: expected h5 or mat")
+    if output is not None:
+        if out is not None:
+            raise HamsasError(f"-o {output} --out {out}: expected one of them (-o: one "
+                              "file; --out: a run folder)")
+        suffix_format = STATESPACE_SUFFIXES.get(output.suffix.lower())
+        if suffix_format is None:
+            raise HamsasError(f"-o {output}: expected a file name ending in "
+                              f"{', '.join(STATESPACE_SUFFIXES)}")
+        if file_format is not None and file_format != suffix_format:
+            raise HamsasError(f"-o {output} --format {file_format}: the name says "
+                              f"{suffix_format}; expected a matching name or format")
+        file_format = suffix_format
+    file_format = file_format or "h5"
     params, source = _params(config, ip_freq, set_)
     variants = params.ip_variants
+    if output is not None and len(variants) > 1:
+        raise HamsasError(f"-o {output}: the config has {len(variants)} IP variants ("
+                          f"{', '.join(v.name for v in variants)}); expected one (--ip-freq "
+                          "F), or a run folder (--out) for one file per variant")
     chash, yaml_text = config_hash(params), to_yaml(params)
-    for variant in variants:
+
+    def export(variant: Any, path: Path, shown: Path) -> None:
         ss = state_space(assemble(params, variant.frequency_hz), (fmin, fmax), branches)
-        path = output if len(variants) == 1 else output.with_name(
-            f"{output.stem}_{variant.name}{output.suffix}")
         write_statespace(path, ss, file_format=file_format, variant=variant.name,
-                            ip_frequency_hz=variant.frequency_hz, config_yaml=yaml_text,
-                            config_hash=chash, source=source)
-        typer.echo(f"{variant.name}: wrote {path}: {len(ss.states)} states, "
+                         ip_frequency_hz=variant.frequency_hz, config_yaml=yaml_text,
+                         config_hash=chash, source=source)
+        typer.echo(f"{variant.name}: {shown}: {len(ss.states)} states, "
                    f"{len(ss.inputs)} inputs, {len(ss.outputs)} outputs; damping "
                    f"{ss.damping_note}")
+
+    if output is not None:
+        export(variants[0], output, output)
+        return
+    with run_output(ctx, "statespace", params, config, out, force) as run:
+        for variant in variants:  # a handful of variants, one state space each
+            name = f"statespace.{file_format}"
+            export(variant, run.path(variant.name, name), run.shown(variant.name, name))
 
 
 @app.command("modes")

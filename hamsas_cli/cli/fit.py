@@ -11,7 +11,7 @@ import numpy as np
 import typer
 
 from hamsas_cli import dofs, plots
-from hamsas_cli.cli.app import SetOpt, _params, app, user_errors
+from hamsas_cli.cli.app import ForceOpt, OutOpt, SetOpt, _params, app, run_output, user_errors
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.fitter import fit_measurement, forms_summary
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
@@ -40,6 +40,7 @@ def _ip_frequency(params, ip_freq: float | None) -> float:
 @app.command("fit")
 @user_errors
 def fit_command(
+    ctx: typer.Context,
     config: Annotated[Path, typer.Argument(
         help="YAML parameter file of the declared model (give only the measured file to use "
         "the shipped baseline).")],
@@ -50,7 +51,8 @@ def fit_command(
     ip_freq: Annotated[float | None, typer.Option(
         "--ip-freq", help="Starting IP frequency [Hz] (default: the config's first variant).")]
     = None,
-    out: Annotated[Path, typer.Option(help="Output folder.")] = Path("out/fit"),
+    out: OutOpt = None,
+    force: ForceOpt = False,
     averages: Annotated[int, typer.Option(
         help="Averages behind the coherence (a DTT file's own number wins).")] = 10,
     max_effects: Annotated[int, typer.Option(help="Effects added at most (0-2).")] = 2,
@@ -66,7 +68,7 @@ def fit_command(
     """Fit the model to a measured transmissibility, find the missing effect, add it.
 
     Writes fit.json, fit.h5, fit.png and fitted.yaml (the config with the effect added,
-    loadable by every other command) into --out, and prints the error before -> after.
+    loadable by every other command) into the run folder, and prints the verdict first.
     """
 
     if list_channels:  # `hamsas fit --list-channels FILE.xml`: what the file holds, no fit
@@ -81,11 +83,19 @@ def fit_command(
     if not 0 <= max_effects <= 2:
         raise HamsasError(f"--max-effects = {max_effects}: expected 0, 1 or 2")
     f_ip = _ip_frequency(params, ip_freq)
-    data = read_measurement(measured, dof, input_channel=input_channel,
-                            output_channel=output_channel)
-    result = fit_measurement(params, f_ip, data, averages=averages, max_effects=max_effects)
-    paths = write_fit(out, result, str(measured))
-    save_figure(plots.plot_fit(result), out / "fit.png")
+    with run_output(ctx, "fit", params, config, out, force, inputs=[("measured", measured)],
+                    exclude=("config", "measured")) as run:
+        data = read_measurement(measured, dof, input_channel=input_channel,
+                                output_channel=output_channel)
+        result = fit_measurement(params, f_ip, data, averages=averages,
+                                 max_effects=max_effects)
+        write_fit(run.staging, result, str(measured))
+        save_figure(plots.plot_fit(result), run.path("fit.png"))
+        _echo_fit(result, measured, dof)
+
+
+def _echo_fit(result, measured: Path, dof: str) -> None:
+    """The console report of ``hamsas fit``: the verdict first, then the evidence."""
 
     typer.echo(f"verdict: {result.verdict.replace('_', ' ')}"
                + (f" ({', '.join(result.effects)})" if result.effects else "")
@@ -111,13 +121,12 @@ def fit_command(
     typer.echo(f"why: {result.reason}")
     for band in (result.best or result.final).bands:
         typer.echo(f"residual left: {band.description}")
-    names = ", ".join(p.name for p in paths.values())
-    typer.echo(f"wrote {names} and fit.png in {out}")
 
 
 @app.command("synth")
 @user_errors
 def synth_command(
+    ctx: typer.Context,
     config: Annotated[Path | None, typer.Argument(
         help="YAML parameter file of the model; default: the shipped baseline.")] = None,
     dof: DofOpt = "z",
@@ -126,8 +135,12 @@ def synth_command(
         "internal_resonance, sensor_calibration, tilt_coupling, cross_coupling, or none.")]
     = "none",
     seed: Annotated[int, typer.Option(help="Random seed (same seed, same file).")] = 0,
-    output: Annotated[Path, typer.Option("-o", "--output", help="CSV file to write.")]
-    = Path("synthetic.csv"),
+    output: Annotated[Path | None, typer.Option(
+        "-o", "--output", help="Write exactly this CSV file (and <name>.truth.json beside "
+        "it). Default: a run folder (--out) with measured.csv and measured.truth.json.")]
+    = None,
+    out: OutOpt = None,
+    force: ForceOpt = False,
     ip_freq: Annotated[float | None, typer.Option(
         "--ip-freq", help="IP frequency [Hz] (default: the config's first variant).")] = None,
     fmin: Annotated[float, typer.Option(help="Lowest frequency [Hz].")] = 0.01,
@@ -147,6 +160,11 @@ def synth_command(
     Writes the CSV (frequency_hz, real, imag, coherence) and, beside it, <name>.truth.json
     with the true knob values and effect (for the person testing; hamsas fit never reads it).
     """
+    if output is not None and out is not None:
+        raise HamsasError(f"-o {output} --out {out}: expected one of them (-o: one file; "
+                          "--out: a run folder)")
+    if output is not None and output.suffix.lower() != ".csv":
+        raise HamsasError(f"-o {output}: expected a file name ending in .csv")
 
     params, _ = _params(config, None, set_)
     dof = _dof(dof)
@@ -165,18 +183,22 @@ def synth_command(
         true = with_default_effect(true, dof, effect)
     noise = NoiseModel(noise_db, noise_deg, floor_db, averages)
     f = np.geomspace(fmin, fmax, points)
-    m = synthesize(true, true_ip, f, dof, noise, rng, str(output))
-    write_csv(output, m, [
-        f"hamsas synth: {dof} transmissibility, seed {seed}, {averages} averages",
-        f"noise: {noise_db:g} dB / {noise_deg:g} deg in band, floor {floor_db:g} dB",
-    ])
+    m = synthesize(true, true_ip, f, dof, noise, rng, str(output or "measured.csv"))
+    header = [f"hamsas synth: {dof} transmissibility, seed {seed}, {averages} averages",
+              f"noise: {noise_db:g} dB / {noise_deg:g} deg in band, floor {floor_db:g} dB"]
     truth = {"dof": dof, "effect": None if effect == "none" else effect, "seed": seed,
              "knobs": knobs, "ip_frequency_hz": true_ip,
              "effects": true.effects.model_dump(mode="json") if true.effects else None,
              "stiffness_scale": true.gas.stiffness_scale.model_dump(mode="json"),
              "noise": noise.__dict__}
-
-    truth_path = output.with_name(output.stem + ".truth.json")
-    write_json(truth_path, truth)
-    typer.echo(f"wrote {output} ({points} points, {fmin:g}-{fmax:g} Hz, effect "
-               f"{effect}) and {truth_path}")
+    what = f"({points} points, {fmin:g}-{fmax:g} Hz, effect {effect})"
+    if output is not None:
+        truth_path = output.with_name(output.stem + ".truth.json")
+        write_csv(output, m, header)
+        write_json(truth_path, truth)
+        typer.echo(f"wrote {output} {what} and {truth_path}")
+        return
+    with run_output(ctx, "synth", params, config, out, force) as run:
+        write_csv(run.path("measured.csv"), m, header)
+        write_json(run.path("measured.truth.json"), truth)
+        typer.echo(f"synthesized {what}")

@@ -15,7 +15,7 @@ import numpy as np
 import typer
 
 from hamsas_cli import dofs, plots
-from hamsas_cli.cli.app import SetOpt, _params, app, user_errors
+from hamsas_cli.cli.app import ForceOpt, OutOpt, SetOpt, _params, app, run_output, user_errors
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.montecarlo import write_montecarlo
@@ -38,6 +38,7 @@ def _percentiles(values: np.ndarray) -> str:
 @app.command("montecarlo")
 @user_errors
 def montecarlo_command(
+    ctx: typer.Context,
     config: Annotated[Path | None, typer.Argument(
         help="YAML parameter file (the nominal design); default: the shipped baseline.")]
     = None,
@@ -66,8 +67,8 @@ def montecarlo_command(
     scheduler: Annotated[str | None, typer.Option(
         help="Address of a running Dask scheduler (tcp://host:8786): the chunks run and "
         "are reduced there.")] = None,
-    out: Annotated[Path, typer.Option(help="Output folder: montecarlo.h5 and 3 PNG files.")]
-    = Path("out/montecarlo"),
+    out: OutOpt = None,
+    force: ForceOpt = False,
     set_: SetOpt = None,
 ) -> None:
     """Monte Carlo tolerance study: percentile bands of |T|, cross-couplings, margins.
@@ -102,42 +103,42 @@ def montecarlo_command(
         with typer.progressbar(length=n_chunks, label=label, file=sys.stderr) as bar:
             yield bar.update
 
-    report = montecarlo_study(params, tolerances, source, n_variants=n, seed=seed,
-                              ip_frequency_hz=f_ip, fmin_hz=lo, fmax_hz=hi, points=points,
-                              band_hz=band, chunk=chunk, workers=workers,
-                              scheduler=scheduler, progress=progress)
-    result, tol = report.result, report.tolerances
+    with run_output(ctx, "montecarlo", params, config, out, force) as run:
+        report = montecarlo_study(params, tolerances, source, n_variants=n, seed=seed,
+                                  ip_frequency_hz=f_ip, fmin_hz=lo, fmax_hz=hi, points=points,
+                                  band_hz=band, chunk=chunk, workers=workers,
+                                  scheduler=scheduler, progress=progress)
+        result, tol = report.result, report.tolerances
 
-    write_montecarlo(out / "montecarlo.h5", result, tol, params, seed=seed,
-                     ip_frequency_hz=f_ip, source=source)
-    name = f"{params.name}, IP {f_ip:g} Hz, {n} variants (seed {seed})"
-    save_figure(plots.plot_montecarlo_bands(result, f"|T_ii|: {name}"),
-                out / "montecarlo_bands.png")
-    save_figure(plots.plot_cross_coupling_histogram(result, f"cross-coupling: {name}"),
-                out / "montecarlo_cross_coupling.png")
-    save_figure(plots.plot_montecarlo_margins(result, f"margins: {name}"),
-                out / "montecarlo_margins.png")
+        write_montecarlo(run.path("montecarlo.h5"), result, tol, params, seed=seed,
+                         ip_frequency_hz=f_ip, source=source)
+        name = f"{params.name}, IP {f_ip:g} Hz, {n} variants (seed {seed})"
+        save_figure(plots.plot_montecarlo_bands(result, f"|T_ii|: {name}"),
+                    run.path("montecarlo_bands.png"))
+        save_figure(plots.plot_cross_coupling_histogram(result, f"cross-coupling: {name}"),
+                    run.path("montecarlo_cross_coupling.png"))
+        save_figure(plots.plot_montecarlo_margins(result, f"margins: {name}"),
+                    run.path("montecarlo_margins.png"))
 
-    typer.echo(f"# {name}: {len(tol.keys)} keys varied ({tol.source}); grid {points} points "
-               f"{lo:g}-{hi:g} Hz")
-    typer.echo("# solved: " + ", ".join(f"{c} {s}" for s, c in zip(
-        STATUS_NAMES, report.status_counts, strict=True)))
-    typer.echo(f"{'dof':<4} {'P(met)':>7} {f'P({band[0]:g}-{band[1]:g}Hz)':>12} "
-               f"{'margin 5%':>9} {'50%':>9} {'95%':>9} {'nominal':>9}   "
-               f"{'band 5%':>9} {'50%':>9} {'95%':>9} {'nominal':>9}")
-    for i, dof in enumerate(dofs.TABLE_DOFS):
-        typer.echo(f"{dof:<4} {result.probability_met[i]:>7.3f} "
-                   f"{result.probability_met_band[i]:>12.3f} "
-                   f"{_percentiles(report.min_margin_percentiles[i])} "
-                   f"{result.nominal_min_margin[i]:>9.3g}   "
-                   f"{_percentiles(report.band_margin_percentiles[i])} "
-                   f"{result.nominal_band_margin[i]:>9.3g}")
-    typer.echo(f"largest cross-coupling per variant [dB]: 5/50/95 % "
-               f"{_percentiles(report.worst_cross_coupling_percentiles_db)} "
-               f"(nominal {report.nominal_worst_cross_coupling_db:.1f}); "
-               f"P(<= {COUPLING_LIMIT_DB:g} dB, the note's 1 %) = "
-               f"{report.probability_coupling_within_limit:.3f}")
-    table, ground = report.largest_median_pair
-    typer.echo(f"largest median pair: {table} <- ground {ground} "
-               f"{report.largest_median_pair_db:.1f} dB")
-    typer.echo(f"wrote {out}/montecarlo.h5 and 3 PNG files")
+        typer.echo(f"# {name}: {len(tol.keys)} keys varied ({tol.source}); grid {points} points "
+                   f"{lo:g}-{hi:g} Hz")
+        typer.echo("# solved: " + ", ".join(f"{c} {s}" for s, c in zip(
+            STATUS_NAMES, report.status_counts, strict=True)))
+        typer.echo(f"{'dof':<4} {'P(met)':>7} {f'P({band[0]:g}-{band[1]:g}Hz)':>12} "
+                   f"{'margin 5%':>9} {'50%':>9} {'95%':>9} {'nominal':>9}   "
+                   f"{'band 5%':>9} {'50%':>9} {'95%':>9} {'nominal':>9}")
+        for i, dof in enumerate(dofs.TABLE_DOFS):
+            typer.echo(f"{dof:<4} {result.probability_met[i]:>7.3f} "
+                       f"{result.probability_met_band[i]:>12.3f} "
+                       f"{_percentiles(report.min_margin_percentiles[i])} "
+                       f"{result.nominal_min_margin[i]:>9.3g}   "
+                       f"{_percentiles(report.band_margin_percentiles[i])} "
+                       f"{result.nominal_band_margin[i]:>9.3g}")
+        typer.echo(f"largest cross-coupling per variant [dB]: 5/50/95 % "
+                   f"{_percentiles(report.worst_cross_coupling_percentiles_db)} "
+                   f"(nominal {report.nominal_worst_cross_coupling_db:.1f}); "
+                   f"P(<= {COUPLING_LIMIT_DB:g} dB, the note's 1 %) = "
+                   f"{report.probability_coupling_within_limit:.3f}")
+        table, ground = report.largest_median_pair
+        typer.echo(f"largest median pair: {table} <- ground {ground} "
+                   f"{report.largest_median_pair_db:.1f} dB")

@@ -1,0 +1,205 @@
+"""Run folders: named from the config, a manifest that tells what made them, never mixed.
+
+Each command writes one run folder, published as a set (hamsas_cli/io/run.py). These
+tests run real commands (small grids) and check the folder against the issue's promises:
+two different runs land in two folders; a folder of another run is refused in one line
+(or replaced with --force, as a whole); a folder hamsas did not write is never replaced;
+the manifest's file list is exactly what is on disk, byte for byte; concurrent runs into
+one folder leave one run's complete set; ``-o FILE`` writes exactly that file.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import h5py
+import pytest
+from typer.testing import CliRunner
+
+from hamsas_cli.cli import app
+
+runner = CliRunner()
+
+
+def sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def manifest(folder: Path) -> dict:
+    return json.loads((folder / "manifest.json").read_text(encoding="utf-8"))
+
+
+def assert_complete_set(folder: Path) -> dict:
+    """The manifest lists exactly the files in ``folder`` (besides itself), with their bytes."""
+    m = manifest(folder)
+    on_disk = sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*")
+                     if p.is_file() and p.name != "manifest.json")
+    assert [f["path"] for f in m["files"]] == on_disk
+    for f in m["files"]:
+        assert sha256(folder / f["path"]) == f["sha256"], f["path"]
+        assert (folder / f["path"]).stat().st_size == f["bytes"]
+    return m
+
+
+def one_line_error(result) -> str:
+    assert result.exit_code == 2, result.output
+    lines = [line for line in result.output.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("hamsas: error:"), result.output
+    assert "Traceback" not in result.output
+    return lines[0]
+
+
+def test_two_different_runs_land_in_two_folders_with_their_manifests(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    plain = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", "64"])
+    assert plain.exit_code == 0, plain.output
+    changed = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", "64",
+                                  "--set", "gas.vertical.damping.type=hysteretic"])
+    assert changed.exit_code == 0, changed.output
+    folders = sorted(p for p in (tmp_path / "out" / "baseline").iterdir())
+    assert len(folders) == 2, folders
+    assert all(p.name.startswith("transmissibility-") for p in folders)  # options given
+    hashes = set()
+    for folder in folders:
+        m = assert_complete_set(folder)
+        assert m["schema"] == "hamsas.run" and m["command"] == "transmissibility"
+        assert m["command_line"][:2] == ["hamsas", "transmissibility"]
+        assert "--points" in m["command_line"]
+        assert m["software"]["hamsas"] and m["software"]["numpy"]
+        with h5py.File(folder / "ip30mhz" / "transmissibility.h5") as f:
+            assert f.attrs["config_hash"] == m["config"]["hash"]
+        hashes.add(m["config"]["hash"])
+    assert len(hashes) == 2  # the two runs are two configs, each recorded
+
+
+def test_a_run_of_the_config_as_it_stands_is_named_by_config_and_command(tmp_path,
+                                                                          monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, ["statespace"])
+    assert result.exit_code == 0, result.output
+    folder = tmp_path / "out" / "baseline" / "statespace"
+    m = assert_complete_set(folder)
+    assert m["options"] == {} and m["inputs"] == []
+    assert {f["path"] for f in m["files"]} == {"ip30mhz/statespace.h5",
+                                               "ip20mhz/statespace.h5"}
+
+
+def test_a_folder_of_another_run_is_refused_and_kept_unless_force(tmp_path):
+    out = tmp_path / "run"
+    first = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out)])
+    assert first.exit_code == 0, first.output
+    before = (out / "manifest.json").read_bytes()
+
+    other = runner.invoke(app, ["noise", "--out", str(out)])
+    line = one_line_error(other)
+    assert str(out) in line and "--force" in line and "transmissibility" in line
+    assert (out / "manifest.json").read_bytes() == before  # nothing touched
+
+    same = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out)])
+    assert same.exit_code == 0, same.output  # the same run again: replaced silently
+    assert manifest(out)["identity"] == json.loads(before)["identity"]
+
+    forced = runner.invoke(app, ["noise", "--out", str(out), "--force"])
+    assert forced.exit_code == 0, forced.output
+    m = assert_complete_set(out)  # replaced as a whole: no transmissibility file left
+    assert m["command"] == "noise"
+    assert not list(out.rglob("transmissibility*"))
+
+
+def test_a_folder_hamsas_did_not_write_is_never_replaced(tmp_path):
+    out = tmp_path / "thesis"
+    out.mkdir()
+    (out / "chapter1.tex").write_text("irreplaceable")
+    for extra in ([], ["--force"]):
+        result = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out),
+                                     *extra])
+        assert "not a hamsas run" in one_line_error(result)
+    assert [p.name for p in out.iterdir()] == ["chapter1.tex"]
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no staging left
+
+
+def test_a_symlink_planted_at_the_run_folder_is_replaced_not_followed(tmp_path):
+    victim = tmp_path / "victim"
+    victim.mkdir()
+    out = tmp_path / "run"
+    out.symlink_to(victim, target_is_directory=True)
+    result = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert not out.is_symlink() and (out / "ip30mhz" / "transmissibility.h5").is_file()
+    assert list(victim.iterdir()) == []
+
+
+def test_input_files_are_recorded_with_their_hashes(tmp_path):
+    requirement = tmp_path / "requirement.csv"
+    requirement.write_text("frequency_hz,requirement_m_per_rthz\n0.01,1e-6\n100,1e-9\n")
+    out = tmp_path / "run"
+    result = runner.invoke(app, ["noise", "--requirement", str(requirement), "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    m = assert_complete_set(out)
+    assert m["inputs"] == [{"role": "requirement", "path": str(requirement),
+                            "sha256": sha256(requirement)}]
+
+
+def _hamsas(*args: str, cwd: Path) -> subprocess.Popen:
+    env = dict(os.environ, MPLBACKEND="Agg")
+    return subprocess.Popen([sys.executable, "-c", "from hamsas_cli.cli import main; main()",
+                             *args], cwd=cwd, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+
+
+@pytest.mark.parametrize("second", [["--points", "64"], ["--points", "80", "--force"]])
+def test_concurrent_runs_into_one_folder_leave_one_complete_set(tmp_path, second):
+    """Two runs at once into one --out: whichever lands last, the folder is its whole set
+    (the issue saw a set mixed from both runs in 2 of 4 tries)."""
+    out = tmp_path / "run"
+    procs = [_hamsas("transmissibility", "--points", "64", "--out", str(out), cwd=tmp_path),
+             _hamsas("transmissibility", *second, "--out", str(out), cwd=tmp_path)]
+    for p in procs:
+        _, err = p.communicate(timeout=120)
+        assert p.returncode in (0, 2), err
+    m = assert_complete_set(out)
+    points = {len(h5py.File(out / v / "transmissibility.h5")["frequency_hz"])
+              for v in ("ip30mhz", "ip20mhz")}
+    assert len(points) == 1  # both variants from the same run
+    assert points == {int(m["command_line"][m["command_line"].index("--points") + 1])}
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+
+
+def test_dash_o_writes_exactly_that_file(tmp_path):
+    target = tmp_path / "model.mat"
+    result = runner.invoke(app, ["statespace", "--ip-freq", "0.03", "-o", str(target)])
+    assert result.exit_code == 0, result.output
+    assert [p.name for p in tmp_path.iterdir()] == ["model.mat"]
+    assert target.read_bytes()[:10] == b"MATLAB 5.0"
+
+    mismatch = runner.invoke(app, ["statespace", "--ip-freq", "0.03", "--format", "mat",
+                                   "-o", str(tmp_path / "x.h5")])
+    assert "the name says h5" in one_line_error(mismatch)
+    several = runner.invoke(app, ["statespace", "-o", str(tmp_path / "ss.h5")])
+    assert "2 IP variants" in one_line_error(several)
+    assert [p.name for p in tmp_path.iterdir()] == ["model.mat"]
+
+
+def test_a_killed_runs_staging_folder_is_removed_by_the_next_run(tmp_path):
+    """SIGKILL runs no ``finally``: the next run into that folder removes what the dead
+    process left (found by its pid, on this host only)."""
+    out = tmp_path / "run"
+    killed = _hamsas("transmissibility", "--points", "200000", "--out", str(out),
+                     cwd=tmp_path)
+    deadline = 60.0
+    while deadline > 0 and not list(tmp_path.glob(".run.*.tmp")):
+        subprocess.run(["sleep", "0.2"], check=True)
+        deadline -= 0.2
+    killed.kill()
+    killed.communicate()
+    left = list(tmp_path.glob(".run.*.tmp"))
+    assert left, "the killed run had not started staging"
+    result = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+    assert_complete_set(out)
