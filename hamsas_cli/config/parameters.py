@@ -7,11 +7,13 @@ with one line: ``<file>: <key.path> = <value>: <what was expected>``.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import difflib
 import hashlib
 import json
 import math
+import os
 import re
 import reprlib
 from collections.abc import Callable, Sequence
@@ -284,10 +286,30 @@ class FrequencyGrid(Strict):
 
 
 class IPVariant(Strict):
-    """One tuning of the inverted pendula."""
+    """One tuning of the inverted pendula.
+
+    The name must not lie: a name of the form hamsas derives from a frequency
+    (``ip<N>mhz``, :func:`variant_name`) must be the one of ``frequency_hz``
+    (``ip30mhz`` runs 30 mHz); any other name (``remedy``, ``ip_soft``) is free. A
+    ``--set ip_variants.0.frequency_hz=0.04`` renames ``ip30mhz`` to ``ip40mhz``
+    (:func:`set_dotted`); a file saying ``{name: ip30mhz, frequency_hz: 0.04}`` is refused.
+    """
 
     name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]+$", max_length=64)]
     frequency_hz: Frequency
+
+    @field_validator("frequency_hz")
+    @classmethod
+    def _name_tells_frequency(cls, v: float, info: ValidationInfo) -> float:
+        name = info.data.get("name")
+        if name is not None and DERIVED_NAME.fullmatch(name) and name != variant_name(v):
+            raise ValueError(f"expected the frequency its name {name} says, or the name "
+                             f"{variant_name(v)} (or one not of the form ip<N>mhz)")
+        return v
+
+
+DERIVED_NAME = re.compile(r"ip[0-9][0-9pe-]*mhz")
+"""The form of the variant names :func:`variant_name` derives from a frequency."""
 
 
 Offset3 = Annotated[list[Offset], Field(min_length=3, max_length=3)]
@@ -688,22 +710,26 @@ def error_line(exc: ValidationError, source: str,
 
 
 def validate(data: dict[str, Any], source: str = "<config>",
-             overrides: Sequence[str] = ()) -> Parameters:
+             overrides: Sequence[str] = (),
+             files: Sequence[tuple[str, dict[str, Any]]] = ()) -> Parameters:
     """Validate a raw mapping into :class:`Parameters`; one-line ConfigError on failure.
 
     With ``overrides`` (the ``--set KEY=VALUE`` items applied to ``data``), an error at or
     below a key they set is blamed on ``--set``; any other names the file *with* them
     (a ``--set`` can make another key invalid: ``ip.length_m`` below the leg's centre of
-    mass).
+    mass). With ``files`` (an ``extends:`` chain, :func:`read_config`), an error is blamed
+    on the first file of the chain that sets its key (or a key above or below it), else
+    on ``source``.
     """
     try:
         return Parameters.model_validate(data)
     except ValidationError as exc:
-        describe = _blame_overrides(overrides) if overrides else None
+        describe = _blame(overrides, files) if overrides or files else None
         raise ConfigError(error_line(exc, source, describe)) from None
 
 
-def _blame_overrides(overrides: Sequence[str]) -> Callable[[dict[str, Any], str], str]:
+def _blame(overrides: Sequence[str], files: Sequence[tuple[str, dict[str, Any]]]
+           ) -> Callable[[dict[str, Any], str], str]:
     keys = [item.partition("=")[0].strip() for item in overrides]
     shown = _shown(" ".join(_shown(item, 40) for item in overrides), 120)
 
@@ -711,9 +737,22 @@ def _blame_overrides(overrides: Sequence[str]) -> Callable[[dict[str, Any], str]
         path = ".".join(str(p) for p in error["loc"])
         if any(path == key or path.startswith(key + ".") for key in keys):
             return "--set " + _describe(error, "--set").removeprefix("--set: ")
-        return _describe(error, f"{source} with --set {shown}")
+        source = next((name for name, own in files if _sets(own, error["loc"])), source)
+        return _describe(error, f"{source} with --set {shown}" if overrides else source)
 
     return describe
+
+
+def _sets(own: Any, loc: Sequence[int | str]) -> bool:
+    """Whether a file's own mapping sets the key path ``loc``, a key below it, or a list or
+    value above it (which replaces the base's whole)."""
+    for part in loc:
+        if not isinstance(own, dict):
+            return True
+        if part not in own:
+            return False
+        own = own[part]
+    return True
 
 
 def apply_overrides(data: dict[str, Any], overrides: Sequence[str], source: str) -> dict[str, Any]:
@@ -767,7 +806,9 @@ def set_dotted(data: dict[str, Any], key: str, value: Any, where: str) -> None:
 
     The one walker of dotted keys (``--set``, :func:`hamsas_cli.config.edits.with_values`).
     A missing intermediate key is a ConfigError naming it; an unknown last key is left for
-    :func:`validate` to refuse (with its suggestion).
+    :func:`validate` to refuse (with its suggestion). A new ``ip_variants.<i>.frequency_hz``
+    renames the variant if its name was the one derived from its old frequency
+    (:class:`IPVariant`: the name must not lie).
     """
     *path, last = key.split(".")
     node = _walk(data, path, where)
@@ -775,6 +816,8 @@ def set_dotted(data: dict[str, Any], key: str, value: Any, where: str) -> None:
     if index is not None:
         node[index] = value
     elif isinstance(node, dict):
+        if path[:1] == ["ip_variants"] and len(path) == 2 and last == "frequency_hz":
+            _rename_variant(node, value)
         node[last] = value  # unknown keys are then rejected by validate()
     elif isinstance(node, list):
         raise ConfigError(f"{where}: '{_shown(last)}': expected an index 0-{len(node) - 1} "
@@ -784,15 +827,99 @@ def set_dotted(data: dict[str, Any], key: str, value: Any, where: str) -> None:
                           f"({format_value(node)}): expected a key of a mapping")
 
 
+MAX_EXTENDS = 8
+"""Most bases under one parameter file (``extends:`` chain A -> B -> baseline: 2)."""
+
+
+def read_config(path: str | Path | None = None
+                ) -> tuple[dict[str, Any], list[tuple[str, dict[str, Any]]]]:
+    """The raw mapping of a parameter file, its ``extends:`` chain merged in.
+
+    A file saying ``extends: baseline`` (the shipped baseline) or ``extends: <path>``
+    (relative to that file's folder, symlinks resolved as for the data files it names;
+    ``./baseline`` for a file of that name) carries only its changes: the result is its
+    base, recursively, deep-merged with them (mappings key by key; lists and values
+    replace), without ``extends``. A file that extends must give its own ``name:`` (an
+    inherited one would say the base ran). Every file of the chain is read by
+    :func:`read_yaml` (its size, kind, aliases, duplicate keys).
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        The parameter file; None: the shipped baseline.
+
+    Returns
+    -------
+    data : dict
+        The merged mapping, to validate.
+    files : list of (str, dict)
+        Each file of the chain as named in error lines, with its own mapping (without
+        ``extends``), the given file first (:func:`validate` blames a key on them).
+
+    Raises
+    ------
+    ConfigError
+        One line naming the file and key: a file unreadable or invalid YAML, an
+        ``extends`` not a string, a cycle or a chain longer than :data:`MAX_EXTENDS`, a
+        ``name`` missing from a file that extends.
+    """
+    path = baseline_path() if path is None else Path(path)
+    files: list[tuple[str, dict[str, Any]]] = []
+    seen: list[str] = []  # the files' real paths
+    where = ""
+    while True:
+        try:
+            own = read_yaml(path)
+        except ConfigError as exc:  # a base: say which file names it
+            raise ConfigError(f"{where}: {exc}" if where else str(exc)) from None
+        files.append((str(path), own))
+        seen.append(os.path.realpath(path))
+        base = own.pop("extends", None)
+        if base is None:
+            break
+        where = f"{path}: extends = {format_value(base)}"
+        if not isinstance(base, str) or not base.strip() or "\0" in base:
+            raise ConfigError(f"{where}: expected 'baseline' or the path of a parameter file "
+                              "(relative to this file's folder)")
+        if "name" not in own:
+            raise ConfigError(f"{path}: name: missing key (required in a file that extends "
+                              "another: an inherited name would say the base ran)")
+        path = baseline_path() if base == "baseline" else Path(seen[-1]).parent / base
+        chain = " -> ".join(name for name, _ in files) + f" -> {path}"
+        if os.path.realpath(path) in seen:  # (no Path.resolve: a symlink loop raises)
+            raise ConfigError(f"{where}: a cycle {_shown(chain, 400)}: expected a chain "
+                              "ending at a file without extends")
+        if len(files) > MAX_EXTENDS:
+            raise ConfigError(f"{where}: more than {MAX_EXTENDS} bases "
+                              f"({_shown(chain, 400)}): expected at most {MAX_EXTENDS}")
+    data: dict[str, Any] = {}
+    for _, own in reversed(files):
+        data = merged(data, own)
+    return data, files
+
+
+def merged(base: dict[str, Any], changes: dict[str, Any]) -> dict[str, Any]:
+    """``base`` deep-merged with ``changes``: mappings key by key, lists and values replace."""
+    out = dict(base)
+    for key, value in changes.items():
+        both = isinstance(value, dict) and isinstance(out.get(key), dict)
+        out[key] = merged(out[key], value) if both else value
+    return out
+
+
 def load_config(
     path: str | Path | None = None,
     overrides: Sequence[str] = (),
 ) -> Parameters:
-    """Load, override and validate a parameter file (the shipped baseline if ``path`` is None)."""
-    path = baseline_path() if path is None else Path(path)
-    data = read_yaml(path)
-    data = apply_overrides(data, overrides, str(path))
-    return validate(data, str(path), overrides)
+    """Load, override and validate a parameter file (the shipped baseline if ``path`` is None).
+
+    The file's ``extends:`` chain is merged first (:func:`read_config`); the result is
+    validated as a whole config, an error naming the file of the chain that sets the key.
+    """
+    data, files = read_config(path)
+    source = files[0][0]
+    data = apply_overrides(data, overrides, source)
+    return validate(data, source, overrides, files)
 
 
 def config_hash(params: Parameters) -> str:
@@ -807,9 +934,53 @@ def to_yaml(params: BaseModel) -> str:
     return yaml.safe_dump(params.model_dump(mode="python"), sort_keys=False)
 
 
+def differences(a: BaseModel, b: BaseModel) -> list[str]:
+    """The differences of two resolved configurations, one line per dotted key.
+
+    Keys are those of ``--set`` (list indices as numbers), values as YAML writes them:
+    ``key: <a> -> <b>`` for a changed value, ``- key: <a>`` for a key only ``a`` has,
+    ``+ key: <b>`` for one only ``b`` has; no line if they are the same.
+    """
+    old, new = _flat(a.model_dump(mode="python")), _flat(b.model_dump(mode="python"))
+    lines = []
+    for key in {**old, **new}:
+        if key not in new:
+            lines.append(f"- {key}: {_scalar(old[key])}")
+        elif key not in old:
+            lines.append(f"+ {key}: {_scalar(new[key])}")
+        elif _scalar(old[key]) != _scalar(new[key]):
+            lines.append(f"{key}: {_scalar(old[key])} -> {_scalar(new[key])}")
+    return lines
+
+
+def _flat(node: Any, prefix: str = "") -> dict[str, Any]:
+    """A dump as ``{dotted key: value}``, down to values and empty mappings or lists."""
+    items = node.items() if isinstance(node, dict) else \
+        enumerate(node) if isinstance(node, list) else ()
+    out: dict[str, Any] = {}
+    for key, value in items:
+        out.update(_flat(value, f"{prefix}.{key}" if prefix else str(key)))
+    return out or {prefix: node}
+
+
+def _scalar(value: Any) -> str:
+    """A value as YAML writes it, on one line (a string with a newline double-quoted)."""
+    style = '"' if isinstance(value, str) and not value.isprintable() else None
+    text = yaml.safe_dump(value, default_flow_style=True, default_style=style,
+                          width=math.inf)
+    return text.removesuffix("...\n").strip()
+
+
 def variant_name(frequency_hz: float) -> str:
     """Conventional variant name for an IP frequency, e.g. 0.03 -> ``ip30mhz``."""
     return f"ip{frequency_hz * 1e3:g}mhz".replace(".", "p").replace("+", "")
+
+
+def _rename_variant(variant: dict[str, Any], frequency_hz: Any) -> None:
+    """Give ``variant`` the name of ``frequency_hz`` if it had the one of its old frequency."""
+    with contextlib.suppress(TypeError, OverflowError):  # not numbers: validate() refuses
+        if variant.get("name") == variant_name(variant.get("frequency_hz")):
+            variant["name"] = variant_name(frequency_hz)
 
 
 def with_ip_variants(params: Parameters, frequencies_hz: Sequence[float]) -> Parameters:
