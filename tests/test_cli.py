@@ -112,7 +112,7 @@ def test_solver_option_is_recorded_and_checked(tmp_path):
     np.testing.assert_allclose(a.result.values, b.result.values, rtol=1e-9, atol=1e-15)
     bad = runner.invoke(app, ["transmissibility", "--solver", "fast", "--out",
                               str(tmp_path / "bad")])
-    assert bad.exit_code == 2 and "--solver = 'fast'" in bad.output
+    assert bad.exit_code == 2 and "'fast' is not one of 'auto', 'modal', 'direct'" in bad.output
     assert not (tmp_path / "bad").exists()
 
 

@@ -102,7 +102,7 @@ def test_damp_command(tmp_path):
     for name in ("damp_transmissibility_x.png", "damp_noise_x.png", "damp_loop_gain.png"):
         assert (tmp_path / "ip30mhz" / name).stat().st_size > 0
     bad = runner.invoke(app, ["damp", "--sensor", "laser", "--out", str(tmp_path / "b")])
-    assert bad.exit_code == 2 and "feedback.sensor" in bad.output
+    assert bad.exit_code == 2 and "'laser' is not one of 'relative', 'inertial'" in bad.output
     assert not (tmp_path / "b").exists()
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -91,10 +93,11 @@ def test_a_fitted_config_with_extra_coordinates_exports_to_state_space(tmp_path)
 
 @pytest.mark.parametrize("args, message", [
     (["fit", CONFIG, "missing.csv", "--dof", "z"], "missing.csv: file not found"),
-    (["fit", CONFIG, "{bad}", "--dof", "q"], "--dof 'q': expected one of x, y, z, rx, ry, rz"),
+    (["fit", CONFIG, "{bad}", "--dof", "q"],
+     "'--dof': Value error, 'q' is not one of 'x', 'y', 'z', 'rx', 'ry', 'rz'"),
     (["fit", CONFIG, "{bad}", "--dof", "z"], "line 3: imag: 'oops': expected a number"),
     (["fit", CONFIG, "{bad}", "--max-effects", "5"], "--max-effects = 5: expected 0, 1 or 2"),
-    (["synth", CONFIG, "--effect", "magic"], "--effect 'magic': expected one of"),
+    (["synth", CONFIG, "--effect", "magic"], "'magic' is not one of 'none', 'hysteretic_damping'"),
     (["synth", CONFIG, "--dof", "z", "--effect", "tilt_coupling"], "expected x or y"),
     (["synth", CONFIG, "--fmin", "-1"], "--fmin = -1.0: expected a finite value > 0"),
 ])
@@ -104,10 +107,12 @@ def test_user_errors_are_one_line_and_exit_2(tmp_path, args, message):
     args = [str(bad) if a == "{bad}" else a for a in args]
     if args[0] == "synth":
         args += ["-o", str(tmp_path / "s.csv")]
-    r = runner.invoke(app, args)
-    assert r.exit_code == 2, r.output
-    assert message in r.output
-    assert len(r.output.strip().splitlines()) == 1
+    # The real entry point: usage errors (a choice, a type) become one line there.
+    r = subprocess.run([sys.executable, "-c", "from hamsas_cli.cli import main; main()",
+                        *args], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert message in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not r.stdout
 
 
 def test_config_is_optional_for_synth_and_fit(tmp_path):

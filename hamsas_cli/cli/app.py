@@ -6,13 +6,16 @@ from __future__ import annotations
 import contextlib
 import errno
 import functools
+import sys
+import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, TypeVar
+from typing import Annotated, Any, Literal, TypeVar
 
 import typer
 
+from hamsas_cli import dofs
 from hamsas_cli.config.parameters import (
     Parameters,
     baseline_path,
@@ -23,6 +26,7 @@ from hamsas_cli.config.parameters import (
 )
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.run import RunIdentity, RunInput, file_sha256, read_manifest, run_folder
+from hamsas_cli.units import ROUND_OFF_COUPLING_DB
 from hamsas_cli.version import __version__
 
 app = typer.Typer(
@@ -30,6 +34,7 @@ app = typer.Typer(
     no_args_is_help=True,
     help="HAM-SAS lumped-element model (LIGO-T060037): transmissibility, modes, derived values.",
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # plain help: "[Hz]" and "[dB]" are units, not markup
 )
 
 
@@ -43,16 +48,20 @@ ConfigArg = Annotated[
 ]
 
 
+Dof = Literal[dofs.TABLE_DOFS]  # type: ignore[valid-type]
+"""A table DOF as a typer choice (x, y, z, rx, ry, rz)."""
+
+
 IPFreqOpt = Annotated[
     list[float] | None,
-    typer.Option("--ip-freq", help="IP frequency [Hz] of a variant to run instead of the "
-                 "config's list; repeat for several."),
+    typer.Option("--ip-freq", metavar="HZ", help="IP frequency [Hz] of a variant to run "
+                 "instead of the config's list; repeat for several."),
 ]
 
 
 SetOpt = Annotated[
     list[str] | None,
-    typer.Option("--set", help="Override a config value, KEY.PATH=VALUE "
+    typer.Option("--set", metavar="KEY.PATH=VALUE", help="Override a config value, KEY.PATH=VALUE "
                  "(e.g. gas.vertical.damping.quality_factor=10); repeatable."),
 ]
 
@@ -62,6 +71,14 @@ OutOpt = Annotated[
     typer.Option("--out", help="Run folder to write (default: out/<config name>/<command>, "
                  "with -<hash> when options or --set change the run); its manifest.json "
                  "says what made it. A folder holding a different run is refused."),
+]
+
+
+FigureFormat = Literal["png", "pdf", "svg"]
+
+FigureFormatOpt = Annotated[
+    FigureFormat,
+    typer.Option("--format", help="Figure file format: png (slides), pdf or svg (papers)."),
 ]
 
 
@@ -230,3 +247,51 @@ def run_output(ctx: typer.Context, command: str, params: Parameters, config: Pat
         shown = ", ".join(files[:4]) + (f", ... ({len(files)} files)" if len(files) > 4
                                         else "")
         typer.echo(f"wrote {folder}/: {shown} and manifest.json")
+
+
+PROGRESS_EVERY_S = 5.0
+"""How often a run not on a terminal (a log, a batch job) prints a progress line [s]."""
+
+
+@contextlib.contextmanager
+def progress_reporter(label: str, total: int) -> Iterator[Callable[[int], None]]:
+    """Yield ``advance(n)``: a progress bar on a terminal; elsewhere one line on stderr
+    every :data:`PROGRESS_EVERY_S` seconds (done / total, elapsed, the time left)."""
+    if sys.stderr.isatty():
+        with typer.progressbar(length=total, label=label, file=sys.stderr) as bar:
+            yield bar.update
+        return
+    start = last = time.monotonic()
+    done = 0
+
+    def advance(n: int) -> None:
+        nonlocal done, last
+        done += n
+        now = time.monotonic()
+        if now - last >= PROGRESS_EVERY_S or (done >= total and now - start >= PROGRESS_EVERY_S):
+            last = now
+            left = (now - start) * (total - done) / done if done else float("nan")
+            typer.echo(f"{label}: {done}/{total} ({100 * done / total:.0f} %), "
+                       f"{now - start:.0f} s elapsed, ~{left:.0f} s left", err=True)
+
+    yield advance
+
+
+def coupling_text(db: float, width: int = 0) -> str:
+    """A cross-coupling [dB] for a table: the number, or ``<-180`` where it is round-off
+    (:data:`hamsas_cli.units.ROUND_OFF_COUPLING_DB`)."""
+    text = f"{db:.1f}" if db >= ROUND_OFF_COUPLING_DB else f"<{ROUND_OFF_COUPLING_DB:.0f}"
+    return text.rjust(width)
+
+
+def shown_source(text: str) -> str:
+    """Source file names for a console header or a figure title: a file shipped with
+    hamsas by its name only, a user's file as given (``"; "``-separated lists kept)."""
+    shipped = Path(baseline_path()).parent
+    parts = []
+    for part in text.split("; "):
+        path, _, rest = part.partition(" [")
+        inside = Path(path).is_absolute() and Path(path).is_relative_to(shipped)
+        shown = f"{Path(path).name} (shipped)" if inside else path
+        parts.append(shown + (f" [{rest}" if rest else ""))
+    return "; ".join(parts)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import typer
@@ -13,13 +13,17 @@ import typer
 from hamsas_cli import dofs, plots
 from hamsas_cli.cli.app import (
     ConfigArg,
+    Dof,
+    FigureFormatOpt,
     ForceOpt,
     IPFreqOpt,
     OutOpt,
     SetOpt,
     _params,
     app,
+    coupling_text,
     run_output,
+    shown_source,
     user_errors,
 )
 from hamsas_cli.config.edits import with_values
@@ -42,11 +46,11 @@ from hamsas_cli.io.reports import write_damp, write_tune
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.derived import derived_quantities
 from hamsas_cli.noise.budget import noise_budget
-from hamsas_cli.solve.features import cross_coupling
+from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.statespace import state_space
 from hamsas_cli.solve.transmissibility import (
-    SOLVERS,
+    Solver,
     Transmissibility,
     log_grid,
     plotting_grid,
@@ -64,7 +68,7 @@ from hamsas_cli.studies.sweep import (
     parse_axis,
 )
 from hamsas_cli.studies.tune import tune_study
-from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
+from hamsas_cli.units import COUPLING_FLOOR_DB, ROUND_OFF_COUPLING_DB, amplitude_db
 
 JsonOpt = Annotated[bool, typer.Option(
     "--json", help="Print one JSON document instead of the table (units in the key names or "
@@ -107,20 +111,19 @@ def transmissibility_command(
     = None,
     points: Annotated[int | None, typer.Option(help="Number of log-spaced frequencies "
                                                     "(default: config).")] = None,
-    solver: Annotated[str, typer.Option(
+    solver: Annotated[Solver, typer.Option(
         help="auto (modal, or direct where the modal basis is ill-conditioned), modal or "
         "direct (batched numpy.linalg.solve); the one used is stored in the HDF5.")]
     = "auto",
     set_: SetOpt = None,
+    figure_format: FigureFormatOpt = "png",
 ) -> None:
     """Ground-to-table 6x6 transmissibility for every IP variant: HDF5 + PNG per variant.
 
-    Writes <run>/<variant>/transmissibility.h5 and two PNG files per variant, and
-    <run>/transmissibility_x_variants.png with several variants.
+    Writes <run>/<variant>/transmissibility.h5 and two figures per variant, and
+    <run>/transmissibility_x_variants.png (or .pdf, .svg) with several variants.
     """
 
-    if solver not in SOLVERS:
-        raise HamsasError(f"--solver = {solver!r}: expected one of {', '.join(SOLVERS)}")
     params, source = _params(config, ip_freq, set_)
     grid = {f"frequency_grid.{key}": value for key, value in
             (("fmin_hz", fmin), ("fmax_hz", fmax), ("points", points)) if value is not None}
@@ -144,19 +147,21 @@ def transmissibility_command(
             label = {variant.name: transmissibility(model, plotting_grid(model, f), solver)}
             save_figure(plots.plot_transmissibility(
                 label, ["x", "rz"],
-                f"x and yaw: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
-                run.path(variant.name, "transmissibility_x_yaw.png"))
+                f"x and yaw: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)",
+                band_hz=NOTE_BAND_HZ), run.path(variant.name,
+                                                f"transmissibility_x_yaw.{figure_format}"))
             save_figure(plots.plot_transmissibility(
                 label, ["z", "rx", "ry"],
                 f"z, roll and pitch: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)"),
-                run.path(variant.name, "transmissibility_z_roll_pitch.png"))
+                run.path(variant.name, f"transmissibility_z_roll_pitch.{figure_format}"))
             typer.echo(f"{variant.name}: transmissibility solved ({result.solver} solver, "
                        f"{len(f)} points)")
         if len(computed) > 1:
             both = {v.name: transmissibility(m, plotting_grid(m, f), solver)
                     for v, m, _, _ in computed}
-            save_figure(plots.plot_transmissibility(both, ["x"], f"x: {name}, all IP variants"),
-                        run.path("transmissibility_x_variants.png"))
+            save_figure(plots.plot_transmissibility(both, ["x"], f"x: {name}, all IP variants",
+                                                    band_hz=NOTE_BAND_HZ),
+                        run.path(f"transmissibility_x_variants.{figure_format}"))
 
 
 def _solve_variants(params: Parameters, frequency_hz: Any, solver: str = "auto"
@@ -206,6 +211,7 @@ def noise_command(
     out: OutOpt = None,
     force: ForceOpt = False,
     set_: SetOpt = None,
+    figure_format: FigureFormatOpt = "png",
     json_: JsonOpt = False,
 ) -> None:
     """Seismic noise budget per DOF and IP variant: ground through T, against the requirement.
@@ -235,10 +241,17 @@ def noise_command(
                         variant=variant.name, ip_frequency_hz=variant.frequency_hz,
                         settings_text=settings_text, config_yaml=yaml_text,
                         config_hash=chash, source=source)
+        name = Path(source).stem + (" + --set " + ", ".join(set_) if set_ else "")
+        ground_text = (f"ground: envelope of {_stems(inputs.sources['site_spectra'])} above "
+                       f"{settings.ground.join_frequency_hz:g} Hz, "
+                       f"{_stems(inputs.sources['low_noise_model'])} shape below")
         for dof in dofs.TABLE_DOFS:
-            per_variant = {name: b[dof] for name, b in budgets.items()}
-            save_figure(plots.plot_noise(per_variant, dof, settings.requirement.lever_arm_m),
-                        run.path(f"noise_{dof}.png"))
+            per_variant = {variant: b[dof] for variant, b in budgets.items()}
+            save_figure(plots.plot_noise(
+                per_variant, dof, settings.requirement.lever_arm_m, f"{dof}: {name}",
+                ground=ground_text, tilt_scale=settings.tilt.scale,
+                verdicts={variant: _verdict(b) for variant, b in per_variant.items()}),
+                run.path(f"noise_{dof}.{figure_format}"))
         if not json_:
             _echo_noise_table(settings, inputs, budgets)
     if json_:
@@ -250,7 +263,7 @@ def noise_command(
                                 "worst_frequency_hz": "Hz"}},
             "sources": inputs.sources,
             "lever_arm_m": settings.requirement.lever_arm_m,
-            "figures": [run.shown(f"noise_{dof}.png") for dof in dofs.TABLE_DOFS],
+            "figures": [run.shown(f"noise_{dof}.{figure_format}") for dof in dofs.TABLE_DOFS],
             "variants": {v.name: {
                 "ip_frequency_hz": v.frequency_hz,
                 "file": run.shown(v.name, "noise.h5"),
@@ -259,18 +272,24 @@ def noise_command(
         })
 
 
+def _stems(sources: str) -> str:
+    """File names without folders or suffixes, for a figure title (``"; "`` lists)."""
+    return ", ".join(Path(p.partition(" [")[0]).stem for p in sources.split("; "))
+
+
 def _echo_noise_table(settings: Any, inputs: Any, budgets: dict[str, Any]) -> None:
     """The console table of ``hamsas noise``: the inputs, then rms and verdict per DOF."""
     tilt = settings.tilt
-    typer.echo(f"# ground: envelope of {inputs.sources['site_spectra']} above "
-               f"{settings.ground.join_frequency_hz:g} Hz, {inputs.sources['low_noise_model']} "
+    typer.echo(f"# ground: envelope of {shown_source(inputs.sources['site_spectra'])} above "
+               f"{settings.ground.join_frequency_hz:g} Hz, "
+               f"{shown_source(inputs.sources['low_noise_model'])} "
                "shape below (continuous at the join); horizontal = vertical")
     typer.echo(f"# tilt: Rayleigh waves, |theta| = 2 pi f |z| / c_R, c_R from "
-               f"{inputs.sources['phase_velocity']}, band {tilt.band_hz[0]:g}-"
+               f"{shown_source(inputs.sources['phase_velocity'])}, band {tilt.band_hz[0]:g}-"
                f"{tilt.band_hz[1]:g} Hz, scale {tilt.scale:g}; yaw: "
                + ("Love waves, pi f |x| / c" if tilt.yaw == "love" else "zero"))
-    typer.echo(f"# requirement: {inputs.sources['requirement']}; angular DOFs: divided by "
-               f"a {settings.requirement.lever_arm_m:g} m lever arm")
+    typer.echo(f"# requirement: {shown_source(inputs.sources['requirement'])}; angular DOFs: "
+               f"divided by a {settings.requirement.lever_arm_m:g} m lever arm")
     typer.echo(f"{'dof':<4} {'variant':<10} {'rms':>10} {'unit':<4}  verdict")
     for dof in dofs.TABLE_DOFS:
         for name, b in budgets.items():
@@ -288,7 +307,7 @@ def tune_command(
     notch_at: Annotated[str, typer.Option(
         help="Where to put the IP counterweight notch: 'gas-horizontal' (the coupled ~1.2 Hz "
         "mode of the tuned system) or a frequency in Hz.")] = "gas-horizontal",
-    optimise: Annotated[str | None, typer.Option(
+    optimise: Annotated[Dof | None, typer.Option(
         help="Instead of a notch target: minimise the worst requirement violation "
         "(max filtered/requirement in --band) of this DOF (x, y, z, rx, ry, rz) within the "
         "counterweight's bounds.")] = None,
@@ -298,6 +317,7 @@ def tune_command(
     out: OutOpt = None,
     force: ForceOpt = False,
     set_: SetOpt = None,
+    figure_format: FigureFormatOpt = "png",
 ) -> None:
     """Tune the IP counterweight (mass or position, as ip.counterweight.free says).
 
@@ -309,9 +329,6 @@ def tune_command(
     """
 
     params, source = _params(config, ip_freq, set_)
-    if optimise is not None and optimise not in dofs.TABLE_DOFS:
-        raise HamsasError(f"--optimise = {optimise!r}: expected one of "
-                          f"{', '.join(dofs.TABLE_DOFS)}")
     target_hz = None
     if optimise is None and notch_at != "gas-horizontal":
         try:
@@ -326,13 +343,19 @@ def tune_command(
                             band_hz=band)
         for v in report.variants:
             write_tune(run.path(v.variant), v, source)
+            band = report.note_band_hz
+            band_label = f"the note's {band[0]:g}-{band[1]:g} Hz"
+            title = f"x, {v.variant}: IP counterweight {v.free} {v.value:.4g} {v.unit}"
             save_figure(plots.plot_transmissibility(
                 {"before": v.before.transmissibility, "tuned": v.after.transmissibility},
-                ["x"], f"x, {v.variant}: IP counterweight {v.free} {v.value:.4g} {v.unit}"),
-                run.path(v.variant, "tune_transmissibility_x.png"))
+                ["x"], title, band_hz=band, band_label=band_label),
+                run.path(v.variant, f"tune_transmissibility_x.{figure_format}"))
             save_figure(plots.plot_noise(
                 {"before": v.before.budget_x, "tuned": v.after.budget_x}, "x",
-                report.lever_arm_m), run.path(v.variant, "tune_noise_x.png"))
+                report.lever_arm_m, title, band_hz=band, band_label=band_label,
+                verdicts={"before": _verdict(v.before.budget_x),
+                          "tuned": _verdict(v.after.budget_x)}),
+                run.path(v.variant, f"tune_noise_x.{figure_format}"))
             _echo_tune(v)
 
 
@@ -361,7 +384,7 @@ def damp_command(
     ctx: typer.Context,
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
-    sensor: Annotated[str | None, typer.Option(
+    sensor: Annotated[Literal["relative", "inertial"] | None, typer.Option(
         help="relative (spring box to ground) or inertial (geophone on the spring box); "
         "default: the config's feedback.sensor.")] = None,
     gain: Annotated[float | None, typer.Option(
@@ -370,6 +393,7 @@ def damp_command(
     out: OutOpt = None,
     force: ForceOpt = False,
     set_: SetOpt = None,
+    figure_format: FigureFormatOpt = "png",
 ) -> None:
     """Velocity damping of the 1.2 Hz mode: a loop on the spring box (the note's third remedy).
 
@@ -393,17 +417,27 @@ def damp_command(
             loop = v.loop
             write_damp(run.path(v.variant), report, v)
             label = f"{report.sensor}, g = {report.gain_n_s_m:g} N s/m"
+            closed = "closed loop"
+            title = f"x, {v.variant}: velocity damping of the spring box ({label})"
             save_figure(plots.plot_transmissibility(
                 {"open loop": Transmissibility(f, loop.open_loop),
-                 f"closed ({label})": Transmissibility(f, loop.closed_loop)}, ["x"],
-                f"x, {v.variant}: velocity damping of the spring box"),
-                run.path(v.variant, "damp_transmissibility_x.png"))
-            save_figure(plots.plot_noise({"open loop": v.budget_open_x,
-                                          f"closed ({label})": v.budget_closed_x},
-                                         "x", report.lever_arm_m),
-                        run.path(v.variant, "damp_noise_x.png"))
-            save_figure(plots.plot_loop_gain(f, loop.loop_gain, f"loop gain, {label}"),
-                        run.path(v.variant, "damp_loop_gain.png"))
+                 closed: Transmissibility(f, loop.closed_loop)}, ["x"],
+                title, band_hz=report.note_band_hz),
+                run.path(v.variant, f"damp_transmissibility_x.{figure_format}"))
+            save_figure(plots.plot_noise(
+                {"open loop": v.budget_open_x, closed: v.budget_closed_x}, "x",
+                report.lever_arm_m, title,
+                extra={"sensor noise through the loop": v.sensor_noise_x_asd_m_per_rthz},
+                band_hz=report.note_band_hz,
+                verdicts={"open loop": _verdict(v.budget_open_x),
+                          closed: _verdict(v.budget_closed_x)}),
+                run.path(v.variant, f"damp_noise_x.{figure_format}"))
+            save_figure(plots.plot_loop_gain(
+                f, loop.loop_gain, f"loop gain, {v.variant}, {label}"
+                + ("" if loop.stable else ": UNSTABLE"),
+                gain_margin=loop.gain_margin, phase_margin_deg=loop.phase_margin_deg,
+                crossover_hz=loop.crossover_hz),
+                run.path(v.variant, f"damp_loop_gain.{figure_format}"))
 
             typer.echo(f"# {v.variant}: {label}, high-pass {report.highpass_hz:g} Hz, low-pass "
                        f"{report.lowpass_hz:g} Hz")
@@ -437,7 +471,9 @@ def coupling_command(
 
     Asymmetries come from the config (--set): gas.stiffness_scale, gas.position_offset_m,
     ip.position_offset_m, ip.flexure_stiffness_scale, optical_table.centre_of_mass_offset_m.
-    Translation/rotation pairs use the noise.requirement.lever_arm_m arm. -300 dB: zero.
+    Translation/rotation pairs use the noise.requirement.lever_arm_m arm. Tables show
+    <-180 where a coupling is round-off (zero in a symmetric model); --json gives the
+    numbers, -300 dB meaning exactly zero.
     """
 
     if not (0 < fmin < fmax) or points < 2:
@@ -467,10 +503,12 @@ def coupling_command(
                    "(row: table DOF i, column: ground DOF j)")
         typer.echo("     " + "".join(f"{d:>8}" for d in dofs.TABLE_DOFS))
         for i, d in enumerate(dofs.TABLE_DOFS):
-            typer.echo(f"{d:<5}" + "".join(f"{c[i, j]:>8.1f}" for j in range(6)))
+            typer.echo(f"{d:<5}" + "".join(coupling_text(c[i, j], 8) for j in range(6)))
         off = c[~np.eye(6, dtype=bool)]
-        typer.echo(f"largest cross-coupling {off.max():.1f} dB "
-                   f"({'meets' if off.max() <= -40 else 'exceeds'} the note's 1 % = -40 dB)")
+        typer.echo(f"largest cross-coupling {coupling_text(off.max())} dB "
+                   f"({'meets' if off.max() <= -40 else 'exceeds'} the note's 1 % = -40 dB)"
+                   + ("; <-180: round-off, the model is symmetric"
+                      if off.max() < ROUND_OFF_COUPLING_DB else ""))
 
 
 @app.command("sweep")
@@ -486,6 +524,7 @@ def sweep_command(
         "--fix", help="A fixed override KEY.PATH=VALUE applied to every point.")] = None,
     out: OutOpt = None,
     force: ForceOpt = False,
+    figure_format: FigureFormatOpt = "png",
     json_: JsonOpt = False,
 ) -> None:
     """Sweep parameters: mode, saturation, requirement margins, couplings per grid point.
@@ -511,8 +550,10 @@ def sweep_command(
         result["coupled_mode_hz"] = np.array([coupled_mode_hz(m) for m in models])
         write_sweep(run.path("sweep.h5"), keys, points, result, config_yaml=to_yaml(base),
                     config_hash=config_hash(base), source=source)
-        save_figure(plots.plot_sweep(points[:, 0], result["min_margin"], keys[0]),
-                    run.path("sweep_margin.png"))
+        save_figure(plots.plot_sweep(points, result["min_margin"], keys,
+                                     f"requirement margins: {Path(source).stem}",
+                                     band_margin=result["min_margin_x_0.8_1.5hz"]),
+                    run.path(f"sweep_margin.{figure_format}"))
         if not json_:
             _echo_sweep(keys, points, result)
     if json_:
@@ -521,7 +562,7 @@ def sweep_command(
 
         _echo_json({
             "command": "sweep", "keys": keys, "file": run.shown("sweep.h5"),
-            "figure": run.shown("sweep_margin.png"),
+            "figure": run.shown(f"sweep_margin.{figure_format}"),
             "units": {"values": {k: key_unit(k) for k in keys},
                       **{name: per_dof(FEATURE_UNIT.get(name, "")) for name in result}},
             "points": [{"values": dict(zip(keys, point, strict=True)),
@@ -541,7 +582,7 @@ def _echo_sweep(keys: list[str], points: np.ndarray, result: dict[str, Any]) -> 
                    + f" {result['coupled_mode_hz'][k]:>8.4f} {result['t_x_10hz_db'][k]:>8.1f}"
                    + "".join(f"{m:>10.3g}" for m in result["min_margin"][k])
                    + f" {result['min_margin_x_0.8_1.5hz'][k]:>10.3g}"
-                   + f" {result['max_cross_coupling_db'][k]:>9.1f}")
+                   + " " + coupling_text(result['max_cross_coupling_db'][k], 9))
 
 
 STATESPACE_SUFFIXES = {".h5": "h5", ".hdf5": "h5", ".mat": "mat"}
@@ -559,7 +600,7 @@ def statespace_command(
         "--ip-freq F with a two-variant config). Default: a run folder (--out).")] = None,
     out: OutOpt = None,
     force: ForceOpt = False,
-    file_format: Annotated[str | None, typer.Option(
+    file_format: Annotated[Literal["h5", "mat"] | None, typer.Option(
         "--format", help="h5 (HDF5) or mat (Matlab, scipy.io); default: from the -o file's "
         "suffix, else h5.")] = None,
     fmin: Annotated[float, typer.Option(help="Lowest frequency [Hz] of the hysteretic fit "
@@ -580,8 +621,6 @@ def statespace_command(
     direct solve. Writes -o FILE exactly, or <run>/<variant>/statespace.h5 (or .mat).
     """
 
-    if file_format not in (None, "h5", "mat"):
-        raise HamsasError(f"--format = {file_format!r}: expected h5 or mat")
     if output is not None:
         if out is not None:
             raise HamsasError(f"-o {output} --out {out}: expected one of them (-o: one "

@@ -5,13 +5,24 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 import numpy as np
 import typer
 
-from hamsas_cli import dofs, plots
-from hamsas_cli.cli.app import ForceOpt, OutOpt, SetOpt, _params, app, run_output, user_errors
+from hamsas_cli import plots
+from hamsas_cli.cli.app import (
+    Dof,
+    FigureFormatOpt,
+    ForceOpt,
+    OutOpt,
+    SetOpt,
+    _params,
+    app,
+    run_output,
+    user_errors,
+)
+from hamsas_cli.config.effects import EFFECTS
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.fitter import fit_measurement, forms_summary
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
@@ -19,14 +30,9 @@ from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import write_fit
 from hamsas_cli.io.measured import dtt_channel_listing, read_measurement, write_csv, write_json
 
-DofOpt = Annotated[str, typer.Option("--dof", help="DOF measured: x, y, z, rx, ry or rz.")]
+DofOpt = Annotated[Dof, typer.Option("--dof", help="DOF measured.")]
 
-
-def _dof(dof: str) -> str:
-
-    if dof not in dofs.TABLE_DOFS:
-        raise HamsasError(f"--dof {dof!r}: expected one of {', '.join(dofs.TABLE_DOFS)}")
-    return dof
+EffectChoice = Literal[("none", *EFFECTS)]  # type: ignore[valid-type]
 
 
 def _ip_frequency(params, ip_freq: float | None) -> float:
@@ -41,9 +47,9 @@ def _ip_frequency(params, ip_freq: float | None) -> float:
 @user_errors
 def fit_command(
     ctx: typer.Context,
-    config: Annotated[Path, typer.Argument(
-        help="YAML parameter file of the declared model (give only the measured file to use "
-        "the shipped baseline).")],
+    config: Annotated[Path | None, typer.Argument(
+        help="YAML parameter file of the declared model (optional: give only the measured "
+        "file to use the shipped baseline).")] = None,
     measured: Annotated[Path | None, typer.Argument(
         help="Measured transmissibility: .csv (frequency_hz + real,imag or magnitude_db,"
         "phase_deg [+ coherence]), a hamsas transmissibility.h5, or a DTT .xml.")] = None,
@@ -64,20 +70,23 @@ def fit_command(
         "--list-channels", help="DTT XML: print the file's transfer functions, CSD pairs "
         "and ASDs with their averages, one per line, and exit without fitting.")] = False,
     set_: SetOpt = None,
+    figure_format: FigureFormatOpt = "png",
 ) -> None:
     """Fit the model to a measured transmissibility, find the missing effect, add it.
 
-    Writes fit.json, fit.h5, fit.png and fitted.yaml (the config with the effect added,
-    loadable by every other command) into the run folder, and prints the verdict first.
+    Writes fit.json, fit.h5, fit.png (or .pdf, .svg) and fitted.yaml (the config with the
+    effect added, loadable by every other command) into the run folder, and prints the
+    verdict first.
     """
 
+    if config is None and measured is None:
+        raise HamsasError("hamsas fit: expected a measured file: hamsas fit [CONFIG] MEASURED")
     if list_channels:  # `hamsas fit --list-channels FILE.xml`: what the file holds, no fit
         typer.echo(dtt_channel_listing(measured if measured is not None else config))
         return
     if measured is None:  # `hamsas fit measured.csv`: the shipped baseline is the model
         config, measured = None, config
     params, _ = _params(config, None, set_)
-    dof = _dof(dof)
     if averages < 1:
         raise HamsasError(f"--averages = {averages}: expected >= 1")
     if not 0 <= max_effects <= 2:
@@ -90,7 +99,10 @@ def fit_command(
         result = fit_measurement(params, f_ip, data, averages=averages,
                                  max_effects=max_effects)
         write_fit(run.staging, result, str(measured))
-        save_figure(plots.plot_fit(result), run.path("fit.png"))
+        verdict = result.verdict.replace("_", " ") + (
+            f" ({', '.join(result.effects)})" if result.effects else "")
+        save_figure(plots.plot_fit(result, f"fit of {measured.name} ({dof}): {verdict}"),
+                    run.path(f"fit.{figure_format}"))
         _echo_fit(result, measured, dof)
 
 
@@ -130,9 +142,8 @@ def synth_command(
     config: Annotated[Path | None, typer.Argument(
         help="YAML parameter file of the model; default: the shipped baseline.")] = None,
     dof: DofOpt = "z",
-    effect: Annotated[str, typer.Option(
-        help="Effect to put into the data: hysteretic_damping, little_pendulum_vertical, "
-        "internal_resonance, sensor_calibration, tilt_coupling, cross_coupling, or none.")]
+    effect: Annotated[EffectChoice, typer.Option(
+        help="Effect to put into the data (docs/fitting.md gives each one's values).")]
     = "none",
     seed: Annotated[int, typer.Option(help="Random seed (same seed, same file).")] = 0,
     output: Annotated[Path | None, typer.Option(
@@ -167,7 +178,6 @@ def synth_command(
         raise HamsasError(f"-o {output}: expected a file name ending in .csv")
 
     params, _ = _params(config, None, set_)
-    dof = _dof(dof)
     f_ip = _ip_frequency(params, ip_freq)
     checks = [("--fmin", fmin, fmin > 0), ("--fmax", fmax, fmax > fmin),
               ("--points", points, points >= 2), ("--perturb", perturb, perturb >= 0),

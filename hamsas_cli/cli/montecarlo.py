@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import contextlib
 import math
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Annotated
@@ -15,7 +14,19 @@ import numpy as np
 import typer
 
 from hamsas_cli import dofs, plots
-from hamsas_cli.cli.app import ForceOpt, OutOpt, SetOpt, _params, app, run_output, user_errors
+from hamsas_cli.cli.app import (
+    FigureFormatOpt,
+    ForceOpt,
+    OutOpt,
+    SetOpt,
+    _params,
+    app,
+    coupling_text,
+    progress_reporter,
+    run_output,
+    shown_source,
+    user_errors,
+)
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.montecarlo import write_montecarlo
@@ -70,6 +81,7 @@ def montecarlo_command(
     out: OutOpt = None,
     force: ForceOpt = False,
     set_: SetOpt = None,
+    figure_format: FigureFormatOpt = "png",
 ) -> None:
     """Monte Carlo tolerance study: percentile bands of |T|, cross-couplings, margins.
 
@@ -100,8 +112,8 @@ def montecarlo_command(
     def progress(n_chunks: int) -> Iterator[Progress]:
         label = (f"{n} variants, {n_chunks} chunks"
                  + (f" on {scheduler}" if scheduler else ""))
-        with typer.progressbar(length=n_chunks, label=label, file=sys.stderr) as bar:
-            yield bar.update
+        with progress_reporter(f"hamsas montecarlo: {label}", n_chunks) as advance:
+            yield advance
 
     with run_output(ctx, "montecarlo", params, config, out, force) as run:
         report = montecarlo_study(params, tolerances, source, n_variants=n, seed=seed,
@@ -114,14 +126,14 @@ def montecarlo_command(
                          ip_frequency_hz=f_ip, source=source)
         name = f"{params.name}, IP {f_ip:g} Hz, {n} variants (seed {seed})"
         save_figure(plots.plot_montecarlo_bands(result, f"|T_ii|: {name}"),
-                    run.path("montecarlo_bands.png"))
+                    run.path(f"montecarlo_bands.{figure_format}"))
         save_figure(plots.plot_cross_coupling_histogram(result, f"cross-coupling: {name}"),
-                    run.path("montecarlo_cross_coupling.png"))
+                    run.path(f"montecarlo_cross_coupling.{figure_format}"))
         save_figure(plots.plot_montecarlo_margins(result, f"margins: {name}"),
-                    run.path("montecarlo_margins.png"))
+                    run.path(f"montecarlo_margins.{figure_format}"))
 
-        typer.echo(f"# {name}: {len(tol.keys)} keys varied ({tol.source}); grid {points} points "
-                   f"{lo:g}-{hi:g} Hz")
+        typer.echo(f"# {name}: {len(tol.keys)} keys varied ({shown_source(tol.source)}); "
+                   f"grid {points} points {lo:g}-{hi:g} Hz")
         typer.echo("# solved: " + ", ".join(f"{c} {s}" for s, c in zip(
             STATUS_NAMES, report.status_counts, strict=True)))
         typer.echo(f"{'dof':<4} {'P(met)':>7} {f'P({band[0]:g}-{band[1]:g}Hz)':>12} "
@@ -136,7 +148,7 @@ def montecarlo_command(
                        f"{result.nominal_band_margin[i]:>9.3g}")
         typer.echo(f"largest cross-coupling per variant [dB]: 5/50/95 % "
                    f"{_percentiles(report.worst_cross_coupling_percentiles_db)} "
-                   f"(nominal {report.nominal_worst_cross_coupling_db:.1f}); "
+                   f"(nominal {coupling_text(report.nominal_worst_cross_coupling_db)}); "
                    f"P(<= {COUPLING_LIMIT_DB:g} dB, the note's 1 %) = "
                    f"{report.probability_coupling_within_limit:.3f}")
         table, ground = report.largest_median_pair

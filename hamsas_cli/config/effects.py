@@ -12,7 +12,7 @@ Kept apart from :mod:`hamsas_cli.config.parameters` (which imports it): it depen
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Literal, get_args
 
 from pydantic import AfterValidator, Field
 
@@ -139,10 +139,6 @@ EffectName = Literal[
 ]
 
 
-EFFECTS: tuple[str, ...] = (
-    "hysteretic_damping", "little_pendulum_vertical", "internal_resonance",
-    "sensor_calibration", "tilt_coupling", "cross_coupling", "time_delay", "anti_alias",
-    "sensor_response",
-)
+EFFECTS: tuple[str, ...] = get_args(EffectName)
 """Identifiers of the effects ``hamsas synth`` can add (``hysteretic_damping`` is a change
 of the declared damping form, which ``hamsas fit`` treats as a model-form hypothesis)."""
