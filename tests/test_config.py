@@ -347,3 +347,26 @@ def test_shipped_baseline_and_tolerances_are_within_the_ranges(baseline):
         assert load_config(path) == baseline
     for path in (None, REPO / "configs" / "tolerances.yaml"):
         assert load_tolerances(path, baseline).keys
+
+
+@pytest.mark.parametrize("entry, key, expected", [
+    ("tilt_coupling: {height_m: 5.0}", "effects.tilt_coupling.height_m = 5",
+     "from -1 to 1"),
+    ("time_delay: [{dof: x, delay_s: -1.0e-3}]", "effects.time_delay.0.delay_s", "from 0 to 1"),
+    ("internal_resonance: [{body: table, dof: x, frequency_hz: 1.0e-9, quality_factor: 10.0,"
+     " modal_mass_fraction: 0.1}]", "effects.internal_resonance.0.frequency_hz",
+     "from 0.0001 to 10000"),
+    ("anti_alias: [{dof: x, order: 2, corner_hz: .inf}]", "effects.anti_alias.0.corner_hz",
+     "a finite number"),
+    ("little_pendulum_vertical: {frequency_hz: 15.0, damping: {quality_factor: 1.0e-6}}",
+     "effects.little_pendulum_vertical.damping.quality_factor", "from 0.001 to inf"),
+])
+def test_effects_have_physical_ranges(tmp_path, entry, key, expected):
+    """An effect's value outside its physical range is one line naming file, key, range."""
+    path = tmp_path / "effects.yaml"
+    path.write_text(f"extends: baseline\nname: effects\neffects:\n  {entry}\n")
+    with pytest.raises(ConfigError) as info:
+        load_config(path)
+    message = str(info.value)
+    assert "\n" not in message and str(path) in message
+    assert key in message and expected in message

@@ -186,14 +186,14 @@ def _budget_json(budget: Any) -> dict[str, Any]:
 
 
 def _verdict(budget: Any) -> str:
+    """One DOF's verdict in words: met or violated, where, and the smallest margin
+    (requirement / table ASD, as ``tune`` and ``damp`` print it; below 1 is a violation)."""
+    k = int(budget.margin.argmin())
+    smallest = (f"smallest margin {budget.margin[k]:.3g} at {budget.frequency_hz[k]:.3g} Hz")
     if budget.met:
-        k = int(budget.margin.argmin())
-        return (f"met (smallest margin x{budget.margin[k]:.3g} at "
-                f"{budget.frequency_hz[k]:.3g} Hz)")
-    worst = max(budget.bands, key=lambda b: b.worst_factor)
+        return f"met ({smallest})"
     bands = ", ".join(f"{b.start_hz:.3g}-{b.stop_hz:.3g} Hz" for b in budget.bands)
-    return (f"VIOLATED in {bands}; worst x{worst.worst_factor:.3g} at "
-            f"{worst.worst_frequency_hz:.3g} Hz")
+    return f"VIOLATED in {bands}; {smallest} ({1 / budget.margin[k]:.3g}x the requirement)"
 
 
 @app.command("noise")

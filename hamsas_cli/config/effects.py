@@ -16,21 +16,41 @@ from typing import Annotated, Literal, get_args
 
 from pydantic import AfterValidator, Field
 
-from hamsas_cli.config.types import DampingType, Dof, Positive, Strict, finite
+from hamsas_cli.config.types import (
+    DampingType,
+    Dof,
+    Frequency,
+    MomentOfInertia,
+    QualityFactor,
+    Range,
+    Strict,
+)
+
+ANGULAR_STIFFNESS = Range(0.0, 1e9, "N m/rad", "0 (ideal hinges) up to a flexure a "
+                          "thousand times stiffer than the IP legs' whole load could bend")
+"""A flex joint's angular stiffness [N m/rad]."""
+
+HEIGHT = Range(-1.0, 1.0, "m", "the GAS springs act within a metre of the table's centre "
+               "of mass: the table is 0.2 m thick, the filters sit below it")
+"""Height of the horizontal springs' line of action below the table's centre of mass [m]."""
+
+DELAY = Range(0.0, 1.0, "s", "a readout latency from none to a second: a digital chain "
+              "sampling at 16 kHz or more adds microseconds to milliseconds")
+"""Readout delay [s]."""
 
 
 class EffectDamping(Strict):
     """Loss of an added element: the quality factor of its own resonance."""
 
     type: DampingType = "hysteretic"
-    quality_factor: Positive
+    quality_factor: QualityFactor
 
 
 class BoxInertia(Strict):
     """Spring-box roll and pitch inertia [kg m^2] (not in the note's table)."""
 
-    xx: Positive
-    yy: Positive
+    xx: MomentOfInertia
+    yy: MomentOfInertia
 
 
 class LittlePendulumVertical(Strict):
@@ -43,12 +63,12 @@ class LittlePendulumVertical(Strict):
     note; the default is a uniform 1.2 m x 1.0 m plate of 250 kg.
     """
 
-    frequency_hz: Positive
+    frequency_hz: Frequency
     damping: EffectDamping
     spring_box_inertia_kg_m2: BoxInertia = BoxInertia(xx=20.8, yy=30.0)
     # Angular stiffness of each pendulum's flex joints against the box tilting relative
     # to the leg top (whose roll/pitch is the ground's) [N m/rad]; 0: ideal hinges.
-    wire_bending_stiffness_n_m_rad: Annotated[float, Field(ge=0), AfterValidator(finite)] = 0.0
+    wire_bending_stiffness_n_m_rad: Annotated[float, AfterValidator(ANGULAR_STIFFNESS)] = 0.0
 
 
 class InternalResonance(Strict):
@@ -62,8 +82,8 @@ class InternalResonance(Strict):
 
     body: Literal["table", "spring_box", "ip_leg"]
     dof: Dof
-    frequency_hz: Positive
-    quality_factor: Positive
+    frequency_hz: Frequency
+    quality_factor: QualityFactor
     modal_mass_fraction: Annotated[float, Field(gt=0, le=0.5)]
 
 
@@ -75,10 +95,10 @@ class SensorCalibration(Strict):
     corner (a low-frequency gain error) and to 1 above it."""
 
     dof: Dof
-    frequency_hz: Positive
-    quality_factor: Positive
-    nominal_frequency_hz: Positive = 0.2
-    nominal_quality_factor: Positive = 0.7071
+    frequency_hz: Frequency
+    quality_factor: QualityFactor
+    nominal_frequency_hz: Frequency = 0.2
+    nominal_quality_factor: QualityFactor = 0.7071
 
 
 class TiltCoupling(Strict):
@@ -87,7 +107,7 @@ class TiltCoupling(Strict):
     horizontal ground motion then pitches/rolls the table, which the horizontal
     inertial sensor reads as ``g / omega^2`` times the tilt."""
 
-    height_m: Annotated[float, Field(ge=-1.0, le=1.0), AfterValidator(finite)]
+    height_m: Annotated[float, AfterValidator(HEIGHT)]
 
 
 class TimeDelay(Strict):
@@ -96,7 +116,7 @@ class TimeDelay(Strict):
     growing in proportion to frequency with no change of magnitude."""
 
     dof: Dof
-    delay_s: Annotated[float, Field(ge=0, le=1.0), AfterValidator(finite)]
+    delay_s: Annotated[float, AfterValidator(DELAY)]
 
 
 class AntiAlias(Strict):
@@ -106,7 +126,7 @@ class AntiAlias(Strict):
 
     dof: Dof
     order: Annotated[int, Field(ge=1, le=8)]
-    corner_hz: Positive
+    corner_hz: Frequency
 
 
 class SensorResponse(Strict):
@@ -117,7 +137,7 @@ class SensorResponse(Strict):
 
     dof: Dof
     order: Annotated[int, Field(ge=1, le=8)]
-    corner_hz: Positive
+    corner_hz: Frequency
 
 
 class Effects(Strict):
