@@ -10,22 +10,27 @@ Public API::
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
+import importlib
 
-from hamsas_cli.config.parameters import Parameters, load_config  # noqa: E402
-from hamsas_cli.model.assembly import Model, assemble, freeze  # noqa: E402
-from hamsas_cli.solve.modes import Mode, modes  # noqa: E402
-from hamsas_cli.solve.transmissibility import Transmissibility, transmissibility  # noqa: E402
+from hamsas_cli.version import __version__
 
-__all__ = [
-    "Mode",
-    "Model",
-    "Parameters",
-    "Transmissibility",
-    "__version__",
-    "assemble",
-    "freeze",
-    "load_config",
-    "modes",
-    "transmissibility",
-]
+_API = {
+    "Mode": "hamsas_cli.solve.modes", "modes": "hamsas_cli.solve.modes",
+    "Model": "hamsas_cli.model.assembly", "assemble": "hamsas_cli.model.assembly",
+    "freeze": "hamsas_cli.model.assembly",
+    "Parameters": "hamsas_cli.config.parameters", "load_config": "hamsas_cli.config.parameters",
+    "Transmissibility": "hamsas_cli.solve.transmissibility",
+    "transmissibility": "hamsas_cli.solve.transmissibility",
+}
+"""The public API, by the module each name lives in: imported on first use (PEP 562), so
+that ``import hamsas_cli`` is instant and the ``hamsas`` entry point
+(:mod:`hamsas_cli.__main__`) handles Ctrl-C and SIGTERM before any heavy import."""
+
+
+def __getattr__(name: str):
+    if name in _API:
+        return getattr(importlib.import_module(_API[name]), name)
+    raise AttributeError(f"module 'hamsas_cli' has no attribute {name!r}")
+
+
+__all__ = ["__version__", *_API]

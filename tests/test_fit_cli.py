@@ -108,7 +108,7 @@ def test_user_errors_are_one_line_and_exit_2(tmp_path, args, message):
     if args[0] == "synth":
         args += ["-o", str(tmp_path / "s.csv")]
     # The real entry point: usage errors (a choice, a type) become one line there.
-    r = subprocess.run([sys.executable, "-c", "from hamsas_cli.cli import main; main()",
+    r = subprocess.run([sys.executable, "-m", "hamsas_cli",
                         *args], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2, r.stderr
     assert message in r.stderr and "Traceback" not in r.stderr

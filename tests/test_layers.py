@@ -18,13 +18,14 @@ PACKAGE = Path(__file__).resolve().parents[1] / "hamsas_cli"
 #: Room (first dotted part under hamsas_cli) -> floor. Higher floors import lower ones only.
 FLOORS: dict[str, int] = {
     "errors": 0, "version": 0, "interrupt": 0,
-    "tables": 1, "dofs": 1, "units": 1,
+    "tables": 1, "dofs": 1, "units": 1, "resources": 1,
     "config": 2,
     "model": 3, "noise": 3,
     "solve": 4,
     "studies": 5, "fit": 5, "montecarlo": 5,
     "io": 6, "plots": 6,
     "cli": 7,
+    "__main__": 8,  # the script's entry: signals handled, then the CLI imported
 }
 
 #: Third-party packages confined to rooms (the rest of the code stays pure).
@@ -127,7 +128,7 @@ def test_no_import_cycle():
 
 def test_print_only_in_the_cli():
     for module, path in MODULES.items():
-        if _room(module) == "cli":
+        if _room(module) in ("cli", "__main__"):
             continue
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "print":

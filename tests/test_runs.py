@@ -147,7 +147,7 @@ def test_input_files_are_recorded_with_their_hashes(tmp_path):
 
 def _hamsas(*args: str, cwd: Path) -> subprocess.Popen:
     env = dict(os.environ, MPLBACKEND="Agg")
-    return subprocess.Popen([sys.executable, "-c", "from hamsas_cli.cli import main; main()",
+    return subprocess.Popen([sys.executable, "-m", "hamsas_cli",
                              *args], cwd=cwd, env=env, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
 
@@ -203,3 +203,43 @@ def test_a_killed_runs_staging_folder_is_removed_by_the_next_run(tmp_path):
     assert result.exit_code == 0, result.output
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
     assert_complete_set(out)
+
+
+SIGNALLED = [
+    ("noise", []), ("tune", []), ("damp", []),
+    ("sweep", ["--set", "ip.frequency_hz=0.01:0.05:24"]),
+    ("statespace", []), ("synth", ["--points", "4000"]), ("fit", ["{data}", "--dof", "z"]),
+]
+
+
+@pytest.mark.parametrize("k, command, args", [(k, c, a) for k, (c, a) in enumerate(SIGNALLED)],
+                         ids=[c for c, _ in SIGNALLED])
+def test_a_signal_at_a_random_moment_leaves_nothing_partial(tmp_path, k, command, args):
+    """Every writing command, SIGINT or SIGTERM at a random moment (seeded per case): the
+    documented exit code and one line, or exit 0 if it had finished; the run folder is
+    absent or one complete set; no staging folder is left."""
+    import random
+    import signal
+    import time
+
+    rng = random.Random(1000 + k)
+    signum = (signal.SIGINT, signal.SIGTERM)[k % 2]
+    data = tmp_path / "data.csv"
+    if "{data}" in args:
+        made = runner.invoke(app, ["synth", "--dof", "z", "--seed", "1", "-o", str(data)])
+        assert made.exit_code == 0, made.output
+    out = tmp_path / "run"
+    proc = _hamsas(command, *[str(data) if a == "{data}" else a for a in args],
+                   "--out", str(out), cwd=tmp_path)
+    time.sleep(rng.uniform(1.0, 4.0))  # imports take ~1-2 s: before, inside or after work
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode in (0, {signal.SIGINT: 130, signal.SIGTERM: 143}[signum]), err
+    assert "Traceback" not in err
+    if proc.returncode:
+        assert len(err.strip().splitlines()) == 1, err
+    if out.exists():
+        assert_complete_set(out)
+    else:
+        assert proc.returncode != 0
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]

@@ -18,7 +18,7 @@ from hamsas_cli.errors import DataError
 from hamsas_cli.io.atomic import atomic_path
 
 runner = CliRunner()
-HAMSAS = [sys.executable, "-c", "from hamsas_cli.cli import main; main()"]
+HAMSAS = [sys.executable, "-m", "hamsas_cli"]
 
 
 def _leftovers(folder: Path) -> list[Path]:
