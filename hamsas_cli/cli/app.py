@@ -243,10 +243,13 @@ def run_output(ctx: typer.Context, command: str, params: Parameters, config: Pat
         yield Run(staging, folder)
     if not quiet:
         manifest = read_manifest(folder) or {}
-        files = [f["path"] for f in manifest.get("files", [])]
-        shown = ", ".join(files[:4]) + (f", ... ({len(files)} files)" if len(files) > 4
-                                        else "")
-        typer.echo(f"wrote {folder}/: {shown} and manifest.json")
+        entries: dict[str, int] = {}
+        for f in manifest.get("files", []):
+            top = f["path"].split("/")[0] + ("/" if "/" in f["path"] else "")
+            entries[top] = entries.get(top, 0) + 1
+        shown = ", ".join(f"{name} ({n} files)" if name.endswith("/") else name
+                          for name, n in entries.items())
+        typer.echo(f"wrote {folder}/: {shown}, manifest.json")
 
 
 PROGRESS_EVERY_S = 5.0
