@@ -8,8 +8,10 @@ import yaml
 from typer.testing import CliRunner
 
 from hamsas_cli import dofs
+from hamsas_cli.cli import _one_line_warning
 from hamsas_cli.cli.app import app
 from hamsas_cli.config.parameters import load_config, validate
+from hamsas_cli.errors import HamsasWarning
 from hamsas_cli.io.hdf5 import read_transmissibility
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.solve.transmissibility import log_grid, transmissibility
@@ -135,3 +137,13 @@ def test_every_command_documents_its_options(command, options):
     assert sub.exit_code == 0
     for option in options:
         assert option in sub.output
+
+
+def test_a_warning_is_one_line_on_stderr(capsys):
+    """The CLI shows a HamsasWarning as ``hamsas: warning: ...``, one line, no source line."""
+    _one_line_warning(HamsasWarning("mode 3: Q undefined\n(zero stiffness)"), HamsasWarning,
+                      "x.py", 1)
+    _one_line_warning(RuntimeWarning("overflow"), RuntimeWarning, "x.py", 1)
+    err = capsys.readouterr().err.splitlines()
+    assert err == ["hamsas: warning: mode 3: Q undefined (zero stiffness)",
+                   "hamsas: warning: RuntimeWarning: overflow"]

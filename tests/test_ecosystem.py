@@ -276,7 +276,8 @@ def test_coupling_json():
     assert doc["units"]["coupling_db"] == "dB" and len(v["coupling_db"]) == 6
     rows = {x.split()[0]: x.split()[1:] for x in table.splitlines()
             if x.split()[:1] and x.split()[0] in ("x", "y", "z", "rx", "ry", "rz")}
-    assert [f"{c:.1f}" for c in v["coupling_db"][0]] == rows["x"]
+    # the table says "<-180" where a coupling is round-off (units.ROUND_OFF_COUPLING_DB)
+    assert [f"{c:.1f}" if c >= -180 else "<-180" for c in v["coupling_db"][0]] == rows["x"]
     assert f"largest cross-coupling {v['largest_cross_coupling_db']:.1f} dB" in table
 
 

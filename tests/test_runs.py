@@ -234,9 +234,14 @@ def test_a_signal_at_a_random_moment_leaves_nothing_partial(tmp_path, k, command
     time.sleep(rng.uniform(1.0, 4.0))  # imports take ~1-2 s: before, inside or after work
     proc.send_signal(signum)
     _, err = proc.communicate(timeout=120)
-    assert proc.returncode in (0, {signal.SIGINT: 130, signal.SIGTERM: 143}[signum]), err
     assert "Traceback" not in err
-    if proc.returncode:
+    if proc.returncode == -signum:
+        # Killed by the default action: only possible once the interpreter, the run done,
+        # has restored the default handlers on its way out; nothing is printed then.
+        assert err == "" and out.exists()
+    else:
+        assert proc.returncode in (0, {signal.SIGINT: 130, signal.SIGTERM: 143}[signum]), err
+    if proc.returncode > 0:
         assert len(err.strip().splitlines()) == 1, err
     if out.exists():
         assert_complete_set(out)

@@ -244,7 +244,7 @@ def test_statespace_command_round_trips(tmp_path, fmt, baseline):
     assert f"{fit.max_error_deg:.3g} deg" in result.output and "2 branches" in result.output
     bad = runner.invoke(app, ["statespace", "--format", "txt", "--ip-freq", "0.02", "-o",
                               str(tmp_path / "x")])
-    assert bad.exit_code == 2 and "expected h5 or mat" in bad.output
+    assert bad.exit_code == 2 and "'txt' is not one of 'h5', 'mat'" in bad.output
     bad = runner.invoke(app, ["statespace", "--fmin", "10", "--fmax", "1", "--ip-freq",
                               "0.02", "-o", str(tmp_path / "x.h5")])
     assert bad.exit_code == 2 and "fmin < fmax" in bad.output

@@ -7,12 +7,21 @@ commands on it when imported here.
 import os
 import signal
 import sys
+import warnings
 
 import typer
 
 from hamsas_cli import interrupt
 from hamsas_cli.cli import commands, config_command, fit, montecarlo  # noqa: F401  (registers the commands)
 from hamsas_cli.cli.app import app
+from hamsas_cli.errors import HamsasWarning
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """A warning as the user reads it: ``hamsas: warning: ...`` on one line of stderr (a
+    HamsasWarning names what it is about; others keep their category)."""
+    kind = "" if issubclass(category, HamsasWarning) else f"{category.__name__}: "
+    print(f"hamsas: warning: {kind}{' '.join(str(message).split())}", file=sys.stderr)
 
 
 def main() -> None:
@@ -23,6 +32,7 @@ def main() -> None:
     temporary or partial file (:mod:`hamsas_cli.interrupt`); it never exits 0.
     """
     interrupt.install()
+    warnings.showwarning = _one_line_warning
     code: object = 0
     try:
         code = app(standalone_mode=False)

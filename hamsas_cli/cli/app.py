@@ -26,6 +26,7 @@ from hamsas_cli.config.parameters import (
 )
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.run import RunIdentity, RunInput, file_sha256, read_manifest, run_folder
+from hamsas_cli.resources import default_memory_limit_bytes, parse_memory, require_memory
 from hamsas_cli.units import ROUND_OFF_COUPLING_DB
 from hamsas_cli.version import __version__
 
@@ -79,6 +80,14 @@ FigureFormat = Literal["png", "pdf", "svg"]
 FigureFormatOpt = Annotated[
     FigureFormat,
     typer.Option("--format", help="Figure file format: png (slides), pdf or svg (papers)."),
+]
+
+
+MaxMemoryOpt = Annotated[
+    str | None,
+    typer.Option("--max-memory", metavar="SIZE", help="Largest memory the run may take "
+                 "(2GB, 500MiB, 1e9 bytes); it is estimated before anything is allocated. "
+                 "Default: half the memory available."),
 ]
 
 
@@ -298,3 +307,16 @@ def shown_source(text: str) -> str:
         shown = f"{Path(path).name} (shipped)" if inside else path
         parts.append(shown + (f" [{rest}" if rest else ""))
     return "; ".join(parts)
+
+
+def check_memory(max_memory: str | None, what: str, needed_bytes: int,
+                 remedy: str = "a smaller problem") -> None:
+    """Refuse in one line, before allocating, a run estimated above ``--max-memory``
+    (:func:`hamsas_cli.resources.require_memory`; the default limit is half the memory
+    available)."""
+    require_memory(what, needed_bytes, memory_limit(max_memory), remedy)
+
+
+def memory_limit(max_memory: str | None) -> int:
+    """The limit [bytes]: ``--max-memory``, or half the memory available."""
+    return parse_memory(max_memory) if max_memory is not None else default_memory_limit_bytes()

@@ -17,10 +17,12 @@ from hamsas_cli.cli.app import (
     FigureFormatOpt,
     ForceOpt,
     IPFreqOpt,
+    MaxMemoryOpt,
     OutOpt,
     SetOpt,
     _params,
     app,
+    check_memory,
     coupling_text,
     run_output,
     shown_source,
@@ -45,7 +47,7 @@ from hamsas_cli.io.hdf5 import (
 from hamsas_cli.io.reports import write_damp, write_tune
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.derived import derived_quantities
-from hamsas_cli.noise.budget import noise_budget
+from hamsas_cli.noise.budget import noise_budget, noise_budget_memory_bytes
 from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.statespace import state_space
@@ -55,17 +57,18 @@ from hamsas_cli.solve.transmissibility import (
     log_grid,
     plotting_grid,
     transmissibility,
+    transmissibility_memory_bytes,
 )
-from hamsas_cli.studies.damp import damp_study
+from hamsas_cli.studies.damp import damp_memory_bytes, damp_study
 from hamsas_cli.studies.inputs import config_noise_inputs
 from hamsas_cli.studies.readings import format_markdown, seed_readings
 from hamsas_cli.studies.sweep import (
-    batch_transmissibility,
     configure,
     coupled_mode_hz,
-    features,
     grid_points,
     parse_axis,
+    sweep_features,
+    sweep_memory_bytes,
 )
 from hamsas_cli.studies.tune import tune_study
 from hamsas_cli.units import COUPLING_FLOOR_DB, ROUND_OFF_COUPLING_DB, amplitude_db
@@ -117,6 +120,7 @@ def transmissibility_command(
     = "auto",
     set_: SetOpt = None,
     figure_format: FigureFormatOpt = "png",
+    max_memory: MaxMemoryOpt = None,
 ) -> None:
     """Ground-to-table 6x6 transmissibility for every IP variant: HDF5 + PNG per variant.
 
@@ -134,6 +138,11 @@ def transmissibility_command(
     yaml_text = to_yaml(params)
 
     name = Path(source).stem + (" + --set " + ", ".join(set_) if set_ else "")
+    n_variants = len(params.ip_variants)
+    check_memory(max_memory, f"transmissibility: {len(f):g} points x {n_variants} variants",
+                 transmissibility_memory_bytes(assemble(params, params.ip_variants[0]
+                                                        .frequency_hz), len(f), solver,
+                                               results=2 * n_variants + 2), "fewer --points")
 
     with run_output(ctx, "transmissibility", params, config, out, force) as run:
         computed = [(v, m, r, modes(m)) for v, m, r in _solve_variants(params, f, solver)]
@@ -212,6 +221,7 @@ def noise_command(
     force: ForceOpt = False,
     set_: SetOpt = None,
     figure_format: FigureFormatOpt = "png",
+    max_memory: MaxMemoryOpt = None,
     json_: JsonOpt = False,
 ) -> None:
     """Seismic noise budget per DOF and IP variant: ground through T, against the requirement.
@@ -226,6 +236,12 @@ def noise_command(
     chash = config_hash(params)
     yaml_text = to_yaml(params)
     settings_text = to_yaml(settings)
+    n, n_variants = settings.frequency_grid.points, len(params.ip_variants)
+    model = assemble(params, params.ip_variants[0].frequency_hz)
+    check_memory(max_memory, f"noise: {n:g} points x {n_variants} variants",
+                 transmissibility_memory_bytes(model, n, results=n_variants)
+                 + noise_budget_memory_bytes(n, budgets=n_variants),
+                 "fewer noise.frequency_grid.points")
     with run_output(ctx, "noise", params, config, out, force, quiet=json_) as run:
         inputs = config_noise_inputs(params, source, ground or (), requirement)
         f = inputs.frequency_hz
@@ -318,6 +334,7 @@ def tune_command(
     force: ForceOpt = False,
     set_: SetOpt = None,
     figure_format: FigureFormatOpt = "png",
+    max_memory: MaxMemoryOpt = None,
 ) -> None:
     """Tune the IP counterweight (mass or position, as ip.counterweight.free says).
 
@@ -338,6 +355,13 @@ def tune_command(
                               "frequency in Hz") from None
         if not (math.isfinite(target_hz) and target_hz > 0):
             raise HamsasError(f"--notch-at = {notch_at!r}: expected a frequency in Hz > 0")
+    n, n_variants = params.noise.frequency_grid.points, len(params.ip_variants)
+    check_memory(max_memory, f"tune: {n:g} points x {n_variants} variants",
+                 transmissibility_memory_bytes(
+                     assemble(params, params.ip_variants[0].frequency_hz), n,
+                     results=4 * n_variants + 1)
+                 + noise_budget_memory_bytes(n, budgets=4 * n_variants),
+                 "fewer noise.frequency_grid.points")
     with run_output(ctx, "tune", params, config, out, force) as run:
         report = tune_study(params, source, notch_hz=target_hz, optimise=optimise,
                             band_hz=band)
@@ -394,6 +418,7 @@ def damp_command(
     force: ForceOpt = False,
     set_: SetOpt = None,
     figure_format: FigureFormatOpt = "png",
+    max_memory: MaxMemoryOpt = None,
 ) -> None:
     """Velocity damping of the 1.2 Hz mode: a loop on the spring box (the note's third remedy).
 
@@ -409,6 +434,9 @@ def damp_command(
     if gain is not None:
         overrides.append(f"feedback.gain_n_s_m={gain!r}")
     params, source = _params(config, ip_freq, overrides)
+    n, n_variants = params.noise.frequency_grid.points, len(params.ip_variants)
+    check_memory(max_memory, f"damp: {n:g} points x {n_variants} variants",
+                 damp_memory_bytes(n, n_variants), "fewer noise.frequency_grid.points")
     with run_output(ctx, "damp", params, config, out, force) as run:
         report = damp_study(params, source)
         f = report.frequency_hz
@@ -442,8 +470,12 @@ def damp_command(
             typer.echo(f"# {v.variant}: {label}, high-pass {report.highpass_hz:g} Hz, low-pass "
                        f"{report.lowpass_hz:g} Hz")
             if loop.stable:
-                typer.echo(f"loop: stable; gain margin x{loop.gain_margin:.3g}; phase margin "
-                           f"{loop.phase_margin_deg:.3g} deg at {loop.crossover_hz:.3g} Hz")
+                gain = (f"gain margin x{loop.gain_margin:.3g}" if math.isfinite(loop.gain_margin)
+                        else "no phase crossing (gain margin unbounded)")
+                phase = (f"phase margin {loop.phase_margin_deg:.3g} deg at "
+                         f"{loop.crossover_hz:.3g} Hz" if math.isfinite(loop.crossover_hz)
+                         else "no unity-gain crossover (|L| < 1 everywhere)")
+                typer.echo(f"loop: stable; {gain}; {phase}")
             else:
                 typer.echo("loop: UNSTABLE (its Nyquist plot encircles -1)"
                            + (f"; |L| > 1 at a phase crossing: x{loop.gain_reduction_margin:.3g}"
@@ -525,6 +557,7 @@ def sweep_command(
     out: OutOpt = None,
     force: ForceOpt = False,
     figure_format: FigureFormatOpt = "png",
+    max_memory: MaxMemoryOpt = None,
     json_: JsonOpt = False,
 ) -> None:
     """Sweep parameters: mode, saturation, requirement margins, couplings per grid point.
@@ -540,13 +573,15 @@ def sweep_command(
     axes = [parse_axis(spec) for spec in set_]
     points = grid_points(axes)
     keys = [a.key for a in axes]
+    n = base.noise.frequency_grid.points
+    check_memory(max_memory, f"sweep: {len(points)} grid points x {n:g} frequencies",
+                 sweep_memory_bytes(len(points), n), "fewer sweep points")
     with run_output(ctx, "sweep", base, config, out, force, quiet=json_) as run:
         configured = [configure(base, axes, point, source) for point in points]
         models = [assemble(p, f_ip) for p, f_ip in configured]
         inputs = config_noise_inputs(base, source)
-        t = batch_transmissibility(models, inputs.frequency_hz)
-        result = features(inputs.frequency_hz, t, inputs.ground_asd, inputs.requirement_asd,
-                          base.noise.requirement.lever_arm_m)
+        result = sweep_features(models, inputs.frequency_hz, inputs.ground_asd,
+                                inputs.requirement_asd, base.noise.requirement.lever_arm_m)
         result["coupled_mode_hz"] = np.array([coupled_mode_hz(m) for m in models])
         write_sweep(run.path("sweep.h5"), keys, points, result, config_yaml=to_yaml(base),
                     config_hash=config_hash(base), source=source)
@@ -690,7 +725,8 @@ def modes_command(
         typer.echo(f"{'mode':>4} {'frequency_hz':>13} {'Q':>9}  {'dominant_dof':<15} "
                    f"{'body':<11} {'energy':>6}")
         for i, m in enumerate(mode_list, start=1):
-            q = "inf" if math.isinf(m.quality_factor) else f"{m.quality_factor:.3g}"
+            q = ("inf" if math.isinf(m.quality_factor) else "undefined"
+                 if math.isnan(m.quality_factor) else f"{m.quality_factor:.3g}")
             typer.echo(f"{i:>4} {m.frequency_hz:>13.5g} {q:>9}  {m.dominant_dof:<15} "
                        f"{m.body:<11} {m.energy_fraction:>6.2f}")
 

@@ -15,10 +15,12 @@ from hamsas_cli.cli.app import (
     Dof,
     FigureFormatOpt,
     ForceOpt,
+    MaxMemoryOpt,
     OutOpt,
     SetOpt,
     _params,
     app,
+    check_memory,
     run_output,
     user_errors,
 )
@@ -29,6 +31,9 @@ from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import write_fit
 from hamsas_cli.io.measured import dtt_channel_listing, read_measurement, write_csv, write_json
+
+FIT_BYTES_PER_POINT = 2500
+"""Peak memory of ``hamsas fit`` per measured point [bytes] (tracemalloc: ~2.3 kB)."""
 
 DofOpt = Annotated[Dof, typer.Option("--dof", help="DOF measured.")]
 
@@ -71,6 +76,7 @@ def fit_command(
         "and ASDs with their averages, one per line, and exit without fitting.")] = False,
     set_: SetOpt = None,
     figure_format: FigureFormatOpt = "png",
+    max_memory: MaxMemoryOpt = None,
 ) -> None:
     """Fit the model to a measured transmissibility, find the missing effect, add it.
 
@@ -96,6 +102,9 @@ def fit_command(
                     exclude=("config", "measured")) as run:
         data = read_measurement(measured, dof, input_channel=input_channel,
                                 output_channel=output_channel)
+        n = len(data.frequency_hz)
+        check_memory(max_memory, f"fit: {n} points", FIT_BYTES_PER_POINT * n,
+                     "fewer measured points")
         result = fit_measurement(params, f_ip, data, averages=averages,
                                  max_effects=max_effects)
         write_fit(run.staging, result, str(measured))

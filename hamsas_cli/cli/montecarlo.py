@@ -17,11 +17,13 @@ from hamsas_cli import dofs, plots
 from hamsas_cli.cli.app import (
     FigureFormatOpt,
     ForceOpt,
+    MaxMemoryOpt,
     OutOpt,
     SetOpt,
     _params,
     app,
     coupling_text,
+    memory_limit,
     progress_reporter,
     run_output,
     shown_source,
@@ -82,6 +84,7 @@ def montecarlo_command(
     force: ForceOpt = False,
     set_: SetOpt = None,
     figure_format: FigureFormatOpt = "png",
+    max_memory: MaxMemoryOpt = None,
 ) -> None:
     """Monte Carlo tolerance study: percentile bands of |T|, cross-couplings, margins.
 
@@ -119,7 +122,8 @@ def montecarlo_command(
         report = montecarlo_study(params, tolerances, source, n_variants=n, seed=seed,
                                   ip_frequency_hz=f_ip, fmin_hz=lo, fmax_hz=hi, points=points,
                                   band_hz=band, chunk=chunk, workers=workers,
-                                  scheduler=scheduler, progress=progress)
+                                  scheduler=scheduler, progress=progress,
+                                  memory_limit_bytes=memory_limit(max_memory))
         result, tol = report.result, report.tolerances
 
         write_montecarlo(run.path("montecarlo.h5"), result, tol, params, seed=seed,

@@ -1,8 +1,11 @@
 """Files out of ``hamsas fit``: fit.json, fit.h5 (schema ``hamsas.fit`` v1), fitted.yaml.
 
 All written atomically (:func:`hamsas_cli.io.atomic.atomic_path`). ``fit.json`` keys are listed in
-docs/fitting.md; non-finite numbers (an unconstrained parameter's uncertainty) are
-written as ``null``.
+docs/fitting.md; non-finite numbers where they have a meaning (an unconstrained
+parameter's uncertainty, a model form without a criterion) are written as ``null``; any
+other non-finite number, in the JSON or a dataset of ``fit.h5``, refuses all three files
+in one line, before any is written (:func:`hamsas_cli.io.reports.strict_json`,
+:func:`hamsas_cli.io.hdf5.require_finite`).
 """
 
 from __future__ import annotations
@@ -20,7 +23,9 @@ from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.fitter import FitResult, ModelFit
 from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.hdf5 import require_finite
 from hamsas_cli.io.provenance import provenance
+from hamsas_cli.io.reports import strict_json
 from hamsas_cli.version import __version__
 
 SCHEMA = "hamsas.fit"
@@ -101,8 +106,22 @@ def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, P
     fitted = result.fitted_config()
     report = fit_report(result, source, fitted)
     paths = {name: folder / name for name in ("fit.json", "fit.h5", "fitted.yaml")}
+    text = strict_json(report, paths["fit.json"])
+    unit = dofs.transmissibility_unit(result.dof)
+    datasets: list[tuple[str, np.ndarray, str]] = [
+        ("frequency_hz", result.frequency_hz, "Hz"),
+        ("measured", result.data, unit),
+        ("sigma", result.sigma, "1 (standard error of ln|H| and of the phase in rad)"),
+        ("baseline_response", result.baseline.response, unit),
+        ("final_response", result.final.response, unit),
+        ("baseline_log_residual", result.baseline.log_ratio,
+         "1 (ln(measured/model): real = ln of the magnitude ratio, imag = phase [rad])"),
+        ("final_log_residual", result.final.log_ratio,
+         "1 (ln(measured/model): real = ln of the magnitude ratio, imag = phase [rad])"),
+    ]
+    require_finite(paths["fit.h5"], {name: data for name, data, _ in datasets})
     with atomic_path(paths["fit.json"]) as tmp:
-        tmp.write_text(json.dumps(report, indent=2, allow_nan=False) + "\n", encoding="utf-8")
+        tmp.write_text(text + "\n", encoding="utf-8")
     header = (f"# fitted by hamsas {__version__} to {source} (dof {result.dof}); effects "
               f"added: {', '.join(result.effects) or 'none'}.\n# {result.reason}\n")
     yaml_text = to_yaml(fitted)
@@ -111,20 +130,8 @@ def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, P
     with atomic_path(paths["fit.h5"]) as tmp, h5py.File(tmp, "w") as f:
         f.attrs.update(provenance(SCHEMA, SCHEMA_VERSION, config_yaml=yaml_text,
                                   config_hash=report["fitted_config_hash"], source=source,
-                                  dof=result.dof, fit_json=json.dumps(report, allow_nan=False),
+                                  dof=result.dof, fit_json=json.dumps(json.loads(text)),
                                   time_convention="exp(+i omega t): a lag has negative phase"))
-        unit = dofs.transmissibility_unit(result.dof)
-        datasets: list[tuple[str, np.ndarray, str]] = [
-            ("frequency_hz", result.frequency_hz, "Hz"),
-            ("measured", result.data, unit),
-            ("sigma", result.sigma, "1 (standard error of ln|H| and of the phase in rad)"),
-            ("baseline_response", result.baseline.response, unit),
-            ("final_response", result.final.response, unit),
-            ("baseline_log_residual", result.baseline.log_ratio,
-             "1 (ln(measured/model): real = ln of the magnitude ratio, imag = phase [rad])"),
-            ("final_log_residual", result.final.log_ratio,
-             "1 (ln(measured/model): real = ln of the magnitude ratio, imag = phase [rad])"),
-        ]
         for name, data, units in datasets:
             f.create_dataset(name, data=data).attrs["units"] = units
     return paths

@@ -16,12 +16,17 @@ dataset on the grid. The datasets under ``gwpy/`` carry exactly what
 ``xunit``, ``xindex``, ``x0``, ``name``) and nothing else: gwpy hands *every* attribute to
 the constructor, so ``units``, ``description`` or a dimension scale would make it fail.
 Strings are variable-length UTF-8.
+
+No file holds a NaN or an infinity by accident (docs/output.md, "Non-finite values"): every
+writer passes its numeric datasets to :func:`require_finite` before it opens the file,
+and the few datasets where a non-finite value has a meaning (a lossless mode's Q = inf)
+say so in a ``non_finite`` attribute.
 """
 
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
 
@@ -29,7 +34,7 @@ import h5py
 import numpy as np
 
 from hamsas_cli import dofs
-from hamsas_cli.errors import DataError
+from hamsas_cli.errors import DataError, ModelError
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.provenance import provenance, strings
 from hamsas_cli.model.assembly import Model
@@ -42,6 +47,71 @@ from hamsas_cli.solve.transmissibility import Transmissibility
 SCHEMA = "hamsas.transmissibility"
 SCHEMA_VERSION = 1
 TIME_CONVENTION = "exp(+i omega t): a lag has negative phase (python-control, scipy, DTT)"
+
+
+NonFinite = Mapping[str, tuple[tuple[str, ...], str]]
+"""Dataset name -> (the non-finite values it may hold, of ``"nan"``, ``"+inf"``,
+``"-inf"``; what they mean), as :func:`require_finite` takes it."""
+
+
+def _kinds(values: np.ndarray) -> dict[str, np.ndarray]:
+    """Masks of the non-finite ``values`` by kind (complex: NaN if either part is)."""
+    parts = (values.real, values.imag) if np.iscomplexobj(values) else (values,)
+    nan = np.logical_or.reduce([np.isnan(x) for x in parts])
+    plus = ~nan & np.logical_or.reduce([x == np.inf for x in parts])
+    return {"nan": nan, "+inf": plus, "-inf": ~nan & ~plus}
+
+
+def require_finite(path: str | Path, datasets: Mapping[str, object],
+                   allowed: NonFinite | None = None) -> None:
+    """Refuse a file, before any of it is written, whose numbers are not all finite.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file (named in the error).
+    datasets : mapping of str to array_like
+        Every numeric dataset (and numeric attribute) the file will hold, by name;
+        strings and integers pass.
+    allowed : mapping
+        The datasets that may hold some non-finite values (:data:`NonFinite`).
+
+    Raises
+    ------
+    ModelError
+        One line: ``out/noise.h5: budget/x/total = nan at index (12,) (3 non-finite
+        values): expected finite numbers; nothing was written``.
+    """
+    allowed = allowed or {}
+    for name, data in datasets.items():
+        a = np.asarray(data)
+        if a.dtype.kind not in "fc":
+            continue
+        with np.errstate(all="ignore"):
+            total = a.sum()  # finite: every entry is (no copy); else look closer
+        if np.isfinite(total):
+            continue
+        flat = a.ravel()
+        bad = np.flatnonzero(~np.isfinite(flat))
+        kinds, meaning = allowed.get(name, ((), ""))
+        ok = np.zeros(bad.size, bool)
+        for kind, mask in _kinds(flat[bad]).items():  # three kinds
+            ok |= mask & (kind in kinds)
+        wrong = bad[~ok]
+        if wrong.size:
+            where = tuple(int(i) for i in np.unravel_index(wrong[0], a.shape))
+            permitted = f" ({meaning})" if kinds else ""
+            raise ModelError(
+                f"{path}: {name} = {flat[wrong[0]].item()} at index {where} ({wrong.size} "
+                f"non-finite value{'s' if wrong.size > 1 else ''}): expected finite numbers"
+                f"{permitted}; nothing was written")
+
+
+def _mark_non_finite(f: h5py.File, allowed: NonFinite) -> None:
+    """The ``non_finite`` attribute (what a NaN or inf means there) of each allowed dataset."""
+    for name, (_, meaning) in allowed.items():
+        if name in f:
+            f[name].attrs["non_finite"] = meaning
 
 
 def input_hash(config_hash: str, variant: str, frequency_hz: np.ndarray) -> str:
@@ -138,6 +208,13 @@ def _gwpy_series(group: h5py.Group, key: str, values: np.ndarray, unit: str,
     ds.attrs["name"] = name
 
 
+TRANSMISSIBILITY_NON_FINITE: NonFinite = {
+    "modes/quality_factor": (("+inf", "nan"), "inf: a lossless mode; NaN: undefined, a mode "
+                             "without positive modal stiffness (hamsas warns, naming it)"),
+}
+"""The non-finite values ``transmissibility.h5`` may hold, and their meaning."""
+
+
 def write_transmissibility(
     path: str | Path,
     result: Transmissibility,
@@ -160,6 +237,14 @@ def write_transmissibility(
     out_units = [dofs.unit(d) for d in result.outputs]
     in_units = [dofs.unit(d) for d in result.inputs]
     coord_units = [dofs.unit(c) for c in model.coordinates]
+    require_finite(path, {
+        "frequency_hz": result.frequency_hz, "transmissibility": result.values,
+        "model/mass_matrix": model.mass, "model/stiffness_matrix": model.stiffness,
+        "model/damping_matrix": model.damping, "model/loss_stiffness_matrix": model.loss,
+        "model/output_map": model.output,
+        "modes/frequency_hz": [x.frequency_hz for x in mode_list],
+        "modes/quality_factor": [x.quality_factor for x in mode_list],
+        "ip_frequency_hz (attribute)": ip_frequency_hz}, TRANSMISSIBILITY_NON_FINITE)
     with (atomic_path(path) as tmp,
           h5py.File(tmp, "w", libver=_libver(len(result.frequency_hz))) as f):
         f.attrs.update(provenance(
@@ -209,6 +294,7 @@ def write_transmissibility(
                "", "modal quality factor (inf: lossless)")
         _units(m.create_dataset("dominant_dof", data=_utf8([x.dominant_dof
                                                             for x in mode_list])), "")
+        _mark_non_finite(f, TRANSMISSIBILITY_NON_FINITE)
         gw = f.create_group(GWPY_GROUP)
         for dof in result.outputs:
             if dof in result.inputs:
@@ -261,6 +347,15 @@ def read_transmissibility(path: str | Path) -> StoredTransmissibility:
 NOISE_SCHEMA = "hamsas.noise"
 NOISE_SCHEMA_VERSION = 1
 
+NOISE_NON_FINITE: NonFinite = {
+    "ground/phase_velocity_m_s": (("nan",), "NaN: outside the phase-velocity table (no tilt "
+                                  "or yaw is made there)"),
+    **{f"budget/{dof}/margin": (("+inf",), "inf: the table does not move in this DOF at "
+                                "that frequency (zero PSD), so any requirement is met")
+       for dof in dofs.TABLE_DOFS},
+}
+"""The non-finite values ``noise.h5`` may hold, and their meaning."""
+
 
 def write_noise(
     path: str | Path,
@@ -285,6 +380,19 @@ def write_noise(
     the ground ASD of each DOF as gwpy FrequencySeries [unit/Hz^(1/2)].
     """
     f_hz = inputs.frequency_hz
+    with np.errstate(over="ignore", divide="ignore"):  # an overflow is what is looked for
+        numbers: dict[str, object] = {
+            "frequency_hz": f_hz, "ground/<dof>": inputs.ground_asd**2,
+            "ground/phase_velocity_m_s": inputs.phase_velocity_m_s,
+            "ip_frequency_hz (attribute)": ip_frequency_hz}
+        for dof, b in budgets.items():
+            numbers.update({f"budget/{dof}/{name}": values for name, values in (
+                ("total", b.filtered_asd**2), ("requirement", b.requirement_asd**2),
+                ("margin", b.margin), ("cumulative_rms", b.cumulative_rms),
+                ("terms", b.contributions_psd), ("rms (attribute)", b.cumulative_rms[0]),
+                ("bands", [(x.start_hz, x.stop_hz, x.worst_factor, x.worst_frequency_hz)
+                           for x in b.bands]))})
+    require_finite(path, numbers, NOISE_NON_FINITE)
     with (atomic_path(path) as tmp, h5py.File(tmp, "w", libver=_libver(len(f_hz))) as f):
         f.attrs.update(provenance(
             NOISE_SCHEMA, NOISE_SCHEMA_VERSION, config_yaml=config_yaml,
@@ -335,10 +443,18 @@ def write_noise(
                     ("ground_asd", budget.ground_asd, "ground ASD")):
                 _gwpy_series(gw.require_group(group), dof, values, asd_unit, f_hz,
                              f"{what} {dof} ({variant})")
+        _mark_non_finite(f, NOISE_NON_FINITE)
 
 
 STATESPACE_SCHEMA = "hamsas.statespace"
 STATESPACE_SCHEMA_VERSION = 2  # 2: signal names without '.', approx_* attributes
+
+STATESPACE_NON_FINITE: NonFinite = {
+    f"approx_{name} (attribute)": (("nan",), "NaN: nothing was fitted (the realisation is "
+                                   "exact: viscous damping only)")
+    for name in ("predicted_ratio", "best_ratio")
+}
+"""The non-finite values a state-space file may hold (attributes), and their meaning."""
 
 
 def _approximation_meta(ss: StateSpace) -> dict[str, object]:
@@ -399,6 +515,9 @@ def write_statespace(
                       time_convention=TIME_CONVENTION,
                 units="inputs: ground m | rad, forces N | N m; outputs and states: m | rad",
                 **_approximation_meta(ss))
+    require_finite(path, {"A": ss.a, "B": ss.b, "C": ss.c, "D": ss.d,
+                          **{f"{k} (attribute)": v for k, v in meta.items()
+                             if isinstance(v, (float, np.ndarray))}}, STATESPACE_NON_FINITE)
     with atomic_path(path) as tmp:
         if file_format == "mat":
             from scipy.io import savemat
@@ -474,6 +593,16 @@ FEATURE_UNIT: dict[str, str | tuple[str, ...]] = {
 }
 """Each sweep feature's astropy unit string (per table DOF where a tuple): ``units``."""
 
+SWEEP_NON_FINITE: NonFinite = {
+    "features/t_x_10hz_db": (("nan",), "NaN: the grid has no point within 5 % of 10 Hz"),
+    "features/t_z_10hz_db": (("nan",), "NaN: the grid has no point within 5 % of 10 Hz"),
+    "features/min_margin_x_0.8_1.5hz": (("nan", "+inf"), "NaN: the grid has no point in "
+                                        "0.8-1.5 Hz; inf: zero table PSD there"),
+    "features/min_margin": (("+inf",), "inf: the table does not move in this DOF (zero PSD)"),
+    "features/coupled_mode_hz": (("nan",), "NaN: no mode is dominated by spring_box.x"),
+}
+"""The non-finite values ``sweep.h5`` may hold, and their meaning."""
+
 
 def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
                 features: dict[str, np.ndarray], *, config_yaml: str, config_hash: str,
@@ -483,6 +612,9 @@ def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
     ``points`` has one unit per column (:func:`key_unit` of its key); ``keys`` is the
     dimension scale of its axis 1 and ``table_dofs`` that of axis 1 of per-DOF features.
     """
+    require_finite(path, {"points": points, **{f"features/{name}": values
+                                                for name, values in features.items()}},
+                   SWEEP_NON_FINITE)
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
         f.attrs.update(provenance(SWEEP_SCHEMA, SWEEP_SCHEMA_VERSION, config_yaml=config_yaml,
                                   config_hash=config_hash, source=source))
@@ -508,3 +640,4 @@ def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
             if ds.ndim == 2 and ds.shape[1] == len(dofs.TABLE_DOFS):
                 ds.dims[1].attach_scale(dof_scale)
                 ds.dims[1].label = "table_dof"
+        _mark_non_finite(f, SWEEP_NON_FINITE)

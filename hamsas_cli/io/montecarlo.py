@@ -4,7 +4,9 @@ Root attributes: ``schema``, ``schema_version``, ``hamsas_version``, ``config_ya
 ``config_hash``, ``source``, ``tolerances_yaml`` (the tolerance file's text),
 ``tolerances_source``, ``seed``, ``sample_block``, ``n_variants``, ``ip_frequency_hz``,
 ``band_hz``, ``bin_width_db``, ``range_db``, ``modal_condition_limit``, ``status_names``.
-Every dataset has a ``units`` attribute. Written atomically.
+Every dataset has a ``units`` attribute. Written atomically, after
+:func:`hamsas_cli.io.hdf5.require_finite` has checked every number
+(:data:`MONTECARLO_NON_FINITE`: where a NaN or inf has a meaning, in ``non_finite``).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError
 from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.hdf5 import NonFinite, require_finite
 from hamsas_cli.io.provenance import provenance, strings
 from hamsas_cli.montecarlo.study import (
     BIN_WIDTH_DB,
@@ -29,16 +32,54 @@ from hamsas_cli.montecarlo.study import (
 )
 from hamsas_cli.montecarlo.tolerances import SAMPLE_BLOCK, Tolerances
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT
-from hamsas_cli.units import amplitude_db
+from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
 
 SCHEMA = "hamsas.montecarlo"
 SCHEMA_VERSION = 1
+
+_ZERO_PSD = "inf: the table does not move in this DOF (zero PSD), so any requirement is met"
+MONTECARLO_NON_FINITE: NonFinite = {
+    "bands/transmissibility_db": (("nan", "+inf", "-inf"), "+-inf: the percentile lies "
+                                  "beyond +-range_db of nominal (the histogram's overflow or "
+                                  "underflow bin); NaN: no variant was solved"),
+    "variants/modal_condition": (("nan", "+inf"), "NaN: not computed (a variant not "
+                                 "solved); inf: a singular modal basis"),
+    "variants/cross_coupling_db": (("nan",), "NaN: a variant not solved"),
+    "variants/min_margin": (("+inf",), _ZERO_PSD),
+    "variants/band_margin": (("+inf",), _ZERO_PSD),
+    "summary/nominal_min_margin": (("+inf",), _ZERO_PSD),
+    "summary/nominal_band_margin": (("+inf",), _ZERO_PSD),
+}
+"""The non-finite values ``montecarlo.h5`` may hold, and their meaning."""
 
 
 def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tolerances,
                      params: Parameters, *, seed: int, ip_frequency_hz: float,
                      source: str) -> None:
-    """Write a reduced Monte Carlo (bands, histogram, per-variant scalars), atomically."""
+    """Write a reduced Monte Carlo (bands, histogram, per-variant scalars), atomically.
+
+    Raises
+    ------
+    ModelError
+        A non-finite number where none has a meaning (:data:`MONTECARLO_NON_FINITE`),
+        before the file is opened.
+    """
+    nominal_coupling_db = amplitude_db(result.nominal_cross_coupling, COUPLING_FLOOR_DB)
+    require_finite(path, {
+        "frequency_hz": result.frequency_hz,
+        "tolerances/nominal": [x.nominal for x in tolerances.perturbations],
+        "tolerances/width": tolerances.widths, "bands/transmissibility_db": result.band_db,
+        "bands/nominal_db": result.nominal_db, "variants/deviations": result.deviations,
+        "variants/modal_condition": result.condition, "variants/min_margin": result.min_margin,
+        "variants/band_margin": result.band_margin,
+        "variants/cross_coupling_db": result.cross_coupling_db,
+        "summary/probability_met": result.probability_met,
+        "summary/probability_met_band": result.probability_met_band,
+        "summary/nominal_min_margin": result.nominal_min_margin,
+        "summary/nominal_band_margin": result.nominal_band_margin,
+        "summary/nominal_cross_coupling_db": nominal_coupling_db,
+        "band_hz (attribute)": result.band_hz,
+        "ip_frequency_hz (attribute)": ip_frequency_hz}, MONTECARLO_NON_FINITE)
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
         f.attrs.update(provenance(
             SCHEMA, SCHEMA_VERSION, config_yaml=to_yaml(params),
@@ -91,7 +132,7 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
         put(v, "band_margin", result.band_margin, "1 (the same, minimum in band_hz)",
             axes="variant, table DOF")
         put(v, "cross_coupling_db", result.cross_coupling_db, "dB (max over the grid of "
-            "|T_ij| / |T_jj|, lever arm for mixed pairs; NaN: not solved)",
+            "|T_ij| / |T_jj|, lever arm for mixed pairs; -300: zero; NaN: not solved)",
             axes="variant, table DOF i (output), ground DOF j (input)")
         s = f.create_group("summary")
         put(s, "probability_met", result.probability_met, "1 (fraction of all variants "
@@ -100,9 +141,9 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
             "band_hz)")
         put(s, "nominal_min_margin", result.nominal_min_margin, "1")
         put(s, "nominal_band_margin", result.nominal_band_margin, "1")
-        with np.errstate(divide="ignore"):
-            put(s, "nominal_cross_coupling_db", amplitude_db(result.nominal_cross_coupling),
-                "dB")
+        put(s, "nominal_cross_coupling_db", nominal_coupling_db, "dB (-300: zero)")
+        for name, (_, meaning) in MONTECARLO_NON_FINITE.items():
+            f[name].attrs["non_finite"] = meaning
 
 
 def read_montecarlo(path: str | Path) -> dict[str, Any]:

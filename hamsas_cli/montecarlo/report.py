@@ -27,13 +27,15 @@ from hamsas_cli.montecarlo.study import (
     STATUS_NAMES,
     MonteCarloResult,
     chunk_ranges,
+    montecarlo_memory_bytes,
     plan_montecarlo,
     summarize,
 )
 from hamsas_cli.montecarlo.tolerances import Tolerances, load_tolerances
 from hamsas_cli.noise.ground import load_noise_inputs
+from hamsas_cli.resources import require_memory
 from hamsas_cli.solve.transmissibility import log_grid
-from hamsas_cli.units import amplitude_db
+from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
 
 POOL_FROM_VARIANTS = 2000
 """From this many variants on, the default runs a local process pool (~1 ms per variant
@@ -78,7 +80,8 @@ class MonteCarloReport:
     worst_cross_coupling_percentiles_db : (3,) float ndarray
         The same of each variant's largest off-diagonal cross-coupling [dB].
     nominal_worst_cross_coupling_db : float
-        The nominal design's largest off-diagonal cross-coupling [dB] (-inf: none).
+        The nominal design's largest off-diagonal cross-coupling [dB]
+        (:data:`~hamsas_cli.units.COUPLING_FLOOR_DB`: none).
     probability_coupling_within_limit : float
         Fraction of all variants whose largest cross-coupling is at most
         :data:`COUPLING_LIMIT_DB` [1].
@@ -118,7 +121,8 @@ def montecarlo_study(params: Parameters, tolerances_file: Path | None, source: s
                      fmin_hz: float, fmax_hz: float, points: int,
                      band_hz: tuple[float, float] = (0.8, 1.5), chunk: int = 250,
                      workers: int | None = None, scheduler: str | None = None,
-                     progress: ProgressBar = _no_progress) -> MonteCarloReport:
+                     progress: ProgressBar = _no_progress,
+                     memory_limit_bytes: int | None = None) -> MonteCarloReport:
     """Run a Monte Carlo tolerance study of ``params`` and summarise it.
 
     Parameters
@@ -146,14 +150,26 @@ def montecarlo_study(params: Parameters, tolerances_file: Path | None, source: s
         Address of a Dask scheduler to run the chunks on.
     progress : callable
         :data:`ProgressBar`: opened around the chunks with their number.
+    memory_limit_bytes : int or None
+        Refuse, before the grid is made, a study whose estimate
+        (:func:`hamsas_cli.montecarlo.study.montecarlo_memory_bytes`) exceeds it (``--max-memory``;
+        None: no limit).
 
     Raises
     ------
     HamsasError
-        A bad tolerance file or noise input, a nominal model that cannot be solved, or a
-        scheduler that cannot be reached.
+        A bad tolerance file or noise input, a nominal model that cannot be solved, a
+        band off the grid, a study above the memory limit, or a scheduler that cannot be
+        reached.
     """
     tol = load_tolerances(tolerances_file, params)
+    default = (os.cpu_count() or 1) if n_variants >= POOL_FROM_VARIANTS else 1
+    local = 0 if scheduler else min(workers or default, max(-(-n_variants // max(chunk, 1)), 1))
+    if memory_limit_bytes is not None:
+        require_memory(f"montecarlo: {n_variants} variants x {points} points, chunks of "
+                       f"{chunk} on {local or 'the cluster'} worker(s)",
+                       montecarlo_memory_bytes(n_variants, points, len(tol.keys), chunk, local),
+                       memory_limit_bytes, "fewer --points, a smaller --chunk or fewer -n")
     f = log_grid(fmin_hz, fmax_hz, points)
     inputs = load_noise_inputs(params.noise, Path(source), f)
     plan = plan_montecarlo(params, tol, seed=seed, frequency_hz=f,
@@ -166,14 +182,12 @@ def montecarlo_study(params: Parameters, tolerances_file: Path | None, source: s
         if scheduler:
             partial = run_dask(plan, ranges, scheduler, progress=update)
         else:
-            default = (os.cpu_count() or 1) if n_variants >= POOL_FROM_VARIANTS else 1
             partial = run_local(plan, ranges, workers or default, progress=update)
     result = summarize(plan, partial, n_variants)
 
     worst = result.worst_cross_coupling_db
     off = ~np.eye(6, dtype=bool)
-    with np.errstate(divide="ignore"):
-        nominal_worst = amplitude_db(result.nominal_cross_coupling[off].max())
+    nominal_worst = amplitude_db(result.nominal_cross_coupling[off].max(), COUPLING_FLOOR_DB)
     median = np.nanmedian(result.cross_coupling_db, axis=0)
     median[~off] = -np.inf
     i, j = np.unravel_index(np.argmax(median), median.shape)

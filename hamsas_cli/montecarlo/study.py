@@ -39,7 +39,8 @@ from hamsas_cli.noise.budget import requirement_per_dof
 from hamsas_cli.solve.batch import ResponseEvaluator, batch_modal_form
 from hamsas_cli.solve.features import lever_arm_units
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT, batch_direct_response
-from hamsas_cli.units import amplitude_db, power_db
+from hamsas_cli.solve.transmissibility import undamped_on_grid
+from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db, power_db
 
 PERCENTILES = (5.0, 50.0, 95.0)
 BIN_WIDTH_DB = 0.05
@@ -58,6 +59,29 @@ undamped mode on a grid point."""
 
 BLOCK_POINTS = 4000
 """Variants x frequencies evaluated per block: keeps the temporaries (~3 MB) in cache."""
+
+CHUNK_VARIANT_BYTES = 110_000
+"""Working memory of one variant of a chunk, whatever the grid [bytes]: its stacked
+matrices and their term rows, its modal form (tracemalloc on the baseline: 100-107 kB;
+the same 18 coordinates in every hamsas model, and independent of the tolerance keys)."""
+
+CHUNK_POINT_BYTES = 6 * (8 + 4)
+"""... plus per variant and frequency: ``|T_ii|^2`` (float) and its bin (int32) [bytes]."""
+
+VARIANT_ROW_BYTES = 1 + 8 + 2 * 6 * 8 + 36 * 8
+"""What the study keeps of each variant [bytes]: status, condition, the two margins, the
+cross-couplings (plus 8 bytes per tolerance key: its deviations)."""
+
+HISTOGRAM_COPIES = 2
+"""Merged histograms held at once (the merged one and the next merge's result)."""
+
+PLAN_POINT_BYTES = 600
+"""The plan's arrays per frequency [bytes]: the grid, the ground and requirement PSDs, the
+nominal |T_ii|^2 and its evaluation, and the noise inputs they come from."""
+
+WORKER_PROCESS_BYTES = 200 * 10**6
+"""A local worker process before any chunk: the interpreter, numpy, scipy and hamsas (a
+``hamsas modes`` run peaks at 181 MB resident)."""
 
 
 @dataclass(frozen=True)
@@ -210,6 +234,10 @@ def plan_montecarlo(params: Parameters, tolerances: Tolerances, *, seed: int,
     if not (isinstance(seed, int) and seed >= 0):
         raise ModelError(f"seed = {seed!r}: expected an integer >= 0")
     f = np.asarray(frequency_hz, dtype=float)
+    if not ((f >= band_hz[0]) & (f <= band_hz[1])).any():  # else its margins would be NaN
+        raise ModelError(f"band_hz = {band_hz[0]:g}-{band_hz[1]:g} Hz (--band): no point of the "
+                         f"grid {f.min():g}-{f.max():g} Hz (--fmin, --fmax) lies in it: "
+                         "expected a band the grid reaches")
     model = perturbed_model(params, tolerances.keys, tolerances.widths, ip_frequency_hz)
     req = requirement_per_dof(requirement_asd, lever_arm_m).T  # (6, nfreq)
     plan = MonteCarloPlan(model, tolerances, seed, ip_frequency_hz, f,
@@ -250,9 +278,7 @@ def _reduce(plan: MonteCarloPlan, abs2: np.ndarray, out: dict[str, np.ndarray],
     with np.errstate(divide="ignore", invalid="ignore"):
         margin2 = plan.requirement_psd[None] / psd
     out["min_margin"][index] = np.sqrt(margin2.min(axis=2))
-    band = plan.band
-    out["band_margin"][index] = (np.sqrt(margin2[..., band].min(axis=2)) if band.any()
-                                 else np.nan)
+    out["band_margin"][index] = np.sqrt(margin2[..., plan.band].min(axis=2))  # on the grid
     diagonal = np.diagonal(abs2, axis1=1, axis2=2).swapaxes(1, 2).copy()       # (b, 6, f)
     out["diagonal_abs2"][index] = diagonal
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -282,6 +308,13 @@ def evaluate(plan: MonteCarloPlan, deviations: np.ndarray) -> Evaluation:
     if index.size:
         chosen = {k: v[index] for k, v in matrices.items()}
         form = batch_modal_form(chosen, model.output, nfree)
+        # An undamped mode on a grid point (transmissibility's check): not solved.
+        on_mode = np.isfinite(undamped_on_grid(form.poles, f)).any(axis=1)
+        if on_mode.any():
+            out["status"][index[on_mode]] = SINGULAR
+            index = index[~on_mode]
+            chosen = {k: v[~on_mode] for k, v in chosen.items()}
+            form = form.take(np.flatnonzero(~on_mode))
         out["condition"][index] = form.condition
         modal = form.condition <= MODAL_CONDITION_LIMIT
         per_block = max(1, BLOCK_POINTS // nf)
@@ -324,6 +357,42 @@ def run_chunk(plan: MonteCarloPlan, start: int, stop: int) -> Partial:
     segment = Segment(start, result.status, result.condition, result.min_margin,
                       result.band_margin, result.cross_coupling)
     return Partial(histogram, (segment,))
+
+
+def montecarlo_memory_bytes(n_variants: int, n_frequencies: int, n_keys: int, chunk: int,
+                            workers: int = 1) -> int:
+    """Peak memory [bytes] of a Monte Carlo study, the larger of its two phases.
+
+    While the chunks run: each running chunk (:data:`CHUNK_VARIANT_BYTES` per variant,
+    :data:`CHUNK_POINT_BYTES` per variant and frequency), the rows of the variants done
+    (:data:`VARIANT_ROW_BYTES` and their deviations) and :data:`HISTOGRAM_COPIES` merged
+    histograms. When they are gathered: the rows twice (the segments and their
+    concatenation), their 6 x 6 cross-couplings in dB, and the histograms. The histogram
+    is taken over all :data:`N_BINS` bins, an upper bound: the window its counts occupy
+    depends on the variants (390 of 2402 bins on the shipped tolerances). Plus the plan's
+    inputs on the grid (:data:`PLAN_POINT_BYTES` per frequency) and
+    :data:`WORKER_PROCESS_BYTES` per local worker process beyond this one. The chunks
+    bound the working set, so more variants cost time and only their rows' memory.
+
+    Parameters
+    ----------
+    n_variants, n_frequencies, n_keys : int
+        Variants, grid points and varied tolerance keys.
+    chunk : int
+        Variants per chunk.
+    workers : int
+        Chunks running at once in local processes (1: in this process; 0: on a Dask
+        cluster, which holds them elsewhere).
+    """
+    n, nf = int(n_variants), int(n_frequencies)
+    running = max(int(workers), 1) * min(int(chunk), n)
+    row = VARIANT_ROW_BYTES + 8 * int(n_keys)
+    histogram = 6 * nf * N_BINS * 8
+    chunks = 0 if workers == 0 else running * (CHUNK_VARIANT_BYTES + CHUNK_POINT_BYTES * nf)
+    while_running = chunks + n * row + HISTOGRAM_COPIES * histogram
+    gathering = n * (2 * row + 36 * 8) + HISTOGRAM_COPIES * histogram
+    return int(max(while_running, gathering) + PLAN_POINT_BYTES * nf
+               + max(int(workers) - 1, 0) * WORKER_PROCESS_BYTES)
 
 
 def chunk_ranges(n_variants: int, chunk: int) -> list[tuple[int, int]]:
@@ -395,9 +464,10 @@ class MonteCarloResult:
 
     @property
     def cross_coupling_db(self) -> np.ndarray:
-        """(n, 6, 6) [dB]; NaN for a variant not solved, the diagonal 0 dB."""
+        """(n, 6, 6) [dB]; NaN for a variant not solved, the diagonal 0 dB, a zero
+        coupling :data:`~hamsas_cli.units.COUPLING_FLOOR_DB`."""
         with np.errstate(divide="ignore", invalid="ignore"):
-            return amplitude_db(self.cross_coupling)
+            return amplitude_db(self.cross_coupling, COUPLING_FLOOR_DB)
 
     @property
     def worst_cross_coupling_db(self) -> np.ndarray:

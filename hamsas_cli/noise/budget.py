@@ -13,6 +13,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from hamsas_cli import dofs
+from hamsas_cli.errors import DataError, ModelError
+
+INPUT_BYTES_PER_POINT = 170
+"""The noise inputs on the grid (ground ASDs, requirement, phase velocity) and their
+making, per frequency [bytes] (tracemalloc: 166 at 1e5 points)."""
+
+TERM_COPIES = 2.5
+"""Peak of :func:`noise_budget`, in ``(nfreq, 6, 6)`` float arrays: ``|T|``, its square,
+and the terms (tracemalloc: 734 B per point = 2.5 x 288 + the DOF curves)."""
+
+KEPT_BYTES_PER_POINT = 6 * 6 * 8 + 4 * 6 * 8
+"""What a variant's budgets keep per frequency [bytes]: the terms and four DOF curves
+(filtered, requirement, ground, cumulative RMS; measured 432)."""
 
 
 def requirement_per_dof(requirement_translation_asd: np.ndarray, lever_arm_m: float
@@ -107,9 +120,13 @@ def violation_bands(frequency_hz: np.ndarray, ratio: np.ndarray) -> list[Violati
     edges = np.flatnonzero(np.diff(over.astype(int)))
     starts = ([0] if over[0] else []) + [e + 1 for e in edges if over[e + 1]]
     stops = [e for e in edges if over[e]] + ([len(f) - 1] if over[-1] else [])
-    log_f, log_r = np.log(f), np.log(ratio)
+    log_f = np.log(f)
+    with np.errstate(divide="ignore"):
+        log_r = np.log(ratio)  # -inf where the table does not move (zero PSD)
 
     def crossing(k: int) -> float:  # between grid points k and k + 1, where log ratio = 0
+        if np.isneginf(log_r[k]):  # from zero: the power law reaches 1 at the next point
+            return float(f[k + 1])
         t = -log_r[k] / (log_r[k + 1] - log_r[k])
         return float(np.exp(log_f[k] + t * (log_f[k + 1] - log_f[k])))
 
@@ -168,6 +185,43 @@ class DofBudget:
         return not self.bands
 
 
+def _require_finite(frequency_hz: np.ndarray, total: np.ndarray, terms: np.ndarray,
+                    transmissibility: np.ndarray, ground_asd: np.ndarray) -> None:
+    """One line naming the first table DOF and frequency whose PSD is not finite, and why:
+    the ground ASD (its square overflows: a data error) or the transmissibility."""
+    bad = np.argwhere(~np.isfinite(total))
+    if not bad.size:
+        return
+    k, i = (int(v) for v in bad[0])
+    j = int(np.argmax(np.where(np.isfinite(terms[k, i]), terms[k, i], np.inf)))
+    dof, ground_dof = dofs.TABLE_DOFS[i], dofs.TABLE_DOFS[j]
+    asd, t = float(np.asarray(ground_asd)[k, j]), complex(transmissibility[k, i, j])
+    where = (f"noise budget: the table {dof} PSD at {float(frequency_hz[k]):.6g} Hz is "
+             f"{float(total[k, i])} (ground {ground_dof}: ASD {asd:.3g} "
+             f"{dofs.unit(ground_dof)}/sqrt(Hz), |T| = {abs(t):.3g})")
+    with np.errstate(over="ignore"):
+        overflows = not np.isfinite(np.square(asd))
+    if overflows:
+        raise DataError(f"{where}: expected a ground ASD whose square is a float (below "
+                        "1e154)")
+    raise ModelError(f"{where}: expected a finite transmissibility")
+
+
+def noise_budget_memory_bytes(n_points: int, budgets: int = 1) -> int:
+    """Peak memory [bytes] of the noise inputs and of ``budgets`` variants' budgets kept
+    at once, on ``n_points`` frequencies (the transmissibilities not included:
+    :func:`hamsas_cli.solve.transmissibility.transmissibility_memory_bytes`).
+
+    The inputs (:data:`INPUT_BYTES_PER_POINT`), the budgets kept
+    (:data:`KEPT_BYTES_PER_POINT` each) and one budget's working set
+    (:data:`TERM_COPIES` float ``(nfreq, 6, 6)`` arrays).
+    """
+    n = int(n_points)
+    working = TERM_COPIES * n * 36 * 8
+    return int(n * INPUT_BYTES_PER_POINT + max(int(budgets) - 1, 0) * n * KEPT_BYTES_PER_POINT
+               + working)
+
+
 def noise_budget(
     frequency_hz: np.ndarray,
     transmissibility: np.ndarray,
@@ -189,9 +243,18 @@ def noise_budget(
         Requirement on translation [m/sqrt(Hz)].
     lever_arm_m : float
         Converts it for the angular DOFs: requirement [rad/sqrt(Hz)] = above / lever arm.
+
+    Raises
+    ------
+    DataError, ModelError
+        If a table PSD is not finite (a ground ASD whose square overflows, or a
+        non-finite transmissibility), naming the DOF and the frequency.
     """
-    terms = filtered_psd_terms(transmissibility, ground_asd)
-    filtered = np.sqrt(terms.sum(axis=-1))
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is refused just below
+        terms = filtered_psd_terms(transmissibility, ground_asd)
+        total = terms.sum(axis=-1)
+    _require_finite(frequency_hz, total, terms, transmissibility, ground_asd)
+    filtered = np.sqrt(total)
     rms = cumulative_rms(frequency_hz, filtered.T)
     requirement = requirement_per_dof(requirement_translation_asd, lever_arm_m)
     budgets = {}

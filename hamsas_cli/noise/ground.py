@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from hamsas_cli.config.parameters import Noise
+from hamsas_cli.config.types import ASD
 from hamsas_cli.errors import DataError
 from hamsas_cli.tables import Table, check_frequency_axis, check_positive, read_table
 
@@ -34,6 +35,18 @@ def loglog_interp(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
     x = np.asarray(x, dtype=float)
     out = 10 ** np.interp(np.log10(x), np.log10(xp), np.log10(fp))
     return np.where((x >= xp[0]) & (x <= xp[-1]), out, np.nan)
+
+
+def check_asd_range(table: Table, name: str, what: str = "an ASD") -> np.ndarray:
+    """A column of ASDs [m/sqrt(Hz)] checked > 0 and inside the config's ASD range
+    (:data:`hamsas_cli.config.types.ASD`, 1e-30 to 1 m/sqrt(Hz)): squared into PSDs and
+    integrated, a larger one overflows (1e200 gives an infinite budget)."""
+    values = check_positive(table, name, what)
+    bad = np.flatnonzero((values < ASD.low) | (values > ASD.high))
+    if bad.size:
+        raise DataError(f"{table.path}: {name} = {values[bad[0]]:g} (row {bad[0] + 1}): "
+                        f"expected {what} from {ASD.low:g} to {ASD.high:g} m/sqrt(Hz)")
+    return values
 
 
 # --------------------------------------------------------------------------- Peterson
@@ -102,7 +115,7 @@ def site_spectra(table: Table) -> list[Spectrum]:
     if not names or wrong:
         raise DataError(f"{table.path}: columns {', '.join(table.names)}: expected "
                         f"frequency_hz and displacement ASD columns named *{ASD_SUFFIX}")
-    return [Spectrum(f"{table.path.name}:{n}", f, check_positive(table, n)) for n in names]
+    return [Spectrum(f"{table.path.name}:{n}", f, check_asd_range(table, n)) for n in names]
 
 
 def envelope(frequency_hz: np.ndarray, spectra: Sequence[Spectrum]) -> np.ndarray:
@@ -208,7 +221,7 @@ def requirement_asd(frequency_hz: np.ndarray, table: Table, column: str) -> np.n
         If the grid reaches outside the requirement's defined range.
     """
     f_req = check_frequency_axis(table)
-    values = check_positive(table, column, "a requirement ASD")
+    values = check_asd_range(table, column, "a requirement ASD")
     out = loglog_interp(frequency_hz, f_req, values)
     if not np.all(np.isfinite(out)):
         raise DataError(f"{table.path}: the requirement is defined for {f_req[0]:g}-"

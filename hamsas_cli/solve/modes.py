@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import eigh
 
 from hamsas_cli import dofs
+from hamsas_cli.errors import HamsasWarning
 from hamsas_cli.model.assembly import Model, check_static_stability, coupled_groups
 
 
@@ -23,7 +25,8 @@ class Mode:
         "tuned to". With viscous damping the peak of |T| lies somewhat below it (2.5 %
         for Q = 3); a lightly damped mode peaks at it.
     quality_factor : float
-        Modal quality factor; ``inf`` for a lossless mode.
+        Modal quality factor; ``inf`` for a lossless mode; NaN where it is undefined (a
+        mode without positive modal stiffness: :func:`modes` warns, naming it).
     dominant_dof : str
         Coordinate holding the largest share of the mode's kinetic energy.
     body : str
@@ -53,6 +56,10 @@ def modes(model: Model) -> list[Mode]:
 
     exact for a single DOF with either kind of damping, and the usual light-damping
     approximation for coupled modes (it neglects the damping's coupling of modes).
+
+    A mode whose modal stiffness ``phi^T K phi`` is not positive (a zero-frequency mode
+    that the stability tolerance lets through) has no Q: it is NaN, with a
+    :class:`~hamsas_cli.errors.HamsasWarning` naming the mode.
     """
     check_static_stability(model)
     result: list[Mode] = []
@@ -63,19 +70,22 @@ def modes(model: Model) -> list[Mode]:
         omega_sq, shapes = eigh(k, m)
         for w2, phi in zip(omega_sq, shapes.T, strict=True):
             omega = math.sqrt(max(w2, 0.0))
-            k_modal = phi @ k @ phi
-            if k_modal <= 0:  # a rigid-body (zero-frequency) mode has no Q
-                inv_q = math.nan
-            else:
-                inv_q = (omega * (phi @ c @ phi) + phi @ loss @ phi) / k_modal
             energy = np.abs(phi * (m @ phi))
             energy = energy / energy.sum()
             j = int(np.argmax(energy))
+            name = model.free_coordinates[group[j]]
+            k_modal = phi @ k @ phi
+            if k_modal > 0:
+                inv_q = (omega * (phi @ c @ phi) + phi @ loss @ phi) / k_modal
+                quality = math.inf if inv_q <= 0 else 1.0 / inv_q
+            else:  # a rigid-body (zero-frequency) mode has no Q
+                quality = math.nan
+                warnings.warn(HamsasWarning(
+                    f"the mode at {omega / (2 * math.pi):.6g} Hz ({name}) has a modal "
+                    f"stiffness phi^T K phi = {k_modal:.3g}, not > 0: its Q is undefined "
+                    "(NaN)"), stacklevel=2)
             shape = np.zeros(model.n_free)
             shape[group] = phi / phi[np.argmax(np.abs(phi))]
-            name = model.free_coordinates[group[j]]
-            result.append(Mode(omega / (2 * math.pi),
-                               inv_q if math.isnan(inv_q)
-                               else math.inf if inv_q <= 0 else 1.0 / inv_q,
-                               name, dofs.body_of(name), float(energy[j]), shape))
+            result.append(Mode(omega / (2 * math.pi), quality, name, dofs.body_of(name),
+                               float(energy[j]), shape))
     return sorted(result, key=lambda mode: mode.frequency_hz)

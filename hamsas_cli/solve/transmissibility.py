@@ -29,13 +29,14 @@ gives the same numbers on any grid. Timings: benchmarks/bench_solver.py.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 from typing import Any, Literal, get_args
 
 import numpy as np
 
 from hamsas_cli import dofs
-from hamsas_cli.errors import ModelError
+from hamsas_cli.errors import HamsasWarning, ModelError
 from hamsas_cli.model.assembly import (
     Model,
     check_static_stability,
@@ -67,6 +68,25 @@ CHUNK_POINTS = 4096
 """Frequencies per block of the modal evaluation: bounds the temporaries to
 ``~(3 n_free + 3 G + 1) * chunk`` complex numbers (~5 MB for the 12-DOF model),
 whatever the grid length."""
+
+UNDAMPED_DAMPING = 1e-12
+"""A pole with ``|Re p| <= UNDAMPED_DAMPING |p|`` is undamped (Q > 5e11): what rounding
+leaves of a lossless mode (measured ~1e-25 on the baseline with every Q = inf)."""
+
+UNDAMPED_RTOL = 1e-9
+"""A grid frequency within this relative distance of an undamped pole lies *on* it.
+
+There ``|T|`` is ~1/(2 x distance) times the mode's static response (> 5e8), and it is set
+by the rounding of the pole (relative ~1e-13 after refinement): the direct and the modal
+solve then disagree by up to 1e-4 relative, and the exact answer is the infinity of the
+lossless idealisation. Such a point is refused (:func:`undamped_on_grid`), in every
+solve: :func:`transmissibility`, the sweeps and the Monte Carlo."""
+
+DIRECT_WORKING_COPIES = 2.5
+"""Peak of the direct solve, in complex ``(nfreq, n_free, n_free)`` arrays: building
+``Z_ff`` holds ``K + i K'' + i w C``, ``w^2 M`` (real: half a copy) and their difference at
+once (tracemalloc on the baseline: 5770 B per point = 2.5 x 16 x 12^2; tests/test_memory.py).
+"""
 
 
 def log_grid(fmin_hz: float, fmax_hz: float, points: int) -> np.ndarray:
@@ -245,6 +265,38 @@ def modal_form(model: Model) -> ModalForm:
                      feedthrough, moments, condition)
 
 
+def undamped_on_grid(poles: np.ndarray, frequency_hz: np.ndarray) -> np.ndarray:
+    """The grid frequency [Hz] each undamped pole lies on (:data:`UNDAMPED_RTOL`), else NaN.
+
+    The one check of "a grid point on an undamped mode", shared by every solver path (a
+    stacked solve computes its poles with other rounding than the per-model one, so a
+    test for an exactly infinite response would miss it there).
+
+    Parameters
+    ----------
+    poles : (...) complex ndarray
+        Poles [rad/s] (any shape: one model's, or ``(b, p)`` of a stack).
+    frequency_hz : (nfreq,) float array_like
+        The grid [Hz], in any order.
+
+    Returns
+    -------
+    (...) float ndarray
+        Same shape as ``poles``: NaN for a damped pole or one off the grid.
+    """
+    f = np.sort(np.ravel(np.asarray(frequency_hz, dtype=float)))
+    p = np.asarray(poles)
+    target = np.abs(p.imag) / (2 * np.pi)
+    if not f.size:
+        return np.full(p.shape, np.nan)
+    k = np.searchsorted(f, target)
+    below, above = f[np.clip(k - 1, 0, f.size - 1)], f[np.clip(k, 0, f.size - 1)]
+    nearest = np.where(np.abs(above - target) < np.abs(below - target), above, below)
+    hit = ((np.abs(p.real) <= UNDAMPED_DAMPING * np.abs(p))
+           & (np.abs(nearest - target) <= UNDAMPED_RTOL * target))
+    return np.where(hit, nearest, np.nan)
+
+
 def modal_response(form: ModalForm, frequency_hz: np.ndarray,
                    chunk: int = CHUNK_POINTS) -> np.ndarray:
     """Evaluate a :class:`ModalForm` on a grid, one matrix product per chunk of points.
@@ -376,7 +428,7 @@ def direct_response(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
         z_ff = dynamic_stiffness(model, f)[:, model.free, model.free]
         cond = np.linalg.cond(z_ff)
         worst = int(np.argmax(np.where(np.isfinite(cond), cond, np.inf)))
-        raise _singular_point(model, float(f[worst]))
+        raise singular_point_error(model, float(f[worst]))
     return values
 
 
@@ -387,7 +439,10 @@ def resonance_points(model: Model) -> np.ndarray:
     found = [m for m in modes(model) if np.isfinite(m.quality_factor)]
     f0 = np.array([m.frequency_hz for m in found])
     q = np.array([m.quality_factor for m in found])
-    damped = np.abs(modal_form(model).poles.imag) / (2 * np.pi)
+    poles = modal_form(model).poles
+    # An undamped pole has no height to show, and a grid point on it is refused.
+    poles = poles[np.abs(poles.real) > UNDAMPED_DAMPING * np.abs(poles)]
+    damped = np.abs(poles.imag) / (2 * np.pi)
     return np.concatenate([f0, damped, f0 * (1 + 0.5 / q), f0 * (1 - 0.5 / q)])
 
 
@@ -420,14 +475,17 @@ class SingularPoint(ModelError):
         self.frequency_hz = frequency_hz
 
 
-def _singular_point(model: Model, frequency_hz: float) -> ModelError:
+def singular_point_error(model: Model, frequency_hz: float) -> ModelError:
     """The error for a grid point on an undamped mode, naming the mode."""
-    mode = min(modes(model), key=lambda m: abs(m.frequency_hz - frequency_hz))
+    with warnings.catch_warnings():  # a mode without Q: this error names it already
+        warnings.simplefilter("ignore", HamsasWarning)
+        mode = min(modes(model), key=lambda m: abs(m.frequency_hz - frequency_hz))
+    q = "undefined" if math.isnan(mode.quality_factor) else f"= {mode.quality_factor:g}"
     return ModelError(
         f"the dynamic stiffness is singular at {frequency_hz:.9g} Hz: the grid point falls on "
-        f"the undamped mode at {mode.frequency_hz:.9g} Hz ({mode.dominant_dof}, "
-        f"Q = {mode.quality_factor:g}); move the grid (--points, --fmin, --fmax) or give "
-        "that element a finite quality_factor"
+        f"the undamped mode at {mode.frequency_hz:.9g} Hz ({mode.dominant_dof}, Q {q}); "
+        "move the grid (--points, --fmin, --fmax) or give that element a finite "
+        "quality_factor"
     )
 
 
@@ -463,8 +521,11 @@ def transmissibility(model: Model, frequency_hz: np.ndarray,
         raise ModelError(f"solver must be one of {', '.join(SOLVERS)}; got {solver!r}")
     f = np.asarray(frequency_hz, dtype=float)
     check_static_stability(model)
+    form = modal_form(model)  # ~1 ms: its poles say whether a grid point is on a mode
+    on_mode = undamped_on_grid(form.poles, f)
+    if np.isfinite(on_mode).any():
+        raise singular_point_error(model, float(on_mode[np.isfinite(on_mode)][0]))
     if solver != "direct":
-        form = modal_form(model)
         if solver == "modal" and not math.isfinite(form.condition):
             raise ModelError(
                 "the modal solver needs a complete eigenvector basis, and this model's is "
@@ -474,9 +535,46 @@ def transmissibility(model: Model, frequency_hz: np.ndarray,
             try:
                 values = modal_response(form, f)
             except SingularPoint as exc:  # the same message as the direct solve's
-                raise _singular_point(model, exc.frequency_hz) from None
+                raise singular_point_error(model, exc.frequency_hz) from None
             return Transmissibility(f, values, solver="modal")
     return Transmissibility(f, direct_response(model, f), solver="direct")
+
+
+def transmissibility_memory_bytes(model: Model, n_points: int, solver: Solver = "auto",
+                                  results: int = 1) -> int:
+    """Peak memory [bytes] of :func:`transmissibility` on ``n_points`` frequencies.
+
+    ``results`` complex ``(nfreq, o, i)`` results alive at once (the one being computed
+    included: a command that keeps every IP variant's passes their number), the grid and
+    its angular frequencies, plus the solver's working set: for ``modal`` the temporaries
+    of one chunk of :data:`CHUNK_POINTS` frequencies (a few MB, whatever the grid), for
+    ``direct`` :data:`DIRECT_WORKING_COPIES` complex ``(nfreq, n_free, n_free)`` arrays.
+    ``auto`` is estimated for the solver it will pick (the modal form, ~1 ms, says which).
+    Allocated bytes, as tracemalloc counts them: within a factor 2 of the measured peak
+    (tests/test_memory.py), and above the resident size (the modal result's unused
+    elements stay untouched zero pages).
+
+    Parameters
+    ----------
+    model : Model
+        The assembled model.
+    n_points : int
+        Frequencies of the grid.
+    solver : {"auto", "modal", "direct"}
+    results : int
+        Results of ``n_points`` frequencies held at once (>= 1).
+    """
+    form = modal_form(model)
+    n_out, n_in = form.offset.shape
+    modal = solver == "modal" or (solver == "auto" and form.condition <= MODAL_CONDITION_LIMIT)
+    points = int(n_points)
+    result = points * n_out * n_in * 16
+    if modal:
+        rows = len(form.poles) + 2 * len(form.feedthrough) + 1
+        working = (2 * rows + n_out * n_in) * min(points, CHUNK_POINTS) * 16
+    else:
+        working = int(DIRECT_WORKING_COPIES * points * model.n_free**2 * 16)
+    return max(int(results), 1) * result + working + points * 16
 
 
 def ground_response(model: Model, frequency_hz: np.ndarray, dof: str) -> np.ndarray:

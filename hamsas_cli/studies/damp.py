@@ -39,13 +39,33 @@ from pathlib import Path
 
 import numpy as np
 
+from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, SensorNoise
 from hamsas_cli.model.assembly import Model, assemble, check_static_stability
 from hamsas_cli.noise.budget import DofBudget, cumulative_rms, noise_budget
 from hamsas_cli.solve.features import NOTE_BAND_HZ, band_mask
 from hamsas_cli.solve.kernel import angular_frequency, dynamic_stiffness
+from hamsas_cli.solve.transmissibility import DIRECT_WORKING_COPIES
 from hamsas_cli.studies.inputs import config_noise_inputs
 from hamsas_cli.units import amplitude_db
+
+KEPT_BYTES_PER_POINT = 2600
+"""What :func:`damp_study` keeps of a variant per frequency [bytes]: the 7 x 7 plant, the
+closed loop, the noise path, the loop gain and the two x budgets (tracemalloc: 2544)."""
+
+
+def damp_memory_bytes(n_points: int, n_variants: int,
+                      n_coordinates: int = len(dofs.ALL_COORDINATES)) -> int:
+    """Peak memory [bytes] of :func:`damp_study` on ``n_points`` frequencies.
+
+    The variants done (:data:`KEPT_BYTES_PER_POINT` each) and the next one's plant: the
+    complex ``(nfreq, n, n)`` dynamic stiffness over all ``n_coordinates``, built with
+    :data:`~hamsas_cli.solve.transmissibility.DIRECT_WORKING_COPIES` copies (measured on
+    the baseline, 2 variants: 13.7 kB per point; tests/test_memory.py).
+    """
+    n = int(n_points)
+    working = DIRECT_WORKING_COPIES * n * int(n_coordinates) ** 2 * 16
+    return int(max(int(n_variants) - 1, 0) * n * KEPT_BYTES_PER_POINT + working)
 
 
 def controller_response(frequency_hz: np.ndarray, gain_n_s_m: float, highpass_hz: float,

@@ -3,8 +3,11 @@
 ``KEY=start:stop:n`` (linear), ``KEY=log:start:stop:n`` (log-spaced) or ``KEY=v1,v2,...``
 for any config key, and ``ip_frequency_hz`` (or ``ip.frequency_hz``) for the IP tuning.
 Each grid point is a validated config; its model is assembled from the elements (cheap,
-a few ms), and all the models' transmissibilities are solved together, batched over
-variants and frequencies (:func:`batch_transmissibility`).
+a few ms), and the models' transmissibilities are solved together, batched over variants
+and frequencies (:func:`batch_transmissibility`), in blocks of models whose working
+memory stays under :data:`BLOCK_BYTES` (:func:`sweep_features`); the features reduce
+each model to a few numbers, so only the blocks' responses are ever held.
+:func:`sweep_memory_bytes` estimates the whole (docs/reliability.md).
 """
 
 from __future__ import annotations
@@ -23,10 +26,25 @@ from hamsas_cli.noise.budget import cumulative_rms, filtered_psd_terms, requirem
 from hamsas_cli.solve.batch import batch_modal_form, batch_modal_response
 from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT, batch_direct_response
+from hamsas_cli.solve.transmissibility import singular_point_error, undamped_on_grid
 from hamsas_cli.studies.tune import coupled_mode_of
 from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
 
 IP_FREQUENCY = ("ip_frequency_hz", "ip.frequency_hz")  # the IP tuning (not a config key)
+
+POINT_BYTES = 90_000
+"""Memory a sweep point keeps [bytes]: its validated Parameters and assembled Model
+(tracemalloc on the baseline: 82 kB), plus its features."""
+
+RESPONSE_COPIES = 3.5
+"""Peak of the batched modal solve and the features, in complex ``(nfreq, 6, 6)``
+responses per model: the result, the real and imaginary parts, the weights and the
+element-major copy (tracemalloc on the baseline: 1980 B per model and frequency = 3.4 x
+576 B; tests/test_memory.py). The rare ill-conditioned points (the stacked direct solve)
+take ~3x more."""
+
+BLOCK_BYTES = 256 * 10**6
+"""Working memory of one block of sweep points [bytes] (:func:`sweep_features`)."""
 
 
 @dataclass(frozen=True)
@@ -90,12 +108,16 @@ def configure(base: Parameters, axes: Sequence[Axis], point: Sequence[float], so
     return validate(data, f"{source} (sweep point {where})"), ip_frequency
 
 
-def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray) -> np.ndarray:
+def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray,
+                           first_point: int = 0) -> np.ndarray:
     """Ground-to-table T of many models on one grid: (nmodels, nfreq, 6, 6).
 
     The models' matrices are stacked and solved together by the Monte Carlo's batched
     pole-residue solver (:mod:`hamsas_cli.solve.batch`), with the stacked direct solve for
     the models whose modal basis is ill-conditioned (as ``solver="auto"`` does for one).
+    A model with an undamped mode on a grid frequency is refused as
+    :func:`hamsas_cli.solve.transmissibility.transmissibility` refuses it, naming the
+    sweep point (``first_point``: the index of ``models[0]`` in the sweep).
     """
     first = models[0]
     if any(m.coordinates != first.coordinates or not np.array_equal(m.output, first.output)
@@ -109,6 +131,12 @@ def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray) ->
         check_static_stability(models[int(unstable[0])])  # raises, naming the direction
     f = np.asarray(frequency_hz, dtype=float)
     form = batch_modal_form(matrices, first.output, first.n_free)
+    on_mode = undamped_on_grid(form.poles, f)                                    # (b, p)
+    hit = np.flatnonzero(np.isfinite(on_mode).any(axis=1))
+    if hit.size:  # the per-model solver's check and words (transmissibility)
+        k = int(hit[0])
+        error = singular_point_error(models[k], float(np.nanmin(on_mode[k])))
+        raise ModelError(f"sweep point {first_point + k + 1}: {error}")
     out = np.empty((len(models), len(f), *first.output[:, first.n_free:].shape), complex)
     modal = form.condition <= MODAL_CONDITION_LIMIT
     rows = np.flatnonzero(modal)
@@ -122,6 +150,49 @@ def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray) ->
         raise ModelError("a sweep point's dynamic stiffness is singular on the grid (an "
                          "undamped mode on a grid point): give the elements finite Q")
     return out
+
+
+def block_size(n_frequencies: int, n_out: int = 6, n_in: int = 6) -> int:
+    """Sweep points per block: their working set (:data:`RESPONSE_COPIES`) within
+    :data:`BLOCK_BYTES`, at least one."""
+    per_model = RESPONSE_COPIES * int(n_frequencies) * n_out * n_in * 16
+    return max(1, int(BLOCK_BYTES // per_model))
+
+
+def sweep_memory_bytes(n_sweep_points: int, n_frequencies: int) -> int:
+    """Peak memory [bytes] of a sweep: its points (:data:`POINT_BYTES` each, their
+    configs and models), the noise inputs on the grid, and one block of responses
+    (:func:`block_size` points x ``n_frequencies`` x :data:`RESPONSE_COPIES` x 36 x 16
+    bytes, as :func:`sweep_features` solves them).
+
+    Parameters
+    ----------
+    n_sweep_points : int
+        Points of the product grid (:func:`grid_points`).
+    n_frequencies : int
+        Frequencies of the noise grid (``noise.frequency_grid.points``).
+    """
+    n, nf = int(n_sweep_points), int(n_frequencies)
+    block = min(n, block_size(nf))
+    return int(n * POINT_BYTES + nf * 10 * 8 + block * RESPONSE_COPIES * nf * 36 * 16)
+
+
+def sweep_features(models: Sequence[Model], frequency_hz: np.ndarray, ground_asd: np.ndarray,
+                   requirement_asd: np.ndarray, lever_arm_m: float) -> dict[str, np.ndarray]:
+    """:func:`features` of every model, solved (:func:`batch_transmissibility`) in blocks
+    of :func:`block_size` models: the same arrays as one batch, in bounded memory.
+
+    Raises
+    ------
+    ModelError
+        A point whose model is unstable, or has an undamped mode on a grid frequency.
+    """
+    f = np.asarray(frequency_hz, dtype=float)
+    step = block_size(len(f))
+    parts = [features(f, batch_transmissibility(models[start:start + step], f, start),
+                      ground_asd, requirement_asd, lever_arm_m)
+             for start in range(0, len(models), step)]  # blocks of models, not one by one
+    return {name: np.concatenate([part[name] for part in parts]) for name in parts[0]}
 
 
 def coupled_mode_hz(model: Model) -> float:

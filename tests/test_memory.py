@@ -1,0 +1,252 @@
+"""Memory limits (issue 12, item 3): sizes, the one-line refusal, and honest estimates.
+
+Each estimator is held to a factor 2 of the peak tracemalloc measures on a modest run
+(numpy registers its buffers with tracemalloc, so the peak is the arrays' real high-water
+mark). Why 2: the default limit is half of the available memory
+(:data:`hamsas_cli.resources.DEFAULT_FRACTION`), so a run whose estimate passes it needs at
+most all of the available memory even if the estimate is low by 2; and an estimate high
+by less than 2 refuses only runs that would have taken more than half of the limit. A
+tighter bound would chase allocator details (numpy's temporary elision, BLAS workspaces)
+that change between versions; a looser one would make the limit meaningless.
+"""
+
+from __future__ import annotations
+
+import gc
+import tracemalloc
+
+import numpy as np
+import pytest
+from conftest import variant
+
+from hamsas_cli import resources
+from hamsas_cli.config.parameters import baseline_path
+from hamsas_cli.errors import ConfigError
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.montecarlo.report import montecarlo_study
+from hamsas_cli.montecarlo.study import montecarlo_memory_bytes
+from hamsas_cli.noise.budget import noise_budget, noise_budget_memory_bytes
+from hamsas_cli.noise.ground import load_noise_inputs
+from hamsas_cli.resources import (
+    available_memory_bytes,
+    default_memory_limit_bytes,
+    format_bytes,
+    parse_memory,
+    require_memory,
+)
+from hamsas_cli.solve.transmissibility import (
+    log_grid,
+    transmissibility,
+    transmissibility_memory_bytes,
+)
+from hamsas_cli.studies import sweep
+from hamsas_cli.studies.damp import damp_memory_bytes, damp_study
+from hamsas_cli.studies.sweep import (
+    batch_transmissibility,
+    configure,
+    features,
+    grid_points,
+    parse_axis,
+    sweep_features,
+    sweep_memory_bytes,
+)
+from hamsas_cli.studies.tune import tune_study
+
+
+def peak_bytes(fn) -> tuple[int, object]:
+    """tracemalloc's peak [bytes] while ``fn()`` runs (after a warm-up call), and its value."""
+    fn()
+    gc.collect()
+    tracemalloc.start()
+    try:
+        value = fn()
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    return peak, value
+
+
+def within_2(estimate: int, measured: int) -> None:
+    assert measured / 2 <= estimate <= 2 * measured, (
+        f"estimate {format_bytes(estimate)} vs measured {format_bytes(measured)}")
+
+
+# --------------------------------------------------------------------------- sizes
+@pytest.mark.parametrize("text, expected", [
+    ("2GB", 2 * 10**9), ("500MiB", 500 * 2**20), ("1e9", 10**9), ("1.5 gb", 15 * 10**8),
+    ("4096", 4096), ("2 KiB", 2048), ("3TB", 3 * 10**12), (" 7 b ", 7), ("0.5GiB", 2**29),
+    ("1E3kB", 10**6),
+])
+def test_parse_memory(text, expected):
+    assert parse_memory(text) == expected
+
+
+@pytest.mark.parametrize("text", ["", "abc", "2XB", "-1GB", "0", "0.1", "nan", "inf",
+                                  "1e400", "2G", "GB", "1,5GB", "2 GB free"])
+def test_parse_memory_refuses_in_one_line(text):
+    with pytest.raises(ConfigError) as error:
+        parse_memory(text)
+    message = str(error.value)
+    assert "\n" not in message and message.startswith("--max-memory = ")
+    assert "expected a size such as 2GB, 500MiB or 1e9" in message
+
+
+def test_require_memory_names_what_and_the_numbers():
+    require_memory("fits", 10**9, 10**9)  # at the limit: allowed
+    with pytest.raises(ConfigError) as error:
+        require_memory("transmissibility: 1e+08 points x 2 variants", 19_200_000_000,
+                       3_900_000_000, "fewer --points")
+    assert str(error.value) == (
+        "transmissibility: 1e+08 points x 2 variants need ~19.2 GB; the limit is 3.9 GB "
+        "(--max-memory): fewer --points, or raise --max-memory")
+
+
+def test_format_bytes():
+    assert [format_bytes(n) for n in (512, 1536, 2.5e6, 19.2e9, 3e12)] == [
+        "512 B", "1.54 kB", "2.5 MB", "19.2 GB", "3 TB"]
+
+
+def test_available_memory_reads_meminfo_and_a_cgroup_limit(tmp_path, monkeypatch):
+    (tmp_path / "meminfo").write_text("MemTotal:  8000 kB\nMemFree: 100 kB\n"
+                                      "MemAvailable:    4000 kB\n")
+    monkeypatch.setattr(resources, "MEMINFO", tmp_path / "meminfo")
+    monkeypatch.setattr(resources, "CGROUP", tmp_path / "no-cgroup")
+    assert available_memory_bytes() == 4000 * 1024
+    assert default_memory_limit_bytes() == 2000 * 1024
+    cgroup = tmp_path / "cgroup"
+    cgroup.mkdir()
+    (cgroup / "memory.max").write_text("3000000\n")
+    (cgroup / "memory.current").write_text("1000000\n")
+    monkeypatch.setattr(resources, "CGROUP", cgroup)
+    assert available_memory_bytes() == 2_000_000          # the container's is smaller
+    (cgroup / "memory.max").write_text("max\n")
+    assert available_memory_bytes() == 4000 * 1024
+    monkeypatch.setattr(resources, "MEMINFO", tmp_path / "missing")  # os.sysconf fallback
+    assert available_memory_bytes() > 0
+
+
+def test_this_machine_has_some_memory():
+    assert 0 < default_memory_limit_bytes() <= available_memory_bytes()
+
+
+# --------------------------------------------------------------------------- estimates
+@pytest.mark.parametrize("solver, n", [("modal", 50_000), ("direct", 20_000)])
+def test_transmissibility_estimate_within_2_of_the_measured_peak(baseline, solver, n):
+    model = assemble(baseline, 0.03)
+    f = log_grid(1e-3, 1e3, n)
+    measured, result = peak_bytes(lambda: transmissibility(model, f, solver))
+    assert result.solver == solver
+    within_2(transmissibility_memory_bytes(model, n, solver), measured)
+
+
+def test_auto_is_estimated_for_the_solver_it_picks(baseline):
+    model = assemble(baseline, 0.03)
+    auto = transmissibility_memory_bytes(model, 10**6)
+    assert auto == transmissibility_memory_bytes(model, 10**6, "modal")  # baseline: modal
+    assert transmissibility_memory_bytes(model, 10**6, "direct") > 5 * auto
+    # kept results add one (nfreq, 6, 6) complex array each
+    assert (transmissibility_memory_bytes(model, 10**6, results=3) - auto
+            == 2 * 10**6 * 36 * 16)
+
+
+def test_a_huge_transmissibility_is_refused_with_its_numbers(baseline):
+    model = assemble(baseline, 0.03)
+    needed = transmissibility_memory_bytes(model, 10**8, results=2)
+    assert needed > 2 * 10**8 * 36 * 16  # two results of 576 B per point at least
+    with pytest.raises(ConfigError, match=rf"^transmissibility: 1e\+08 points x 2 variants "
+                       rf"need ~{format_bytes(needed)}; the limit is 3\.9 GB"):
+        require_memory("transmissibility: 1e+08 points x 2 variants", needed, 3_900_000_000,
+                       "fewer --points")
+
+
+def test_sweep_estimate_within_2_of_the_measured_peak(baseline):
+    axes = [parse_axis("ip.frequency_hz=0.02:0.04:20")]
+    f = log_grid(0.01, 40, 2000)
+    ground, requirement = np.full((len(f), 6), 1e-8), np.full(len(f), 1e-9)
+
+    def run():
+        models = [assemble(p, f_ip) for p, f_ip in
+                  (configure(baseline, axes, point, "test") for point in grid_points(axes))]
+        return sweep_features(models, f, ground, requirement, 1.0)
+
+    measured, _ = peak_bytes(run)
+    within_2(sweep_memory_bytes(20, len(f)), measured)
+
+
+def test_sweep_blocks_give_the_same_features_as_one_batch(baseline, monkeypatch):
+    axes = [parse_axis("ip.frequency_hz=0.02:0.04:7")]
+    models = [assemble(p, f_ip) for p, f_ip in
+              (configure(baseline, axes, point, "test") for point in grid_points(axes))]
+    f = log_grid(0.01, 40, 300)
+    inputs = load_noise_inputs(baseline.noise, baseline_path(), f)
+    args = (inputs.ground_asd, inputs.requirement_asd, 1.0)
+    whole = features(f, batch_transmissibility(models, f), *args)
+    monkeypatch.setattr(sweep, "BLOCK_BYTES", 3 * sweep.RESPONSE_COPIES * len(f) * 576)
+    assert sweep.block_size(len(f)) == 3       # 7 points: blocks of 3, 3, 1
+    blocks = sweep_features(models, f, *args)
+    assert blocks.keys() == whole.keys()
+    for name in whole:
+        np.testing.assert_allclose(blocks[name], whole[name], rtol=1e-12, err_msg=name)
+
+
+def test_a_huge_sweep_grid_is_estimated_by_its_points():
+    one = sweep_memory_bytes(1, 2000)
+    million = sweep_memory_bytes(10**6, 2000)
+    # the responses are solved in blocks: a million points cost their configs and models
+    assert million - one < 10**6 * sweep.POINT_BYTES + sweep.BLOCK_BYTES
+    assert million > 10**6 * sweep.POINT_BYTES
+
+
+def test_noise_budget_estimate_within_2_of_the_measured_peak(baseline):
+    n = 100_000
+    f = log_grid(0.01, 40, n)
+    t = transmissibility(assemble(baseline, 0.03), f).values  # not counted: estimated apart
+
+    def run():
+        inputs = load_noise_inputs(baseline.noise, baseline_path(), f)
+        return noise_budget(f, t, inputs.ground_asd, inputs.requirement_asd, 1.0)
+
+    measured, _ = peak_bytes(run)
+    within_2(noise_budget_memory_bytes(n), measured)
+
+
+def test_damp_estimate_within_2_of_the_measured_peak(baseline):
+    n = 5000
+    params = variant(baseline, f"noise.frequency_grid.points={n}")
+    measured, report = peak_bytes(lambda: damp_study(params, baseline_path()))
+    within_2(damp_memory_bytes(n, len(report.variants)), measured)
+
+
+def test_tune_is_estimated_by_its_kept_results(baseline):
+    """tune keeps four cases (before, tuned, +-1 %) per variant, each a transmissibility and
+    an x budget: what the CLI passes as ``results`` and ``budgets``."""
+    n = 20_000
+    params = variant(baseline, f"noise.frequency_grid.points={n}")
+    measured, report = peak_bytes(lambda: tune_study(params, baseline_path()))
+    kept = 4 * len(report.variants)
+    model = assemble(params, params.ip_variants[0].frequency_hz)
+    within_2(transmissibility_memory_bytes(model, n, results=kept + 1)
+             + noise_budget_memory_bytes(n, budgets=kept), measured)
+
+
+def test_montecarlo_estimate_within_2_of_the_measured_peak(baseline):
+    """A run where the per-variant rows dominate; where the histogram does (many points,
+    few variants), the estimate takes its full 2402 bins, an upper bound (docstring)."""
+    n, points, chunk = 8000, 20, 250
+
+    def run():
+        return montecarlo_study(baseline, None, baseline_path(), n_variants=n, seed=3,
+                                ip_frequency_hz=0.03, fmin_hz=0.01, fmax_hz=40,
+                                points=points, chunk=chunk, workers=1)
+
+    measured, report = peak_bytes(run)
+    within_2(montecarlo_memory_bytes(n, points, len(report.tolerances.keys), chunk, 1),
+             measured)
+
+
+def test_montecarlo_refuses_above_the_limit_before_any_grid(baseline):
+    with pytest.raises(ConfigError, match=r"^montecarlo: 10000000 variants x 1000 points, "
+                       r"chunks of 250 on 1 worker\(s\) need ~1\d\.\d GB; the limit is 1 GB"):
+        montecarlo_study(baseline, None, baseline_path(), n_variants=10**7, seed=1,
+                         ip_frequency_hz=0.03, fmin_hz=0.01, fmax_hz=40, points=1000,
+                         chunk=250, workers=1, memory_limit_bytes=10**9)
