@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import collections
 import contextlib
+import hashlib
 import json
 import os
 import re
@@ -28,7 +29,9 @@ from pathlib import Path
 from typing import Any
 from unittest import mock
 
+import h5py
 import matplotlib.pyplot
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -289,6 +292,65 @@ SCALED = st.tuples(st.sampled_from(NUMERIC_LEAVES), st.integers(-14, 14),
     lambda t: (t[0], repr(float(_leaf(t[0]) or 1.0) * t[2] * 10.0 ** t[1])))
 """A number of the baseline scaled by 10^k: the --set values that reach the model."""
 ITEMS = st.one_of(st.tuples(KEYS, VALUES), SCALED, SCALED)
+
+
+def check_written(out: Path, kind: str) -> None:
+    """A run that exited 0: its folder is one complete set (the manifest lists exactly the
+    files there, byte for byte), and every number in its HDF5 files is finite except in
+    the datasets that say what a NaN or inf means there (a ``non_finite`` attribute)."""
+    manifest = json.loads((out / "manifest.json").read_text())
+    listed = sorted(f["path"] for f in manifest["files"])
+    on_disk = sorted(p.relative_to(out).as_posix() for p in out.rglob("*")
+                     if p.is_file() and p.name != "manifest.json")
+    if listed != on_disk or any(
+            hashlib.sha256((out / f["path"]).read_bytes()).hexdigest() != f["sha256"]
+            for f in manifest["files"]):
+        STATS[kind]["partial sets"] += 1
+        raise AssertionError(f"{out}: the files are not the manifest's set")
+    for path in out.rglob("*.h5"):
+        with h5py.File(path) as f:
+            bad = _non_finite_datasets(f)
+        if bad:
+            STATS[kind]["non-finite outputs"] += 1
+            raise AssertionError(f"{path}: non-finite values in {bad}")
+
+
+def _non_finite_datasets(f: h5py.File) -> list[str]:
+    """Numeric datasets of ``f`` holding a NaN or inf without a ``non_finite`` attribute."""
+    found: list[str] = []
+
+    def visit(name: str, node: Any) -> None:
+        if (isinstance(node, h5py.Dataset) and node.dtype.kind in "fc"
+                and "non_finite" not in node.attrs and not np.all(np.isfinite(node[()]))):
+            found.append(name)
+
+    f.visititems(visit)
+    return found
+
+
+@FUZZ
+@given(items=st.lists(SCALED, min_size=1, max_size=3),
+       command=st.sampled_from(["transmissibility", "noise"]))
+def test_any_set_on_a_writing_command_writes_a_finite_set_or_nothing(items, command):
+    """Numbers of the baseline scaled by 10^-14 .. 10^14 into commands that write files:
+    exit 2 with one line and no run folder, or a complete, finite set."""
+    kind = f"--set, {command} (files)"
+    with tempfile.TemporaryDirectory() as folder:
+        out = Path(folder) / "run"
+        args = [command, "--ip-freq", "0.03", "--out", str(out)]
+        for key, value in items:
+            args += ["--set", f"{key}={value}"]
+        args += (["--points", "40"] if command == "transmissibility"  # last: it wins
+                 else ["--set", "noise.frequency_grid.points=40"])
+        with mock.patch("matplotlib.figure.Figure.savefig", _stub_savefig):
+            result = invoke(args, kind, out)
+        if result.exit_code == 0:
+            check_written(out, kind)
+
+
+def _stub_savefig(self: Any, fname: Any, **kwargs: Any) -> None:
+    """Figures say nothing about the input; an empty file keeps the run's set whole."""
+    Path(fname).write_bytes(b"")
 
 
 @FUZZ

@@ -18,8 +18,10 @@ import tracemalloc
 import numpy as np
 import pytest
 from conftest import variant
+from typer.testing import CliRunner
 
 from hamsas_cli import resources
+from hamsas_cli.cli.app import app
 from hamsas_cli.config.parameters import baseline_path
 from hamsas_cli.errors import ConfigError
 from hamsas_cli.model.assembly import assemble
@@ -250,3 +252,22 @@ def test_montecarlo_refuses_above_the_limit_before_any_grid(baseline):
         montecarlo_study(baseline, None, baseline_path(), n_variants=10**7, seed=1,
                          ip_frequency_hz=0.03, fmin_hz=0.01, fmax_hz=40, points=1000,
                          chunk=250, workers=1, memory_limit_bytes=10**9)
+
+
+@pytest.mark.parametrize("args", [
+    ["transmissibility", "--points", "3000"],
+    ["noise"],
+    ["tune"],
+    ["damp"],
+    ["sweep", "--set", "ip.frequency_hz=0.01:0.05:5"],
+    ["montecarlo", "-n", "100"],
+])
+def test_each_command_refuses_above_max_memory_before_writing(tmp_path, args):
+    """``--max-memory 1MB`` is below what any of these runs needs: one line naming the
+    estimate and the limit, exit 2, no run folder (the check comes before the work)."""
+    out = tmp_path / "run"
+    result = CliRunner().invoke(app, [*args, "--max-memory", "1MB", "--out", str(out)])
+    assert result.exit_code == 2, result.output
+    line = result.output.strip()
+    assert "\n" not in line and "the limit is 1 MB (--max-memory)" in line and "need ~" in line
+    assert not out.exists() and not list(tmp_path.iterdir())
