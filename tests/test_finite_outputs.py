@@ -102,6 +102,20 @@ def test_a_budget_that_overflows_names_the_dof_and_the_cause(baseline):
         noise_budget(f, bad_t, inputs.ground_asd, inputs.requirement_asd, 1.0)
 
 
+def test_a_dof_no_input_reaches_has_an_infinite_margin_marked_not_a_warning(tmp_path):
+    """Found by the fuzz suite: with the tilt band starting at 0.1 Hz nothing moves the
+    table's roll below it, its PSD is 0 and its margin +inf, which noise.h5 declares. The
+    division used to warn (a traceback under -W error)."""
+    result = run("noise", "--ip-freq", "0.03", "--set", "noise.tilt.band_hz.0=0.1",
+                 "--set", "noise.frequency_grid.points=40", "--out", str(tmp_path / "out"),
+                 cwd=tmp_path)
+    assert result.returncode == 0 and "Warning" not in result.stderr, result.stderr
+    (path,) = tmp_path.glob("out/**/noise.h5")
+    with h5py.File(path) as f:
+        margin = f["budget/rx/margin"]
+        assert np.isposinf(margin[()]).any() and "inf" in margin.attrs["non_finite"]
+
+
 # --------------------------------------------------------------------------- damp --gain 1
 def test_damp_gain_1_writes_strict_json_with_documented_nulls(tmp_path):
     result = run("damp", "--ip-freq", "0.03", "--gain", "1", "--set",

@@ -256,7 +256,8 @@ def run_output(ctx: typer.Context, command: str, params: Parameters, config: Pat
         for f in manifest.get("files", []):
             top = f["path"].split("/")[0] + ("/" if "/" in f["path"] else "")
             entries[top] = entries.get(top, 0) + 1
-        shown = ", ".join(f"{name} ({n} files)" if name.endswith("/") else name
+        shown = ", ".join(f"{name} ({n} file{'s' if n > 1 else ''})" if name.endswith("/")
+                          else name
                           for name, n in entries.items())
         typer.echo(f"wrote {folder}/: {shown}, manifest.json")
 

@@ -177,8 +177,10 @@ class DofBudget:
 
     @property
     def margin(self) -> np.ndarray:
-        """Requirement / filtered ASD (> 1: met)."""
-        return self.requirement_asd / self.filtered_asd
+        """Requirement / filtered ASD (> 1: met); +inf where the table does not move in
+        this DOF (a zero PSD: no input reaches it there), which meets any requirement."""
+        with np.errstate(divide="ignore"):
+            return self.requirement_asd / self.filtered_asd
 
     @property
     def met(self) -> bool:
