@@ -100,6 +100,8 @@ def test_a_fitted_config_with_extra_coordinates_exports_to_state_space(tmp_path)
     (["synth", CONFIG, "--effect", "magic"], "'magic' is not one of 'none', 'hysteretic_damping'"),
     (["synth", CONFIG, "--dof", "z", "--effect", "tilt_coupling"], "expected x or y"),
     (["synth", CONFIG, "--fmin", "-1"], "--fmin = -1.0: expected a finite value > 0"),
+    (["synth", CONFIG, "--seed", "-1"], "--seed -1: expected an integer from 0 to 2**63 - 1"),
+    (["montecarlo", "-n", "2", "--seed", str(2**64)], f"--seed {2**64}: expected an integer"),
 ])
 def test_user_errors_are_one_line_and_exit_2(tmp_path, args, message):
     bad = tmp_path / "bad.csv"

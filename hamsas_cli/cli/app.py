@@ -83,6 +83,18 @@ FigureFormatOpt = Annotated[
 ]
 
 
+MAX_SEED = 2**63 - 1
+"""Largest seed: it is stored in the HDF5 and JSON outputs as a 64-bit signed integer."""
+
+
+def check_seed(seed: int) -> int:
+    """``--seed`` as the outputs can store it, or one line."""
+    if not 0 <= seed <= MAX_SEED:
+        raise HamsasError(f"--seed {seed}: expected an integer from 0 to 2**63 - 1 (it is "
+                          "stored in the output files as a 64-bit integer)")
+    return seed
+
+
 MaxMemoryOpt = Annotated[
     str | None,
     typer.Option("--max-memory", metavar="SIZE", help="Largest memory the run may take "

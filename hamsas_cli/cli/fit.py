@@ -21,6 +21,7 @@ from hamsas_cli.cli.app import (
     _params,
     app,
     check_memory,
+    check_seed,
     run_output,
     user_errors,
 )
@@ -186,6 +187,7 @@ def synth_command(
     if output is not None and output.suffix.lower() != ".csv":
         raise HamsasError(f"-o {output}: expected a file name ending in .csv")
 
+    check_seed(seed)
     params, _ = _params(config, None, set_)
     f_ip = _ip_frequency(params, ip_freq)
     checks = [("--fmin", fmin, fmin > 0), ("--fmax", fmax, fmax > fmin),

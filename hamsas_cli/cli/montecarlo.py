@@ -22,6 +22,7 @@ from hamsas_cli.cli.app import (
     SetOpt,
     _params,
     app,
+    check_seed,
     coupling_text,
     memory_limit,
     progress_reporter,
@@ -97,8 +98,7 @@ def montecarlo_command(
     if n < 1 or chunk < 1 or points < 2:
         raise HamsasError(f"-n {n} --chunk {chunk} --points {points}: expected n >= 1, "
                           "chunk >= 1 and at least 2 points")
-    if seed < 0:
-        raise HamsasError(f"--seed {seed}: expected an integer >= 0")
+    check_seed(seed)
     params, source = _params(config, None, set_)
     grid = params.noise.frequency_grid
     lo = grid.fmin_hz if fmin is None else fmin
