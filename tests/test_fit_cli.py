@@ -99,7 +99,7 @@ def test_a_fitted_config_with_extra_coordinates_exports_to_state_space(tmp_path)
     (["fit", CONFIG, "{bad}", "--max-effects", "5"], "--max-effects = 5: expected 0, 1 or 2"),
     (["synth", CONFIG, "--effect", "magic"], "'magic' is not one of 'none', 'hysteretic_damping'"),
     (["synth", CONFIG, "--dof", "z", "--effect", "tilt_coupling"], "expected x or y"),
-    (["synth", CONFIG, "--fmin", "-1"], "--fmin = -1.0: expected a finite value > 0"),
+    (["synth", CONFIG, "--fmin", "-1"], "--fmin --fmax -1 100: expected 0.0001 <= low < high"),
     (["synth", CONFIG, "--seed", "-1"], "--seed -1: expected an integer from 0 to 2**63 - 1"),
     (["montecarlo", "-n", "2", "--seed", str(2**64)], f"--seed {2**64}: expected an integer"),
 ])

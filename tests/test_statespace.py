@@ -247,4 +247,4 @@ def test_statespace_command_round_trips(tmp_path, fmt, baseline):
     assert bad.exit_code == 2 and "'txt' is not one of 'h5', 'mat'" in bad.output
     bad = runner.invoke(app, ["statespace", "--fmin", "10", "--fmax", "1", "--ip-freq",
                               "0.02", "-o", str(tmp_path / "x.h5")])
-    assert bad.exit_code == 2 and "fmin < fmax" in bad.output
+    assert bad.exit_code == 2 and "--fmin --fmax 10 1: expected 0.0001 <= low < high" in bad.output

@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import errno
 import functools
+import math
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -24,6 +25,7 @@ from hamsas_cli.config.parameters import (
     one_line,
     with_ip_variants,
 )
+from hamsas_cli.config.types import FREQUENCY
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.run import RunIdentity, RunInput, file_sha256, read_manifest, run_folder
 from hamsas_cli.resources import default_memory_limit_bytes, parse_memory, require_memory
@@ -81,6 +83,22 @@ FigureFormatOpt = Annotated[
     FigureFormat,
     typer.Option("--format", help="Figure file format: png (slides), pdf or svg (papers)."),
 ]
+
+
+def check_band(options: str, low_hz: float, high_hz: float, zero_low: bool = False
+               ) -> tuple[float, float]:
+    """A frequency band or grid given on the command line, within the frequencies the
+    model is defined for (:data:`hamsas_cli.config.types.FREQUENCY`), or one line.
+
+    ``zero_low`` allows a band (not a grid) to start at 0 Hz.
+    """
+    low_ok = (zero_low and low_hz == 0) or FREQUENCY.low <= low_hz
+    if not (math.isfinite(low_hz) and math.isfinite(high_hz) and low_ok
+            and low_hz < high_hz <= FREQUENCY.high):
+        raise HamsasError(f"{options} {low_hz:g} {high_hz:g}: expected "
+                          f"{'0 or ' if zero_low else ''}{FREQUENCY.low:g} <= low < high <= "
+                          f"{FREQUENCY.high:g} Hz")
+    return low_hz, high_hz
 
 
 MAX_SEED = 2**63 - 1

@@ -22,6 +22,7 @@ from hamsas_cli.cli.app import (
     SetOpt,
     _params,
     app,
+    check_band,
     check_memory,
     coupling_text,
     run_output,
@@ -30,10 +31,12 @@ from hamsas_cli.cli.app import (
 )
 from hamsas_cli.config.edits import with_values
 from hamsas_cli.config.parameters import (
+    MAX_POINTS,
     Parameters,
     config_hash,
     to_yaml,
 )
+from hamsas_cli.config.types import FREQUENCY
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.hdf5 import (
@@ -345,6 +348,7 @@ def tune_command(
     command loads), tune.json and two PNG files.
     """
 
+    check_band("--band", *band, zero_low=True)
     params, source = _params(config, ip_freq, set_)
     target_hz = None
     if optimise is None and notch_at != "gas-horizontal":
@@ -353,8 +357,9 @@ def tune_command(
         except ValueError:
             raise HamsasError(f"--notch-at = {notch_at!r}: expected 'gas-horizontal' or a "
                               "frequency in Hz") from None
-        if not (math.isfinite(target_hz) and target_hz > 0):
-            raise HamsasError(f"--notch-at = {notch_at!r}: expected a frequency in Hz > 0")
+        if not (math.isfinite(target_hz) and FREQUENCY.low <= target_hz <= FREQUENCY.high):
+            raise HamsasError(f"--notch-at = {notch_at!r}: expected a frequency from "
+                              f"{FREQUENCY.low:g} to {FREQUENCY.high:g} Hz")
     n, n_variants = params.noise.frequency_grid.points, len(params.ip_variants)
     check_memory(max_memory, f"tune: {n:g} points x {n_variants} variants",
                  transmissibility_memory_bytes(
@@ -497,6 +502,7 @@ def coupling_command(
     fmax: Annotated[float, typer.Option(help="Band end [Hz].")] = 40.0,
     points: Annotated[int, typer.Option(help="Log-spaced frequencies in the band.")] = 2000,
     set_: SetOpt = None,
+    max_memory: MaxMemoryOpt = None,
     json_: JsonOpt = False,
 ) -> None:
     """Cross-couplings of the 6x6 transmissibility in dB: max over the band of |T_ij|/|T_jj|.
@@ -508,10 +514,15 @@ def coupling_command(
     numbers, -300 dB meaning exactly zero.
     """
 
-    if not (0 < fmin < fmax) or points < 2:
-        raise HamsasError(f"--fmin {fmin:g} --fmax {fmax:g} --points {points}: expected "
-                          "0 < fmin < fmax and at least 2 points")
+    check_band("--fmin --fmax", fmin, fmax)
+    if not 2 <= points <= MAX_POINTS:
+        raise HamsasError(f"--points {points}: expected 2 to {MAX_POINTS} (the grids' limit)")
     params, _ = _params(config, ip_freq, set_)
+    n_variants = len(params.ip_variants)
+    check_memory(max_memory, f"coupling: {points:g} points x {n_variants} variants",
+                 transmissibility_memory_bytes(
+                     assemble(params, params.ip_variants[0].frequency_hz), points,
+                     results=n_variants + 2), "fewer --points")
     f = log_grid(fmin, fmax, points)
     lever_arm_m = params.noise.requirement.lever_arm_m
     solved = [(variant, amplitude_db(cross_coupling(result.values, lever_arm_m),
@@ -620,6 +631,9 @@ def _echo_sweep(keys: list[str], points: np.ndarray, result: dict[str, Any]) -> 
                    + " " + coupling_text(result['max_cross_coupling_db'][k], 9))
 
 
+MAX_BRANCHES = 30
+"""Most Maxwell branches per loss direction (``--branches``): 3 meet the baseline's best."""
+
 STATESPACE_SUFFIXES = {".h5": "h5", ".hdf5": "h5", ".mat": "mat"}
 """File suffix -> state-space export format (``-o FILE`` decides the format by its name)."""
 
@@ -669,6 +683,10 @@ def statespace_command(
                               f"{suffix_format}; expected a matching name or format")
         file_format = suffix_format
     file_format = file_format or "h5"
+    check_band("--fmin --fmax", fmin, fmax)
+    if branches is not None and not 1 <= branches <= MAX_BRANCHES:
+        raise HamsasError(f"--branches {branches}: expected 1 to {MAX_BRANCHES} (each adds "
+                          "three states per lossy direction)")
     params, source = _params(config, ip_freq, set_)
     variants = params.ip_variants
     if output is not None and len(variants) > 1:

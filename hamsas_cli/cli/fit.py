@@ -20,6 +20,7 @@ from hamsas_cli.cli.app import (
     SetOpt,
     _params,
     app,
+    check_band,
     check_memory,
     check_seed,
     run_output,
@@ -188,16 +189,15 @@ def synth_command(
         raise HamsasError(f"-o {output}: expected a file name ending in .csv")
 
     check_seed(seed)
+    check_band("--fmin --fmax", fmin, fmax)
     params, _ = _params(config, None, set_)
     f_ip = _ip_frequency(params, ip_freq)
-    checks = [("--fmin", fmin, fmin > 0), ("--fmax", fmax, fmax > fmin),
-              ("--points", points, points >= 2), ("--perturb", perturb, perturb >= 0),
+    checks = [("--points", points, points >= 2), ("--perturb", perturb, perturb >= 0),
               ("--noise-db", noise_db, noise_db > 0), ("--noise-deg", noise_deg, noise_deg > 0),
               ("--averages", averages, averages >= 1)]
     for name, value, ok in checks:
         if not (ok and math.isfinite(value)):
-            raise HamsasError(f"{name} = {value!r}: expected a finite value"
-                              f"{' above --fmin' if name == '--fmax' else ' > 0'}")
+            raise HamsasError(f"{name} = {value!r}: expected a finite value > 0")
     rng = np.random.default_rng(seed)
     true, true_ip, knobs = perturbed(params, f_ip, dof, rng, perturb)
     if effect != "none":

@@ -22,6 +22,7 @@ from hamsas_cli.cli.app import (
     SetOpt,
     _params,
     app,
+    check_band,
     check_seed,
     coupling_text,
     memory_limit,
@@ -103,10 +104,8 @@ def montecarlo_command(
     grid = params.noise.frequency_grid
     lo = grid.fmin_hz if fmin is None else fmin
     hi = grid.fmax_hz if fmax is None else fmax
-    if not (0 < lo < hi and math.isfinite(hi)):
-        raise HamsasError(f"--fmin {lo:g} --fmax {hi:g}: expected 0 < fmin < fmax")
-    if not (0 <= band[0] < band[1]):
-        raise HamsasError(f"--band {band[0]:g} {band[1]:g}: expected 0 <= low < high")
+    check_band("--fmin --fmax", lo, hi)
+    check_band("--band", *band, zero_low=True)
     f_ip = params.ip_variants[0].frequency_hz if ip_freq is None else ip_freq
     if not (math.isfinite(f_ip) and f_ip > 0):
         raise HamsasError(f"--ip-freq = {f_ip!r}: expected a frequency in Hz > 0")

@@ -269,12 +269,16 @@ class Inertia(Strict):
     zz: MomentOfInertia
 
 
+MAX_POINTS = 10_000_000
+"""Most points of a frequency grid (the memory estimate refuses far fewer on most machines)."""
+
+
 class FrequencyGrid(Strict):
     """Log-spaced frequency grid [Hz]."""
 
     fmin_hz: Frequency
     fmax_hz: Frequency
-    points: Annotated[int, Field(ge=2, le=10_000_000)]
+    points: Annotated[int, Field(ge=2, le=MAX_POINTS)]
 
     @field_validator("fmax_hz")
     @classmethod
