@@ -8,8 +8,13 @@ candidate, up to two effects, write fit.json, fit.h5, fit.png, fitted.yaml)::
     python benchmarks/bench_fit.py            # table on stdout
     python benchmarks/bench_fit.py --json     # the same as JSON
     python benchmarks/bench_fit.py --command "python -c '...'"   # another version's CLI
+    python benchmarks/bench_fit.py --in-process   # fit_measurement alone, no CLI
 
 Timings are wall-clock medians of ``--repeats`` runs on this machine (2 cores shared).
+``--in-process`` times ``fit_measurement`` in this process (its two forked workers
+included; the forward model's caches emptied before each fit, as in a fresh command),
+without the command's imports, files and figure; another version's, with ``PYTHONPATH``
+pointing at it.
 ``noise dB`` is the error the true model itself scores on the same data (same weights).
 """
 
@@ -30,6 +35,8 @@ from pathlib import Path
 import numpy as np
 
 from hamsas_cli.config.parameters import load_config
+from hamsas_cli.fit import forward
+from hamsas_cli.fit.fitter import fit_measurement
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 from hamsas_cli.io.measured import write_csv
 
@@ -52,6 +59,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--in-process", action="store_true",
+                        help="time fit_measurement here instead of the whole command")
     parser.add_argument("--command", default=str(Path(sys.executable).with_name("hamsas")),
                         help="the hamsas command to time (e.g. an older checkout's: "
                         "'python -c \"import sys; sys.path.insert(0, DIR); from "
@@ -69,11 +78,20 @@ def main() -> None:
             for k in range(args.repeats):
                 out = Path(tmp) / f"out_{seed}_{k}"
                 t = time.perf_counter()
-                subprocess.run([*command, "fit", "configs/baseline.yaml", str(csv), "--dof",
-                                dof, "--out", str(out)], check=True, capture_output=True,
-                               env={**os.environ, "MPLBACKEND": "Agg"})
+                if args.in_process:  # from empty caches, as a fresh command starts
+                    for name in dir(forward):
+                        if name.endswith("_CACHE"):
+                            getattr(forward, name).clear()
+                    result = fit_measurement(params, 0.03, m)
+                else:
+                    subprocess.run([*command, "fit", "configs/baseline.yaml", str(csv),
+                                    "--dof", dof, "--out", str(out)], check=True,
+                                   capture_output=True, env={**os.environ, "MPLBACKEND": "Agg"})
                 times.append(time.perf_counter() - t)
-            report = json.loads((out / "fit.json").read_text())
+            report = ({"verdict": result.verdict, "baseline_error_db": result.baseline.error_db,
+                       "final_error_db": result.final.error_db,
+                       "effects": [e.split("(")[0] for e in result.effects]}
+                      if args.in_process else json.loads((out / "fit.json").read_text()))
             rows.append({"dof": dof, "effect_in_data": effect,
                          "verdict": report.get("verdict", "(none)"),
                          "effects_found": report["effects"],
@@ -83,11 +101,13 @@ def main() -> None:
     median = statistics.median(r["fit_s"] for r in rows)
     report = {"points": POINTS, "machine": f"{platform.processor() or platform.machine()}, "
               f"{os.cpu_count()} cores", "python": platform.python_version(),
-              "command": args.command, "cases": rows, "median_fit_s": median}
+              "command": "in process" if args.in_process else args.command, "cases": rows,
+              "median_fit_s": median}
     if args.json:
         print(json.dumps(report, indent=2))
         return
-    print(f"hamsas fit end to end on {POINTS} points ({report['machine']}, Python "
+    what = "fit_measurement in process" if args.in_process else "hamsas fit end to end"
+    print(f"{what} on {POINTS} points ({report['machine']}, Python "
           f"{report['python']}); median of {args.repeats} runs per case")
     print(f"{'dof':<4} {'effect in data':<26} {'verdict':<20} {'found':<30} {'error dB':>16} "
           f"{'fit s':>6}")

@@ -22,15 +22,14 @@ fewer than 20 truths a rate says little: at most one failure of each kind is all
 seeds are 1000, 1001, ... (fixed before the first run). ``pytest -s`` prints one line
 per truth.
 
-Measured with ``HAMSAS_FAMILY_CASES=50`` (2026-12-18, this 2-core machine, 4 min 50 s;
-median fit 1.2 s): the baseline reaches the noise in 47/50 (94 %: the 95 % target is
-missed by one) and no effect is claimed in 49/50 (98 %). The three failures are
-horizontal: seeds 1001 (y) and 1036 (x) pick the right model forms but stop with a knob
-at its bound (the little-pendulum length, the leg inertia; reduced chi^2 765 and 338);
-1013 (rz) leaves a mixed loss at the search's start fraction 0.5 against a true 0.76 and
-explains the rest by an internal mode (the one claim). Refitted from the shipped knobs
-with the true forms declared, all three reach the noise: a basin problem of the
-combined form-and-knob search, not of the model.
+Measured with ``HAMSAS_FAMILY_CASES=50`` (2026-12-20, this 2-core machine shared, 71 s;
+median fit 0.7 s): the baseline reaches the noise in 50/50 and no effect is claimed in
+50/50. The previous version (2026-12-18: 47/50 and 49/50) failed on seeds 1001 (y) and
+1036 (x), a knob at its bound, and 1013 (rz), a mixed loss left at its start fraction and
+an internal mode claimed: all three are wrong basins of the discrete forms, left now by
+fitting every combination of forms from the declared knobs when the declared forms do not
+reach the noise (docs/fitting.md, "Model forms"). The default 8 truths: 13-15 s (23-24 s
+before, alternated runs).
 """
 
 from __future__ import annotations

@@ -76,8 +76,11 @@ OUTSIDE_ANSWERS = {
     "antialias": (["effect_found:anti_alias"], ["unexplained_residual"]),
     "highpass3": (["effect_found:sensor_response"],
                   ["effect_found:sensor_calibration", "unexplained_residual"]),
-    "calibration_gain": (["effect_found:sensor_response"],
-                         ["effect_found:sensor_calibration", "unexplained_residual"]),
+    # A flat gain is the fitter's sensor_gain element (measured = g x true); the sensor
+    # corners name the right kind of cause.
+    "calibration_gain": (["effect_found:sensor_gain"],
+                         ["effect_found:sensor_response", "effect_found:sensor_calibration",
+                          "unexplained_residual"]),
     # A mains line is reported as a measurement line and not fitted: the verdict stays.
     "mains": (["no_missing_effect", "effect_found:measurement_line"],
               ["unexplained_residual"]),

@@ -17,21 +17,26 @@ The method (docs/fitting.md):
    within physical bounds, by ``scipy.optimize.least_squares`` on the complex log residual
    ``r = ln(H_measured / H_model)`` weighted by ``1/sigma``: real part = log-magnitude
    error, imaginary part = phase error (no unwrapping needed).
+   The discrete model forms (damping types, the note's contested readings) are decided
+   by the data (:func:`choose_model_forms`): every combination of them from the declared
+   knobs when the model is not at the noise, each fitted quickly on a coarse grid, the
+   best refitted on the whole grid.
 3. **Residual.** Bands where a running mean of ``r / sigma`` is significant (> 4 standard
    errors), described as a resonance, a low-frequency gain error, a slope change, a phase
    lag, or a peak at another DOF's mode.
-4. **Candidates** (:mod:`hamsas_cli.model.extensions`): each is added to the model, screened
-(its own
-   parameters only, from several starts) and refitted with all knobs; scored by
-   ``BIC = chi^2 + k ln N`` (and AIC). The best is added when it lowers the BIC by more
-   than :data:`BIC_THRESHOLD`; a second one may follow if the residual is still
-   inconsistent with noise.
+4. **Candidates** (:mod:`hamsas_cli.model.extensions`, and a flat sensor gain profiled out
+   here): each is added to the model, screened (its own parameters only, from several
+   starts), the best screenings fitted quickly with all knobs and the best of those
+   refitted on the whole grid; scored by ``BIC = chi^2 + k ln N`` (and AIC). The best is
+   added when it lowers the BIC by more than :data:`BIC_THRESHOLD`; a second one may
+   follow if the residual is still inconsistent with noise.
 
 Pure: arrays and parameters in, result objects out (no files, no printing).
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 import multiprocessing
 from collections.abc import Callable, Sequence
@@ -62,7 +67,7 @@ from hamsas_cli.config.effects import (
 )
 from hamsas_cli.config.parameters import Parameters, validate, with_ip_variants
 from hamsas_cli.dofs import dof_group
-from hamsas_cli.errors import DataError, ModelError
+from hamsas_cli.errors import DataError, HamsasError, ModelError
 from hamsas_cli.fit.forward import Forward
 from hamsas_cli.fit.measurement import Measurement
 from hamsas_cli.fit.sensor import measured_response
@@ -303,8 +308,24 @@ class FitResult:
 
     def fitted_config(self) -> Parameters:
         """The final model as a validated configuration (IP variant = the fitted one)."""
-        params = with_ip_variants(self.final.params, [self.final.ip_frequency_hz])
-        return validate(params.model_dump(mode="python"), "fitted model")
+        return _config(self.final)
+
+
+def _config(fit: ModelFit) -> Parameters:
+    """A fitted model as a validated configuration (IP variant = the fitted one)."""
+    params = with_ip_variants(fit.params, [fit.ip_frequency_hz])
+    return validate(params.model_dump(mode="python"), "fitted model")
+
+
+def _physical(fit: ModelFit) -> bool:
+    """Whether a fitted model is a valid configuration: knobs each within their bounds can
+    still make a wand a kilometre long (a notch the data leave at 500 Hz over a 20 mHz
+    resonance, benchmarks/blind case b2024_037)."""
+    try:
+        _config(fit)
+    except HamsasError:
+        return False
+    return True
 
 
 # --------------------------------------------------------------------------- candidates
@@ -321,6 +342,7 @@ class Candidate:
     build: Builder
     starts: tuple[dict[str, float], ...] = field(default=({},))
     related: tuple[str, ...] = ()  # knobs of the baseline freed in its screening fit
+    held: tuple[str, ...] = ()  # own knobs held at their start in its screening fit
 
 
 def _lpv(p: Parameters, v: dict[str, float]) -> Parameters:
@@ -347,7 +369,15 @@ def _sensor(dof: str) -> Builder:
 
 
 def _tilt(p: Parameters, v: dict[str, float]) -> Parameters:
+    p = updated(p, {k.name: v[k.name] for k in _PITCH})
     return with_effects(p, tilt_coupling=TiltCoupling(height_m=v["height_m"]))
+
+
+_PITCH = (_VERTICAL[0], _VERTICAL[2])
+"""The GAS vertical frequency and Q, knobs of ``tilt_coupling``: the vertical springs make
+the table's pitch and roll stiffness ``K``, which sets the tilt's size (below the tilt mode
+the sensor reads ``1 - g h M / K`` times the translation, docs/fitting.md) and the tilt
+mode itself; a horizontal measurement constrains them only through the tilt."""
 
 
 def _distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:
@@ -455,8 +485,18 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
     if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
         out.append(Candidate(
             "tilt_coupling", "tilt_coupling",
-            (Knob("height_m", -0.2, 0.2, "m", log=False),), _tilt,
-            tuple({"height_m": h} for h in (-1e-3, 1e-3))))
+            (Knob("height_m", -0.2, 0.2, "m", log=False), *_PITCH), _tilt,
+            tuple({"height_m": h, _PITCH[0].name: r * knob_value(params, 1.0, _PITCH[0].name),
+                   _PITCH[1].name: knob_value(params, 1.0, _PITCH[1].name)}
+                  for h in (-1e-3, 1e-3) for r in (1.0, math.exp(-0.5), math.exp(0.5))),
+            held=tuple(k.name for k in _PITCH)))
+    # A flat gain error of the table sensor's calibration (measured = g x true): ln g only
+    # shifts ln|H|, profiled out in every fit that has it (_solve). Above the lowest mode
+    # |T| scales as its frequency squared, which the baseline has moved to absorb the gain
+    # there: the screening frees it.
+    out.append(Candidate("sensor_gain", f"sensor_gain({dof})", (), lambda p, v: p,
+                         related=("gas.vertical.frequency_hz" if group == "vertical"
+                                  else "ip_frequency_hz",)))
     out += readout_candidates(params, dof, f_max_hz, delay_s)
     for partner, direction, _ in CROSS_COUPLINGS[dof]:
         scale = getattr(params.gas.stiffness_scale, direction)
@@ -507,7 +547,7 @@ def _response(params: Parameters, f_ip: float, problem: _Problem) -> np.ndarray:
 def _solve(problem: _Problem, knobs: Sequence[Knob], start: Sequence[float],
            model: Callable[[np.ndarray], tuple[Parameters, float]],
            max_nfev: int, robust: bool = False, scan: Literal["full", "coarse"] | None = None,
-           ) -> tuple[np.ndarray, np.ndarray, float]:
+           gain: bool = False) -> tuple[np.ndarray, np.ndarray, float]:
     """Weighted least squares over ``knobs`` from ``start``. Returns (values, J, chi2).
 
     The solver works in coordinates relative to the start, ``x = ln(v / v0) / 0.3`` (a
@@ -519,9 +559,14 @@ def _solve(problem: _Problem, knobs: Sequence[Knob], start: Sequence[float],
     first runs a Cauchy loss (residuals beyond a few sigma count less), which keeps a
     sharp feature that is still misplaced (a wand notch) from pushing the solver into a
     wrong basin; ``scan`` then looks for a better basin (:func:`_profile_scan`) and refits
-    from it.
+    from it. ``gain``: the measurement has a flat gain ``g`` (``sensor_gain``); ``ln g`` only
+    shifts ``Re r``, so it is profiled out at every evaluation (its optimum is the weighted
+    mean of ``Re r``: variable projection, exact) and returned after the knobs' values,
+    its column after theirs in ``J`` (the unprojected Jacobian, for the uncertainties).
     """
     start = np.asarray(start, dtype=float)
+    n = len(problem.f)
+    w_m = 1 / problem.sigma**2  # weights of Re r
     step = np.array([_LOG_STEP if k.log else (k.upper - k.lower) / 20 for k in knobs])
     origin = np.array([k.to_x(v) for k, v in zip(knobs, start, strict=True)])
     lower = (np.array([k.to_x(k.lower) for k in knobs]) - origin) / step
@@ -532,28 +577,51 @@ def _solve(problem: _Problem, knobs: Sequence[Knob], start: Sequence[float],
     def values(x: np.ndarray) -> np.ndarray:
         return np.array([k.from_x(v) for k, v in zip(knobs, origin + step * x, strict=True)])
 
-    forward = Forward(problem.f, problem.dof, lambda x: model(values(x)), x0)
+    forward = Forward(problem.f, problem.dof, lambda x: model(values(x)), x0,
+                      [k.name for k in knobs])
+
+    def log_ratio(x: np.ndarray) -> np.ndarray:
+        r = _log_ratio(problem, forward.response(x))
+        return r - np.sum(w_m * r.real) / np.sum(w_m) if gain else r
 
     def residual(x: np.ndarray) -> np.ndarray:
-        return _weighted(problem, _log_ratio(problem, forward.response(x)))
+        return _weighted(problem, log_ratio(x))
 
-    def jacobian(x: np.ndarray) -> np.ndarray:
+    def unprojected(x: np.ndarray) -> np.ndarray:
         d = -forward.log_jacobian(x, upper)  # d r / d x, r = ln(data / model)
         return (np.concatenate([d.real, d.imag])
                 / np.concatenate([problem.sigma, problem.phase_sigma])[:, None])
 
+    def jacobian(x: np.ndarray) -> np.ndarray:
+        j = unprojected(x)
+        if gain:  # minus d(ln g)/dx = the weighted mean of d Re r / dx, in each real row
+            j[:n] -= np.outer(1 / problem.sigma, np.sum(j[:n] / problem.sigma[:, None], 0)
+                              / np.sum(w_m))
+        return j
+
     options = dict(bounds=(lower, upper), method="trf", x_scale="jac", jac=jacobian,
                    ftol=1e-6, xtol=1e-6, gtol=1e-8)
-    if robust:
-        x0 = least_squares(residual, x0, loss="cauchy", f_scale=3.0, max_nfev=max_nfev,
-                           **options).x
-    sol = least_squares(residual, x0, max_nfev=max_nfev, **options)
-    for _ in range(SCAN_ROUNDS if scan else 0):
-        x_scan, chi2_scan = _profile_scan(residual, sol.x, lower, upper, fine=scan == "full")
-        if chi2_scan > 2 * sol.cost - 1.0:
-            break
-        sol = least_squares(residual, x_scan, max_nfev=max_nfev, **options)
-    return values(sol.x), sol.jac / step, float(2 * sol.cost)
+    x, jac = x0, np.zeros((2 * n, 0))
+    if len(knobs):  # (a flat gain alone has nothing but itself to fit)
+        if robust:
+            x0 = least_squares(residual, x0, loss="cauchy", f_scale=3.0, max_nfev=max_nfev,
+                               **options).x
+        sol = least_squares(residual, x0, max_nfev=max_nfev, **options)
+        for _ in range(SCAN_ROUNDS if scan else 0):
+            x_scan, chi2_scan = _profile_scan(residual, sol.x, lower, upper,
+                                              fine=scan == "full")
+            if chi2_scan > 2 * sol.cost - 1.0:
+                break
+            sol = least_squares(residual, x_scan, max_nfev=max_nfev, **options)
+        x, jac = sol.x, sol.jac
+    z = residual(x)
+    if not gain:
+        return values(x), jac / step, float(z @ z)
+    r = _log_ratio(problem, forward.response(x))
+    g = math.exp(np.sum(w_m * r.real) / np.sum(w_m))
+    column = np.concatenate([-1 / problem.sigma, np.zeros(n)])  # d r / d ln g
+    jac = unprojected(x) / step if len(knobs) else jac
+    return np.r_[values(x), g], np.column_stack([jac, column]), float(z @ z)
 
 
 SCAN_ROUNDS = 2
@@ -619,6 +687,9 @@ def _score(problem: _Problem, label: str, effects: tuple[str, ...], params: Para
            f_ip: float, fitted: tuple[FittedParameter, ...], n_parameters: int,
            other_modes: Sequence[tuple[float, str]]) -> ModelFit:
     response = _response(params, f_ip, problem)
+    gain = [p.value for p in fitted if p.name == GAIN.name]
+    if gain:  # a flat gain of the measurement (sensor_gain): not in params
+        response = response * gain[0]
     r = _log_ratio(problem, response)
     z = _weighted(problem, r)
     chi2 = float(z @ z)
@@ -648,7 +719,8 @@ def _fit_model(problem: _Problem, base: Parameters, f_ip: float, knobs: Sequence
                candidate: Candidate | None, effects: tuple[str, ...], n_extra: int,
                other_modes: Sequence[tuple[float, str]], *, screen_only: bool = False,
                scan: Literal["full", "coarse"] | None = None,
-               screening: ModelFit | None = None, max_nfev: int = 40) -> ModelFit:
+               screening: ModelFit | None = None, max_nfev: int = 40,
+               quick: bool = False, robust: bool = True) -> ModelFit:
     """Fit one model structure: the knobs plus the candidate's own parameters.
 
     With a candidate, first a screening fit of its own parameters (and of the knobs it
@@ -657,9 +729,17 @@ def _fit_model(problem: _Problem, base: Parameters, f_ip: float, knobs: Sequence
     ``screen_only``, all knobs together from the best screening result. ``scan`` adds
     profile scans after the local fit (:func:`_profile_scan`): ``"full"`` fine and
     coarse grids, ``"coarse"`` the coarse one only. ``screening``: the candidate's
-    screening fit, already made (the refit starts from it).
+    screening fit, already made (the refit starts from it). ``quick``: a first look
+    (:data:`QUICK_NFEV` evaluations on the coarse grid of :func:`_coarse`, no robust
+    pass, no scans), scored on the whole grid; its uncertainties are the coarse grid's.
+    ``robust``: a model without a candidate is first fitted with a Cauchy loss (not needed
+    from a quick fit, which has found the basin).
     """
+    solving = _coarse(problem) if quick else problem
+    if quick:
+        max_nfev, scan = QUICK_NFEV, None
     own = candidate.knobs if candidate else ()
+    gain = any(e.split("(")[0] == "sensor_gain" for e in effects)
     names = [k.name for k in knobs]
     current = {k.name: knob_value(base, f_ip, k.name) for k in knobs}
 
@@ -680,31 +760,40 @@ def _fit_model(problem: _Problem, base: Parameters, f_ip: float, knobs: Sequence
         related = tuple(k for k in knobs if k.name in candidate.related)
         found = {p.name: p.value for p in screening.parameters}
         current.update({k.name: found[k.name] for k in related})
-        own_start = {k.name: found[prefix + k.name] for k in own}
+        own_start = {k.name: found.get(prefix + k.name, candidate.starts[0][k.name])
+                     for k in own}
         start_values = [current[n] for n in names]
     elif candidate is not None:
         related = tuple(k for k in knobs if k.name in candidate.related)
-        screened = related + tuple(own)
+        # Held knobs stay at their start until the best start is found, then are freed.
+        free = tuple(k for k in own if k.name not in candidate.held)
         best = None
-        for start in candidate.starts:
-            x0 = [current[k.name] for k in related] + [start[k.name] for k in own]
+        for start in [*candidate.starts, None] if candidate.held else candidate.starts:
+            if start is None:  # the held ones freed, from the best start
+                free, start = tuple(own), best[3]
+            screened = related + free
+            x0 = [current[k.name] for k in related] + [start[k.name] for k in free]
 
-            def model(v: np.ndarray, related=related) -> tuple[Parameters, float]:
+            def model(v: np.ndarray, related=related, start=start, free=free
+                      ) -> tuple[Parameters, float]:
                 kv = {**current, **{k.name: float(x) for k, x in zip(related, v, strict=False)}}
-                ov = {k.name: float(x) for k, x in zip(own, v[len(related):], strict=True)}
+                ov = {**start, **{k.name: float(x)
+                                  for k, x in zip(free, v[len(related):], strict=True)}}
                 return assemble_values(kv, ov)
 
-            vals, jac_s, chi2 = _solve(problem, screened, x0, model, max_nfev=15)
+            vals, jac_s, chi2 = _solve(solving, screened, x0, model, max_nfev=15, gain=gain)
             if best is None or chi2 < best[1]:
-                best = (vals, chi2, jac_s)
-        vals = best[0]
+                best = (vals, chi2, jac_s, {**start, **{
+                    k.name: float(x) for k, x in zip(free, vals[len(related):len(screened)],
+                                                     strict=True)}}, screened)
+        vals, own_start, screened = best[0], best[3], best[4]
         current.update({k.name: float(x) for k, x in zip(related, vals, strict=False)})
-        own_start = {k.name: float(x) for k, x in zip(own, vals[len(related):], strict=True)}
         start_values = [current[n] for n in names]
         if screen_only:
             fitted_knobs = screened
             values, jac = vals, best[2]
-    all_knobs = fitted_knobs + (() if screen_only else tuple(own))
+    solved = fitted_knobs + (() if screen_only else tuple(own))
+    all_knobs = solved + ((GAIN,) if gain else ())
     if not screen_only:
         start = start_values + [own_start[k.name] for k in own]
 
@@ -715,16 +804,18 @@ def _fit_model(problem: _Problem, base: Parameters, f_ip: float, knobs: Sequence
 
         # Without a candidate (the baseline) a robust pass first; with one, the start is
         # its screening fit. Then profile scans as asked (see _profile_scan).
-        values, jac, chi2 = _solve(problem, all_knobs, start, model_all, max_nfev=max_nfev,
-                                   robust=candidate is None, scan=scan)
+        values, jac, chi2 = _solve(solving, solved, start, model_all, max_nfev=max_nfev,
+                                   robust=robust and candidate is None and not quick, scan=scan,
+                                   gain=gain)
         start_all = start
     else:
         start_all = [knob_value(base, f_ip, k.name) for k in related] + [
-            candidate.starts[0][k.name] for k in own]
+            candidate.starts[0][k.name] for k in screened[len(related):]]
+    start_all = list(start_all) + ([1.0] if gain else [])
     sigma = _uncertainties(all_knobs, values, jac)
     final = dict(current)
     final_own = dict(own_start)
-    for k, v in zip(all_knobs, values, strict=True):
+    for k, v in zip(solved, values, strict=False):  # (the gain, last, is no parameter)
         if k in own:
             final_own[k.name] = float(v)
         else:
@@ -735,12 +826,35 @@ def _fit_model(problem: _Problem, base: Parameters, f_ip: float, knobs: Sequence
                         float(s0), k.lower, k.upper)
         for k, v, s, s0 in zip(all_knobs, values, sigma, start_all, strict=True))
     label = candidate.label if candidate else "baseline"
-    n_par = len(knobs) + len(own) + n_extra
+    n_par = len(knobs) + len(own) + n_extra + (candidate is not None
+                                               and candidate.effect == "sensor_gain")
     return _score(problem, label, effects, params, fi, fitted, n_par, other_modes)
 
 
 REFIT_TOP = 2
-"""Candidates refitted with all knobs in each round (the best by their screening BIC)."""
+"""Candidates refitted with all knobs in each round (the best by their quick fit's BIC)."""
+LOOK_TOP = 4
+"""Candidates given a quick fit of all knobs in each round (the best by screening BIC)."""
+QUICK_NFEV = 12
+"""Function evaluations of a quick fit (docs/fitting.md, "Model forms"): measured on the
+family test's failures, 12 on the coarse grid bring a right form from the declared
+knobs to the noise's basin, where the whole-grid refit finishes."""
+COARSE_POINTS = 100
+"""About this many points of the measured grid (every k-th, and the last) make the coarse
+grid of a quick fit: ~25 per decade over 0.01-100 Hz."""
+
+
+def _coarse(problem: _Problem) -> _Problem:
+    """``problem`` on every k-th frequency point (and the last), about
+    :data:`COARSE_POINTS` of them (the whole grid when it has fewer than twice that)."""
+    n = len(problem.f)
+    step = n // COARSE_POINTS
+    if step < 2:
+        return problem
+    keep = np.unique(np.r_[np.arange(0, n, step), n - 1])
+    return _Problem(problem.f[keep], problem.data_log[keep], problem.sigma[keep],
+                    problem.dof, None if problem.sigma_phase is None
+                    else problem.sigma_phase[keep])
 
 
 def fit_measurement(
@@ -822,7 +936,8 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
     baseline = _score(problem, "baseline", (), baseline.params, baseline.ip_frequency_hz,
                       baseline.parameters, baseline.n_parameters, other)
     declared = baseline
-    baseline, forms = choose_model_forms(problem, baseline, dof, other)
+    baseline, forms = choose_model_forms(problem, baseline, dof, other,
+                                         (params, ip_frequency_hz))
     if baseline is not declared:
         other = mode_list(baseline.params, baseline.ip_frequency_hz)
         knobs = active_knobs(baseline.params, dof)
@@ -862,35 +977,48 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
                                       other, screen_only=True)
 
         screened = list(zip(pool, _parallel([screen(c) for c in pool]), strict=True))
-        screened.sort(key=lambda cf: cf[1].bic)
+
+        def order(cf: tuple[Candidate, ModelFit]) -> tuple[bool, float]:
+            # plausible own values first (a gain of 3 mimicking a misplaced mode must not
+            # take the place of the right element), then by BIC
+            return bool(_implausible(cf[0].effect, cf[1], f)), cf[1].bic
+
+        screened.sort(key=order)
+        # The best screenings get a quick fit of all knobs (coarse grid), which ranks them
+        # better than the screening's held knobs did; the best of those are refitted.
+        looks = sorted(zip([c for c, _ in screened[:LOOK_TOP]], _parallel([
+            lambda c=cand, s=fit, cur=current, e=extra: _fit_model(
+                problem, cur.params, cur.ip_frequency_hz, knobs, c, cur.effects + (c.label,),
+                e, other, screening=s, quick=True)
+            for cand, fit in screened[:LOOK_TOP]], QUICK_BATCH), strict=True), key=order)
         # Knobs the current model pushed to a bound to mimic the missing effect (a wand
         # notch sent to 500 Hz to copy a delay's phase): the refits also start from their
         # declared values, since the effect and the knob then have to move together.
+        # Coarse scans find such a knob too (the extra attenuation of an axial spring).
         stuck = {p.name: knob_value(params, ip_frequency_hz, p.name)
                  for p in current.parameters if p.at_bound and p.name in names}
-        # Coarse scans find a knob the baseline pushed to a bound to mimic the missing
-        # effect (a wand notch sent to 500 Hz to copy the extra attenuation of an axial
-        # spring); with `stuck` knobs the refit also starts from their declared values.
         refits: list[Callable[[], ModelFit]] = []
-        for cand, fit in screened[:REFIT_TOP]:
+        for cand, look in looks[:REFIT_TOP]:
             labels = current.effects + (cand.label,)
-            refits.append(lambda c=cand, s=fit, labels=labels, cur=current, e=extra: _fit_model(
-                problem, cur.params, cur.ip_frequency_hz, knobs, c, labels, e, other,
-                scan="coarse", screening=s))
+            start, fi = set_knobs(current.params, current.ip_frequency_hz,
+                                  {p.name: p.value for p in look.parameters if p.name in names})
+            refits.append(lambda c=cand, s=look, labels=labels, p=start, fi=fi, e=extra:
+                          _fit_model(problem, p, fi, knobs, c, labels, e, other,
+                                     scan="coarse", screening=s))
             if stuck:
                 reset, ri = set_knobs(current.params, current.ip_frequency_hz, stuck)
                 refits.append(lambda c=cand, labels=labels, p=reset, fi=ri, e=extra: _fit_model(
                     problem, p, fi, knobs, c, labels, e, other, scan="coarse"))
         done_refits = iter(_parallel(refits))
-        scores = []
-        for rank, (cand, fit) in enumerate(screened):
-            if rank < REFIT_TOP:
-                fit = next(done_refits)
-                if stuck:
-                    again = next(done_refits)
-                    fit = again if again.bic < fit.bic else fit
-            scores.append(CandidateScore(round_, cand.effect, cand.label, fit,
-                                         current.bic - fit.bic, rank < REFIT_TOP))
+        refitted = {}
+        for cand, _ in looks[:REFIT_TOP]:
+            fit = next(done_refits)
+            if stuck:  # the better of the two, a physical one first
+                fit = min((fit, next(done_refits)), key=lambda m: (not _physical(m), m.bic))
+            refitted[cand.label] = fit
+        scores = [CandidateScore(round_, cand.effect, cand.label, refitted.get(cand.label, fit),
+                                 current.bic - refitted.get(cand.label, fit).bic,
+                                 cand.label in refitted) for cand, fit in screened]
         if not scores:
             break
         best = max(scores, key=lambda s: s.delta_bic)
@@ -929,7 +1057,8 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
         # The forms were chosen without the effects; with them another form may fit (a
         # mixed loss that mimicked a sensor error before the sensor error was there).
         again, forms_again = choose_model_forms(
-            problem, current, dof, other, current.n_parameters - len(knobs), params,
+            problem, current, dof, other, (params, ip_frequency_hz),
+            current.n_parameters - len(knobs),
             only=None if not current.consistent_with_noise else changed)
         if again is not current:
             kept = {h.dimension for h in forms_again}
@@ -965,7 +1094,7 @@ def _signature_present(effect: str, model: ModelFit, f: np.ndarray) -> bool:
     bottom = any(b.start_hz <= 2 * f[0] for b in model.bands)
     if effect in ("time_delay", "anti_alias"):
         return top or not model.bands
-    if effect in ("sensor_response", "sensor_calibration"):
+    if effect in ("sensor_response", "sensor_calibration", "sensor_gain"):
         return bottom or not model.bands
     return True
 
@@ -994,28 +1123,20 @@ own working point, and +-20 % in frequency (+-40 % in stiffness) is the range a 
 leaves; beyond it the filters would not hold the same payload."""
 MAX_TILT_HEIGHT_M = 0.1
 """Largest plausible offset of the GAS springs' plane from the table's centre of mass."""
+GAIN_RANGE = (0.5, 2.0)
+"""Plausible flat gain of the table sensor's calibration, measured/true: a chain off by more
+than a factor 2 has a wrong channel, unit or sensitivity, not a calibration error."""
+GAIN = Knob("sensor_gain.gain", *GAIN_RANGE, "1")
+"""The flat gain of ``sensor_gain`` as a fitted parameter (profiled, never bounded by the
+solver; its bounds here are the plausible range)."""
 
 
 def refusal(score: CandidateScore, model: ModelFit, problem: _Problem) -> str:
     """Why a candidate is not claimed, or "" (docs/fitting.md, "Verdict")."""
     fit = score.fit
-    own = [p for p in fit.parameters if p.name.startswith(score.effect + ".")]
-    at_bound = [p.name.split(".", 1)[1] for p in own if p.at_bound]
-    if at_bound:
-        return f"{', '.join(at_bound)} at its bound"
-    values = {p.name.split(".", 1)[1]: p.value for p in own}
-    f = problem.f
-    if "modal_mass_fraction" in values and values["modal_mass_fraction"] > MAX_MODAL_MASS_FRACTION:
-        return (f"modal mass {values['modal_mass_fraction']:.0%} of the body "
-                f"(> {MAX_MODAL_MASS_FRACTION:.0%})")
-    if "asymmetry" in values and values["asymmetry"] > MAX_ASYMMETRY:
-        return f"asymmetry {values['asymmetry']:.0%} (> {MAX_ASYMMETRY:.0%})"
-    if "height_m" in values and abs(values["height_m"]) > MAX_TILT_HEIGHT_M:
-        return f"spring plane {values['height_m']:+.3g} m off the table (> {MAX_TILT_HEIGHT_M} m)"
-    if score.effect in ("internal_resonance", "little_pendulum_vertical") and not (
-            f[1] <= values.get("frequency_hz", f[1]) <= f[-2]):
-        return (f"its mode at {values['frequency_hz']:.3g} Hz is outside the measured band's "
-                "resolution")
+    why = _implausible(score.effect, fit, problem.f)
+    if why:
+        return why
     if fit.error_db > model.error_db * (1 + 1e-3) or (
             fit.phase_error_deg > model.phase_error_deg * (1 + 1e-3)):
         return (f"it makes the error worse ({model.error_db:.3g} -> {fit.error_db:.3g} dB, "
@@ -1023,6 +1144,30 @@ def refusal(score: CandidateScore, model: ModelFit, problem: _Problem) -> str:
     if not _significant(score.delta_bic, model):
         return (f"BIC gain {score.delta_bic:.1f} not significant at reduced chi^2 "
                 f"{model.reduced_chi2:.3g} (needs > {BIC_THRESHOLD:g} x max(1, chi^2_red))")
+    return ""
+
+
+def _implausible(effect: str, fit: ModelFit, f: np.ndarray) -> str:
+    """Why the fitted values of ``effect``'s own parameters are not physical, or ""."""
+    own = [p for p in fit.parameters if p.name.startswith(effect + ".")]
+    values = {p.name.split(".", 1)[1]: p.value for p in own}
+    if "gain" in values and not GAIN_RANGE[0] < values["gain"] < GAIN_RANGE[1]:
+        return (f"flat gain {values['gain']:.3g} outside {GAIN_RANGE[0]:g}-{GAIN_RANGE[1]:g} "
+                "(a wrong channel or unit, not a calibration error)")
+    at_bound = [p.name.split(".", 1)[1] for p in own if p.at_bound]
+    if at_bound:
+        return f"{', '.join(at_bound)} at its bound"
+    if "modal_mass_fraction" in values and values["modal_mass_fraction"] > MAX_MODAL_MASS_FRACTION:
+        return (f"modal mass {values['modal_mass_fraction']:.0%} of the body "
+                f"(> {MAX_MODAL_MASS_FRACTION:.0%})")
+    if "asymmetry" in values and values["asymmetry"] > MAX_ASYMMETRY:
+        return f"asymmetry {values['asymmetry']:.0%} (> {MAX_ASYMMETRY:.0%})"
+    if "height_m" in values and abs(values["height_m"]) > MAX_TILT_HEIGHT_M:
+        return f"spring plane {values['height_m']:+.3g} m off the table (> {MAX_TILT_HEIGHT_M} m)"
+    if effect in ("internal_resonance", "little_pendulum_vertical") and not (
+            f[1] <= values.get("frequency_hz", f[1]) <= f[-2]):
+        return (f"its mode at {values['frequency_hz']:.3g} Hz is outside the measured band's "
+                "resolution")
     return ""
 
 
@@ -1069,87 +1214,121 @@ def model_forms(params: Parameters, dof: str) -> list[tuple[str, str, list[tuple
 
 
 def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
-                       other: Sequence[tuple[float, str]], n_extra: int = 0,
-                       declared_params: Parameters | None = None,
-                       only: Sequence[str] | None = None,
+                       other: Sequence[tuple[float, str]], declared: tuple[Parameters, float],
+                       n_extra: int = 0, only: Sequence[str] | None = None,
                        ) -> tuple[ModelFit, list[FormHypothesis]]:
-    """Decide each discrete model-form choice by the data, one at a time (greedy).
+    """Decide the discrete model-form choices by the data (docs/fitting.md, "Model forms").
 
-    For each choice, every other value is fitted (all knobs, from the current fit's values;
-    local fits) and the lowest BIC
-    wins if its gain over the current one is significant (:func:`_significant`); else the
-    declared value stays. The ``mixed`` damping form, which contains both pure ones, is
-    tried only when neither pure form reaches the noise (with one more parameter it cannot
-    then win significantly). Returns the chosen baseline and the table of every value tried.
+    A hypothesis is one value of every choice. Tried are the *neighbours* of the current
+    model (one choice changed to another pure value, from the current fit's knobs) and,
+    when the current model is not at the noise, *every combination* of every value (mixed
+    included) from the declared knob values, ``declared = (params, ip_frequency_hz)``: a
+    model in a wrong form pushes its knobs to mimic the right one (a knob at its bound),
+    and the right form is then found from where the configuration started, not from
+    there. Each hypothesis is fitted quickly (:func:`_fit_model`, ``quick``), the best
+    :data:`REFINE_TOP` by BIC are refitted on the whole grid, and the lowest BIC of those
+    wins if its gain over the current model is significant (:func:`_significant`) or it is
+    as good with fewer parameters (a mixed form whose fraction went to 0 or 1 gives way to
+    the pure form). After a change the new model's neighbours are tried once more.
+    Returns the chosen model and, for every value of every choice, its best fit's BIC.
     """
-    current = baseline
-    config_values = {d: v for d, v, _ in model_forms(declared_params or baseline.params, dof)}
-    forms = [form for form in model_forms(current.params, dof)
+    forms = [form for form in model_forms(baseline.params, dof)
              if only is None or form[0] in only]
+    dims = [d for d, _, _ in forms]
+    if not dims:  # (a lossless model of a DOF without contested readings)
+        return baseline, []
+    options = {d: [v for v, _ in values] for d, _, values in forms}
+    edits_of = {(d, v): e for d, _, values in forms for v, e in values}
+    config_values = {d: v for d, v, _ in model_forms(declared[0], dof)}
+    reset = {k.name: knob_value(*declared, k.name) for k in active_knobs(declared[0], dof)}
 
-    def job(fit: ModelFit, edits: dict) -> Callable[[], ModelFit | None]:
-        """The baseline-structure fit of ``fit``'s model with ``edits`` (None if it cannot
-        be made: an edit that breaks the model is a value the data cannot choose)."""
-        p = updated(fit.params, edits)
+    def key(fit: ModelFit) -> tuple[str, ...]:
+        now = {d: v for d, v, _ in model_forms(fit.params, dof)}
+        return tuple(now[d] for d in dims)
 
+    def job(p: Parameters, f_ip: float, quick: bool, robust: bool = False
+            ) -> Callable[[], ModelFit | None]:
+        """The fit of ``p``'s model, quick, on the whole grid from a quick one, or
+        (``robust``) on the whole grid from afar (None if it cannot be made: an edit that
+        breaks the model is a value the data cannot choose)."""
         def run() -> ModelFit | None:
             try:
-                return _fit_model(problem, p, fit.ip_frequency_hz, active_knobs(p, dof), None,
-                                  fit.effects, n_extra, other)
+                return _fit_model(problem, p, f_ip, active_knobs(p, dof), None,
+                                  baseline.effects, n_extra, other, quick=quick,
+                                  robust=robust)
             except (ModelError, ValueError, np.linalg.LinAlgError):
                 return None
         return run
 
-    # The pure alternatives of every choice, each from the same baseline, at once (in
-    # two processes); a choice after one that changed the model is refitted from it.
-    # (with the mixed ones too when the baseline is not at the noise: it would need them)
-    first = [(d, v) for d, declared, options in forms for v, _ in options
-             if v != declared and (v != "mixed" or not baseline.consistent_with_noise)]
-    edits_of = {(d, v): e for d, _, options in forms for v, e in options}
-    ahead = dict(zip(first, _parallel([job(baseline, edits_of[k]) for k in first]),
-                     strict=True))
-    rows: dict[str, list[FormHypothesis]] = {}
-    last_changed = None
-    for sweep in range(2):  # a second sweep re-decides the others after a change
-        changed = None
-        todo = forms if sweep == 0 else [
-            form for form in model_forms(current.params, dof)
-            if (only is None or form[0] in only) and form[0] != last_changed]
-        for dimension, declared, options in todo:
-            fits: dict[str, ModelFit] = {}
-            for value, edits in options:
-                if value == declared:
-                    fits[value] = current
-                    continue
-                if value == "mixed" and any(m.consistent_with_noise for m in fits.values()):
-                    continue
-                fresh = sweep == 0 and current is baseline
-                fit = ahead.get((dimension, value)) if fresh else None
-                if fit is None and not (fresh and (dimension, value) in ahead):
-                    fit = job(current, edits)()
-                if fit is not None:
-                    fits[value] = fit
-            best = min(fits, key=lambda v: fits[v].bic)
-            chosen = declared
-            simpler = fits[best].n_parameters < current.n_parameters
-            if best != declared and (_significant(current.bic - fits[best].bic, current)
-                                     or (simpler and fits[best].bic < current.bic)):
-                chosen = best  # a significant gain, or as good with fewer parameters
-                changed = dimension
-            rows[dimension] = [FormHypothesis(dimension, v, m.bic, m.reduced_chi2,
-                                              v == config_values.get(dimension, declared),
-                                              v == chosen) for v, m in fits.items()]
-            current = fits[chosen]
-        if changed is None:
+    def edited(p: Parameters, combo: Sequence[str]) -> Parameters:
+        return updated(p, {k: v for d, c in zip(dims, combo, strict=True)
+                           for k, v in edits_of[(d, c)].items()})
+
+    current = baseline
+    tried: dict[tuple[str, ...], ModelFit] = {key(baseline): baseline}  # best fit of each
+    for sweep in range(2):  # a second look around the model a change chose
+        now = key(current)
+        neighbours = [now[:i] + (v,) + now[i + 1:] for i, d in enumerate(dims)
+                      for v in options[d] if v not in (now[i], "mixed")]
+        # A reading moves a mode far (the leg's centre of mass the leg tops' mode, 36 vs 95
+        # Hz, which the pendulum length follows): from the current knobs a quick fit stays
+        # in the old basin (rz example of docs/fitting.md: BIC +5e5 quick, +21 fitted), so a
+        # changed reading is fitted on the whole grid at once, robustly.
+        far = [c for c in neighbours if any(a != b and not d.endswith(".damping.type")
+                                            for a, b, d in zip(c, now, dims, strict=True))]
+        direct = [m for m in _parallel([job(edited(current.params, c), current.ip_frequency_hz,
+                                            False, robust=True) for c in far]) if m is not None]
+        starts = [(edited(current.params, c), current.ip_frequency_hz)
+                  for c in neighbours if c not in far]
+        if sweep == 0 and not current.consistent_with_noise:
+            starts += [set_knobs(edited(current.params, c), current.ip_frequency_hz, reset)
+                       for c in itertools.product(*(options[d] for d in dims))]
+        quick = [m for m in _parallel([job(p, fi, True) for p, fi in starts], QUICK_BATCH)
+                 if m is not None]
+        quick.sort(key=lambda m: m.bic)
+        # A quick fit with over twice the current chi^2 is not refitted: from the current
+        # knobs a refit lowered a quick fit's chi^2 by ~1 % (family seed 1013), and from
+        # the declared ones a right form's quick fit is already below the current model's
+        # (seeds 1001, 1036).
+        refined = direct + [m for m in _parallel([job(m.params, m.ip_frequency_hz, False)
+                                                  for m in quick[:REFINE_TOP]
+                                                  if m.chi2 < 2 * current.chi2])
+                            if m is not None]
+        for fit in quick + refined:
+            if key(fit) not in tried or fit.bic < tried[key(fit)].bic:
+                tried[key(fit)] = fit
+        # Only whole-grid fits are chosen (a quick one only ranks its hypothesis).
+        same = min([current] + [m for m in refined if key(m) == now], key=lambda m: m.bic)
+        best = min([same] + refined, key=lambda m: m.bic)
+        simpler = best.n_parameters < same.n_parameters
+        changed = key(best) != now and (_significant(same.bic - best.bic, same)
+                                        or (simpler and best.bic < same.bic))
+        current = best if changed else same
+        if not changed:
             break
-        last_changed = changed
-    table = [h for hs in rows.values() for h in hs]
-    return replace(current, label=baseline.label), table
+    chosen = key(current)
+    table = []
+    for i, d in enumerate(dims):
+        for v in options[d]:
+            fits = [m for c, m in tried.items() if c[i] == v]
+            if fits:
+                m = min(fits, key=lambda m: m.bic)
+                table.append(FormHypothesis(d, v, m.bic, m.reduced_chi2,
+                                            v == config_values.get(d), v == chosen[i]))
+    return (baseline if current is baseline else replace(current, label=baseline.label)), table
+
+
+REFINE_TOP = 3
+"""Model-form hypotheses refitted on the whole grid after their quick fits (the best by
+BIC)."""
 
 
 T = TypeVar("T")
 PROCESSES = 2
 """Processes across the model-form hypotheses (the machine's two cores; 1: in process)."""
+QUICK_BATCH = 6
+"""Fewest quick fits worth forking for (benchmarks/bench_fit.py's x control: its three
+quick form fits take 0.87 s forked and 0.73 s in process, busy machine)."""
 
 
 _CALLS: list[Callable[[], object]] = []
@@ -1159,14 +1338,17 @@ def _call(i: int) -> object:
     return _CALLS[i]()
 
 
-def _parallel(calls: list[Callable[[], T]]) -> list[T]:
-    """Each call's result, in :data:`PROCESSES` forked processes when there are two or more
-    calls (each a fit of ~0.1-1 s; a fork costs ~30 ms), else here, in order.
+def _parallel(calls: list[Callable[[], T]], least: int = 2) -> list[T]:
+    """Each call's result, in :data:`PROCESSES` forked processes when there are ``least``
+    or more calls (each a fit of ~0.1-1 s; a fork costs ~30 ms), else here, in order.
+    Quick fits (~0.1 s) pass :data:`QUICK_BATCH`: a worker starts with the caches
+    (:mod:`hamsas_cli.fit.forward`) of the fork and loses what it measures, which costs a
+    few of them as much as it saves.
 
     The calls are closures (not picklable): the forked workers inherit them from
     ``_CALLS``; only their results travel back.
     """
-    if len(calls) < 2 or PROCESSES < 2:
+    if len(calls) < max(2, least) or PROCESSES < 2:
         return [c() for c in calls]
     _CALLS[:] = calls
     try:
@@ -1286,18 +1468,15 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
     zp *= np.sqrt(w / counts)
     smooth = DB_PER_NEPER * np.convolve(log_ratio.real, np.ones(w), mode="same") / counts
     sig = np.maximum(np.abs(zm), np.abs(zp))
-    hot = sig > SIGNIFICANCE
+    # Runs of significant points, found on the whole mask at once: points at most ``w``
+    # apart (the running mean's width) belong to one band; (first, last) index of each.
+    idx = np.flatnonzero(sig > SIGNIFICANCE)
+    if idx.size == 0:
+        return []
+    cut = np.flatnonzero(np.diff(idx) > w)
+    firsts, lasts = idx[np.r_[0, cut + 1]], idx[np.r_[cut, idx.size - 1]]
     bands = []
-    i = 0
-    while i < n:
-        if not hot[i]:
-            i += 1
-            continue
-        j = i
-        while j + 1 < n and (hot[j + 1] or np.any(hot[j + 1 : j + 1 + w])):
-            j += 1
-        while not hot[j]:
-            j -= 1
+    for i, j in zip(firsts.tolist(), lasts.tolist(), strict=True):  # a few bands, not points
         sl = slice(i, j + 1)
         weight = 1 / sigma[sl] ** 2
         smooth_db = smooth[sl]
@@ -1306,8 +1485,7 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
         peak_deg = float(np.degrees(np.sum(weight * log_ratio.imag[sl]) / np.sum(weight)))
         desc = _describe(f, i, j, k, smooth_db, log_ratio, other_modes)
         bands.append(ResidualBand(float(f[i]), float(f[j]), float(f[k]), peak_db, peak_deg,
-                          float(sig[sl].max()), desc))
-        i = j + 1
+                                  float(sig[sl].max()), desc))
     return bands
 
 

@@ -10,7 +10,8 @@ of free coordinates the ground DOF drives, read the table sensor -- with two sav
 (:data:`hamsas_cli.model.extensions.STANDARD_PARTS`
   and the effects' own elements); a part is rebuilt only when a parameter it depends on
   changed. Which parameters a part depends on is *measured*, not declared: the first
-  Jacobian rebuilds every part at every step and records which ones changed.
+  Jacobian rebuilds every part at every step and records which ones changed (once per
+  model structure and set of parameter names: later instances reuse it).
 - **Linearised solve.** The Jacobian is not a finite difference of the whole response
   (an assembly *and* a solve per parameter) but of the matrices only::
 
@@ -36,6 +37,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from hamsas_cli import dofs
+from hamsas_cli.config.edits import DAMPED_ELEMENTS, knob_path_damping
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.fit.sensor import sensor_signal
@@ -84,6 +86,19 @@ def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, P
 
 
 _DRIVEN_CACHE: dict[bytes, np.ndarray] = {}
+_DEPENDS_CACHE: dict[tuple, list[np.ndarray]] = {}
+
+
+def _structure(params: Parameters) -> tuple:
+    """What decides which parts a parameter can change, beyond its name: the damping form
+    of every lossy element and the effects present (not their values)."""
+    damping = tuple(knob_path_damping(params, e).type
+                    for group in DAMPED_ELEMENTS.values() for e in group)
+    effects = params.effects
+    present = () if effects is None else tuple(
+        (name, tuple((getattr(v, "body", ""), getattr(v, "dof", "")) for v in value)
+         if isinstance(value, list) else value is not None) for name, value in effects)
+    return damping, present
 
 
 def _driven(matrices: Sequence[np.ndarray], n_free: int, j: int) -> np.ndarray:
@@ -122,10 +137,13 @@ class Forward:
         the same structure (coordinates and parts).
     x0 : (n,) float ndarray
         A first parameter vector (sets up the structure).
+    names : sequence of str, optional
+        What each parameter is (a config key): with it, which parts each one changes is
+        measured once for a model structure and reused by later instances.
     """
 
-    def __init__(self, frequency_hz: np.ndarray, dof: str, build: Build, x0: np.ndarray
-                 ) -> None:
+    def __init__(self, frequency_hz: np.ndarray, dof: str, build: Build, x0: np.ndarray,
+                 names: Sequence[str] | None = None) -> None:
         self.f = np.asarray(frequency_hz, dtype=float)
         self.w = angular_frequency(self.f)
         self.dof = dof
@@ -138,9 +156,14 @@ class Forward:
         self.j = self.n_free + dofs.TABLE_DOFS.index(dof)
         self.output = table_output(self.coordinates)
         n_x = len(np.atleast_1d(x0))
-        # Which parameters each part depends on: unknown (all) until the first Jacobian.
-        self.depends: list[np.ndarray] = [np.ones(n_x, dtype=bool) for _ in self.parts]
-        self._measured = False
+        # Which parameters each part depends on: unknown (all) until the first Jacobian,
+        # unless measured before for this structure and these names.
+        self._key = None if names is None else (
+            tuple(names), dof, _structure(params), tuple(n for n, _ in self.parts))
+        known = _DEPENDS_CACHE.get(self._key) if self._key is not None else None
+        self.depends: list[np.ndarray] = (
+            [d.copy() for d in known] if known else [np.ones(n_x, dtype=bool) for _ in self.parts])
+        self._measured = known is not None
         self._part_x: list[np.ndarray | None] = [None] * len(self.parts)
         self._part_m: list[np.ndarray] = [np.zeros((4, self.n, self.n)) for _ in self.parts]
         self._point: tuple[np.ndarray, Parameters, np.ndarray, np.ndarray, np.ndarray,
@@ -223,6 +246,10 @@ class Forward:
             return np.zeros((len(self.f), n_x), dtype=complex)
         if not self._measured:
             self.depends, self._measured = found, True
+            if self._key is not None:
+                if len(_DEPENDS_CACHE) > 256:
+                    _DEPENDS_CACHE.clear()
+                _DEPENDS_CACHE[self._key] = [d.copy() for d in found]
         # The driven set over the model and its derivatives (a parameter may couple more).
         s = _driven(np.concatenate([mats, np.abs(d_mats).sum(axis=0)]), self.n_free, self.j)
         dq = np.zeros((len(self.f), len(s), n_x), dtype=complex)

@@ -1,0 +1,163 @@
+"""The search of ``hamsas fit`` (issue 10, items 3-6): residual bands found on the whole
+mask at once, a flat sensor gain as a measurement-chain element, tilt coupling with the
+table's tilt stiffness free, and the forward model's dependency map reused.
+
+Truths are built here (perturbed knobs, the element applied by hand), the fitter gets
+the declared baseline and the data; seeds were fixed before the first run.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hamsas_cli.config.edits import updated, with_effects
+from hamsas_cli.config.effects import TiltCoupling
+from hamsas_cli.fit.fitter import (
+    GAIN_RANGE,
+    CandidateScore,
+    FittedParameter,
+    ModelFit,
+    active_knobs,
+    fit_measurement,
+    knob_value,
+    refusal,
+    residual_bands,
+    set_knobs,
+)
+from hamsas_cli.fit.forward import Forward
+from hamsas_cli.fit.measurement import validate_measurement
+from hamsas_cli.fit.sensor import measured_response
+from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
+from hamsas_cli.units import DB_PER_NEPER
+
+
+# --------------------------------------------------------------------------- residual bands
+def test_bands_are_the_runs_of_significant_points_closer_than_the_running_mean():
+    """400 points over 4 decades: the running mean spans w = 400 / 4 / 20 = 5 points.
+    A step of 5 sigma over 20 points is ~11 standard errors (> 4): one band over it. A
+    step up then down: the running mean crosses zero at the turn, leaving 2 points below 4
+    between significant ones (closer than w): still one band. 77 points on: another."""
+    f = np.geomspace(0.01, 100, 400)
+    sigma = np.full(len(f), 0.01)
+    r = np.zeros(len(f), complex)
+    r[100:120] = 0.05
+    r[200:215] = 0.05
+    r[215:223] = -0.05  # the mean over 212-216 and 213-217 is +-1 sigma: 2.2 < 4
+    r[300:310] = -0.05j  # a phase step: its own band
+    bands = residual_bands(f, r, sigma)
+    assert len(bands) == 3, bands
+    for band, (i, j) in zip(bands, [(100, 119), (200, 222), (300, 309)], strict=True):
+        # the band covers the step, and the running mean (half-width 2) spreads it by at
+        # most that much on each side
+        assert f[i - 3] < band.start_hz <= f[i] and f[j] <= band.stop_hz < f[j + 3], band
+    assert bands[0].magnitude_db > 0 and abs(bands[2].phase_deg) > 1
+    assert residual_bands(f, np.zeros(len(f), complex), sigma) == []
+
+
+# --------------------------------------------------------------------------- flat gain
+def _gain_data(baseline, dof, gain, seed):
+    """Data as a sensor with a flat calibration error reads them: g x (perturbed truth),
+    the noise of the true response (the gain scales the reading, not its scatter)."""
+    rng = np.random.default_rng(seed)
+    true, f_ip, _ = perturbed(baseline, 0.03, dof, rng, 0.1)
+    f = np.geomspace(0.01, 100, 400)
+    m = synthesize(true, f_ip, f, dof, NoiseModel(), rng)
+    data = validate_measurement(f, gain * m.values, m.coherence, dof, "gain", averages=None)
+    return data, gain * measured_response(true, f_ip, f, dof)
+
+
+@pytest.mark.parametrize(("dof", "gain", "seed"), [("x", 1.07, 6), ("z", 0.95, 7)])
+def test_a_flat_sensor_gain_is_named_and_measured(baseline, dof, gain, seed):
+    data, truth = _gain_data(baseline, dof, gain, seed)
+    result = fit_measurement(baseline, 0.03, data)
+    assert result.verdict == "effect_found", result.reason
+    assert result.effects == (f"sensor_gain({dof})",), result.reason
+    fitted = next(p for p in result.final.parameters if p.name == "sensor_gain.gain")
+    # Four of its standard uncertainties (from the whole fit's Jacobian, ~0.2 %): a
+    # Gaussian estimate falls outside with a chance of 6e-5.
+    assert abs(fitted.value - gain) < 4 * fitted.uncertainty, fitted
+    # At the noise: within 10 % of the error the true reading scores on the same data.
+    w = 1 / result.sigma**2
+    true_db = math.sqrt(np.sum(w * (DB_PER_NEPER * np.log(np.abs(data.values / truth))) ** 2)
+                        / np.sum(w))
+    # Visible: the declared model, refitted, is not at the noise (above its first mode a
+    # knob absorbs the gain, so the error alone may be only 1.4x the noise, as in z).
+    assert not result.baseline.consistent_with_noise
+    assert result.final.error_db < 1.10 * true_db, (result.final.error_db, true_db)
+
+
+def test_an_implausible_gain_is_refused(baseline):
+    """A factor 3 is a wrong channel or unit, not a calibration: refused by its value, even
+    with a large BIC gain (the limits are GAIN_RANGE, 0.5-2)."""
+    model = ModelFit("baseline", (), baseline, 0.03, (), np.zeros(3), np.zeros(3), 600.0, 7,
+                     650.0, 614.0, 0.5, 3.0, 2.0, False, ())
+
+    def score(g):
+        p = FittedParameter("sensor_gain.gain", g, 0.001, "1", 1.0, *GAIN_RANGE)
+        fit = ModelFit("sensor_gain(x)", ("sensor_gain(x)",), baseline, 0.03, (p,),
+                       np.zeros(3), np.zeros(3), 100.0, 8, 110.0, 106.0, 0.2, 1.0, 1.0, True,
+                       ())
+        return CandidateScore(1, "sensor_gain", "sensor_gain(x)", fit, 500.0, True)
+
+    class P:
+        f = np.geomspace(0.01, 100, 50)
+
+    assert refusal(score(1.07), model, P) == ""
+    assert "outside 0.5-2" in refusal(score(3.0), model, P)
+    assert "outside 0.5-2" in refusal(score(0.4), model, P)
+
+
+# --------------------------------------------------------------------------- tilt
+def test_tilt_is_found_when_the_table_tilts_more_easily_than_declared(baseline):
+    """The tilt's size is g h M / K below the tilt mode, K the table's pitch stiffness from
+    the GAS vertical springs: a knob of no horizontal baseline. Truth: those springs 0.6x
+    the declared frequency (K 0.36x) with Q 1.4x, h = -0.3 mm. The element frees them
+    and must reach the noise; before, the fit named nothing (unexplained, 2.6 dB left)."""
+    rng = np.random.default_rng(14)
+    true, f_ip, _ = perturbed(baseline, 0.03, "x", rng, 0.1)
+    v = baseline.gas.vertical
+    true = updated(true, {"gas.vertical.frequency_hz": 0.6 * v.frequency_hz,
+                          "gas.vertical.damping.quality_factor": 1.4 * v.damping.quality_factor})
+    true = with_effects(true, tilt_coupling=TiltCoupling(height_m=-3e-4))
+    f = np.geomspace(0.01, 100, 400)
+    data = synthesize(true, f_ip, f, "x", NoiseModel(), rng)
+    result = fit_measurement(baseline, 0.03, data)
+    assert result.effects == ("tilt_coupling",), result.reason
+    r = np.log(data.values / measured_response(true, f_ip, f, "x"))
+    w = 1 / result.sigma**2
+    true_db = math.sqrt(np.sum(w * (DB_PER_NEPER * r.real) ** 2) / np.sum(w))
+    assert result.final.error_db < 1.10 * true_db, (result.final.error_db, true_db)
+    fitted = {p.name: p for p in result.final.parameters}
+    h = fitted["tilt_coupling.height_m"]
+    # h and K are found together (their ratio sets the low-frequency gain, the tilt mode
+    # sets K): each within 5 of its standard uncertainties.
+    assert abs(h.value + 3e-4) < 5 * h.uncertainty, h
+    k = fitted["tilt_coupling.gas.vertical.frequency_hz"]
+    assert abs(k.value - 0.6 * v.frequency_hz) < 5 * k.uncertainty, k
+
+
+# --------------------------------------------------------------------------- forward model
+def test_a_second_forward_of_the_same_structure_reuses_the_dependencies(baseline):
+    """Named parameters: the second instance knows which parts each one changes without
+    rebuilding every part, and its Jacobian is the same as a fresh measurement's."""
+    dof = "x"
+    knobs = [k.name for k in active_knobs(baseline, dof)]
+    origin = np.log([knob_value(baseline, 0.03, k) for k in knobs])
+
+    def build(x):
+        return set_knobs(baseline, 0.03, dict(zip(knobs, np.exp(origin + 0.3 * x).tolist(),
+                                                  strict=True)))
+
+    f = np.geomspace(0.01, 100, 200)
+    x = np.linspace(-0.2, 0.2, len(knobs))
+    upper = np.full(len(knobs), 10.0)
+    first = Forward(f, dof, build, np.zeros(len(knobs)), knobs)
+    first.log_jacobian(np.zeros(len(knobs)), upper)
+    second = Forward(f, dof, build, np.zeros(len(knobs)), knobs)
+    assert second._measured and not all(d.all() for d in second.depends)
+    fresh = Forward(f, dof, build, np.zeros(len(knobs)))  # no names: measured anew
+    np.testing.assert_array_equal(second.log_jacobian(x, upper), fresh.log_jacobian(x, upper))
+    assert [d.tolist() for d in second.depends] == [d.tolist() for d in fresh.depends]
