@@ -46,8 +46,8 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 from scipy.linalg import eigh
 from scipy.optimize import linprog
@@ -56,6 +56,9 @@ from hamsas_cli.errors import ModelError
 from hamsas_cli.model.assembly import Model, assemble_terms
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.transmissibility import transmissibility
+
+if TYPE_CHECKING:
+    import control
 
 DEFAULT_BAND_HZ: tuple[float, float] = (0.01, 100.0)
 """Band [Hz] over which the hysteretic loss is fitted and the error measured."""
@@ -526,6 +529,8 @@ def to_control(ss: StateSpace) -> control.StateSpace:
         ``control.ss(A, B, C, D, inputs=..., outputs=..., states=...)``; continuous time,
         SI units as :class:`StateSpace`.
     """
+    import control  # loads late: 1.3 s of start-up for every command otherwise
+
     return control.ss(ss.a, ss.b, ss.c, ss.d, inputs=list(ss.inputs), outputs=list(ss.outputs),
                       states=list(ss.states))
 
