@@ -140,12 +140,10 @@ def transmissibility_command(
     chash = config_hash(params)
     yaml_text = to_yaml(params)
 
-    name = Path(source).stem + (" + --set " + ", ".join(set_) if set_ else "")
+    name = _run_title(source, set_)
     n_variants = len(params.ip_variants)
     check_memory(max_memory, f"transmissibility: {len(f):g} points x {n_variants} variants",
-                 transmissibility_memory_bytes(assemble(params, params.ip_variants[0]
-                                                        .frequency_hz), len(f), solver,
-                                               results=2 * n_variants + 2), "fewer --points")
+                 _solve_bytes(params, len(f), 2 * n_variants + 2, solver), "fewer --points")
 
     with run_output(ctx, "transmissibility", params, config, out, force) as run:
         computed = [(v, m, r, modes(m)) for v, m, r in _solve_variants(params, f, solver)]
@@ -174,6 +172,19 @@ def transmissibility_command(
             save_figure(plots.plot_transmissibility(both, ["x"], f"x: {name}, all IP variants",
                                                     band_hz=NOTE_BAND_HZ),
                         run.path(f"transmissibility_x_variants.{figure_format}"))
+
+
+def _run_title(source: str, set_: list[str] | None) -> str:
+    """The run as a figure title names it: the config file's stem and any ``--set``."""
+    return Path(source).stem + (" + --set " + ", ".join(set_) if set_ else "")
+
+
+def _solve_bytes(params: Parameters, n_points: int, results: int,
+                 solver: str = "auto") -> int:
+    """Peak memory [bytes] of solving ``params`` on ``n_points`` frequencies with
+    ``results`` transmissibilities kept (the first variant's model stands for all)."""
+    model = assemble(params, params.ip_variants[0].frequency_hz)
+    return transmissibility_memory_bytes(model, n_points, solver, results=results)
 
 
 def _solve_variants(params: Parameters, frequency_hz: Any, solver: str = "auto"
@@ -240,9 +251,8 @@ def noise_command(
     yaml_text = to_yaml(params)
     settings_text = to_yaml(settings)
     n, n_variants = settings.frequency_grid.points, len(params.ip_variants)
-    model = assemble(params, params.ip_variants[0].frequency_hz)
     check_memory(max_memory, f"noise: {n:g} points x {n_variants} variants",
-                 transmissibility_memory_bytes(model, n, results=n_variants)
+                 _solve_bytes(params, n, n_variants)
                  + noise_budget_memory_bytes(n, budgets=n_variants),
                  "fewer noise.frequency_grid.points")
     with run_output(ctx, "noise", params, config, out, force, quiet=json_) as run:
@@ -260,7 +270,7 @@ def noise_command(
                         variant=variant.name, ip_frequency_hz=variant.frequency_hz,
                         settings_text=settings_text, config_yaml=yaml_text,
                         config_hash=chash, source=source)
-        name = Path(source).stem + (" + --set " + ", ".join(set_) if set_ else "")
+        name = _run_title(source, set_)
         ground_text = (f"ground: envelope of {_stems(inputs.sources['site_spectra'])} above "
                        f"{settings.ground.join_frequency_hz:g} Hz, "
                        f"{_stems(inputs.sources['low_noise_model'])} shape below")
@@ -362,9 +372,7 @@ def tune_command(
                               f"{FREQUENCY.low:g} to {FREQUENCY.high:g} Hz")
     n, n_variants = params.noise.frequency_grid.points, len(params.ip_variants)
     check_memory(max_memory, f"tune: {n:g} points x {n_variants} variants",
-                 transmissibility_memory_bytes(
-                     assemble(params, params.ip_variants[0].frequency_hz), n,
-                     results=4 * n_variants + 1)
+                 _solve_bytes(params, n, 4 * n_variants + 1)
                  + noise_budget_memory_bytes(n, budgets=4 * n_variants),
                  "fewer noise.frequency_grid.points")
     with run_output(ctx, "tune", params, config, out, force) as run:
@@ -520,9 +528,7 @@ def coupling_command(
     params, _ = _params(config, ip_freq, set_)
     n_variants = len(params.ip_variants)
     check_memory(max_memory, f"coupling: {points:g} points x {n_variants} variants",
-                 transmissibility_memory_bytes(
-                     assemble(params, params.ip_variants[0].frequency_hz), points,
-                     results=n_variants + 2), "fewer --points")
+                 _solve_bytes(params, points, n_variants + 2), "fewer --points")
     f = log_grid(fmin, fmax, points)
     lever_arm_m = params.noise.requirement.lever_arm_m
     solved = [(variant, amplitude_db(cross_coupling(result.values, lever_arm_m),
