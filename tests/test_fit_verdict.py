@@ -9,6 +9,8 @@ from __future__ import annotations
 import json
 import math
 import os
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -175,6 +177,28 @@ def test_a_noise_free_hamsas_file_is_fitted_without_nonsense(tmp_path):
     assert "noise-free" in r.output
 
 
+def test_a_fitted_model_that_is_no_valid_config_keeps_the_fit_and_says_why(
+        tmp_path, monkeypatch):
+    """No crash, ever: should a fit end where the knobs together make no valid config,
+    fit.json and fit.h5 are written with the reason, fitted.yaml is not, exit 0."""
+    from hamsas_cli.errors import HamsasError
+    from hamsas_cli.fit.fitter import FitResult
+
+    def refuse(self):
+        raise HamsasError("fitted model: gas.vertical.wand_length_m = 3.2: expected < 1")
+
+    monkeypatch.setattr(FitResult, "fitted_config", refuse)
+    data = _synth(tmp_path, "--dof", "z", "--seed", "4", "--points", "120")
+    out = tmp_path / "fit"
+    r = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    report = json.loads((out / "fit.json").read_text())
+    assert report["fitted_config_refused"].endswith("expected < 1")
+    assert report["fitted_config_hash"] is None
+    assert (out / "fit.h5").is_file() and not (out / "fitted.yaml").exists()
+    assert "fitted.yaml not written" in r.output
+
+
 def test_a_readout_delay_is_named_as_one(tmp_path):
     """A 3 ms delay on z data: the time_delay element, within 10 % of the truth."""
     data = _synth(tmp_path, "--dof", "z", "--effect", "time_delay", "--seed", "2",
@@ -198,27 +222,29 @@ QUALITY = st.sampled_from([2.0, 10.0, 300.0, ".inf"])
        forms=st.lists(st.tuples(DAMPING, QUALITY), min_size=4, max_size=4))
 def test_the_fit_never_crashes_whatever_the_damping(tmp_path, dof, forms):
     """Issue 10 item 6: every combination of damping types and Q (finite or infinite) on
-    every DOF runs: exit 0 with fit.json, or exit 2 with one line."""
+    every DOF runs: a config refused gives exit 2 with one line; an accepted one is
+    fitted (exit 0, fit.json, a fitted.yaml that loads)."""
     elements = ("ip", "gas.horizontal", "gas.vertical", "little_pendulum")
     sets = []
     for element, (kind, q) in zip(elements, forms, strict=True):
         sets += ["--set", f"{element}.damping.type={kind}",
                  "--set", f"{element}.damping.quality_factor={q}"]
-    data = tmp_path / f"d_{dof}.csv"
+    # tmp_path is shared by hypothesis' examples: each gets a folder of its own.
+    work = Path(tempfile.mkdtemp(dir=tmp_path))
+    data = work / f"d_{dof}.csv"
     r = runner.invoke(app, ["synth", "--dof", dof, "--seed", "3", "--points", "80",
                             "-o", str(data), *sets])
     if r.exit_code == 2:
         assert r.output.count("\n") == 1 and r.output.startswith("hamsas: error:")
         return
     assert r.exit_code == 0, r.output
-    out = tmp_path / f"fit_{dof}"
+    out = work / f"fit_{dof}"
     r = runner.invoke(app, ["fit", str(data), "--dof", dof, "--max-effects", "1",
                             "--out", str(out), *sets])
-    assert r.exception is None or isinstance(r.exception, SystemExit), r.output
-    if r.exit_code == 2:
-        assert r.output.count("\n") == 1 and r.output.startswith("hamsas: error:")
-    else:
-        assert r.exit_code == 0, r.output
-        report = json.loads((out / "fit.json").read_text())
-        assert report["verdict"] in ("no_missing_effect", "effect_found",
-                                     "unexplained_residual")
+    # The config was accepted by synth and the data are valid: the fit has no user error
+    # to report, so it ends in exit 0 with every file, and its fitted config loads.
+    assert r.exit_code == 0 and r.exception is None, r.output
+    report = json.loads((out / "fit.json").read_text())
+    assert report["verdict"] in ("no_missing_effect", "effect_found",
+                                 "unexplained_residual")
+    load_config(out / "fitted.yaml")

@@ -3,6 +3,7 @@ the app of :mod:`hamsas_cli.cli`). Nothing physical here."""
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 from typing import Annotated, Literal
@@ -109,12 +110,16 @@ def fit_command(
                      "fewer measured points")
         result = fit_measurement(params, f_ip, data, averages=averages,
                                  max_effects=max_effects)
-        write_fit(run.staging, result, str(measured))
+        written = write_fit(run.staging, result, str(measured))
         verdict = result.verdict.replace("_", " ") + (
             f" ({', '.join(result.effects)})" if result.effects else "")
         save_figure(plots.plot_fit(result, f"fit of {measured.name} ({dof}): {verdict}"),
                     run.path(f"fit.{figure_format}"))
         _echo_fit(result, measured, dof)
+        if "fitted.yaml" not in written:
+            refused = json.loads(written["fit.json"].read_text())["fitted_config_refused"]
+            typer.echo(f"fitted.yaml not written: the fitted model is no valid config "
+                       f"({refused})")
 
 
 def _echo_fit(result, measured: Path, dof: str) -> None:

@@ -1298,11 +1298,14 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
             if key(fit) not in tried or fit.bic < tried[key(fit)].bic:
                 tried[key(fit)] = fit
         # Only whole-grid fits are chosen (a quick one only ranks its hypothesis).
-        same = min([current] + [m for m in refined if key(m) == now], key=lambda m: m.bic)
-        best = min([same] + refined, key=lambda m: m.bic)
+        # A fit that is no valid config (a wand made too long) loses to any that is.
+        same = min([current] + [m for m in refined if key(m) == now],
+                   key=lambda m: (not _physical(m), m.bic))
+        best = min([same] + refined, key=lambda m: (not _physical(m), m.bic))
         simpler = best.n_parameters < same.n_parameters
         changed = key(best) != now and (_significant(same.bic - best.bic, same)
-                                        or (simpler and best.bic < same.bic))
+                                        or (simpler and best.bic < same.bic)
+                                        or (_physical(best) and not _physical(same)))
         current = best if changed else same
         if not changed:
             break

@@ -20,7 +20,7 @@ import numpy as np
 
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
-from hamsas_cli.errors import DataError
+from hamsas_cli.errors import DataError, HamsasError
 from hamsas_cli.fit.fitter import FitResult, ModelFit
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.hdf5 import require_finite
@@ -57,8 +57,9 @@ def _model(fit: ModelFit) -> dict[str, Any]:
     }
 
 
-def fit_report(result: FitResult, source: str, fitted: Parameters) -> dict[str, Any]:
-    """The content of ``fit.json``."""
+def fit_report(result: FitResult, source: str, fitted: Parameters | None,
+               refused: str | None = None) -> dict[str, Any]:
+    """The content of ``fit.json`` (``fitted`` None: no valid config, ``refused`` says why)."""
     effects = [label.split("(")[0] for label in result.effects]
     return {
         "schema": SCHEMA, "schema_version": SCHEMA_VERSION, "hamsas_version": __version__,
@@ -96,16 +97,26 @@ def fit_report(result: FitResult, source: str, fitted: Parameters) -> dict[str, 
             "refitted": c.refitted, "refused": c.refusal or None,
             "parameters": _parameters(c.fit),
         } for c in result.candidates],
-        "fitted_config_hash": config_hash(fitted),
+        "fitted_config_hash": config_hash(fitted) if fitted is not None else None,
+        "fitted_config_refused": refused,
     }
 
 
 def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, Path]:
-    """Write fit.json, fit.h5 and fitted.yaml into ``folder``; returns their paths."""
+    """Write fit.json, fit.h5 and fitted.yaml into ``folder``; returns their paths.
+
+    A fitted model that is no valid configuration (knobs each within their bounds that
+    together make, say, a wand too long) writes no fitted.yaml: fit.json says why in
+    ``fitted_config_refused``, and the fit's numbers are kept.
+    """
     folder = Path(folder)
-    fitted = result.fitted_config()
-    report = fit_report(result, source, fitted)
-    paths = {name: folder / name for name in ("fit.json", "fit.h5", "fitted.yaml")}
+    try:
+        fitted, refused = result.fitted_config(), None
+    except HamsasError as error:
+        fitted, refused = None, str(error)
+    report = fit_report(result, source, fitted, refused)
+    names = ("fit.json", "fit.h5") + (("fitted.yaml",) if fitted is not None else ())
+    paths = {name: folder / name for name in names}
     text = strict_json(report, paths["fit.json"])
     unit = dofs.transmissibility_unit(result.dof)
     datasets: list[tuple[str, np.ndarray, str]] = [
@@ -124,12 +135,14 @@ def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, P
         tmp.write_text(text + "\n", encoding="utf-8")
     header = (f"# fitted by hamsas {__version__} to {source} (dof {result.dof}); effects "
               f"added: {', '.join(result.effects) or 'none'}.\n# {result.reason}\n")
-    yaml_text = to_yaml(fitted)
-    with atomic_path(paths["fitted.yaml"]) as tmp:
-        tmp.write_text(header + yaml_text, encoding="utf-8")
+    yaml_text = to_yaml(fitted) if fitted is not None else ""
+    if fitted is not None:
+        with atomic_path(paths["fitted.yaml"]) as tmp:
+            tmp.write_text(header + yaml_text, encoding="utf-8")
     with atomic_path(paths["fit.h5"]) as tmp, h5py.File(tmp, "w") as f:
         f.attrs.update(provenance(SCHEMA, SCHEMA_VERSION, config_yaml=yaml_text,
-                                  config_hash=report["fitted_config_hash"], source=source,
+                                  config_hash=report["fitted_config_hash"] or "",
+                                  source=source,
                                   dof=result.dof, fit_json=json.dumps(json.loads(text)),
                                   time_convention="exp(+i omega t): a lag has negative phase"))
         for name, data, units in datasets:
