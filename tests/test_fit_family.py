@@ -45,7 +45,13 @@ import numpy as np
 from hamsas_cli.config.edits import DAMPED_ELEMENTS, knob_path_damping, with_values
 from hamsas_cli.config.parameters import load_config
 from hamsas_cli.dofs import dof_group
-from hamsas_cli.fit.fitter import FitResult, active_knobs, fit_measurement, knob_value
+from hamsas_cli.fit.fitter import (
+    FitResult,
+    active_knobs,
+    fit_measurement,
+    knob_value,
+    set_knobs,
+)
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.fit.synth import NoiseModel, synthesize
 
@@ -75,16 +81,13 @@ def draw_truth(baseline, seed: int, rng: np.random.Generator) -> Truth:
     dof = str(rng.choice(DOFS, p=DOF_WEIGHTS))
     changes: dict[str, object] = {}
     factors: dict[str, float] = {}
-    f_ip = F_IP
+    values: dict[str, float] = {}
     for k in active_knobs(baseline, dof):
         factor = float(rng.uniform(0.5, 1.5))
-        value = float(np.clip(knob_value(baseline, F_IP, k.name) * factor,
-                              k.lower * 1.01, k.upper / 1.01))
+        values[k.name] = float(np.clip(knob_value(baseline, F_IP, k.name) * factor,
+                                       k.lower * 1.01, k.upper / 1.01))
         factors[k.name] = factor
-        if k.name == "ip_frequency_hz":
-            f_ip = value
-        else:
-            changes[k.name] = value
+    knobbed, f_ip = set_knobs(baseline, F_IP, values)
     forms: dict[str, str] = {}
     for element in DAMPED_ELEMENTS[dof_group(dof)]:
         if not math.isfinite(knob_path_damping(baseline, element).quality_factor):
@@ -104,7 +107,7 @@ def draw_truth(baseline, seed: int, rng: np.random.Generator) -> Truth:
         spacing = float(rng.choice((0.1, 1.1)))
         readings["spacing_x"] = f"{spacing:g}"
         changes["ip.spacing_x_m"] = spacing
-    params = with_values(baseline, changes, f"family truth, seed {seed}")
+    params = with_values(knobbed, changes, f"family truth, seed {seed}")
     return Truth(seed, dof, params, f_ip, factors, forms, readings)
 
 

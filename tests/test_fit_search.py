@@ -20,6 +20,7 @@ from hamsas_cli.fit.fitter import (
     CandidateScore,
     FittedParameter,
     ModelFit,
+    _describe,
     active_knobs,
     fit_measurement,
     knob_value,
@@ -55,6 +56,18 @@ def test_bands_are_the_runs_of_significant_points_closer_than_the_running_mean()
         assert f[i - 3] < band.start_hz <= f[i] and f[j] <= band.stop_hz < f[j + 3], band
     assert bands[0].magnitude_db > 0 and abs(bands[2].phase_deg) > 1
     assert residual_bands(f, np.zeros(len(f), complex), sigma) == []
+
+
+def test_a_band_of_one_point_is_not_given_a_q():
+    """A band one point wide has no width to read a Q from (it printed Q ~ 1.2e+10, blind
+    case b2024_028): it is a narrow feature at the frequency resolution."""
+    f = np.geomspace(0.01, 100, 400)
+    r = np.zeros(len(f), complex)
+    one = _describe(f, 150, 150, 150, np.array([0.18]), r, [])
+    assert one.startswith("narrow feature near") and "Q ~" not in one
+    wide = _describe(f, 150, 160, 155, np.full(11, 0.18), r, [])
+    q = f[155] / (f[160] - f[150])  # 0.75 for 10 steps of 2.3 %: a wide hump
+    assert f"Q ~ {q:.2g}" in wide
 
 
 # --------------------------------------------------------------------------- flat gain

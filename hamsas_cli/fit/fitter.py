@@ -112,6 +112,10 @@ class Knob:
         return np.exp(x) if self.log else np.asarray(x, dtype=float)
 
 
+LEG_TRANSVERSE_INERTIA = "ip.inertia_kg_m2.xx_yy"
+"""Knob: the IP legs' pitch and roll inertia about their centre of mass (``xx``, ``yy``)
+scaled together, their ratio kept; its value is their geometric mean [kg m^2] (an
+axisymmetric leg has ``xx = yy``)."""
 _VERTICAL = (
     Knob("gas.vertical.frequency_hz", 0.005, 1.0, "Hz"),
     Knob("gas.vertical.notch_frequency_hz", 2.0, 500.0, "Hz"),
@@ -134,7 +138,8 @@ KNOBS: dict[str, tuple[Knob, ...]] = {
     # plateau and notch; its counterweight moves the same B and is left out (degenerate).
     "x": _HORIZONTAL + (Knob("ip.inertia_kg_m2.yy", 1e-4, 1.0, "kg m^2"),),
     "y": _HORIZONTAL + (Knob("ip.inertia_kg_m2.xx", 1e-4, 1.0, "kg m^2"),),
-    "rz": _HORIZONTAL,
+    # Yaw of the table moves each leg's top along its own tangent: pitch and roll both.
+    "rz": _HORIZONTAL + (Knob(LEG_TRANSVERSE_INERTIA, 1e-4, 1.0, "kg m^2"),),
 }
 """The physical knobs fitted for each DOF (docs/fitting.md, "Baseline fit")."""
 
@@ -143,6 +148,9 @@ def knob_value(params: Parameters, ip_frequency_hz: float, name: str) -> float:
     """Current value of a knob."""
     if name == "ip_frequency_hz":
         return ip_frequency_hz
+    if name == LEG_TRANSVERSE_INERTIA:
+        inertia = params.ip.inertia_kg_m2
+        return math.sqrt(inertia.xx * inertia.yy)
     node = params
     for part in name.split("."):
         node = getattr(node, part)
@@ -154,7 +162,22 @@ def set_knobs(params: Parameters, ip_frequency_hz: float, values: dict[str, floa
     """``(params, ip_frequency_hz)`` with knob values set (no re-validation)."""
     values = dict(values)
     f_ip = values.pop("ip_frequency_hz", ip_frequency_hz)
+    if LEG_TRANSVERSE_INERTIA in values:
+        inertia = params.ip.inertia_kg_m2
+        scale = values.pop(LEG_TRANSVERSE_INERTIA) / math.sqrt(inertia.xx * inertia.yy)
+        values |= {"ip.inertia_kg_m2.xx": inertia.xx * scale,
+                   "ip.inertia_kg_m2.yy": inertia.yy * scale}
     return updated(params, values), f_ip
+
+
+def damped_elements(params: Parameters, dof: str) -> tuple[str, ...]:
+    """The lossy elements a measurement of ``dof`` sees: its group's, and the GAS vertical
+    springs in x or y once a ``tilt_coupling`` couples them in (they set the tilt mode)."""
+    elements = DAMPED_ELEMENTS[dof_group(dof)]
+    tilted = params.effects is not None and params.effects.tilt_coupling is not None
+    if dof in ("x", "y") and tilted:
+        elements += DAMPED_ELEMENTS["vertical"]
+    return elements
 
 
 def active_knobs(params: Parameters, dof: str) -> tuple[Knob, ...]:
@@ -165,7 +188,7 @@ def active_knobs(params: Parameters, dof: str) -> tuple[Knob, ...]:
         value = knob_value(params, 1.0, k.name) if k.name != "ip_frequency_hz" else 1.0
         if math.isfinite(value):
             out.append(k)
-    for element in DAMPED_ELEMENTS[dof_group(dof)]:
+    for element in damped_elements(params, dof):
         damping = knob_path_damping(params, element)
         if damping.type == "mixed" and math.isfinite(damping.quality_factor):
             out.append(Knob(f"{element}.damping.viscous_fraction", 0.0, 1.0, "1", log=False))
@@ -1194,7 +1217,7 @@ def model_forms(params: Parameters, dof: str) -> list[tuple[str, str, list[tuple
     """
     group = dof_group(dof)
     out: list[tuple[str, str, list[tuple[str, dict]]]] = []
-    for element in DAMPED_ELEMENTS[group]:
+    for element in damped_elements(params, dof):
         damping = knob_path_damping(params, element)
         if not math.isfinite(damping.quality_factor):
             continue
@@ -1511,6 +1534,8 @@ def _describe(f: np.ndarray, i: int, j: int, k: int, smooth_db: np.ndarray,
         return f"peak at another DOF's mode: {d} at {fm:.3g} Hz (band {lo:.3g}-{hi:.3g} Hz)"
     if np.all(phase < 0) and len(phase) > 3 and phase[-1] < phase[0]:
         return f"phase lag growing with frequency over {lo:.3g}-{hi:.3g} Hz"
-    width = max(hi - lo, 1e-12)
-    return (f"extra resonance near {fk:.3g} Hz (Q ~ {fk / width:.2g}; "
+    if j - i < 2:  # one or two points: no width to read a Q from
+        return (f"narrow feature near {fk:.3g} Hz (at the frequency resolution; "
+                f"{float(smooth_db[k - i]):+.2g} dB)")
+    return (f"extra resonance near {fk:.3g} Hz (Q ~ {fk / (hi - lo):.2g}; "
             f"{float(smooth_db[k - i]):+.2g} dB)")
