@@ -23,11 +23,14 @@ from hamsas_cli.config import load_config
 from hamsas_cli.config.effects import AntiAlias, Effects, SensorResponse, TimeDelay
 from hamsas_cli.fit.fitter import (
     LINE_SIGMA,
+    LINE_SIGNIFICANCE,
     MAX_MODAL_MASS_FRACTION,
     CandidateScore,
     FittedParameter,
+    isolated_points,
     measurement_lines,
     refusal,
+    standard_error,
 )
 from hamsas_cli.fit.sensor import butterworth, readout_chain
 
@@ -96,6 +99,40 @@ def test_noise_alone_makes_no_line():
     sigma = np.full(len(f), 0.02)
     data = _smooth_log(f) + sigma * (rng.normal(size=len(f)) + 1j * rng.normal(size=len(f)))
     assert measurement_lines(f, data, sigma, None) == []
+
+
+def test_a_mains_line_hidden_by_its_own_coherence_dip_is_still_a_line():
+    """Coherence 0.02 at 60 Hz over 10 averages gives a standard error of ~1.6 in ln|H|:
+    +2 in ln|H| is then no 6-sigma departure, but the dip at a mains harmonic is the
+    line's signature (blind case b2024_005). A dip off the harmonics without a departure
+    stays unreported."""
+    f = np.geomspace(1, 200, 400)
+    data = _smooth_log(f)
+    coherence = np.full(len(f), 0.98)
+    k60, k37 = (int(np.argmin(np.abs(f - x))) for x in (60, 37))
+    coherence[[k60, k37]] = 0.02
+    data[k60] += 2.0
+    sigma = standard_error(coherence, 10)
+    assert 2.0 < LINE_SIGNIFICANCE * sigma[k60]  # hidden by its own standard error
+    lines = measurement_lines(f, data, sigma, coherence)
+    assert [(line.label, line.points) for line in lines] == [("60 Hz mains", (k60,))]
+
+
+def test_isolated_points_are_glitches_and_noise_makes_none():
+    """Three single-point glitches of 8-20 sigma on a noisy residual are found, each
+    alone; a two-point run (a resolved feature) and pure noise give none."""
+    rng = np.random.default_rng(11)
+    f = np.geomspace(0.01, 100, 600)
+    sigma = np.full(len(f), 0.02)
+    noise = sigma * (rng.normal(size=len(f)) + 1j * rng.normal(size=len(f)))
+    assert isolated_points(f, noise, sigma) == []
+    r = noise.copy()
+    r[[40, 300, 598]] += np.array([0.16, -0.4, 0.3j])
+    r[[450, 451]] += 0.3
+    found = isolated_points(f, r, sigma)
+    assert [g.points for g in found] == [(40,), (300,), (598,)]
+    assert all(g.kind == "isolated point" for g in found)
+    assert found[0].deviation_db == pytest.approx(8.686 * 0.16, abs=0.3)
 
 
 # --------------------------------------------------------------------------- refusals

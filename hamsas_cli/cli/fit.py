@@ -131,7 +131,7 @@ def _echo_fit(result, measured: Path, dof: str) -> None:
     for dimension, chosen, gain in forms_summary(result):
         typer.echo(f"model form: {dimension} = {chosen} ({gain})")
     for line in result.lines:
-        typer.echo(f"measurement line: {line.label} at {line.frequency_hz:.4g} Hz "
+        typer.echo(f"{line.kind}: {line.label} at {line.frequency_hz:.4g} Hz "
                    f"({line.deviation_db:+.2g} dB, not fitted)")
     typer.echo(f"{measured} ({dof}): {result.points_total} points, {result.points_used:.0f} "
                f"carrying weight ({result.points_down_weighted} down-weighted); noise from "

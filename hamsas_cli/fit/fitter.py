@@ -935,6 +935,18 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
     other = mode_list(params, ip_frequency_hz)
     baseline = _fit_model(problem, params, ip_frequency_hz, knobs, None, (), 0, other,
                           scan="full")
+    taken = {k for line in lines for k in line.points}
+    glitches = [g for g in isolated_points(f, baseline.log_ratio, sigma)
+                if g.points[0] not in taken]
+    if glitches:  # reported with the lines, given no weight, and the baseline refitted
+        lines = sorted(lines + glitches, key=lambda line: line.frequency_hz)
+        sigma = sigma.copy()
+        sigma[[g.points[0] for g in glitches]] = LINE_SIGMA
+        w = 1 / sigma**2
+        n_eff = float(w.sum() ** 2 / np.sum(w**2))
+        problem = replace(problem, sigma=sigma)
+        baseline = _fit_model(problem, baseline.params, baseline.ip_frequency_hz, knobs,
+                              None, (), 0, other)
     coherent = measurement.coherence is not None
 
     def noise(baseline: ModelFit, sigma: np.ndarray
@@ -1413,6 +1425,7 @@ class MeasurementLine:
     points: tuple[int, ...]
     deviation_db: float  # data minus the running median of its neighbours, at the line
     label: str  # "60 Hz mains (harmonic 1)", "coherence dip", ...
+    kind: Literal["measurement line", "isolated point"] = "measurement line"
 
 
 LINE_SIGMA = 1e3
@@ -1426,16 +1439,17 @@ def measurement_lines(frequency_hz: np.ndarray, data_log: np.ndarray, sigma: np.
                       coherence: np.ndarray | None) -> list[MeasurementLine]:
     """Narrow lines: runs of at most 3 points whose log response departs from the running
     median of its 9 neighbours by > :data:`LINE_SIGNIFICANCE` standard errors (``sigma``,
-    per point: 6 has a chance ~1e-8 per point for noise), *and* that sit within
-    1 % of a mains harmonic (50 or 60 Hz times 1..10) or on a local coherence dip (below
-    the neighbours' median by 0.2). A mechanical resonance is neither, and stays fitted."""
+    per point: 6 has a chance ~1e-8 per point for noise) or sit on a local coherence dip
+    (below the neighbours' median by 0.2), and that are within 1 % of a mains harmonic (50
+    or 60 Hz times 1..10); off a harmonic, a run must be both. A line so incoherent that
+    its standard error hides it (coherence 0.02 at 59.9 Hz, blind case b2024_005) is found
+    by its dip. A mechanical resonance has neither a dip nor a width of 3 points, and
+    stays fitted."""
     n = len(frequency_hz)
     if n < 15:
         return []
     half = 4
-    padded = np.pad(data_log, half, mode="edge")
-    window = np.lib.stride_tricks.sliding_window_view(padded, 2 * half + 1)
-    median = np.median(window.real, axis=1) + 1j * np.median(window.imag, axis=1)
+    median = _running_median(data_log, half)
     dev = np.abs(data_log - median)
     hot = dev > LINE_SIGNIFICANCE * np.maximum(sigma, SIGMA_FLOOR)
     if coherence is not None:
@@ -1455,7 +1469,7 @@ def measurement_lines(frequency_hz: np.ndarray, data_log: np.ndarray, sigma: np.
         fk = float(frequency_hz[k])
         mains = [(base, h) for base in _MAINS_HZ for h in range(1, 11)
                  if abs(fk / (base * h) - 1) < 0.01]
-        if mains and hot[i:j + 1].any():
+        if mains:  # off the neighbours, or incoherent with the drive, at a mains harmonic
             base, h = mains[0]
             label = f"{base:g} Hz mains" + (f" (harmonic {h})" if h > 1 else "")
         elif dip[i:j + 1].any() and hot[i:j + 1].any():
@@ -1466,6 +1480,39 @@ def measurement_lines(frequency_hz: np.ndarray, data_log: np.ndarray, sigma: np.
                                      float(DB_PER_NEPER * (data_log[k] - median[k]).real),
                                      label))
     return lines
+
+
+def _running_median(values: np.ndarray, half: int) -> np.ndarray:
+    """Median of each point's ``2 half + 1`` neighbours (itself included), real and
+    imaginary parts apart; the ends repeat the end values."""
+    window = np.lib.stride_tricks.sliding_window_view(np.pad(values, half, mode="edge"),
+                                                      2 * half + 1)
+    return np.median(window.real, axis=1) + 1j * np.median(window.imag, axis=1)
+
+
+def isolated_points(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.ndarray
+                    ) -> list[MeasurementLine]:
+    """Single points of the residual ``ln(measured / model)`` more than
+    :data:`LINE_SIGNIFICANCE` standard errors off the running median of their 9
+    neighbours while both adjacent points are within :data:`QUIET_SIGMA`: a glitch, or a
+    feature narrower than the frequency resolution -- either way one point says nothing a
+    model could be fitted to. Reported and given no weight, as measurement lines are. For
+    noise alone a point is off by 6 sigma with a chance ~2e-9."""
+    n = len(frequency_hz)
+    if n < 15:
+        return []
+    median = _running_median(log_ratio, 4)
+    z = np.abs(log_ratio - median) / np.maximum(sigma, SIGMA_FLOOR)
+    padded = np.pad(z, 1, mode="edge")  # (the ends: their median is their own value)
+    quiet = (padded[:-2] < QUIET_SIGMA) & (padded[2:] < QUIET_SIGMA)
+    return [MeasurementLine(float(frequency_hz[k]), (int(k),),
+                            float(DB_PER_NEPER * (log_ratio[k] - median[k]).real),
+                            "a glitch, or narrower than the resolution", "isolated point")
+            for k in np.flatnonzero((z > LINE_SIGNIFICANCE) & quiet)]
+
+
+QUIET_SIGMA = 3.0
+"""Standard errors within which an isolated point's neighbours must lie."""
 
 
 # --------------------------------------------------------------------------- residual
