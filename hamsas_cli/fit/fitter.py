@@ -1005,13 +1005,35 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
                                       delay_estimate_s(f, current.log_ratio))
                 if c.effect not in done and _signature_present(c.effect, current, f)]
 
-        def screen(cand: Candidate, current: ModelFit = current, extra: int = extra
-                   ) -> Callable[[], ModelFit]:
-            return lambda: _fit_model(problem, current.params, current.ip_frequency_hz,
-                                      knobs, cand, current.effects + (cand.label,), extra,
-                                      other, screen_only=True)
+        # Knobs the current model pushed to a bound to mimic the missing effect (a wand
+        # notch sent to 500 Hz to copy a delay's phase): the candidates are also screened
+        # and refitted from their declared values, since the effect and the knob then have
+        # to move together. Coarse scans find such a knob too (the extra attenuation of an
+        # axial spring). So does a knob sent far from its declared value without reaching
+        # a bound (a GAS notch from 14 to 136 Hz copying an anti-alias roll-off, blind
+        # case b2024_022).
+        declared_knobs = {name: knob_value(params, ip_frequency_hz, name) for name in names}
+        far = {k.name for k in knobs if k.log and declared_knobs[k.name] > 0}
+        stuck = {p.name: declared_knobs[p.name] for p in current.parameters
+                 if p.name in declared_knobs and (p.at_bound or (p.name in far and abs(
+                     math.log(p.value / declared_knobs[p.name])) > math.log(FAR_FROM_DECLARED)))}
+        reset, ri = set_knobs(current.params, current.ip_frequency_hz, stuck)
+        starts = [(current.params, current.ip_frequency_hz)] + ([(reset, ri)] if stuck else [])
 
-        screened = list(zip(pool, _parallel([screen(c) for c in pool]), strict=True))
+        def screen(cand: Candidate, start: tuple[Parameters, float],
+                   current: ModelFit = current, extra: int = extra) -> Callable[[], ModelFit]:
+            return lambda: _fit_model(problem, *start, knobs, cand,
+                                      current.effects + (cand.label,), extra, other,
+                                      screen_only=True)
+
+        screenings = _parallel([screen(c, start) for start in starts for c in pool])
+        start_of: dict[str, tuple[Parameters, float]] = {}
+        screened = []
+        for i, cand in enumerate(pool):
+            fits = screenings[i::len(pool)]  # one per start
+            j = min(range(len(fits)), key=lambda j: fits[j].bic)
+            start_of[cand.label] = starts[j]
+            screened.append((cand, fits[j]))
 
         def order(cf: tuple[Candidate, ModelFit]) -> tuple[bool, float]:
             # plausible own values first (a gain of 3 mimicking a misplaced mode must not
@@ -1022,16 +1044,10 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
         # The best screenings get a quick fit of all knobs (coarse grid), which ranks them
         # better than the screening's held knobs did; the best of those are refitted.
         looks = sorted(zip([c for c, _ in screened[:LOOK_TOP]], _parallel([
-            lambda c=cand, s=fit, cur=current, e=extra: _fit_model(
-                problem, cur.params, cur.ip_frequency_hz, knobs, c, cur.effects + (c.label,),
+            lambda c=cand, s=fit, cur=current, e=extra, p=start_of[cand.label]: _fit_model(
+                problem, *p, knobs, c, cur.effects + (c.label,),
                 e, other, screening=s, quick=True)
             for cand, fit in screened[:LOOK_TOP]], QUICK_BATCH), strict=True), key=order)
-        # Knobs the current model pushed to a bound to mimic the missing effect (a wand
-        # notch sent to 500 Hz to copy a delay's phase): the refits also start from their
-        # declared values, since the effect and the knob then have to move together.
-        # Coarse scans find such a knob too (the extra attenuation of an axial spring).
-        stuck = {p.name: knob_value(params, ip_frequency_hz, p.name)
-                 for p in current.parameters if p.at_bound and p.name in names}
         refits: list[Callable[[], ModelFit]] = []
         for cand, look in looks[:REFIT_TOP]:
             labels = current.effects + (cand.label,)
@@ -1041,7 +1057,6 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
                           _fit_model(problem, p, fi, knobs, c, labels, e, other,
                                      scan="coarse", screening=s))
             if stuck:
-                reset, ri = set_knobs(current.params, current.ip_frequency_hz, stuck)
                 refits.append(lambda c=cand, labels=labels, p=reset, fi=ri, e=extra: _fit_model(
                     problem, p, fi, knobs, c, labels, e, other, scan="coarse"))
         done_refits = iter(_parallel(refits))
@@ -1354,6 +1369,12 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
                 table.append(FormHypothesis(d, v, m.bic, m.reduced_chi2,
                                             v == config_values.get(d), v == chosen[i]))
     return (baseline if current is baseline else replace(current, label=baseline.label)), table
+
+
+FAR_FROM_DECLARED = 3.0
+"""A knob fitted more than this factor from its declared value is treated as one at a
+bound when candidates are refitted (they also start from the declared value). The
+declared family is +-50 % (test_fit_family), so a factor 3 is outside it."""
 
 
 REFINE_TOP = 3
