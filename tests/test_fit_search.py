@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from hamsas_cli.config.edits import updated, with_effects
-from hamsas_cli.config.effects import TiltCoupling
+from hamsas_cli.config.effects import SensorCalibration, TiltCoupling
 from hamsas_cli.fit.fitter import (
     GAIN_RANGE,
     CandidateScore,
@@ -150,6 +150,31 @@ def test_tilt_is_found_when_the_table_tilts_more_easily_than_declared(baseline):
     assert abs(h.value + 3e-4) < 5 * h.uncertainty, h
     k = fitted["tilt_coupling.gas.vertical.frequency_hz"]
     assert abs(k.value - 0.6 * v.frequency_hz) < 5 * k.uncertainty, k
+
+
+def test_a_calibration_and_a_tilt_are_found_together_and_both_reported(baseline):
+    """Two effects on one low-frequency residual: a sensor corner of 0.147 Hz, Q 1.14 read
+    as the nominal 0.2 Hz, 0.707, and a tilt of h = 0.47 mm (blind case b2024_042's
+    values). Round 1 takes the calibration, which also absorbs part of the tilt; round 2
+    held its corner there and ended unexplained at 1 dB. Now both are refitted together:
+    the noise is reached and both effects' parameters are reported, each within 5 of its
+    standard uncertainties of the truth."""
+    rng = np.random.default_rng(42)
+    true, f_ip, _ = perturbed(baseline, 0.03, "x", rng, 0.1)
+    true = with_effects(true, tilt_coupling=TiltCoupling(height_m=4.7e-4),
+                        sensor_calibration=[SensorCalibration(
+                            dof="x", frequency_hz=0.147, quality_factor=1.14)])
+    f = np.geomspace(0.01, 100, 400)
+    data = synthesize(true, f_ip, f, "x", NoiseModel(), rng)
+    result = fit_measurement(baseline, 0.03, data)
+    assert result.verdict == "effect_found", result.reason
+    assert {e.split("(")[0] for e in result.effects} == {"sensor_calibration",
+                                                          "tilt_coupling"}
+    fitted = {p.name: p for p in result.final.parameters}
+    for name, truth in (("sensor_calibration.frequency_hz", 0.147),
+                        ("sensor_calibration.quality_factor", 1.14),
+                        ("tilt_coupling.height_m", 4.7e-4)):
+        assert abs(fitted[name].value - truth) < 5 * fitted[name].uncertainty, fitted[name]
 
 
 # --------------------------------------------------------------------------- forward model

@@ -136,13 +136,14 @@ def _echo_fit(result, measured: Path, dof: str) -> None:
     typer.echo(f"{measured} ({dof}): {result.points_total} points, {result.points_used:.0f} "
                f"carrying weight ({result.points_down_weighted} down-weighted); noise from "
                f"{result.sigma_source}, scale {result.noise_scale:.2g}")
-    typer.echo(f"{'model':<44} {'error_dB':>9} {'phase_deg':>9} {'BIC':>11} {'noise?':>6}")
     rows = [result.baseline] + ([result.final] if result.final is not result.baseline else [])
     if result.best is not None and result.best is not result.final:
         rows.append(result.best)
-    for fit in rows:
-        label = "baseline" if not fit.effects else "+ " + " + ".join(fit.effects)
-        typer.echo(f"{label:<44} {fit.error_db:>9.3f} {fit.phase_error_deg:>9.2f} "
+    labels = ["baseline" if not fit.effects else "+ " + " + ".join(fit.effects) for fit in rows]
+    width = max(44, *map(len, labels))
+    typer.echo(f"{'model':<{width}} {'error_dB':>9} {'phase_deg':>9} {'BIC':>11} {'noise?':>6}")
+    for fit, label in zip(rows, labels, strict=True):
+        typer.echo(f"{label:<{width}} {fit.error_db:>9.3f} {fit.phase_error_deg:>9.2f} "
                    f"{fit.bic:>11.1f} {'yes' if fit.consistent_with_noise else 'no':>6}")
     typer.echo(f"error {result.baseline.error_db:.3g} dB -> {result.final.error_db:.3g} dB; "
                f"effect claimed: {', '.join(result.effects) or 'none'}")

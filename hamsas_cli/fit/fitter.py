@@ -368,6 +368,21 @@ class Candidate:
     held: tuple[str, ...] = ()  # own knobs held at their start in its screening fit
 
 
+def joint_candidate(first: Candidate, second: Candidate) -> Candidate:
+    """Two effects as one candidate, each one's own parameters named
+    ``<effect>.<parameter>`` (as the fit reports them one at a time); its ``effect`` is
+    empty, so the fit adds no prefix of its own."""
+    def own(c: Candidate, v: dict[str, float]) -> dict[str, float]:
+        return {k.name: v[f"{c.effect}.{k.name}"] for k in c.knobs}
+
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        return second.build(first.build(p, own(first, v)), own(second, v))
+
+    knobs = tuple(replace(k, name=f"{c.effect}.{k.name}")
+                  for c in (first, second) for k in c.knobs)
+    return Candidate("", f"{first.label} + {second.label}", knobs, build)
+
+
 def _lpv(p: Parameters, v: dict[str, float]) -> Parameters:
     return with_effects(p, little_pendulum_vertical=LittlePendulumVertical(
         frequency_hz=v["frequency_hz"], damping=EffectDamping(quality_factor=v["quality_factor"])))
@@ -777,7 +792,7 @@ def _fit_model(problem: _Problem, base: Parameters, f_ip: float, knobs: Sequence
     fitted_knobs = tuple(knobs)
     start_values = [current[n] for n in names]
     values, jac = np.array(start_values), np.zeros((0, len(knobs)))
-    prefix = (candidate.effect + ".") if candidate else ""
+    prefix = (candidate.effect + ".") if candidate and candidate.effect else ""
     if candidate is not None and screening is not None:
         # Refit from a screening fit already made (its related and own values).
         related = tuple(k for k in knobs if k.name in candidate.related)
@@ -991,117 +1006,166 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
                         f"ln|H|): sigma floored at {SIGMA_FLOOR:g}, the model's precision")
 
     names = {k.name for k in knobs}
-    current = baseline
-    tried: list[CandidateScore] = []
-    reason = ""
-    accepted: list[CandidateScore] = []
-    for round_ in range(1, max_effects + 1):
-        if current.consistent_with_noise:
-            break
-        done = {c.split("(")[0] for c in current.effects}
-        screened = []
-        extra = current.n_parameters - len(knobs) + 1  # earlier effects' + this choice
-        pool = [c for c in candidates(current.params, dof, current.bands, float(f[-1]),
-                                      delay_estimate_s(f, current.log_ratio))
-                if c.effect not in done and _signature_present(c.effect, current, f)]
+    start_baseline = baseline
 
-        # Knobs the current model pushed to a bound to mimic the missing effect (a wand
-        # notch sent to 500 Hz to copy a delay's phase): the candidates are also screened
-        # and refitted from their declared values, since the effect and the knob then have
-        # to move together. Coarse scans find such a knob too (the extra attenuation of an
-        # axial spring). So does a knob sent far from its declared value without reaching
-        # a bound (a GAS notch from 14 to 136 Hz copying an anti-alias roll-off, blind
-        # case b2024_022).
-        declared_knobs = {name: knob_value(params, ip_frequency_hz, name) for name in names}
-        far = {k.name for k in knobs if k.log and declared_knobs[k.name] > 0}
-        stuck = {p.name: declared_knobs[p.name] for p in current.parameters
-                 if p.name in declared_knobs and (p.at_bound or (p.name in far and abs(
-                     math.log(p.value / declared_knobs[p.name])) > math.log(FAR_FROM_DECLARED)))}
-        reset, ri = set_knobs(current.params, current.ip_frequency_hz, stuck)
-        starts = [(current.params, current.ip_frequency_hz)] + ([(reset, ri)] if stuck else [])
+    def search(baseline: ModelFit, first: str | None = None) -> tuple[
+            ModelFit, ModelFit, list[CandidateScore], str, list[CandidateScore]]:
+        """Rounds of candidates from ``baseline`` (``first``: the one round 1 must take).
+        Returns the model reached, the baseline (a fair comparison may refit it), every
+        score, the reason so far and the accepted scores."""
+        current = baseline
+        tried: list[CandidateScore] = []
+        reason = ""
+        accepted: list[CandidateScore] = []
+        known: dict[str, Candidate] = {}
+        for round_ in range(1, max_effects + 1):
+            if current.consistent_with_noise:
+                break
+            done = {c.split("(")[0] for c in current.effects}
+            screened = []
+            extra = current.n_parameters - len(knobs) + 1  # earlier effects' + this choice
+            pool = [c for c in candidates(current.params, dof, current.bands, float(f[-1]),
+                                          delay_estimate_s(f, current.log_ratio))
+                    if c.effect not in done and _signature_present(c.effect, current, f)]
+            known.update({c.label: c for c in pool})
 
-        def screen(cand: Candidate, start: tuple[Parameters, float],
-                   current: ModelFit = current, extra: int = extra) -> Callable[[], ModelFit]:
-            return lambda: _fit_model(problem, *start, knobs, cand,
-                                      current.effects + (cand.label,), extra, other,
-                                      screen_only=True)
+            # Knobs the current model pushed to a bound to mimic the missing effect (a wand
+            # notch sent to 500 Hz to copy a delay's phase): the candidates are also screened
+            # and refitted from their declared values, since the effect and the knob then have
+            # to move together. Coarse scans find such a knob too (the extra attenuation of an
+            # axial spring). So does a knob sent far from its declared value without reaching
+            # a bound (a GAS notch from 14 to 136 Hz copying an anti-alias roll-off, blind
+            # case b2024_022).
+            declared_knobs = {name: knob_value(params, ip_frequency_hz, name) for name in names}
+            far = {k.name for k in knobs if k.log and declared_knobs[k.name] > 0}
+            stuck = {p.name: declared_knobs[p.name] for p in current.parameters
+                     if p.name in declared_knobs and (p.at_bound or (p.name in far and abs(
+                         math.log(p.value / declared_knobs[p.name]))
+                         > math.log(FAR_FROM_DECLARED)))}
+            reset, ri = set_knobs(current.params, current.ip_frequency_hz, stuck)
+            starts = [(current.params, current.ip_frequency_hz)] + ([(reset, ri)] if stuck else [])
 
-        screenings = _parallel([screen(c, start) for start in starts for c in pool])
-        start_of: dict[str, tuple[Parameters, float]] = {}
-        screened = []
-        for i, cand in enumerate(pool):
-            fits = screenings[i::len(pool)]  # one per start
-            j = min(range(len(fits)), key=lambda j: fits[j].bic)
-            start_of[cand.label] = starts[j]
-            screened.append((cand, fits[j]))
+            def screen(cand: Candidate, start: tuple[Parameters, float],
+                       current: ModelFit = current, extra: int = extra) -> Callable[[], ModelFit]:
+                return lambda: _fit_model(problem, *start, knobs, cand,
+                                          current.effects + (cand.label,), extra, other,
+                                          screen_only=True)
 
-        def order(cf: tuple[Candidate, ModelFit]) -> tuple[bool, float]:
-            # plausible own values first (a gain of 3 mimicking a misplaced mode must not
-            # take the place of the right element), then by BIC
-            return bool(_implausible(cf[0].effect, cf[1], f)), cf[1].bic
+            screenings = _parallel([screen(c, start) for start in starts for c in pool])
+            start_of: dict[str, tuple[Parameters, float]] = {}
+            screened = []
+            for i, cand in enumerate(pool):
+                fits = screenings[i::len(pool)]  # one per start
+                j = min(range(len(fits)), key=lambda j: fits[j].bic)
+                start_of[cand.label] = starts[j]
+                screened.append((cand, fits[j]))
 
-        screened.sort(key=order)
-        # The best screenings get a quick fit of all knobs (coarse grid), which ranks them
-        # better than the screening's held knobs did; the best of those are refitted.
-        looks = sorted(zip([c for c, _ in screened[:LOOK_TOP]], _parallel([
-            lambda c=cand, s=fit, cur=current, e=extra, p=start_of[cand.label]: _fit_model(
-                problem, *p, knobs, c, cur.effects + (c.label,),
-                e, other, screening=s, quick=True)
-            for cand, fit in screened[:LOOK_TOP]], QUICK_BATCH), strict=True), key=order)
-        refits: list[Callable[[], ModelFit]] = []
-        for cand, look in looks[:REFIT_TOP]:
-            labels = current.effects + (cand.label,)
-            start, fi = set_knobs(current.params, current.ip_frequency_hz,
-                                  {p.name: p.value for p in look.parameters if p.name in names})
-            refits.append(lambda c=cand, s=look, labels=labels, p=start, fi=fi, e=extra:
-                          _fit_model(problem, p, fi, knobs, c, labels, e, other,
-                                     scan="coarse", screening=s))
-            if stuck:
-                refits.append(lambda c=cand, labels=labels, p=reset, fi=ri, e=extra: _fit_model(
-                    problem, p, fi, knobs, c, labels, e, other, scan="coarse"))
-        done_refits = iter(_parallel(refits))
-        refitted = {}
-        for cand, _ in looks[:REFIT_TOP]:
-            fit = next(done_refits)
-            if stuck:  # the better of the two, a physical one first
-                fit = min((fit, next(done_refits)), key=lambda m: (not _physical(m), m.bic))
-            refitted[cand.label] = fit
-        scores = [CandidateScore(round_, cand.effect, cand.label, refitted.get(cand.label, fit),
-                                 current.bic - refitted.get(cand.label, fit).bic,
-                                 cand.label in refitted) for cand, fit in screened]
-        if not scores:
-            break
-        best = max(scores, key=lambda s: s.delta_bic)
-        if _significant(best.delta_bic, current):
-            # Fair comparison: the model without the candidate, refitted from the knob
-            # values the candidate's fit found. If that alone closes the gap, the gain came
-            # from a better start, not from the effect.
-            found = {p.name: p.value for p in best.fit.parameters if p.name in names}
-            restart, ri = set_knobs(current.params, current.ip_frequency_hz, found)
-            again = _fit_model(problem, restart, ri, knobs, None, current.effects,
-                               current.n_parameters - len(knobs), other)
-            again = replace(again, label=current.label)
-            if again.bic < current.bic:
-                if current is baseline:
-                    baseline = again
-                current = again
-                scores = [replace(c, delta_bic=current.bic - c.fit.bic) for c in scores]
-        scores = [replace(s, refusal=refusal(s, current, problem)) for s in scores]
-        tried += scores
-        admissible = sorted((s for s in scores if not s.refusal),
-                            key=lambda s: -s.delta_bic)
-        if not admissible:
+            def order(cf: tuple[Candidate, ModelFit]) -> tuple[bool, float]:
+                # plausible own values first (a gain of 3 mimicking a misplaced mode must not
+                # take the place of the right element), then by BIC
+                return bool(_implausible(cf[0].effect, cf[1], f)), cf[1].bic
+
+            screened.sort(key=order)
+            # The best screenings get a quick fit of all knobs (coarse grid), which ranks them
+            # better than the screening's held knobs did; the best of those are refitted.
+            looks = sorted(zip([c for c, _ in screened[:LOOK_TOP]], _parallel([
+                lambda c=cand, s=fit, cur=current, e=extra, p=start_of[cand.label]: _fit_model(
+                    problem, *p, knobs, c, cur.effects + (c.label,),
+                    e, other, screening=s, quick=True)
+                for cand, fit in screened[:LOOK_TOP]], QUICK_BATCH), strict=True), key=order)
+            refits: list[Callable[[], ModelFit]] = []
+            for cand, look in looks[:REFIT_TOP]:
+                labels = current.effects + (cand.label,)
+                start, fi = set_knobs(current.params, current.ip_frequency_hz,
+                                      {p.name: p.value for p in look.parameters if p.name in names})
+                refits.append(lambda c=cand, s=look, labels=labels, p=start, fi=fi, e=extra:
+                              _fit_model(problem, p, fi, knobs, c, labels, e, other,
+                                         scan="coarse", screening=s))
+                if stuck:
+                    refits.append(lambda c=cand, labels=labels, p=reset, fi=ri, e=extra: _fit_model(
+                        problem, p, fi, knobs, c, labels, e, other, scan="coarse"))
+            done_refits = iter(_parallel(refits))
+            refitted = {}
+            for cand, _ in looks[:REFIT_TOP]:
+                fit = next(done_refits)
+                if stuck:  # the better of the two, a physical one first
+                    fit = min((fit, next(done_refits)), key=lambda m: (not _physical(m), m.bic))
+                refitted[cand.label] = fit
+            scores = [CandidateScore(round_, cand.effect, cand.label, refitted.get(cand.label, fit),
+                                     current.bic - refitted.get(cand.label, fit).bic,
+                                     cand.label in refitted) for cand, fit in screened]
+            if not scores:
+                break
             best = max(scores, key=lambda s: s.delta_bic)
-            reason += (f"{'; ' if reason else ''}no {'further ' if round_ > 1 else ''}"
-                       f"effect claimed: the best candidate, {best.label}, is refused "
-                       f"({best.refusal})")
-            break
-        best = admissible[0]
-        reason += (f"{'; then ' if round_ > 1 else ''}{best.label} lowers the BIC by "
-                   f"{best.delta_bic:.1f} (error {current.error_db:.3g} -> "
-                   f"{best.fit.error_db:.3g} dB)")
-        accepted.append(best)
-        current = best.fit
+            if _significant(best.delta_bic, current):
+                # Fair comparison: the model without the candidate, refitted from the knob
+                # values the candidate's fit found. If that alone closes the gap, the gain came
+                # from a better start, not from the effect.
+                found = {p.name: p.value for p in best.fit.parameters if p.name in names}
+                restart, ri = set_knobs(current.params, current.ip_frequency_hz, found)
+                again = _fit_model(problem, restart, ri, knobs, None, current.effects,
+                                   current.n_parameters - len(knobs), other)
+                again = replace(again, label=current.label)
+                if again.bic < current.bic:
+                    if current is baseline:
+                        baseline = again
+                    current = again
+                    scores = [replace(c, delta_bic=current.bic - c.fit.bic) for c in scores]
+            scores = [replace(s, refusal=refusal(s, current, problem)) for s in scores]
+            tried += scores
+            admissible = sorted((s for s in scores if not s.refusal),
+                                key=lambda s: -s.delta_bic)
+            if first is not None and round_ == 1:
+                admissible = [s for s in admissible if s.label == first]
+            if not admissible:
+                best = max(scores, key=lambda s: s.delta_bic)
+                reason += (f"{'; ' if reason else ''}no {'further ' if round_ > 1 else ''}"
+                           f"effect claimed: the best candidate, {best.label}, is refused "
+                           f"({best.refusal})")
+                break
+            best = admissible[0]
+            reason += (f"{'; then ' if round_ > 1 else ''}{best.label} lowers the BIC by "
+                       f"{best.delta_bic:.1f} (error {current.error_db:.3g} -> "
+                       f"{best.fit.error_db:.3g} dB)")
+            accepted.append(best)
+            current = best.fit
+        if len(accepted) == 2:
+            # Round 2 held the first effect's own parameters where round 1 left them (a
+            # calibration corner that also took part of a tilt): both are refitted
+            # together, with every knob, and reported together.
+            first, second = (known[a.label] for a in accepted)
+            joint = joint_candidate(first, second)
+            plant, fi = set_knobs(baseline.params, current.ip_frequency_hz, {
+                p.name: p.value for p in current.parameters if p.name in names})
+            values = {p.name: p.value for a in accepted for p in a.fit.parameters}
+            joint = replace(joint, starts=({k.name: values.get(k.name, k.lower)
+                                            for k in joint.knobs},))
+            n_extra = current.n_parameters - len(knobs) - len(joint.knobs)
+            both = _fit_model(problem, plant, fi, knobs, joint, current.effects, n_extra,
+                              other, scan="coarse")
+            own = {k.name for k in joint.knobs}
+            if (both.bic <= current.bic and _physical(both)
+                    and not any(p.at_bound for p in both.parameters if p.name in own)):
+                reason += (f"; both refitted together (error {both.error_db:.3g} dB, "
+                           f"BIC lower by a further {current.bic - both.bic:.1f})")
+                current = replace(both, label=current.label)
+                accepted[-1] = replace(accepted[-1], fit=current)
+        return current, baseline, tried, reason, accepted
+
+    current, baseline, tried, reason, accepted = search(baseline)
+    # Two effects that each explain part of a low-frequency residual (a sensor calibration
+    # and a tilt, blind case b2024_042): the first round's winner may leave the second no
+    # way to the noise, where the runner-up would. Tried once, when round 1's runner-up is
+    # admissible and gained at least RUNNER_UP_SHARE of the winner's BIC.
+    runner_up = sorted((s for s in tried if s.round == 1 and not s.refusal
+                        and accepted and s.label != accepted[0].label
+                        and s.delta_bic >= RUNNER_UP_SHARE * accepted[0].delta_bic),
+                       key=lambda s: -s.delta_bic)
+    if max_effects >= 2 and not current.consistent_with_noise and runner_up:
+        other_way = search(start_baseline, first=runner_up[0].label)
+        if (other_way[0].consistent_with_noise, -other_way[0].bic) > (
+                current.consistent_with_noise, -current.bic):
+            current, baseline, tried, reason, accepted = other_way
     changed = [h.dimension for h in forms if h.chosen and not h.declared]
     if accepted and (changed or not current.consistent_with_noise):
         # The forms were chosen without the effects; with them another form may fit (a
@@ -1371,6 +1435,9 @@ def choose_model_forms(problem: _Problem, baseline: ModelFit, dof: str,
     return (baseline if current is baseline else replace(current, label=baseline.label)), table
 
 
+RUNNER_UP_SHARE = 0.5
+"""A first-round runner-up gaining at least this share of the winner's BIC gain is given
+its own second round when the winner's does not reach the noise."""
 FAR_FROM_DECLARED = 3.0
 """A knob fitted more than this factor from its declared value is treated as one at a
 bound when candidates are refitted (they also start from the declared value). The
