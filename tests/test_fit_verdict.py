@@ -68,6 +68,21 @@ def test_readout_chain_multiplies_a_delay_a_low_pass_and_a_high_pass():
     np.testing.assert_allclose(readout_chain(p, f, "y"), 1.0)  # other DOFs untouched
 
 
+def test_a_three_pole_sensor_read_as_two_pole_is_one_pole_at_low_frequency():
+    """HP3 / HP2 at the same corner: far below it |H3 / H2| = (f/f_c)^3 / (f/f_c)^2 = f/f_c
+    (one pole left), far above both are 1; a compensated order not below the order is
+    refused."""
+    params = load_config()
+    f = np.array([1e-4, 1e-3, 100.0])
+    p = params.model_copy(update={"effects": Effects(sensor_response=[SensorResponse(
+        dof="x", order=3, corner_hz=0.04, compensated_order=2)])})
+    chain = readout_chain(p, f, "x")
+    np.testing.assert_allclose(np.abs(chain[:2]), f[:2] / 0.04, rtol=1e-3)
+    assert abs(chain[2] - 1) < 1e-3  # the leftover pole: a phase of ~f_c / f = 4e-4 rad
+    with pytest.raises(ValueError, match="expected fewer than the order, 3"):
+        SensorResponse(dof="x", order=3, corner_hz=0.04, compensated_order=3)
+
+
 # --------------------------------------------------------------------------- lines
 def _smooth_log(f):
     return np.log(1 / (1 + (f / 2.0) ** 2)) + 0j

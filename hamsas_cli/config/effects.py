@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, get_args
 
-from pydantic import AfterValidator, Field
+from pydantic import AfterValidator, Field, model_validator
 
 from hamsas_cli.config.types import (
     DampingType,
@@ -131,13 +131,23 @@ class AntiAlias(Strict):
 
 class SensorResponse(Strict):
     """The table sensor's low-frequency response is not the flat one assumed: a
-    Butterworth high-pass of ``order`` poles at ``corner_hz`` left uncompensated (a
-    seismometer's or geophone's corner, an AC coupling). Generalises
-    :class:`SensorCalibration`, which is a second-order mis-calibration only."""
+    Butterworth high-pass of ``order`` poles at ``corner_hz`` (a seismometer's or
+    geophone's corner, an AC coupling), of which ``compensated_order`` poles at the same
+    corner were taken out by the calibration (0: none; 2 with ``order`` 3: a 3-pole sensor
+    read as a 2-pole one). The measurement is multiplied by ``HP_order / HP_compensated``.
+    Generalises :class:`SensorCalibration`, which is a second-order mis-calibration only."""
 
     dof: Dof
     order: Annotated[int, Field(ge=1, le=8)]
     corner_hz: Frequency
+    compensated_order: Annotated[int, Field(ge=0, le=7)] = 0
+
+    @model_validator(mode="after")
+    def _fewer_compensated(self) -> SensorResponse:
+        if self.compensated_order >= self.order:
+            raise ValueError(f"compensated_order {self.compensated_order}: expected fewer "
+                             f"than the order, {self.order}")
+        return self
 
 
 class Effects(Strict):

@@ -428,12 +428,15 @@ def _distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:
     return kept
 
 
-def _readout(kind: str, dof: str, order: int | None = None) -> Builder:
+def _readout(kind: str, dof: str, order: int | None = None, compensated: int = 0
+             ) -> Builder:
     def build(p: Parameters, v: dict[str, float]) -> Parameters:
         existing = list(getattr(p.effects, kind)) if p.effects else []
         element = (TimeDelay(dof=dof, delay_s=v["delay_s"]) if kind == "time_delay" else
-                   (AntiAlias if kind == "anti_alias" else SensorResponse)(
-                       dof=dof, order=order, corner_hz=v["corner_hz"]))
+                   AntiAlias(dof=dof, order=order, corner_hz=v["corner_hz"])
+                   if kind == "anti_alias" else
+                   SensorResponse(dof=dof, order=order, corner_hz=v["corner_hz"],
+                                  compensated_order=compensated))
         return with_effects(p, **{kind: existing + [element]})
     return build
 
@@ -454,7 +457,8 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
                        delay_s: float | None = None) -> list[Candidate]:
     """The readout chain's candidates (docs/fitting.md): a delay, an anti-alias low-pass of
     2 or 4 poles, an uncompensated sensor high-pass of 1 or 3 poles (2 is
-    ``sensor_calibration``'s). Each only once per DOF. ``delay_s``: the residual's own
+    ``sensor_calibration``'s), a 3-pole sensor read as a 2-pole one. Each only once per
+    DOF. ``delay_s``: the residual's own
     estimate (:func:`delay_estimate_s`), tried first."""
     effects = params.effects
     have = {kind for kind in ("time_delay", "anti_alias", "sensor_response")
@@ -474,10 +478,12 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
                 _readout("anti_alias", dof, order),
                 tuple({"corner_hz": r * f_max_hz} for r in (1.0, 3.0))))
     if "sensor_response" not in have:
-        for order in (1, 3):
+        for order, compensated in ((1, 0), (3, 0), (3, 2)):
             out.append(Candidate(
-                "sensor_response", f"sensor_response({dof}, {order} poles)",
-                (Knob("corner_hz", 1e-4, 1.0, "Hz"),), _readout("sensor_response", dof, order),
+                "sensor_response", f"sensor_response({dof}, {order} poles"
+                + (f", {compensated} compensated)" if compensated else ")"),
+                (Knob("corner_hz", 1e-4, 1.0, "Hz"),),
+                _readout("sensor_response", dof, order, compensated),
                 tuple({"corner_hz": c} for c in (3e-3, 3e-2))))
     return out
 

@@ -45,8 +45,8 @@ def butterworth(frequency_hz: np.ndarray, order: int, corner_hz: float,
 
 def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.ndarray:
     """The readout chain of ``dof``'s measurement, ``(nfreq,)`` complex: the product of
-    its time delays, anti-alias low-passes and uncompensated sensor high-passes (1 with
-    none)."""
+    its time delays, anti-alias low-passes and the uncompensated part of sensor
+    high-passes (1 with none)."""
     out = np.ones(len(frequency_hz), dtype=complex)
     effects = params.effects
     if effects is None:
@@ -61,6 +61,8 @@ def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.
     for r in effects.sensor_response:
         if r.dof == dof:
             out = out * butterworth(frequency_hz, r.order, r.corner_hz, "high")
+            if r.compensated_order:
+                out = out / butterworth(frequency_hz, r.compensated_order, r.corner_hz, "high")
     return out
 
 
