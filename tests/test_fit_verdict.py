@@ -70,8 +70,8 @@ def test_readout_chain_multiplies_a_delay_a_low_pass_and_a_high_pass():
 
 def test_a_three_pole_sensor_read_as_two_pole_is_one_pole_at_low_frequency():
     """HP3 / HP2 at the same corner: far below it |H3 / H2| = (f/f_c)^3 / (f/f_c)^2 = f/f_c
-    (one pole left), far above both are 1; a compensated order not below the order is
-    refused."""
+    (one pole left), far above both are 1; the compensation may have its own corner; a
+    compensated order not below the order is refused."""
     params = load_config()
     f = np.array([1e-4, 1e-3, 100.0])
     p = params.model_copy(update={"effects": Effects(sensor_response=[SensorResponse(
@@ -79,6 +79,12 @@ def test_a_three_pole_sensor_read_as_two_pole_is_one_pole_at_low_frequency():
     chain = readout_chain(p, f, "x")
     np.testing.assert_allclose(np.abs(chain[:2]), f[:2] / 0.04, rtol=1e-3)
     assert abs(chain[2] - 1) < 1e-3  # the leftover pole: a phase of ~f_c / f = 4e-4 rad
+    # compensated for a 2-pole sensor of another corner, 0.02 Hz: far below both,
+    # (f/0.04)^3 / (f/0.02)^2 = f 0.02^2 / 0.04^3
+    p = params.model_copy(update={"effects": Effects(sensor_response=[SensorResponse(
+        dof="x", order=3, corner_hz=0.04, compensated_order=2, compensated_corner_hz=0.02)])})
+    np.testing.assert_allclose(np.abs(readout_chain(p, f, "x")[:2]),
+                               f[:2] * 0.02**2 / 0.04**3, rtol=1e-3)
     with pytest.raises(ValueError, match="expected fewer than the order, 3"):
         SensorResponse(dof="x", order=3, corner_hz=0.04, compensated_order=3)
 

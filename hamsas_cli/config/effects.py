@@ -132,15 +132,17 @@ class AntiAlias(Strict):
 class SensorResponse(Strict):
     """The table sensor's low-frequency response is not the flat one assumed: a
     Butterworth high-pass of ``order`` poles at ``corner_hz`` (a seismometer's or
-    geophone's corner, an AC coupling), of which ``compensated_order`` poles at the same
-    corner were taken out by the calibration (0: none; 2 with ``order`` 3: a 3-pole sensor
-    read as a 2-pole one). The measurement is multiplied by ``HP_order / HP_compensated``.
+    geophone's corner, an AC coupling), of which the calibration took out
+    ``compensated_order`` poles at ``compensated_corner_hz`` (default: ``corner_hz``) (0:
+    none; 2 with ``order`` 3: a 3-pole sensor read as a 2-pole one). The measurement is
+    multiplied by ``HP_order(corner) / HP_compensated(compensated corner)``.
     Generalises :class:`SensorCalibration`, which is a second-order mis-calibration only."""
 
     dof: Dof
     order: Annotated[int, Field(ge=1, le=8)]
     corner_hz: Frequency
     compensated_order: Annotated[int, Field(ge=0, le=7)] = 0
+    compensated_corner_hz: Frequency | None = None
 
     @model_validator(mode="after")
     def _fewer_compensated(self) -> SensorResponse:

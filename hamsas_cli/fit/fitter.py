@@ -436,7 +436,8 @@ def _readout(kind: str, dof: str, order: int | None = None, compensated: int = 0
                    AntiAlias(dof=dof, order=order, corner_hz=v["corner_hz"])
                    if kind == "anti_alias" else
                    SensorResponse(dof=dof, order=order, corner_hz=v["corner_hz"],
-                                  compensated_order=compensated))
+                                  compensated_order=compensated,
+                                  compensated_corner_hz=v.get("compensated_corner_hz")))
         return with_effects(p, **{kind: existing + [element]})
     return build
 
@@ -478,13 +479,15 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
                 _readout("anti_alias", dof, order),
                 tuple({"corner_hz": r * f_max_hz} for r in (1.0, 3.0))))
     if "sensor_response" not in have:
+        corner = Knob("corner_hz", 1e-4, 1.0, "Hz")
         for order, compensated in ((1, 0), (3, 0), (3, 2)):
+            # a compensation has its own corner: the nominal one it was made for
+            own = (corner, replace(corner, name="compensated_corner_hz"))[:1 + (compensated > 0)]
             out.append(Candidate(
                 "sensor_response", f"sensor_response({dof}, {order} poles"
                 + (f", {compensated} compensated)" if compensated else ")"),
-                (Knob("corner_hz", 1e-4, 1.0, "Hz"),),
-                _readout("sensor_response", dof, order, compensated),
-                tuple({"corner_hz": c} for c in (3e-3, 3e-2))))
+                own, _readout("sensor_response", dof, order, compensated),
+                tuple({k.name: c for k in own} for c in (3e-3, 3e-2))))
     return out
 
 
@@ -527,13 +530,26 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
             _sensor(dof),
             tuple({"frequency_hz": nominal * r, "quality_factor": q0} for r in (0.85, 1.15))))
     if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
-        out.append(Candidate(
-            "tilt_coupling", "tilt_coupling",
-            (Knob("height_m", -0.2, 0.2, "m", log=False), *_PITCH), _tilt,
-            tuple({"height_m": h, _PITCH[0].name: r * knob_value(params, 1.0, _PITCH[0].name),
-                   _PITCH[1].name: knob_value(params, 1.0, _PITCH[1].name)}
-                  for h in (-1e-3, 1e-3) for r in (1.0, math.exp(-0.5), math.exp(0.5))),
-            held=tuple(k.name for k in _PITCH)))
+        # The tilt brings the GAS vertical springs into a horizontal measurement, and with
+        # them their loss form, which no horizontal form search has decided: the tilt is
+        # tried with the declared form and with each other pure one (blind case b2025_005:
+        # a hysteretic truth reaches the noise only as such, 0.334 dB against 0.486).
+        vertical = params.gas.vertical.damping
+        kinds = [vertical.type] + ([k for k in ("viscous", "hysteretic") if k != vertical.type]
+                                   if math.isfinite(vertical.quality_factor) else [])
+        for kind in kinds:
+            out.append(Candidate(
+                "tilt_coupling", "tilt_coupling" if kind == vertical.type
+                else f"tilt_coupling(gas.vertical {kind})",
+                (Knob("height_m", -0.2, 0.2, "m", log=False), *_PITCH),
+                _tilt if kind == vertical.type else
+                lambda p, v, kind=kind: _tilt(updated(p, {"gas.vertical.damping.type": kind}),
+                                              v),
+                tuple({"height_m": h,
+                       _PITCH[0].name: r * knob_value(params, 1.0, _PITCH[0].name),
+                       _PITCH[1].name: knob_value(params, 1.0, _PITCH[1].name)}
+                      for h in (-1e-3, 1e-3) for r in (1.0, math.exp(-0.5), math.exp(0.5))),
+                held=tuple(k.name for k in _PITCH)))
     # A flat gain error of the table sensor's calibration (measured = g x true): ln g only
     # shifts ln|H|, profiled out in every fit that has it (_solve). Above the lowest mode
     # |T| scales as its frequency squared, which the baseline has moved to absorb the gain

@@ -62,7 +62,8 @@ def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.
         if r.dof == dof:
             out = out * butterworth(frequency_hz, r.order, r.corner_hz, "high")
             if r.compensated_order:
-                out = out / butterworth(frequency_hz, r.compensated_order, r.corner_hz, "high")
+                out = out / butterworth(frequency_hz, r.compensated_order,
+                                        r.compensated_corner_hz or r.corner_hz, "high")
     return out
 
 
