@@ -158,14 +158,23 @@ def _mark_band(axes, band_hz: tuple[float, float] | None, label: str) -> None:
                    label=(label or f"{lo:g}\u2013{hi:g} Hz band") if k == 0 else None)
 
 
-def wrapped_phase_deg(values: np.ndarray) -> np.ndarray:
-    """Phase in (-180, 180] deg, NaN at each wrap so that a line is broken, not drawn
-    across the figure."""
-    phase = np.degrees(np.angle(values))
+def wrapped_phase_deg(values: np.ndarray, center_deg: float = 0.0) -> np.ndarray:
+    """Phase in [center - 180, center + 180) deg, NaN at each wrap so that a line is
+    broken, not drawn across the figure."""
+    phase = (np.degrees(np.angle(values)) - center_deg + 180) % 360 - 180 + center_deg
     jump = np.abs(np.diff(phase)) > 180
     out = phase.astype(float).copy()
     out[1:][jump] = np.nan
     return out
+
+
+def phase_window_center_deg(values: np.ndarray) -> float:
+    """The centre, among 0, -90, -180 and 90 deg, of the 360 deg window in which the
+    phase of ``values`` wraps least often (a response lingering near 180 deg would
+    otherwise be broken at every sample)."""
+    phase = np.degrees(np.angle(values))
+    return min((0.0, -90.0, -180.0, 90.0), key=lambda c: int(np.sum(np.abs(np.diff(
+        (phase - c + 180) % 360)) > 180)))
 
 
 def plot_transmissibility(
@@ -326,12 +335,16 @@ def plot_fit(result, title: str = "") -> Figure:
     ax_mag.semilogx(f, _db(result.data), ".", ms=2.5, color="0.4", label="measured")
     base, final = result.baseline, result.final
     ax_mag.semilogx(f, _db(base.response), color=BLUE, label="baseline fit")
-    ax_phase.semilogx(f, np.degrees(np.angle(result.data)), ".", ms=2.5, color="0.4")
-    ax_phase.semilogx(f, np.degrees(np.angle(base.response)), color=BLUE)
+    center = phase_window_center_deg(final.response)
+    data_deg = (np.degrees(np.angle(result.data)) - center + 180) % 360 - 180 + center
+    ax_phase.semilogx(f, data_deg, ".", ms=2.5, color="0.4")  # dots: no line to break
+    ax_phase.set_yticks(np.arange(center - 180, center + 181, 90))
+    ax_phase.semilogx(f, wrapped_phase_deg(base.response, center), color=BLUE)
     if final is not base:
         label = "final fit: + " + ", ".join(final.effects)
         ax_mag.semilogx(f, _db(final.response), color=VERMILLION, ls="--", label=label)
-        ax_phase.semilogx(f, np.degrees(np.angle(final.response)), color=VERMILLION, ls="--")
+        ax_phase.semilogx(f, wrapped_phase_deg(final.response, center), color=VERMILLION,
+                          ls="--")
     for ax, part, scale, unit in ((ax_rm, "real", DB_PER_NEPER, "dB"),
                                   (ax_rp, "imag", 180 / np.pi, "deg")):
         ax.fill_between(f, -scale * result.sigma, scale * result.sigma, color="0.85",
