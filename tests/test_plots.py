@@ -66,12 +66,12 @@ def test_the_cumulative_rms_never_drops_to_zero_on_the_log_axis():
 def test_a_phase_lingering_at_180_deg_is_drawn_in_a_window_where_it_does_not_wrap():
     """A response whose phase wobbles around 180 deg (+-2 deg, 6.4 periods over 200
     samples) wraps twice a period in (-180, 180]; the fit figure's window is centred
-    where it wraps least: at -180 or 90 deg (a window up to 270), with no break at all."""
+    where it wraps least (any of -90, -180, 90 deg puts 180 inside), with no break."""
     wobble = np.radians(180 + 2 * np.sin(np.linspace(0, 40, 200)))
     values = np.exp(1j * wobble)
     assert np.isnan(plots.wrapped_phase_deg(values)).sum() >= 12
     center = plots.phase_window_center_deg(values)
-    assert center in (-180.0, 90.0)
+    assert center in (-90.0, -180.0, 90.0)
     drawn = plots.wrapped_phase_deg(values, center)
     assert not np.isnan(drawn).any()
     np.testing.assert_allclose(np.cos(np.radians(drawn)), np.cos(wobble), atol=1e-12)
