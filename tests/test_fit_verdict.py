@@ -306,3 +306,23 @@ def test_the_fit_never_crashes_whatever_the_damping(tmp_path, dof, forms):
     assert report["verdict"] in ("no_missing_effect", "effect_found",
                                  "unexplained_residual")
     load_config(out / "fitted.yaml")
+
+
+def test_a_long_fit_says_in_a_log_which_stage_it_is_at(tmp_path, monkeypatch):
+    """Off a terminal a fit of 13 s was silent: each stage ending after PROGRESS_EVERY_S
+    seconds (0 here, so every one) is one line on stderr; a short fit stays quiet."""
+    import importlib
+
+    app_module = importlib.import_module("hamsas_cli.cli.app")  # (.app is also the app)
+    monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 0.0)
+    data = _synth(tmp_path, "--dof", "z", "--effect", "little_pendulum_vertical", "--seed",
+                  "5", "--points", "150")
+    r = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(tmp_path / "f")])
+    assert r.exit_code == 0, r.output
+    lines = [line for line in r.stderr.splitlines() if line.startswith("hamsas fit data.csv:")]
+    stages = [line.split(": ", 1)[1].rsplit(",", 1)[0] for line in lines]
+    assert stages[:2] == ["declared model fitted", "model forms decided"], lines
+    assert stages[2].startswith("round 1: ") and lines[0].endswith(" s elapsed")
+    monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 1e9)
+    quiet = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(tmp_path / "q")])
+    assert quiet.exit_code == 0 and "hamsas fit data.csv:" not in quiet.stderr

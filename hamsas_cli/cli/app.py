@@ -320,6 +320,23 @@ def progress_reporter(label: str, total: int) -> Iterator[Callable[[int], None]]
     yield advance
 
 
+def stage_reporter(label: str) -> Callable[[str], None]:
+    """``report(stage)`` for a command of uneven stages (``hamsas fit``): one line on stderr,
+    ``label: stage, N s elapsed``, once :data:`PROGRESS_EVERY_S` seconds have passed since
+    the start or the last line, so that a short run stays quiet and a long one shows in a
+    log."""
+    start = last = time.monotonic()
+
+    def report(stage: str) -> None:
+        nonlocal last
+        now = time.monotonic()
+        if now - last >= PROGRESS_EVERY_S:
+            last = now
+            typer.echo(f"{label}: {stage}, {now - start:.0f} s elapsed", err=True)
+
+    return report
+
+
 def coupling_text(db: float, width: int = 0) -> str:
     """A cross-coupling [dB] for a table: the number, or ``<-180`` where it is round-off
     (:data:`hamsas_cli.units.ROUND_OFF_COUPLING_DB`)."""

@@ -25,6 +25,7 @@ from hamsas_cli.cli.app import (
     check_memory,
     check_seed,
     run_output,
+    stage_reporter,
     user_errors,
 )
 from hamsas_cli.config.effects import EFFECTS
@@ -109,7 +110,8 @@ def fit_command(
         check_memory(max_memory, f"fit: {n} points", FIT_BYTES_PER_POINT * n,
                      "fewer measured points")
         result = fit_measurement(params, f_ip, data, averages=averages,
-                                 max_effects=max_effects)
+                                 max_effects=max_effects,
+                                 progress=stage_reporter(f"hamsas fit {measured.name}"))
         written = write_fit(run.staging, result, str(measured))
         verdict = result.verdict.replace("_", " ") + (
             f" ({', '.join(result.effects)})" if result.effects else "")

@@ -920,6 +920,7 @@ def _coarse(problem: _Problem) -> _Problem:
 def fit_measurement(
     params: Parameters, ip_frequency_hz: float, measurement: Measurement, *,
     averages: int = 10, max_effects: int = 2,
+    progress: Callable[[str], None] | None = None,
 ) -> FitResult:
     """Fit the baseline, analyse the residual, add up to ``max_effects`` effects.
 
@@ -928,6 +929,7 @@ def fit_measurement(
     params, ip_frequency_hz : the declared model (the starting point of the knobs).
     measurement : the measured transmissibility of one DOF.
     averages : number of averages behind the coherence (the file's own when it says).
+    progress : called with the name of each stage as it ends (for a log line).
 
     Raises
     ------
@@ -935,11 +937,13 @@ def fit_measurement(
         Fewer points than the baseline has parameters (plus one).
     """
     with one_blas_thread():
-        return _fit_measurement(params, ip_frequency_hz, measurement, averages, max_effects)
+        return _fit_measurement(params, ip_frequency_hz, measurement, averages, max_effects,
+                                progress or (lambda stage: None))
 
 
 def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Measurement,
-                     averages: int, max_effects: int) -> FitResult:
+                     averages: int, max_effects: int, progress: Callable[[str], None]
+                     ) -> FitResult:
 
     dof = measurement.dof
     f = measurement.frequency_hz
@@ -1007,9 +1011,11 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
     problem = replace(problem, sigma=scaled, sigma_phase=scaled_phase)
     baseline = _score(problem, "baseline", (), baseline.params, baseline.ip_frequency_hz,
                       baseline.parameters, baseline.n_parameters, other)
+    progress("declared model fitted")
     declared = baseline
     baseline, forms = choose_model_forms(problem, baseline, dof, other,
                                          (params, ip_frequency_hz))
+    progress("model forms decided")
     if baseline is not declared:
         other = mode_list(baseline.params, baseline.ip_frequency_hz)
         knobs = active_knobs(baseline.params, dof)
@@ -1134,6 +1140,8 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
                     current = again
                     scores = [replace(c, delta_bic=current.bic - c.fit.bic) for c in scores]
             scores = [replace(s, refusal=refusal(s, current, problem)) for s in scores]
+            progress(f"round {round_}: {len(scores)} candidates scored"
+                     + (" (the runner-up's way)" if first else ""))
             tried += scores
             admissible = sorted((s for s in scores if not s.refusal),
                                 key=lambda s: -s.delta_bic)
