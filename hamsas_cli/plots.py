@@ -158,10 +158,15 @@ def _mark_band(axes, band_hz: tuple[float, float] | None, label: str) -> None:
                    label=(label or f"{lo:g}\u2013{hi:g} Hz band") if k == 0 else None)
 
 
+def phase_in_window_deg(values: np.ndarray, center_deg: float = 0.0) -> np.ndarray:
+    """Phase of ``values`` in [center - 180, center + 180) deg."""
+    return (np.degrees(np.angle(values)) - center_deg + 180) % 360 - 180 + center_deg
+
+
 def wrapped_phase_deg(values: np.ndarray, center_deg: float = 0.0) -> np.ndarray:
     """Phase in [center - 180, center + 180) deg, NaN at each wrap so that a line is
     broken, not drawn across the figure."""
-    phase = (np.degrees(np.angle(values)) - center_deg + 180) % 360 - 180 + center_deg
+    phase = phase_in_window_deg(values, center_deg)
     jump = np.abs(np.diff(phase)) > 180
     out = phase.astype(float).copy()
     out[1:][jump] = np.nan
@@ -172,9 +177,8 @@ def phase_window_center_deg(values: np.ndarray) -> float:
     """The centre, among 0, -90, -180 and 90 deg, of the 360 deg window in which the
     phase of ``values`` wraps least often (a response lingering near 180 deg would
     otherwise be broken at every sample)."""
-    phase = np.degrees(np.angle(values))
     return min((0.0, -90.0, -180.0, 90.0), key=lambda c: int(np.sum(np.abs(np.diff(
-        (phase - c + 180) % 360)) > 180)))
+        phase_in_window_deg(values, c))) > 180)))
 
 
 def plot_transmissibility(
@@ -336,8 +340,8 @@ def plot_fit(result, title: str = "") -> Figure:
     base, final = result.baseline, result.final
     ax_mag.semilogx(f, _db(base.response), color=BLUE, label="baseline fit")
     center = phase_window_center_deg(final.response)
-    data_deg = (np.degrees(np.angle(result.data)) - center + 180) % 360 - 180 + center
-    ax_phase.semilogx(f, data_deg, ".", ms=2.5, color="0.4")  # dots: no line to break
+    ax_phase.semilogx(f, phase_in_window_deg(result.data, center), ".", ms=2.5,
+                      color="0.4")  # dots: no line to break
     ax_phase.set_yticks(np.arange(center - 180, center + 181, 90))
     ax_phase.semilogx(f, wrapped_phase_deg(base.response, center), color=BLUE)
     if final is not base:
