@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -498,3 +499,21 @@ def test_montecarlo_study_report_is_frozen_and_its_percentiles_are_the_variants(
         lever).values()] for m in variant_models(baseline, tol, report.result.deviations)])
     np.testing.assert_allclose(report.min_margin_percentiles,
                                np.percentile(margins, [5, 50, 95], axis=0).T, rtol=1e-8)
+
+
+def test_a_study_where_no_variant_is_stable_names_no_pair(tmp_path):
+    """IP flexures detuned by 1 % each (the shipped 1e-4 x 100: 1 % of a flexure is ~4x a
+    leg's net stiffness) leave no stable variant: no cross coupling has a median, so no
+    pair is named (it printed 'x <- ground y nan dB', and numpy warned of an all-NaN
+    slice, found by the hostile-inputs suite)."""
+    text = SHIPPED.read_text().replace("relative: 1.0e-4", "relative: 0.01")
+    assert text != SHIPPED.read_text()
+    tol = tmp_path / "tol.yaml"
+    tol.write_text(text)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        result = CliRunner().invoke(app, ["montecarlo", "--tolerances", str(tol), "-n", "2",
+                                          "--points", "8", "--workers", "1",
+                                          "--out", str(tmp_path / "out")])
+    assert result.exit_code == 0 and result.exception is None, result.output
+    assert "largest median pair: n/a (no variant is stable)" in result.output

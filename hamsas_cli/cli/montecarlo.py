@@ -154,6 +154,9 @@ def montecarlo_command(
                    f"(nominal {coupling_text(report.nominal_worst_cross_coupling_db)}); "
                    f"P(<= {COUPLING_LIMIT_DB:g} dB, the note's 1 %) = "
                    f"{report.probability_coupling_within_limit:.3f}")
-        table, ground = report.largest_median_pair
-        typer.echo(f"largest median pair: {table} <- ground {ground} "
-                   f"{report.largest_median_pair_db:.1f} dB")
+        if report.largest_median_pair is None:
+            typer.echo("largest median pair: n/a (no variant is stable)")
+        else:
+            table, ground = report.largest_median_pair
+            typer.echo(f"largest median pair: {table} <- ground {ground} "
+                       f"{report.largest_median_pair_db:.1f} dB")

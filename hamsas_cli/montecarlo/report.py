@@ -85,10 +85,11 @@ class MonteCarloReport:
     probability_coupling_within_limit : float
         Fraction of all variants whose largest cross-coupling is at most
         :data:`COUPLING_LIMIT_DB` [1].
-    largest_median_pair : (str, str)
-        (table DOF i, ground DOF j) of the largest off-diagonal median cross-coupling.
+    largest_median_pair : (str, str) or None
+        (table DOF i, ground DOF j) of the largest off-diagonal median cross-coupling;
+        None when no variant has one (every variant unstable).
     largest_median_pair_db : float
-        That median [dB].
+        That median [dB] (NaN with no pair).
     """
 
     result: MonteCarloResult
@@ -103,7 +104,7 @@ class MonteCarloReport:
     worst_cross_coupling_percentiles_db: np.ndarray
     nominal_worst_cross_coupling_db: float
     probability_coupling_within_limit: float
-    largest_median_pair: tuple[str, str]
+    largest_median_pair: tuple[str, str] | None
     largest_median_pair_db: float
 
 
@@ -188,8 +189,12 @@ def montecarlo_study(params: Parameters, tolerances_file: Path | None, source: s
     worst = result.worst_cross_coupling_db
     off = ~np.eye(6, dtype=bool)
     nominal_worst = amplitude_db(result.nominal_cross_coupling[off].max(), COUPLING_FLOOR_DB)
-    median = np.nanmedian(result.cross_coupling_db, axis=0)
-    median[~off] = -np.inf
+    # Medians over the variants that have a value (a stable one): a pair that none has
+    # (every variant unstable) has no median, and no largest pair is named.
+    coupling = result.cross_coupling_db
+    known = np.isfinite(coupling).any(axis=0) & off
+    median = np.full(coupling.shape[1:], -np.inf)
+    median[known] = np.nanmedian(coupling[:, known], axis=0)
     i, j = np.unravel_index(np.argmax(median), median.shape)
     return MonteCarloReport(
         result=result, tolerances=tol, seed=seed, ip_frequency_hz=ip_frequency_hz,
@@ -203,5 +208,5 @@ def montecarlo_study(params: Parameters, tolerances_file: Path | None, source: s
         worst_cross_coupling_percentiles_db=finite_percentiles(worst),
         nominal_worst_cross_coupling_db=float(nominal_worst),
         probability_coupling_within_limit=float(np.mean(worst <= COUPLING_LIMIT_DB)),
-        largest_median_pair=(dofs.TABLE_DOFS[i], dofs.TABLE_DOFS[j]),
-        largest_median_pair_db=float(median[i, j]))
+        largest_median_pair=(dofs.TABLE_DOFS[i], dofs.TABLE_DOFS[j]) if known.any() else None,
+        largest_median_pair_db=float(median[i, j]) if known.any() else float("nan"))
