@@ -101,6 +101,16 @@ def check_band(options: str, low_hz: float, high_hz: float, zero_low: bool = Fal
     return low_hz, high_hz
 
 
+def single_ip_frequency(params: Parameters, ip_freq: float | None) -> float:
+    """The one IP frequency [Hz] of a command that studies one (``fit``, ``synth``,
+    ``montecarlo``): ``--ip-freq``, or the config's first variant; or one line."""
+    if ip_freq is None:
+        return params.ip_variants[0].frequency_hz
+    if not (math.isfinite(ip_freq) and ip_freq > 0):
+        raise HamsasError(f"--ip-freq = {ip_freq!r}: expected a frequency in Hz > 0")
+    return ip_freq
+
+
 MAX_SEED = 2**63 - 1
 """Largest seed: it is stored in the HDF5 and JSON outputs as a 64-bit signed integer."""
 

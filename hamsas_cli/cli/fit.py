@@ -3,7 +3,6 @@ the app of :mod:`hamsas_cli.cli`). Nothing physical here."""
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Annotated, Literal
@@ -25,6 +24,7 @@ from hamsas_cli.cli.app import (
     check_memory,
     check_seed,
     run_output,
+    single_ip_frequency,
     stage_reporter,
     user_errors,
 )
@@ -33,7 +33,7 @@ from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.fitter import fit_measurement, forms_summary
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 from hamsas_cli.io.figures import save_figure
-from hamsas_cli.io.fit import write_fit
+from hamsas_cli.io.fit import fitted_or_refusal, write_fit
 from hamsas_cli.io.measured import dtt_channel_listing, read_measurement, write_csv, write_json
 
 FIT_BYTES_PER_POINT = 2500
@@ -42,14 +42,6 @@ FIT_BYTES_PER_POINT = 2500
 DofOpt = Annotated[Dof, typer.Option("--dof", help="DOF measured.")]
 
 EffectChoice = Literal[("none", *EFFECTS)]  # type: ignore[valid-type]
-
-
-def _ip_frequency(params, ip_freq: float | None) -> float:
-    if ip_freq is None:
-        return params.ip_variants[0].frequency_hz
-    if not (math.isfinite(ip_freq) and ip_freq > 0):
-        raise HamsasError(f"--ip-freq = {ip_freq!r}: expected a frequency in Hz > 0")
-    return ip_freq
 
 
 @app.command("fit")
@@ -101,7 +93,7 @@ def fit_command(
         raise HamsasError(f"--averages = {averages}: expected >= 1")
     if not 0 <= max_effects <= 2:
         raise HamsasError(f"--max-effects = {max_effects}: expected 0, 1 or 2")
-    f_ip = _ip_frequency(params, ip_freq)
+    f_ip = single_ip_frequency(params, ip_freq)
     with run_output(ctx, "fit", params, config, out, force, inputs=[("measured", measured)],
                     exclude=("config", "measured")) as run:
         data = read_measurement(measured, dof, input_channel=input_channel,
@@ -119,9 +111,8 @@ def fit_command(
                     run.path(f"fit.{figure_format}"))
         _echo_fit(result, measured, dof)
         if "fitted.yaml" not in written:
-            refused = json.loads(written["fit.json"].read_text())["fitted_config_refused"]
             typer.echo(f"fitted.yaml not written: the fitted model is no valid config "
-                       f"({refused})")
+                       f"({fitted_or_refusal(result)[1]})")
 
 
 def _echo_fit(result, measured: Path, dof: str) -> None:
@@ -199,7 +190,7 @@ def synth_command(
     check_seed(seed)
     check_band("--fmin --fmax", fmin, fmax)
     params, _ = _params(config, None, set_)
-    f_ip = _ip_frequency(params, ip_freq)
+    f_ip = single_ip_frequency(params, ip_freq)
     checks = [("--points", points, points >= 2), ("--perturb", perturb, perturb >= 0),
               ("--noise-db", noise_db, noise_db > 0), ("--noise-deg", noise_deg, noise_deg > 0),
               ("--averages", averages, averages >= 1)]

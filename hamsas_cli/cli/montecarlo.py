@@ -5,7 +5,6 @@ here."""
 from __future__ import annotations
 
 import contextlib
-import math
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Annotated
@@ -29,6 +28,7 @@ from hamsas_cli.cli.app import (
     progress_reporter,
     run_output,
     shown_source,
+    single_ip_frequency,
     user_errors,
 )
 from hamsas_cli.errors import HamsasError
@@ -106,9 +106,7 @@ def montecarlo_command(
     hi = grid.fmax_hz if fmax is None else fmax
     check_band("--fmin --fmax", lo, hi)
     check_band("--band", *band, zero_low=True)
-    f_ip = params.ip_variants[0].frequency_hz if ip_freq is None else ip_freq
-    if not (math.isfinite(f_ip) and f_ip > 0):
-        raise HamsasError(f"--ip-freq = {f_ip!r}: expected a frequency in Hz > 0")
+    f_ip = single_ip_frequency(params, ip_freq)
 
     @contextlib.contextmanager
     def progress(n_chunks: int) -> Iterator[Progress]:

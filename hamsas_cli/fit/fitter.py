@@ -965,8 +965,6 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
         sigma = sigma.copy()
         for line in lines:
             sigma[list(line.points)] = LINE_SIGMA
-    w = 1 / sigma**2
-    n_eff = float(w.sum() ** 2 / np.sum(w**2))
     problem = _Problem(f, data_log, sigma, dof)
 
     def mode_list(p: Parameters, fi: float) -> list[tuple[float, str]]:
@@ -983,11 +981,11 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
         lines = sorted(lines + glitches, key=lambda line: line.frequency_hz)
         sigma = sigma.copy()
         sigma[[g.points[0] for g in glitches]] = LINE_SIGMA
-        w = 1 / sigma**2
-        n_eff = float(w.sum() ** 2 / np.sum(w**2))
         problem = replace(problem, sigma=sigma)
         baseline = _fit_model(problem, baseline.params, baseline.ip_frequency_hz, knobs,
                               None, (), 0, other)
+    w = 1 / sigma**2  # lines and glitches included
+    n_eff = float(w.sum() ** 2 / np.sum(w**2))
     coherent = measurement.coherence is not None
 
     def noise(baseline: ModelFit, sigma: np.ndarray
@@ -1034,6 +1032,8 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
                         f"ln|H|): sigma floored at {SIGMA_FLOOR:g}, the model's precision")
 
     names = {k.name for k in knobs}
+    declared_knobs = {name: knob_value(params, ip_frequency_hz, name) for name in names}
+    far = {k.name for k in knobs if k.log and declared_knobs[k.name] > 0}
     start_baseline = baseline
 
     def search(baseline: ModelFit, first: str | None = None) -> tuple[
@@ -1050,7 +1050,6 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
             if current.consistent_with_noise:
                 break
             done = {c.split("(")[0] for c in current.effects}
-            screened = []
             extra = current.n_parameters - len(knobs) + 1  # earlier effects' + this choice
             pool = [c for c in candidates(current.params, dof, current.bands, float(f[-1]),
                                           delay_estimate_s(f, current.log_ratio))
@@ -1064,8 +1063,6 @@ def _fit_measurement(params: Parameters, ip_frequency_hz: float, measurement: Me
             # axial spring). So does a knob sent far from its declared value without reaching
             # a bound (a GAS notch from 14 to 136 Hz copying an anti-alias roll-off, blind
             # case b2024_022).
-            declared_knobs = {name: knob_value(params, ip_frequency_hz, name) for name in names}
-            far = {k.name for k in knobs if k.log and declared_knobs[k.name] > 0}
             stuck = {p.name: declared_knobs[p.name] for p in current.parameters
                      if p.name in declared_knobs and (p.at_bound or (p.name in far and abs(
                          math.log(p.value / declared_knobs[p.name]))

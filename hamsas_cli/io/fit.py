@@ -103,6 +103,14 @@ def fit_report(result: FitResult, source: str, fitted: Parameters | None,
     }
 
 
+def fitted_or_refusal(result: FitResult) -> tuple[Parameters | None, str | None]:
+    """The fitted model as a validated config, or None and why it is none."""
+    try:
+        return result.fitted_config(), None
+    except HamsasError as error:
+        return None, str(error)
+
+
 def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, Path]:
     """Write fit.json, fit.h5 and fitted.yaml into ``folder``; returns their paths.
 
@@ -111,10 +119,7 @@ def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, P
     ``fitted_config_refused``, and the fit's numbers are kept.
     """
     folder = Path(folder)
-    try:
-        fitted, refused = result.fitted_config(), None
-    except HamsasError as error:
-        fitted, refused = None, str(error)
+    fitted, refused = fitted_or_refusal(result)
     report = fit_report(result, source, fitted, refused)
     names = ("fit.json", "fit.h5") + (("fitted.yaml",) if fitted is not None else ())
     paths = {name: folder / name for name in names}

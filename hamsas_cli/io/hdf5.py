@@ -107,7 +107,7 @@ def require_finite(path: str | Path, datasets: Mapping[str, object],
                 f"{permitted}; nothing was written")
 
 
-def _mark_non_finite(f: h5py.File, allowed: NonFinite) -> None:
+def mark_non_finite(f: h5py.File, allowed: NonFinite) -> None:
     """The ``non_finite`` attribute (what a NaN or inf means there) of each allowed dataset."""
     for name, (_, meaning) in allowed.items():
         if name in f:
@@ -294,7 +294,7 @@ def write_transmissibility(
                "", "modal quality factor (inf: lossless)")
         _units(m.create_dataset("dominant_dof", data=_utf8([x.dominant_dof
                                                             for x in mode_list])), "")
-        _mark_non_finite(f, TRANSMISSIBILITY_NON_FINITE)
+        mark_non_finite(f, TRANSMISSIBILITY_NON_FINITE)
         gw = f.create_group(GWPY_GROUP)
         for dof in result.outputs:
             if dof in result.inputs:
@@ -443,7 +443,7 @@ def write_noise(
                     ("ground_asd", budget.ground_asd, "ground ASD")):
                 _gwpy_series(gw.require_group(group), dof, values, asd_unit, f_hz,
                              f"{what} {dof} ({variant})")
-        _mark_non_finite(f, NOISE_NON_FINITE)
+        mark_non_finite(f, NOISE_NON_FINITE)
 
 
 STATESPACE_SCHEMA = "hamsas.statespace"
@@ -640,4 +640,4 @@ def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
             if ds.ndim == 2 and ds.shape[1] == len(dofs.TABLE_DOFS):
                 ds.dims[1].attach_scale(dof_scale)
                 ds.dims[1].label = "table_dof"
-        _mark_non_finite(f, SWEEP_NON_FINITE)
+        mark_non_finite(f, SWEEP_NON_FINITE)

@@ -21,7 +21,7 @@ from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError
 from hamsas_cli.io.atomic import atomic_path
-from hamsas_cli.io.hdf5 import NonFinite, require_finite
+from hamsas_cli.io.hdf5 import NonFinite, mark_non_finite, require_finite
 from hamsas_cli.io.provenance import provenance, strings
 from hamsas_cli.montecarlo.study import (
     BIN_WIDTH_DB,
@@ -142,8 +142,7 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
         put(s, "nominal_min_margin", result.nominal_min_margin, "1")
         put(s, "nominal_band_margin", result.nominal_band_margin, "1")
         put(s, "nominal_cross_coupling_db", nominal_coupling_db, "dB (-300: zero)")
-        for name, (_, meaning) in MONTECARLO_NON_FINITE.items():
-            f[name].attrs["non_finite"] = meaning
+        mark_non_finite(f, MONTECARLO_NON_FINITE)
 
 
 def read_montecarlo(path: str | Path) -> dict[str, Any]:

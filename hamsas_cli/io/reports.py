@@ -104,10 +104,9 @@ def tune_dict(v: TuneVariant) -> dict[str, Any]:
 def write_tune(folder: str | Path, v: TuneVariant, source: str) -> None:
     """Write ``<folder>/tuned.yaml`` (the tuned config, loadable) and ``tune.json``."""
     folder = Path(folder)
-    strict_json(tune_dict(v), folder / "tune.json")  # refused before either file is written
+    text = strict_json(tune_dict(v), folder / "tune.json")  # refused before either is written
     with atomic_path(folder / "tuned.yaml") as tmp:
         tmp.write_text(f"# hamsas tune: {v.how}; from {source}\n" + to_yaml(v.after.params))
-    text = strict_json(tune_dict(v), folder / "tune.json")
     with atomic_path(folder / "tune.json") as tmp:
         tmp.write_text(text)
 

@@ -152,11 +152,16 @@ def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray,
     return out
 
 
-def block_size(n_frequencies: int, n_out: int = 6, n_in: int = 6) -> int:
-    """Sweep points per block: their working set (:data:`RESPONSE_COPIES`) within
+def _model_working_bytes(n_frequencies: int) -> float:
+    """One sweep point's share of a block's working set [bytes]: :data:`RESPONSE_COPIES`
+    complex ``(nfreq, 6, 6)`` responses."""
+    return RESPONSE_COPIES * int(n_frequencies) * 36 * 16
+
+
+def block_size(n_frequencies: int) -> int:
+    """Sweep points per block: their working set (:func:`_model_working_bytes`) within
     :data:`BLOCK_BYTES`, at least one."""
-    per_model = RESPONSE_COPIES * int(n_frequencies) * n_out * n_in * 16
-    return max(1, int(BLOCK_BYTES // per_model))
+    return max(1, int(BLOCK_BYTES // _model_working_bytes(n_frequencies)))
 
 
 def sweep_memory_bytes(n_sweep_points: int, n_frequencies: int) -> int:
@@ -174,7 +179,7 @@ def sweep_memory_bytes(n_sweep_points: int, n_frequencies: int) -> int:
     """
     n, nf = int(n_sweep_points), int(n_frequencies)
     block = min(n, block_size(nf))
-    return int(n * POINT_BYTES + nf * 10 * 8 + block * RESPONSE_COPIES * nf * 36 * 16)
+    return int(n * POINT_BYTES + nf * 10 * 8 + block * _model_working_bytes(nf))
 
 
 def sweep_features(models: Sequence[Model], frequency_hz: np.ndarray, ground_asd: np.ndarray,
