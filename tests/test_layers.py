@@ -17,8 +17,8 @@ PACKAGE = Path(__file__).resolve().parents[1] / "hamsas_cli"
 
 #: Room (first dotted part under hamsas_cli) -> floor. Higher floors import lower ones only.
 FLOORS: dict[str, int] = {
-    "errors": 0, "version": 0, "interrupt": 0,
-    "tables": 1, "dofs": 1, "units": 1, "resources": 1,
+    "errors": 0, "version": 0, "interrupt": 0, "dofs": 0,
+    "tables": 1, "units": 1, "resources": 1, "run_layout": 1,
     "config": 2,
     "model": 3, "noise": 3,
     "solve": 4,

@@ -29,6 +29,7 @@ from hamsas_cli.config.types import FREQUENCY
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.run import RunIdentity, RunInput, file_sha256, read_manifest, run_folder
 from hamsas_cli.resources import default_memory_limit_bytes, parse_memory, require_memory
+from hamsas_cli.run_layout import FIGURE_FORMATS
 from hamsas_cli.units import ROUND_OFF_COUPLING_DB
 from hamsas_cli.version import __version__
 
@@ -77,7 +78,7 @@ OutOpt = Annotated[
 ]
 
 
-FigureFormat = Literal["png", "pdf", "svg"]
+FigureFormat = Literal[FIGURE_FORMATS]  # type: ignore[valid-type]
 
 FigureFormatOpt = Annotated[
     FigureFormat,

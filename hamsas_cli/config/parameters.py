@@ -55,6 +55,7 @@ from hamsas_cli.config.types import (
     VelocityGain,
 )
 from hamsas_cli.errors import ConfigError
+from hamsas_cli.run_layout import reserved_name_problem
 from hamsas_cli.tables import read_text
 
 SCHEMA_VERSION = 1
@@ -292,8 +293,11 @@ class FrequencyGrid(Strict):
 class IPVariant(Strict):
     """One tuning of the inverted pendula.
 
-    The name must not lie: a name of the form hamsas derives from a frequency
-    (``ip<N>mhz``, :func:`variant_name`) must be the one of ``frequency_hz``
+    The name becomes the variant's folder in a run (``<run>/<name>/``): it is none of
+    the run's own file names and does not start with ``.``
+    (:func:`hamsas_cli.run_layout.reserved_name_problem`). It must not lie: a name of
+    the form hamsas derives from a frequency (``ip<N>mhz``, :func:`variant_name`) must
+    be the one of ``frequency_hz``
     (``ip30mhz`` runs 30 mHz); any other name (``remedy``, ``ip_soft``) is free. A
     ``--set ip_variants.0.frequency_hz=0.04`` renames ``ip30mhz`` to ``ip40mhz``
     (:func:`set_dotted`); a file saying ``{name: ip30mhz, frequency_hz: 0.04}`` is refused.
@@ -301,6 +305,14 @@ class IPVariant(Strict):
 
     name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]+$", max_length=64)]
     frequency_hz: Frequency
+
+    @field_validator("name")
+    @classmethod
+    def _name_is_a_folder_of_its_own(cls, v: str) -> str:
+        problem = reserved_name_problem(v)  # the name becomes <run>/<name>/
+        if problem:
+            raise ValueError(problem)
+        return v
 
     @field_validator("frequency_hz")
     @classmethod

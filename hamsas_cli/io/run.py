@@ -45,11 +45,11 @@ from typing import Any
 
 from hamsas_cli import interrupt
 from hamsas_cli.errors import DataError
+from hamsas_cli.run_layout import MANIFEST
 from hamsas_cli.version import __version__
 
 RUN_SCHEMA = "hamsas.run"
 RUN_SCHEMA_VERSION = 1
-MANIFEST = "manifest.json"
 
 SOFTWARE = ("numpy", "scipy", "h5py", "matplotlib", "pydantic", "PyYAML", "typer",
             "control", "dask", "dttxml")
