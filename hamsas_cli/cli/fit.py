@@ -4,6 +4,7 @@ the app of :mod:`hamsas_cli.cli`). Nothing physical here."""
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -31,10 +32,18 @@ from hamsas_cli.cli.app import (
 from hamsas_cli.config.effects import EFFECTS
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.fitter import fit_measurement, forms_summary
+from hamsas_cli.fit.input_checks import InputMistake, likely_input_mistakes
+from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_pairs
+from hamsas_cli.fit.sensor import producible_pairs
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import fitted_or_refusal, write_fit
-from hamsas_cli.io.measured import dtt_channel_listing, read_measurement, write_csv, write_json
+from hamsas_cli.io.measured import dtt_channel_listing, write_csv, write_json
+from hamsas_cli.io.measurement_set import (
+    is_set_file,
+    read_measurement_set,
+    single_measurement_set,
+)
 
 FIT_BYTES_PER_POINT = 2500
 """Peak memory of ``hamsas fit`` per measured point [bytes] (tracemalloc: ~2.3 kB)."""
@@ -50,18 +59,22 @@ def fit_command(
     ctx: typer.Context,
     config: Annotated[Path | None, typer.Argument(
         help="YAML parameter file of the declared model (optional: give only the measured "
-        "file to use the shipped baseline).")] = None,
+        "file or set to use the shipped baseline).")] = None,
     measured: Annotated[Path | None, typer.Argument(
         help="Measured transmissibility: .csv (frequency_hz + real,imag or magnitude_db,"
-        "phase_deg [+ coherence]), a hamsas transmissibility.h5, or a DTT .xml.")] = None,
-    dof: DofOpt = "z",
+        "phase_deg [+ coherence]), a hamsas transmissibility.h5, a DTT .xml or .txt; or a "
+        "measurement set .yaml (top level 'measurements:', docs/fitting.md).")] = None,
+    dof: Annotated[Dof | None, typer.Option(
+        "--dof", help="DOF measured (default: the one the file states; required when it "
+        "states none).")] = None,
     ip_freq: Annotated[float | None, typer.Option(
         "--ip-freq", help="Starting IP frequency [Hz] (default: the config's first variant).")]
     = None,
     out: OutOpt = None,
     force: ForceOpt = False,
     averages: Annotated[int, typer.Option(
-        help="Averages behind the coherence (a DTT file's own number wins).")] = 10,
+        help="Averages behind the coherence (a set entry's or a DTT file's own number "
+        "wins).")] = 10,
     max_effects: Annotated[int, typer.Option(help="Effects added at most (0-2).")] = 2,
     input_channel: Annotated[str | None, typer.Option(
         help="DTT XML: the ground sensor channel (DTT's A).")] = None,
@@ -77,8 +90,8 @@ def fit_command(
     """Fit the model to a measured transmissibility, find the missing effect, add it.
 
     Writes fit.json, fit.h5, fit.png (or .pdf, .svg) and fitted.yaml (the config with the
-    effect added, loadable by every other command) into the run folder, and prints the
-    verdict first.
+    effect added, named <config>-fit-<measurement>, loadable by every other command) into
+    the run folder, and prints the verdict first.
     """
 
     if config is None and measured is None:
@@ -94,33 +107,88 @@ def fit_command(
     if not 0 <= max_effects <= 2:
         raise HamsasError(f"--max-effects = {max_effects}: expected 0, 1 or 2")
     f_ip = single_ip_frequency(params, ip_freq)
-    with run_output(ctx, "fit", params, config, out, force, inputs=[("measured", measured)],
+    measurements, inputs = _measurements(measured, dof, input_channel, output_channel)
+    entry = _fittable(measurements, params, f_ip)
+    data = entry.measurement
+    check_memory(max_memory, f"fit: {len(data)} points", FIT_BYTES_PER_POINT * len(data),
+                 "fewer measured points")
+    mistakes = likely_input_mistakes(params, f_ip, data)
+    with run_output(ctx, "fit", params, config, out, force, inputs=inputs,
                     exclude=("config", "measured")) as run:
-        data = read_measurement(measured, dof, input_channel=input_channel,
-                                output_channel=output_channel)
-        n = len(data.frequency_hz)
-        check_memory(max_memory, f"fit: {n} points", FIT_BYTES_PER_POINT * n,
-                     "fewer measured points")
-        result = fit_measurement(params, f_ip, data, averages=averages,
+        result = fit_measurement(params, f_ip, data, averages=entry.averages or averages,
                                  max_effects=max_effects,
                                  progress=stage_reporter(f"hamsas fit {measured.name}"))
-        written = write_fit(run.staging, result, str(measured))
+        notes = {"likely_input_mistakes": [
+            {"kind": m.kind, "misfit": m.misfit, "corrected_misfit": m.corrected_misfit,
+             "cause": m.cause} for m in mistakes]}
+        written = write_fit(run.staging, result, entry.path,
+                            fitted_name(params.name, measurements.name), notes)
         verdict = result.verdict.replace("_", " ") + (
             f" ({', '.join(result.effects)})" if result.effects else "")
-        save_figure(plots.plot_fit(result, f"fit of {measured.name} ({dof}): {verdict}"),
-                    run.path(f"fit.{figure_format}"))
-        _echo_fit(result, measured, dof)
+        save_figure(plots.plot_fit(result, f"fit of {Path(entry.path).name} ({entry.dof}): "
+                                   f"{verdict}"), run.path(f"fit.{figure_format}"))
+        _echo_fit(result, Path(entry.path), entry.dof, mistakes)
         if "fitted.yaml" not in written:
             typer.echo(f"fitted.yaml not written: the fitted model is no valid config "
                        f"({fitted_or_refusal(result)[1]})")
 
 
-def _echo_fit(result, measured: Path, dof: str) -> None:
+def _measurements(measured: Path, dof: str | None, input_channel: str | None,
+                  output_channel: str | None
+                  ) -> tuple[MeasurementSet, list[tuple[str, Path]]]:
+    """The measurement set of ``hamsas fit`` (a set file, or one file as a set of one) and
+    the run's input files (the set file and every measured file it names)."""
+    if not is_set_file(measured):
+        single = single_measurement_set(measured, dof, input_channel=input_channel,
+                                        output_channel=output_channel)
+        return single, [("measured", measured)]
+    given = [name for name, value in (("--dof", dof), ("--input-channel", input_channel),
+                                      ("--output-channel", output_channel)) if value]
+    if given:
+        raise HamsasError(f"{measured}: {', '.join(given)}: a measurement set gives each "
+                          "entry's own (dof, input_channel, output_channel); expected none "
+                          "of them with a set")
+    measurements = read_measurement_set(measured)
+    return measurements, [("set", measured)] + [("measured", Path(e.path))
+                                                 for e in measurements.entries]
+
+
+def _fittable(measurements: MeasurementSet, params, f_ip: float) -> SetEntry:
+    """The one entry the fit takes, or one line: a pair the model cannot produce, more
+    than one measurement or an off-diagonal one (their fit is not available yet)."""
+    if any(e.input_dof != e.dof for e in measurements.entries):
+        check_pairs(measurements, producible_pairs(params, f_ip))
+    n = len(measurements)
+    if n > 1:
+        raise HamsasError(f"{measurements.source}: {n} measurements: the joint fit of {n} "
+                          "measurements is not available yet; expected a set of one (a "
+                          "single-file fit of each would give each its own shared knobs)")
+    entry = measurements.entries[0]
+    if entry.input_dof != entry.dof:
+        raise HamsasError(f"{measurements.source}: measurements[0] ({entry.file}): input: "
+                          f"{entry.input_dof}: the fit of an off-diagonal measurement "
+                          f"({entry.dof} reading of ground {entry.input_dof}) is not "
+                          f"available yet; expected input {entry.dof}")
+    return entry
+
+
+def fitted_name(config_name: str, measurement_name: str) -> str:
+    """The fitted config's ``name``: ``<config name>-fit-<set or file stem>`` in the
+    characters a run folder's name keeps, at most 64 (so that later runs of fitted.yaml
+    land in their own ``out/<name>/``, not in the declared config's)."""
+    name = f"{config_name}-fit-{measurement_name}"
+    return "".join(c if c.isalnum() or c in "._-" else "_" for c in name)[:64]
+
+
+def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake] = ()
+              ) -> None:
     """The console report of ``hamsas fit``: the verdict first, then the evidence."""
 
     typer.echo(f"verdict: {result.verdict.replace('_', ' ')}"
                + (f" ({', '.join(result.effects)})" if result.effects else "")
                + (f"; partial: {', '.join(result.partial)}" if result.partial else ""))
+    for mistake in mistakes:
+        typer.echo(f"likely input mistake: {measured.name}: {mistake.cause}")
     for dimension, chosen, gain in forms_summary(result):
         typer.echo(f"model form: {dimension} = {chosen} ({gain})")
     for line in result.lines:

@@ -1,4 +1,7 @@
-"""A measured ground-to-table transmissibility of one DOF, validated.
+"""A measured ground-to-table transmissibility of one DOF, validated; a set of them.
+
+A :class:`MeasurementSet` is what ``hamsas fit`` fits: the entries of a set file
+(docs/fitting.md, "Measurement sets"), or one measured file as a set of one.
 
 Two limits bound what a measurement may be (:data:`MAX_POINTS`, :data:`MIN_USABLE_POINTS`):
 the readers hold every source to them, and the messages state them.
@@ -153,3 +156,100 @@ def require_usable_points(m: Measurement) -> Measurement:
                         f"at least {MIN_USABLE_POINTS} points with information to fit (a "
                         "coherence of 0 carries none)")
     return m
+
+
+@dataclass(frozen=True)
+class SetEntry:
+    """One measurement of a :class:`MeasurementSet`.
+
+    Attributes
+    ----------
+    measurement : Measurement
+        The validated data (``measurement.dof`` is :attr:`dof`).
+    dof : str
+        The table DOF the sensor reads (the output).
+    input_dof : str
+        The ground DOF driven (the input); :attr:`dof` for a diagonal transmissibility.
+    channel : str
+        The sensor channel's identity: the DTT output channel when given, else
+        ``"table.<dof>"`` (readout effects belong to a channel).
+    path : str
+        The measured file, as found (relative paths of a set file resolved).
+    averages : int or None
+        Averages behind the coherence stated for this entry (None: the command's default;
+        a DTT file's own number wins over both).
+    file : str
+        The file as the set names it, for messages (default: :attr:`path`).
+    """
+
+    measurement: Measurement
+    dof: str
+    input_dof: str
+    channel: str
+    path: str
+    averages: int | None = None
+    file: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.file:
+            object.__setattr__(self, "file", self.path)
+
+    @property
+    def label(self) -> str:
+        """``"ry"`` for a diagonal entry, ``"ry<-z"`` for ground z read by the ry sensor."""
+        return self.dof if self.input_dof == self.dof else f"{self.dof}<-{self.input_dof}"
+
+
+@dataclass(frozen=True)
+class MeasurementSet:
+    """The measurements of one isolator that one fit explains.
+
+    Attributes
+    ----------
+    entries : tuple of SetEntry
+        At least one, no two of the same file, DOFs and channels (:func:`check_entries`).
+    name : str
+        The set file's stem, or the one measured file's (names the fitted config).
+    source : str
+        The set file, or the one measured file.
+    """
+
+    entries: tuple[SetEntry, ...]
+    name: str
+    source: str
+
+    def __len__(self) -> int:
+        return len(self.entries)
+
+    @property
+    def points(self) -> int:
+        """Measured points over every entry."""
+        return sum(len(e.measurement) for e in self.entries)
+
+
+def check_entries(entries: Sequence[SetEntry], source: str) -> None:
+    """One line for an empty set or two entries measuring the same thing (the same file and
+    channel pair, DOF and input): ``<source>: measurements[i] (<file>): ...``."""
+    if not entries:
+        raise DataError(f"{source}: measurements: an empty list: expected at least one entry "
+                        "(file, dof)")
+    seen: dict[tuple[str, str, str], int] = {}
+    for i, e in enumerate(entries):
+        key = (e.measurement.source, e.dof, e.input_dof)  # a DTT source names its channels
+        if key in seen:
+            raise DataError(f"{source}: measurements[{i}] ({e.file}): the same data, dof "
+                            f"{e.dof} and input {e.input_dof} as measurements[{seen[key]}]: "
+                            "expected each measurement once")
+        seen[key] = i
+
+
+def check_pairs(measurements: MeasurementSet, producible: frozenset[tuple[str, str]]) -> None:
+    """One line for the first entry whose (DOF read, ground DOF driven) pair is not among
+    ``producible`` (:func:`hamsas_cli.fit.sensor.producible_pairs`)."""
+    for i, e in enumerate(measurements.entries):
+        if (e.dof, e.input_dof) not in producible:
+            inputs = [d for d in dofs.TABLE_DOFS if (e.dof, d) in producible]
+            raise DataError(f"{measurements.source}: measurements[{i}] ({e.file}): input: "
+                            f"{e.input_dof}: the model gives no {e.dof} reading of ground "
+                            f"{e.input_dof}, nor does a coupling the fit can add; expected "
+                            f"input one of {', '.join(inputs)}")

@@ -11,7 +11,8 @@ import math
 import numpy as np
 
 from hamsas_cli import dofs
-from hamsas_cli.config.effects import SensorCalibration
+from hamsas_cli.config.edits import CROSS_COUPLINGS, cross_coupled, with_effects
+from hamsas_cli.config.effects import SensorCalibration, TiltCoupling
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.solve.kernel import angular_frequency
@@ -91,12 +92,42 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
 
 
 def measured_response(params: Parameters, ip_frequency_hz: float, frequency_hz: np.ndarray,
-                      dof: str) -> np.ndarray:
+                      dof: str, input_dof: str | None = None) -> np.ndarray:
     """The transmissibility a measurement of ``dof`` sees: model plus sensor, ``(nfreq,)``.
 
-    Ground moves in ``dof`` only; the table sensor of ``dof`` reads the table
-    (:func:`sensor_signal`).
+    Ground moves in ``input_dof`` only (default: ``dof``); the table sensor of ``dof``
+    reads the table (:func:`sensor_signal`).
     """
 
     model = assemble(params, ip_frequency_hz)
-    return sensor_signal(params, frequency_hz, ground_response(model, frequency_hz, dof), dof)
+    column = ground_response(model, frequency_hz, input_dof or dof)
+    return sensor_signal(params, frequency_hz, column, dof)
+
+
+PAIR_GRID_HZ = np.geomspace(0.01, 100.0, 9)
+"""Frequencies [Hz] at which :func:`producible_pairs` asks the model for a response."""
+
+COUPLING_FLOOR = 1e-12
+"""A pair's response below this [SI: m/m, rad/m, m/rad, rad/rad] is assembly rounding (a
+symmetric model's yaw reading of ground x is ~1e-19 rad/m; the smallest coupling the
+variants of :func:`producible_pairs` make is many orders above), not a coupling."""
+
+
+def producible_pairs(params: Parameters, ip_frequency_hz: float) -> frozenset[tuple[str, str]]:
+    """The (DOF read, ground DOF driven) pairs a measurement can show: the declared model's
+    response, or the one a coupling the fit can add makes (a filter-stiffness asymmetry,
+    :data:`~hamsas_cli.config.edits.CROSS_COUPLINGS`; GAS springs off the table's centre of
+    mass, ``tilt_coupling``). Every diagonal pair is among them."""
+    variants = [params, with_effects(params, tilt_coupling=TiltCoupling(height_m=0.01))]
+    variants += [cross_coupled(params, d, q, 0.1)
+                 for d, couplings in CROSS_COUPLINGS.items() for q, _, _ in couplings]
+    out = {(d, d) for d in dofs.TABLE_DOFS}
+    for p in variants:
+        model = assemble(p, ip_frequency_hz)
+        for j in dofs.TABLE_DOFS:
+            column = ground_response(model, PAIR_GRID_HZ, j)
+            reading = np.stack([sensor_signal(p, PAIR_GRID_HZ, column, d)
+                                for d in dofs.TABLE_DOFS], axis=1)
+            out |= {(d, j) for k, d in enumerate(dofs.TABLE_DOFS)
+                    if np.max(np.abs(reading[:, k])) > COUPLING_FLOOR}
+    return frozenset(out)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -111,16 +112,21 @@ def fitted_or_refusal(result: FitResult) -> tuple[Parameters | None, str | None]
         return None, str(error)
 
 
-def write_fit(folder: str | Path, result: FitResult, source: str) -> dict[str, Path]:
+def write_fit(folder: str | Path, result: FitResult, source: str, name: str | None = None,
+              notes: Mapping[str, Any] | None = None) -> dict[str, Path]:
     """Write fit.json, fit.h5 and fitted.yaml into ``folder``; returns their paths.
 
+    ``name`` is the fitted config's ``name`` (default: the declared config's); ``notes``
+    are more top-level keys of fit.json (``likely_input_mistakes``).
     A fitted model that is no valid configuration (knobs each within their bounds that
     together make, say, a wand too long) writes no fitted.yaml: fit.json says why in
     ``fitted_config_refused``, and the fit's numbers are kept.
     """
     folder = Path(folder)
     fitted, refused = fitted_or_refusal(result)
-    report = fit_report(result, source, fitted, refused)
+    if fitted is not None and name is not None:
+        fitted = fitted.model_copy(update={"name": name})
+    report = fit_report(result, source, fitted, refused) | dict(notes or {})
     names = ("fit.json", "fit.h5") + (("fitted.yaml",) if fitted is not None else ())
     paths = {name: folder / name for name in names}
     text = strict_json(report, paths["fit.json"])

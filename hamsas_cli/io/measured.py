@@ -13,7 +13,10 @@ fitted), coherence in [0, 1].
 CSV layout (docs/fitting.md): ``#`` comment lines and blank lines anywhere, one header
 line, then one row per frequency. Columns: ``frequency_hz`` and either ``real, imag``
 or ``magnitude_db, phase_deg`` (phase in degrees, e^{+i omega t}: a lag is negative),
-optionally ``coherence`` (0..1), in any order.
+optionally ``coherence`` (0..1), in any order. A comment line ``# dof: x`` (or the first
+line ``hamsas synth`` writes, ``# hamsas synth: x transmissibility, ...``) says which DOF the
+file measured (:func:`stated_dof`): it is used when no DOF is given, and a DOF given that
+contradicts it is refused.
 
 DTT XML is read through dttxml's ``DiagAccess.xfer(B, A)``: a swept-sine transfer function
 as stored, or an FFT one from the CSD and the ASD of A (:func:`read_dtt_xml`); DTT's text
@@ -36,6 +39,7 @@ import json
 import math
 import multiprocessing
 import os
+import re
 import signal
 import sys
 import traceback
@@ -116,6 +120,50 @@ def _refuse_too_many(source: str, number: int, lines: Sequence[str], before: int
 
 
 # --------------------------------------------------------------------------- CSV
+_STATED_DOF = re.compile(r"#\s*(?:dof:\s*(\S+)|hamsas synth:\s*(\S+) transmissibility\b.*)")
+"""A comment stating the file's DOF: ``# dof: x`` or ``hamsas synth``'s first line."""
+
+
+def stated_dof(lines: Sequence[str], source: str) -> tuple[str, int] | None:
+    """The DOF a text file's comments state, and its line number (1-based), or None.
+
+    ``# dof: <d>`` or ``# hamsas synth: <d> transmissibility, ...``, the first one found;
+    a stated DOF that is none of :data:`~hamsas_cli.dofs.TABLE_DOFS` is one line.
+    """
+    for number, raw in enumerate(lines, start=1):
+        match = _STATED_DOF.fullmatch(raw.strip())
+        if match is None:
+            continue
+        dof = match.group(1) or match.group(2)
+        if dof not in dofs.TABLE_DOFS:
+            raise DataError(f"{source}: line {number}: dof {dof!r} stated: expected one of "
+                            f"{', '.join(dofs.TABLE_DOFS)}")
+        return dof, number
+    return None
+
+
+def resolve_dof(given: str | None, stated: tuple[str, int] | None, source: str) -> str:
+    """The DOF of a measurement: the one ``given`` (``--dof``, a set entry's ``dof``) and
+    the one the file ``stated`` (:func:`stated_dof`) must agree; one of them is needed.
+
+    Raises
+    ------
+    DataError
+        ``given`` contradicts the file, or neither says a DOF.
+    """
+    if stated is None and given is None:
+        raise DataError(f"{source}: no DOF: the file does not say which DOF it measured; "
+                        f"expected --dof (one of {', '.join(dofs.TABLE_DOFS)}), or a "
+                        "'# dof: <d>' comment line in the file")
+    if stated is None:
+        return given
+    if given is not None and given != stated[0]:
+        raise DataError(f"{source}: line {stated[1]}: the file says dof {stated[0]}, dof "
+                        f"{given} was given: expected the DOF the file measured (drop "
+                        "--dof, or correct it)")
+    return stated[0]
+
+
 def _parse_header(cells: list[str], source: str, line: int) -> list[str]:
     names = [c.strip().lower() for c in cells]
     for name in names:
@@ -143,8 +191,9 @@ def _parse_header(cells: list[str], source: str, line: int) -> list[str]:
     return names
 
 
-def parse_csv(text: str, dof: str, source: str = "<csv>") -> Measurement:
-    """Parse measured-transmissibility CSV text (layout in the module docstring)."""
+def parse_csv(text: str, dof: str | None, source: str = "<csv>") -> Measurement:
+    """Parse measured-transmissibility CSV text (layout in the module docstring); ``dof``
+    None: the DOF the file states (:func:`resolve_dof`)."""
     names: list[str] | None = None
     rows: list[list[float]] = []
     lines: list[str] = []
@@ -185,11 +234,12 @@ def parse_csv(text: str, dof: str, source: str = "<csv>") -> Measurement:
         values = col["real"] + 1j * col["imag"]
     else:
         values = 10 ** (col["magnitude_db"] / 20) * np.exp(1j * np.radians(col["phase_deg"]))
+    dof = resolve_dof(dof, stated_dof(text_lines, source), source)
     return validate_measurement(col["frequency_hz"], values, col.get("coherence"), dof, source,
                                 locations=lines)
 
 
-def read_csv(path: str | Path, dof: str) -> Measurement:
+def read_csv(path: str | Path, dof: str | None) -> Measurement:
     """Read a measured-transmissibility CSV file (see :func:`parse_csv`)."""
     path = Path(path)
     return parse_csv(_measured_text(path, "a measured-transmissibility file"), dof, str(path))
@@ -735,10 +785,11 @@ def is_dtt_text(text: str) -> bool:
     return False
 
 
-def parse_dtt_text(text: str, dof: str, source: str = "<txt>") -> Measurement:
+def parse_dtt_text(text: str, dof: str | None, source: str = "<txt>") -> Measurement:
     """DTT's text export of one transfer function: rows ``f [Hz]  Re  Im`` separated by
     blanks, no header (``#`` lines and blank lines are skipped). A leading 0 Hz row (the DC
-    bin of an FFT export) is dropped. DTT's export of a spectrum (``f  ASD``) is refused."""
+    bin of an FFT export) is dropped. DTT's export of a spectrum (``f  ASD``) is refused.
+    ``dof`` None: the DOF a ``# dof: <d>`` comment states (:func:`resolve_dof`)."""
     rows: list[list[float]] = []
     lines: list[str] = []
     text_lines = text.removeprefix("\ufeff").splitlines()
@@ -770,17 +821,21 @@ def parse_dtt_text(text: str, dof: str, source: str = "<txt>") -> Measurement:
     if rows[0][0] == 0:  # the DC bin of an FFT export
         rows, lines = rows[1:], lines[1:]
     table = np.array(rows).reshape(-1, 3)
+    dof = resolve_dof(dof, stated_dof(text_lines, source), source)
     return validate_measurement(table[:, 0], table[:, 1] + 1j * table[:, 2], None, dof,
                                 source, locations=lines)
 
 
 # --------------------------------------------------------------------------- dispatch
 def read_measurement(
-    path: str | Path, dof: str, *, input_channel: str | None = None,
+    path: str | Path, dof: str | None, *, input_channel: str | None = None,
     output_channel: str | None = None,
 ) -> Measurement:
     """Read measured data by file type: ``.csv``, ``.txt`` (a DTT text export when it starts
     with numbers, else CSV), ``.h5``/``.hdf5``, ``.xml``.
+
+    ``dof`` None: the DOF the file states (a text file's ``# dof:`` comment, a ``hamsas
+    synth`` header); an HDF5 or DTT XML file states none, so ``dof`` is then needed.
 
     Whatever the type, the measurement must have at least
     :data:`~hamsas_cli.fit.measurement.MIN_USABLE_POINTS` points with information
@@ -789,10 +844,11 @@ def read_measurement(
     """
     path = Path(path)
     suffix = path.suffix.lower()
-    if suffix in (".h5", ".hdf5"):
-        return require_usable_points(read_hamsas_h5(path, dof))
-    if suffix == ".xml":
-        return require_usable_points(read_dtt_xml(path, dof, input_channel, output_channel))
+    if suffix in (".h5", ".hdf5", ".xml"):  # no DOF stated: the file is checked first
+        m = (read_hamsas_h5(path, dof or "z") if suffix != ".xml"
+             else read_dtt_xml(path, dof or "z", input_channel, output_channel))
+        resolve_dof(dof, None, m.source)
+        return require_usable_points(m)
     if suffix == ".txt":
         text = _measured_text(path, "a measured transfer function (DTT text export or CSV)")
         if is_dtt_text(text):

@@ -1,0 +1,179 @@
+"""Measured data that look like a units or convention mistake, and the likely cause.
+
+Each check undoes one mistake a user can make writing a measurement file and asks whether
+the declared model then matches the data much better (docs/fitting.md, "Input checks"):
+
+- ``frequency_in_rad_per_s``: angular frequency under ``frequency_hz`` -- the declared
+  model evaluated at ``f / 2 pi`` (its resonances and notch sit 2 pi off);
+- ``linear_magnitude_in_db_column``: ``|H|`` under ``magnitude_db`` -- the data read as
+  ``|H| = 20 log10 |H_read|``;
+- ``phase_in_radians``: radians under ``phase_deg`` -- the phase times ``180 / pi``;
+- ``opposite_time_convention``: e^{-i omega t} (a lag positive) -- the complex conjugate;
+- ``wrong_dof``: a measurement of another DOF -- the declared model of each other DOF.
+
+The measure of match is robust, :func:`misfit`: the median over the points of
+``|ln(H_data / H_model)|`` (log magnitude ratio and phase difference [rad] together), so
+that a notch, a few bad points or a missing effect in a narrow band do not decide it. A
+check fires when the data as given are far from the declared model
+(:data:`MIN_MISFIT`) and the corrected ones :data:`MIN_IMPROVEMENT` times closer. The
+checks never change the data or the fit: they say what is likely wrong.
+
+Pure: arrays in, small result objects out (:func:`likely_input_mistakes` evaluates the
+declared model for them).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from hamsas_cli import dofs
+from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.errors import ModelError
+from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.sensor import measured_response
+
+MistakeKind = Literal["frequency_in_rad_per_s", "linear_magnitude_in_db_column",
+                      "phase_in_radians", "opposite_time_convention", "wrong_dof"]
+
+MIN_MISFIT = 0.3
+"""Median ``|ln(H_data / H_model)|`` above which data are far from the declared model
+(0.3: 2.6 dB or 17 deg at half the points). Clean data of a model whose knobs sit 10 %
+from the declared ones (``hamsas synth``'s default) stay near 0.1 (tests/test_fit_input.py)."""
+
+MIN_IMPROVEMENT = 3.0
+"""How many times smaller the corrected data's misfit must be for a check to fire."""
+
+
+@dataclass(frozen=True)
+class InputMistake:
+    """A likely mistake in the measured file.
+
+    Attributes
+    ----------
+    kind : str
+        Which check fired (module docstring).
+    misfit : float
+        :func:`misfit` of the data as given to the declared model [1].
+    corrected_misfit : float
+        :func:`misfit` once the mistake is undone [1].
+    cause : str
+        The likely cause and the fix, one line.
+    """
+
+    kind: MistakeKind
+    misfit: float
+    corrected_misfit: float
+    cause: str
+
+
+def misfit(data: np.ndarray, model: np.ndarray) -> float:
+    """Median over the points of ``|ln(data / model)|`` [1]: ``ln`` of the magnitude ratio
+    and the phase difference [rad, wrapped to (-pi, pi]] as one complex number.
+    Non-finite points (a model that fails) are left out; inf if none is left."""
+    with np.errstate(all="ignore"):
+        r = np.abs(np.log(np.asarray(data, dtype=complex) / np.asarray(model, dtype=complex)))
+    r = r[np.isfinite(r)]
+    return float(np.median(r)) if len(r) else math.inf
+
+
+def _mistake(kind: MistakeKind, given: float, corrected: float, cause: str
+             ) -> InputMistake | None:
+    if given > MIN_MISFIT and corrected * MIN_IMPROVEMENT < given:
+        return InputMistake(kind, given, corrected, cause)
+    return None
+
+
+def _times(given: float, corrected: float) -> str:
+    return f"{given / max(corrected, 1e-300):.3g}x"
+
+
+def rad_per_s_mistake(data: np.ndarray, model: np.ndarray, model_at_f_over_2pi: np.ndarray
+                      ) -> InputMistake | None:
+    """Frequencies given in rad/s: ``model_at_f_over_2pi`` is the declared model at the
+    given frequencies divided by 2 pi (each ``(n,)`` complex)."""
+    given, corrected = misfit(data, model), misfit(data, model_at_f_over_2pi)
+    return _mistake("frequency_in_rad_per_s", given, corrected,
+                    f"the declared model matches the data {_times(given, corrected)} better "
+                    "at frequency_hz / (2 pi): the frequency column looks like angular "
+                    "frequency in rad/s; expected Hz (divide it by 2 pi)")
+
+
+def linear_magnitude_mistake(data: np.ndarray, model: np.ndarray) -> InputMistake | None:
+    """A linear magnitude ``|H|`` in a ``magnitude_db`` column: then every ``|H_read|``
+    is ``10^(|H| / 20) > 1``, and ``20 log10 |H_read|`` is the magnitude meant."""
+    magnitude = np.abs(data)
+    if not np.all(magnitude > 1):
+        return None
+    corrected = 20 * np.log10(magnitude) * np.exp(1j * np.angle(data))
+    given, fixed = misfit(data, model), misfit(corrected, model)
+    return _mistake("linear_magnitude_in_db_column", given, fixed,
+                    f"the magnitude looks linear (|H|), not in dB: read as |H| it matches "
+                    f"the declared model {_times(given, fixed)} better; expected "
+                    "magnitude_db = 20 log10 |H|")
+
+
+def phase_in_radians_mistake(data: np.ndarray, model: np.ndarray) -> InputMistake | None:
+    """A phase in radians in a ``phase_deg`` column: the phase meant is the one read
+    times ``180 / pi``."""
+    corrected = np.abs(data) * np.exp(1j * np.angle(data) * (180 / math.pi))
+    given, fixed = misfit(data, model), misfit(corrected, model)
+    return _mistake("phase_in_radians", given, fixed,
+                    f"the phase looks like radians, not degrees: read as radians it matches "
+                    f"the declared model {_times(given, fixed)} better; expected phase_deg "
+                    "in degrees")
+
+
+def time_convention_mistake(data: np.ndarray, model: np.ndarray) -> InputMistake | None:
+    """The opposite time convention (e^{-i omega t}, a lag positive): the complex
+    conjugate is the transmissibility meant."""
+    given, fixed = misfit(data, model), misfit(np.conj(data), model)
+    return _mistake("opposite_time_convention", given, fixed,
+                    f"the phase has the opposite sign of the declared model's: its complex "
+                    f"conjugate matches {_times(given, fixed)} better (an e^(-i omega t) "
+                    "export, a lag positive); expected e^(+i omega t), a lag negative: negate "
+                    "the phase")
+
+
+def wrong_dof_mistake(data: np.ndarray, dof: str, models: dict[str, np.ndarray]
+                      ) -> InputMistake | None:
+    """A measurement of another DOF: ``models`` maps each table DOF (``dof`` among them)
+    to the declared model's diagonal transmissibility of it, ``(n,)`` complex."""
+    given = misfit(data, models[dof])
+    other = {d: misfit(data, r) for d, r in models.items() if d != dof}
+    if not other:
+        return None
+    best = min(other, key=other.__getitem__)
+    return _mistake("wrong_dof", given, other[best],
+                    f"the data match the declared model of {best} "
+                    f"{_times(given, other[best])} better than that of {dof}: a {best} "
+                    f"measurement? expected the DOF measured (--dof {best}, or the set "
+                    "entry's dof)")
+
+
+def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measurement
+                          ) -> list[InputMistake]:
+    """Every check of the module docstring on ``m``, against the declared model."""
+    def model(f: np.ndarray, dof: str) -> np.ndarray:
+        try:
+            return measured_response(params, ip_frequency_hz, f, dof)
+        except ModelError:
+            return np.full(len(f), np.nan + 0j)
+
+    f, h = m.frequency_hz, m.values
+    declared = model(f, m.dof)
+    checks: list[Callable[[], InputMistake | None]] = [
+        lambda: rad_per_s_mistake(h, declared, model(f / (2 * math.pi), m.dof)),
+        lambda: linear_magnitude_mistake(h, declared),
+        lambda: phase_in_radians_mistake(h, declared),
+        lambda: time_convention_mistake(h, declared),
+        lambda: wrong_dof_mistake(h, m.dof, {d: declared if d == m.dof else model(f, d)
+                                             for d in dofs.TABLE_DOFS}),
+    ]
+    if misfit(h, declared) <= MIN_MISFIT:  # close to the model: no check can fire
+        return []
+    return [mistake for check in checks if (mistake := check()) is not None]

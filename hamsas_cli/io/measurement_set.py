@@ -1,0 +1,144 @@
+"""A measurement set file in: the measurements of one isolator that one fit explains.
+
+Layout (docs/fitting.md, "Measurement sets")::
+
+    measurements:                 # paths relative to this file
+      - file: x.csv
+        dof: x                    # the table DOF read (optional if the file states it)
+      - file: ry_from_z.csv
+        dof: ry
+        input: z                  # the ground DOF driven (default: dof)
+      - file: lasti.xml
+        dof: z
+        input_channel: H1:ISI-GND_Z
+        output_channel: H1:ISI-TABLE_Z
+        averages: 20
+
+Every reader of :func:`~hamsas_cli.io.measured.read_measurement` works in a set. A bad set
+file is one line naming the entry (index and file) and the key::
+
+    <set file>: measurements[<i>] (<file>): <key>: <what arrived>: expected <what>
+
+A YAML file is a set when its top level has ``measurements`` (:func:`is_set_file`; a
+configuration has no such key).
+"""
+
+from __future__ import annotations
+
+import difflib
+from pathlib import Path
+from typing import Any
+
+from hamsas_cli import dofs
+from hamsas_cli.config.parameters import MAX_YAML_BYTES, format_value, load_yaml
+from hamsas_cli.errors import DataError
+from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_entries
+from hamsas_cli.io.measured import read_measurement
+from hamsas_cli.tables import read_text
+
+SET_SUFFIXES = (".yaml", ".yml")
+ENTRY_KEYS = ("file", "dof", "input", "input_channel", "output_channel", "averages")
+"""Every key a set entry may have."""
+
+
+def _yaml(path: Path) -> Any:
+    text = read_text(path, "a measurement set file (YAML)", DataError, max_bytes=MAX_YAML_BYTES)
+    return load_yaml(text, str(path))
+
+
+def is_set_file(path: Path) -> bool:
+    """Whether ``path`` is a measurement set: a ``.yaml``/``.yml`` file whose top level is a
+    mapping with ``measurements`` (an unreadable file is a one-line error)."""
+    if path.suffix.lower() not in SET_SUFFIXES:
+        return False
+    data = _yaml(path)
+    return isinstance(data, dict) and "measurements" in data
+
+
+def _unknown(key: object, known: tuple[str, ...]) -> str:
+    close = difflib.get_close_matches(str(key), known, n=1)
+    return (f"did you mean '{close[0]}'?" if close
+            else f"expected one of {', '.join(known)}")
+
+
+def _entry_options(raw: object, where: str) -> dict[str, Any]:
+    """An entry's keys checked for names and types (values of ``dof``/``input`` too)."""
+    if not isinstance(raw, dict):
+        raise DataError(f"{where}: {format_value(raw)}: expected a mapping with file, dof")
+    for key in raw:
+        if key not in ENTRY_KEYS:
+            raise DataError(f"{where}: {key!s}: unknown key; {_unknown(key, ENTRY_KEYS)}")
+    if "file" not in raw:
+        raise DataError(f"{where}: file: missing: expected the measured file's path")
+    for key in ("file", "input_channel", "output_channel"):
+        if key in raw and not (isinstance(raw[key], str) and raw[key]):
+            raise DataError(f"{where}: {key}: {format_value(raw[key])}: expected a "
+                            "non-empty string")
+    for key in ("dof", "input"):
+        if key in raw and raw[key] not in dofs.TABLE_DOFS:
+            raise DataError(f"{where}: {key}: {format_value(raw[key])}: expected one of "
+                            f"{', '.join(dofs.TABLE_DOFS)}")
+    averages = raw.get("averages")
+    if averages is not None and (isinstance(averages, bool) or not isinstance(averages, int)
+                                 or averages < 1):
+        raise DataError(f"{where}: averages: {format_value(averages)}: expected an integer "
+                        ">= 1")
+    return raw
+
+
+def _entry(raw: object, i: int, source: Path) -> SetEntry:
+    where = f"{source}: measurements[{i}]"
+    options = _entry_options(raw, where)
+    path = source.parent / options["file"]
+    where = f"{where} ({options['file']})"
+    if not path.is_file():
+        state = "not a regular file" if path.exists() else "not found"
+        raise DataError(f"{where}: file: {path}: {state}: expected the measured file "
+                        "(relative to the set file)")
+    try:
+        m = read_measurement(path, options.get("dof"),
+                             input_channel=options.get("input_channel"),
+                             output_channel=options.get("output_channel"))
+    except DataError as exc:
+        raise DataError(f"{where}: {exc}") from None
+    return SetEntry(m, m.dof, options.get("input", m.dof),
+                    options.get("output_channel") or f"table.{m.dof}", str(path),
+                    options.get("averages"), options["file"])
+
+
+def read_measurement_set(path: str | Path) -> MeasurementSet:
+    """Read a set file and every measurement it names (layout in the module docstring).
+
+    Raises
+    ------
+    DataError
+        One line naming the entry and the key: an unknown key (the closest suggested), a
+        value of the wrong type, a missing file, a file a reader refuses, an empty list,
+        the same measurement twice.
+    """
+    path = Path(path)
+    data = _yaml(path)
+    if not isinstance(data, dict):
+        raise DataError(f"{path}: top level is {type(data).__name__}: expected a mapping "
+                        "with 'measurements'")
+    for key in data:
+        if key != "measurements":
+            raise DataError(f"{path}: {key!s}: unknown key; {_unknown(key, ('measurements',))}")
+    entries = data.get("measurements")
+    if not isinstance(entries, list):
+        raise DataError(f"{path}: measurements: {format_value(entries)}: expected a list of "
+                        "entries (file, dof)")
+    out = tuple(_entry(raw, i, path) for i, raw in enumerate(entries))
+    check_entries(out, str(path))
+    return MeasurementSet(out, path.stem, str(path))
+
+
+def single_measurement_set(path: str | Path, dof: str | None, *,
+                           input_channel: str | None = None,
+                           output_channel: str | None = None) -> MeasurementSet:
+    """One measured file as a set of one (``hamsas fit FILE --dof D``): its DOF from
+    ``dof`` or the file (:func:`~hamsas_cli.io.measured.resolve_dof`), ground in that DOF."""
+    path = Path(path)
+    m = read_measurement(path, dof, input_channel=input_channel, output_channel=output_channel)
+    entry = SetEntry(m, m.dof, m.dof, output_channel or f"table.{m.dof}", str(path))
+    return MeasurementSet((entry,), path.stem, str(path))

@@ -1,0 +1,212 @@
+"""Measurement sets (hamsas_cli.io.measurement_set), the DOF a file states, and the
+``hamsas fit`` command around them: one-line refusals, the manifest, the fitted config's name."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from hamsas_cli.cli.app import app
+from hamsas_cli.config.parameters import load_config
+from hamsas_cli.errors import DataError
+from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.sensor import producible_pairs
+from hamsas_cli.io.measured import parse_csv, parse_dtt_text, read_measurement, write_csv
+from hamsas_cli.io.measurement_set import is_set_file, read_measurement_set
+
+runner = CliRunner()
+CONFIG = "configs/baseline.yaml"
+DATA = Path(__file__).parent / "data"
+KAGRA = DATA / "kagra_typeb_bs_2020-07" / "BS_TML_exc_20200730a_subset.xml"
+EXC = "K1:VIS-BS_TM_LOCK_L_EXC"
+GAS = "K1:VIS-BS_BF_DAMP_GAS_IN1"
+CSV = "frequency_hz,real,imag\n" + "".join(f"{f},1,0\n" for f in range(1, 13))
+
+
+def synth(tmp_path: Path, dof: str, name: str, points: int = 60) -> Path:
+    path = tmp_path / name
+    r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--seed", "4", "--points",
+                            str(points), "-o", str(path)])
+    assert r.exit_code == 0, r.output
+    return path
+
+
+def write_set(tmp_path: Path, text: str, name: str = "set.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+# ------------------------------------------------------------------ the DOF a file states
+def test_a_file_states_its_dof_and_a_contradiction_is_refused():
+    assert parse_csv("# dof: rx\n" + CSV, None).dof == "rx"
+    assert parse_csv("# hamsas synth: y transmissibility, seed 0\n" + CSV, None).dof == "y"
+    assert parse_csv("# dof: rx\n" + CSV, "rx").dof == "rx"
+    assert parse_dtt_text("# dof: ry\n1 1 0\n2 1 0\n", None).dof == "ry"
+    with pytest.raises(DataError, match=r"m\.csv: line 1: the file says dof rx, dof z was "
+                       r"given: expected the DOF the file measured") as info:
+        parse_csv("# dof: rx\n" + CSV, "z", "m.csv")
+    assert "\n" not in str(info.value)
+    with pytest.raises(DataError, match=r"m\.csv: line 2: dof 'q' stated: expected one of"):
+        parse_csv("# a comment\n# dof: q\n" + CSV, None, "m.csv")
+
+
+def test_without_a_dof_from_the_file_or_given_one_is_required(tmp_path):
+    with pytest.raises(DataError, match=r"m\.csv: no DOF: the file does not say which DOF"):
+        parse_csv(CSV, None, "m.csv")
+    with pytest.raises(DataError, match=r"no DOF"):  # HDF5 and DTT XML state none
+        read_measurement(KAGRA, None, input_channel=EXC, output_channel=GAS)
+    (tmp_path / "m.csv").write_text(CSV)
+    r = runner.invoke(app, ["fit", CONFIG, str(tmp_path / "m.csv"), "--out",
+                            str(tmp_path / "o")])
+    assert r.exit_code == 2 and "expected --dof" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
+
+
+def test_a_synth_file_fitted_with_the_other_dof_is_refused(tmp_path):
+    data = synth(tmp_path, "x", "x.csv", points=20)
+    r = runner.invoke(app, ["fit", CONFIG, str(data), "--dof", "z", "--out",
+                            str(tmp_path / "o")])
+    assert r.exit_code == 2, r.output
+    assert "x.csv: line 1: the file says dof x, dof z was given" in r.stderr
+    assert not (tmp_path / "o").exists()
+
+
+# ------------------------------------------------------------------ the set file
+def test_a_set_reads_every_entry_relative_to_itself(tmp_path):
+    sub = tmp_path / "data"
+    sub.mkdir()
+    (sub / "x.csv").write_text("# dof: x\n" + CSV)
+    (sub / "ry.csv").write_text(CSV)
+    path = write_set(sub, f"""measurements:
+  - file: x.csv
+  - {{file: ry.csv, dof: ry, input: z, averages: 20}}
+  - {{file: {KAGRA}, dof: z, input_channel: {EXC}, output_channel: {GAS}}}
+""")
+    assert is_set_file(path) and not is_set_file(Path(CONFIG))
+    s = read_measurement_set(path)
+    assert s.name == "set" and s.source == str(path) and len(s) == 3
+    x, ry, xml = s.entries
+    assert (x.dof, x.input_dof, x.channel, x.averages) == ("x", "x", "table.x", None)
+    assert x.path == str(sub / "x.csv") and x.measurement.dof == "x"
+    assert (ry.dof, ry.input_dof, ry.averages, ry.label) == ("ry", "z", 20, "ry<-z")
+    assert (xml.dof, xml.channel, xml.measurement.averages) == ("z", GAS, 5)
+    assert s.points == 12 + 12 + len(xml.measurement)
+
+
+@pytest.mark.parametrize("body, message", [
+    ("measurements: []\n", r"set\.yaml: measurements: an empty list: expected at least one"),
+    ("measurements: {file: a.csv}\n", r"measurements: \{'file': 'a.csv'\}: expected a list"),
+    ("measurement: []\n", r"set\.yaml: measurement: unknown key; did you mean 'measurements'"),
+    ("measurements:\n  - {file: a.csv, dof: z}\n  - {file: nope.csv, dof: z}\n",
+     r"measurements\[1\] \(nope\.csv\): file: .*nope\.csv: not found: expected the measured"),
+    ("measurements:\n  - {file: a.csv, dof: z, output_chanel: B}\n",
+     r"measurements\[0\]: output_chanel: unknown key; did you mean 'output_channel'\?"),
+    ("measurements:\n  - {file: a.csv, dof: q}\n",
+     r"measurements\[0\]: dof: 'q': expected one of x, y, z, rx, ry, rz"),
+    ("measurements:\n  - {file: a.csv, dof: z, input: Z}\n",
+     r"measurements\[0\]: input: 'Z': expected one of x, y"),
+    ("measurements:\n  - {file: a.csv, dof: z, averages: ten}\n",
+     r"measurements\[0\]: averages: 'ten': expected an integer >= 1"),
+    ("measurements:\n  - {file: a.csv, dof: z, averages: true}\n",
+     r"measurements\[0\]: averages: True: expected an integer >= 1"),
+    ("measurements:\n  - {file: 3, dof: z}\n", r"measurements\[0\]: file: 3: expected a "
+     "non-empty string"),
+    ("measurements:\n  - {dof: z}\n", r"measurements\[0\]: file: missing"),
+    ("measurements:\n  - a.csv\n", r"measurements\[0\]: 'a.csv': expected a mapping"),
+    ("measurements:\n  - {file: a.csv}\n", r"measurements\[0\] \(a\.csv\): .*a\.csv: no DOF"),
+    ("measurements:\n  - {file: bad.csv, dof: z}\n",
+     r"measurements\[0\] \(bad\.csv\): .*bad\.csv: line 3: imag: 'oops': expected a number"),
+    ("measurements:\n  - {file: a.csv, dof: z}\n  - {file: ./a.csv, dof: z}\n",
+     r"measurements\[1\] \(\./a\.csv\): the same data, dof z and input z as "
+     r"measurements\[0\]: expected each measurement once"),
+])
+def test_a_bad_set_is_one_line_naming_the_entry_and_the_key(tmp_path, body, message):
+    (tmp_path / "a.csv").write_text(CSV)
+    (tmp_path / "bad.csv").write_text("frequency_hz,real,imag\n1,1,0\n2,1,oops\n")
+    path = write_set(tmp_path, body)
+    with pytest.raises(DataError, match=message) as info:
+        read_measurement_set(path)
+    assert "\n" not in str(info.value)
+
+
+def test_the_pairs_the_model_can_produce():
+    params = load_config(CONFIG)
+    pairs = producible_pairs(params, params.ip_variants[0].frequency_hz)
+    assert {("x", "x"), ("rz", "rz")} <= pairs
+    assert ("x", "ry") in pairs  # the x sensor reads the table's pitch (g / w^2)
+    assert ("ry", "z") in pairs  # a filter-stiffness asymmetry pitches the table
+    assert ("z", "x") not in pairs and ("rz", "z") not in pairs
+
+
+def fit(tmp_path: Path, *args: str):
+    return runner.invoke(app, ["fit", CONFIG, *args, "--max-effects", "0"])
+
+
+@pytest.mark.parametrize("entries, message", [
+    ("  - {file: a.csv, dof: z}\n  - {file: b.csv, dof: x}\n",
+     "2 measurements: the joint fit of 2 measurements is not available yet"),
+    ("  - {file: a.csv, dof: z, input: x}\n",
+     r"measurements[0] (a.csv): input: x: the model gives no z reading of ground x, nor does "
+     "a coupling the fit can add; expected input one of z, rx, ry"),
+    ("  - {file: a.csv, dof: ry, input: z}\n",
+     "measurements[0] (a.csv): input: z: the fit of an off-diagonal measurement (ry reading "
+     "of ground z) is not available yet"),
+])
+def test_what_the_fit_cannot_do_yet_is_refused_in_one_line(tmp_path, entries, message):
+    (tmp_path / "a.csv").write_text(CSV)
+    (tmp_path / "b.csv").write_text(CSV)
+    path = write_set(tmp_path, "measurements:\n" + entries)
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "o"))
+    assert r.exit_code == 2, r.output
+    assert message in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()
+    r = fit(tmp_path, str(path), "--dof", "z")
+    assert r.exit_code == 2 and "--dof: a measurement set gives each entry's own" in r.stderr
+
+
+def test_a_set_of_one_is_fitted_as_its_file_and_names_the_fitted_config(tmp_path,
+                                                                        monkeypatch):
+    data = synth(tmp_path, "z", "gas_z.csv")
+    path = write_set(tmp_path, "measurements:\n  - file: gas_z.csv\n", "lho_z.yaml")
+    alone, in_set = tmp_path / "alone", tmp_path / "in_set"
+    r = fit(tmp_path, str(data), "--out", str(alone))  # the DOF from the synth header
+    assert r.exit_code == 0, r.output
+    r = fit(tmp_path, str(path), "--out", str(in_set))
+    assert r.exit_code == 0, r.output
+    a, b = (json.loads((d / "fit.json").read_text()) for d in (alone, in_set))
+    assert (a["dof"], b["dof"]) == ("z", "z")
+    for key in ("verdict", "parameters", "final_error_db", "model_forms"):
+        assert a[key] == b[key], key
+    assert a["likely_input_mistakes"] == b["likely_input_mistakes"] == []
+    manifest = json.loads((in_set / "manifest.json").read_text())
+    roles = sorted((i["role"], Path(i["path"]).name) for i in manifest["inputs"])
+    assert roles == [("measured", "gas_z.csv"), ("set", "lho_z.yaml")]
+    for folder, stem in ((alone, "gas_z"), (in_set, "lho_z")):
+        assert load_config(folder / "fitted.yaml").name == f"baseline-fit-{stem}"
+    monkeypatch.chdir(tmp_path)  # a later run of the fitted config lands in its own folder
+    r = runner.invoke(app, ["transmissibility", str(in_set / "fitted.yaml"), "--points", "20"])
+    assert r.exit_code == 0, r.output
+    assert (tmp_path / "out" / "baseline-fit-lho_z").is_dir()
+    assert not (tmp_path / "out" / "baseline").exists()
+
+
+def test_a_units_mistake_is_named_on_the_terminal_and_in_fit_json(tmp_path):
+    m = parse_csv((synth(tmp_path, "z", "z.csv")).read_text(), None)
+    rad = tmp_path / "rad.csv"
+    write_csv(rad, Measurement(2 * np.pi * m.frequency_hz, m.values, m.coherence, "z", "rad"),
+              ["dof: z"])  # angular frequency under frequency_hz
+    r = fit(tmp_path, str(rad), "--out", str(tmp_path / "o"))
+    assert r.exit_code == 0, r.output
+    lines = r.output.splitlines()
+    assert lines[0].startswith("verdict: ")
+    assert lines[1].startswith("likely input mistake: rad.csv: the declared model matches "
+                               "the data ") and "rad/s" in lines[1]
+    report = json.loads((tmp_path / "o" / "fit.json").read_text())
+    assert [x["kind"] for x in report["likely_input_mistakes"]] == ["frequency_in_rad_per_s"]
+    assert report["likely_input_mistakes"][0]["corrected_misfit"] < report[
+        "likely_input_mistakes"][0]["misfit"]
