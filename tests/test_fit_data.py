@@ -1,4 +1,5 @@
-"""Measured data in: every reader, every one-line error, round trips (hamsas_cli.io.measured)."""
+"""Measured data in: every reader, every one-line error, round trips (hamsas_cli.io.measured, io.dtt,
+io.measured_h5)."""
 
 from __future__ import annotations
 
@@ -13,15 +14,8 @@ from typer.testing import CliRunner
 from hamsas_cli.cli import app
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import Measurement
-from hamsas_cli.io.measured import (
-    dtt_channel_listing,
-    format_csv,
-    parse_csv,
-    parse_dtt_text,
-    read_dtt_xml,
-    read_measurement,
-    write_csv,
-)
+from hamsas_cli.io.dtt import dtt_channel_listing, parse_dtt_text, read_dtt_xml
+from hamsas_cli.io.measured import format_csv, parse_csv, read_measurement, write_csv
 
 DATA = Path(__file__).parent / "data"  # see tests/data/README.md
 DTT = DATA / "dtt_fixtures_dttxml"

@@ -15,7 +15,8 @@ from hamsas_cli.config.parameters import load_config
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import Measurement
 from hamsas_cli.fit.sensor import producible_pairs
-from hamsas_cli.io.measured import parse_csv, parse_dtt_text, read_measurement, write_csv
+from hamsas_cli.io.dtt import parse_dtt_text
+from hamsas_cli.io.measured import parse_csv, read_measurement, write_csv
 from hamsas_cli.io.measurement_set import is_set_file, read_measurement_set
 
 runner = CliRunner()

@@ -42,7 +42,7 @@ from typer.testing import CliRunner
 from hamsas_cli.cli import app
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import MAX_POINTS, MIN_USABLE_POINTS, Measurement
-from hamsas_cli.io import measured
+from hamsas_cli.io import measured_h5
 from hamsas_cli.io.measured import read_measurement
 
 DATA = Path(__file__).parent / "data"
@@ -540,12 +540,12 @@ def test_what_hdf5_does_in_c_ends_in_one_line(monkeypatch, tmp_path):
     """The HDF5 read runs in a forked process: a crash or an endless loop there (both seen
     with HDF5 2.0 on damaged files) is one line, within the time limit."""
     path = HOSTILE / "global_heap_size.h5"
-    monkeypatch.setattr(measured, "_h5_read", _crash)
+    monkeypatch.setattr(measured_h5, "_h5_read", _crash)
     with time_limit(), pytest.raises(DataError, match=rf"{re.escape(str(path))}: the HDF5 "
                                      r"library crashed reading it \(SIGSEGV\)"):
         read_measurement(path, "z")
-    monkeypatch.setattr(measured, "_h5_read", _spin)
-    monkeypatch.setattr(measured, "H5_READ_TIMEOUT_S", 1.0)
+    monkeypatch.setattr(measured_h5, "_h5_read", _spin)
+    monkeypatch.setattr(measured_h5, "H5_READ_TIMEOUT_S", 1.0)
     with time_limit(), pytest.raises(DataError, match=r"HDF5 did not finish reading it in 1 s"):
         read_measurement(path, "z")
     assert "HDF5 did not finish reading it in 1 s" in run_fit(path, tmp_path / "out")

@@ -36,9 +36,10 @@ from hamsas_cli.fit.input_checks import InputMistake, likely_input_mistakes
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_pairs
 from hamsas_cli.fit.sensor import producible_pairs
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
+from hamsas_cli.io.dtt import dtt_channel_listing
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import fitted_or_refusal, write_fit
-from hamsas_cli.io.measured import dtt_channel_listing, write_csv, write_json
+from hamsas_cli.io.measured import write_csv, write_json
 from hamsas_cli.io.measurement_set import (
     is_set_file,
     read_measurement_set,

@@ -137,7 +137,7 @@ def single_measurement_set(path: str | Path, dof: str | None, *,
                            input_channel: str | None = None,
                            output_channel: str | None = None) -> MeasurementSet:
     """One measured file as a set of one (``hamsas fit FILE --dof D``): its DOF from
-    ``dof`` or the file (:func:`~hamsas_cli.io.measured.resolve_dof`), ground in that DOF."""
+    ``dof`` or the file (:func:`~hamsas_cli.io.data_file.resolve_dof`), ground in that DOF."""
     path = Path(path)
     m = read_measurement(path, dof, input_channel=input_channel, output_channel=output_channel)
     entry = SetEntry(m, m.dof, m.dof, output_channel or f"table.{m.dof}", str(path))
