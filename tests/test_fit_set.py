@@ -25,6 +25,8 @@ DATA = Path(__file__).parent / "data"
 KAGRA = DATA / "kagra_typeb_bs_2020-07" / "BS_TML_exc_20200730a_subset.xml"
 EXC = "K1:VIS-BS_TM_LOCK_L_EXC"
 GAS = "K1:VIS-BS_BF_DAMP_GAS_IN1"
+DARM_TXT = (DATA / "dtt_fixtures_dttxml"
+            / "2020-01-03_H1_DARM_OLGTF_LF_SS_A_DARMIN2_B_DARMIN1_tf.txt")
 CSV = "frequency_hz,real,imag\n" + "".join(f"{f},1,0\n" for f in range(1, 13))
 
 
@@ -78,25 +80,32 @@ def test_a_synth_file_fitted_with_the_other_dof_is_refused(tmp_path):
 
 
 # ------------------------------------------------------------------ the set file
-def test_a_set_reads_every_entry_relative_to_itself(tmp_path):
+def test_a_set_reads_every_reader_s_files_relative_to_itself(tmp_path):
     sub = tmp_path / "data"
     sub.mkdir()
     (sub / "x.csv").write_text("# dof: x\n" + CSV)
     (sub / "ry.csv").write_text(CSV)
+    r = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--out", str(sub / "t"),
+                            "--points", "20"])
+    assert r.exit_code == 0, r.output
     path = write_set(sub, f"""measurements:
   - file: x.csv
   - {{file: ry.csv, dof: ry, input: z, averages: 20}}
   - {{file: {KAGRA}, dof: z, input_channel: {EXC}, output_channel: {GAS}}}
+  - {{file: {DARM_TXT}, dof: rx}}
+  - {{file: t/ip30mhz/transmissibility.h5, dof: rz}}
 """)
     assert is_set_file(path) and not is_set_file(Path(CONFIG))
     s = read_measurement_set(path)
-    assert s.name == "set" and s.source == str(path) and len(s) == 3
-    x, ry, xml = s.entries
+    assert s.name == "set" and s.source == str(path) and len(s) == 5
+    x, ry, xml, txt, h5 = s.entries
     assert (x.dof, x.input_dof, x.channel, x.averages) == ("x", "x", "table.x", None)
-    assert x.path == str(sub / "x.csv") and x.measurement.dof == "x"
+    assert x.path == str(sub / "x.csv") and x.measurement.dof == "x" and x.file == "x.csv"
     assert (ry.dof, ry.input_dof, ry.averages, ry.label) == ("ry", "z", 20, "ry<-z")
     assert (xml.dof, xml.channel, xml.measurement.averages) == ("z", GAS, 5)
-    assert s.points == 12 + 12 + len(xml.measurement)
+    assert (txt.dof, txt.measurement.coherence) == ("rx", None)
+    assert (h5.dof, len(h5.measurement), h5.file) == ("rz", 20, "t/ip30mhz/transmissibility.h5")
+    assert s.points == 12 + 12 + len(xml.measurement) + len(txt.measurement) + 20
 
 
 @pytest.mark.parametrize("body, message", [
@@ -170,6 +179,12 @@ def test_what_the_fit_cannot_do_yet_is_refused_in_one_line(tmp_path, entries, me
     assert r.exit_code == 2 and "--dof: a measurement set gives each entry's own" in r.stderr
 
 
+def test_a_yaml_file_that_is_no_set_is_named_as_such(tmp_path):
+    r = runner.invoke(app, ["fit", CONFIG, CONFIG])
+    assert r.exit_code == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert "a YAML file without 'measurements:' (a config?)" in r.stderr
+
+
 def test_a_set_of_one_is_fitted_as_its_file_and_names_the_fitted_config(tmp_path,
                                                                         monkeypatch):
     data = synth(tmp_path, "z", "gas_z.csv")
@@ -184,6 +199,8 @@ def test_a_set_of_one_is_fitted_as_its_file_and_names_the_fitted_config(tmp_path
     for key in ("verdict", "parameters", "final_error_db", "model_forms"):
         assert a[key] == b[key], key
     assert a["likely_input_mistakes"] == b["likely_input_mistakes"] == []
+    assert (a["measurement_set"], b["measurement_set"]) == (None, str(path))
+    assert a["input"] == b["input"] == "z"
     manifest = json.loads((in_set / "manifest.json").read_text())
     roles = sorted((i["role"], Path(i["path"]).name) for i in manifest["inputs"])
     assert roles == [("measured", "gas_z.csv"), ("set", "lho_z.yaml")]

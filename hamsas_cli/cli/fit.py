@@ -41,6 +41,7 @@ from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import fitted_or_refusal, write_fit
 from hamsas_cli.io.measured import write_csv, write_json
 from hamsas_cli.io.measurement_set import (
+    SET_SUFFIXES,
     is_set_file,
     read_measurement_set,
     single_measurement_set,
@@ -119,7 +120,8 @@ def fit_command(
         result = fit_measurement(params, f_ip, data, averages=entry.averages or averages,
                                  max_effects=max_effects,
                                  progress=stage_reporter(f"hamsas fit {measured.name}"))
-        notes = {"likely_input_mistakes": [
+        notes = {"measurement_set": measurements.source if inputs[0][0] == "set" else None,
+                 "input": entry.input_dof, "likely_input_mistakes": [
             {"kind": m.kind, "misfit": m.misfit, "corrected_misfit": m.corrected_misfit,
              "cause": m.cause} for m in mistakes]}
         written = write_fit(run.staging, result, entry.path,
@@ -139,7 +141,12 @@ def _measurements(measured: Path, dof: str | None, input_channel: str | None,
                   ) -> tuple[MeasurementSet, list[tuple[str, Path]]]:
     """The measurement set of ``hamsas fit`` (a set file, or one file as a set of one) and
     the run's input files (the set file and every measured file it names)."""
-    if not is_set_file(measured):
+    is_set = is_set_file(measured)
+    if measured.suffix.lower() in SET_SUFFIXES and not is_set:
+        raise HamsasError(f"{measured}: a YAML file without 'measurements:' (a config?): "
+                          "expected a measured file or a measurement set: hamsas fit "
+                          "[CONFIG] MEASURED")
+    if not is_set:
         single = single_measurement_set(measured, dof, input_channel=input_channel,
                                         output_channel=output_channel)
         return single, [("measured", measured)]

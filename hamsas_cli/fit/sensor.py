@@ -92,15 +92,14 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
 
 
 def measured_response(params: Parameters, ip_frequency_hz: float, frequency_hz: np.ndarray,
-                      dof: str, input_dof: str | None = None) -> np.ndarray:
+                      dof: str, input: str | None = None) -> np.ndarray:
     """The transmissibility a measurement of ``dof`` sees: model plus sensor, ``(nfreq,)``.
 
-    Ground moves in ``input_dof`` only (default: ``dof``); the table sensor of ``dof``
-    reads the table (:func:`sensor_signal`).
+    Ground moves in ``input`` only (default: ``dof``); the table sensor of ``dof`` reads
+    the table (:func:`sensor_signal`).
     """
-
     model = assemble(params, ip_frequency_hz)
-    column = ground_response(model, frequency_hz, input_dof or dof)
+    column = ground_response(model, frequency_hz, input or dof)
     return sensor_signal(params, frequency_hz, column, dof)
 
 
