@@ -110,6 +110,8 @@ def test_a_set_reads_every_reader_s_files_relative_to_itself(tmp_path):
 
 @pytest.mark.parametrize("body, message", [
     ("measurements: []\n", r"set\.yaml: measurements: an empty list: expected at least one"),
+    ("measurements:\n" + "  - {file: a.csv, dof: z}\n" * 201,
+     r"set\.yaml: measurements: 201 entries: expected at most 200"),
     ("measurements: {file: a.csv}\n", r"measurements: \{'file': 'a.csv'\}: expected a list"),
     ("measurement: []\n", r"set\.yaml: measurement: unknown key; did you mean 'measurements'"),
     ("measurements:\n  - {file: a.csv, dof: z}\n  - {file: nope.csv, dof: z}\n",

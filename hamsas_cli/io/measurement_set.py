@@ -37,6 +37,10 @@ from hamsas_cli.io.measured import read_measurement
 from hamsas_cli.tables import read_text
 
 SET_SUFFIXES = (".yaml", ".yml")
+MAX_ENTRIES = 200
+"""Most measurements a set may name: 36 ground-to-table pairs, each repeated or by more
+than one sensor, fit well below; a file of thousands (each read up to 20000 points) is
+refused before any is read."""
 ENTRY_KEYS = ("file", "dof", "input", "input_channel", "output_channel", "averages")
 """Every key a set entry may have."""
 
@@ -113,8 +117,8 @@ def read_measurement_set(path: str | Path) -> MeasurementSet:
     ------
     DataError
         One line naming the entry and the key: an unknown key (the closest suggested), a
-        value of the wrong type, a missing file, a file a reader refuses, an empty list,
-        the same measurement twice.
+        value of the wrong type, a missing file, a file a reader refuses, an empty list or
+        one longer than :data:`MAX_ENTRIES`, the same measurement twice.
     """
     path = Path(path)
     data = _yaml(path)
@@ -128,6 +132,9 @@ def read_measurement_set(path: str | Path) -> MeasurementSet:
     if not isinstance(entries, list):
         raise DataError(f"{path}: measurements: {format_value(entries)}: expected a list of "
                         "entries (file, dof)")
+    if len(entries) > MAX_ENTRIES:
+        raise DataError(f"{path}: measurements: {len(entries)} entries: expected at most "
+                        f"{MAX_ENTRIES}")
     out = tuple(_entry(raw, i, path) for i, raw in enumerate(entries))
     check_entries(out, str(path))
     return MeasurementSet(out, path.stem, str(path))
