@@ -105,9 +105,9 @@ def rad_per_s_mistake(data: np.ndarray, model: np.ndarray, model_at_f_over_2pi: 
 
 def linear_magnitude_mistake(data: np.ndarray, model: np.ndarray) -> InputMistake | None:
     """A linear magnitude ``|H|`` in a ``magnitude_db`` column: then every ``|H_read|``
-    is ``10^(|H| / 20) > 1``, and ``20 log10 |H_read|`` is the magnitude meant."""
+    is ``10^(|H| / 20) >= 1``, and ``20 log10 |H_read|`` is the magnitude meant."""
     magnitude = np.abs(data)
-    if not np.all(magnitude > 1):
+    if not np.all(magnitude >= 1):
         return None
     corrected = 20 * np.log10(magnitude) * np.exp(1j * np.angle(data))
     given, fixed = misfit(data, model), misfit(corrected, model)
