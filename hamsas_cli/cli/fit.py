@@ -169,8 +169,7 @@ def _fittable(measurements: MeasurementSet, params, f_ip: float) -> SetEntry:
     n = len(measurements)
     if n > 1:
         raise HamsasError(f"{measurements.source}: {n} measurements: the joint fit of {n} "
-                          "measurements is not available yet; expected a set of one (a "
-                          "single-file fit of each would give each its own shared knobs)")
+                          "measurements is not available yet; expected a set of one")
     entry = measurements.entries[0]
     if entry.input_dof != entry.dof:
         raise HamsasError(f"{measurements.source}: measurements[0] ({entry.file}): input: "

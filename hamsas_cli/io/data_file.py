@@ -96,12 +96,12 @@ def resolve_dof(given: str | None, stated: tuple[str, int] | None, source: str) 
     """
     if stated is None and given is None:
         raise DataError(f"{source}: no DOF: the file does not say which DOF it measured; "
-                        f"expected --dof (one of {', '.join(dofs.TABLE_DOFS)}), or a "
-                        "'# dof: <d>' comment line in the file")
+                        f"expected --dof (a set entry's dof:), one of "
+                        f"{', '.join(dofs.TABLE_DOFS)}, or a '# dof: <d>' comment line in "
+                        "the file")
     if stated is None:
         return given
     if given is not None and given != stated[0]:
         raise DataError(f"{source}: line {stated[1]}: the file says dof {stated[0]}, dof "
-                        f"{given} was given: expected the DOF the file measured (drop "
-                        "--dof, or correct it)")
+                        f"{given} was given: expected the DOF the file measured")
     return stated[0]
