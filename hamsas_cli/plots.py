@@ -46,13 +46,27 @@ KNOWN_VARIANT_COLORS = {"ip30mhz": BLUE, "ip20mhz": ORANGE, "before": BLUE,
 """The baseline's IP variants and the before/after pairs of ``tune`` and ``damp`` (blue
 against vermillion); any other name gets a colour from a stable hash of it."""
 
-TITLE_WIDTH = 95
-"""Characters per title line: longer lines (a ground model, a verdict) are wrapped."""
+TITLE_WIDTH = 105
+"""Characters per title line: a longer line is shortened, ending in an ellipsis."""
 
 
-def _title(*lines: str) -> str:
-    """Title lines joined, each wrapped at :data:`TITLE_WIDTH`, empty ones left out."""
-    return "\n".join(textwrap.fill(line, TITLE_WIDTH) for line in lines if line)
+def _title(first: str, second: str = "") -> str:
+    """A title of at most two lines (never wrapped further: a figure keeps its axes)."""
+    return "\n".join(textwrap.shorten(line, TITLE_WIDTH, placeholder=" \u2026")
+                     for line in (first, second) if line)
+
+
+def _legend(fig, axes, *, loc: str = "outside lower center", ncols: int = 2,
+            title: str | None = None):
+    """One legend for the figure, outside every axes so that it never covers data: the
+    labelled artists of ``axes`` in drawing order, each label once."""
+    entries: dict[str, object] = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            entries.setdefault(label, handle)
+    return fig.legend(list(entries.values()), list(entries), loc=loc, ncols=ncols,
+                      fontsize="small", title=title, title_fontsize="small")
+
 
 DOF_COLORS = {"x": BLUE, "y": ORANGE, "z": PURPLE, "rx": SKY_BLUE, "ry": VERMILLION,
               "rz": "#000000"}
@@ -64,9 +78,6 @@ _VARIANT_STYLES = (("-", 2.8), ((0, (6, 2)), 1.7), ((0, (1.5, 1.5)), 1.7),
                    ((0, (6, 2, 1.5, 2)), 1.3))
 """(line style, width [pt]) of the 1st, 2nd, ... variant: each later curve is thinner,
 broken and drawn on top, so that two equal curves both stay visible."""
-
-_HATCHES = ("////", "\\\\\\\\", "||||", "----")
-"""Violation shading of the 1st, 2nd, ... variant: overlapping bands cross-hatch."""
 
 _KEY_UNITS = (
     ("_m_per_rthz", r"m/$\sqrt{\mathrm{Hz}}$"), ("_kg_m2", r"kg m$^2$"),
@@ -173,12 +184,40 @@ def wrapped_phase_deg(values: np.ndarray, center_deg: float = 0.0) -> np.ndarray
     return out
 
 
-def phase_window_center_deg(values: np.ndarray) -> float:
-    """The centre, among 0, -90, -180 and 90 deg, of the 360 deg window in which the
-    phase of ``values`` wraps least often (a response lingering near 180 deg would
-    otherwise be broken at every sample)."""
-    return min((0.0, -90.0, -180.0, 90.0), key=lambda c: int(np.sum(np.abs(np.diff(
-        phase_in_window_deg(values, c))) > 180)))
+PHASE_CENTERS_DEG = (0.0, -90.0, -180.0, 90.0, -270.0)
+"""Centres of the 360 deg phase windows a figure may take, in order of preference."""
+
+
+def phase_window_center_deg(values: np.ndarray, frequency_hz: np.ndarray | None = None,
+                            band_hz: tuple[float, float] | None = None) -> float:
+    """The centre, among :data:`PHASE_CENTERS_DEG`, of the 360 deg window in which the
+    phase of ``values`` wraps least often: first inside ``band_hz`` [Hz] (on
+    ``frequency_hz`` [Hz]), then anywhere (a response lingering near 180 deg would otherwise
+    be broken at every sample). ``values`` may be a sequence of curves, each on its own
+    grid (``frequency_hz`` then a sequence of grids): they share the window."""
+    curves = [np.asarray(values)] if np.ndim(values[0]) == 0 else [np.asarray(v)
+                                                                  for v in values]
+    grids = ([None] * len(curves) if frequency_hz is None else
+             [np.asarray(frequency_hz)] if len(curves) == 1 and np.ndim(frequency_hz[0]) == 0
+             else [np.asarray(f) for f in frequency_hz])
+
+    def wraps(center: float) -> tuple[int, int]:
+        in_band = total = 0
+        for v, f in zip(curves, grids, strict=True):
+            jumps = np.abs(np.diff(phase_in_window_deg(v, center))) > 180
+            total += int(jumps.sum())
+            if band_hz is not None and f is not None:
+                in_band += int(jumps[(f[1:] >= band_hz[0]) & (f[:-1] <= band_hz[1])].sum())
+        return in_band, total
+
+    return min(PHASE_CENTERS_DEG, key=wraps)
+
+
+def _phase_axis(ax, center_deg: float) -> None:
+    """Label a phase panel drawn in the window centred on ``center_deg``."""
+    ax.set_ylim(center_deg - 185, center_deg + 185)
+    ax.set_yticks(np.arange(center_deg - 180, center_deg + 181, 90))
+    ax.set_ylabel("phase [deg]")
 
 
 def plot_transmissibility(
@@ -207,35 +246,74 @@ def plot_transmissibility(
         Its legend entry (default ``"<lo>-<hi> Hz band"``).
     """
     fig, (ax_mag, ax_phase) = _subplots(
-        2, 1, sharex=True, figsize=(8, 6.5), gridspec_kw={"height_ratios": [2, 1]}
+        2, 1, sharex=True, figsize=(8, 7.5), gridspec_kw={"height_ratios": [2, 1]}
     )
     _mark_band((ax_mag, ax_phase), band_hz, band_label)
     colors = _colors(results)
-    for v, (variant, result) in enumerate(results.items()):
-        for dof in dof_names:
-            t = result.element(dof)
-            label = f"ground {DOF_LABELS[dof]} \u2192 table {DOF_LABELS[dof]}"
-            if len(results) > 1:
-                label += f", {variant}"
-            if len(dof_names) == 1:
-                style = {"color": colors[variant], **_variant_style(v)}
-            else:
-                style = {"color": DOF_COLORS[dof], "ls": _VARIANT_STYLES[v % 4][0],
-                         "lw": 1.5}
-            ax_mag.semilogx(result.frequency_hz, _db(t), label=label, **style)
-            ax_phase.semilogx(result.frequency_hz, wrapped_phase_deg(t), **style)
+    curves = [(variant, dof, result.frequency_hz, result.element(dof))
+              for variant, result in results.items() for dof in dof_names]
+    center = phase_window_center_deg([t for *_, t in curves], [f for _, _, f, _ in curves],
+                                     band_hz)
+    for variant, dof, f, t in curves:
+        v = list(results).index(variant)
+        label = f"ground {DOF_LABELS[dof]} \u2192 table {DOF_LABELS[dof]}"
+        if len(results) > 1:
+            label += f", {variant}"
+        if len(dof_names) == 1:
+            style = {"color": colors[variant], **_variant_style(v)}
+        else:
+            style = {"color": DOF_COLORS[dof], "ls": _VARIANT_STYLES[v % 4][0], "lw": 1.5}
+        ax_mag.semilogx(f, _db(t), label=label, **style)
+        ax_phase.semilogx(f, wrapped_phase_deg(t, center), **style)
     units = {dofs.transmissibility_unit(d) for d in dof_names}
     ax_mag.set_ylabel(f"magnitude [dB re 1 {units.pop()}]" if len(units) == 1
                       else "magnitude [dB re 1 m/m, rad/rad]")
-    ax_phase.set_ylabel("phase [deg]")
-    ax_phase.set_ylim(-185, 185)
-    ax_phase.set_yticks([-180, -90, 0, 90, 180])
+    _phase_axis(ax_phase, center)
     ax_phase.set_xlabel("frequency [Hz]")
     ax_mag.grid(True, which="both", alpha=0.3)
     ax_phase.grid(True, which="both", alpha=0.3)
-    ax_mag.legend(fontsize="small", loc="lower left")
+    _legend(fig, (ax_mag,))
     ax_mag.set_title(_title(title or "ground-to-table transmissibility (m/m, rad/rad)"))
     return fig
+
+
+def _merge_equal(items: Mapping[str, object], curve) -> dict[str, tuple[str, object]]:
+    """Items whose ``curve(item)`` arrays are equal (to 1e-9, relative) drawn once:
+    ``{"a = b": ("a", item_a), ...}``, the first name keeping its colour. Two equal curves
+    drawn apart would cover each other; named together, both are read."""
+    groups: list[list[str]] = []
+    for name, item in items.items():
+        same = next((g for g in groups if np.allclose(
+            curve(items[g[0]]), curve(item), rtol=1e-9, atol=0, equal_nan=True)), None)
+        if same is None:
+            groups.append([name])
+        else:
+            same.append(name)
+    return {" = ".join(g): (g[0], items[g[0]]) for g in groups}
+
+
+def _log_limits(curves: Iterable[np.ndarray], pad: float = 2.0) -> tuple[float, float]:
+    """Limits of a log axis over the finite positive values of ``curves``, padded by the
+    factor ``pad`` on each side: the data that matter decide the range."""
+    values = np.concatenate([np.ravel(_positive(c)) for c in curves])
+    values = values[np.isfinite(values)]
+    return float(values.min()) / pad, float(values.max()) * pad
+
+
+def _ground_label(dof: str) -> str:
+    if dofs.unit(dof) == "m":
+        return "ground translation (reference; horizontal = vertical)"
+    return f"ground {DOF_LABELS[dof]} (from the reference translation)"
+
+
+def _noise_summary(budgets: Mapping[str, DofBudget]) -> str:
+    """Met or violated and the smallest margin of each (merged) variant, one line."""
+    parts = []
+    for name, budget in budgets.items():
+        k = int(np.argmin(budget.margin))
+        parts.append(f"{name} {budget.margin[k]:.3g} at {budget.frequency_hz[k]:.3g} Hz "
+                     f"({'met' if budget.met else 'VIOLATED'})")
+    return "smallest margin: " + "; ".join(parts)
 
 
 def plot_noise(
@@ -244,9 +322,9 @@ def plot_noise(
     lever_arm_m: float,
     title: str = "",
     *,
+    summary: str = "",
     ground: str = "",
     tilt_scale: float | None = None,
-    verdicts: Mapping[str, str] | None = None,
     extra: Mapping[str, np.ndarray] | None = None,
     band_hz: tuple[float, float] | None = None,
     band_label: str = "",
@@ -254,8 +332,11 @@ def plot_noise(
     """ASD of one table DOF, the ground and the requirement (report Figs. 7-11 style).
 
     Each variant has its :func:`variant_color` and its own line style and width (a later
-    one thinner, on top): its ASD, its cumulative RMS (thin, pale) and its requirement
-    violations (hatched, one hatch direction per variant, in the legend).
+    one thinner, on top): its ASD and its cumulative RMS (thin, pale). Variants with equal
+    ASDs are drawn once, named together. Where each violates the requirement is a bar in
+    a strip under the ASD, with a marker at each band's centre (a band narrower than a
+    line stays visible). The y range spans the ground, the requirement and the table
+    ASDs; a curve far below them (the cumulative RMS, an ``extra``) is cut at the axis.
 
     Parameters
     ----------
@@ -267,13 +348,14 @@ def plot_noise(
         For angular DOFs, the lever arm the requirement was divided by [m] (legend).
     title : str
         The first title line (default ``"seismic noise, <dof>"``).
+    summary : str
+        The second title line (default: each variant met or violated, with its smallest
+        margin and where).
     ground : str
-        The ground model in words (e.g. ``"envelope of LHO, LLO above 0.1 Hz, NLNM
-        below"``), a line under the title.
+        The ground model in words (e.g. ``"ground: envelope of LHO, LLO above 0.1 Hz,
+        NLNM below"``), the legend's title.
     tilt_scale : float, optional
-        The scale of the Rayleigh-wave ground tilt [1], on that line.
-    verdicts : mapping variant name -> str, optional
-        A verdict per variant (``"met (smallest margin x2 at 1 Hz)"``), a title line each.
+        The scale of the Rayleigh-wave ground tilt [1], in that title.
     extra : mapping name -> (nfreq,) ndarray, optional
         Further ASDs on the budgets' grid, in the DOF's unit per sqrt(Hz) [m/sqrt(Hz) or
         rad/sqrt(Hz)], e.g. ``{"sensor noise": asd}``; drawn dash-dotted, one legend entry
@@ -291,39 +373,62 @@ def plot_noise(
         if np.shape(asd) != f_grid.shape:
             raise ValueError(f"extra[{name!r}]: shape {np.shape(asd)}, expected "
                              f"{f_grid.shape} (the budgets' frequency grid)")
-    fig, ax = _subplots(figsize=(8, 6))
-    _mark_band((ax,), band_hz, band_label)
-    ax.loglog(f_grid, first.ground_asd, color=GROUND_COLOR, lw=1.5,
-              label=f"ground {DOF_LABELS[dof]} (reference)")
+    drawn = _merge_equal(budgets, lambda b: b.filtered_asd)
+    fig, (ax, ax_bands) = _subplots(
+        2, 1, sharex=True, figsize=(9, 7.5),
+        gridspec_kw={"height_ratios": [12, 0.6 + 0.6 * len(drawn)]})
+    _mark_band((ax, ax_bands), band_hz, band_label)
+    ax.loglog(f_grid, first.ground_asd, color=GROUND_COLOR, lw=1.5, label=_ground_label(dof))
     req_label = "requirement" if unit == "m" else \
         f"requirement / {lever_arm_m:g} m lever arm"
     ax.loglog(f_grid, first.requirement_asd, color=REQUIREMENT_COLOR, lw=2.5, label=req_label)
     colors = _colors([*budgets, *extra])
-    for v, (variant, budget) in enumerate(budgets.items()):
-        color, style = colors[variant], _variant_style(v)
+    for v, (name, (key, budget)) in enumerate(drawn.items()):
+        color, style = colors[key], _variant_style(v)
         ax.loglog(f_grid, budget.filtered_asd, color=color, **style,
-                  label=f"table {DOF_LABELS[dof]}, {variant}")
+                  label=f"table {DOF_LABELS[dof]}, {name}")
         # the RMS above the last grid point is exactly 0: not drawn on a log axis
         ax.loglog(f_grid, _positive(budget.cumulative_rms), color=color, ls=style["ls"],
-                  lw=1, alpha=0.6, label=f"cumulative RMS [{unit}], {variant}")
-        for k, band in enumerate(budget.bands):
-            ax.axvspan(band.start_hz, band.stop_hz, facecolor="none", edgecolor=color,
-                       hatch=_HATCHES[v % len(_HATCHES)], lw=0, alpha=0.7,
-                       label=f"requirement violated, {variant}" if k == 0 else None)
+                  lw=1, alpha=0.6, label=f"cumulative RMS [{unit}], {name}")
+        _mark_violations((ax, ax_bands), v, budget, color, name)
     for name, asd in extra.items():
         ax.loglog(f_grid, _positive(asd), color=colors[name], lw=1.5, ls="-.",
                   label=f"{name} [{unit}/\u221aHz]")
-    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylim(*_log_limits([first.ground_asd, first.requirement_asd,
+                              *(b.filtered_asd for _, b in drawn.values())]))
     ax.set_ylabel(f"ASD [{unit}/$\\sqrt{{\\mathrm{{Hz}}}}$], RMS [{unit}]")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize="small", loc="lower left", ncols=2)
+    ax_bands.set_ylim(len(drawn) - 0.5, -0.5)
+    ax_bands.set_yticks(range(len(drawn)), [
+        name if b.bands else f"{name}: met" for name, (_, b) in drawn.items()],
+        fontsize="x-small")
+    ax_bands.set_xlabel("frequency [Hz]")
+    ax_bands.grid(True, axis="x", which="both", alpha=0.3)
     context = "; ".join(part for part in (
-        f"ground: {ground}" if ground else "",
-        f"tilt scale {tilt_scale:g}" if tilt_scale is not None else "") if part)
-    lines = [title or f"seismic noise, {DOF_LABELS[dof]}", context,
-             *(f"{name}: {text}" for name, text in (verdicts or {}).items())]
-    ax.set_title(_title(*lines), fontsize="medium")
+        ground, f"tilt scale {tilt_scale:g}" if tilt_scale is not None else "") if part)
+    _legend(fig, (ax, ax_bands), title=textwrap.fill(context, TITLE_WIDTH) or None)
+    ax.set_title(_title(title or f"seismic noise, {DOF_LABELS[dof]}",
+                        summary or _noise_summary({n: b for n, (_, b) in drawn.items()})),
+                 fontsize="medium")
     return fig
+
+
+def _mark_violations(axes, row: int, budget: DofBudget, color: str, name: str) -> None:
+    """The requirement violations of one variant: on the strip ``axes[1]``, a bar per band
+    on ``row`` and a marker at the band's (geometric) centre; on the ASD ``axes[0]``, the
+    same marker at each band's worst point (a band narrower than a line stays visible)."""
+    if not budget.bands:
+        return
+    ax_asd, ax_strip = axes
+    bands = budget.bands
+    ax_strip.broken_barh([(b.start_hz, b.stop_hz - b.start_hz) for b in bands],
+                         (row - 0.3, 0.6), color=color, alpha=0.8)
+    style = {"ls": "none", "marker": "v", "ms": 8, "color": color, "markeredgecolor": "k",
+             "markeredgewidth": 0.6, "label": f"requirement violated, {name}"}
+    ax_strip.plot([np.sqrt(b.start_hz * b.stop_hz) for b in bands], [row] * len(bands),
+                  **style)
+    worst = [b.worst_frequency_hz for b in bands]
+    ax_asd.plot(worst, np.interp(worst, budget.frequency_hz, budget.filtered_asd), **style)
 
 
 def plot_fit(result, title: str = "") -> Figure:
@@ -390,6 +495,14 @@ def _phase_crossover_hz(frequency_hz: np.ndarray, loop_gain: np.ndarray, gain_ma
     return float(np.exp(log_f[np.argmin(np.abs(log_mag + np.log(gain_margin)))]))
 
 
+def _unity_crossings_hz(frequency_hz: np.ndarray, loop_gain: np.ndarray) -> np.ndarray:
+    """Every frequency where ``|L|`` crosses 1 (linear in log f and log |L|) [Hz]."""
+    log_mag = np.log(np.abs(loop_gain))
+    k = np.flatnonzero(np.sign(log_mag[:-1]) * np.sign(log_mag[1:]) < 0)
+    t = log_mag[k] / (log_mag[k] - log_mag[k + 1])
+    return np.exp(np.log(frequency_hz[k]) + t * np.log(frequency_hz[k + 1] / frequency_hz[k]))
+
+
 def plot_loop_gain(
     frequency_hz: np.ndarray,
     loop_gain: np.ndarray,
@@ -400,7 +513,7 @@ def plot_loop_gain(
     crossover_hz: float | None = None,
 ) -> Figure:
     """Bode plot of an open-loop gain ``L`` (magnitude as a ratio, phase in degrees), with
-    its stability margins drawn where given.
+    every unity-gain crossing marked and its stability margins drawn where given.
 
     Parameters
     ----------
@@ -415,47 +528,56 @@ def plot_loop_gain(
         a bar from ``|L| = 1/gain_margin`` to 1 at that phase crossover (not drawn if
         infinite).
     phase_margin_deg : float, optional
-        Distance of the phase from -180 deg at the unity-gain crossover [deg]: drawn as a
-        bar from -180 deg (or +180 deg, whichever the phase there is nearer) at
-        ``crossover_hz``.
+        Distance of the phase from -180 deg (mod 360) at the unity-gain crossover [deg]:
+        drawn as a bar from the nearest -180 deg line at ``crossover_hz``.
     crossover_hz : float, optional
-        The unity-gain crossover [Hz]: a vertical line on both panels.
+        The unity-gain crossover the phase margin is taken at [Hz].
     """
     f = np.asarray(frequency_hz, dtype=float)
+    loop_gain = np.asarray(loop_gain)
     fig, (ax_mag, ax_phase) = _subplots(
-        2, 1, sharex=True, figsize=(8, 6), gridspec_kw={"height_ratios": [2, 1]})
+        2, 1, sharex=True, figsize=(8, 7), gridspec_kw={"height_ratios": [2, 1]})
+    center = phase_window_center_deg(loop_gain)
     ax_mag.loglog(f, np.abs(loop_gain), color=BLUE, lw=1.8, label="|L|")
     ax_mag.axhline(1.0, color="k", lw=0.8, ls=":", label="|L| = 1")
-    ax_phase.semilogx(f, wrapped_phase_deg(loop_gain), color=BLUE, lw=1.8, label="phase of L")
-    ax_phase.axhline(-180, color="k", lw=0.8, ls=":", label="\u00b1180 deg")
-    ax_phase.axhline(180, color="k", lw=0.8, ls=":")
-    if crossover_hz is not None and np.isfinite(crossover_hz):
+    ax_phase.semilogx(f, wrapped_phase_deg(loop_gain, center), color=BLUE, lw=1.8,
+                      label="phase of L")
+    critical = [p for p in (-540.0, -180.0, 180.0) if abs(p - center) <= 180]
+    for k, p in enumerate(critical):
+        ax_phase.axhline(p, color="k", lw=0.8, ls=":",
+                         label="-180 deg (mod 360)" if k == 0 else None)
+    crossings = _unity_crossings_hz(f, loop_gain)
+    for k, at in enumerate(crossings):
         for ax in (ax_mag, ax_phase):
-            ax.axvline(crossover_hz, color="0.5", lw=0.8, ls="--",
-                       label=f"unity-gain crossover {crossover_hz:.3g} Hz"
-                       if ax is ax_mag else None)
-        if phase_margin_deg is not None and np.isfinite(phase_margin_deg):
-            log_f = np.log(f)
-            at = np.interp(np.log(crossover_hz), log_f, loop_gain.real) + 1j * np.interp(
-                np.log(crossover_hz), log_f, loop_gain.imag)
-            edge = 180.0 if np.angle(at) > 0 else -180.0
-            ax_phase.plot([crossover_hz] * 2, [edge, edge - np.sign(edge) * phase_margin_deg],
-                          color=VERMILLION, lw=3, solid_capstyle="butt",
-                          label=f"phase margin {phase_margin_deg:.3g} deg")
+            ax.axvline(at, color="0.4", lw=1.0, ls="--", label=(
+                "unity-gain crossings " + ", ".join(f"{c:.3g}" for c in crossings) + " Hz")
+                if k == 0 and ax is ax_mag else None)
+    ax_mag.plot(crossings, np.ones_like(crossings), ls="none", marker="o", ms=6,
+                color="0.4")
+    if (crossover_hz is not None and np.isfinite(crossover_hz)
+            and phase_margin_deg is not None and np.isfinite(phase_margin_deg)):
+        log_f = np.log(f)
+        at = np.interp(np.log(crossover_hz), log_f, loop_gain.real) + 1j * np.interp(
+            np.log(crossover_hz), log_f, loop_gain.imag)
+        phase = float(phase_in_window_deg(np.asarray(at), center))
+        edge = min(critical, key=lambda p: abs(p - phase))
+        ax_phase.plot([crossover_hz] * 2,
+                      [edge, edge + np.sign(phase - edge) * phase_margin_deg],
+                      color=VERMILLION, lw=3, solid_capstyle="butt",
+                      label=f"phase margin {phase_margin_deg:.3g} deg at "
+                      f"{crossover_hz:.3g} Hz")
     if gain_margin is not None and np.isfinite(gain_margin):
-        f_pc = _phase_crossover_hz(f, np.asarray(loop_gain), gain_margin)
+        f_pc = _phase_crossover_hz(f, loop_gain, gain_margin)
         if np.isfinite(f_pc):
             ax_mag.plot([f_pc] * 2, [1 / gain_margin, 1.0], color=ORANGE, lw=3,
                         solid_capstyle="butt",
                         label=f"gain margin \u00d7{gain_margin:.3g} at {f_pc:.3g} Hz")
     ax_mag.set_ylabel("|L| [1]")
-    ax_phase.set_ylabel("phase [deg]")
-    ax_phase.set_ylim(-185, 185)
-    ax_phase.set_yticks([-180, -90, 0, 90, 180])
+    _phase_axis(ax_phase, center)
     ax_phase.set_xlabel("frequency [Hz]")
     for ax in (ax_mag, ax_phase):
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize="small", loc="lower left")
+    _legend(fig, (ax_mag, ax_phase))
     ax_mag.set_title(_title(title or "open-loop gain"))
     return fig
 
@@ -507,23 +629,24 @@ def plot_sweep(
     names = ", ".join(keys[k] for k in swept)
     margin_label = "smallest margin: requirement / table ASD [1]"
     if len(swept) != 2:
-        fig, ax = _subplots(figsize=(8, 5))
+        fig, ax = _subplots(figsize=(9, 5))
         x = points[:, swept[0]]
         order = np.argsort(x, kind="stable")
         joined = len(swept) == 1  # else the other keys' points would zig-zag
-        for i, (label, margin) in enumerate(series):
-            style = ({"color": DOF_COLORS[dofs.TABLE_DOFS[i]], "ls": "-", "marker": ".",
-                      "lw": 1.5} if i < 6 else
-                     {"color": DOF_COLORS["x"], "ls": "--", "marker": "s", "lw": 2.2})
-            if not joined:
-                style["ls"] = "none"
+        styles = [{"color": DOF_COLORS[d], "ls": "-", "marker": ".", "lw": 1.5}
+                  for d in dofs.TABLE_DOFS] + [
+                  {"color": DOF_COLORS["x"], "ls": "--", "marker": "s", "lw": 2.2}]
+        for label, (_, (i, margin)) in _merge_equal(
+                {label: (i, m) for i, (label, m) in enumerate(series)},
+                lambda item: item[1]).items():
+            style = dict(styles[i], ls=styles[i]["ls"] if joined else "none")
             ax.semilogy(x[order], _positive(margin)[order], label=label, **style)
         ax.axhline(1.0, color="0.5", lw=1.5, ls="--", label="requirement (margin 1)")
         ax.set_xlabel(labels[0])
         ax.set_ylabel(margin_label)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize="small", ncols=2)
-        ax.set_title(title or f"requirement margin vs {names}")
+        _legend(fig, (ax,), loc="outside right upper", ncols=1)
+        ax.set_title(_title(title or f"requirement margin vs {names}"))
         return fig
 
     from matplotlib.colors import LogNorm
@@ -574,7 +697,7 @@ def plot_montecarlo_bands(result, title: str = "") -> Figure:
         ax.grid(True, which="both", alpha=0.3)
     for ax in axes[1]:
         ax.set_xlabel("frequency [Hz]")
-    axes[0, 0].legend(fontsize="small")
+    _legend(fig, (axes[0, 0],), ncols=3)
     fig.suptitle(title or f"ground-to-table |T_ii|, {result.n_variants} variants")
     return fig
 
@@ -602,48 +725,82 @@ def plot_cross_coupling_histogram(result, title: str = "") -> Figure:
     ax.set_xlabel("largest cross-coupling max_f |T_ij|/|T_jj| of a variant [dB]")
     ax.set_ylabel("variants [1]")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize="small")
+    _legend(fig, (ax,), loc="outside right upper", ncols=1)
     ax.set_title(title or f"cross-coupling, {result.n_variants} variants")
     return fig
 
 
-def plot_montecarlo_margins(result, title: str = "") -> Figure:
-    """Histograms of the requirement margin per DOF, over the grid and in the band.
+def _plain_log_ticks(axis) -> None:
+    """Tick labels of a log axis as plain numbers (0.3, 1, 20), the 2 and 5 between
+    decades labelled too when the axis spans under four decades."""
+    from matplotlib.ticker import FuncFormatter
 
-    One panel per DOF and range, each binned over its own values: a narrow distribution
-    is never squeezed into a spike by a wide one's bins or axis. The nominal design's
-    margin and the requirement (margin 1) are lines where they fall inside the histogram;
-    elsewhere the legend's title names them and points to them.
+    lo, hi = axis.get_view_interval()
+    few = np.log10(hi / lo) < 4
+
+    def minor(value: float, _pos: int) -> str:
+        lead = value / 10 ** np.floor(np.log10(value) + 1e-9)
+        return f"{value:g}" if few and round(lead) in (2, 5) else ""
+
+    axis.set_major_formatter(FuncFormatter(lambda value, _pos: f"{value:g}"))
+    axis.set_minor_formatter(FuncFormatter(minor))
+
+
+def plot_montecarlo_margins(result, title: str = "") -> Figure:
+    """The requirement margin of each DOF over the variants, over the grid and in the band.
+
+    One row per DOF on a log axis of the margin that takes in the variants, the nominal
+    design and the requirement (margin 1, violated to its left): the variants' histogram
+    (log bins over their own range, drawn as a mirrored outline), their 5-95 % range and
+    median, and the nominal design's margin. The P(met) of each DOF is in its row's label.
     """
-    fig, axes = _subplots(2, 6, figsize=(20, 7))
+    fig, axes = _subplots(1, 2, figsize=(13, 6))
     band_lo, band_hi = result.band_hz
-    rows = ((result.min_margin, result.probability_met, result.nominal_min_margin,
-             "whole grid", BLUE),
-            (result.band_margin, result.probability_met_band, result.nominal_band_margin,
-             f"{band_lo:g}\u2013{band_hi:g} Hz", ORANGE))
-    for row, (margins, p_met, nominal, where, color) in zip(axes, rows, strict=True):
-        for i, (dof, ax) in enumerate(zip(dofs.TABLE_DOFS, row, strict=True)):
-            margin = margins[:, i]
-            good = margin[np.isfinite(margin) & (margin > 0)]
-            ax.set_title(f"{DOF_LABELS[dof]}, {where}")
-            ax.set_xlabel("log10 smallest margin [1]")
-            ax.set_ylabel("variants [1]")
-            ax.grid(True, alpha=0.3)
-            if not good.size:
-                continue
-            lo, hi = _histogram(ax, np.log10(good), 40, color=color, alpha=0.7,
-                                label=f"variants: P(met) = {p_met[i]:.3g}")
-            marks = [("requirement (margin 1)", 0.0, "--")]
-            if np.isfinite(nominal[i]) and nominal[i] > 0:
-                marks.insert(0, ("nominal design", float(np.log10(nominal[i])), "-"))
-            off_axis = []  # a line far from the histogram would squeeze it: named only
-            for label, at, ls in marks:
-                if lo <= at <= hi:
-                    ax.axvline(at, color="k", ls=ls, lw=1.2, label=label)
-                else:
-                    off_axis.append(f"{label}: {at:.3g} " + ("\u2192" if at > hi else "\u2190"))
-            ax.legend(fontsize="x-small", title="\n".join(off_axis) or None,
-                      title_fontsize="x-small")
-    fig.suptitle(title or "requirement margin (requirement / table ASD), "
-                 f"{result.n_variants} variants")
+    panels = ((result.min_margin, result.probability_met, result.nominal_min_margin,
+               "smallest margin over the whole grid", BLUE),
+              (result.band_margin, result.probability_met_band, result.nominal_band_margin,
+               f"smallest margin in {band_lo:g}\u2013{band_hi:g} Hz", ORANGE))
+    for ax, (margins, p_met, nominal, where, color) in zip(axes, panels, strict=True):
+        ax.set_xscale("log")
+        shown = [np.array([1.0]), nominal[np.isfinite(nominal) & (nominal > 0)]]
+        for i in range(len(dofs.TABLE_DOFS)):
+            good = margins[:, i][np.isfinite(margins[:, i]) & (margins[:, i] > 0)]
+            if good.size:
+                shown.append(good)
+                _margin_row(ax, i, good, color)
+        ax.plot(nominal, range(len(nominal)), ls="none", marker="D", ms=8, mfc="none",
+                mec="k", mew=1.5, label="nominal design")
+        lo, hi = _log_limits(shown, pad=1.3)
+        ax.axvspan(lo, 1.0, color=VERMILLION, alpha=0.08, lw=0,
+                   label="violated (margin < 1)")
+        ax.axvline(1.0, color="k", ls="--", lw=1.2, label="requirement (margin 1)")
+        ax.set_xlim(lo, hi)
+        _plain_log_ticks(ax.xaxis)
+        ax.set_ylim(len(dofs.TABLE_DOFS) - 0.5, -0.5)
+        ax.set_yticks(range(len(dofs.TABLE_DOFS)), [
+            f"{DOF_LABELS[d]}\nP(met) = {p:.2f}" for d, p in zip(dofs.TABLE_DOFS, p_met,
+                                                                  strict=True)])
+        ax.set_title(where)
+        ax.set_xlabel("requirement / table ASD [1]")
+        ax.grid(True, axis="x", which="both", alpha=0.3)
+    _legend(fig, axes, ncols=6)
+    fig.suptitle(_title(title or "requirement margin (requirement / table ASD), "
+                        f"{result.n_variants} variants"))
     return fig
+
+
+def _margin_row(ax, row: int, margins: np.ndarray, color: str) -> None:
+    """One DOF's variants on ``row``: histogram over 25 log bins of their own range,
+    mirrored about the row (height: count / largest count), 5-95 % bar and median."""
+    lo, hi = float(margins.min()), float(margins.max())
+    if hi <= lo * (1 + 1e-9):  # equal margins: one bin of +-0.1 %
+        lo, hi = lo / 1.001, hi * 1.001
+    counts, edges = np.histogram(margins, bins=np.geomspace(lo, hi, 26))
+    half = 0.4 * np.repeat(counts / counts.max(), 2)
+    x = np.repeat(edges, 2)[1:-1]
+    ax.fill_between(x, row - half, row + half, color=color, alpha=0.6, lw=0,
+                    label="variants (histogram)")
+    p5, p50, p95 = np.percentile(margins, [5, 50, 95])
+    ax.plot([p5, p95], [row, row], color="k", lw=2, solid_capstyle="butt",
+            label="5\u201395 % of variants")
+    ax.plot([p50], [row], ls="none", marker="|", ms=14, mew=2, color="k", label="median")

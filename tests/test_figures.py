@@ -86,13 +86,14 @@ def _sweep(params, inputs, specs):
 
 
 # --------------------------------------------------------------------------- helpers
-def assert_units_and_legends(fig):
+def assert_units_and_legends(fig, rows_named: bool = False):
     """Every axis label names a unit in brackets (at least one x and one y label per
-    figure), and every labelled artist is named in a legend: its own axes', or the one
-    legend of a figure whose panels all draw the same things."""
+    figure, or no y label where ``rows_named``: each row's tick names it), and every
+    labelled artist is named in a legend: its own axes', or the one legend of a figure
+    whose panels all draw the same things."""
     xlabels = [ax.get_xlabel() for ax in fig.axes if ax.get_xlabel()]
     ylabels = [ax.get_ylabel() for ax in fig.axes if ax.get_ylabel()]
-    assert xlabels and ylabels
+    assert xlabels and (ylabels or rows_named)
     for label in xlabels + ylabels:
         assert UNIT.search(label), f"no [unit] in axis label {label!r}"
     legends = [ax.get_legend() for ax in fig.axes if ax.get_legend()] + fig.legends
@@ -107,7 +108,8 @@ def assert_units_and_legends(fig):
 
 
 def legend_entries(ax) -> dict[str, object]:
-    legend = ax.get_legend()
+    """Text -> handle of the legend naming what ``ax`` draws (its own, or the figure's)."""
+    legend = ax.get_legend() or ax.get_figure(root=True).legends[0]
     return {t.get_text(): h for t, h in zip(legend.get_texts(), legend.legend_handles,
                                             strict=True)}
 
@@ -180,28 +182,42 @@ def test_two_equal_curves_stay_visible_and_keep_their_colours(models):
 
 
 # --------------------------------------------------------------------------- noise
-def test_noise_figure_names_ground_tilt_verdict_and_shades_violations_per_variant(budgets):
-    verdicts = {name: "VIOLATED in the test" for name in budgets}
-    fig = plots.plot_noise(budgets, "x", 1.0, ground="LHO/LLO envelope, NLNM below",
-                           tilt_scale=0.5, verdicts=verdicts, band_hz=NOTE_BAND)
-    ax = fig.axes[0]
-    title = ax.get_title()
-    assert "LHO/LLO envelope, NLNM below" in title and "tilt scale 0.5" in title
-    assert all(f"{name}: VIOLATED in the test" in title for name in budgets)
-    assert "[m/" in ax.get_ylabel() and "[Hz]" in ax.get_xlabel()
+def test_noise_figure_names_ground_tilt_verdict_and_marks_violations_per_variant(budgets):
+    fig = plots.plot_noise(budgets, "x", 1.0, "x: test",
+                           ground="ground: LHO/LLO envelope, NLNM below", tilt_scale=0.5,
+                           band_hz=NOTE_BAND)
+    ax, strip = fig.axes[:2]
+    legend = fig.legends[0]
+    assert legend.get_title().get_text() == "ground: LHO/LLO envelope, NLNM below; tilt scale 0.5"
+    first, second = ax.get_title().split("\n")
+    assert first == "x: test"
+    for name, budget in budgets.items():  # the smallest margin of each, and its verdict
+        k = int(np.argmin(budget.requirement_asd / budget.filtered_asd))
+        assert f"{name} {budget.requirement_asd[k] / budget.filtered_asd[k]:.3g} at" in second
+    assert second.count("VIOLATED") == 2, "the baseline violates x in both variants"
+    assert "[m/" in ax.get_ylabel() and "[Hz]" in strip.get_xlabel()
     assert_units_and_legends(fig)
-    assert all(not ln.get_label().startswith("_") for ln in ax.lines)  # all in the legend
     entries = legend_entries(ax)
-    violated = [entries[f"requirement violated, {name}"] for name in budgets
-                if budgets[name].bands]
-    assert len(violated) == 2, "the baseline violates x in both variants"
-    # overlapping shadings stay apart: different hatches, each in its variant's colour
-    assert violated[0].get_hatch() != violated[1].get_hatch()
     colors = {name: line(ax, f"table x, {name}").get_color() for name in budgets}
-    for name, handle in zip(budgets, violated, strict=True):
-        assert np.allclose(handle.get_edgecolor()[:3], to_rgb(colors[name]))
+    for row, (name, budget) in enumerate(budgets.items()):
+        handle = entries[f"requirement violated, {name}"]
+        assert handle.get_color() == colors[name]
+        # on the strip, a marker inside each band, on the variant's own row
+        marks = next(ln for ln in strip.lines if ln.get_label() == f"requirement violated, {name}")
+        for x, y, band in zip(marks.get_xdata(), marks.get_ydata(), budget.bands, strict=True):
+            assert band.start_hz <= x <= band.stop_hz and y == row
     assert "0.8\u20131.5 Hz band" in entries
     assert not any(is_green(c) for c in drawn_colors(fig))
+
+
+def test_equal_variants_are_drawn_once_and_named_together(budgets):
+    """Two equal budgets would be two curves on one another: one curve, both names."""
+    one = next(iter(budgets.values()))
+    fig = plots.plot_noise({"a": one, "b": one}, "x", 1.0)
+    ax = fig.axes[0]
+    tables = [ln for ln in ax.lines if ln.get_label().startswith("table x")]
+    assert [ln.get_label() for ln in tables] == ["table x, a = b"]
+    assert "a = b" in ax.get_title()
 
 
 def test_a_variant_keeps_its_colour_across_renders_and_figures(budgets):
@@ -269,7 +285,8 @@ def test_damp_figures_draw_the_sensor_noise_and_the_loop_margins(damp):
     assert_units_and_legends(fig)
     mag, phase = fig.axes[:2]
     assert any(t.startswith("gain margin") for t in legend_entries(mag))
-    assert any(t.startswith("unity-gain crossover") for t in legend_entries(mag))
+    crossings = next(t for t in legend_entries(mag) if t.startswith("unity-gain crossings"))
+    assert f"{loop.crossover_hz:.3g}" in crossings
     bar = next(ln for ln in phase.lines if ln.get_label().startswith("phase margin"))
     # The bar ends on the drawn phase curve at the crossover. 2 deg: python-control and
     # the figure interpolate between the 2000 grid points differently (the phase moves
@@ -325,7 +342,7 @@ def test_a_1d_sweep_is_sorted_and_shows_the_note_band_margin(params, inputs):
     ax = fig.axes[0]
     assert ax.get_xlabel() == "ip.frequency_hz [Hz]"
     assert_units_and_legends(fig)
-    x_line = line(ax, "x")
+    x_line = line(ax, "x = y")  # equal margins: one line, both names
     assert list(x_line.get_xdata()) == [0.02, 0.03, 0.04]  # no zig-zag
     for x, y in zip(x_line.get_xdata(), x_line.get_ydata(), strict=True):
         assert y == result["min_margin"][points[:, 0] == x, 0][0]
@@ -370,7 +387,8 @@ def test_a_sweep_of_three_keys_draws_unconnected_points():
     points = np.array([[a, b, c] for a in (1.0, 2.0) for b in (3.0, 4.0) for c in (5.0, 6.0)])
     margin = np.ones((8, 6))
     fig = plots.plot_sweep(points, margin, ["a_hz", "b_m", "c_kg"])
-    assert all(ln.get_linestyle() == "None" for ln in fig.axes[0].lines[:6])
+    assert all(ln.get_linestyle() == "None" for ln in fig.axes[0].lines
+               if not ln.get_label().startswith("requirement"))
 
 
 # --------------------------------------------------------------------------- montecarlo
@@ -383,25 +401,32 @@ def montecarlo(params):
                             workers=1).result
 
 
-def test_montecarlo_histograms_fill_their_own_panels(montecarlo):
-    """The baseline's z margin over the grid spreads over 0.002 decades, the x margin in
-    the band over 0.2, and the requirement (log10 = 0) lies 0.5 decades away: each panel
-    is binned and scaled over its own distribution, never a spike on a wide axis."""
+def test_montecarlo_margins_show_requirement_nominal_and_variants_on_one_log_axis(montecarlo):
+    """Per panel (whole grid, band), one row per DOF on a log axis of the margin itself:
+    the requirement (1), each nominal margin and every variant's margin inside the axis
+    (the baseline's yaw nominal, ~500, lies far above its variants), each row's 5-95 %
+    bar at the variants' percentiles, P(met) in the row's label."""
     fig = plots.plot_montecarlo_margins(montecarlo)
-    panels = [ax for ax in fig.axes if ax.patches]
-    for ax in panels:
-        for bars in ax.containers:  # each histogram drawn on the panel
-            lo = min(b.get_x() for b in bars)
-            hi = max(b.get_x() + b.get_width() for b in bars)
-            x0, x1 = ax.get_xlim()
-            assert hi - lo > 0.5 * (x1 - x0), (ax.get_title(), lo, hi, x0, x1)
-            heights = np.array([b.get_height() for b in bars])
-            assert heights.max() < 0.5 * heights.sum(), ax.get_title()
-        legend = ax.get_legend()
-        shown = [t.get_text() for t in legend.get_texts()] + [legend.get_title().get_text()]
-        assert any("requirement (margin 1)" in t for t in shown), ax.get_title()
-    assert len(panels) == 12  # 6 DOFs x (whole grid, band)
-    assert_units_and_legends(fig)
+    panels = fig.axes[:2]
+    rows = ((montecarlo.min_margin, montecarlo.nominal_min_margin, montecarlo.probability_met),
+            (montecarlo.band_margin, montecarlo.nominal_band_margin,
+             montecarlo.probability_met_band))
+    for ax, (margins, nominal, p_met) in zip(panels, rows, strict=True):
+        assert ax.get_xscale() == "log" and "[1]" in ax.get_xlabel()
+        x0, x1 = ax.get_xlim()
+        finite = margins[np.isfinite(margins)]
+        assert x0 < min(1.0, finite.min(), nominal.min())
+        assert x1 > max(1.0, finite.max(), nominal.max())
+        bars = [ln for ln in ax.lines if ln.get_label().startswith("5\u201395 %")]
+        for i, bar in enumerate(bars):
+            assert sorted(bar.get_xdata()) == pytest.approx(
+                np.percentile(margins[:, i], [5, 95]), rel=1e-12)
+            assert list(bar.get_ydata()) == [i, i]
+        labels = [t.get_text() for t in ax.get_yticklabels()]
+        assert [label.split("\n")[1] for label in labels] == [f"P(met) = {p:.2f}"
+                                                                for p in p_met]
+    assert "requirement (margin 1)" in legend_entries(panels[0])
+    assert_units_and_legends(fig, rows_named=True)
 
 
 def test_montecarlo_bands_and_couplings_have_units(montecarlo):

@@ -41,11 +41,13 @@ def test_transmissibility_figure_has_units_a_legend_and_a_bounded_phase():
     mag, phase = fig.axes[:2]
     assert "[dB" in mag.get_ylabel() and "[deg]" in phase.get_ylabel()
     assert "[Hz]" in phase.get_xlabel()
-    labels = [t.get_text() for t in mag.get_legend().get_texts()]
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert labels == ["ground x \u2192 table x", "ground yaw $\\theta_z$ \u2192 table yaw $\\theta_z$"]
+    lo, hi = phase.get_ylim()
+    assert hi - lo <= 370  # one 360 deg window (+-5 deg of room)
     for line in phase.lines:
         y = line.get_ydata()
-        assert np.nanmax(np.abs(y)) <= 180  # wrapped, never -400 deg
+        assert lo <= np.nanmin(y) and np.nanmax(y) <= hi  # wrapped, never drifting
 
 
 def test_the_cumulative_rms_never_drops_to_zero_on_the_log_axis():

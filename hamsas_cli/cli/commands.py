@@ -278,8 +278,7 @@ def noise_command(
             per_variant = {variant: b[dof] for variant, b in budgets.items()}
             save_figure(plots.plot_noise(
                 per_variant, dof, settings.requirement.lever_arm_m, f"{dof}: {name}",
-                ground=ground_text, tilt_scale=settings.tilt.scale,
-                verdicts={variant: _verdict(b) for variant, b in per_variant.items()}),
+                ground=ground_text, tilt_scale=settings.tilt.scale),
                 run.path(f"noise_{dof}.{figure_format}"))
         if not json_:
             _echo_noise_table(settings, inputs, budgets)
@@ -390,8 +389,10 @@ def tune_command(
             save_figure(plots.plot_noise(
                 {"before": v.before.budget_x, "tuned": v.after.budget_x}, "x",
                 report.lever_arm_m, title, band_hz=band, band_label=band_label,
-                verdicts={"before": _verdict(v.before.budget_x),
-                          "tuned": _verdict(v.after.budget_x)}),
+                summary=f"margin in {band[0]:g}\u2013{band[1]:g} Hz "
+                f"\u00d7{v.before.min_margin_x_note_band:.3g} \u2192 "
+                f"\u00d7{v.after.min_margin_x_note_band:.3g} (tuned); overall "
+                f"\u00d7{v.before.min_margin_x:.3g} \u2192 \u00d7{v.after.min_margin_x:.3g}"),
                 run.path(v.variant, f"tune_noise_x.{figure_format}"))
             _echo_tune(v)
 
@@ -469,9 +470,7 @@ def damp_command(
                 {"open loop": v.budget_open_x, closed: v.budget_closed_x}, "x",
                 report.lever_arm_m, title,
                 extra={"sensor noise through the loop": v.sensor_noise_x_asd_m_per_rthz},
-                band_hz=report.note_band_hz,
-                verdicts={"open loop": _verdict(v.budget_open_x),
-                          closed: _verdict(v.budget_closed_x)}),
+                band_hz=report.note_band_hz),
                 run.path(v.variant, f"damp_noise_x.{figure_format}"))
             save_figure(plots.plot_loop_gain(
                 f, loop.loop_gain, f"loop gain, {v.variant}, {label}"
