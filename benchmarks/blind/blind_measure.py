@@ -1,4 +1,4 @@
-"""Measurement chain of the blind benchmark: sensor responses, artefacts, noise, CSV out.
+"""Measurement chain of the blind benchmark: what a table sensor reads, its response, noise.
 
 Everything here acts on a complex response (nfreq,) and is written from the physics of
 the instruments, independently of hamsas. Time convention e^{+i omega t} (a lag is a
@@ -8,7 +8,97 @@ negative phase), as in scipy.signal and DTT.
 from __future__ import annotations
 
 import numpy as np
+from blind_model import DOFS, GRAVITY_M_S2
 from scipy import signal
+
+
+def sensor_row(frequency_hz, dof, lever_arm_m=0.0, coupling=None):
+    """Weights of the six table motions in what one table sensor reads.
+
+    A horizontal inertial sensor tilted by r_y reads a_x - g r_y, i.e. a displacement
+    x + g r_y / omega^2 (likewise y - g r_x / omega^2). An x sensor at y = l (off the yaw
+    axis) reads x - l r_z, a y sensor at x = l reads y + l r_z. A coupling adds
+    ``epsilon`` times another DOF (a sensor whose axis is not the DOF's).
+
+    Parameters
+    ----------
+    frequency_hz : numpy.ndarray
+        (nfreq,) grid [Hz], > 0.
+    dof : str
+        The DOF the sensor is meant to read.
+    lever_arm_m : float, optional
+        l [m] for an x or y sensor (0: on the yaw axis).
+    coupling : dict, optional
+        ``{other_dof: epsilon}`` [reading unit per unit of the other DOF].
+
+    Returns
+    -------
+    numpy.ndarray
+        (nfreq, 6) complex weights, in ``DOFS`` order.
+    """
+    f = np.asarray(frequency_hz, dtype=float)
+    row = np.zeros((f.size, 6), dtype=complex)
+    row[:, DOFS.index(dof)] = 1.0
+    tilt = GRAVITY_M_S2 / (2 * np.pi * f) ** 2
+    rx, ry, rz = DOFS.index("rx"), DOFS.index("ry"), DOFS.index("rz")
+    if dof == "x":
+        row[:, ry] += tilt
+        row[:, rz] -= lever_arm_m
+    elif dof == "y":
+        row[:, rx] -= tilt
+        row[:, rz] += lever_arm_m
+    elif lever_arm_m:
+        raise ValueError(f"a lever arm needs an x or y sensor, not {dof}")
+    for other, epsilon in (coupling or {}).items():
+        row[:, DOFS.index(other)] += epsilon
+    return row
+
+
+def sensor_reading(response, row, input_dof):
+    """What the sensor reads per unit ground motion of ``input_dof``.
+
+    Parameters
+    ----------
+    response : numpy.ndarray
+        (nfreq, 6, 6) table motion per ground coordinate.
+    row : numpy.ndarray
+        (nfreq, 6) weights from :func:`sensor_row`.
+    input_dof : str
+        The ground DOF driven.
+
+    Returns
+    -------
+    numpy.ndarray
+        (nfreq,) complex reading.
+    """
+    return np.einsum("kj,kj->k", row, response[:, :, DOFS.index(input_dof)])
+
+
+def shelf(frequency_hz, low_gain, corner_hz, order):
+    """A calibration shelf: ((g^(1/n) + i f/f_c) / (1 + i f/f_c))^n.
+
+    Tends to 1 far above the corner and levels off at ``low_gain`` far below it (a
+    deficit for g < 1), unlike a sensor corner put in the wrong place, whose ratio keeps
+    growing as (f_nom / f)^2.
+
+    Parameters
+    ----------
+    frequency_hz : numpy.ndarray
+        Grid [Hz].
+    low_gain : float
+        g, the gain far below the corner.
+    corner_hz : float
+        f_c [Hz], the pole; the zero sits at g^(1/n) f_c.
+    order : int
+        n, 1 or 2.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex factor.
+    """
+    s = 1j * np.asarray(frequency_hz) / corner_hz
+    return ((low_gain ** (1.0 / order) + s) / (1.0 + s)) ** order
 
 
 def delay(frequency_hz, delay_s):
@@ -240,23 +330,3 @@ def outliers(response, rng, count):
             * rng.uniform(0.5, 1.5)
         response[j] *= np.exp(kick)
     return response, [int(j) for j in idx]
-
-
-def write_csv(path, frequency_hz, response, coherence, comments):
-    """Write the ``hamsas fit`` CSV: ``#`` comments, ``frequency_hz,real,imag,coherence``.
-
-    Parameters
-    ----------
-    path : str
-        Output file.
-    frequency_hz, response, coherence : numpy.ndarray
-        Columns.
-    comments : list of str
-        Comment lines (no truth in them: only provenance).
-    """
-    with open(path, "w", encoding="utf-8") as f:
-        for line in comments:
-            f.write(f"# {line}\n")
-        f.write("frequency_hz,real,imag,coherence\n")
-        for fr, h, c in zip(frequency_hz, response, coherence, strict=True):
-            f.write(f"{fr:.10g},{h.real:.10e},{h.imag:.10e},{c:.6f}\n")

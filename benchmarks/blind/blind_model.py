@@ -1,22 +1,18 @@
 """Truth plants for the blind benchmark: hamsas matrices in, this file's own physics and solver.
 
 Nothing here imports ``hamsas_cli``. The only thing taken from hamsas is the set of
-assembled matrices M, K, C, K'' written by ``hamsas transmissibility`` into its HDF5 file;
-the response is solved here, and the effects the declared model lacks are built here as
-changes to those matrices (extra coordinates, moved attachment points).
+assembled matrices M, K, C, K'' that ``hamsas transmissibility`` writes into its HDF5 file
+(``blind_hamsas.py`` reads them); the response is solved here, and the effects the
+declared model lacks are built here as changes to those matrices (extra coordinates,
+moved attachment points, a support frame under the legs, a coupling stiffness).
 
 Time convention e^{+i omega t}: Z = K + i K'' + i omega C - omega^2 M.
 """
 
 from __future__ import annotations
 
-import glob
-import os
-import subprocess
-import time
 from dataclasses import dataclass, field, replace
 
-import h5py
 import numpy as np
 
 DOFS = ("x", "y", "z", "rx", "ry", "rz")
@@ -64,92 +60,6 @@ class Plant:
             Its row in the matrices.
         """
         return self.coordinates.index(name)
-
-
-def run_hamsas(hamsas, out_dir, ip_frequency_hz, settings, fmin_hz, fmax_hz, points,
-               retries=10, retry_wait_s=30.0):
-    """Run ``hamsas transmissibility`` once and return the HDF5 file it wrote.
-
-    Parameters
-    ----------
-    hamsas : str
-        Path of the ``hamsas`` executable.
-    out_dir : str
-        Folder for this run (one IP variant inside it).
-    ip_frequency_hz : float
-        ``--ip-freq``.
-    settings : dict
-        ``--set KEY=VALUE`` overrides (values already formatted as strings).
-    fmin_hz, fmax_hz : float
-        Frequency range of the grid.
-    points : int
-        Number of log-spaced points.
-    retries : int, optional
-        Further attempts after a failure other than a configuration error (exit code 2).
-    retry_wait_s : float, optional
-        Wait between attempts [s].
-
-    Returns
-    -------
-    str
-        Path of ``<out_dir>/<variant>/transmissibility.h5``.
-    """
-    cmd = [hamsas, "transmissibility", "--ip-freq", repr(float(ip_frequency_hz)),
-           "--fmin", repr(float(fmin_hz)), "--fmax", repr(float(fmax_hz)),
-           "--points", str(int(points)), "--out", out_dir]
-    for key, value in settings.items():
-        cmd += ["--set", f"{key}={value}"]
-    for attempt in range(retries + 1):
-        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
-        # exit code 2 is hamsas's "bad input": a wrong key or value, never worth retrying;
-        # anything else (e.g. an import error while the package is being edited) may pass.
-        if proc.returncode in (0, 2) or attempt == retries:
-            break
-        print(f"hamsas transmissibility failed ({proc.returncode}); retrying in {retry_wait_s:g} s:"
-              f" {(proc.stderr or proc.stdout).strip().splitlines()[-1:]}", flush=True)
-        time.sleep(retry_wait_s)
-    if proc.returncode != 0:
-        raise RuntimeError(f"hamsas transmissibility failed ({proc.returncode}): "
-                           f"{(proc.stderr or proc.stdout).strip()}\ncommand: {' '.join(cmd)}")
-    files = glob.glob(os.path.join(out_dir, "*", "transmissibility.h5"))
-    if len(files) != 1:
-        raise RuntimeError(f"expected one transmissibility.h5 under {out_dir}, found {files}")
-    return files[0]
-
-
-def read_plant(path):
-    """Read the model matrices and the reference transmissibility of a hamsas HDF5 file.
-
-    Parameters
-    ----------
-    path : str
-        A ``transmissibility.h5``.
-
-    Returns
-    -------
-    plant : Plant
-        The matrices as written.
-    frequency_hz : numpy.ndarray
-        (nfreq,) grid.
-    transmissibility : numpy.ndarray
-        (nfreq, 6, 6) hamsas's own solution, for the solver check only.
-    """
-    with h5py.File(path, "r") as f:
-        model = f["model"]
-        names = [c.decode() if isinstance(c, bytes) else str(c)
-                 for c in model["coordinates"][()]]
-        plant = Plant(
-            coordinates=names,
-            n_free=int(model.attrs["n_free"]),
-            mass=np.array(model["mass_matrix"], dtype=float),
-            stiffness=np.array(model["stiffness_matrix"], dtype=float),
-            damping=np.array(model["damping_matrix"], dtype=float),
-            loss=np.array(model["loss_stiffness_matrix"], dtype=float),
-            output_map=np.array(model["output_map"], dtype=float),
-        )
-        frequency_hz = np.array(f["frequency_hz"], dtype=float)
-        transmissibility = np.array(f["transmissibility"])
-    return plant, frequency_hz, transmissibility
 
 
 def solve(plant, frequency_hz):
@@ -430,31 +340,102 @@ def lower_gas_horizontal(plant, height_m, table_mass_kg):
     return new
 
 
-def inertial_readout(response, frequency_hz, dof):
-    """What a horizontal inertial sensor on the table reads: translation plus g/omega^2 tilt.
+# The coordinate at the other end of each table DOF's GAS filter (from the assembled K: the
+# horizontal filters join the table to the spring box, the vertical ones to the ground).
+GAS_ANCHOR = {"x": "spring_box.x", "y": "spring_box.y", "rz": "spring_box.rz",
+              "z": "ground.z", "rx": "ground.rx", "ry": "ground.ry"}
 
-    A tilt r_y turns the sensor's x axis to x - r_y z, so it reads a_x - g r_y, i.e. a
-    displacement x + g r_y / omega^2; likewise y - g r_x / omega^2.
+
+def add_support_frame(plant, mass_kg, inertia_kg_m2, frequency_hz, quality_factor):
+    """Stand the legs on a frame: a rigid body on springs between the ground and the IP feet.
+
+    The ground sensor stays on the ground; every term the declared model attaches to the
+    ground (the IP feet, the GAS vertical filters' lower ends) is moved onto the frame,
+    whose six coordinates ``frame.*`` sit on six uncoupled springs to the ground,
+    k_i = (2 pi f_i)^2 M_i with hysteretic loss k_i / Q (the frame alone, loads off).
 
     Parameters
     ----------
-    response : numpy.ndarray
-        (nfreq, 6, 6) table response.
-    frequency_hz : numpy.ndarray
-        (nfreq,) grid.
-    dof : str
-        Measured DOF.
+    plant : Plant
+        Base plant (not modified).
+    mass_kg : float
+        Frame mass (x, y, z).
+    inertia_kg_m2 : float
+        Frame inertia about each axis (rx, ry, rz).
+    frequency_hz : sequence of float
+        (6,) frequency of each frame DOF on its spring, in ``DOFS`` order.
+    quality_factor : float
+        Hysteretic Q of the frame springs.
 
     Returns
     -------
-    numpy.ndarray
-        (nfreq,) diagonal measurement for ``dof``.
+    Plant
+        Free coordinates ``frame.x`` ... ``frame.rz`` inserted where ``ground.*`` stood.
     """
-    d = DOFS.index(dof)
-    diag = response[:, d, d]
-    omega2 = (2 * np.pi * np.asarray(frequency_hz)) ** 2
-    if dof == "x":
-        return diag + GRAVITY_M_S2 / omega2 * response[:, DOFS.index("ry"), d]
-    if dof == "y":
-        return diag - GRAVITY_M_S2 / omega2 * response[:, DOFS.index("rx"), d]
-    return diag
+    nf, n_old = plant.n_free, len(plant.coordinates)
+    n = n_old + 6
+    ground = [f"ground.{d}" for d in DOFS]
+    if plant.coordinates[nf:] != ground:
+        raise ValueError(f"support frame: ground coordinates {plant.coordinates[nf:]}")
+
+    def embed(a):
+        big = np.zeros((n, n))
+        big[:n_old, :n_old] = a          # the old ground rows become the frame's
+        return big
+
+    out = np.zeros((6, n))
+    out[:, :n_old] = plant.output_map
+    new = Plant(plant.coordinates[:nf] + [f"frame.{d}" for d in DOFS] + ground, n_old,
+                embed(plant.mass), embed(plant.stiffness), embed(plant.damping),
+                embed(plant.loss), out, dict(plant.notes))
+    inertia = np.array([mass_kg] * 3 + [inertia_kg_m2] * 3, dtype=float)
+    stiffness = (2 * np.pi * np.asarray(frequency_hz, dtype=float)) ** 2 * inertia
+    for k, d in enumerate(DOFS):
+        f, g = new.index(f"frame.{d}"), new.index(f"ground.{d}")
+        new.mass[f, f] += inertia[k]
+        row = np.zeros(n)
+        row[f], row[g] = 1.0, -1.0
+        _spring(new, row, stiffness[k], quality_factor)
+    new.notes["support_frame"] = {"mass_kg": mass_kg, "inertia_kg_m2": inertia_kg_m2,
+                                  "frequency_hz": [float(v) for v in frequency_hz],
+                                  "quality_factor": quality_factor,
+                                  "stiffness": [float(v) for v in stiffness]}
+    return new
+
+
+def add_gas_coupling(plant, from_dof, to_dof, fraction):
+    """A coupling stiffness between two table DOFs' GAS deflections.
+
+    Adds kappa (u_a u_b^T + u_b u_a^T) to K, with u_d the deflection of DOF d's filter
+    (table minus its ``GAS_ANCHOR``) and kappa = fraction sqrt(k_a k_b), k_d the table's
+    own diagonal stiffness: the energy kappa u_a u_b of a filter whose spring axis is
+    tilted by about ``fraction``. K stays positive definite for |fraction| < 1.
+
+    Parameters
+    ----------
+    plant : Plant
+        Base plant (not modified).
+    from_dof, to_dof : str
+        The two DOFs (the coupling is symmetric; the names say which data show it).
+    fraction : float
+        kappa / sqrt(k_a k_b), about +-0.01.
+
+    Returns
+    -------
+    Plant
+        Same coordinates, K changed.
+    """
+    n = len(plant.coordinates)
+    rows, diag = [], []
+    for d in (from_dof, to_dof):
+        row = np.zeros(n)
+        row[plant.index(f"table.{d}")] = 1.0
+        row[plant.index(GAS_ANCHOR[d])] = -1.0
+        rows.append(row)
+        diag.append(plant.stiffness[plant.index(f"table.{d}"), plant.index(f"table.{d}")])
+    kappa = fraction * np.sqrt(diag[0] * diag[1])
+    stiffness = plant.stiffness + kappa * (np.outer(rows[0], rows[1]) + np.outer(rows[1], rows[0]))
+    return replace(plant, stiffness=stiffness,
+                   notes={**plant.notes, "gas_coupling": {
+                       "from": from_dof, "to": to_dof, "fraction": fraction,
+                       "stiffness": float(kappa)}})

@@ -24,6 +24,8 @@ import subprocess
 import tempfile
 from pathlib import Path
 
+import blind_hamsas as bh
+import blind_measure as meas
 import blind_model as bm
 import numpy as np
 
@@ -36,13 +38,18 @@ CASES = [  # (height [m], --set overrides): baseline, then a soft table with bot
 ]
 
 
+def reading(p, f, dof):
+    """What this folder's inertial sensor on the table reads of a plant (diagonal)."""
+    return meas.sensor_reading(bm.solve(p, f), meas.sensor_row(f, dof), dof)
+
+
 def plant(hamsas, config, settings, out):
     cmd = [hamsas, "transmissibility", str(config), "--ip-freq", "0.03", "--fmin", "0.01",
            "--fmax", "100", "--points", "60", "--out", out]
     for key, value in settings.items():
         cmd += ["--set", f"{key}={value}"]
     subprocess.run(cmd, check=True, capture_output=True)
-    p, f, _ = bm.read_plant(glob.glob(os.path.join(out, "*", "transmissibility.h5"))[0])
+    p, f, _ = bh.read_plant(glob.glob(os.path.join(out, "*", "transmissibility.h5"))[0])
     return p, f
 
 
@@ -68,9 +75,9 @@ def main():
             k_tilt = {"x": plain.stiffness[plain.index("table.ry"), plain.index("table.ry")],
                       "y": plain.stiffness[plain.index("table.rx"), plain.index("table.rx")]}
             for dof in ("x", "y"):
-                gen = bm.inertial_readout(bm.solve(moved, f), f, dof)
-                fit = bm.inertial_readout(bm.solve(element, f), f, dof)
-                ref = bm.inertial_readout(bm.solve(plain, f), f, dof)
+                gen = reading(moved, f, dof)
+                fit = reading(element, f, dof)
+                ref = reading(plain, f, dof)
                 closed = 1 + bm.GRAVITY_M_S2 * height * TABLE_MASS_KG / k_tilt[dof]
                 print(f"  {dof}: readings differ by {np.max(np.abs(gen / fit - 1)):.1e} "
                       f"(relative); |tilted/plain| at {f[0]:g} Hz = {abs(fit[0] / ref[0]):.4f}, "
