@@ -133,8 +133,11 @@ def build_case(index, case_seed, truth_class, hamsas, work):
                 resp = resp * be.response_factor(s, f)
         return resp, p
 
+    # A classic effect is sized on the declared plant (as it always was); a new one on the
+    # truth plant, whose settings (a centre-of-mass offset) it may need to show at all.
+    sized_on = declared if classic else plant
     for e in entries:
-        reference, _ = measure(declared, [], e)
+        reference, _ = measure(sized_on, [], e)
         e["coh_ref"] = bm.coherence_model(reference, e["noise"]["band_coherence"],
                                           e["noise"]["floor_db"])
         e["sig_ref"] = bm.sigma_from_coherence(e["coh_ref"], e["noise"]["averages"])
@@ -148,9 +151,9 @@ def build_case(index, case_seed, truth_class, hamsas, work):
         while True:
             sizes = {}
             for e in entries:
-                alone, _ = measure(declared, [spec], e)
+                alone, _ = measure(sized_on, [spec], e)
                 sizes[e["file"]] = be.effect_size(alone, e["reference"], e["sig_ref"],
-                                                  e["coh_ref"])
+                                                  e["coh_ref"], e["noise"])
             chi2 = sum(s["chi2"] for s in sizes.values())
             dbs = [s["max_abs_db"] for s in sizes.values() if s["max_abs_db"] is not None]
             ok = chi2 >= be.MIN_EFFECT_CHI2 and (not dbs or max(dbs) <= be.MAX_EFFECT_DB)
@@ -174,7 +177,7 @@ def build_case(index, case_seed, truth_class, hamsas, work):
         for e in entries:
             without, _ = measure(start, others, e)
             per_file[e["file"] or e["dof"]] = be.effect_size(e["true"], without, e["sig_ref"],
-                                                            e["coh_ref"])
+                                                            e["coh_ref"], e["noise"])
         sizes[spec["name"]] = _combine(per_file)
 
     files, records = [], []

@@ -204,7 +204,7 @@ def draw_new_effect(name, rng, dof=None, channel=None, pair=None):
                 "frequency_hz": [float(v) for v in freqs],
                 "quality_factor": float(10 ** rng.uniform(np.log10(5.0), np.log10(50.0)))}
     if name == "com_offset":   # the table's centre of mass off the yaw axis: x couples to rz
-        offset = float(rng.choice([-1, 1]) * rng.uniform(0.01, 0.03))
+        offset = float(rng.choice([-1, 1]) * rng.uniform(0.02, 0.05))
         vec = [0.0, offset, 0.0]
         return {"name": name, "acts_on": "setting", "offset_m": vec,
                 "settings": {"optical_table.centre_of_mass_offset_m": fmt(vec)}}
@@ -369,7 +369,7 @@ def response_factor(spec, frequency_hz):
     return np.ones(f.shape, dtype=complex)
 
 
-def effect_size(with_effect, without, sigma, coherence):
+def effect_size(with_effect, without, sigma, coherence, noise=None):
     """How far an effect moves the measurement, in noise units and in dB.
 
     Parameters
@@ -380,6 +380,9 @@ def effect_size(with_effect, without, sigma, coherence):
         Per-point noise.
     coherence : numpy.ndarray
         Coherence (for the dB maximum, over points with gamma^2 > 0.5).
+    noise : dict, optional
+        The file's noise (``band_coherence``, ``floor_db``, ``averages``): on a new path
+        sigma is that of the response with the effect (``sigma`` is of a nil one).
 
     Returns
     -------
@@ -391,6 +394,9 @@ def effect_size(with_effect, without, sigma, coherence):
         and the dB maxima are None.
     """
     if np.all(np.abs(without) < 1e-6 * np.abs(with_effect)):
+        if noise is not None:
+            sigma = bm.sigma_from_coherence(bm.coherence_model(
+                with_effect, noise["band_coherence"], noise["floor_db"]), noise["averages"])
         return {"chi2": float(np.sum(2.0 / sigma ** 2)), "max_abs_db": None,
                 "max_abs_deg": None, "new_path": True}
     r = np.log(with_effect / without)

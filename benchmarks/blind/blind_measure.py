@@ -211,7 +211,8 @@ def coherence_model(response, band_coherence, floor_db, minimum=0.05):
         gamma^2 per point.
     """
     floor = 10 ** (floor_db / 20)
-    gamma2 = band_coherence / (1.0 + (floor / np.abs(response)) ** 2)
+    with np.errstate(divide="ignore"):   # a nil response (a path the model lacks): gamma^2 0
+        gamma2 = band_coherence / (1.0 + (floor / np.abs(response)) ** 2)
     return np.clip(gamma2, minimum, 1.0)
 
 
