@@ -161,7 +161,7 @@ def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measure
     def model(f: np.ndarray, dof: str) -> np.ndarray:
         try:
             return measured_response(params, ip_frequency_hz, f, dof)
-        except ModelError:
+        except (ModelError, np.linalg.LinAlgError):  # as the fit's forward model: no check
             return np.full(len(f), np.nan + 0j)
 
     f, h = m.frequency_hz, m.values
