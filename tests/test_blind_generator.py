@@ -1,0 +1,153 @@
+"""The blind generator's own physics, files and scorer (benchmarks/blind/), without hamsas.
+
+These check the pieces issue 17 added against hand-derived forms: a calibration shelf, a
+support frame under a one-mass plant, a stiffness coupling between two filters, an x
+sensor off the yaw axis, a user's input mistakes as written, the SET.yaml text, and the
+scorer's outcomes.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks" / "blind"))
+
+import blind_measure as bm  # noqa: E402
+import blind_model as bp  # noqa: E402
+import blind_score as bs  # noqa: E402
+import blind_write as bw  # noqa: E402
+from blind_classes import answers  # noqa: E402
+
+F = np.geomspace(0.01, 100.0, 200)
+
+
+def _oscillator(names, mass, springs):
+    """A hand-built plant: free ``names`` + the six ground coordinates, table = first free.
+
+    ``springs``: list of (coordinate a, coordinate b, stiffness) joining two coordinates.
+    """
+    coords = list(names) + [f"ground.{d}" for d in bp.DOFS]
+    n = len(coords)
+    m = np.zeros((n, n))
+    for name, value in mass.items():
+        m[coords.index(name), coords.index(name)] = value
+    k = np.zeros((n, n))
+    for a, b, stiffness in springs:
+        row = np.zeros(n)
+        row[coords.index(a)], row[coords.index(b)] = 1.0, -1.0
+        k += stiffness * np.outer(row, row)
+    out = np.zeros((6, n))
+    for j, name in enumerate(names):
+        if name.startswith("table."):
+            out[bp.DOFS.index(name.split(".")[1]), j] = 1.0
+    return bp.Plant(coords, len(names), m, k, np.zeros((n, n)), np.zeros((n, n)), out)
+
+
+def test_shelf_levels_off_below_its_corner_and_is_one_above():
+    for order in (1, 2):
+        s = bm.shelf(np.array([1e-5, 1e5]), 0.8, 0.3, order)
+        # |s| -> g far below the corner, -> 1 far above; the residue is (f/f_c) to first order
+        assert abs(s[0] - 0.8) < 1e-4 and abs(s[1] - 1.0) < 1e-5
+
+
+def test_support_frame_gives_the_two_mass_chain():
+    m, k = 900.0, 3.0e4                    # table on a spring to the ground (x)
+    plant = _oscillator(["table.x"], {"table.x": m}, [("table.x", "ground.x", k)])
+    mf, ff = 500.0, 20.0
+    framed = bp.add_support_frame(plant, mf, 50.0, [ff] * 6, np.inf)
+    kf = (2 * np.pi * ff) ** 2 * mf
+    w2 = (2 * np.pi * F) ** 2
+    # hand-derived: x_t = k x_f / (k - w^2 m), x_f (k_f + k - w^2 m_f) - k x_t = k_f x_g
+    chain = k * kf / ((kf + k - w2 * mf) * (k - w2 * m) - k ** 2)
+    got = bp.solve(framed, F)[:, 0, 0]
+    assert np.max(np.abs(got / chain - 1)) < 1e-9   # one batched solve, round-off only
+
+
+def test_gas_coupling_shows_in_the_other_dof_first_order_and_in_its_own_second_order():
+    names = ["table.x", "table.z", "spring_box.x"]
+    plant = _oscillator(names, {"table.x": 900.0, "table.z": 900.0, "spring_box.x": 250.0},
+                        [("table.x", "spring_box.x", 1.0e4), ("spring_box.x", "ground.x", 4e5),
+                         ("table.z", "ground.z", 30.0)])
+    x, z = bp.DOFS.index("x"), bp.DOFS.index("z")
+    t0 = bp.solve(plant, F)
+    t1 = bp.solve(bp.add_gas_coupling(plant, "z", "x", 0.005), F)
+    t2 = bp.solve(bp.add_gas_coupling(plant, "z", "x", 0.010), F)
+    assert np.all(t0[:, x, z] == 0) and np.all(np.abs(t1[:, x, z]) > 0)
+    # doubling a small coupling doubles the off-diagonal response (to O(eps^2))
+    assert np.max(np.abs(t2[:, x, z] / t1[:, x, z] / 2 - 1)) < 0.02
+    # ... and changes the diagonal four times as much (second order)
+    d1, d2 = (np.abs(t[:, z, z] / t0[:, z, z] - 1) for t in (t1, t2))
+    big = d1 > 1e-9
+    assert np.allclose(d2[big] / d1[big], 4.0, rtol=0.05)
+
+
+def test_an_x_sensor_off_the_yaw_axis_reads_minus_lever_arm_times_yaw():
+    response = np.zeros((F.size, 6, 6), dtype=complex)
+    response[:, bp.DOFS.index("rz"), bp.DOFS.index("rz")] = 1.0   # pure table yaw
+    row = bm.sensor_row(F, "x", lever_arm_m=0.7)
+    assert np.allclose(bm.sensor_reading(response, row, "rz"), -0.7, rtol=0, atol=1e-15)
+    with pytest.raises(ValueError, match="lever arm needs an x or y sensor"):
+        bm.sensor_row(F, "z", lever_arm_m=0.1)
+
+
+@pytest.mark.parametrize("mistake", ["rad_per_s", "linear_db", "phase_rad", "conjugate"])
+def test_mistakes_are_written_as_a_user_makes_them(tmp_path, mistake):
+    h = 0.3 * np.exp(-1j * np.linspace(0.1, 3.0, F.size))
+    coh = np.full(F.size, 0.97)
+    path = tmp_path / "m.csv"
+    bw.write_csv(path, F, h, coh, ["case"], mistake)
+    lines = path.read_text().splitlines()
+    header = lines[1].split(",")
+    cols = np.loadtxt(path, delimiter=",", comments="#", skiprows=2)
+    f, a, b = cols[:, 0], cols[:, 1], cols[:, 2]
+    rel = 1e-9   # 10 significant digits written
+    if mistake == "rad_per_s":
+        assert np.allclose(f, 2 * np.pi * F, rtol=rel) and header[1] == "real"
+    if mistake == "conjugate":
+        assert np.allclose(a + 1j * b, np.conj(h), rtol=rel)
+    if mistake == "linear_db":
+        assert header[1:3] == ["magnitude_db", "phase_deg"]
+        assert np.allclose(a, 0.3, rtol=rel) and np.allclose(b, np.degrees(np.angle(h)))
+    if mistake == "phase_rad":
+        assert np.allclose(a, 20 * np.log10(0.3)) and np.allclose(b, np.angle(h), rtol=rel)
+
+
+def test_set_yaml_is_issue_17s_format():
+    text = bw.set_yaml_text([{"file": "x.csv", "dof": "x", "input": "x"},
+                             {"file": "ry_from_z.csv", "dof": "ry", "input": "z"}], ["c"])
+    assert yaml.safe_load(text) == {"measurements": [
+        {"file": "x.csv", "dof": "x"}, {"file": "ry_from_z.csv", "dof": "ry", "input": "z"}]}
+
+
+def _truth(cls, where=None, is_set=True):
+    return {**answers(cls, where), "is_set": is_set}
+
+
+@pytest.mark.parametrize("labels, outcome", [
+    (["sensor_calibration(z_s2)"], "correct"),
+    (["sensor_calibration(z_s1)"], "false_claim"),     # the right kind, the wrong sensor
+    (["sensor_calibration"], "honest"),                # a set must name the sensor
+])
+def test_a_set_effect_is_correct_only_in_its_place(labels, outcome):
+    truth = _truth("set:sensor_among_three", {"sensor_calibration": ["z_s2"]})
+    fit = {"verdict": "effect_found", "effects": ["sensor_calibration"], "effect_labels": labels}
+    verdict, _, key, _ = bs.answer_of(fit)
+    rec = {"status": "ok", "verdict": verdict, "answer": key}
+    assert bs.score(rec, truth, fit)["outcome"] == outcome
+
+
+def test_refusals_crashes_and_likely_causes():
+    set_truth = _truth("set:control")
+    assert bs.score({"status": "refused"}, set_truth, refusal="file type '.yaml'")[
+        "outcome"] == "unsupported"
+    assert bs.score({"status": "timeout"}, set_truth)["outcome"] == "crash"
+    cause = _truth("mistake:rad_per_s", is_set=False)
+    fit = {"verdict": "no_missing_effect", "likely_cause": "frequencies look like rad/s"}
+    rec = {"status": "ok", "verdict": "no_missing_effect", "answer": "no_missing_effect"}
+    assert bs.score(rec, cause, fit)["outcome"] == "correct"
+    assert bs.score(rec, cause, {"verdict": "no_missing_effect"})["outcome"] == "missed"
