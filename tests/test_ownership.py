@@ -7,7 +7,13 @@ the user's touched, or exit 2 with one line and nothing written (docs/runs.md).
 from __future__ import annotations
 
 import ast
+import contextlib
+import fcntl
+import json
+import os
 import re
+import shutil
+import socket
 from pathlib import Path
 
 import pytest
@@ -15,7 +21,9 @@ from typer.testing import CliRunner
 
 from hamsas_cli.cli import app
 from hamsas_cli.config.parameters import load_config
-from hamsas_cli.errors import ConfigError
+from hamsas_cli.errors import ConfigError, DataError
+from hamsas_cli.io import publish as publish_module
+from hamsas_cli.io.publish import LOCK, MOVED, locked_folder, publish
 from hamsas_cli.run_layout import FIGURE_FORMATS, RESERVED_NAMES
 
 runner = CliRunner()
@@ -127,3 +135,214 @@ def test_every_top_level_file_a_run_writes_is_a_reserved_name():
         assert matches, f"{template}: written at a run's top level, not in RUN_FILES"
         if "{}" in template and template.endswith(".{}"):
             assert {m.rsplit(".", 1)[1] for m in matches} >= set(FIGURE_FORMATS)
+
+
+# --------------------------------------------------------------------------- run folders
+RUN = ["transmissibility", "--ip-freq", "0.03", "--points", "50"]
+
+
+@pytest.fixture(scope="module")
+def real_run(tmp_path_factory) -> Path:
+    """One real run folder, copied by each test that needs one (a run costs seconds)."""
+    folder = tmp_path_factory.mktemp("real") / "run"
+    result = runner.invoke(app, [*RUN, "--out", str(folder)])
+    assert result.exit_code == 0, result.output
+    return folder
+
+
+@pytest.fixture
+def run_copy(real_run, tmp_path) -> Path:
+    folder = tmp_path / "run"
+    shutil.copytree(real_run, folder, symlinks=True)
+    return folder
+
+
+def _again(folder: Path, *extra: str):
+    return runner.invoke(app, [*RUN, "--out", str(folder), *extra])
+
+
+def test_the_same_run_again_replaces_its_own_folder(run_copy):
+    before = (run_copy / "manifest.json").read_bytes()
+    result = _again(run_copy)
+    assert result.exit_code == 0, result.output
+    assert (run_copy / "manifest.json").read_bytes() != before  # a new run's times
+    assert not [p for p in run_copy.parent.iterdir() if p.name.startswith(".")]
+
+
+def _user_notes(folder: Path) -> None:
+    (folder / "my_notes.txt").write_text("notes")
+
+
+def _nested_run(folder: Path) -> None:
+    shutil.copytree(folder, folder.parent / "copy")
+    (folder.parent / "copy").rename(folder / "ip30mhz" / "nested")
+
+
+def _empty_user_folder(folder: Path) -> None:
+    (folder / "plots_for_talk").mkdir()
+
+
+def _symlink_into_run(folder: Path) -> None:
+    (folder / "latest").symlink_to(folder / "ip30mhz")
+
+
+def _edited_file(folder: Path) -> None:
+    with open(folder / "ip30mhz" / "transmissibility.h5", "r+b") as f:
+        f.seek(-1, 2)
+        f.write(b"\x00" if f.read(1) != b"\x00" else b"\x01")
+
+
+def _one_line_manifest(folder: Path) -> None:
+    (folder / "manifest.json").write_text('{"schema": "hamsas.run"}')
+
+
+def _empty_file_list(folder: Path) -> None:
+    m = json.loads((folder / "manifest.json").read_text())
+    (folder / "manifest.json").write_text(json.dumps({**m, "files": []}))
+
+
+def _symlinked_manifest(folder: Path) -> None:
+    real = folder.parent / "real_manifest.json"
+    (folder / "manifest.json").rename(real)
+    (folder / "manifest.json").symlink_to(real)
+
+
+def _listing_outside(folder: Path) -> None:
+    m = json.loads((folder / "manifest.json").read_text())
+    (folder.parent / "victim.txt").write_text("precious")
+    m["files"].append({"path": "../victim.txt", "bytes": 8, "sha256": "0" * 64})
+    (folder / "manifest.json").write_text(json.dumps(m))
+    _user_notes(folder)
+
+
+ATTACKS = {
+    "user's notes": (_user_notes, "holds my_notes.txt, which its manifest.json does not list"),
+    "nested run": (_nested_run, "holds ip30mhz/nested,"),
+    "empty user folder": (_empty_user_folder, "holds plots_for_talk,"),
+    "symlink": (_symlink_into_run, "holds latest,"),
+    "edited file": (_edited_file, "ip30mhz/transmissibility.h5 has changed since"),
+    "one-line manifest": (_one_line_manifest, "and no manifest.json that hamsas wrote"),
+    "empty file list": (_empty_file_list, "and no manifest.json that hamsas wrote"),
+    "symlinked manifest": (_symlinked_manifest, "and no manifest.json that hamsas wrote"),
+    "listing outside": (_listing_outside, "holds my_notes.txt,"),
+}
+
+
+@pytest.mark.parametrize("attack", ATTACKS, ids=list(ATTACKS))
+def test_a_run_folder_that_does_not_verify_is_never_replaced(run_copy, attack):
+    """Issue 18 item 1: the user's files in a run folder were deleted by the same run
+    again; a claimed manifest made any folder a run (with --force)."""
+    make, words = ATTACKS[attack]
+    make(run_copy)
+    before = snapshot(run_copy.parent)
+    for extra in ([], ["--force"]):
+        line = one_line_error(_again(run_copy, *extra))
+        assert words in line and str(run_copy) in line, line
+        assert snapshot(run_copy.parent) == before
+
+
+def test_a_manifest_copied_from_a_real_run_proves_nothing(real_run, tmp_path):
+    """The manifest of a run of the very same identity, copied into the user's folder."""
+    folder = tmp_path / "thesis"
+    folder.mkdir()
+    (folder / "chapter1.tex").write_text("irreplaceable")
+    shutil.copy(real_run / "manifest.json", folder)
+    before = snapshot(tmp_path)
+    for extra in ([], ["--force"]):
+        assert "holds chapter1.tex," in one_line_error(_again(folder, *extra))
+    assert snapshot(tmp_path) == before
+
+
+def test_a_run_inside_another_runs_folder_is_refused(run_copy):
+    """``--out runA/ip30mhz/nested``: the outer run again would have deleted it."""
+    before = snapshot(run_copy.parent)
+    for inner in (run_copy / "ip30mhz" / "nested", run_copy / "a" / "b"):
+        line = one_line_error(_again(inner, "--force"))
+        assert f"is inside the run folder {run_copy}" in line
+    assert snapshot(run_copy.parent) == before
+
+
+def _staging_with(tmp_path: Path, real_run: Path):
+    """A finished staging folder (a copy of a real run, its lock held) and the run's key."""
+    stack = contextlib.ExitStack()
+    staging = stack.enter_context(locked_folder(tmp_path / "run", ".tmp"))
+    for p in real_run.iterdir():
+        (shutil.copytree if p.is_dir() else shutil.copy)(p, staging / p.name)
+    return stack, staging, json.loads((real_run / "manifest.json").read_text())["identity"]
+
+
+@pytest.mark.parametrize("late", ["user's file", "another run", "user's folder"])
+def test_what_lands_between_the_last_check_and_the_rename_is_put_back(real_run, run_copy,
+                                                                      monkeypatch, late):
+    """Issue 18 item 1: between its last check and its renames, publishing could delete a
+    run of another identity that finished in that window, or a user's folder made there.
+    The folder is moved aside first, then verified, and put back."""
+    stack, staging, key = _staging_with(run_copy.parent, real_run)
+    folder = run_copy
+
+    def meanwhile() -> None:  # runs after the last check, before anything is moved
+        if late == "user's file":
+            (folder / "late.txt").write_text("mine")
+        elif late == "another run":
+            m = json.loads((folder / "manifest.json").read_text())
+            (folder / "manifest.json").write_text(json.dumps({**m, "identity": "other"}))
+        else:
+            shutil.rmtree(folder)
+            folder.mkdir()
+            (folder / "late.txt").write_text("mine")
+
+    monkeypatch.setattr(publish_module.interrupt, "check", meanwhile)
+    with stack, pytest.raises(DataError) as error:
+        publish(staging, folder, key, "this run", force=False)
+    assert str(folder) in str(error.value) and "\n" not in str(error.value)
+    assert ("holds another run" if late == "another run" else "late.txt") in str(error.value)
+    assert (folder / "manifest.json").exists() or late == "user's folder"
+    if late != "another run":
+        assert (folder / "late.txt").read_text() == "mine"
+    hidden = [p.name for p in folder.parent.iterdir() if p.name.startswith(".")]
+    assert hidden == []  # no holder left, and the failed run's staging folder removed
+
+
+def test_a_user_folder_named_like_a_staging_folder_is_never_removed(tmp_path):
+    """Stale staging is judged by a lock its live run holds, never by a name or a pid."""
+    out = tmp_path / "run"
+    host = re.sub(r"[^A-Za-z0-9-]", "_", socket.gethostname())
+    lookalikes = [tmp_path / f".run.{host}.999999999.abc.tmp", tmp_path / ".run.x.1.y.old"]
+    for folder in lookalikes:
+        folder.mkdir()
+        (folder / "mine.txt").write_text("mine")
+    result = runner.invoke(app, [*RUN, "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert all((f / "mine.txt").read_text() == "mine" for f in lookalikes)
+
+
+def test_a_staging_folder_is_removed_only_when_its_lock_is_free(tmp_path):
+    """A live run's staging folder (its lock held, here by this process through another
+    open file, as a run in another container would) is kept; a dead run's is removed."""
+    live = tmp_path / ".run.otherhost.1.live.tmp"
+    dead = tmp_path / ".run.otherhost.2.dead.tmp"
+    for folder in (live, dead):
+        folder.mkdir()
+        (folder / LOCK).write_text("")
+        (folder / "partial.h5").write_text("partial")
+    fd = os.open(live / LOCK, os.O_RDWR)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        result = runner.invoke(app, [*RUN, "--out", str(tmp_path / "run")])
+        assert result.exit_code == 0, result.output
+        assert (live / "partial.h5").exists() and not dead.exists()
+    finally:
+        os.close(fd)
+
+
+def test_a_dead_runs_holder_gives_back_what_it_moved_aside(tmp_path, run_copy):
+    """A run killed after moving the old folder aside: the next run puts that folder back
+    when it is not proven hamsas's (here the user wrote into it), then refuses it."""
+    holder = tmp_path / ".run.h.3.x.old"
+    holder.mkdir()
+    (holder / LOCK).write_text("")
+    _user_notes(run_copy)
+    run_copy.rename(holder / MOVED)
+    line = one_line_error(_again(run_copy))
+    assert "my_notes.txt" in line
+    assert (run_copy / "my_notes.txt").read_text() == "notes" and not holder.exists()

@@ -123,15 +123,18 @@ def test_a_folder_hamsas_did_not_write_is_never_replaced(tmp_path):
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no staging left
 
 
-def test_a_symlink_planted_at_the_run_folder_is_replaced_not_followed(tmp_path):
+def test_a_symlink_at_the_run_folder_is_refused_not_followed(tmp_path):
+    """A link is not a folder hamsas wrote: refused (with --force too), link and target
+    kept; the run never writes through it."""
     victim = tmp_path / "victim"
     victim.mkdir()
     out = tmp_path / "run"
     out.symlink_to(victim, target_is_directory=True)
-    result = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out)])
-    assert result.exit_code == 0, result.output
-    assert not out.is_symlink() and (out / "ip30mhz" / "transmissibility.h5").is_file()
-    assert list(victim.iterdir()) == []
+    for extra in ([], ["--force"]):
+        result = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out),
+                                     *extra])
+        assert "is a symbolic link" in one_line_error(result)
+    assert out.is_symlink() and list(victim.iterdir()) == []
 
 
 def test_input_files_are_recorded_with_their_hashes(tmp_path):

@@ -9,7 +9,6 @@ import sys
 import time
 from pathlib import Path
 
-import h5py
 import pytest
 from typer.testing import CliRunner
 
@@ -36,9 +35,10 @@ def test_atomic_path_keeps_the_old_file_and_leaves_nothing_on_failure(tmp_path):
 
 
 def test_a_planted_symlink_never_redirects_a_write(tmp_path):
-    """Symlinks planted in an earlier run folder, at the final name and at the old
-    predictable temporary names: the new run's bytes land in its own file, the links'
-    target is untouched."""
+    """Symlinks planted in an earlier run folder, at a file's name and at the old
+    predictable temporary names: the folder is no longer the run hamsas wrote, so it is
+    refused (issue 18) and the links' target is untouched; and a write through
+    :func:`atomic_path` replaces a link at its final name, never writing its target."""
     victim = tmp_path / "victim.txt"
     victim.write_text("precious")
     args = ["transmissibility", "--ip-freq", "0.03", "--points", "50",
@@ -50,13 +50,16 @@ def test_a_planted_symlink_never_redirects_a_write(tmp_path):
     for pid in range(os.getpid() - 5, os.getpid() + 5):  # the old `.<name>.<pid>.tmp`
         (out / f".transmissibility.h5.{pid}.tmp").symlink_to(victim)
     result = runner.invoke(app, args)
-    assert result.exit_code == 0, result.output
+    assert result.exit_code == 2 and "does not list" in result.output, result.output
     assert victim.read_text() == "precious"
-    final = out / "transmissibility.h5"
-    assert final.is_file() and not final.is_symlink()
-    assert not list(out.glob(".*"))  # the run folder was replaced as a set
-    with h5py.File(final) as f:
-        assert f.attrs["schema"] == "hamsas.transmissibility"
+    assert (out / "transmissibility.h5").is_symlink()
+
+    final = tmp_path / "file.h5"
+    final.symlink_to(victim)
+    with atomic_path(final) as tmp:
+        tmp.write_text("new")
+    assert victim.read_text() == "precious"
+    assert final.is_file() and not final.is_symlink() and final.read_text() == "new"
 
 
 def test_an_existing_file_as_output_folder_is_one_line(tmp_path):

@@ -27,7 +27,8 @@ from hamsas_cli.config.parameters import (
 )
 from hamsas_cli.config.types import FREQUENCY
 from hamsas_cli.errors import HamsasError
-from hamsas_cli.io.run import RunIdentity, RunInput, file_sha256, read_manifest, run_folder
+from hamsas_cli.io.publish import file_sha256, read_manifest
+from hamsas_cli.io.run import RunIdentity, RunInput, run_folder
 from hamsas_cli.resources import default_memory_limit_bytes, parse_memory, require_memory
 from hamsas_cli.run_layout import FIGURE_FORMATS
 from hamsas_cli.units import ROUND_OFF_COUPLING_DB

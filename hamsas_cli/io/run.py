@@ -6,15 +6,17 @@ is the staging folder renamed onto the run folder's name. A run folder is theref
 always one run's complete set of files: an interrupted run leaves nothing, and two
 concurrent runs into one folder leave the set of one of them, never a mix.
 
-The folder already there decides what may happen (:func:`check_target`):
+The folder already there decides what may happen (:mod:`hamsas_cli.io.publish`):
 
 - absent, or an empty folder: the run is published there;
-- a hamsas run folder (``manifest.json`` of schema ``hamsas.run``) of the *same* run
-  (same command, resolved configuration, input files and options: the same
-  :attr:`RunIdentity.key`): replaced by the new set, silently;
-- a run folder of a *different* run: refused with one line, unless ``force``;
-- anything else (a file, a folder with other files in it): refused, even with ``force``;
-  hamsas never deletes what it did not write.
+- a hamsas run folder whose ``manifest.json`` verifies (every file in the folder listed,
+  with its size and SHA-256, and nothing else) of the *same* run (same command, resolved
+  configuration, input files and options: the same :attr:`RunIdentity.key`): replaced by
+  the new set, silently;
+- such a run folder of a *different* run: refused with one line, unless ``force``;
+- anything else (a file, a link, a folder holding anything its manifest does not list,
+  or a listed file since edited): refused, even with ``force``, naming it; hamsas never
+  deletes what it did not write. So is an ``--out`` inside another run's folder.
 
 ``manifest.json`` holds the command line, the configuration's name, source and hash, the
 input files with their SHA-256, the options that shaped the result, the software
@@ -26,16 +28,10 @@ from __future__ import annotations
 
 import contextlib
 import datetime
-import errno
 import hashlib
 import json
 import os
 import platform
-import re
-import shutil
-import socket
-import stat
-import tempfile
 import time
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -45,33 +41,24 @@ from typing import Any
 
 from hamsas_cli import interrupt
 from hamsas_cli.errors import DataError
+from hamsas_cli.io.publish import (
+    LOCK,
+    RUN_SCHEMA,
+    check_target,
+    file_sha256,
+    locked_folder,
+    publish,
+    refuse_inside_a_run,
+    remove_stale,
+)
 from hamsas_cli.run_layout import MANIFEST
 from hamsas_cli.version import __version__
 
-RUN_SCHEMA = "hamsas.run"
 RUN_SCHEMA_VERSION = 1
 
 SOFTWARE = ("numpy", "scipy", "h5py", "matplotlib", "pydantic", "PyYAML", "typer",
             "control", "dask", "dttxml")
 """Packages whose versions the manifest records (those installed)."""
-
-_PUBLISH_ATTEMPTS = 20
-"""Renames tried when concurrent runs publish into one folder at the same moment."""
-
-
-def file_sha256(path: str | Path) -> str | None:
-    """SHA-256 of a regular file's bytes, or None if it is not one (the reader says why)."""
-    try:
-        if not stat.S_ISREG(os.stat(path).st_mode):
-            return None
-        digest = hashlib.sha256()
-        with open(path, "rb") as f:
-            for block in iter(lambda: f.read(1 << 20), b""):
-                digest.update(block)
-    except OSError:
-        return None
-    return digest.hexdigest()
-
 
 @dataclass(frozen=True)
 class RunInput:
@@ -115,43 +102,6 @@ class RunIdentity:
                                     else f"{self.command}-{self.key[:8]}")
 
 
-def read_manifest(folder: Path) -> dict[str, Any] | None:
-    """The manifest of a hamsas run folder, or None if ``folder`` holds none (or a bad one)."""
-    try:
-        text = (folder / MANIFEST).read_text(encoding="utf-8")
-        manifest = json.loads(text)
-    except (OSError, ValueError):
-        return None
-    if not isinstance(manifest, dict) or manifest.get("schema") != RUN_SCHEMA:
-        return None
-    return manifest
-
-
-def check_target(folder: Path, identity: RunIdentity, force: bool) -> None:
-    """Refuse, with one line, to publish ``identity``'s run over ``folder`` (module doc)."""
-    if folder.is_symlink() or not folder.exists():
-        return
-    if not folder.is_dir():
-        raise DataError(f"{folder}: is a file; expected a run folder to write (a new or "
-                        "empty folder, or an earlier hamsas run folder)")
-    manifest = read_manifest(folder)
-    if manifest is None:
-        if any(folder.iterdir()):
-            raise DataError(f"{folder}: holds files that are not a hamsas run (no "
-                            f"{MANIFEST}); expected a new or empty folder, or a hamsas run "
-                            "folder (hamsas never replaces what it did not write)")
-        return
-    if manifest.get("identity") == identity.key or force:
-        return
-    config = manifest.get("config") or {}
-    raise DataError(
-        f"{folder}: holds another run ({manifest.get('command')} of config "
-        f"{config.get('name')!r} {str(config.get('hash', ''))[:8]}, "
-        f"{manifest.get('finished_utc', '?')}); this is {identity.command} of "
-        f"{identity.config_name!r} {identity.config_hash[:8]}: expected --force to replace "
-        "it, or another --out")
-
-
 def _software() -> dict[str, str]:
     versions = {"hamsas": __version__, "python": platform.python_version()}
     for package in SOFTWARE:
@@ -167,7 +117,8 @@ def _utc(t: float) -> str:
 
 def _files(staging: Path) -> list[dict[str, Any]]:
     """Every file under ``staging`` (relative path, size, SHA-256), sorted by path."""
-    found = sorted(p for p in staging.rglob("*") if p.is_file() and not p.is_symlink())
+    found = sorted(p for p in staging.rglob("*") if p.is_file() and not p.is_symlink()
+                   and p != staging / LOCK)
     return [{"path": p.relative_to(staging).as_posix(), "bytes": p.stat().st_size,
              "sha256": file_sha256(p)} for p in found]
 
@@ -192,52 +143,6 @@ def manifest_document(identity: RunIdentity, command_line: Sequence[str], starte
     }
 
 
-def _publish(staging: Path, folder: Path, identity: RunIdentity, force: bool) -> None:
-    """Rename ``staging`` onto ``folder``, moving an earlier run of it aside first."""
-    for _ in range(_PUBLISH_ATTEMPTS):
-        check_target(folder, identity, force)  # again: a concurrent run may have landed
-        interrupt.check()
-        holder = Path(tempfile.mkdtemp(prefix=_staging_prefix(folder, os.getpid()),
-                                       suffix=".old", dir=folder.parent))
-        try:
-            with contextlib.suppress(FileNotFoundError):
-                os.rename(folder, holder / "old")
-            try:
-                os.rename(staging, folder)
-                return
-            except OSError as exc:  # another run published in between: try again
-                if exc.errno not in (errno.ENOTEMPTY, errno.EEXIST):
-                    raise
-        finally:
-            shutil.rmtree(holder, ignore_errors=True)
-    raise DataError(f"{folder}: other runs kept publishing into this folder; expected one "
-                    "run at a time per --out")
-
-
-def _staging_prefix(folder: Path, pid: int | str) -> str:
-    """The start of a staging folder's name: the run folder's, this host's, a pid's."""
-    host = re.sub(r"[^A-Za-z0-9-]", "_", socket.gethostname())
-    return f".{folder.name}.{host}.{pid}."
-
-
-def remove_stale_staging(folder: Path) -> None:
-    """Remove the staging folders that runs on this host left when they were killed
-    (SIGKILL, a power cut: no ``finally`` ran), found by their dead pid."""
-    pattern = re.compile(re.escape(_staging_prefix(folder, "PID")).replace("PID", r"(\d+)")
-                         + r"[^/]*\.(tmp|old)$")
-    with contextlib.suppress(OSError):
-        for entry in folder.parent.iterdir():
-            match = pattern.match(entry.name)
-            if match is None or not entry.is_dir() or entry.is_symlink():
-                continue
-            try:
-                os.kill(int(match.group(1)), 0)
-            except ProcessLookupError:
-                shutil.rmtree(entry, ignore_errors=True)
-            except (PermissionError, OverflowError):
-                continue
-
-
 @contextlib.contextmanager
 def run_folder(folder: str | Path, identity: RunIdentity, command_line: Sequence[str],
                force: bool = False) -> Iterator[Path]:
@@ -251,19 +156,21 @@ def run_folder(folder: str | Path, identity: RunIdentity, command_line: Sequence
     """
     folder = Path(folder)
     started = time.time()
-    check_target(folder, identity, force)
-    try:
-        folder.parent.mkdir(parents=True, exist_ok=True)
-        remove_stale_staging(folder)
-        staging = Path(tempfile.mkdtemp(prefix=_staging_prefix(folder, os.getpid()),
-                                        suffix=".tmp", dir=folder.parent))
-    except (FileExistsError, NotADirectoryError):
-        raise DataError(f"{folder}: a file is in the way on this path; expected a folder "
-                        "path") from None
-    except PermissionError:
-        raise DataError(f"{folder.parent}: not writable; expected a folder you can write "
-                        "to") from None
-    try:
+    this = (f"{identity.command} of {identity.config_name!r} "
+            f"{identity.config_hash[:8]}")
+    refuse_inside_a_run(folder)
+    remove_stale(folder)  # first: a dead run's holder may give back what it moved aside
+    check_target(folder, identity.key, this, force)
+    with contextlib.ExitStack() as stack:
+        try:
+            folder.parent.mkdir(parents=True, exist_ok=True)
+            staging = stack.enter_context(locked_folder(folder, ".tmp"))
+        except (FileExistsError, NotADirectoryError):
+            raise DataError(f"{folder}: a file is in the way on this path; expected a folder "
+                            "path") from None
+        except PermissionError:
+            raise DataError(f"{folder.parent}: not writable; expected a folder you can write "
+                            "to") from None
         yield staging
         interrupt.check()
         document = manifest_document(identity, command_line, started, _files(staging))
@@ -272,6 +179,4 @@ def run_folder(folder: str | Path, identity: RunIdentity, command_line: Sequence
         umask = os.umask(0)
         os.umask(umask)
         staging.chmod(0o777 & ~umask)  # mkdtemp's 0700 kept others out while staging
-        _publish(staging, folder, identity, force)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
+        publish(staging, folder, identity.key, this, force)
