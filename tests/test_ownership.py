@@ -16,6 +16,7 @@ import shutil
 import socket
 from pathlib import Path
 
+import h5py
 import pytest
 from typer.testing import CliRunner
 
@@ -346,3 +347,64 @@ def test_a_dead_runs_holder_gives_back_what_it_moved_aside(tmp_path, run_copy):
     line = one_line_error(_again(run_copy))
     assert "my_notes.txt" in line
     assert (run_copy / "my_notes.txt").read_text() == "notes" and not holder.exists()
+
+
+# --------------------------------------------------------------------------- -o FILE
+SYNTH = ["synth", "--dof", "x", "--points", "20"]
+STATESPACE = ["statespace", "--ip-freq", "0.03"]
+
+
+def _foreign_h5(path: Path) -> None:
+    with h5py.File(path, "w") as f:
+        f["x"] = [1.0, 2.0]
+        f.attrs["schema"] = "not_hamsas.thing"
+
+
+FOREIGN = {
+    "my.csv": lambda p: p.write_text("frequency_hz,real,imag\n1,1,0\n2,1,0\n"),
+    "mine.h5": _foreign_h5,
+    "mine.hdf5": lambda p: p.write_bytes(b"\x89HDF\r\n\x1a\n" + b"\x00" * 100),
+    "mine.mat": lambda p: p.write_bytes(b"MATLAB 5.0 MAT-file, written by a colleague"),
+    "notes.mat": lambda p: p.write_text("notes"),
+    "folder.h5": lambda p: p.mkdir(),
+    "link.csv": lambda p: p.symlink_to(p.parent / "elsewhere.csv"),
+}
+
+
+@pytest.mark.parametrize("name", FOREIGN)
+def test_dash_o_never_replaces_a_file_hamsas_did_not_write(tmp_path, name):
+    """Issue 18 item 2: ``synth -o my.csv`` replaced the user's my.csv; ``statespace -o
+    mine.h5`` any HDF5 file. Refused with --force too, before anything is computed."""
+    target = tmp_path / name
+    FOREIGN[name](target)
+    before = snapshot(tmp_path)
+    command = SYNTH if name.endswith(".csv") else STATESPACE
+    for extra in ([], ["--force"]):
+        line = one_line_error(runner.invoke(app, [*command, "-o", str(target), *extra]))
+        assert f"{target}: exists and is" in line and "did not write" in line, line
+    assert snapshot(tmp_path) == before
+
+
+def test_synth_checks_its_truth_file_too_before_writing_either(tmp_path):
+    (tmp_path / "x.truth.json").write_text('{"my": "truth"}')
+    before = snapshot(tmp_path)
+    for extra in ([], ["--force"]):
+        line = one_line_error(runner.invoke(app, [*SYNTH, "-o", str(tmp_path / "x.csv"),
+                                                  *extra]))
+        assert "x.truth.json: exists and is a file hamsas did not write" in line
+    assert snapshot(tmp_path) == before  # no x.csv either
+
+
+@pytest.mark.parametrize("command, name", [(SYNTH, "d.csv"), (STATESPACE, "ss.mat"),
+                                           (STATESPACE, "ss.h5")])
+def test_dash_o_replaces_a_file_hamsas_wrote_only_with_force(tmp_path, command, name):
+    target = tmp_path / name
+    first = runner.invoke(app, [*command, "-o", str(target)])
+    assert first.exit_code == 0, first.output
+    before = snapshot(tmp_path)
+    line = one_line_error(runner.invoke(app, [*command, "-o", str(target)]))
+    assert "hamsas wrote); expected --force to replace it" in line
+    assert snapshot(tmp_path) == before
+    forced = runner.invoke(app, [*command, "-o", str(target), "--force"])
+    assert forced.exit_code == 0, forced.output
+    assert sorted(snapshot(tmp_path)) == sorted(before)  # the same files, written again

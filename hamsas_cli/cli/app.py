@@ -135,8 +135,8 @@ MaxMemoryOpt = Annotated[
 
 ForceOpt = Annotated[
     bool,
-    typer.Option("--force", help="Replace a run folder that holds a different hamsas run "
-                 "(never a folder hamsas did not write)."),
+    typer.Option("--force", help="Replace a run folder that holds a different hamsas run, "
+                 "or an -o file hamsas wrote (never what hamsas did not write)."),
 ]
 
 

@@ -47,6 +47,7 @@ from hamsas_cli.io.hdf5 import (
     write_sweep,
     write_transmissibility,
 )
+from hamsas_cli.io.provenance import check_replaceable
 from hamsas_cli.io.reports import write_damp, write_tune
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.derived import derived_quantities
@@ -687,6 +688,7 @@ def statespace_command(
             raise HamsasError(f"-o {output} --format {file_format}: the name says "
                               f"{suffix_format}; expected a matching name or format")
         file_format = suffix_format
+        check_replaceable([output], force)
     file_format = file_format or "h5"
     check_band("--fmin --fmax", fmin, fmax)
     if branches is not None and not 1 <= branches <= MAX_BRANCHES:

@@ -46,6 +46,7 @@ from hamsas_cli.io.measurement_set import (
     read_measurement_set,
     single_measurement_set,
 )
+from hamsas_cli.io.provenance import SYNTH_TRUTH_SCHEMA, check_replaceable
 
 FIT_BYTES_PER_POINT = 2500
 """Peak memory of ``hamsas fit`` per measured point [bytes] (tracemalloc: ~2.3 kB)."""
@@ -261,6 +262,8 @@ def synth_command(
                           "--out: a run folder)")
     if output is not None and output.suffix.lower() != ".csv":
         raise HamsasError(f"-o {output}: expected a file name ending in .csv")
+    if output is not None:
+        check_replaceable([output, output.with_name(output.stem + ".truth.json")], force)
 
     check_seed(seed)
     check_band("--fmin --fmax", fmin, fmax)
@@ -281,7 +284,8 @@ def synth_command(
     m = synthesize(true, true_ip, f, dof, noise, rng, str(output or "measured.csv"))
     header = [f"hamsas synth: {dof} transmissibility, seed {seed}, {averages} averages",
               f"noise: {noise_db:g} dB / {noise_deg:g} deg in band, floor {floor_db:g} dB"]
-    truth = {"dof": dof, "effect": None if effect == "none" else effect, "seed": seed,
+    truth = {"schema": SYNTH_TRUTH_SCHEMA,
+             "dof": dof, "effect": None if effect == "none" else effect, "seed": seed,
              "knobs": knobs, "ip_frequency_hz": true_ip,
              "effects": true.effects.model_dump(mode="json") if true.effects else None,
              "stiffness_scale": true.gas.stiffness_scale.model_dump(mode="json"),
