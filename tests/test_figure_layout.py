@@ -1,0 +1,209 @@
+"""Every command's figures, as the command draws them, keep their result in view (issue 19).
+
+Each command runs through typer's CliRunner on a small grid with ``save_figure`` replaced
+by a recorder, and each Figure is drawn (Agg) and read back in display coordinates:
+
+- a title (axes title or suptitle) has at most 2 lines and lies inside the figure;
+- the requirement and every limit line (margin 1, ``|L| = 1``, -180 deg, the note's
+  -40 dB) lie inside their axes;
+- no legend covers plotted data: the legend box, within an axes, meets none of its lines,
+  filled areas or bars;
+- a noise figure's y range spans the ground, the requirement and the table ASDs, with
+  less than a decade to spare;
+- a phase curve has no wrap (a NaN break) inside a shaded band.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.path import Path as MplPath
+from matplotlib.transforms import Bbox
+from typer.testing import CliRunner
+
+from hamsas_cli.cli import commands, montecarlo
+from hamsas_cli.cli.app import app
+
+runner = CliRunner()
+
+SMALL_NOISE_GRID = "noise.frequency_grid.points=150"
+COMMANDS = {
+    "transmissibility": ["transmissibility", "--points", "150"],
+    "noise": ["noise", "--set", SMALL_NOISE_GRID],
+    "tune": ["tune", "--ip-freq", "0.03", "--notch-at", "gas-horizontal", "--set",
+             SMALL_NOISE_GRID],
+    "damp": ["damp", "--ip-freq", "0.03", "--sensor", "inertial", "--gain", "3000", "--set",
+             SMALL_NOISE_GRID],
+    "sweep": ["sweep", "--set", "ip.frequency_hz=0.01:0.05:3", "--set", SMALL_NOISE_GRID],
+    "montecarlo": ["montecarlo", "--tolerances", "configs/tolerances.yaml", "-n", "40",
+                   "--seed", "1", "--points", "120", "--workers", "1"],
+}
+"""Each command on a small grid (a few seconds in all), ``damp`` as issue 19 ran it;
+``tune`` and ``damp`` for one IP variant (each variant's figures are drawn alike)."""
+
+REQUIREMENT = r"requirement( / \S+ m lever arm)?$"
+LIMITS = {
+    "noise_": (REQUIREMENT,), "tune_noise_x": (REQUIREMENT,), "damp_noise_x": (REQUIREMENT,),
+    "damp_loop_gain": (r"\|L\| = 1$", r"-180 deg"),
+    "sweep_margin": (r"requirement \(margin 1\)$",),
+    "montecarlo_margins": (r"requirement \(margin 1\)$", r"nominal design$"),
+    "montecarlo_cross_coupling": (r"the note's 1 %",),
+}
+"""Figure file name (its beginning) -> the lines (patterns of their legend labels) it must
+draw inside its axes: the requirement and the limits its result is read against."""
+
+
+@pytest.fixture(scope="module")
+def figures(tmp_path_factory):
+    """(command, file name, Figure) of every figure each command saves."""
+    saved = []
+    patch = pytest.MonkeyPatch()
+    for module in (commands, montecarlo):
+        patch.setattr(module, "save_figure",
+                      lambda fig, path: saved.append((path.name, fig)))
+    try:
+        out = []
+        for name, args in COMMANDS.items():
+            folder = tmp_path_factory.mktemp(name)
+            result = runner.invoke(app, [*args, "--out", str(folder)])
+            assert result.exit_code == 0, (name, result.output)
+            out += [(name, file, fig) for file, fig in saved]
+            saved.clear()
+    finally:
+        patch.undo()
+    for *_, fig in out:
+        FigureCanvasAgg(fig).draw()
+    return out
+
+
+def test_every_command_draws_its_figures(figures):
+    names = {(command, file) for command, file, _ in figures}
+    for command, file in [("transmissibility", "transmissibility_x_yaw.png"),
+                          ("transmissibility", "transmissibility_x_variants.png"),
+                          ("noise", "noise_z.png"), ("tune", "tune_noise_x.png"),
+                          ("damp", "damp_noise_x.png"), ("damp", "damp_loop_gain.png"),
+                          ("sweep", "sweep_margin.png"),
+                          ("montecarlo", "montecarlo_margins.png"),
+                          ("montecarlo", "montecarlo_cross_coupling.png")]:
+        assert (command, file) in names
+
+
+def _titles(fig):
+    texts = [ax.title for ax in fig.axes] + [fig._suptitle]
+    return [t for t in texts if t is not None and t.get_text()]
+
+
+def _each_figure(figures):
+    for command, file, fig in figures:
+        yield f"{command}/{file}", fig
+
+
+def test_titles_are_at_most_two_lines_inside_the_figure(figures):
+    for name, fig in _each_figure(figures):
+        box = fig.bbox
+        for title in _titles(fig):
+            assert title.get_text().count("\n") <= 1, (name, title.get_text())
+            extent = title.get_window_extent()
+            assert box.x0 - 1 <= extent.x0 and extent.x1 <= box.x1 + 1, (name, extent, box)
+            assert extent.y1 <= box.y1 + 1, (name, title.get_text())
+
+
+def _inside(ax, points: np.ndarray) -> bool:
+    """Whether display ``points`` (finite ones) lie within the axes box (1 px of slack)."""
+    box = ax.get_window_extent()
+    points = points[np.all(np.isfinite(points), axis=1)]
+    return bool(np.all((points[:, 0] >= box.x0 - 1) & (points[:, 0] <= box.x1 + 1)
+                       & (points[:, 1] >= box.y0 - 1) & (points[:, 1] <= box.y1 + 1)))
+
+
+def test_requirement_and_limit_lines_lie_inside_their_axes(figures):
+    for command, file, fig in figures:
+        expected = next((labels for start, labels in LIMITS.items()
+                         if file.startswith(start)), ())
+        found = set()
+        for ax in fig.axes:
+            for line in ax.lines:
+                label = next((e for e in expected if re.match(e, line.get_label())), None)
+                if label is not None:
+                    xy = line.get_transform().transform(line.get_xydata())
+                    assert _inside(ax, xy), (file, line.get_label())
+                    found.add((label, ax))
+        # drawn, not only named: on each of the Monte Carlo's two panels
+        panels = 2 if file.startswith("montecarlo_margins") else 1
+        assert len(found) == panels * len(expected), (command, file, found)
+
+
+def _data_paths(ax):
+    """Display-coordinate paths of what ``ax`` plots, each with whether it is filled:
+    lines (split at NaN; a marker a short stroke) and filled areas and bars (histograms,
+    fill_between, violation bars); not the shaded bands, which span the axes' height by
+    design."""
+    for line in ax.lines:
+        xy = line.get_transform().transform(line.get_xydata())
+        if line.get_linestyle() in ("None", "none", "") or len(xy) == 1:
+            for point in xy[np.all(np.isfinite(xy), axis=1)]:  # markers only
+                yield MplPath(np.array([point, point + 0.1])), False
+            continue
+        finite = np.all(np.isfinite(xy), axis=1)
+        for run in np.split(np.arange(len(xy)), np.flatnonzero(np.diff(finite)) + 1):
+            if finite[run[0]] and len(run) > 1:
+                yield MplPath(xy[run]), False
+    for collection in ax.collections:
+        for path in collection.get_paths():
+            yield path.transformed(collection.get_transform()), True
+    height = ax.get_window_extent().height
+    for patch in ax.patches:
+        if patch.get_window_extent().height < height - 1:  # a band spans the axes
+            yield patch.get_path().transformed(patch.get_transform()), True
+
+
+def test_no_legend_covers_plotted_data(figures):
+    for name, fig in _each_figure(figures):
+        legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend()]
+        assert legends, name
+        for legend in legends:
+            box = legend.get_window_extent()
+            for ax in fig.axes:
+                shared = Bbox.intersection(box, ax.get_window_extent())
+                if shared is None:
+                    continue
+                for path, filled in _data_paths(ax):
+                    assert not path.intersects_bbox(shared, filled=filled), (
+                        name, ax.get_title())
+
+
+def test_a_noise_figure_spans_the_data_that_matter(figures):
+    """Ground, requirement and table ASDs in view, less than a decade to spare."""
+    noise = [(name, fig) for name, fig in _each_figure(figures) if "noise" in name]
+    assert len(noise) == 6 + 1 + 1  # noise_<dof>, tune, damp
+    for name, fig in noise:
+        ax = fig.axes[0]
+        matter = [ln.get_ydata() for ln in ax.lines if ln.get_label().startswith(
+            ("ground", "requirement", "table"))]
+        values = np.concatenate(matter)
+        values = values[np.isfinite(values) & (values > 0)]
+        lo, hi = ax.get_ylim()
+        assert values.min() / 10 < lo <= values.min(), (name, lo, values.min())
+        assert values.max() <= hi < values.max() * 10, (name, hi, values.max())
+
+
+def test_no_phase_wraps_inside_a_shaded_band(figures):
+    checked = 0
+    for name, fig in _each_figure(figures):
+        for ax in fig.axes:
+            if ax.get_ylabel() != "phase [deg]":
+                continue
+            bands = [p for p in ax.patches if p.get_width() > 0 and p.get_x() > 0]
+            for band in bands:
+                lo, hi = band.get_x(), band.get_x() + band.get_width()
+                for line in ax.lines:
+                    x = np.asarray(line.get_xdata(), float)
+                    y = np.asarray(line.get_ydata(), float)
+                    inside = (x >= lo) & (x <= hi)
+                    if inside.sum() > 1:
+                        assert not np.isnan(y[inside]).any(), (name, lo, hi)
+                        checked += 1
+    assert checked >= 4  # transmissibility per variant, tune, damp
