@@ -150,4 +150,9 @@ def test_refusals_crashes_and_likely_causes():
     fit = {"verdict": "no_missing_effect", "likely_cause": "frequencies look like rad/s"}
     rec = {"status": "ok", "verdict": "no_missing_effect", "answer": "no_missing_effect"}
     assert bs.score(rec, cause, fit)["outcome"] == "correct"
+    as_kind = {"verdict": "no_missing_effect", "likely_input_mistakes": [{"kind": "rad_per_s"}]}
+    assert bs.score(rec, cause, as_kind)["outcome"] == "correct"
     assert bs.score(rec, cause, {"verdict": "no_missing_effect"})["outcome"] == "missed"
+    # another mistake's words are not this one's cause
+    other = {"verdict": "no_missing_effect", "warnings": ["the phase looks conjugated"]}
+    assert bs.score(rec, cause, other)["outcome"] == "missed"

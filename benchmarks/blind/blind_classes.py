@@ -66,13 +66,19 @@ KIND_RE = {
     "cross_coupling": r"\w*(cross_coupling|lever_arm|sensor_offset|sensor_position)\w*",
 }
 # What the fitter may say of each input mistake (regular expressions, case-insensitive,
-# searched in fit.json's likely-cause and warning text or in the refusal's one line).
+# searched in fit.json's likely-cause and warning text or in the refusal's one line; a
+# space also matches an underscore, so a kind such as ``wrong_dof`` is read as its words).
+_W, _E = r"(?<![a-z])", r"(?![a-z])"     # word edges that see "_" as an edge too
 CAUSE_RE = {
-    "rad_per_s": r"rad\s*/\s*s|radians? per second|angular frequenc|2\s*(π|pi)",
-    "linear_db": r"linear",
-    "phase_rad": r"radian(?!s? per second)|in rad\b|phase.{0,40}\brad\b",
+    "rad_per_s": rf"rad_per_s|rad\s*/\s*s|radians? per second|angular frequenc|2\s*(π|pi){_E}",
+    "linear_db": rf"linear_db|(?<!non)linear (magnitude|scale|units?|amplitude)|not in db{_E}"
+                 rf"|magnitude.{{0,40}}(?<!non)linear|(?<!non)linear.{{0,40}}{_W}db{_E}",
+    "phase_rad": rf"phase_rad|radian(?!s? per second)|in rad{_E}(?!\s*/)"
+                 rf"|phase.{{0,40}}{_W}rad{_E}(?!\s*/)",
     "conjugate": r"conjugat|time convention|e\^\{?\s*[-−+]\s*i|sign of the phase",
-    "wrong_dof": r"\bdof\b|degree of freedom|--dof",
+    "wrong_dof": rf"wrong dof|another dof|other dof|dof mismatch|mismatch.{{0,40}}{_W}dof"
+                 rf"|{_W}dof{_E}.{{0,40}}(mismatch|differ|header|says|not)|--dof"
+                 rf"|looks like (an? )?(x|y|z|rx|ry|rz){_E}|degree of freedom",
 }
 
 

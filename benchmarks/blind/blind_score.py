@@ -17,7 +17,7 @@ from __future__ import annotations
 import os
 import re
 
-from blind_classes import KIND_RE
+from blind_classes import CAUSE_RE, KIND_RE
 
 OUTCOMES = ("correct", "honest", "false_claim", "missed", "unsupported", "crash")
 FAMILIES = ("control", "candidate", "outside", "two", "shape", "mistake", "set")
@@ -170,7 +170,8 @@ def cause_named(pattern, fit=None, refusal=""):
     """
     texts = [refusal] + [t for p, t in _texts(fit or {})
                          if any(k in p.lower() for k in CAUSE_KEYS)]
-    return any(re.search(pattern, t, re.IGNORECASE) for t in texts if t)
+    words = re.compile(pattern.replace(" ", r"[\s_]+"), re.IGNORECASE)
+    return any(words.search(t) for t in texts if t)
 
 
 def _matches(key, literal, patterns):
@@ -198,11 +199,14 @@ def score(rec, truth, fit=None, refusal=None):
     dict
         ``outcome`` (one of ``OUTCOMES``), ``correct``, ``honest`` (correct or honest)
         and ``false_claim`` booleans, ``where`` (``ok``, ``wrong_place``, ``unnamed`` or
-        None) and ``cause_named`` (None unless a mistake).
+        None), ``cause_named`` (None unless a mistake) and ``causes_named`` (every input
+        mistake the fit's warnings name, on any case: shown, not scored).
     """
     cause = truth.get("likely_cause")
     named = cause_named(cause["pattern"], fit, refusal or "") if cause else None
-    out = {"where": None, "cause_named": named}
+    out = {"where": None, "cause_named": named,
+           "causes_named": [c for c, pattern in CAUSE_RE.items()
+                            if cause_named(pattern, fit, refusal or "")]}
     if rec["status"] in ("crash", "timeout"):
         outcome = "crash"
     elif rec["status"] == "refused":

@@ -32,20 +32,29 @@ def _entry(dof, input_dof=None, channel=None, file=None):
             "label_dof": dof, "mistake": None}
 
 
-def pair_re(a, b):
+def pair_re(a, b, either=False):
     """Regex of a label's place ``a -> b`` (from a into b), e.g. ``cross_coupling(rz->x)``.
 
     Parameters
     ----------
     a, b : str
         DOFs.
+    either : bool, optional
+        Also ``b -> a`` and the symmetric ``a <-> b``, ``a-b``, ``a,b`` (a coupling that
+        acts both ways, as a stiffness does).
 
     Returns
     -------
     str
         Regular expression (searched, case-insensitive).
     """
-    return rf"(^|[^a-z]){a}\s*(->|→|=>|_to_|\bto\b|\binto\b)\s*{b}([^a-z]|$)"
+    one = rf"(^|[^a-z]){a}\s*(->|→|=>|_to_|\bto\b|\binto\b)\s*{b}([^a-z]|$)"
+    if not either:
+        return one
+    sym = r"(<->|<=>|↔|-|,|/|\band\b)"
+    return "|".join([one, pair_re(b, a),
+                     rf"(^|[^a-z]){a}\s*{sym}\s*{b}([^a-z]|$)",
+                     rf"(^|[^a-z]){b}\s*{sym}\s*{a}([^a-z]|$)"])
 
 
 def dof_re(d):
@@ -127,7 +136,7 @@ def _set_plan(name, rng):
             where = [pair_re(a, b)]
         else:
             effects = [{"name": "gas_coupling", "pair": (a, b)}]
-            where = [pair_re(a, b), pair_re(b, a)]   # a stiffness couples both ways
+            where = [pair_re(a, b, either=True)]   # a stiffness couples both ways
         return {"is_set": True, "entries": entries, "effects": effects,
                 "where": {"cross_coupling": where}}
     if name == "yaw_in_x":
@@ -158,6 +167,6 @@ def _where(name, entries, dof):
     if name == "shelf_calibration":
         mine = [e for e in entries if e["dof"] == dof][0]
         return {"sensor_calibration": [dof_re(dof), re.escape(mine["file"].removesuffix(".csv"))]}
-    if name == "yaw_in_x":
-        return {"cross_coupling": [pair_re("rz", "x"), r"lever"]}
+    if name == "yaw_in_x":   # the sensor's lever arm (rz into x), or the plant's x-rz offset
+        return {"cross_coupling": [pair_re("rz", "x", either=True), r"lever"]}
     return {}

@@ -318,6 +318,8 @@ def confusion_markdown(records, summary):
             eff = ", ".join(r.get("effect_labels") or r["effects"]) or "-"
             if r.get("forms_changed"):
                 eff += "; forms: " + ", ".join(r["forms_changed"])
+            if r.get("causes_named"):
+                eff += "; likely causes named: " + ", ".join(r["causes_named"])
         else:
             err, verdict, eff = "-", r["status"], (r.get("error") or "")[:120]
         nu = (f"{num(r['true_model_reduced_chi2_all'], '.2f')}; "
