@@ -14,17 +14,28 @@ import os
 import re
 import shutil
 import socket
+import tempfile
 from pathlib import Path
 
 import h5py
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from hamsas_cli.cli import app
 from hamsas_cli.config.parameters import load_config
 from hamsas_cli.errors import ConfigError, DataError
 from hamsas_cli.io import publish as publish_module
-from hamsas_cli.io.publish import LOCK, MOVED, locked_folder, publish
+from hamsas_cli.io.publish import (
+    LOCK,
+    MOVED,
+    check_target,
+    locked_folder,
+    publish,
+    read_manifest,
+    refuse_inside_a_run,
+)
 from hamsas_cli.run_layout import FIGURE_FORMATS, RESERVED_NAMES
 
 runner = CliRunner()
@@ -408,3 +419,63 @@ def test_dash_o_replaces_a_file_hamsas_wrote_only_with_force(tmp_path, command, 
     forced = runner.invoke(app, [*command, "-o", str(target), "--force"])
     assert forced.exit_code == 0, forced.output
     assert sorted(snapshot(tmp_path)) == sorted(before)  # the same files, written again
+
+
+# --------------------------------------------------------------------------- fuzzed
+EXAMPLES = int(os.environ.get("HAMSAS_FUZZ_EXAMPLES", 30))
+FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None,
+                suppress_health_check=[HealthCheck.function_scoped_fixture,
+                                       HealthCheck.too_slow])
+NAMES = st.one_of(st.text(alphabet="./\\_-aAxz09:~ \n", min_size=1, max_size=12),
+                  st.sampled_from(sorted(RESERVED_NAMES)).map(str.upper),
+                  st.sampled_from([".", "..", "../..", "./x", "x/..", "..."]))
+
+
+@FUZZ
+@given(name=NAMES)
+def test_any_variant_name_is_refused_or_stays_a_folder_of_its_own(tmp_path, name):
+    config = tmp_path / "c.yaml"
+    config.write_text("extends: baseline\nname: n\nip_variants:\n"
+                      f"- {{name: {json.dumps(name)}, frequency_hz: 0.03}}\n")
+    try:
+        params = load_config(config)
+    except ConfigError as error:
+        assert "\n" not in str(error)
+        return
+    (variant,) = params.ip_variants
+    run = tmp_path / "run"
+    assert (run / variant.name).resolve().parent == run.resolve()
+    assert variant.name.lower() not in RESERVED_NAMES and not variant.name.startswith(".")
+
+
+JSON = st.recursive(st.none() | st.booleans() | st.integers() | st.text(max_size=8),
+                    lambda inner: st.lists(inner, max_size=3)
+                    | st.dictionaries(st.text(max_size=6), inner, max_size=3), max_leaves=8)
+
+
+@FUZZ
+@given(edits=st.dictionaries(st.sampled_from(["schema", "identity", "files", "config",
+                                              "command", "finished_utc", "extra"]),
+                             JSON, max_size=4),
+       keep_files=st.booleans())
+def test_no_manifest_makes_a_users_file_replaceable(real_run, tmp_path, edits, keep_files):
+    """Whatever manifest.json says, a file it does not list is never replaced."""
+    folder = Path(tempfile.mkdtemp(dir=tmp_path)) / "run"
+    shutil.copytree(real_run, folder)
+    m = json.loads((folder / "manifest.json").read_text())
+    if not keep_files:
+        m["files"] = []
+    (folder / "manifest.json").write_text(json.dumps({**m, **edits}))
+    _user_notes(folder)
+    with pytest.raises(DataError, match="my_notes.txt|manifest.json that hamsas wrote"):
+        check_target(folder, m["identity"], "this run", force=True)
+    assert (folder / "my_notes.txt").read_text() == "notes"
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
+def test_a_fifo_named_manifest_in_an_ancestor_does_not_block(tmp_path):
+    """The ancestor check reads every ancestor's manifest.json: a FIFO there is no run
+    (opened without blocking), and the run below it goes ahead."""
+    os.mkfifo(tmp_path / "manifest.json")
+    assert read_manifest(tmp_path) is None
+    refuse_inside_a_run(tmp_path / "out" / "run")  # no run above: no error

@@ -72,10 +72,9 @@ def file_sha256(path: str | Path) -> str | None:
 
 def read_manifest(folder: Path) -> dict[str, Any] | None:
     """The manifest a folder claims (schema ``hamsas.run``), or None: a claim, not a proof."""
-    try:
-        text = (folder / MANIFEST).read_text(encoding="utf-8")
-        manifest = json.loads(text)
-    except (OSError, ValueError):
+    try:  # a regular file of a bounded size only: a FIFO there must not block
+        manifest = json.loads(read_text(folder / MANIFEST, "a run manifest"))
+    except (DataError, ValueError):
         return None
     if not isinstance(manifest, dict) or manifest.get("schema") != RUN_SCHEMA:
         return None
