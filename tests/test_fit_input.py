@@ -15,6 +15,7 @@ from hamsas_cli.fit.input_checks import (
     MIN_MISFIT,
     likely_input_mistakes,
     misfit,
+    wrong_dof_mistake,
 )
 from hamsas_cli.fit.measurement import validate_measurement
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
@@ -87,3 +88,14 @@ def test_misfit_is_the_median_log_distance():
     assert misfit(data, model) == pytest.approx(1.0, rel=1e-12)  # rounding only
     assert misfit(np.exp(1j * np.full(3, math.pi / 2)), np.ones(3)) == pytest.approx(
         math.pi / 2, rel=1e-12)
+
+
+def test_wrong_dof_names_every_dof_nearly_as_close():
+    data = np.ones(4, dtype=complex)
+    models = {"z": np.full(4, np.e + 0j), "rx": np.full(4, np.exp(0.1) + 0j),
+              "ry": np.full(4, np.exp(0.15) + 0j), "x": np.full(4, np.exp(0.9) + 0j)}
+    found = wrong_dof_mistake(data, "z", models)  # misfits 1 (z), 0.1, 0.15, 0.9
+    assert found is not None and found.kind == "wrong_dof"
+    assert found.cause.startswith("the data match the declared model of rx (or ry) 10x "
+                                  "better than that of z: measured in rx?")
+    assert wrong_dof_mistake(data, "rx", models) is None  # 0.1: already close

@@ -48,6 +48,12 @@ from the declared ones (``hamsas synth``'s default) stay near 0.1 (tests/test_fi
 MIN_IMPROVEMENT = 3.0
 """How many times smaller the corrected data's misfit must be for a check to fire."""
 
+DOF_AMBIGUITY = 3.0
+"""``wrong_dof`` names every DOF whose model's misfit is within this factor of the closest
+(as :data:`MIN_IMPROVEMENT`: a DOF not that much farther is as likely). z data whose knobs
+sit 10 % off can match the declared roll model better than the declared z one
+(benchmarks/bench_input_checks.py)."""
+
 
 @dataclass(frozen=True)
 class InputMistake:
@@ -142,17 +148,21 @@ def time_convention_mistake(data: np.ndarray, model: np.ndarray) -> InputMistake
 def wrong_dof_mistake(data: np.ndarray, dof: str, models: dict[str, np.ndarray]
                       ) -> InputMistake | None:
     """A measurement of another DOF: ``models`` maps each table DOF (``dof`` among them)
-    to the declared model's diagonal transmissibility of it, ``(n,)`` complex."""
+    to the declared model's diagonal transmissibility of it, ``(n,)`` complex. Every DOF
+    whose model is within :data:`DOF_AMBIGUITY` of the closest one is named (z and roll
+    data can look alike when the knobs sit far from the declared ones)."""
     given = misfit(data, models[dof])
     other = {d: misfit(data, r) for d, r in models.items() if d != dof}
     if not other:
         return None
-    best = min(other, key=other.__getitem__)
-    return _mistake("wrong_dof", given, other[best],
-                    f"the data match the declared model of {best} "
-                    f"{_times(given, other[best])} better than that of {dof}: a {best} "
-                    f"measurement? expected the DOF measured (--dof {best}, or the set "
-                    "entry's dof)")
+    ranked = sorted(other, key=other.__getitem__)
+    best = other[ranked[0]]
+    near = [d for d in ranked if other[d] <= DOF_AMBIGUITY * best]
+    named = near[0] + (f" (or {', '.join(near[1:])})" if len(near) > 1 else "")
+    return _mistake("wrong_dof", given, best,
+                    f"the data match the declared model of {named} {_times(given, best)} "
+                    f"better than that of {dof}: measured in {near[0]}? expected the DOF "
+                    f"measured (--dof {near[0]}, or the set entry's dof)")
 
 
 def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measurement
