@@ -57,9 +57,142 @@ def _new_plan(rng, truth_class):
     return base, entries, specs, redraws, answers(truth_class, p["where"]), p["is_set"]
 
 
-def _pooled(entries, key):
-    """A sum over the files of a per-file number."""
-    return float(sum(e[key] for e in entries))
+def measure(plant, specs, entry, base):
+    """The noise-free reading of one file: plant effects, solve, its sensor, its readout.
+
+    Parameters
+    ----------
+    plant : blind_model.Plant
+        Plant before the matrix effects.
+    specs : list of dict
+        Effects (plant ones change the matrices; readout ones act on their channel).
+    entry : dict
+        The file (``frequency_hz``, ``dof``, ``input``, ``channel``).
+    base : dict
+        The case's instrument truth.
+
+    Returns
+    -------
+    reading : numpy.ndarray
+        (nfreq,) complex, per unit ground motion of the file's input DOF.
+    plant : blind_model.Plant
+        The plant with the matrix effects.
+    """
+    plant = be.apply_plant_effects(plant, specs, base)
+    f = entry["frequency_hz"]
+    row = be.sensor_of(specs, f, entry["dof"], entry["channel"])
+    reading = bm.sensor_reading(bp.solve(plant, f), row, entry["input"])
+    for s in specs:
+        if be.acts_on(s, entry["channel"]):
+            reading = reading * be.response_factor(s, f)
+    return reading, plant
+
+
+class _Hamsas:
+    """The case's ``hamsas transmissibility`` runs on the first file's grid, each checked
+    against this folder's solver."""
+
+    def __init__(self, hamsas, work, index, settings, ip_hz, grid):
+        self.args = (hamsas, work, index, settings, ip_hz, grid)
+        self.checks = []
+
+    def __call__(self, extra, tag):
+        hamsas, work, index, settings, ip_hz, g = self.args
+        path = run_hamsas(hamsas, os.path.join(work, f"{index}_{tag}"), ip_hz,
+                          {**settings, **extra}, g["fmin_hz"], g["fmax_hz"], g["points"])
+        plant, freq, ref = read_plant(path)
+        check = bp.solver_check(plant, freq, ref)
+        if check["diagonal_max_rel"] > 1e-8:
+            raise RuntimeError(f"own solver differs from hamsas by {check} ({path})")
+        self.checks.append(check)
+        return plant, freq
+
+    def summary(self):
+        """The worst solver check over the runs."""
+        return {"runs": len(self.checks),
+                "diagonal_max_rel": max(c["diagonal_max_rel"] for c in self.checks),
+                "matrix_max_rel": max(c["matrix_max_rel"] for c in self.checks)}
+
+
+def _truth_plant(run, specs):
+    """The plant with the settings effects: a hamsas run, or two mixed (mixed damping)."""
+    truth_settings = {}
+    for spec in specs:
+        truth_settings.update(spec.get("settings", {}))
+    mixed = [s for s in specs if s["name"] == "mixed_damping"]
+    if mixed:
+        group = mixed[0]["group"]
+        viscous, _ = run({**truth_settings, f"{group}.damping.type": "viscous"}, "viscous")
+        hyster, _ = run({**truth_settings, f"{group}.damping.type": "hysteretic"}, "hysteretic")
+        return bp.mix_damping(viscous, hyster, mixed[0]["viscous_fraction"]), truth_settings
+    if truth_settings:
+        return run(truth_settings, "truth")[0], truth_settings
+    return None, truth_settings
+
+
+def _redraw_until_visible(specs, redraws, entries, sized_on, base, rng):
+    """Redraw each matrix or readout effect (up to ``MAX_DRAWS``) until it moves chi^2 by
+    ``MIN_EFFECT_CHI2`` over the case's files and no file by more than ``MAX_EFFECT_DB``.
+
+    Returns
+    -------
+    dict
+        effect name -> ``draws`` and ``accepted``; ``specs`` is updated in place.
+    """
+    for e in entries:
+        e["reference"], _ = measure(sized_on, [], e, base)
+        e["coh_ref"] = bm.coherence_model(e["reference"], e["noise"]["band_coherence"],
+                                          e["noise"]["floor_db"])
+        e["sig_ref"] = bm.sigma_from_coherence(e["coh_ref"], e["noise"]["averages"])
+    attempts = {}
+    for k, spec in enumerate(specs):
+        if spec["name"] in be.SETTINGS_EFFECTS or spec["name"] in be.ARTEFACTS:
+            continue
+        tries = 1
+        while True:
+            sizes = [be.effect_size(measure(sized_on, [spec], e, base)[0], e["reference"],
+                                    e["sig_ref"], e["coh_ref"], e["noise"]) for e in entries]
+            dbs = [s["max_abs_db"] for s in sizes if s["max_abs_db"] is not None]
+            ok = sum(s["chi2"] for s in sizes) >= be.MIN_EFFECT_CHI2 and (
+                not dbs or max(dbs) <= be.MAX_EFFECT_DB)
+            if ok or tries >= MAX_DRAWS:
+                break
+            spec = redraws[k](rng)
+            tries += 1
+        attempts[spec["name"]] = {"draws": tries, "accepted": bool(ok)}
+        specs[k] = spec
+    return attempts
+
+
+def _effect_sizes(specs, entries, declared, plant, base):
+    """Each effect's size in the data as drawn: the truth against the truth without it."""
+    sizes = {}
+    for spec in specs:
+        if spec["name"] in be.ARTEFACTS:
+            continue
+        others = [s for s in specs if s is not spec]
+        start = declared if spec["name"] in be.SETTINGS_EFFECTS else plant
+        sizes[spec["name"]] = _combine({
+            e["file"] or e["dof"]: be.effect_size(e["true"], measure(start, others, e, base)[0],
+                                                 e["sig_ref"], e["coh_ref"], e["noise"])
+            for e in entries})
+    return sizes
+
+
+def _true_model_summary(records):
+    """The true model's numbers over a case's files (a single file's as they are)."""
+    if len(records) == 1:
+        return {k: v for k, v in records[0].items() if k not in ("file", "dof")}
+    chi2 = float(sum(r["true_model_chi2"] for r in records))
+    kish = float(sum(r["points_kish"] for r in records))
+    w_sum = float(sum(r["weight_sum"] for r in records))
+    return {"true_model_chi2": chi2, "points_kish": kish,
+            "true_model_error_db": float(np.sqrt(sum(
+                r["true_model_error_db"] ** 2 * r["weight_sum"] for r in records) / w_sum)),
+            "true_model_reduced_chi2_all_points": chi2 / (2 * sum(r["points"] for r in records)),
+            "true_model_reduced_chi2_kish_points": chi2 / (2 * kish),
+            "true_model_chi2_includes_artefacts": any(
+                r["true_model_chi2_includes_artefacts"] for r in records)}
 
 
 def build_case(index, case_seed, truth_class, hamsas, work):
@@ -92,94 +225,21 @@ def build_case(index, case_seed, truth_class, hamsas, work):
     base, entries, specs, redraws, answer, is_set = (
         _classic_plan if classic else _new_plan)(rng, truth_class)
     settings, ip_hz = settings_of(base)
-    g = entries[0]["grid"]
-    checks = []
-
-    def run(extra, tag):
-        path = run_hamsas(hamsas, os.path.join(work, f"{index}_{tag}"), ip_hz,
-                          {**settings, **extra}, g["fmin_hz"], g["fmax_hz"], g["points"])
-        plant, freq, ref = read_plant(path)
-        check = bp.solver_check(plant, freq, ref)
-        if check["diagonal_max_rel"] > 1e-8:
-            raise RuntimeError(f"own solver differs from hamsas by {check} ({path})")
-        checks.append(check)
-        return plant, freq
-
+    run = _Hamsas(hamsas, work, index, settings, ip_hz, entries[0]["grid"])
     declared, first_grid = run({}, "declared")
     for k, e in enumerate(entries):
         e["frequency_hz"] = first_grid if k == 0 else np.geomspace(
             e["grid"]["fmin_hz"], e["grid"]["fmax_hz"], e["grid"]["points"])
-    truth_settings = {}
-    for spec in specs:
-        truth_settings.update(spec.get("settings", {}))
-    mixed = [s for s in specs if s["name"] == "mixed_damping"]
-    if mixed:
-        group = mixed[0]["group"]
-        viscous, _ = run({**truth_settings, f"{group}.damping.type": "viscous"}, "viscous")
-        hyster, _ = run({**truth_settings, f"{group}.damping.type": "hysteretic"}, "hysteretic")
-        plant = bp.mix_damping(viscous, hyster, mixed[0]["viscous_fraction"])
-    elif truth_settings:
-        plant, _ = run(truth_settings, "truth")
-    else:
-        plant = declared
-
-    def measure(p, spec_list, e):
-        p = be.apply_plant_effects(p, spec_list, base)
-        f = e["frequency_hz"]
-        row = be.sensor_of(spec_list, f, e["dof"], e["channel"])
-        resp = bm.sensor_reading(bp.solve(p, f), row, e["input"])
-        for s in spec_list:
-            if be.acts_on(s, e["channel"]):
-                resp = resp * be.response_factor(s, f)
-        return resp, p
-
+    plant, truth_settings = _truth_plant(run, specs)
+    plant = declared if plant is None else plant
     # A classic effect is sized on the declared plant (as it always was); a new one on the
     # truth plant, whose settings (a centre-of-mass offset) it may need to show at all.
-    sized_on = declared if classic else plant
-    for e in entries:
-        reference, _ = measure(sized_on, [], e)
-        e["coh_ref"] = bm.coherence_model(reference, e["noise"]["band_coherence"],
-                                          e["noise"]["floor_db"])
-        e["sig_ref"] = bm.sigma_from_coherence(e["coh_ref"], e["noise"]["averages"])
-        e["reference"] = reference
-
-    attempts = {}
-    for k, spec in enumerate(specs):
-        if spec["name"] in be.SETTINGS_EFFECTS or spec["name"] in be.ARTEFACTS:
-            continue
-        tries = 1
-        while True:
-            sizes = {}
-            for e in entries:
-                alone, _ = measure(sized_on, [spec], e)
-                sizes[e["file"]] = be.effect_size(alone, e["reference"], e["sig_ref"],
-                                                  e["coh_ref"], e["noise"])
-            chi2 = sum(s["chi2"] for s in sizes.values())
-            dbs = [s["max_abs_db"] for s in sizes.values() if s["max_abs_db"] is not None]
-            ok = chi2 >= be.MIN_EFFECT_CHI2 and (not dbs or max(dbs) <= be.MAX_EFFECT_DB)
-            if ok or tries >= MAX_DRAWS:
-                break
-            spec = redraws[k](rng)
-            tries += 1
-        attempts[spec["name"]] = {"draws": tries, "accepted": bool(ok)}
-        specs[k] = spec
-
+    attempts = _redraw_until_visible(specs, redraws, entries, declared if classic else plant,
+                                     base, rng)
     final_plant = None
     for e in entries:
-        e["true"], final_plant = measure(plant, specs, e)
-    sizes = {}
-    for spec in specs:
-        if spec["name"] in be.ARTEFACTS:
-            continue
-        others = [s for s in specs if s is not spec]
-        start = declared if spec["name"] in be.SETTINGS_EFFECTS else plant
-        per_file = {}
-        for e in entries:
-            without, _ = measure(start, others, e)
-            per_file[e["file"] or e["dof"]] = be.effect_size(e["true"], without, e["sig_ref"],
-                                                            e["coh_ref"], e["noise"])
-        sizes[spec["name"]] = _combine(per_file)
-
+        e["true"], final_plant = measure(plant, specs, e, base)
+    sizes = _effect_sizes(specs, entries, declared, plant, base)
     files, records = [], []
     for e in entries:
         measured, coherence, applied = _noisy(e, specs, rng)
@@ -190,33 +250,15 @@ def build_case(index, case_seed, truth_class, hamsas, work):
     truth = {
         "case": None, "index": index, "seed": case_seed, "dof": entries[0]["label_dof"],
         "truth_class": truth_class, "family": truth_class.split(":")[0], "is_set": is_set,
-        **answer,
-        "effects": specs,
+        **answer, "effects": specs,
         "ip_frequency_hz": ip_hz, "knobs": base["knobs"], "readings": base["readings"],
         "damping_forms_declared_family": base["damping_forms"],
         "hamsas_settings": {**settings, **truth_settings},
-        "grid": g, "noise": entries[0]["noise"], "effect_size": sizes,
-        "effect_draw_attempts": attempts,
-        "solver_check": {"runs": len(checks),
-                         "diagonal_max_rel": max(c["diagonal_max_rel"] for c in checks),
-                         "matrix_max_rel": max(c["matrix_max_rel"] for c in checks)},
-        "plant_notes": final_plant.notes,
+        "grid": entries[0]["grid"], "noise": entries[0]["noise"], "effect_size": sizes,
+        "effect_draw_attempts": attempts, "solver_check": run.summary(),
+        "plant_notes": final_plant.notes, **_true_model_summary(records),
+        "measurements": records,
     }
-    if len(records) == 1:
-        truth.update({k: v for k, v in records[0].items() if k not in ("file", "dof")})
-    else:
-        chi2, kish, w_sum = (_pooled(records, k) for k in ("true_model_chi2", "points_kish",
-                                                            "weight_sum"))
-        truth.update(true_model_chi2=chi2, points_kish=kish,
-                     true_model_error_db=float(np.sqrt(sum(
-                         r["true_model_error_db"] ** 2 * r["weight_sum"] for r in records)
-                         / w_sum)),
-                     true_model_reduced_chi2_all_points=chi2 / (2 * sum(
-                         r["points"] for r in records)),
-                     true_model_reduced_chi2_kish_points=chi2 / (2 * kish),
-                     true_model_chi2_includes_artefacts=any(
-                         r["true_model_chi2_includes_artefacts"] for r in records))
-    truth["measurements"] = records
     return truth, files
 
 

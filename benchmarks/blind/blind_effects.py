@@ -152,6 +152,31 @@ PLANT_PAIRS = (("z", "x"), ("x", "z"), ("z", "rx"), ("x", "ry"), ("y", "rx"), ("
 
 
 def draw_new_effect(name, rng, dof=None, channel=None, pair=None):
+    """Parameters of an issue-17 effect, with its ``kind`` and ``where`` it acts.
+
+    Parameters and returns as :func:`_draw_new_effect`, plus ``kind`` (the physics a
+    correct answer names: ``sensor_calibration``, ``support_resonance``,
+    ``cross_coupling``) and ``where`` (a sentence: which sensor, which DOFs, which body).
+    """
+    spec = _draw_new_effect(name, rng, dof, channel, pair)
+    kind, where = {
+        "shelf_calibration": ("sensor_calibration", f"sensor {channel}: a shelf"),
+        "odd_sensor": ("sensor_calibration", f"sensor {channel}, one of three"),
+        "support_resonance": ("support_resonance", "plant: a frame between the ground sensor "
+                              f"and the IP feet, seen in {dof}"),
+        "com_offset": ("cross_coupling", "plant: the table's centre of mass off the yaw axis "
+                       "(x <-> rz)"),
+        "yaw_lever_arm": ("cross_coupling", f"sensor {channel}: rz -> x (off the yaw axis)"),
+        "sensor_coupling": ("cross_coupling",
+                            f"sensor {channel}: {pair[0] if pair else ''} -> "
+                            f"{pair[1] if pair else ''}"),
+        "gas_coupling": ("cross_coupling", f"plant: the {pair[0] if pair else ''} and "
+                         f"{pair[1] if pair else ''} filters (both ways)"),
+    }[name]
+    return {**spec, "kind": kind, "where": where}
+
+
+def _draw_new_effect(name, rng, dof=None, channel=None, pair=None):
     """Parameters of an issue-17 effect (a shape no candidate has, or one acting in a set).
 
     Parameters
