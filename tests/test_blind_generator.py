@@ -8,6 +8,7 @@ scorer's outcomes.
 
 from __future__ import annotations
 
+import ast
 import sys
 from pathlib import Path
 
@@ -15,7 +16,8 @@ import numpy as np
 import pytest
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks" / "blind"))
+BLIND = Path(__file__).resolve().parents[1] / "benchmarks" / "blind"
+sys.path.insert(0, str(BLIND))
 
 import blind_measure as bm  # noqa: E402
 import blind_model as bp  # noqa: E402
@@ -24,6 +26,15 @@ import blind_write as bw  # noqa: E402
 from blind_classes import answers  # noqa: E402
 
 F = np.geomspace(0.01, 100.0, 200)
+
+
+def test_the_generator_shares_no_code_with_hamsas():
+    """Issue 17: the blind data come from an independent model; hamsas only through its CLI."""
+    for path in sorted(BLIND.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            assert not any(n.split(".")[0] == "hamsas_cli" for n in names), path.name
 
 
 def _oscillator(names, mass, springs):

@@ -134,10 +134,15 @@ def all_classes(seed, n, n_new):
 def _summary_line(case, truth, t0):
     """The line printed per case."""
     sc = truth["solver_check"]
-    sizes = ", ".join(f"{k} chi2 {v['chi2']:.0f}"
-                      + (f" / {v['max_abs_db']:.1f} dB" if v.get("max_abs_db") is not None
-                         else " (a new path)")
-                      for k, v in truth["effect_size"].items())
+    def size(v):
+        new = sum(bool(f.get("new_path")) for f in (v.get("files") or {}).values())
+        return (f"chi2 {v['chi2']:.0f}"
+                + (f" / {v['max_abs_db']:.1f} dB" if v.get("max_abs_db") is not None else "")
+                + (f" (a path the declared model lacks in {new} file{'s' * (new > 1)})"
+                   if new else " (a path the declared model lacks)" if v.get("new_path")
+                   else ""))
+
+    sizes = ", ".join(f"{k} {size(v)}" for k, v in truth["effect_size"].items())
     files = len(truth["measurements"])
     what = f"{files} files" if truth["is_set"] else truth["dof"]
     return (f"{case} {what:>7} {truth['truth_class']:<48} solver check "
