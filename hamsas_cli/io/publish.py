@@ -228,6 +228,12 @@ def _put_back(old: Path, folder: Path) -> None:
                         "back by hand") from None
 
 
+def _discard(old: Path) -> None:
+    """Mark a verified folder moved aside as garbage (one rename: the holder then goes)."""
+    with contextlib.suppress(FileNotFoundError):
+        os.rename(old, old.with_name(".replaced"))
+
+
 def publish(staging: Path, folder: Path, key: str, this: str, force: bool) -> None:
     """Rename ``staging`` onto ``folder``: the folder there moved aside and verified first
     (module doc), and put back if it may not be replaced."""
@@ -237,22 +243,29 @@ def publish(staging: Path, folder: Path, key: str, this: str, force: bool) -> No
         interrupt.check()
         with locked_folder(folder, ".old") as holder:
             old = holder / MOVED
-            with contextlib.suppress(FileNotFoundError):
+            try:
                 os.rename(folder, old)
+            except FileNotFoundError:
+                pass
+            except OSError as exc:  # a mount point (EBUSY), another file system (EXDEV)
+                raise DataError(f"{folder}: cannot be moved aside to be replaced "
+                                f"({exc.strerror}); expected an --out that is not a mount "
+                                "point (a folder inside it)") from None
             try:
                 check_target(old, key, this, force, shown=folder)  # what was really there
                 os.rename(staging, folder)
-                shutil.rmtree(old, ignore_errors=True)
-                return
             except OSError as exc:
                 if exc.errno not in (errno.ENOTEMPTY, errno.EEXIST):
                     _put_back(old, folder)
                     raise
                 # another run published in between: the verified old one goes, try again
-                shutil.rmtree(old, ignore_errors=True)
+                _discard(old)
             except BaseException:
                 _put_back(old, folder)
                 raise
+            else:
+                _discard(old)
+                return
     raise DataError(f"{folder}: other runs kept publishing into this folder; expected one "
                     "run at a time per --out")
 
