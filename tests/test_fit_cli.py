@@ -43,7 +43,7 @@ def test_fit_writes_every_output_and_the_fitted_config_loads_everywhere(tmp_path
     r = runner.invoke(app, ["fit", CONFIG, str(data), "--dof", "z", "--out", str(out)])
     assert r.exit_code == 0, r.output
     # The damping form is a model-form hypothesis (issue 10): the data choose hysteretic.
-    assert r.output.startswith("verdict: no missing effect"), r.output
+    assert r.stdout.startswith("verdict: no missing effect"), r.output  # stdout: no stage line
     assert "gas.vertical.damping.type = hysteretic" in r.output and "->" in r.output
     report = json.loads((out / "fit.json").read_text())
     for key in ("dof", "points_used", "baseline_error_db", "final_error_db",

@@ -49,6 +49,9 @@ def test_a_file_states_its_dof_and_a_contradiction_is_refused():
     assert parse_csv("# dof: rx\n" + CSV, None).dof == "rx"
     assert parse_csv("# hamsas synth: y transmissibility, seed 0\n" + CSV, None).dof == "y"
     assert parse_csv("# dof: rx\n" + CSV, "rx").dof == "rx"
+    assert parse_csv("# rz transmissibility, swept sine\n" + CSV, None).dof == "rz"
+    with pytest.raises(DataError, match="no DOF"):  # a DOF name starts the phrase, or none
+        parse_csv("# the measured transmissibility\n" + CSV, None, "m.csv")
     assert parse_dtt_text("# dof: ry\n1 1 0\n2 1 0\n", None).dof == "ry"
     with pytest.raises(DataError, match=r"m\.csv: line 1: the file says dof rx, dof z was "
                        r"given: expected the DOF the file measured") as info:
@@ -222,7 +225,7 @@ def test_a_units_mistake_is_named_on_the_terminal_and_in_fit_json(tmp_path):
               ["dof: z"])  # angular frequency under frequency_hz
     r = fit(tmp_path, str(rad), "--out", str(tmp_path / "o"))
     assert r.exit_code == 0, r.output
-    lines = r.output.splitlines()
+    lines = r.stdout.splitlines()  # not the stage lines of a slow fit (stderr)
     assert lines[0].startswith("verdict: ")
     assert lines[1].startswith("likely input mistake: rad.csv: the declared model matches "
                                "the data ") and "rad/s" in lines[1]

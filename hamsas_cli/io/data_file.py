@@ -63,21 +63,25 @@ def refuse_too_many(source: str, number: int, lines: Sequence[str], before: int)
 
 
 
-_STATED_DOF = re.compile(r"#\s*(?:dof:\s*(\S+)|hamsas synth:\s*(\S+) transmissibility\b.*)")
-"""A comment stating the file's DOF: ``# dof: x`` or ``hamsas synth``'s first line."""
+_STATED_DOF = re.compile(r"#\s*(?:dof:\s*(\S+)|(?:hamsas synth:\s*(\S+)|(x|y|z|rx|ry|rz))"
+                         r" transmissibility\b.*)")
+"""A comment stating the file's DOF: ``# dof: x``, ``hamsas synth``'s first line
+(``# hamsas synth: x transmissibility, ...``) or a line starting the same without the
+prefix (``# x transmissibility ...``)."""
 
 
 def stated_dof(lines: Sequence[str], source: str) -> tuple[str, int] | None:
     """The DOF a text file's comments state, and its line number (1-based), or None.
 
-    ``# dof: <d>`` or ``# hamsas synth: <d> transmissibility, ...``, the first one found;
+    ``# dof: <d>``, ``# hamsas synth: <d> transmissibility, ...`` or ``# <d>
+    transmissibility ...`` (``<d>`` a DOF name), the first one found;
     a stated DOF that is none of :data:`~hamsas_cli.dofs.TABLE_DOFS` is one line.
     """
     for number, raw in enumerate(lines, start=1):
         match = _STATED_DOF.fullmatch(raw.strip())
         if match is None:
             continue
-        dof = match.group(1) or match.group(2)
+        dof = match.group(1) or match.group(2) or match.group(3)
         if dof not in dofs.TABLE_DOFS:
             raise DataError(f"{source}: line {number}: dof {dof!r} stated: expected one of "
                             f"{', '.join(dofs.TABLE_DOFS)}")
