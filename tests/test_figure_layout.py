@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 
+import h5py
 import numpy as np
 import pytest
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -57,9 +58,10 @@ draw inside its axes: the requirement and the limits its result is read against.
 
 
 @pytest.fixture(scope="module")
-def figures(tmp_path_factory):
-    """(command, file name, Figure) of every figure each command saves."""
-    saved = []
+def runs(tmp_path_factory):
+    """(command, file name, Figure) of every figure each command saves, and each command's
+    run folder."""
+    saved, folders = [], {}
     patch = pytest.MonkeyPatch()
     for module in (commands, montecarlo):
         patch.setattr(module, "save_figure",
@@ -67,7 +69,7 @@ def figures(tmp_path_factory):
     try:
         out = []
         for name, args in COMMANDS.items():
-            folder = tmp_path_factory.mktemp(name)
+            folder = folders[name] = tmp_path_factory.mktemp(name)
             result = runner.invoke(app, [*args, "--out", str(folder)])
             assert result.exit_code == 0, (name, result.output)
             out += [(name, file, fig) for file, fig in saved]
@@ -76,7 +78,12 @@ def figures(tmp_path_factory):
         patch.undo()
     for *_, fig in out:
         FigureCanvasAgg(fig).draw()
-    return out
+    return out, folders
+
+
+@pytest.fixture(scope="module")
+def figures(runs):
+    return runs[0]
 
 
 def test_every_command_draws_its_figures(figures):
@@ -207,3 +214,24 @@ def test_no_phase_wraps_inside_a_shaded_band(figures):
                         assert not np.isnan(y[inside]).any(), (name, lo, hi)
                         checked += 1
     assert checked >= 4  # transmissibility per variant, tune, damp
+
+
+def test_the_transmissibility_file_holds_the_curve_its_figure_draws(runs):
+    """The figure is drawn on the grid plus the resonances; ``transmissibility.h5`` holds
+    that curve as ``resonance_refined/`` beside the user's grid (issue 19: the file's
+    grid missed the 94.6 Hz crest by 29 dB and nothing said so)."""
+    figures, folders = runs
+    fig = next(fig for command, file, fig in figures if file == "transmissibility_x_yaw.png")
+    drawn = next(ln for ln in fig.axes[0].lines if ln.get_label() == "ground x \u2192 table x")
+    with h5py.File(folders["transmissibility"] / "ip30mhz" / "transmissibility.h5", "r") as f:
+        grid = f["frequency_hz"][()]
+        group = f["resonance_refined"]
+        refined_f = group["frequency_hz"][()]
+        t_xx = group["transmissibility"][:, 0, 0]
+        assert group["frequency_hz"].attrs["units"] == "Hz"
+        assert group["transmissibility"].attrs["units"][0, 0] == "m/m"
+        assert "resonance" in group["transmissibility"].attrs["description"]
+        assert group["transmissibility"].dims[0][0] == group["frequency_hz"]
+    assert set(grid) <= set(refined_f) and len(refined_f) > len(grid)
+    np.testing.assert_array_equal(drawn.get_xdata(), refined_f)
+    np.testing.assert_allclose(drawn.get_ydata(), 20 * np.log10(np.abs(t_xx)), rtol=1e-12)

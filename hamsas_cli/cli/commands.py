@@ -148,14 +148,18 @@ def transmissibility_command(
 
     with run_output(ctx, "transmissibility", params, config, out, force) as run:
         computed = [(v, m, r, modes(m)) for v, m, r in _solve_variants(params, f, solver)]
+        # Drawn on the grid plus the resonances, so a high-Q peak shows at its height; the
+        # file holds that curve too (resonance_refined/).
+        refined = {v.name: transmissibility(m, plotting_grid(m, f), solver)
+                   for v, m, _, _ in computed}
         for variant, model, result, mode_list in computed:
             write_transmissibility(
                 run.path(variant.name, "transmissibility.h5"), result, model, mode_list,
                 variant=variant.name, ip_frequency_hz=variant.frequency_hz,
                 config_yaml=yaml_text, config_hash=chash, source=source,
+                refined=refined[variant.name],
             )
-            # Drawn on the grid plus the resonances, so a high-Q peak shows at its height.
-            label = {variant.name: transmissibility(model, plotting_grid(model, f), solver)}
+            label = {variant.name: refined[variant.name]}
             save_figure(plots.plot_transmissibility(
                 label, ["x", "rz"],
                 f"x and yaw: {name}, {variant.name} (IP {variant.frequency_hz:g} Hz)",
@@ -168,9 +172,7 @@ def transmissibility_command(
             typer.echo(f"{variant.name}: transmissibility solved ({result.solver} solver, "
                        f"{len(f)} points)")
         if len(computed) > 1:
-            both = {v.name: transmissibility(m, plotting_grid(m, f), solver)
-                    for v, m, _, _ in computed}
-            save_figure(plots.plot_transmissibility(both, ["x"], f"x: {name}, all IP variants",
+            save_figure(plots.plot_transmissibility(refined, ["x"], f"x: {name}, all IP variants",
                                                     band_hz=NOTE_BAND_HZ),
                         run.path(f"transmissibility_x_variants.{figure_format}"))
 

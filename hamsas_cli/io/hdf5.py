@@ -176,8 +176,9 @@ def _libver(n_points: int) -> str | tuple[str, str]:
     return ("v108", "latest") if n_points > DENSE_ATTRIBUTES_ABOVE else "earliest"
 
 
-def _frequency_axis(f: h5py.File, frequency_hz: np.ndarray) -> h5py.Dataset:
-    """The root ``frequency_hz`` dataset, made the dimension scale ``frequency``."""
+def _frequency_axis(f: h5py.Group, frequency_hz: np.ndarray) -> h5py.Dataset:
+    """The ``frequency_hz`` dataset of ``f`` (a file's root or a group), made the dimension
+    scale ``frequency``."""
     ds = f.create_dataset("frequency_hz", data=frequency_hz)
     _units(ds, "Hz")
     ds.make_scale("frequency")
@@ -215,6 +216,56 @@ TRANSMISSIBILITY_NON_FINITE: NonFinite = {
 """The non-finite values ``transmissibility.h5`` may hold, and their meaning."""
 
 
+REFINED_GROUP = "resonance_refined"
+"""The group of ``transmissibility.h5`` holding the curve the figures draw."""
+
+
+def _transmissibility_dataset(group: h5py.Group, result: Transmissibility, what: str
+                              ) -> h5py.Dataset:
+    """``transmissibility`` (units per entry) on its own ``frequency_hz`` scale in
+    ``group``."""
+    scale = _frequency_axis(group, result.frequency_hz)
+    t = group.create_dataset("transmissibility", data=result.values, compression="gzip")
+    _units(t, [[f"{dofs.unit(o)}/{dofs.unit(i)}" for i in result.inputs]
+               for o in result.outputs],
+           f"{what}; entry [k, i, j] in units[i, j]: m/m (translations), rad/rad "
+           "(rotations), m/rad or rad/m (mixed pairs)")
+    t.attrs["axes"] = "frequency, output (table DOF), input (ground DOF)"
+    return _on_grid(t, scale)
+
+
+def _write_model(g: h5py.Group, model: Model) -> None:
+    """The model's coordinates, matrices (units per entry) and output map into ``g``."""
+    coord_units = [dofs.unit(c) for c in model.coordinates]
+    g.attrs["n_free"] = model.n_free
+    _units(g.create_dataset("coordinates", data=_utf8(model.coordinates)), "")
+    _units(g.create_dataset("coordinate_units", data=_utf8(coord_units)), "")
+    for name, kind, matrix in (("mass_matrix", "mass", model.mass),
+                               ("stiffness_matrix", "stiffness", model.stiffness),
+                               ("damping_matrix", "damping", model.damping),
+                               ("loss_stiffness_matrix", "stiffness", model.loss)):
+        table = _MATRIX_ENTRY_UNITS[kind]
+        _units(g.create_dataset(name, data=matrix),
+               [[table[(r, c)] for c in coord_units] for r in coord_units],
+               f"{kind} matrix over all coordinates: entry (i, j) in units[i, j], "
+               "generalised force of coordinate i (N or N m) per coordinate j "
+               + {"mass": "acceleration", "stiffness": "displacement",
+                  "damping": "velocity"}[kind])
+    _units(g.create_dataset("output_map", data=model.output),
+           [[f"{dofs.unit(r)}/{c}" for c in coord_units] for r in dofs.TABLE_DOFS],
+           "table motion (x y z rx ry rz) from the coordinates")
+
+
+def _write_modes(m: h5py.Group, mode_list: list[Mode]) -> None:
+    """Each mode's frequency, quality factor and dominant DOF into ``m``."""
+    _units(m.create_dataset("frequency_hz", data=[x.frequency_hz for x in mode_list]),
+           "Hz", "undamped natural frequency of each mode")
+    _units(m.create_dataset("quality_factor", data=[x.quality_factor for x in mode_list]),
+           "", "modal quality factor (inf: lossless)")
+    _units(m.create_dataset("dominant_dof", data=_utf8([x.dominant_dof
+                                                        for x in mode_list])), "")
+
+
 def write_transmissibility(
     path: str | Path,
     result: Transmissibility,
@@ -226,6 +277,7 @@ def write_transmissibility(
     config_yaml: str,
     config_hash: str,
     source: str,
+    refined: Transmissibility | None = None,
 ) -> None:
     """Write one variant's transmissibility, model and modes to HDF5, atomically.
 
@@ -233,11 +285,15 @@ def write_transmissibility(
     input unit (``m/m``, ``rad/rad``, mixed pairs ``m/rad``, ``rad/m``); the model
     matrices in generalised force (N, N m) per coordinate, velocity or acceleration.
     ``gwpy/<dof>``: the diagonal ``T[dof, dof]`` as a gwpy FrequencySeries (complex).
+    ``refined``, if given, is the same transmissibility on the grid plus each mode's
+    resonance and half-power points (what the figures draw, every peak at its height):
+    the group ``resonance_refined/`` with its own ``frequency_hz`` scale.
     """
-    out_units = [dofs.unit(d) for d in result.outputs]
-    in_units = [dofs.unit(d) for d in result.inputs]
-    coord_units = [dofs.unit(c) for c in model.coordinates]
+    refined_data = {} if refined is None else {
+        f"{REFINED_GROUP}/frequency_hz": refined.frequency_hz,
+        f"{REFINED_GROUP}/transmissibility": refined.values}
     require_finite(path, {
+        **refined_data,
         "frequency_hz": result.frequency_hz, "transmissibility": result.values,
         "model/mass_matrix": model.mass, "model/stiffness_matrix": model.stiffness,
         "model/damping_matrix": model.damping, "model/loss_stiffness_matrix": model.loss,
@@ -252,13 +308,7 @@ def write_transmissibility(
             source=source, variant=variant, ip_frequency_hz=ip_frequency_hz,
             time_convention=TIME_CONVENTION, solver=result.solver,
             input_hash=input_hash(config_hash, variant, result.frequency_hz)))
-        scale = _frequency_axis(f, result.frequency_hz)
-        t = f.create_dataset("transmissibility", data=result.values, compression="gzip")
-        _units(t, [[f"{o}/{i}" for i in in_units] for o in out_units],
-               "ground-to-table transmissibility; entry [k, i, j] in units[i, j]: m/m "
-               "(translations), rad/rad (rotations), m/rad or rad/m (mixed pairs)")
-        t.attrs["axes"] = "frequency, output (table DOF), input (ground DOF)"
-        _on_grid(t, scale)
+        t = _transmissibility_dataset(f, result, "ground-to-table transmissibility")
         for axis, (name, values) in enumerate((("output_dofs", result.outputs),
                                                ("input_dofs", result.inputs)), start=1):
             names = f.create_dataset(name, data=_utf8(values))
@@ -266,34 +316,16 @@ def write_transmissibility(
             names.make_scale(name.removesuffix("_dofs"))
             t.dims[axis].attach_scale(names)
             t.dims[axis].label = name.removesuffix("_dofs")
+        if refined is not None:
+            _transmissibility_dataset(
+                f.create_group(REFINED_GROUP), refined, "the ground-to-table "
+                "transmissibility on frequency_hz plus each mode's resonance and half-power "
+                "points, every peak at its height (what the figures draw)")
         _units(f.create_dataset("dof_units", data=_utf8(
             [dofs.transmissibility_unit(d) for d in result.outputs])), "",
             "unit of the diagonal element of each output DOF")
-        g = f.create_group("model")
-        g.attrs["n_free"] = model.n_free
-        _units(g.create_dataset("coordinates", data=_utf8(model.coordinates)), "")
-        _units(g.create_dataset("coordinate_units", data=_utf8(coord_units)), "")
-        for name, kind, matrix in (("mass_matrix", "mass", model.mass),
-                                   ("stiffness_matrix", "stiffness", model.stiffness),
-                                   ("damping_matrix", "damping", model.damping),
-                                   ("loss_stiffness_matrix", "stiffness", model.loss)):
-            table = _MATRIX_ENTRY_UNITS[kind]
-            _units(g.create_dataset(name, data=matrix),
-                   [[table[(r, c)] for c in coord_units] for r in coord_units],
-                   f"{kind} matrix over all coordinates: entry (i, j) in units[i, j], "
-                   "generalised force of coordinate i (N or N m) per coordinate j "
-                   + {"mass": "acceleration", "stiffness": "displacement",
-                      "damping": "velocity"}[kind])
-        _units(g.create_dataset("output_map", data=model.output),
-               [[f"{dofs.unit(r)}/{c}" for c in coord_units] for r in dofs.TABLE_DOFS],
-               "table motion (x y z rx ry rz) from the coordinates")
-        m = f.create_group("modes")
-        _units(m.create_dataset("frequency_hz", data=[x.frequency_hz for x in mode_list]),
-               "Hz", "undamped natural frequency of each mode")
-        _units(m.create_dataset("quality_factor", data=[x.quality_factor for x in mode_list]),
-               "", "modal quality factor (inf: lossless)")
-        _units(m.create_dataset("dominant_dof", data=_utf8([x.dominant_dof
-                                                            for x in mode_list])), "")
+        _write_model(f.create_group("model"), model)
+        _write_modes(f.create_group("modes"), mode_list)
         mark_non_finite(f, TRANSMISSIBILITY_NON_FINITE)
         gw = f.create_group(GWPY_GROUP)
         for dof in result.outputs:
