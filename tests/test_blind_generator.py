@@ -19,6 +19,7 @@ import yaml
 BLIND = Path(__file__).resolve().parents[1] / "benchmarks" / "blind"
 sys.path.insert(0, str(BLIND))
 
+import blind_effects as be  # noqa: E402
 import blind_measure as bm  # noqa: E402
 import blind_model as bp  # noqa: E402
 import blind_score as bs  # noqa: E402
@@ -167,3 +168,13 @@ def test_refusals_crashes_and_likely_causes():
     # another mistake's words are not this one's cause
     other = {"verdict": "no_missing_effect", "warnings": ["the phase looks conjugated"]}
     assert bs.score(rec, cause, other)["outcome"] == "missed"
+
+
+def test_a_path_the_declared_model_lacks_counts_only_where_it_rises_above_the_floor():
+    signal = np.where(F < 1.0, 1e-2, 1e-8)            # -40 dB below 1 Hz, -160 dB above
+    noise = {"band_coherence": 0.98, "floor_db": -100.0, "averages": 10}
+    size = be.effect_size(signal, np.zeros(F.size), None, None, noise)
+    sigma = np.sqrt(0.02 / (2 * 10 * 0.98))           # Bendat & Piersol, gamma^2 ~ 0.98 in band
+    assert size["new_path"] and size["max_abs_db"] is None
+    # the points below 1 Hz, each 1/sigma^2 in magnitude and in phase (coherence 0.98 to 1e-4)
+    assert size["chi2"] == pytest.approx(np.sum(F < 1.0) * 2 / sigma ** 2, rel=1e-3)

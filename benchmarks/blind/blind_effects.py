@@ -415,14 +415,17 @@ def effect_size(with_effect, without, sigma, coherence, noise=None):
         ``chi2`` (sum over magnitude and phase), ``max_abs_db``, ``max_abs_deg``;
         ``new_path`` True when the response without the effect is nil (below 1e-6 of the
         one with it at every point: an off-diagonal pair only the effect produces), where
-        chi^2 counts the whole signal, 1/sigma^2 per point in magnitude and in phase,
-        and the dB maxima are None.
+        chi^2 counts the whole signal, 1/sigma^2 per point in magnitude and in phase over
+        the points of coherence above 0.5 (sigma and coherence of the response with the
+        effect), and the dB maxima are None.
     """
     if np.all(np.abs(without) < 1e-6 * np.abs(with_effect)):
         if noise is not None:
-            sigma = bm.sigma_from_coherence(bm.coherence_model(
-                with_effect, noise["band_coherence"], noise["floor_db"]), noise["averages"])
-        return {"chi2": float(np.sum(2.0 / sigma ** 2)), "max_abs_db": None,
+            coherence = bm.coherence_model(with_effect, noise["band_coherence"],
+                                           noise["floor_db"])
+            sigma = bm.sigma_from_coherence(coherence, noise["averages"])
+        seen = coherence > 0.5     # a point under the sensor floor shows nothing
+        return {"chi2": float(np.sum(2.0 / sigma[seen] ** 2)), "max_abs_db": None,
                 "max_abs_deg": None, "new_path": True}
     r = np.log(with_effect / without)
     chi2 = float(np.sum((r.real ** 2 + r.imag ** 2) / sigma ** 2))
