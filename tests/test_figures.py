@@ -236,7 +236,7 @@ def test_a_variant_colour_does_not_depend_on_the_process_hash_seed():
     """Python's ``hash`` of a str changes with PYTHONHASHSEED; the colour must not."""
     code = ("from hamsas_cli.plots import variant_color; "
             "print(variant_color('tuned'), variant_color('closed (relative)'))")
-    here = Path(plots.__file__).parents[1]  # the hamsas_cli under test, not another one
+    here = Path(plots.__file__).parents[2]  # the hamsas_cli under test, not another one
     seen = set()
     for seed in ("1", "2", "3"):
         env = {**os.environ, "PYTHONHASHSEED": seed}
@@ -247,9 +247,9 @@ def test_a_variant_colour_does_not_depend_on_the_process_hash_seed():
 
 def test_names_of_one_figure_never_share_a_colour():
     names = ["before", "tuned", "open loop", "closed (relative, g = 3000 N s/m)", "ip30mhz"]
-    colors = plots._colors(names)
+    colors = plots.style._colors(names)
     assert len(set(colors.values())) == len(names)
-    assert plots._colors(reversed(names)) == colors  # the set decides, not the order
+    assert plots.style._colors(reversed(names)) == colors  # the set decides, not the order
     assert colors["ip30mhz"] == plots.variant_color("ip30mhz")
     assert not any(is_green(c) for c in plots.VARIANT_PALETTE + tuple(
         plots.DOF_COLORS.values()))

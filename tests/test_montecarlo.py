@@ -458,7 +458,7 @@ def test_histograms_take_identical_values():
     # cannot bin a zero-width range, the plot must still be drawn
     import matplotlib.pyplot as plt
 
-    from hamsas_cli.plots import _histogram
+    from hamsas_cli.plots.studies import _histogram
 
     fig, ax = plt.subplots()
     _histogram(ax, np.full(50, 0.2933), 40)
