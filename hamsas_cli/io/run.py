@@ -151,13 +151,14 @@ def run_folder(folder: str | Path, identity: RunIdentity, command_line: Sequence
     Raises
     ------
     DataError
-        Before anything is computed or written, if ``folder`` may not take this run
-        (:func:`check_target`), or cannot be created (one line naming it).
+        Before anything is computed or written, if ``folder`` may not take this run (it
+        is not proven hamsas's, holds another run without ``force``, or lies inside a run:
+        :mod:`hamsas_cli.io.publish`), or cannot be created (one line naming it); at
+        publication, if what is there by then may not be replaced.
     """
     folder = Path(folder)
     started = time.time()
-    this = (f"{identity.command} of {identity.config_name!r} "
-            f"{identity.config_hash[:8]}")
+    this = f"{identity.command} of {identity.config_name!r} {identity.config_hash[:8]}"
     refuse_inside_a_run(folder)
     remove_stale(folder)  # first: a dead run's holder may give back what it moved aside
     check_target(folder, identity.key, this, force)
