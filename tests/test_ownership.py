@@ -265,6 +265,15 @@ def test_a_manifest_copied_from_a_real_run_proves_nothing(real_run, tmp_path):
     assert snapshot(tmp_path) == before
 
 
+def test_a_lone_claimed_manifest_is_not_a_run(tmp_path):
+    folder = tmp_path / "run"
+    folder.mkdir()
+    (folder / "manifest.json").write_text('{"schema": "hamsas.run"}')
+    line = one_line_error(_again(folder, "--force"))
+    assert "holds only a manifest.json that hamsas did not write" in line
+    assert (folder / "manifest.json").read_text() == '{"schema": "hamsas.run"}'
+
+
 def test_a_run_inside_another_runs_folder_is_refused(run_copy):
     """``--out runA/ip30mhz/nested``: the outer run again would have deleted it."""
     before = snapshot(run_copy.parent)

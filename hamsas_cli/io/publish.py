@@ -141,10 +141,11 @@ def verified_manifest(folder: Path, shown: Path | None = None) -> dict[str, Any]
             manifest = json.loads(read_text(folder / MANIFEST, "a run manifest"))
             listed = _listed_files(manifest)
     if listed is None:
-        first = next((p for p, _ in entries if p != MANIFEST), MANIFEST)
-        raise DataError(f"{shown}: holds {first} and no {MANIFEST} that hamsas wrote (not a "
-                        f"hamsas run); expected a new or empty folder, or a hamsas run folder "
-                        f"({_NEVER})")
+        first = next((p for p, _ in entries if p != MANIFEST), None)
+        holds = (f"holds {first} and no {MANIFEST} that hamsas wrote" if first else
+                 f"holds only a {MANIFEST} that hamsas did not write")
+        raise DataError(f"{shown}: {holds} (not a hamsas run); expected a new or empty "
+                        f"folder, or a hamsas run folder ({_NEVER})")
     parents = {p.rsplit("/", k)[0] for p in listed for k in range(1, p.count("/") + 1)}
     for path, info in entries:
         if path == MANIFEST or (stat.S_ISDIR(info.st_mode) and path in parents):
