@@ -23,6 +23,7 @@ import blind_effects as be  # noqa: E402
 import blind_measure as bm  # noqa: E402
 import blind_model as bp  # noqa: E402
 import blind_score as bs  # noqa: E402
+import blind_sets  # noqa: E402
 import blind_write as bw  # noqa: E402
 from blind_classes import answers  # noqa: E402
 
@@ -178,3 +179,24 @@ def test_a_path_the_declared_model_lacks_counts_only_where_it_rises_above_the_fl
     assert size["new_path"] and size["max_abs_db"] is None
     # the points below 1 Hz, each 1/sigma^2 in magnitude and in phase (coherence 0.98 to 1e-4)
     assert size["chi2"] == pytest.approx(np.sum(F < 1.0) * 2 / sigma ** 2, rel=1e-3)
+
+
+@pytest.mark.parametrize("name", ["control", "sensor_among_three", "cross_coupling_sensor",
+                                  "cross_coupling_plant", "yaw_in_x", "support_resonance",
+                                  "shelf_calibration"])
+def test_a_set_is_files_of_one_isolator_read_by_their_sensors(name):
+    for seed in range(5):
+        p = blind_sets.plan(f"set:{name}", np.random.default_rng(seed))
+        entries = p["entries"]
+        assert p["is_set"] and len(entries) >= 2
+        assert len({e["file"] for e in entries}) == len(entries)       # no file twice
+        for e in entries:   # an off-diagonal file is read by the sensor of its table DOF
+            assert e["channel"].split("_s")[0] == e["dof"]
+        readout = [s for s in p["effects"] if s.get("channel")]
+        assert all(any(e["channel"] == s["channel"] for e in entries) for s in readout)
+    if name == "sensor_among_three":
+        assert len({e["channel"] for e in entries if e["dof"] == entries[0]["dof"]}) == 3
+    if name.startswith(("cross_coupling", "yaw")):
+        assert any(e["input"] != e["dof"] for e in entries)
+    if name == "control":
+        assert len({e["dof"] for e in entries}) < len(entries)          # a repeated sweep
