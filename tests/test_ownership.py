@@ -265,6 +265,18 @@ def test_a_manifest_copied_from_a_real_run_proves_nothing(real_run, tmp_path):
     assert snapshot(tmp_path) == before
 
 
+@pytest.mark.parametrize("out", [".", "", "..", "sub/..", "/"])
+def test_an_out_that_is_no_folder_name_is_refused_before_anything_runs(tmp_path,
+                                                                       monkeypatch, out):
+    """``--out .`` staged inside the folder it would replace, and was refused only after
+    the whole computation; the root is a mount point."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "sub").mkdir()
+    line = one_line_error(runner.invoke(app, [*RUN, "--out", out]))
+    assert "expected the name of a folder to write" in line
+    assert [p.name for p in tmp_path.iterdir()] == ["sub"]
+
+
 def test_a_lone_claimed_manifest_is_not_a_run(tmp_path):
     folder = tmp_path / "run"
     folder.mkdir()

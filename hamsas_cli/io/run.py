@@ -159,6 +159,9 @@ def run_folder(folder: str | Path, identity: RunIdentity, command_line: Sequence
     folder = Path(folder)
     started = time.time()
     this = f"{identity.command} of {identity.config_name!r} {identity.config_hash[:8]}"
+    if folder.name in ("", "..") or folder.is_mount():  # Path(".").name is ""
+        raise DataError(f"{folder}: expected the name of a folder to write, not '.', '..' or "
+                        "a mount point (a run folder is replaced as a whole)")
     refuse_inside_a_run(folder)
     remove_stale(folder)  # first: a dead run's holder may give back what it moved aside
     check_target(folder, identity.key, this, force)
