@@ -79,9 +79,10 @@ def plot_sweep(
         x = points[:, swept[0]]
         order = np.argsort(x, kind="stable")
         joined = len(swept) == 1  # else the other keys' points would zig-zag
-        styles = [{"color": DOF_COLORS[d], "ls": "-", "marker": ".", "lw": 1.5}
-                  for d in dofs.TABLE_DOFS] + [
-                  {"color": DOF_COLORS["x"], "ls": "--", "marker": "s", "lw": 2.2}]
+        # a marker of its own per DOF: two curves that meet stay told apart
+        styles = [{"color": DOF_COLORS[d], "ls": "-", "marker": m, "ms": 4, "lw": 1.5}
+                  for d, m in zip(dofs.TABLE_DOFS, "o^vDPX", strict=True)] + [
+                  {"color": DOF_COLORS["x"], "ls": "--", "marker": "s", "ms": 6, "lw": 2.2}]
         for label, (_, (i, margin)) in _merge_equal(
                 {label: (i, m) for i, (label, m) in enumerate(series)},
                 lambda item: item[1]).items():
@@ -123,7 +124,7 @@ def plot_sweep(
     for ax in axes[:, 0]:
         ax.set_ylabel(labels[1])
     fig.colorbar(mesh, ax=list(axes.flat[:len(series)]), label=margin_label)
-    fig.suptitle(title or f"requirement margin vs {names}")
+    fig.suptitle(_title(title or f"requirement margin vs {names}"))
     return fig
 
 
@@ -144,7 +145,7 @@ def plot_montecarlo_bands(result, title: str = "") -> Figure:
     for ax in axes[1]:
         ax.set_xlabel("frequency [Hz]")
     _legend(fig, (axes[0, 0],), ncols=3)
-    fig.suptitle(title or f"ground-to-table |T_ii|, {result.n_variants} variants")
+    fig.suptitle(_title(title or f"ground-to-table |T_ii|, {result.n_variants} variants"))
     return fig
 
 
@@ -172,7 +173,7 @@ def plot_cross_coupling_histogram(result, title: str = "") -> Figure:
     ax.set_ylabel("variants [1]")
     ax.grid(True, alpha=0.3)
     _legend(fig, (ax,), loc="outside right upper", ncols=1)
-    ax.set_title(title or f"cross-coupling, {result.n_variants} variants")
+    ax.set_title(_title(title or f"cross-coupling, {result.n_variants} variants"))
     return fig
 
 
