@@ -281,12 +281,18 @@ def test_damp_figures_draw_the_sensor_noise_and_the_loop_margins(damp):
     fig = plots.plot_loop_gain(damp.frequency_hz, loop.loop_gain, "loop",
                                gain_margin=loop.gain_margin,
                                phase_margin_deg=loop.phase_margin_deg,
-                               crossover_hz=loop.crossover_hz)
+                               crossover_hz=loop.crossover_hz,
+                               crossings_hz=loop.crossings_hz)
     assert_units_and_legends(fig)
     mag, phase = fig.axes[:2]
     assert any(t.startswith("gain margin") for t in legend_entries(mag))
     crossings = next(t for t in legend_entries(mag) if t.startswith("unity-gain crossings"))
     assert f"{loop.crossover_hz:.3g}" in crossings
+    # each crossing where |L| = 1: 2 %, |L| interpolated in log-log between 2000 points
+    log_mag = np.interp(np.log(loop.crossings_hz), np.log(damp.frequency_hz),
+                        np.log(np.abs(loop.loop_gain)))
+    np.testing.assert_allclose(np.exp(log_mag), 1.0, rtol=0.02)
+    assert all(f"{c:.3g}" in crossings for c in loop.crossings_hz)
     bar = next(ln for ln in phase.lines if ln.get_label().startswith("phase margin"))
     # The bar ends on the drawn phase curve at the crossover. 2 deg: python-control and
     # the figure interpolate between the 2000 grid points differently (the phase moves

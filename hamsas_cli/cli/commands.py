@@ -479,7 +479,7 @@ def damp_command(
                 f, loop.loop_gain, f"loop gain, {v.variant}, {label}"
                 + ("" if loop.stable else ": UNSTABLE"),
                 gain_margin=loop.gain_margin, phase_margin_deg=loop.phase_margin_deg,
-                crossover_hz=loop.crossover_hz),
+                crossover_hz=loop.crossover_hz, crossings_hz=loop.crossings_hz),
                 run.path(v.variant, f"damp_loop_gain.{figure_format}"))
 
             typer.echo(f"# {v.variant}: {label}, high-pass {report.highpass_hz:g} Hz, low-pass "

@@ -155,14 +155,6 @@ def _phase_crossover_hz(frequency_hz: np.ndarray, loop_gain: np.ndarray, gain_ma
     return float(np.exp(log_f[np.argmin(np.abs(log_mag + np.log(gain_margin)))]))
 
 
-def _unity_crossings_hz(frequency_hz: np.ndarray, loop_gain: np.ndarray) -> np.ndarray:
-    """Every frequency where ``|L|`` crosses 1 (linear in log f and log |L|) [Hz]."""
-    log_mag = np.log(np.abs(loop_gain))
-    k = np.flatnonzero(np.sign(log_mag[:-1]) * np.sign(log_mag[1:]) < 0)
-    t = log_mag[k] / (log_mag[k] - log_mag[k + 1])
-    return np.exp(np.log(frequency_hz[k]) + t * np.log(frequency_hz[k + 1] / frequency_hz[k]))
-
-
 def plot_loop_gain(
     frequency_hz: np.ndarray,
     loop_gain: np.ndarray,
@@ -171,9 +163,10 @@ def plot_loop_gain(
     gain_margin: float | None = None,
     phase_margin_deg: float | None = None,
     crossover_hz: float | None = None,
+    crossings_hz: Sequence[float] = (),
 ) -> Figure:
     """Bode plot of an open-loop gain ``L`` (magnitude as a ratio, phase in degrees), with
-    every unity-gain crossing marked and its stability margins drawn where given.
+    its unity-gain crossings marked and its stability margins drawn where given.
 
     Parameters
     ----------
@@ -192,6 +185,9 @@ def plot_loop_gain(
         drawn as a bar from the nearest -180 deg line at ``crossover_hz``.
     crossover_hz : float, optional
         The unity-gain crossover the phase margin is taken at [Hz].
+    crossings_hz : sequence of float
+        Every unity-gain crossing [Hz]: a vertical line on both panels and a dot on
+        ``|L| = 1`` each, listed in the legend.
     """
     f = np.asarray(frequency_hz, dtype=float)
     loop_gain = np.asarray(loop_gain)
@@ -206,7 +202,7 @@ def plot_loop_gain(
     for k, p in enumerate(critical):
         ax_phase.axhline(p, color="k", lw=0.8, ls=":",
                          label="-180 deg (mod 360)" if k == 0 else None)
-    crossings = _unity_crossings_hz(f, loop_gain)
+    crossings = np.asarray(crossings_hz, dtype=float)
     for k, at in enumerate(crossings):
         for ax in (ax_mag, ax_phase):
             ax.axvline(at, color="0.4", lw=1.0, ls="--", label=(

@@ -171,6 +171,8 @@ class LoopResult:
         (inf if |L| never crosses 1).
     crossover_hz : float
         That crossing's frequency (nan if none).
+    crossings_hz : (ncross,) float ndarray
+        Every unity-gain crossing [Hz], increasing (empty if |L| never crosses 1).
     stable : bool
         No encirclement of -1 (the open loop being stable).
     """
@@ -184,6 +186,7 @@ class LoopResult:
     gain_reduction_margin: float
     phase_margin_deg: float
     crossover_hz: float
+    crossings_hz: np.ndarray
     stable: bool
 
 
@@ -215,6 +218,7 @@ def close_loop(plant: np.ndarray, k: np.ndarray, frequency_hz: np.ndarray) -> Lo
         noise_to_table=noise, loop_gain=loop, gain_margin=float(gm),
         gain_reduction_margin=reduction,
         phase_margin_deg=float(pm), crossover_hz=float(wgc / (2 * np.pi)),
+        crossings_hz=np.sort(np.asarray(wgcs, dtype=float)) / (2 * np.pi),
         stable=encirclements(loop) == 0,
     )
 
