@@ -62,6 +62,26 @@ def test_a_planted_symlink_never_redirects_a_write(tmp_path):
     assert final.is_file() and not final.is_symlink() and final.read_text() == "new"
 
 
+def test_a_file_made_at_the_name_while_hamsas_writes_is_never_replaced(tmp_path):
+    """Issue 18: the -o check runs before the computation; a file the user saves at that
+    name in the meantime is kept, and the result is not written over it (one line)."""
+    target = tmp_path / "ss.h5"
+    with pytest.raises(DataError, match="appeared while hamsas was writing"), \
+            atomic_path(target) as tmp:
+        tmp.write_text("hamsas result")
+        target.write_text("the user's file")
+    assert target.read_text() == "the user's file"
+    assert _leftovers(tmp_path) == []
+
+
+def test_a_new_name_is_written_whole(tmp_path):
+    target = tmp_path / "ss.h5"
+    with atomic_path(target) as tmp:
+        tmp.write_text("hamsas result")
+    assert target.read_text() == "hamsas result" and target.stat().st_nlink == 1
+    assert _leftovers(tmp_path) == []
+
+
 def test_an_existing_file_as_output_folder_is_one_line(tmp_path):
     blocker = tmp_path / "out"
     blocker.write_text("not a folder")

@@ -3,9 +3,16 @@
 The file is written inside a private folder that :func:`tempfile.mkdtemp` creates
 beside the target: exclusively, with an unpredictable name and mode 0700. Nobody else
 can then plant a link or a file at the temporary path, even in a shared output
-folder. On success the file is renamed over the final name. ``os.replace`` swaps the
-directory entry itself, so a symlink planted at the final name is replaced, and its
-target is never written. On any failure, an exception, Ctrl-C, or SIGTERM (which the CLI
+folder. On success the file is put in place under the final name:
+
+- when nothing was at the final name as the write began, by a hard link, which fails if
+  anything appeared there meanwhile (a file a user made while hamsas computed is never
+  replaced: one line, the temporary file removed);
+- when a file was there (one the caller has checked may be replaced: a ``-o`` file
+  hamsas wrote, with ``--force``), by ``os.replace``, which swaps the directory entry
+  itself, so a symlink planted at the final name is replaced and its target never
+  written.
+ On any failure, an exception, Ctrl-C, or SIGTERM (which the CLI
 turns into an exception), the private folder is removed and the final name is left as
 it was.
 """
@@ -13,6 +20,7 @@ it was.
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import shutil
 import tempfile
@@ -34,6 +42,7 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         is an existing folder.
     """
     path = Path(path)
+    was_there = os.path.lexists(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         if path.is_dir() and not path.is_symlink():
@@ -52,6 +61,28 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         interrupt.check()  # a signal whose exception was swallowed: do not publish
         if tmp.is_symlink() or not tmp.is_file():
             raise DataError(f"{tmp}: the temporary file is not a regular file; not renamed")
-        os.replace(tmp, path)
+        _put_in_place(tmp, path, was_there)
     finally:
         shutil.rmtree(private, ignore_errors=True)
+
+
+_NO_HARD_LINKS = (errno.EPERM, errno.EOPNOTSUPP, errno.EXDEV, errno.EMLINK)
+"""Errors of ``link(2)`` on a file system without hard links (FAT, some FUSE mounts):
+there the file is renamed into place, as before (the check at the start still holds)."""
+
+
+def _put_in_place(tmp: Path, path: Path, was_there: bool) -> None:
+    """Publish ``tmp`` as ``path``: a new name only if it is still free (module doc)."""
+    if was_there:
+        os.replace(tmp, path)
+        return
+    try:
+        os.link(tmp, path)
+    except FileExistsError:
+        raise DataError(f"{path}: appeared while hamsas was writing it (not there when the "
+                        "run began); expected nothing else to write that name: it was left "
+                        "as it is and this result not written") from None
+    except OSError as exc:
+        if exc.errno not in _NO_HARD_LINKS:
+            raise
+        os.replace(tmp, path)
