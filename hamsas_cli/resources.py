@@ -76,8 +76,20 @@ def default_memory_limit_bytes() -> int:
     return int(DEFAULT_FRACTION * available_memory_bytes())
 
 
+def format_count(n: float) -> str:
+    """A count or size of any magnitude, three significant digits: ``2e+04``, ``9.22e+18``,
+    also for an integer past the float range (a product of sweep axes), which ``:g`` and
+    ``str`` cannot show."""
+    if n < 1e15:
+        return f"{n:.3g}"
+    exponent = math.floor(math.log10(n))  # exact enough for any int (math.log10 takes them)
+    return f"{n / 10**exponent:.3g}e+{exponent}"
+
+
 def format_bytes(n: float) -> str:
     """``19.2 GB``: three significant digits in SI units (1 GB = 1e9 bytes)."""
+    if n >= 1e15:
+        return f"{format_count(n)} B"
     for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
         if n >= size:
             return f"{n / size:.3g} {unit}"

@@ -41,13 +41,26 @@ class Table:
     def column(self, name: str) -> np.ndarray:
         """One numeric column [float]; a one-line DataError if it is absent or not numeric."""
         if name not in self.names:
-            raise DataError(f"{self.path}: no column {name!r}: the columns are "
-                            f"{', '.join(self.names)}")
+            raise DataError(f"{self.path}: no column {excerpt(name)!r}: the columns are "
+                            f"{shown_columns(self.names)}")
         if name in self.bad_cells:
             line, cell = self.bad_cells[name]
-            raise DataError(f"{self.path}: line {line}: {name} = {cell!r}: expected a finite "
-                            "number")
+            raise DataError(f"{self.path}: line {line}: {excerpt(name)} = {excerpt(cell)!r}: "
+                            "expected a finite number")
         return self.values[name]
+
+
+def excerpt(text: str, limit: int = 40) -> str:
+    """A name or cell read from a file, as an error line quotes it: control characters
+    escaped, at most ``limit`` characters (a 3000-character header is not repeated)."""
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in text[:limit + 1])
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def shown_columns(names: Sequence[str], most: int = 8) -> str:
+    """Column names for an error line: each an :func:`excerpt`, at most ``most`` of them."""
+    shown = ", ".join(excerpt(n) for n in names[:most])
+    return shown + (f", ... ({len(names)} columns)" if len(names) > most else "")
 
 
 MAX_TEXT_BYTES = 10_000_000
@@ -178,16 +191,16 @@ def read_table(path: str | Path, required: Sequence[str] = ()) -> Table:
         if header is None:
             header = cells
             if len(set(header)) != len(header) or not all(header):
-                raise DataError(f"{path}: line {number}: header {header}: expected distinct, "
-                                "non-empty column names")
+                raise DataError(f"{path}: line {number}: header {shown_columns(header)}: "
+                                "expected distinct, non-empty column names")
             missing = [name for name in required if name not in header]
             if missing:
-                raise DataError(f"{path}: line {number}: columns {', '.join(header)}: expected "
-                                f"also {', '.join(missing)}")
+                raise DataError(f"{path}: line {number}: columns {shown_columns(header)}: "
+                                f"expected also {', '.join(missing)}")
             continue
         if len(cells) != len(header):
             raise DataError(f"{path}: line {number}: {len(cells)} values: expected "
-                            f"{len(header)} ({', '.join(header)})")
+                            f"{len(header)} ({shown_columns(header)})")
         rows.append(cells)
         lines.append(number)
     if header is None or not rows:

@@ -2,11 +2,19 @@
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 import pytest
 
+from hamsas_cli.cli.app import NO_PROGRESS_ENV
 from hamsas_cli.config.parameters import Parameters, apply_overrides, load_config, validate
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Progress lines off (in subprocesses too): an output check must not depend on how
+    fast the machine is; a test of the progress lines unsets it."""
+    os.environ[NO_PROGRESS_ENV] = "1"
 
 
 @pytest.fixture(scope="session")

@@ -267,7 +267,7 @@ def test_a_readout_delay_is_named_as_one(tmp_path):
     report = json.loads((out / "fit.json").read_text())
     assert report["verdict"] == "effect_found" and report["effects"] == ["time_delay"]
     assert report["parameters"]["time_delay.delay_s"]["value"] == pytest.approx(3e-3, rel=0.1)
-    assert r.output.startswith("verdict: effect found")
+    assert r.stdout.startswith("verdict: effect found")  # stdout: no progress line
 
 
 DAMPING = st.sampled_from(["viscous", "hysteretic", "mixed"])
@@ -314,6 +314,7 @@ def test_a_long_fit_says_in_a_log_which_stage_it_is_at(tmp_path, monkeypatch):
     import importlib
 
     app_module = importlib.import_module("hamsas_cli.cli.app")  # (.app is also the app)
+    monkeypatch.delenv(app_module.NO_PROGRESS_ENV, raising=False)  # conftest sets it
     monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 0.0)
     data = _synth(tmp_path, "--dof", "z", "--effect", "little_pendulum_vertical", "--seed",
                   "5", "--points", "150")
@@ -326,3 +327,7 @@ def test_a_long_fit_says_in_a_log_which_stage_it_is_at(tmp_path, monkeypatch):
     monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 1e9)
     quiet = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(tmp_path / "q")])
     assert quiet.exit_code == 0 and "hamsas fit data.csv:" not in quiet.stderr
+    monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 0.0)
+    monkeypatch.setenv(app_module.NO_PROGRESS_ENV, "1")  # switched off: quiet however slow
+    off = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(tmp_path / "o")])
+    assert off.exit_code == 0 and "hamsas fit data.csv:" not in off.stderr

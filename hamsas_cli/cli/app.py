@@ -7,6 +7,7 @@ import contextlib
 import errno
 import functools
 import math
+import os
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -108,9 +109,7 @@ def single_ip_frequency(params: Parameters, ip_freq: float | None) -> float:
     ``montecarlo``): ``--ip-freq``, or the config's first variant; or one line."""
     if ip_freq is None:
         return params.ip_variants[0].frequency_hz
-    if not (math.isfinite(ip_freq) and ip_freq > 0):
-        raise HamsasError(f"--ip-freq = {ip_freq!r}: expected a frequency in Hz > 0")
-    return ip_freq
+    return FREQUENCY.check("--ip-freq", ip_freq)  # the range of ip_variants.*.frequency_hz
 
 
 MAX_SEED = 2**63 - 1
@@ -140,10 +139,17 @@ ForceOpt = Annotated[
 ]
 
 
-USER_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EACCES, errno.EPERM, errno.EROFS,
-                         errno.ENOTDIR, errno.EISDIR, errno.ENAMETOOLONG})
-"""OS errors the user's environment causes (a full disk, a read-only or wrong output path):
-one line and exit code 2 like any input error; any other OSError is a bug and shows."""
+USER_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EACCES, errno.EPERM,
+                         errno.EROFS, errno.ENOTDIR, errno.EISDIR, errno.ENAMETOOLONG,
+                         errno.ENOENT})
+"""OS errors the user's environment causes (a full disk, a file-size limit, a read-only,
+wrong or vanished path): one line and exit code 2 like any input error; any other OSError
+is a bug and shows."""
+
+_EXPECTED = {errno.ENOSPC: "a disk with space left", errno.EDQUOT: "a disk quota with space left",
+             errno.EFBIG: "a file size the limit allows (ulimit -f)",
+             errno.ENOENT: "a folder that exists (the current one too)"}
+"""What a :data:`USER_ERRNOS` error line says was expected; otherwise a writable path."""
 
 
 def user_errors(fn: F) -> F:
@@ -160,8 +166,9 @@ def user_errors(fn: F) -> F:
             if exc.errno not in USER_ERRNOS:
                 raise
             where = f"{exc.filename}: " if exc.filename else ""
-            typer.echo(f"hamsas: error: {where}{exc.strerror}: expected a writable path "
-                       "with space left", err=True)
+            expected = _EXPECTED.get(exc.errno, "a writable path")
+            typer.echo(f"hamsas: error: {where}{exc.strerror or exc}: expected {expected}",
+                       err=True)
             raise typer.Exit(2) from None
 
     return wrapper  # type: ignore[return-value]
@@ -291,7 +298,14 @@ def run_output(ctx: typer.Context, command: str, params: Parameters, config: Pat
     identity = run_identity(ctx, command, params, config, inputs, exclude)
     folder = out if out is not None else identity.default_folder()
     with run_folder(folder, identity, command_line(ctx), force) as staging:
-        yield Run(staging, folder)
+        try:
+            yield Run(staging, folder)
+        except OSError as exc:  # a full disk: named by the path the file was to have
+            inside = exc.filename and Path(exc.filename).is_relative_to(staging)
+            if not inside:
+                raise
+            shown = folder / Path(exc.filename).relative_to(staging)
+            raise OSError(exc.errno, exc.strerror, str(shown)) from None
     if not quiet:
         manifest = read_manifest(folder) or {}
         entries: dict[str, int] = {}
@@ -307,11 +321,28 @@ def run_output(ctx: typer.Context, command: str, params: Parameters, config: Pat
 PROGRESS_EVERY_S = 5.0
 """How often a run not on a terminal (a log, a batch job) prints a progress line [s]."""
 
+NO_PROGRESS_ENV = "HAMSAS_NO_PROGRESS"
+"""An environment variable: set and not empty, no progress bar or line is shown (a script
+or a test that reads stderr, whatever the machine's speed; docs/reliability.md)."""
+
+
+def _no_progress(n: object) -> None:
+    """The progress reporter when progress is switched off (:data:`NO_PROGRESS_ENV`)."""
+
+
+def progress_off() -> bool:
+    """Whether progress is switched off (:data:`NO_PROGRESS_ENV`)."""
+    return bool(os.environ.get(NO_PROGRESS_ENV))
+
 
 @contextlib.contextmanager
 def progress_reporter(label: str, total: int) -> Iterator[Callable[[int], None]]:
     """Yield ``advance(n)``: a progress bar on a terminal; elsewhere one line on stderr
-    every :data:`PROGRESS_EVERY_S` seconds (done / total, elapsed, the time left)."""
+    every :data:`PROGRESS_EVERY_S` seconds (done / total, elapsed, the time left); nothing
+    with :data:`NO_PROGRESS_ENV` set."""
+    if progress_off():
+        yield _no_progress
+        return
     if sys.stderr.isatty():
         with typer.progressbar(length=total, label=label, file=sys.stderr) as bar:
             yield bar.update
@@ -336,7 +367,9 @@ def stage_reporter(label: str) -> Callable[[str], None]:
     """``report(stage)`` for a command of uneven stages (``hamsas fit``): one line on stderr,
     ``label: stage, N s elapsed``, once :data:`PROGRESS_EVERY_S` seconds have passed since
     the start or the last line, so that a short run stays quiet and a long one shows in a
-    log."""
+    log; nothing with :data:`NO_PROGRESS_ENV` set."""
+    if progress_off():
+        return _no_progress
     start = last = time.monotonic()
 
     def report(stage: str) -> None:

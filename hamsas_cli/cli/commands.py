@@ -52,6 +52,7 @@ from hamsas_cli.io.reports import write_damp, write_tune
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.derived import derived_quantities
 from hamsas_cli.noise.budget import noise_budget, noise_budget_memory_bytes
+from hamsas_cli.resources import format_count
 from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.statespace import state_space
@@ -70,7 +71,8 @@ from hamsas_cli.studies.sweep import (
     configure,
     coupled_mode_hz,
     grid_points,
-    parse_axis,
+    grid_size,
+    parse_axes,
     sweep_features,
     sweep_memory_bytes,
 )
@@ -589,12 +591,12 @@ def sweep_command(
     if not set_:
         raise HamsasError("hamsas sweep: expected at least one --set KEY=start:stop:n")
     base, source = _params(config, None, fix)
-    axes = [parse_axis(spec) for spec in set_]
-    points = grid_points(axes)
+    axes = parse_axes(set_)
     keys = [a.key for a in axes]
-    n = base.noise.frequency_grid.points
-    check_memory(max_memory, f"sweep: {len(points)} grid points x {n:g} frequencies",
-                 sweep_memory_bytes(len(points), n), "fewer sweep points")
+    n, size = base.noise.frequency_grid.points, grid_size(axes)
+    check_memory(max_memory, f"sweep: {format_count(size)} grid points x {n:g} frequencies",
+                 sweep_memory_bytes(size, n), "fewer sweep points")
+    points = grid_points(axes)
     with run_output(ctx, "sweep", base, config, out, force, quiet=json_) as run:
         configured = [configure(base, axes, point, source) for point in points]
         models = [assemble(p, f_ip) for p, f_ip in configured]

@@ -3,7 +3,6 @@ the app of :mod:`hamsas_cli.cli`). Nothing physical here."""
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Annotated, Literal
@@ -33,9 +32,19 @@ from hamsas_cli.config.effects import EFFECTS
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.fitter import fit_measurement, forms_summary
 from hamsas_cli.fit.input_checks import InputMistake, likely_input_mistakes
+from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_pairs
 from hamsas_cli.fit.sensor import producible_pairs
-from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
+from hamsas_cli.fit.synth import (
+    MAGNITUDE_NOISE,
+    NOISE_FLOOR,
+    PERTURBATION,
+    PHASE_NOISE,
+    NoiseModel,
+    perturbed,
+    synthesize,
+    with_default_effect,
+)
 from hamsas_cli.io.dtt import dtt_channel_listing
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import fitted_or_refusal, write_fit
@@ -269,12 +278,16 @@ def synth_command(
     check_band("--fmin --fmax", fmin, fmax)
     params, _ = _params(config, None, set_)
     f_ip = single_ip_frequency(params, ip_freq)
-    checks = [("--points", points, points >= 2), ("--perturb", perturb, perturb >= 0),
-              ("--noise-db", noise_db, noise_db > 0), ("--noise-deg", noise_deg, noise_deg > 0),
-              ("--averages", averages, averages >= 1)]
-    for name, value, ok in checks:
-        if not (ok and math.isfinite(value)):
-            raise HamsasError(f"{name} = {value!r}: expected a finite value > 0")
+    if not 2 <= points <= MAX_MEASURED_POINTS:  # from the integer, before any array
+        raise HamsasError(f"--points {points}: expected 2 to {MAX_MEASURED_POINTS} (the most "
+                          "hamsas fit reads)")
+    for name, limits, value in (("--perturb", PERTURBATION, perturb),
+                                ("--noise-db", MAGNITUDE_NOISE, noise_db),
+                                ("--noise-deg", PHASE_NOISE, noise_deg),
+                                ("--floor-db", NOISE_FLOOR, floor_db)):
+        limits.check(name, value)
+    if averages < 1:
+        raise HamsasError(f"--averages = {averages}: expected >= 1")
     rng = np.random.default_rng(seed)
     true, true_ip, knobs = perturbed(params, f_ip, dof, rng, perturb)
     if effect != "none":

@@ -21,6 +21,8 @@ from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
+from hamsas_cli.errors import ConfigError
+
 
 def finite(v: float) -> float:
     """Validator: refuse inf and NaN."""
@@ -62,6 +64,15 @@ class Range:
         if not self.low <= v <= self.high:
             raise ValueError(f"{self.expected} ({self.reason})")
         return v
+
+    def check(self, where: str, v: float) -> float:
+        """``v`` if it lies in the range, else a one-line ConfigError naming ``where``
+        (a command-line option or a sweep axis), the value and the range with its reason:
+        ``--ip-freq = 1e+300: expected a number [Hz] from 0.0001 to 10000 (...)``."""
+        try:
+            return self(float(v))
+        except (ValueError, TypeError) as exc:
+            raise ConfigError(f"{where} = {v!r}: {exc}") from None
 
 
 # The ranges. Reasons are the ones the error line gives.

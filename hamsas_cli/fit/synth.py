@@ -34,12 +34,28 @@ from hamsas_cli.config.effects import (
     TimeDelay,
 )
 from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.config.types import Range
 from hamsas_cli.dofs import dof_group
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.fitter import active_knobs, knob_value, set_knobs
 from hamsas_cli.fit.measurement import Measurement, validate_measurement
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.units import DB_PER_NEPER
+
+MAGNITUDE_NOISE = Range(1e-6, 20.0, "dB", "a standard error of 20 dB is a factor 10 in "
+                        "magnitude, beyond which an estimate carries nothing")
+"""In-band magnitude noise of ``hamsas synth --noise-db`` [dB]."""
+
+PHASE_NOISE = Range(1e-6, 180.0, "deg", "beyond half a turn a phase carries nothing")
+"""In-band phase noise of ``hamsas synth --noise-deg`` [deg]."""
+
+NOISE_FLOOR = Range(-300.0, 60.0, "dB re ground", "from far below any sensor to a floor "
+                    "1000 times the ground motion")
+"""Sensor noise floor of ``hamsas synth --floor-db`` [dB re ground]."""
+
+PERTURBATION = Range(0.0, 2.0, "", "a log-normal spread of exp(2) = 7.4 already moves a "
+                     "knob over a decade, past most of its bounds")
+"""Spread of the true knobs of ``hamsas synth --perturb`` (dimensionless)."""
 
 
 @dataclass(frozen=True)

@@ -62,6 +62,10 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         if tmp.is_symlink() or not tmp.is_file():
             raise DataError(f"{tmp}: the temporary file is not a regular file; not renamed")
         _put_in_place(tmp, path, was_there)
+    except OSError as exc:
+        if exc.filename is not None or exc.errno is None:
+            raise
+        raise OSError(exc.errno, exc.strerror, str(path)) from None  # a write: name the file
     finally:
         shutil.rmtree(private, ignore_errors=True)
 

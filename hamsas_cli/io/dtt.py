@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import io
 import math
+import re
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,6 +28,9 @@ from hamsas_cli.io.data_file import (
     stated_dof,
 )
 
+_EMPTY_STREAM = re.compile(rb"<Stream\b[^>]*?(?:/>|>\s*</Stream>)")
+"""A ``<Stream>`` element without data (self-closing or blank)."""
+
 
 def _dtt_access(path: Path):
     with warnings.catch_warnings():
@@ -38,6 +42,11 @@ def _dtt_access(path: Path):
             raise DataError(f"{path}: reading DTT XML needs the 'dttxml' package "
                             "(pip install dttxml)") from None
         data = read_file_bytes(path, "a DTT XML export")
+        empty = _EMPTY_STREAM.search(data)
+        if empty:  # dttxml would decode None: "argument should be a bytes-like object"
+            line = data.count(b"\n", 0, empty.start()) + 1
+            raise DataError(f"{path}: line {line}: an empty <Stream> element: expected "
+                            "base64-encoded data")
         try:  # from the bytes read: no second open, no entity or DTD fetched (ElementTree)
             return dttxml.DiagAccess(io.BytesIO(data))
         except Exception as exc:  # a foreign parser at the data boundary: any failure is bad data

@@ -24,6 +24,7 @@ from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError, HamsasError
 from hamsas_cli.fit.fitter import FitResult, ModelFit
 from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.h5file import atomic_h5
 from hamsas_cli.io.hdf5 import require_finite
 from hamsas_cli.io.provenance import provenance
 from hamsas_cli.io.reports import strict_json
@@ -151,7 +152,7 @@ def write_fit(folder: str | Path, result: FitResult, source: str, name: str | No
     if fitted is not None:
         with atomic_path(paths["fitted.yaml"]) as tmp:
             tmp.write_text(header + yaml_text, encoding="utf-8")
-    with atomic_path(paths["fit.h5"]) as tmp, h5py.File(tmp, "w") as f:
+    with atomic_h5(paths["fit.h5"]) as f:
         f.attrs.update(provenance(SCHEMA, SCHEMA_VERSION, config_yaml=yaml_text,
                                   config_hash=report["fitted_config_hash"] or "",
                                   source=source,

@@ -36,6 +36,7 @@ import numpy as np
 from hamsas_cli import dofs
 from hamsas_cli.errors import DataError, ModelError
 from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.h5file import atomic_h5, created_h5
 from hamsas_cli.io.provenance import provenance, strings
 from hamsas_cli.model.assembly import Model
 from hamsas_cli.noise.budget import DofBudget
@@ -301,8 +302,7 @@ def write_transmissibility(
         "modes/frequency_hz": [x.frequency_hz for x in mode_list],
         "modes/quality_factor": [x.quality_factor for x in mode_list],
         "ip_frequency_hz (attribute)": ip_frequency_hz}, TRANSMISSIBILITY_NON_FINITE)
-    with (atomic_path(path) as tmp,
-          h5py.File(tmp, "w", libver=_libver(len(result.frequency_hz))) as f):
+    with atomic_h5(path, libver=_libver(len(result.frequency_hz))) as f:
         f.attrs.update(provenance(
             SCHEMA, SCHEMA_VERSION, config_yaml=config_yaml, config_hash=config_hash,
             source=source, variant=variant, ip_frequency_hz=ip_frequency_hz,
@@ -425,7 +425,7 @@ def write_noise(
                 ("bands", [(x.start_hz, x.stop_hz, x.worst_factor, x.worst_frequency_hz)
                            for x in b.bands]))})
     require_finite(path, numbers, NOISE_NON_FINITE)
-    with (atomic_path(path) as tmp, h5py.File(tmp, "w", libver=_libver(len(f_hz))) as f):
+    with atomic_h5(path, libver=_libver(len(f_hz))) as f:
         f.attrs.update(provenance(
             NOISE_SCHEMA, NOISE_SCHEMA_VERSION, config_yaml=config_yaml,
             config_hash=config_hash, source=source, variant=variant,
@@ -562,7 +562,7 @@ def write_statespace(
                 **meta,
             }, format="5", do_compression=True)
             return
-        with h5py.File(tmp, "w") as f:
+        with created_h5(tmp, path) as f:
             f.attrs.update(meta)
             for name, matrix in (("A", ss.a), ("B", ss.b), ("C", ss.c), ("D", ss.d)):
                 f.create_dataset(name, data=matrix).attrs["units"] = "SI (see root 'units')"
@@ -647,7 +647,7 @@ def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
     require_finite(path, {"points": points, **{f"features/{name}": values
                                                 for name, values in features.items()}},
                    SWEEP_NON_FINITE)
-    with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
+    with atomic_h5(path) as f:
         f.attrs.update(provenance(SWEEP_SCHEMA, SWEEP_SCHEMA_VERSION, config_yaml=config_yaml,
                                   config_hash=config_hash, source=source))
         key_scale = f.create_dataset("keys", data=_utf8(keys))

@@ -20,7 +20,7 @@ import numpy as np
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError
-from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.h5file import atomic_h5
 from hamsas_cli.io.hdf5 import NonFinite, mark_non_finite, require_finite
 from hamsas_cli.io.provenance import provenance, strings
 from hamsas_cli.montecarlo.study import (
@@ -80,7 +80,7 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
         "summary/nominal_cross_coupling_db": nominal_coupling_db,
         "band_hz (attribute)": result.band_hz,
         "ip_frequency_hz (attribute)": ip_frequency_hz}, MONTECARLO_NON_FINITE)
-    with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
+    with atomic_h5(path) as f:
         f.attrs.update(provenance(
             SCHEMA, SCHEMA_VERSION, config_yaml=to_yaml(params),
             config_hash=config_hash(params), source=source,

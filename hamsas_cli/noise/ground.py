@@ -24,7 +24,13 @@ import numpy as np
 from hamsas_cli.config.parameters import Noise
 from hamsas_cli.config.types import ASD
 from hamsas_cli.errors import DataError
-from hamsas_cli.tables import Table, check_frequency_axis, check_positive, read_table
+from hamsas_cli.tables import (
+    Table,
+    check_frequency_axis,
+    check_positive,
+    read_table,
+    shown_columns,
+)
 
 
 def loglog_interp(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
@@ -113,7 +119,7 @@ def site_spectra(table: Table) -> list[Spectrum]:
     names = [n for n in table.names if n != "frequency_hz"]
     wrong = [n for n in names if not n.endswith(ASD_SUFFIX)]
     if not names or wrong:
-        raise DataError(f"{table.path}: columns {', '.join(table.names)}: expected "
+        raise DataError(f"{table.path}: columns {shown_columns(table.names)}: expected "
                         f"frequency_hz and displacement ASD columns named *{ASD_SUFFIX}")
     return [Spectrum(f"{table.path.name}:{n}", f, check_asd_range(table, n)) for n in names]
 
@@ -350,7 +356,7 @@ def load_noise_inputs(
         others = [n for n in req_table.names if n != "frequency_hz"]
         if requirement_file is None or len(others) != 1:
             raise DataError(f"{req_path}: no column {column!r} (noise.requirement.column): "
-                            f"the columns are {', '.join(req_table.names)}")
+                            f"the columns are {shown_columns(req_table.names)}")
         column = others[0]  # a user's two-column file: its one requirement column
     requirement = requirement_asd(f, req_table, column)
     return NoiseInputs(

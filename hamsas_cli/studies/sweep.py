@@ -12,7 +12,6 @@ each model to a few numbers, so only the blocks' responses are ever held.
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -20,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hamsas_cli.config.parameters import Parameters, apply_overrides, validate
+from hamsas_cli.config.types import FREQUENCY
 from hamsas_cli.errors import ConfigError, ModelError
 from hamsas_cli.model.assembly import Model, check_static_stability, statically_stable
 from hamsas_cli.noise.budget import cumulative_rms, filtered_psd_terms, requirement_per_dof
@@ -49,14 +49,35 @@ BLOCK_BYTES = 256 * 10**6
 
 @dataclass(frozen=True)
 class Axis:
-    """One swept parameter: its key and its values."""
+    """One swept parameter: its key and how its values are made, not the values.
+
+    ``size`` is known from the spec's integers, so the grid's size (:func:`grid_size`) and
+    memory are checked before any axis or product is built (``0.01:0.05:100000000000``
+    would be 800 GB); :attr:`values` builds the array when asked.
+    """
 
     key: str
-    values: np.ndarray
+    size: int
+    first: float = math.nan
+    last: float = math.nan
+    log: bool = False
+    listed: tuple[float, ...] | None = None
+
+    @property
+    def values(self) -> np.ndarray:
+        """The axis's values, shape (size,)."""
+        if self.listed is not None:
+            return np.array(self.listed, dtype=float)
+        return (np.geomspace if self.log else np.linspace)(self.first, self.last, self.size)
 
 
 def parse_axis(spec: str) -> Axis:
-    """``KEY=start:stop:n``, ``KEY=log:start:stop:n`` or ``KEY=v1,v2,...`` -> Axis."""
+    """``KEY=start:stop:n``, ``KEY=log:start:stop:n`` or ``KEY=v1,v2,...`` -> Axis.
+
+    An IP-frequency axis (:data:`IP_FREQUENCY`) is held to the range of
+    ``ip_variants.*.frequency_hz`` (:data:`hamsas_cli.config.types.FREQUENCY`); other
+    keys are validated with each point's config (:func:`configure`).
+    """
     if "=" not in spec:
         raise ConfigError(f"--set {spec!r}: expected KEY=start:stop:n, KEY=log:start:stop:n "
                           "or KEY=v1,v2,...")
@@ -69,24 +90,48 @@ def parse_axis(spec: str) -> Axis:
             if len(parts) != 3 + log:
                 raise ValueError
             start, stop, n = (float(parts[-3]), float(parts[-2]), int(parts[-1]))
-            if n < 1:
+            if n < 1 or (log and (start <= 0 or stop <= 0)):
                 raise ValueError
-            if log and (start <= 0 or stop <= 0):
-                raise ValueError
-            values = np.geomspace(start, stop, n) if log else np.linspace(start, stop, n)
+            axis = Axis(key, n, start, stop, log)
+            ends: tuple[float, ...] = (start, stop)
         else:
-            values = np.array([float(v) for v in text.split(",")])
+            ends = tuple(float(v) for v in text.split(","))
+            axis = Axis(key, len(ends), listed=ends)
     except ValueError:
         raise ConfigError(f"--set {spec!r}: expected KEY=start:stop:n (n >= 1), "
                           "KEY=log:start:stop:n (start, stop > 0) or KEY=v1,v2,...") from None
-    if not np.all(np.isfinite(values)):
+    if not all(math.isfinite(v) for v in ends):
         raise ConfigError(f"--set {spec!r}: expected finite values")
-    return Axis(key, values)
+    if key in IP_FREQUENCY:  # the ends bound every value of a linear or log axis
+        for v in ends:
+            FREQUENCY.check(f"--set {key}", v)
+    return axis
+
+
+def parse_axes(specs: Sequence[str]) -> list[Axis]:
+    """The axes of ``hamsas sweep --set ...`` (:func:`parse_axis`), each key once: a key
+    swept twice is refused, as a YAML key given twice is (the last one would win silently
+    and repeat every point)."""
+    axes = [parse_axis(spec) for spec in specs]
+    seen: dict[str, str] = {}
+    for axis, spec in zip(axes, specs, strict=True):
+        key = IP_FREQUENCY[0] if axis.key in IP_FREQUENCY else axis.key
+        if key in seen:
+            raise ConfigError(f"--set {spec!r}: {axis.key} is swept twice (also by --set "
+                              f"{seen[key]!r}): expected each key once")
+        seen[key] = spec
+    return axes
+
+
+def grid_size(axes: Sequence[Axis]) -> int:
+    """Points of the product grid (an exact integer, whatever its size)."""
+    return math.prod(a.size for a in axes)
 
 
 def grid_points(axes: Sequence[Axis]) -> np.ndarray:
     """The product grid, shape (npoints, naxes), first axis slowest."""
-    return np.array(list(itertools.product(*(a.values for a in axes))), dtype=float)
+    mesh = np.meshgrid(*(a.values for a in axes), indexing="ij")
+    return np.stack([m.ravel() for m in mesh], axis=-1).astype(float)
 
 
 def configure(base: Parameters, axes: Sequence[Axis], point: Sequence[float], source: str
@@ -97,9 +142,7 @@ def configure(base: Parameters, axes: Sequence[Axis], point: Sequence[float], so
     overrides = []
     for axis, value in zip(axes, point, strict=True):
         if axis.key in IP_FREQUENCY:
-            ip_frequency = float(value)
-            if not ip_frequency > 0:
-                raise ConfigError(f"--set {axis.key}={value:g}: expected > 0 Hz")
+            ip_frequency = FREQUENCY.check(f"--set {axis.key}", float(value))
         else:
             v = float(value)  # integral values as YAML ints, so integer keys validate
             overrides.append(f"{axis.key}={int(v) if v.is_integer() else v!r}")
@@ -173,13 +216,13 @@ def sweep_memory_bytes(n_sweep_points: int, n_frequencies: int) -> int:
     Parameters
     ----------
     n_sweep_points : int
-        Points of the product grid (:func:`grid_points`).
+        Points of the product grid (:func:`grid_size`).
     n_frequencies : int
         Frequencies of the noise grid (``noise.frequency_grid.points``).
     """
     n, nf = int(n_sweep_points), int(n_frequencies)
     block = min(n, block_size(nf))
-    return int(n * POINT_BYTES + nf * 10 * 8 + block * _model_working_bytes(nf))
+    return n * POINT_BYTES + int(nf * 10 * 8 + block * _model_working_bytes(nf))  # exact in n
 
 
 def sweep_features(models: Sequence[Model], frequency_hz: np.ndarray, ground_asd: np.ndarray,
