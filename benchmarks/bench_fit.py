@@ -36,7 +36,8 @@ import numpy as np
 
 from hamsas_cli.config.parameters import load_config
 from hamsas_cli.fit import forward
-from hamsas_cli.fit.fitter import fit_measurement
+from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 from hamsas_cli.io.measured import write_csv
 
@@ -82,7 +83,7 @@ def main() -> None:
                     for name in dir(forward):
                         if name.endswith("_CACHE"):
                             getattr(forward, name).clear()
-                    result = fit_measurement(params, 0.03, m)
+                    result = fit_measurement(Model(params, 0.03), m)
                 else:
                     subprocess.run([*command, "fit", "configs/baseline.yaml", str(csv),
                                     "--dof", dof, "--out", str(out)], check=True,
@@ -90,7 +91,7 @@ def main() -> None:
                 times.append(time.perf_counter() - t)
             report = ({"verdict": result.verdict, "baseline_error_db": result.baseline.error_db,
                        "final_error_db": result.final.error_db,
-                       "effects": [e.split("(")[0] for e in result.effects]}
+                       "effects": [e.kind for e in result.final.effects]}
                       if args.in_process else json.loads((out / "fit.json").read_text()))
             rows.append({"dof": dof, "effect_in_data": effect,
                          "verdict": report.get("verdict", "(none)"),

@@ -443,12 +443,13 @@ def test_montecarlo_bands_and_couplings_have_units(montecarlo):
 
 # --------------------------------------------------------------------------- fit
 def test_fit_figure_has_units_and_legends(params):
-    from hamsas_cli.fit.fitter import fit_measurement
+    from hamsas_cli.fit.knobs import Model
+    from hamsas_cli.fit.loop import fit_measurement
     from hamsas_cli.fit.synth import NoiseModel, synthesize
 
     data = synthesize(params, 0.03, np.geomspace(0.05, 50, 300), "z", NoiseModel(),
                       np.random.default_rng(0))
-    fig = plots.plot_fit(fit_measurement(params, 0.03, data, max_effects=0))
+    fig = plots.plot_fit(fit_measurement(Model(params, 0.03), data, max_effects=0))
     assert_units_and_legends(fig)
     assert "[dB re 1 m/m]" in fig.axes[0].get_ylabel()
 

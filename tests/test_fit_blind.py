@@ -24,11 +24,14 @@ from hamsas_cli.config.effects import (
     SensorCalibration,
     TiltCoupling,
 )
-from hamsas_cli.fit.fitter import DB_PER_NEPER, fit_measurement, residual_bands
+from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.residuals import residual_bands
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 from hamsas_cli.io.measured import format_csv, parse_csv
+from hamsas_cli.units import DB_PER_NEPER
 
 
 @dataclass(frozen=True)
@@ -86,7 +89,7 @@ def run(case: Case, baseline):
         data = Measurement(data.frequency_hz, data.values, None, data.dof, data.source)
     # What the fitter sees: the text of a CSV file, and the declared model.
     measured = parse_csv(format_csv(data), case.dof, "blind.csv")
-    result = fit_measurement(baseline, 0.03, measured)
+    result = fit_measurement(Model(baseline, 0.03), measured)
     # The noise level: the error of the true model on the same data, same weights.
     truth_log_ratio = np.log(measured.values / measured_response(true, f_ip, f, case.dof))
     truth_error = _weighted_rms_db(truth_log_ratio, result.sigma)
@@ -218,7 +221,7 @@ def test_baseline_fit_alone_reaches_the_noise_on_600_points(baseline):
     # point, 100 Hz (175 deg off, chi^2 19053 instead of 964); the profile scans find the
     # right basin.
     data, truth_log_ratio = _synth_default(baseline, "x", None, 3)
-    result = fit_measurement(baseline, 0.03, data, max_effects=0)
+    result = fit_measurement(Model(baseline, 0.03), data, max_effects=0)
     sigma = result.sigma
     truth_chi2 = float(np.sum((truth_log_ratio.real / sigma) ** 2
                               + (truth_log_ratio.imag / sigma) ** 2))
@@ -232,7 +235,7 @@ def test_blind_fit_finds_a_25_hz_table_mode_on_600_points(baseline):
     # baseline as above (chi^2 19800 at 90-100 Hz) made the candidates chase that misfit
     # instead of the 25 Hz mode (chi^2 4100 at 20-30 Hz); docs/fitting.md.
     data, truth_log_ratio = _synth_default(baseline, "x", "internal_resonance", 4)
-    result = fit_measurement(baseline, 0.03, data)
+    result = fit_measurement(Model(baseline, 0.03), data)
     assert result.effects and result.effects[0].startswith("internal_resonance"), result.reason
     truth_error = _weighted_rms_db(truth_log_ratio, result.sigma)
     assert result.baseline.error_db > 1.5 * truth_error

@@ -18,8 +18,10 @@ from hamsas_cli.config.effects import (
     TiltCoupling,
 )
 from hamsas_cli.errors import DataError
-from hamsas_cli.fit.fitter import fit_measurement, local_scatter, standard_error
+from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.noise import local_scatter, standard_error
 from hamsas_cli.fit.sensor import measured_response, sensor_ratio
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.extensions import SPRING_BOX_VERTICAL
@@ -257,7 +259,7 @@ def test_fewer_points_than_parameters_is_a_data_error(baseline):
     f = np.array([0.1, 1.0, 10.0])
     m = Measurement(f, np.ones(3, dtype=complex), None, "x", "few.csv")
     with pytest.raises(DataError, match=r"few\.csv: 3 points: expected more than the 7 parameters fitted for x"):
-        fit_measurement(baseline, 0.03, m)
+        fit_measurement(Model(baseline, 0.03), m)
 
 
 def test_a_declared_model_that_already_has_effects_is_fitted(baseline):
@@ -270,7 +272,7 @@ def test_a_declared_model_that_already_has_effects_is_fitted(baseline):
         modal_mass_fraction=0.05)])
     f = np.geomspace(0.01, 50, 150)
     data = synthesize(params, 0.03, f, "z", NoiseModel(), np.random.default_rng(5))
-    result = fit_measurement(params, 0.03, data)
+    result = fit_measurement(Model(params, 0.03), data)
     assert result.effects == (), result.reason
     assert result.final.consistent_with_noise
 

@@ -45,13 +45,9 @@ import numpy as np
 from hamsas_cli.config.edits import DAMPED_ELEMENTS, knob_path_damping, with_values
 from hamsas_cli.config.parameters import load_config
 from hamsas_cli.dofs import dof_group
-from hamsas_cli.fit.fitter import (
-    FitResult,
-    active_knobs,
-    fit_measurement,
-    knob_value,
-    set_knobs,
-)
+from hamsas_cli.fit.knobs import Model, active_knobs
+from hamsas_cli.fit.loop import fit_measurement
+from hamsas_cli.fit.report import FitResult
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.fit.synth import NoiseModel, synthesize
 
@@ -84,10 +80,11 @@ def draw_truth(baseline, seed: int, rng: np.random.Generator) -> Truth:
     values: dict[str, float] = {}
     for k in active_knobs(baseline, dof):
         factor = float(rng.uniform(0.5, 1.5))
-        values[k.name] = float(np.clip(knob_value(baseline, F_IP, k.name) * factor,
+        values[k.name] = float(np.clip(Model(baseline, F_IP).knob(k.name) * factor,
                                        k.lower * 1.01, k.upper / 1.01))
         factors[k.name] = factor
-    knobbed, f_ip = set_knobs(baseline, F_IP, values)
+    knobbed_model = Model(baseline, F_IP).with_knobs(values)
+    knobbed, f_ip = knobbed_model.params, knobbed_model.ip_frequency_hz
     forms: dict[str, str] = {}
     for element in DAMPED_ELEMENTS[dof_group(dof)]:
         if not math.isfinite(knob_path_damping(baseline, element).quality_factor):
@@ -152,7 +149,7 @@ def run_case(baseline, seed: int) -> Record:
     data = synthesize(truth.params, truth.ip_frequency_hz, FREQUENCY_HZ, truth.dof,
                       NoiseModel(), rng)
     start = time.perf_counter()
-    result = fit_measurement(baseline, F_IP, data)
+    result = fit_measurement(Model(baseline, F_IP), data)
     seconds = time.perf_counter() - start
     r = np.log(data.values / measured_response(truth.params, truth.ip_frequency_hz,
                                                FREQUENCY_HZ, truth.dof))

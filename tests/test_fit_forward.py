@@ -16,8 +16,8 @@ from hamsas_cli.config.effects import (
     TiltCoupling,
 )
 from hamsas_cli.errors import ModelError
-from hamsas_cli.fit.fitter import active_knobs, knob_value, set_knobs
 from hamsas_cli.fit.forward import Forward, model_parts
+from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.model.assembly import assemble, summed_matrices
 from hamsas_cli.model.elements import all_elements
@@ -45,18 +45,22 @@ def _structures(baseline):
     ]
 
 
+def _pair(model):
+    return model.params, model.ip_frequency_hz
+
+
 def _forward(params, dof, extra=()):
     """A Forward over the DOF's knobs (and ``extra`` own keys: (key, value)), as the fitter
     builds it: log coordinates, 0.3 per unit."""
     knobs = [k.name for k in active_knobs(params, dof)] + [key for key, _ in extra]
-    origin = np.log([knob_value(params, 0.03, k) for k in knobs[: len(knobs) - len(extra)]]
+    origin = np.log([Model(params, 0.03).knob(k) for k in knobs[: len(knobs) - len(extra)]]
                     + [v for _, v in extra])
 
     def build(x):
         values = dict(zip(knobs, np.exp(origin + 0.3 * x).tolist(), strict=True))
         own = {k: values.pop(k) for k, _ in extra}
-        p, fi = set_knobs(params, 0.03, values)
-        return updated(p, own), fi
+        model = Model(params, 0.03).with_knobs(values)
+        return model.with_params(updated(model.params, own))
 
     return Forward(F, dof, build, np.zeros(len(knobs))), build, len(knobs)
 
@@ -74,7 +78,7 @@ def test_response_equals_the_plain_forward_model(baseline, index):
         for point in (x, x2):
             # The same linear systems solved by two routes: rounding only.
             np.testing.assert_allclose(forward.response(point),
-                                       measured_response(*build(point), F, dof), rtol=1e-9)
+                                       measured_response(*_pair(build(point)), F, dof), rtol=1e-9)
 
 
 @pytest.mark.parametrize("index", range(9))
@@ -86,7 +90,7 @@ def test_jacobian_equals_a_finite_difference_of_the_whole_response(baseline, ind
     jac = forward.log_jacobian(x, np.full(n, 10.0))
 
     def log_response(point):
-        return np.log(measured_response(*build(point), F, dof))
+        return np.log(measured_response(*_pair(build(point)), F, dof))
 
     # Central differences with h = 1e-4: truncation ~h^2 |f'''| and rounding ~1e-12/h,
     # both far below the forward model's own one-sided step error (next line).
@@ -138,7 +142,7 @@ def test_a_model_that_fails_gives_nan_and_a_zero_jacobian(baseline):
     def build(x):
         if x[0] > 0.5:
             raise ModelError("test: no model here")
-        return baseline, 0.03
+        return Model(baseline, 0.03)
 
     forward = Forward(F, "x", build, np.zeros(1))
     assert np.all(np.isfinite(forward.response(np.zeros(1))))

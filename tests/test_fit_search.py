@@ -15,23 +15,16 @@ import pytest
 
 from hamsas_cli.config.edits import updated, with_effects
 from hamsas_cli.config.effects import SensorCalibration, TiltCoupling
-from hamsas_cli.fit.fitter import (
-    GAIN_RANGE,
-    CandidateScore,
-    FittedParameter,
-    ModelFit,
-    _describe,
-    active_knobs,
-    fit_measurement,
-    knob_value,
-    refusal,
-    residual_bands,
-    set_knobs,
-)
+from hamsas_cli.fit.effects import GAIN_RANGE, Effect
 from hamsas_cli.fit.forward import Forward
+from hamsas_cli.fit.knobs import Model, active_knobs
+from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import validate_measurement
+from hamsas_cli.fit.modelfit import CandidateScore, FittedParameter, ModelFit
+from hamsas_cli.fit.residuals import _describe, residual_bands
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
+from hamsas_cli.fit.verdict import refusal
 from hamsas_cli.units import DB_PER_NEPER
 
 
@@ -85,7 +78,7 @@ def _gain_data(baseline, dof, gain, seed):
 @pytest.mark.parametrize(("dof", "gain", "seed"), [("x", 1.07, 6), ("z", 0.95, 7)])
 def test_a_flat_sensor_gain_is_named_and_measured(baseline, dof, gain, seed):
     data, truth = _gain_data(baseline, dof, gain, seed)
-    result = fit_measurement(baseline, 0.03, data)
+    result = fit_measurement(Model(baseline, 0.03), data)
     assert result.verdict == "effect_found", result.reason
     assert result.effects == (f"sensor_gain({dof})",), result.reason
     fitted = next(p for p in result.final.parameters if p.name == "sensor_gain.gain")
@@ -105,22 +98,22 @@ def test_a_flat_sensor_gain_is_named_and_measured(baseline, dof, gain, seed):
 def test_an_implausible_gain_is_refused(baseline):
     """A factor 3 is a wrong channel or unit, not a calibration: refused by its value, even
     with a large BIC gain (the limits are GAIN_RANGE, 0.5-2)."""
-    model = ModelFit("baseline", (), baseline, 0.03, (), np.zeros(3), np.zeros(3), 600.0, 7,
+    model = ModelFit("baseline", (), Model(baseline, 0.03), (), np.zeros(3), np.zeros(3), 600.0, 7,
                      650.0, 614.0, 0.5, 3.0, 2.0, False, ())
 
     def score(g):
         p = FittedParameter("sensor_gain.gain", g, 0.001, "1", 1.0, *GAIN_RANGE)
-        fit = ModelFit("sensor_gain(x)", ("sensor_gain(x)",), baseline, 0.03, (p,),
+        gain = Effect("sensor_gain", "x")
+        fit = ModelFit("sensor_gain(x)", (gain,), Model(baseline, 0.03), (p,),
                        np.zeros(3), np.zeros(3), 100.0, 8, 110.0, 106.0, 0.2, 1.0, 1.0, True,
                        ())
-        return CandidateScore(1, "sensor_gain", "sensor_gain(x)", fit, 500.0, True)
+        return CandidateScore(1, gain, fit, 500.0, True)
 
-    class P:
-        f = np.geomspace(0.01, 100, 50)
+    f = np.geomspace(0.01, 100, 50)
 
-    assert refusal(score(1.07), model, P) == ""
-    assert "outside 0.5-2" in refusal(score(3.0), model, P)
-    assert "outside 0.5-2" in refusal(score(0.4), model, P)
+    assert refusal(score(1.07), model, f) == ""
+    assert "outside 0.5-2" in refusal(score(3.0), model, f)
+    assert "outside 0.5-2" in refusal(score(0.4), model, f)
 
 
 # --------------------------------------------------------------------------- tilt
@@ -137,7 +130,7 @@ def test_tilt_is_found_when_the_table_tilts_more_easily_than_declared(baseline):
     true = with_effects(true, tilt_coupling=TiltCoupling(height_m=-3e-4))
     f = np.geomspace(0.01, 100, 400)
     data = synthesize(true, f_ip, f, "x", NoiseModel(), rng)
-    result = fit_measurement(baseline, 0.03, data)
+    result = fit_measurement(Model(baseline, 0.03), data)
     assert result.effects == ("tilt_coupling",), result.reason
     r = np.log(data.values / measured_response(true, f_ip, f, "x"))
     w = 1 / result.sigma**2
@@ -166,7 +159,7 @@ def test_a_calibration_and_a_tilt_are_found_together_and_both_reported(baseline)
                             dof="x", frequency_hz=0.147, quality_factor=1.14)])
     f = np.geomspace(0.01, 100, 400)
     data = synthesize(true, f_ip, f, "x", NoiseModel(), rng)
-    result = fit_measurement(baseline, 0.03, data)
+    result = fit_measurement(Model(baseline, 0.03), data)
     assert result.verdict == "effect_found", result.reason
     assert {e.split("(")[0] for e in result.effects} == {"sensor_calibration",
                                                           "tilt_coupling"}
@@ -183,10 +176,10 @@ def test_a_second_forward_of_the_same_structure_reuses_the_dependencies(baseline
     rebuilding every part, and its Jacobian is the same as a fresh measurement's."""
     dof = "x"
     knobs = [k.name for k in active_knobs(baseline, dof)]
-    origin = np.log([knob_value(baseline, 0.03, k) for k in knobs])
+    origin = np.log([Model(baseline, 0.03).knob(k) for k in knobs])
 
     def build(x):
-        return set_knobs(baseline, 0.03, dict(zip(knobs, np.exp(origin + 0.3 * x).tolist(),
+        return Model(baseline, 0.03).with_knobs(dict(zip(knobs, np.exp(origin + 0.3 * x).tolist(),
                                                   strict=True)))
 
     f = np.geomspace(0.01, 100, 200)

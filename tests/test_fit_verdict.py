@@ -21,18 +21,19 @@ from typer.testing import CliRunner
 from hamsas_cli.cli import app
 from hamsas_cli.config import load_config
 from hamsas_cli.config.effects import AntiAlias, Effects, SensorResponse, TimeDelay
-from hamsas_cli.fit.fitter import (
+from hamsas_cli.fit.effects import Effect
+from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.modelfit import CandidateScore, FittedParameter, ModelFit
+from hamsas_cli.fit.noise import standard_error
+from hamsas_cli.fit.report import FitResult
+from hamsas_cli.fit.residuals import (
     LINE_SIGMA,
     LINE_SIGNIFICANCE,
-    MAX_MODAL_MASS_FRACTION,
-    CandidateScore,
-    FittedParameter,
     isolated_points,
     measurement_lines,
-    refusal,
-    standard_error,
 )
 from hamsas_cli.fit.sensor import butterworth, readout_chain
+from hamsas_cli.fit.verdict import MAX_MODAL_MASS_FRACTION, refusal
 
 runner = CliRunner()
 EXAMPLES = int(os.environ.get("HAMSAS_FUZZ_EXAMPLES", 6))
@@ -157,26 +158,23 @@ def test_isolated_points_are_glitches_and_noise_makes_none():
 
 
 # --------------------------------------------------------------------------- refusals
-def _score(effect, values, error_db=0.2, phase_deg=1.0, delta_bic=500.0, at_bound=False):
-    from hamsas_cli.fit.fitter import ModelFit
-
-    params = tuple(FittedParameter(f"{effect}.{k}", v, 0.0, "1", v,
+def _score(kind, values, error_db=0.2, phase_deg=1.0, delta_bic=500.0, at_bound=False):
+    effect = Effect(kind, "z")
+    params = tuple(FittedParameter(f"{kind}.{k}", v, 0.0, "1", v,
                                    v if at_bound else v / 10, v * 10)
                    for k, v in values.items())
-    fit = ModelFit(effect, (effect,), load_config(), 0.03, params, np.zeros(3), np.zeros(3),
+    fit = ModelFit(effect.label, (effect,), Model(load_config(), 0.03), params, np.zeros(3),
+                   np.zeros(3),
                    100.0, 3, 110.0, 106.0, error_db, phase_deg, 1.0, True, ())
-    return CandidateScore(1, effect, effect, fit, delta_bic, True)
+    return CandidateScore(1, effect, fit, delta_bic, True)
 
 
 def _model(error_db=0.5, phase_deg=3.0, reduced=2.0):
-    from hamsas_cli.fit.fitter import ModelFit
-
-    return ModelFit("baseline", (), load_config(), 0.03, (), np.zeros(3), np.zeros(3), 600.0,
+    return ModelFit("baseline", (), Model(load_config(), 0.03), (), np.zeros(3), np.zeros(3), 600.0,
                     7, 650.0, 614.0, error_db, phase_deg, reduced, False, ())
 
 
-class _P:
-    f = np.geomspace(0.01, 100, 50)
+_P = np.geomspace(0.01, 100, 50)
 
 
 def test_refusal_rules():
@@ -240,7 +238,6 @@ def test_a_fitted_model_that_is_no_valid_config_keeps_the_fit_and_says_why(
     """No crash, ever: should a fit end where the knobs together make no valid config,
     fit.json and fit.h5 are written with the reason, fitted.yaml is not, exit 0."""
     from hamsas_cli.errors import HamsasError
-    from hamsas_cli.fit.fitter import FitResult
 
     def refuse(self):
         raise HamsasError("fitted model: gas.vertical.wand_length_m = 3.2: expected < 1")

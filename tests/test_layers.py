@@ -102,6 +102,25 @@ def test_imports_go_down_only(module):
                 assert room in ONLY_IN[top], f"{module}:{line} imports {top}"
 
 
+#: The fit room's modules in the loop's order (docs/fitting.md): each imports only earlier ones.
+FIT_STEPS = (
+    "measurement", "knobs", "sensor", "forward", "synth", "input_checks", "noise", "residuals",
+    "problem", "effects", "lsq", "parallel", "candidates", "modelfit", "verdict", "forms", "rounds",
+    "report", "loop",
+)
+
+
+def test_the_fit_room_has_its_steps_in_order():
+    package = "hamsas_cli.fit"
+    rooms = {m.rsplit(".", 1)[1] for m in MODULES if m.startswith(package + ".")}
+    assert rooms == set(FIT_STEPS), rooms ^ set(FIT_STEPS)
+    for i, step in enumerate(FIT_STEPS):
+        for target, line, _ in _imports(MODULES[f"{package}.{step}"]):
+            if target.startswith(package + "."):
+                assert FIT_STEPS.index(target.rsplit(".", 1)[1]) < i, (
+                    f"fit.{step}:{line} imports {target}, a later step")
+
+
 def test_no_import_cycle():
     graph = {m: {t for t, _, _ in _imports(p) if t in MODULES and t != m}
              for m, p in MODULES.items()}

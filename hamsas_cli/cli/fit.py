@@ -30,10 +30,12 @@ from hamsas_cli.cli.app import (
 )
 from hamsas_cli.config.effects import EFFECTS
 from hamsas_cli.errors import HamsasError
-from hamsas_cli.fit.fitter import fit_measurement, forms_summary
 from hamsas_cli.fit.input_checks import InputMistake, likely_input_mistakes
+from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_pairs
+from hamsas_cli.fit.report import forms_summary
 from hamsas_cli.fit.sensor import producible_pairs
 from hamsas_cli.fit.synth import (
     MAGNITUDE_NOISE,
@@ -127,7 +129,7 @@ def fit_command(
     mistakes = likely_input_mistakes(params, f_ip, data)
     with run_output(ctx, "fit", params, config, out, force, inputs=inputs,
                     exclude=("config", "measured")) as run:
-        result = fit_measurement(params, f_ip, data, averages=entry.averages or averages,
+        result = fit_measurement(Model(params, f_ip), data, averages=entry.averages or averages,
                                  max_effects=max_effects,
                                  progress=stage_reporter(f"hamsas fit {measured.name}"))
         notes = {"measurement_set": measurements.source if inputs[0][0] == "set" else None,
@@ -217,7 +219,8 @@ def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake]
     rows = [result.baseline] + ([result.final] if result.final is not result.baseline else [])
     if result.best is not None and result.best is not result.final:
         rows.append(result.best)
-    labels = ["baseline" if not fit.effects else "+ " + " + ".join(fit.effects) for fit in rows]
+    labels = ["baseline" if not fit.effects else "+ " + " + ".join(fit.effect_labels)
+              for fit in rows]
     width = max(44, *map(len, labels))
     typer.echo(f"{'model':<{width}} {'error_dB':>9} {'phase_deg':>9} {'BIC':>11} {'noise?':>6}")
     for fit, label in zip(rows, labels, strict=True):

@@ -40,6 +40,7 @@ from hamsas_cli import dofs
 from hamsas_cli.config.edits import DAMPED_ELEMENTS, knob_path_damping
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
+from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.sensor import sensor_signal
 from hamsas_cli.model.assembly import (
     coupling_pattern,
@@ -56,8 +57,8 @@ from hamsas_cli.model.extensions import (
 )
 from hamsas_cli.solve.kernel import angular_frequency, dynamic_stiffness_of
 
-Build = Callable[[np.ndarray], tuple[Parameters, float]]
-"""Parameter vector (the fitter's coordinates) -> (params, IP frequency [Hz])."""
+Build = Callable[[np.ndarray], Model]
+"""Parameter vector (the fitter's coordinates) -> the model (params, IP frequency [Hz])."""
 Part = Callable[[Parameters, float], list[Term]]
 
 KINDS = ("mass", "stiffness", "damping", "loss")
@@ -87,6 +88,10 @@ def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, P
 
 _DRIVEN_CACHE: dict[bytes, np.ndarray] = {}
 _DEPENDS_CACHE: dict[tuple, list[np.ndarray]] = {}
+
+
+def _unpacked(model: Model) -> tuple[Parameters, float]:
+    return model.params, model.ip_frequency_hz
 
 
 def _structure(params: Parameters) -> tuple:
@@ -131,35 +136,38 @@ class Forward:
     frequency_hz : (nfreq,) float ndarray
         Frequencies [Hz].
     dof : str
-        The measured DOF (ground in ``dof``, the table sensor of ``dof`` read).
+        The measured DOF (the table sensor of ``dof`` read).
     build : callable
-        Parameter vector -> ``(params, ip_frequency_hz)``; every vector gives a model of
-        the same structure (coordinates and parts).
+        Parameter vector -> :class:`~hamsas_cli.fit.knobs.Model`; every vector gives a model
+        of the same structure (coordinates and parts).
     x0 : (n,) float ndarray
         A first parameter vector (sets up the structure).
     names : sequence of str, optional
         What each parameter is (a config key): with it, which parts each one changes is
         measured once for a model structure and reused by later instances.
+    input : str, optional
+        The ground DOF driven (default: ``dof``).
     """
 
     def __init__(self, frequency_hz: np.ndarray, dof: str, build: Build, x0: np.ndarray,
-                 names: Sequence[str] | None = None) -> None:
+                 names: Sequence[str] | None = None, input: str | None = None) -> None:
         self.f = np.asarray(frequency_hz, dtype=float)
         self.w = angular_frequency(self.f)
         self.dof = dof
         self.build = build
-        params, fi = build(np.asarray(x0, dtype=float))
+        params, fi = _unpacked(build(np.asarray(x0, dtype=float)))
         self.parts = model_parts(params, fi)
         self.coordinates = model_coordinates(params)
         self.n = len(self.coordinates)
         self.n_free = self.n - dofs.N_GROUND
-        self.j = self.n_free + dofs.TABLE_DOFS.index(dof)
+        self.input = input or dof
+        self.j = self.n_free + dofs.TABLE_DOFS.index(self.input)
         self.output = table_output(self.coordinates)
         n_x = len(np.atleast_1d(x0))
         # Which parameters each part depends on: unknown (all) until the first Jacobian,
         # unless measured before for this structure and these names.
         self._key = None if names is None else (
-            tuple(names), dof, _structure(params), tuple(n for n, _ in self.parts))
+            tuple(names), dof, self.input, _structure(params), tuple(n for n, _ in self.parts))
         known = _DEPENDS_CACHE.get(self._key) if self._key is not None else None
         self.depends: list[np.ndarray] = (
             [d.copy() for d in known] if known else [np.ones(n_x, dtype=bool) for _ in self.parts])
@@ -194,7 +202,7 @@ class Forward:
         """The measured response at ``x``, ``(nfreq,)`` complex (NaN where it fails)."""
         x = np.array(x, dtype=float)
         try:
-            params, fi = self.build(x)
+            params, fi = _unpacked(self.build(x))
             mats = self._matrices(x, params, fi)
             s = _driven(mats, self.n_free, self.j)
             q = np.zeros((len(self.f), len(s)), dtype=complex)
@@ -233,7 +241,7 @@ class Forward:
             for k in range(n_x):
                 xk = x.copy()
                 xk[k] += h[k]
-                pk, fk = self.build(xk)
+                pk, fk = _unpacked(self.build(xk))
                 steps.append(pk)
                 for i in range(len(self.parts)):
                     if not self.depends[i][k]:

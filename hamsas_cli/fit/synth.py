@@ -7,7 +7,7 @@ stays unbiased and non-zero::
     H = T exp(e_m + i e_p),  e_m ~ N(0, s_m),  e_p ~ N(0, s_p),
     s_m^2 = s_band,m^2 + s_floor^2,  s_p^2 = s_band,p^2 + s_floor^2,
     s_floor^2 = (N / |T|)^2 / (2 n)          (sensor noise floor N, e.g. -110 dB),
-    coherence = 1 / (1 + 2 n s_m^2)          (the inverse of sigma(coherence) in fit/fitter.py).
+    coherence = 1 / (1 + 2 n s_m^2)          (the inverse of sigma(coherence) in fit/noise.py).
 
 In band (``|T| >> N``) the errors are ``s_band`` (default 0.2 dB and 1 deg); where ``|T|``
 falls towards the floor the coherence falls and the scatter grows. Deterministic for a
@@ -37,7 +37,7 @@ from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.config.types import Range
 from hamsas_cli.dofs import dof_group
 from hamsas_cli.errors import HamsasError
-from hamsas_cli.fit.fitter import active_knobs, knob_value, set_knobs
+from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import Measurement, validate_measurement
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.units import DB_PER_NEPER
@@ -89,11 +89,12 @@ def perturbed(params: Parameters, ip_frequency_hz: float, dof: str, rng: np.rand
     """The DOF's fitted knobs each multiplied by ``exp(N(0, scale))`` (kept within bounds):
     a "real" attenuator that does not sit at the nominal values."""
     values = {}
+    declared = Model(params, ip_frequency_hz)
     for k in active_knobs(params, dof):
-        v = knob_value(params, ip_frequency_hz, k.name) * math.exp(scale * rng.normal())
+        v = declared.knob(k.name) * math.exp(scale * rng.normal())
         values[k.name] = float(np.clip(v, k.lower * 1.01, k.upper / 1.01))
-    p, fi = set_knobs(params, ip_frequency_hz, values)
-    return p, fi, values
+    true = declared.with_knobs(values)
+    return true.params, true.ip_frequency_hz, values
 
 
 def with_default_effect(params: Parameters, dof: str, effect: str) -> Parameters:

@@ -22,7 +22,8 @@ import numpy as np
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError, HamsasError
-from hamsas_cli.fit.fitter import FitResult, ModelFit
+from hamsas_cli.fit.modelfit import ModelFit
+from hamsas_cli.fit.report import FitResult
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.h5file import atomic_h5
 from hamsas_cli.io.hdf5 import require_finite
@@ -46,11 +47,11 @@ def _parameters(fit: ModelFit) -> dict[str, Any]:
 
 def _model(fit: ModelFit) -> dict[str, Any]:
     return {
-        "label": fit.label, "effects": list(fit.effects), "error_db": fit.error_db,
+        "label": fit.label, "effects": list(fit.effect_labels), "error_db": fit.error_db,
         "phase_error_deg": fit.phase_error_deg, "chi2": fit.chi2, "bic": fit.bic,
         "aic": fit.aic, "n_parameters": fit.n_parameters, "reduced_chi2": fit.reduced_chi2,
         "consistent_with_noise": fit.consistent_with_noise,
-        "ip_frequency_hz": fit.ip_frequency_hz,
+        "ip_frequency_hz": fit.model.ip_frequency_hz,
         "bands": [{"start_hz": b.start_hz, "stop_hz": b.stop_hz, "peak_hz": b.peak_hz,
                    "magnitude_db": b.magnitude_db, "phase_deg": b.phase_deg,
                    "significance": b.significance, "description": b.description}
@@ -62,7 +63,7 @@ def _model(fit: ModelFit) -> dict[str, Any]:
 def fit_report(result: FitResult, source: str, fitted: Parameters | None,
                refused: str | None = None) -> dict[str, Any]:
     """The content of ``fit.json`` (``fitted`` None: no valid config, ``refused`` says why)."""
-    effects = [label.split("(")[0] for label in result.effects]
+    effects = [e.kind for e in result.final.effects]
     return {
         "schema": SCHEMA, "schema_version": SCHEMA_VERSION, "hamsas_version": __version__,
         "source": source, "dof": result.dof,
@@ -94,7 +95,7 @@ def fit_report(result: FitResult, source: str, fitted: Parameters | None,
         "baseline": _model(result.baseline),
         "final": _model(result.final),
         "candidates": [{
-            "round": c.round, "identifier": c.effect, "label": c.label,
+            "round": c.round, "identifier": c.effect.kind, "label": c.label,
             "error_db": c.fit.error_db, "phase_error_deg": c.fit.phase_error_deg,
             "criterion": {"bic": c.fit.bic, "aic": c.fit.aic, "delta_bic": c.delta_bic},
             "refitted": c.refitted, "refused": c.refusal or None,

@@ -94,7 +94,7 @@ def plot_transmissibility(
 def plot_fit(result, title: str = "") -> Figure:
     """Measured data, baseline fit and final fit (Bode), and the residual before and after.
 
-    ``result`` is a :class:`hamsas_cli.fit.fitter.FitResult`; the shaded band in the residual
+    ``result`` is a :class:`hamsas_cli.fit.report.FitResult`; the shaded band in the residual
     panels is +-1 standard error (``sigma``) of the data.
     """
     f = result.frequency_hz
@@ -110,7 +110,7 @@ def plot_fit(result, title: str = "") -> Figure:
     ax_phase.set_yticks(np.arange(center - 180, center + 181, 90))
     ax_phase.semilogx(f, wrapped_phase_deg(base.response, center), color=BLUE)
     if final is not base:
-        label = "final fit: + " + ", ".join(final.effects)
+        label = "final fit: + " + ", ".join(final.effect_labels)
         ax_mag.semilogx(f, _db(final.response), color=VERMILLION, ls="--", label=label)
         ax_phase.semilogx(f, wrapped_phase_deg(final.response, center), color=VERMILLION,
                           ls="--")

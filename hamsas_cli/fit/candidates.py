@@ -1,0 +1,311 @@
+"""The candidate effects a residual may ask for, each with its own parameters and starts.
+
+Each is an extension of the model (:mod:`hamsas_cli.config.effects`) or a flat sensor
+gain (profiled out by the solver), named by a typed :class:`~hamsas_cli.fit.effects.Effect`
+(docs/fitting.md, "Candidates"). Starting points come from the residual's bands (their
+peak frequencies) and from a few physically typical values, so that a screening fit finds
+the right basin.
+
+Pure: parameters in, candidates out.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from hamsas_cli.config.edits import CROSS_COUPLINGS, cross_coupled, updated, with_effects
+from hamsas_cli.config.effects import (
+    AntiAlias,
+    EffectDamping,
+    InternalResonance,
+    LittlePendulumVertical,
+    SensorCalibration,
+    SensorResponse,
+    TiltCoupling,
+    TimeDelay,
+)
+from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.dofs import dof_group
+from hamsas_cli.fit.effects import Effect
+from hamsas_cli.fit.knobs import VERTICAL, Knob, Model
+from hamsas_cli.fit.residuals import ResidualBand
+
+Builder = Callable[[Parameters, dict[str, float]], Parameters]
+"""Parameters and the candidate's own values -> the parameters with the effect in."""
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One candidate model extension with its own parameters and starting points.
+
+    ``effects`` is one effect, or two refitted together (:func:`joint_candidate`).
+    """
+
+    effects: tuple[Effect, ...]
+    knobs: tuple[Knob, ...]
+    build: Builder
+    starts: tuple[dict[str, float], ...] = field(default=({},))
+    related: tuple[str, ...] = ()  # knobs of the baseline freed in its screening fit
+    held: tuple[str, ...] = ()  # own knobs held at their start in its screening fit
+
+    @property
+    def effect(self) -> Effect:
+        """The effect (the first, for a joint candidate)."""
+        return self.effects[0]
+
+    @property
+    def label(self) -> str:
+        return " + ".join(e.label for e in self.effects)
+
+    @property
+    def prefix(self) -> str:
+        """What the own parameters' names start with in the fit's report
+        (``sensor_calibration.frequency_hz``); a joint candidate's knobs carry it already."""
+        return f"{self.effect.kind}." if len(self.effects) == 1 else ""
+
+    @property
+    def flat_gain(self) -> bool:
+        """Whether it is the flat gain alone (a parameter the solver profiles out)."""
+        return self.effects == (self.effect,) and self.effect.kind == "sensor_gain"
+
+
+def joint_candidate(first: Candidate, second: Candidate) -> Candidate:
+    """Two effects as one candidate, each one's own parameters named
+    ``<effect>.<parameter>`` (as the fit reports them one at a time)."""
+    def own(c: Candidate, v: dict[str, float]) -> dict[str, float]:
+        return {k.name: v[f"{c.effect.kind}.{k.name}"] for k in c.knobs}
+
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        return second.build(first.build(p, own(first, v)), own(second, v))
+
+    knobs = tuple(replace(k, name=f"{c.effect.kind}.{k.name}")
+                  for c in (first, second) for k in c.knobs)
+    return Candidate(first.effects + second.effects, knobs, build)
+
+
+def _lpv(p: Parameters, v: dict[str, float]) -> Parameters:
+    return with_effects(p, little_pendulum_vertical=LittlePendulumVertical(
+        frequency_hz=v["frequency_hz"], damping=EffectDamping(quality_factor=v["quality_factor"])))
+
+
+def _internal(body: str, dof: str) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(p.effects.internal_resonance) if p.effects else []
+        return with_effects(p, internal_resonance=existing + [InternalResonance(
+            body=body, dof=dof, frequency_hz=v["frequency_hz"],
+            quality_factor=v["quality_factor"],
+            modal_mass_fraction=v["modal_mass_fraction"])])
+    return build
+
+
+def _sensor(dof: str) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(p.effects.sensor_calibration) if p.effects else []
+        return with_effects(p, sensor_calibration=existing + [SensorCalibration(
+            dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"])])
+    return build
+
+
+def _tilt(p: Parameters, v: dict[str, float]) -> Parameters:
+    p = updated(p, {k.name: v[k.name] for k in PITCH})
+    return with_effects(p, tilt_coupling=TiltCoupling(height_m=v["height_m"]))
+
+
+def _tilt_with_loss(kind: str) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        return _tilt(updated(p, {"gas.vertical.damping.type": kind}), v)
+    return build
+
+
+def _coupled(dof: str, partner: str) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        return cross_coupled(p, dof, partner, v["asymmetry"])
+    return build
+
+
+def _unchanged(p: Parameters, v: dict[str, float]) -> Parameters:
+    return p
+
+
+PITCH = (VERTICAL[0], VERTICAL[2])
+"""The GAS vertical frequency and Q, knobs of ``tilt_coupling``: the vertical springs make
+the table's pitch and roll stiffness ``K``, which sets the tilt's size (below the tilt mode
+the sensor reads ``1 - g h M / K`` times the translation, docs/fitting.md) and the tilt
+mode itself; a horizontal measurement constrains them only through the tilt."""
+
+
+def distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:
+    """Starting frequencies without near repeats: a later one within ``ratio`` of one kept
+    (the residual's peaks come first, then the typical values) starts the same basin."""
+    kept: list[float] = []
+    for f in frequencies:
+        if all(max(f, k) / min(f, k) >= ratio for k in kept):
+            kept.append(f)
+    return kept
+
+
+def _readout(kind: str, dof: str, order: int | None = None, compensated: int = 0
+             ) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(getattr(p.effects, kind)) if p.effects else []
+        element = (TimeDelay(dof=dof, delay_s=v["delay_s"]) if kind == "time_delay" else
+                   AntiAlias(dof=dof, order=order, corner_hz=v["corner_hz"])
+                   if kind == "anti_alias" else
+                   SensorResponse(dof=dof, order=order, corner_hz=v["corner_hz"],
+                                  compensated_order=compensated,
+                                  compensated_corner_hz=v.get("compensated_corner_hz")))
+        return with_effects(p, **{kind: existing + [element]})
+    return build
+
+
+def delay_estimate_s(frequency_hz: np.ndarray, log_ratio: np.ndarray) -> float | None:
+    """The delay the residual's phase suggests: minus the slope of its unwrapped phase
+    against omega over the top decade of the band [s] (None if it leads or is flat)."""
+    f = np.asarray(frequency_hz)
+    top = f >= f[-1] / 10
+    if np.count_nonzero(top) < 5:
+        return None
+    phase = np.unwrap(log_ratio.imag[top])
+    slope = np.polyfit(2 * math.pi * f[top], phase, 1)[0]
+    return float(-slope) if slope < 0 else None
+
+
+def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
+                       delay_s: float | None = None) -> list[Candidate]:
+    """The readout chain's candidates (docs/fitting.md): a delay, an anti-alias low-pass of
+    2 or 4 poles, an uncompensated sensor high-pass of 1 or 3 poles (2 is
+    ``sensor_calibration``'s), a 3-pole sensor read as a 2-pole one. Each only once per
+    DOF. ``delay_s``: the residual's own estimate (:func:`delay_estimate_s`), tried first."""
+    effects = params.effects
+    have = {kind for kind in ("time_delay", "anti_alias", "sensor_response")
+            if effects and any(e.dof == dof for e in getattr(effects, kind))}
+    out: list[Candidate] = []
+    if "time_delay" not in have:
+        out.append(Candidate((Effect("time_delay", dof),),
+                             (Knob("delay_s", 1e-5, 0.05, "s"),), _readout("time_delay", dof),
+                             tuple({"delay_s": t} for t in distinct(
+                                 ([delay_s] if delay_s and 2e-5 < delay_s < 0.04 else [])
+                                 + [1e-3, 5e-3]))))
+    if "anti_alias" not in have:
+        for order in (2, 4):
+            out.append(Candidate(
+                (Effect("anti_alias", dof, order),),
+                (Knob("corner_hz", 0.3 * f_max_hz, 30 * f_max_hz, "Hz"),),
+                _readout("anti_alias", dof, order),
+                tuple({"corner_hz": r * f_max_hz} for r in (1.0, 3.0))))
+    if "sensor_response" not in have:
+        corner = Knob("corner_hz", 1e-4, 1.0, "Hz")
+        for order, compensated in ((1, 0), (3, 0), (3, 2)):
+            # a compensation has its own corner: the nominal one it was made for
+            own = (corner, replace(corner, name="compensated_corner_hz"))[:1 + (compensated > 0)]
+            out.append(Candidate(
+                (Effect("sensor_response", dof, order, compensated),),
+                own, _readout("sensor_response", dof, order, compensated),
+                tuple({k.name: c for k in own} for c in (3e-3, 3e-2))))
+    return out
+
+
+def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
+               f_max_hz: float = 100.0, delay_s: float | None = None) -> list[Candidate]:
+    """The candidate effects that apply to ``dof`` given the current model.
+
+    (A change of damping form is not a candidate: it is a model-form hypothesis of the
+    baseline, :func:`hamsas_cli.fit.forms.model_forms`.)
+    """
+    peaks = sorted({round(b.peak_hz, 6) for b in bands})[:4]
+    effects = params.effects
+    out = _resonance_candidates(params, dof, peaks) + _calibration_candidates(params, dof)
+    if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
+        out += _tilt_candidates(params)
+    return (out + [_gain_candidate(dof)] + readout_candidates(params, dof, f_max_hz, delay_s)
+            + _coupling_candidates(params, dof))
+
+
+def _resonance_candidates(params: Parameters, dof: str, peaks: Sequence[float]
+                          ) -> list[Candidate]:
+    """The little pendulum's vertical mode and the internal resonances of the bodies."""
+    group = dof_group(dof)
+    out: list[Candidate] = []
+    effects = params.effects
+    if group == "vertical" and (effects is None or effects.little_pendulum_vertical is None):
+        freqs = distinct([f for f in peaks if 1 <= f <= 300] + [8.0, 25.0, 70.0])
+        out.append(Candidate(
+            (Effect("little_pendulum_vertical"),),
+            (Knob("frequency_hz", 1.0, 300.0, "Hz"), Knob("quality_factor", 1.0, 1e4, "1")),
+            _lpv, tuple({"frequency_hz": f, "quality_factor": 30.0} for f in freqs)))
+    bodies = ("table",) if group == "vertical" else ("table", "spring_box", "ip_leg")
+    freqs = distinct([f for f in peaks if 0.05 <= f <= 500] + [3.0, 30.0])
+    for body in bodies:
+        out.append(Candidate(
+            (Effect("internal_resonance", f"{body}.{dof}"),),
+            (Knob("frequency_hz", 0.05, 500.0, "Hz"), Knob("quality_factor", 1.0, 1e4, "1"),
+             Knob("modal_mass_fraction", 1e-4, 0.5, "1")),
+            _internal(body, dof),
+            tuple({"frequency_hz": f, "quality_factor": 30.0, "modal_mass_fraction": 0.05}
+                  for f in freqs)))
+    return out
+
+
+def _tilt_candidates(params: Parameters) -> list[Candidate]:
+    """The tilt brings the GAS vertical springs into a horizontal measurement, and with
+    them their loss form, which no horizontal form search has decided: the tilt is tried
+    with the declared form and with each other pure one (blind case b2025_005: a
+    hysteretic truth reaches the noise only as such, 0.334 dB against 0.486)."""
+    vertical = params.gas.vertical.damping
+    kinds = [vertical.type] + ([k for k in ("viscous", "hysteretic") if k != vertical.type]
+                               if math.isfinite(vertical.quality_factor) else [])
+    declared = Model(params, 1.0)
+    starts = tuple({"height_m": h,
+                    PITCH[0].name: r * declared.knob(PITCH[0].name),
+                    PITCH[1].name: declared.knob(PITCH[1].name)}
+                   for h in (-1e-3, 1e-3) for r in (1.0, math.exp(-0.5), math.exp(0.5)))
+    return [Candidate(
+        (Effect("tilt_coupling", loss=None if kind == vertical.type else kind),),
+        (Knob("height_m", -0.2, 0.2, "m", log=False), *PITCH),
+        _tilt if kind == vertical.type else _tilt_with_loss(kind),
+        starts, held=tuple(k.name for k in PITCH)) for kind in kinds]
+
+
+def _calibration_candidates(params: Parameters, dof: str) -> list[Candidate]:
+    """A sensor calibration error (its resonance moved), once per DOF."""
+    effects = params.effects
+    out: list[Candidate] = []
+    if not (effects and any(c.dof == dof for c in effects.sensor_calibration)):
+        nominal = SensorCalibration.model_fields["nominal_frequency_hz"].default
+        q0 = SensorCalibration.model_fields["nominal_quality_factor"].default
+        out.append(Candidate(
+            (Effect("sensor_calibration", dof),),
+            (Knob("frequency_hz", nominal / 3, nominal * 3, "Hz"),
+             Knob("quality_factor", 0.1, 10.0, "1")),
+            _sensor(dof),
+            tuple({"frequency_hz": nominal * r, "quality_factor": q0} for r in (0.85, 1.15))))
+    return out
+
+
+def _gain_candidate(dof: str) -> Candidate:
+    """A flat gain error of the table sensor's calibration."""
+    # A flat gain error of the table sensor's calibration (measured = g x true): ln g only
+    # shifts ln|H|, profiled out in every fit that has it (lsq.solve). Above the lowest
+    # mode |T| scales as its frequency squared, which the baseline has moved to absorb the
+    # gain there: the screening frees it.
+    return Candidate((Effect("sensor_gain", dof),), (), _unchanged,
+                     related=("gas.vertical.frequency_hz" if dof_group(dof) == "vertical"
+                              else "ip_frequency_hz",))
+
+
+def _coupling_candidates(params: Parameters, dof: str) -> list[Candidate]:
+    """A stiffness asymmetry of the GAS filters coupling a partner DOF into ``dof``."""
+    out: list[Candidate] = []
+    for partner, direction, _ in CROSS_COUPLINGS[dof]:
+        scale = getattr(params.gas.stiffness_scale, direction)
+        if all(s == scale[0] for s in scale):
+            out.append(Candidate(
+                (Effect("cross_coupling", f"{partner}->{dof}"),),
+                (Knob("asymmetry", 1e-3, 0.6, "1"),),
+                _coupled(dof, partner),
+                tuple({"asymmetry": a} for a in (0.1, 0.3))))
+    return out

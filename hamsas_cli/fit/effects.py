@@ -1,0 +1,76 @@
+"""An effect's identity: what kind it is, where it acts and the parameters of its structure.
+
+The fit names every effect it tries by a typed value, :class:`Effect`; the labels the user
+reads (``sensor_calibration(rx)``, ``cross_coupling(rz->x)``, ``anti_alias(z, 4 poles)``)
+are rendered from it, never parsed back.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from hamsas_cli.fit.knobs import Knob
+
+EffectKind = Literal[
+    "little_pendulum_vertical", "internal_resonance", "sensor_calibration", "tilt_coupling",
+    "sensor_gain", "time_delay", "anti_alias", "sensor_response", "cross_coupling"]
+
+
+@dataclass(frozen=True)
+class Effect:
+    """A candidate effect's identity.
+
+    Attributes
+    ----------
+    kind : EffectKind
+        The effect (the ``effects:`` key of the config it becomes, or ``sensor_gain``, a flat
+        gain of the measurement).
+    where : str
+        Where it acts: a DOF or sensor channel (``"rx"``), a body's DOF (``"table.z"``), a
+        ``from->to`` pair of DOFs (``"rz->x"``), or ``""`` (the whole plant: a tilt, the
+        little pendulum's vertical mode).
+    order : int or None
+        Poles of a readout filter (``anti_alias``, ``sensor_response``).
+    compensated : int
+        Poles of a sensor response that the readout compensates (0: none).
+    loss : str or None
+        ``tilt_coupling``: the GAS vertical loss form tried with it, when not the declared.
+    """
+
+    kind: EffectKind
+    where: str = ""
+    order: int | None = None
+    compensated: int = 0
+    loss: str | None = None
+
+    @property
+    def label(self) -> str:
+        """The name the user reads (fit.json ``effect_labels``, the terminal)."""
+        if self.kind == "tilt_coupling":
+            return self.kind + (f"(gas.vertical {self.loss})" if self.loss else "")
+        if self.kind == "anti_alias":
+            return f"{self.kind}({self.where}, {self.order} poles)"
+        if self.kind == "sensor_response":
+            return (f"{self.kind}({self.where}, {self.order} poles"
+                    + (f", {self.compensated} compensated)" if self.compensated else ")"))
+        return f"{self.kind}({self.where})" if self.where else self.kind
+
+    @property
+    def readout(self) -> bool:
+        """Whether it acts in the sensor's readout (per sensor channel), not the plant."""
+        return self.kind in ("sensor_calibration", "sensor_gain", "time_delay", "anti_alias",
+                             "sensor_response")
+
+
+GAIN_RANGE = (0.5, 2.0)
+"""Plausible flat gain of the table sensor's calibration, measured/true: a chain off by more
+than a factor 2 has a wrong channel, unit or sensitivity, not a calibration error."""
+GAIN = Knob("sensor_gain.gain", *GAIN_RANGE, "1")
+"""The flat gain of ``sensor_gain`` as a fitted parameter (profiled, never bounded by the
+solver; its bounds here are the plausible range)."""
+
+
+def labels(effects: tuple[Effect, ...]) -> tuple[str, ...]:
+    """Each effect's label, in order."""
+    return tuple(e.label for e in effects)

@@ -1,0 +1,235 @@
+"""Closing the loop with measured data: fit, find the residual, name the missing effect.
+
+The loop's steps (docs/fitting.md), each in its own module:
+
+1. **The problem** (:mod:`~hamsas_cli.fit.problem`): the measurement's log, its standard
+   errors (:mod:`~hamsas_cli.fit.noise`: from the coherence, or the data's own scatter),
+   measurement lines and isolated points given no weight
+   (:mod:`~hamsas_cli.fit.residuals`), the knobs (:mod:`~hamsas_cli.fit.knobs`).
+2. **Baseline fit** (:mod:`~hamsas_cli.fit.modelfit`, :mod:`~hamsas_cli.fit.lsq`): the
+   knobs by weighted least squares on the complex log residual; the discrete **model
+   forms** decided by the data (:mod:`~hamsas_cli.fit.forms`).
+3. **Residual** bands, described (:mod:`~hamsas_cli.fit.residuals`).
+4. **Candidates and rounds** (:mod:`~hamsas_cli.fit.candidates`,
+   :mod:`~hamsas_cli.fit.rounds`): each candidate screened, the best fitted with all
+   knobs, scored by BIC; the best admissible one claimed, a second if the residual is
+   still inconsistent with noise.
+5. **Verdict** (:mod:`~hamsas_cli.fit.verdict`) and **report**
+   (:mod:`~hamsas_cli.fit.report`).
+
+Pure: arrays and parameters in, result objects out (no files, no printing).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from hamsas_cli.errors import DataError
+from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
+from hamsas_cli.fit.knobs import Model, active_knobs
+from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.modelfit import ModelFit, Modes, fit_model, other_modes, score
+from hamsas_cli.fit.noise import (
+    NOISE_FREE_SIGMA,
+    SIGMA_FLOOR,
+    local_scatter,
+    scaled_sigma,
+    standard_error,
+)
+from hamsas_cli.fit.problem import Part, Problem
+from hamsas_cli.fit.report import FitResult, reason_text
+from hamsas_cli.fit.residuals import (
+    LINE_SIGMA,
+    MeasurementLine,
+    isolated_points,
+    measurement_lines,
+)
+from hamsas_cli.fit.rounds import Found, Search, runner_up, search
+from hamsas_cli.fit.verdict import verdict as judged
+from hamsas_cli.solve.kernel import one_blas_thread
+
+
+def fit_measurement(
+    model: Model, measurement: Measurement, *,
+    averages: int = 10, max_effects: int = 2,
+    progress: Callable[[str], None] | None = None,
+) -> FitResult:
+    """Fit the baseline, analyse the residual, add up to ``max_effects`` effects.
+
+    Parameters
+    ----------
+    model : the declared model (the starting point of the knobs).
+    measurement : the measured transmissibility of one DOF.
+    averages : number of averages behind the coherence (the file's own when it says).
+    progress : called with the name of each stage as it ends (for a log line).
+
+    Raises
+    ------
+    DataError
+        Fewer points than the baseline has parameters (plus one).
+    """
+    with one_blas_thread():
+        return _fit_measurement(model, measurement, averages, max_effects,
+                                progress or (lambda stage: None))
+
+
+def _with_lines(sigma: np.ndarray, lines: list[MeasurementLine]) -> np.ndarray:
+    """``sigma`` with the lines' points given :data:`LINE_SIGMA` (weight ~ 0)."""
+    sigma = sigma.copy()
+    for line in lines:
+        sigma[list(line.points)] = LINE_SIGMA
+    return sigma
+
+
+def _first_problem(model: Model, m: Measurement, averages: int
+                   ) -> tuple[Problem, list[MeasurementLine], str]:
+    """The measurement as a problem: standard errors from its coherence (or its scatter
+    about the declared model), its measurement lines given no weight."""
+    f = m.frequency_hz
+    data_log = np.log(m.values)
+    part = Part(m.dof, m.dof, m.dof, m.source, 0, len(f), m.coherence is not None)
+    problem = Problem((part,), f, data_log, np.ones(len(f)))
+    n_avg = m.averages or averages
+    if m.coherence is not None:
+        sigma = standard_error(m.coherence, n_avg)
+        source = f"coherence, {n_avg} averages"
+    else:
+        sigma = local_scatter(data_log - np.log(problem.response(model)))
+        source = "scatter of the data (no coherence given)"
+    lines = measurement_lines(f, data_log, sigma, m.coherence)
+    if lines:  # reported, not fitted: their points carry (almost) no weight
+        sigma = _with_lines(sigma, lines)
+    return problem.with_sigma(sigma), lines, source
+
+
+@dataclass
+class _Weighted:
+    """The problem with its final weights, the baseline fitted on it, and what the noise
+    model found on the way."""
+
+    problem: Problem
+    baseline: ModelFit
+    lines: list[MeasurementLine]
+    sigma: np.ndarray  # before the noise scale
+    scale: float
+    modes_of: Modes
+
+
+def _rescaled(w: _Weighted, sigma: np.ndarray) -> _Weighted:
+    """The noise scale measured on the baseline's residual normalised by ``sigma``, the
+    problem's standard errors scaled by it, and the baseline scored again."""
+    p = w.problem
+    coherent = p.parts[0].coherent
+    z = p.with_sigma(sigma).weighted(w.baseline.log_ratio)
+    scaled, scaled_phase, scale = scaled_sigma(z, sigma, coherent)
+    problem = p.with_sigma(scaled, scaled_phase)
+    b = w.baseline
+    baseline = score(problem, "baseline", (), b.model, b.parameters, b.n_parameters,
+                     w.modes_of)
+    return _Weighted(problem, baseline, w.lines, sigma, scale, w.modes_of)
+
+
+def _declared_fit(model: Model, problem: Problem, lines: list[MeasurementLine]
+                  ) -> _Weighted:
+    """The declared model fitted; isolated points of its residual reported with the lines,
+    given no weight, and the baseline refitted; then the noise scale."""
+    knobs = problem.knobs(model.params)
+    modes_of = other_modes(model, problem)
+    baseline = fit_model(problem, model, knobs, None, (), 0, modes_of, scan="full")
+    taken = {k for line in lines for k in line.points}
+    f, sigma = problem.frequency_hz, problem.sigma
+    glitches = [g for g in isolated_points(f, baseline.log_ratio, sigma)
+                if g.points[0] not in taken]
+    if glitches:
+        lines = sorted(lines + glitches, key=lambda line: line.frequency_hz)
+        sigma = sigma.copy()
+        sigma[[g.points[0] for g in glitches]] = LINE_SIGMA
+        problem = problem.with_sigma(sigma)
+        baseline = fit_model(problem, baseline.model, knobs, None, (), 0, modes_of)
+    return _rescaled(_Weighted(problem, baseline, lines, sigma, 1.0, modes_of), sigma)
+
+
+def _formed(w: _Weighted, declared: Model, progress: Callable[[str], None]
+            ) -> tuple[_Weighted, list[FormHypothesis]]:
+    """The model forms the data choose; without coherence the scatter is measured again
+    about the model they chose."""
+    progress("declared model fitted")
+    before = w.baseline
+    baseline, forms = choose_model_forms(w.problem, before, w.modes_of, declared)
+    progress("model forms decided")
+    if baseline is before:
+        return w, forms
+    w = _Weighted(w.problem, baseline, w.lines, w.sigma, w.scale,
+                  other_modes(baseline.model, w.problem))
+    if not w.problem.parts[0].coherent:
+        sigma = local_scatter(w.problem.data_log - np.log(baseline.response))
+        w = _rescaled(w, _with_lines(sigma, w.lines))
+    return w, forms
+
+
+def _searched(s: Search, baseline: ModelFit, max_effects: int) -> Found:
+    """The rounds, and once round 1's runner-up's own way when the winner's does not reach
+    the noise: two effects that each explain part of a low-frequency residual (a sensor
+    calibration and a tilt, blind case b2024_042) -- the first round's winner may leave the
+    second no way to the noise, where the runner-up would."""
+    found = search(s, baseline)
+    others = runner_up(found)
+    if max_effects >= 2 and not found.current.consistent_with_noise and others:
+        other_way = search(s, baseline, first=others[0].effect)
+        if (other_way.current.consistent_with_noise, -other_way.current.bic) > (
+                found.current.consistent_with_noise, -found.current.bic):
+            return other_way
+    return found
+
+
+def _reformed(s: Search, found: Found, forms: list[FormHypothesis], declared: Model
+              ) -> list[FormHypothesis]:
+    """The forms were chosen without the effects; with them another form may fit (a mixed
+    loss that mimicked a sensor error before the sensor error was there)."""
+    current = found.current
+    changed = [h.dimension for h in forms if h.chosen and not h.declared]
+    if not (found.accepted and (changed or not current.consistent_with_noise)):
+        return forms
+    again, forms_again = choose_model_forms(
+        s.problem, current, s.modes_of, declared, current.n_parameters - len(s.knobs),
+        only=None if not current.consistent_with_noise else changed)
+    if again is current:
+        return forms
+    kept = {h.dimension for h in forms_again}
+    found.current = again
+    return [h for h in forms if h.dimension not in kept] + forms_again
+
+
+def _fit_measurement(model: Model, measurement: Measurement, averages: int,
+                     max_effects: int, progress: Callable[[str], None]) -> FitResult:
+    f = measurement.frequency_hz
+    knobs = active_knobs(model.params, measurement.dof)
+    if len(f) <= len(knobs):
+        raise DataError(f"{measurement.source}: {len(f)} points: expected more than the "
+                        f"{len(knobs)} parameters fitted for {measurement.dof}")
+    problem, lines, sigma_source = _first_problem(model, measurement, averages)
+    w = _declared_fit(model, problem, lines)
+    weights = 1 / w.sigma**2  # lines and glitches included
+    n_eff = float(weights.sum() ** 2 / np.sum(weights**2))
+    w, forms = _formed(w, model, progress)
+    noise_free = bool(np.median(w.problem.sigma) <= NOISE_FREE_SIGMA)
+    if noise_free:
+        sigma_source = (f"noise-free input (scatter {np.median(w.sigma * w.scale):.1g} of "
+                        f"ln|H|): sigma floored at {SIGMA_FLOOR:g}, the model's precision")
+    knobs = w.problem.knobs(w.baseline.model.params)
+    s = Search(w.problem, knobs, w.modes_of, {k.name: model.knob(k.name) for k in knobs},
+               max_effects, progress)
+    found = _searched(s, w.baseline, max_effects)
+    forms = _reformed(s, found, forms, model)
+    current, baseline = found.current, found.baseline
+    verdict = judged(baseline, current)
+    reason = reason_text(verdict, found.reason, current)
+    final = current if verdict == "effect_found" else baseline
+    partial = tuple(c.label for c in found.accepted) if verdict == "unexplained_residual" else ()
+    return FitResult(measurement.dof, f, measurement.values, w.problem.sigma, sigma_source,
+                     w.scale, len(f), n_eff, int(np.sum(weights < 0.1 * np.median(weights))),
+                     baseline, final, tuple(found.tried), reason, verdict, noise_free,
+                     tuple(forms), tuple(w.lines), partial, current)

@@ -1,0 +1,284 @@
+"""One model structure fitted and scored: the declared model, or it with candidate effects.
+
+:func:`fit_model` fits the knobs (and a candidate's own parameters) by
+:func:`hamsas_cli.fit.lsq.solve`; :func:`score` measures the fit against the noise: the
+chi^2, BIC and AIC, the weighted errors in dB and degrees, the residual's bands, and
+whether it is consistent with noise (docs/fitting.md, "Baseline fit", "Candidates").
+
+Pure: arrays and parameters in, result objects out.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import partial
+from typing import Literal
+
+import numpy as np
+
+from hamsas_cli.fit.candidates import Candidate
+from hamsas_cli.fit.effects import GAIN, Effect
+from hamsas_cli.fit.knobs import Knob, Model
+from hamsas_cli.fit.lsq import solve, uncertainties
+from hamsas_cli.fit.problem import Problem
+from hamsas_cli.fit.residuals import LINE_SIGMA, ResidualBand, residual_bands
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.units import DB_PER_NEPER
+
+QUICK_NFEV = 12
+"""Function evaluations of a quick fit (docs/fitting.md, "Model forms"): measured on the
+family test's failures, 12 on the coarse grid bring a right form from the declared
+knobs to the noise's basin, where the whole-grid refit finishes."""
+
+Modes = tuple[tuple[tuple[float, str], ...], ...]
+"""Per measurement of a problem: (frequency [Hz], dominant DOF) of the model's modes that
+are not of the measured DOF (a residual band there is a peak at another DOF's mode)."""
+
+
+@dataclass(frozen=True)
+class FittedParameter:
+    """A fitted value with its standard uncertainty (from the weighted Jacobian)."""
+
+    name: str
+    value: float
+    uncertainty: float
+    unit: str
+    start: float
+    lower: float
+    upper: float
+
+    @property
+    def at_bound(self) -> bool:
+        return bool(self.value <= self.lower * (1 + 1e-6) or self.value >= self.upper * (1 - 1e-6))
+
+
+@dataclass(frozen=True)
+class ModelFit:
+    """One fitted model: baseline or baseline plus effects."""
+
+    label: str
+    effects: tuple[Effect, ...]
+    model: Model
+    parameters: tuple[FittedParameter, ...]
+    response: np.ndarray  # (N,) complex, the model's measured transmissibility
+    log_ratio: np.ndarray  # (N,) complex, ln(data / model)
+    chi2: float
+    n_parameters: int
+    bic: float
+    aic: float
+    error_db: float
+    phase_error_deg: float
+    reduced_chi2: float
+    consistent_with_noise: bool
+    bands: tuple[ResidualBand, ...]
+
+    @property
+    def effect_labels(self) -> tuple[str, ...]:
+        return tuple(e.label for e in self.effects)
+
+
+@dataclass(frozen=True)
+class CandidateScore:
+    """A candidate tried in one round of the search."""
+
+    round: int
+    effect: Effect
+    fit: ModelFit
+    delta_bic: float  # BIC of the model it was added to minus its own (> 0: better)
+    refitted: bool  # all knobs refitted (else: screening fit of its own parameters only)
+    refusal: str = ""  # why it is not claimed ("" = admissible)
+
+    @property
+    def label(self) -> str:
+        return self.effect.label
+
+
+def other_modes(model: Model, problem: Problem) -> Modes:
+    """The model's modes not of each measurement's DOF (see :data:`Modes`)."""
+    found = [(m.frequency_hz, m.dominant_dof)
+             for m in modes(assemble(model.params, model.ip_frequency_hz))]
+    # ("internal[0]" has no body)
+    return tuple(tuple((f, d) for f, d in found if d.split(".")[-1] != part.dof)
+                 for part in problem.parts)
+
+
+def _bands(problem: Problem, r: np.ndarray, modes_of: Modes
+           ) -> tuple[tuple[ResidualBand, ...], bool]:
+    """Each measurement's residual bands, and whether one of them is wide: a band narrower
+    than 3 grid points is a spike of the running mean, not a feature of the response (a
+    missing resonance or slope spans several): reported, not counted."""
+    bands: list[ResidualBand] = []
+    wide = False
+    for part, other in zip(problem.parts, modes_of, strict=True):
+        f = problem.frequency_hz[part.points]
+        own = residual_bands(f, r[part.points], problem.sigma[part.points], other,
+                             None if problem.sigma_phase is None
+                             else problem.sigma_phase[part.points])
+        wide = wide or any(np.count_nonzero((f >= b.start_hz) & (f <= b.stop_hz)) >= 3
+                           for b in own)
+        bands += own
+    return tuple(bands), wide
+
+
+def score(problem: Problem, label: str, effects: tuple[Effect, ...], model: Model,
+          fitted: tuple[FittedParameter, ...], n_parameters: int, modes_of: Modes
+          ) -> ModelFit:
+    """A fitted model measured against the data and their noise."""
+    response = problem.response(model)
+    gain = [p.value for p in fitted if p.name == GAIN.name]
+    if gain:  # a flat gain of the measurement (sensor_gain): not in params
+        response = response * gain[0]
+    r = problem.log_ratio(response)
+    z = problem.weighted(r)
+    chi2 = float(z @ z)
+    # Every normalised residual has unit variance whatever its weight, so the chi^2 test
+    # counts the residuals (two per point), not Kish's effective number (which measures
+    # how unequal the weights are); a measurement line's points (sigma LINE_SIGMA) do not
+    # count.
+    n = 2 * float(np.count_nonzero(problem.sigma < LINE_SIGMA / 10))
+    w, wp = 1 / problem.sigma**2, 1 / problem.phase_sigma**2
+    error_db = float(np.sqrt(np.sum(w * (DB_PER_NEPER * r.real) ** 2) / np.sum(w)))
+    phase_deg = float(np.sqrt(np.sum(wp * np.degrees(r.imag) ** 2) / np.sum(wp)))
+    dof_free = max(n - n_parameters, 1.0)
+    reduced = chi2 / dof_free
+    bands, wide = _bands(problem, r, modes_of)
+    consistent = reduced <= 1 + 3 * math.sqrt(2 / dof_free) and not wide
+    return ModelFit(label, effects, model, fitted, response, r, chi2, n_parameters,
+                    chi2 + n_parameters * math.log(n), chi2 + 2 * n_parameters, error_db,
+                    phase_deg, reduced, consistent, bands)
+
+
+def _assembled(base: Model, candidate: Candidate | None, knob_values: dict[str, float],
+               own_values: dict[str, float]) -> Model:
+    """``base`` with knob values set and the candidate's effect (own values) added."""
+    model = base.with_knobs(knob_values)
+    if candidate is not None:
+        model = model.with_params(candidate.build(model.params, own_values))
+    return model
+
+
+def _screening_model(base: Model, candidate: Candidate, current: dict[str, float],
+                     related: tuple[Knob, ...], start: dict[str, float],
+                     free: tuple[Knob, ...], v: np.ndarray) -> Model:
+    kv = {**current, **{k.name: float(x) for k, x in zip(related, v, strict=False)}}
+    ov = {**start, **{k.name: float(x) for k, x in zip(free, v[len(related):], strict=True)}}
+    return _assembled(base, candidate, kv, ov)
+
+
+def _whole_model(base: Model, candidate: Candidate | None, names: Sequence[str],
+                 own: tuple[Knob, ...], v: np.ndarray) -> Model:
+    kv = dict(zip(names, (float(x) for x in v[: len(names)]), strict=True))
+    ov = {k.name: float(x) for k, x in zip(own, v[len(names):], strict=True)}
+    return _assembled(base, candidate, kv, ov)
+
+
+@dataclass
+class _Screened:
+    """The best screening fit of a candidate: its values, Jacobian, own values, knobs."""
+
+    values: np.ndarray
+    chi2: float
+    jac: np.ndarray
+    own: dict[str, float]
+    knobs: tuple[Knob, ...]
+
+
+def _screen(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: Candidate,
+            current: dict[str, float], gain: bool) -> _Screened:
+    """The candidate's own parameters (and the knobs it names as related) fitted from each
+    of its starts, the other knobs held at ``current``; held own knobs are freed after,
+    from the best start."""
+    related = tuple(k for k in knobs if k.name in candidate.related)
+    own = candidate.knobs
+    free = tuple(k for k in own if k.name not in candidate.held)
+    best: _Screened | None = None
+    for start in [*candidate.starts, None] if candidate.held else candidate.starts:
+        if start is None:  # the held ones freed, from the best start
+            free, start = tuple(own), best.own
+        screened = related + free
+        x0 = [current[k.name] for k in related] + [start[k.name] for k in free]
+        model = partial(_screening_model, base, candidate, current, related, start, free)
+        vals, jac_s, chi2 = solve(problem, screened, x0, model, max_nfev=15, gain=gain)
+        if best is None or chi2 < best.chi2:
+            best = _Screened(vals, chi2, jac_s, {**start, **{
+                k.name: float(x) for k, x in zip(free, vals[len(related):len(screened)],
+                                                 strict=True)}}, screened)
+    return best
+
+
+def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
+              candidate: Candidate | None, effects: tuple[Effect, ...], n_extra: int,
+              modes_of: Modes, *, screen_only: bool = False,
+              scan: Literal["full", "coarse"] | None = None,
+              screening: ModelFit | None = None, max_nfev: int = 40,
+              quick: bool = False, robust: bool = True) -> ModelFit:
+    """Fit one model structure: the knobs plus the candidate's own parameters.
+
+    With a candidate, first a screening fit of its own parameters (and of the knobs it
+    names as related, e.g. the Q of an element whose loss it changes), the other knobs held
+    at their current values, from each of its starting points; then, unless
+    ``screen_only``, all knobs together from the best screening result. ``scan`` adds
+    profile scans after the local fit (:func:`~hamsas_cli.fit.lsq.profile_scan`):
+    ``"full"`` fine and coarse grids, ``"coarse"`` the coarse one only. ``screening``: the
+    candidate's screening fit, already made (the refit starts from it). ``quick``: a first
+    look (:data:`QUICK_NFEV` evaluations on the problem's coarse grid, no robust pass, no
+    scans), scored on the whole grid; its uncertainties are the coarse grid's. ``robust``:
+    a model without a candidate is first fitted with a Cauchy loss (not needed from a quick
+    fit, which has found the basin). ``n_extra``: parameters of the effects already in.
+    """
+    solving = problem.coarse() if quick else problem
+    if quick:
+        max_nfev, scan = QUICK_NFEV, None
+    own = candidate.knobs if candidate else ()
+    gain = any(e.kind == "sensor_gain" for e in effects)
+    names = [k.name for k in knobs]
+    current = {k.name: base.knob(k.name) for k in knobs}
+    own_start: dict[str, float] = {}
+    solved = tuple(knobs) + (() if screen_only else tuple(own))
+    prefix = candidate.prefix if candidate else ""
+    related = tuple(k for k in knobs if candidate and k.name in candidate.related)
+    if candidate is not None and screening is not None:
+        # Refit from a screening fit already made (its related and own values).
+        found = {p.name: p.value for p in screening.parameters}
+        current.update({k.name: found[k.name] for k in related})
+        own_start = {k.name: found.get(prefix + k.name, candidate.starts[0][k.name])
+                     for k in own}
+    values, jac = np.array([current[n] for n in names]), np.zeros((0, len(knobs)))
+    if candidate is not None and screening is None:
+        best = _screen(solving, base, knobs, candidate, current, gain)
+        own_start = best.own
+        current.update({k.name: float(x) for k, x in zip(related, best.values, strict=False)})
+        if screen_only:
+            solved, values, jac = best.knobs, best.values, best.jac
+    if not screen_only:
+        start = [current[n] for n in names] + [own_start[k.name] for k in own]
+        model = partial(_whole_model, base, candidate, names, own)
+        # Without a candidate (the baseline) a robust pass first; with one, the start is
+        # its screening fit. Then profile scans as asked (see lsq.profile_scan).
+        values, jac, _ = solve(solving, solved, start, model, max_nfev=max_nfev,
+                               robust=robust and candidate is None and not quick, scan=scan,
+                               gain=gain)
+    else:
+        start = [base.knob(k.name) for k in related] + [
+            candidate.starts[0][k.name] for k in solved[len(related):]]
+    all_knobs = solved + ((GAIN,) if gain else ())
+    start = list(start) + ([1.0] if gain else [])
+    sigma = uncertainties(all_knobs, values, jac)
+    final, final_own = dict(current), dict(own_start)
+    for k, v in zip(solved, values, strict=False):  # (the gain, last, is no parameter)
+        if k in own:
+            final_own[k.name] = float(v)
+        else:
+            final[k.name] = float(v)
+    fitted = tuple(
+        FittedParameter((prefix if k in own else "") + k.name, float(v), float(s), k.unit,
+                        float(s0), k.lower, k.upper)
+        for k, v, s, s0 in zip(all_knobs, values, sigma, start, strict=True))
+    label = candidate.label if candidate else "baseline"
+    n_par = len(knobs) + len(own) + n_extra + bool(candidate is not None
+                                                   and candidate.flat_gain)
+    return score(problem, label, effects, _assembled(base, candidate, final, final_own),
+                 fitted, n_par, modes_of)

@@ -1,0 +1,154 @@
+"""The fitting problem: measurements, their standard errors, the knobs, the log residual.
+
+A :class:`Problem` holds one or more measurements of one isolator, stacked: their
+frequencies, the logarithms of their data and the standard errors of those, one after the
+other; each :class:`Part` says where one measurement sits in the stack, the table DOF it
+measured, the ground DOF that drove it and the sensor channel that read it. The residual
+of a model is the complex log ratio ``r = ln(H_measured / H_model)``: real part = the
+log-magnitude error [neper], imaginary part = the phase error [rad], wrapped (no unwrapping
+needed). Weighted by ``1 / sigma`` it is what the least squares minimise. The knobs of a
+problem are the union of its measurements' (shared where the physics is the same).
+
+Pure: arrays and parameters in, arrays out.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.errors import ModelError
+from hamsas_cli.fit.knobs import Knob, Model, active_knobs
+from hamsas_cli.fit.sensor import measured_response
+
+COARSE_POINTS = 100
+"""About this many points of each measured grid (every k-th, and the last) make the coarse
+grid of a quick fit: ~25 per decade over 0.01-100 Hz."""
+
+
+@dataclass(frozen=True)
+class Part:
+    """One measurement of a problem: what it measured and where it sits in the stack.
+
+    Attributes
+    ----------
+    dof : str
+        The table DOF measured (its sensor read).
+    input : str
+        The ground DOF driven (``dof`` for a diagonal transmissibility).
+    sensor : str
+        The sensor channel whose readout effects apply (a DOF: the config's readout
+        effects are keyed by the DOF their sensor reads).
+    source : str
+        Where the measurement was read from, for messages.
+    start, stop : int
+        Its points in the problem's stacked arrays, ``[start, stop)``.
+    coherent : bool
+        Whether its standard errors come from a coherence (else from its scatter).
+    """
+
+    dof: str
+    input: str
+    sensor: str
+    source: str
+    start: int
+    stop: int
+    coherent: bool
+
+    @property
+    def points(self) -> slice:
+        return slice(self.start, self.stop)
+
+
+@dataclass(frozen=True)
+class Problem:
+    """Measurements stacked, with the standard errors of their logarithms.
+
+    Attributes
+    ----------
+    parts : tuple of Part
+        The measurements, in stack order.
+    frequency_hz : (N,) float ndarray
+        Every measurement's frequencies [Hz], one after the other.
+    data_log : (N,) complex ndarray
+        ``ln H_measured``.
+    sigma : (N,) float ndarray
+        Standard error of ``ln|H|`` [neper].
+    sigma_phase : (N,) float ndarray or None
+        Standard error of the phase [rad], when it differs from ``sigma`` (no coherence).
+    """
+
+    parts: tuple[Part, ...]
+    frequency_hz: np.ndarray
+    data_log: np.ndarray
+    sigma: np.ndarray
+    sigma_phase: np.ndarray | None = None
+
+    @property
+    def phase_sigma(self) -> np.ndarray:
+        return self.sigma if self.sigma_phase is None else self.sigma_phase
+
+    @property
+    def grid_hz(self) -> np.ndarray:
+        """Every measured frequency once, increasing [Hz]: the band the data cover."""
+        if len(self.parts) == 1:
+            return self.frequency_hz
+        return np.unique(self.frequency_hz)
+
+    def knobs(self, params: Parameters) -> tuple[Knob, ...]:
+        """The union of the measurements' knobs, each once, in the first one's order."""
+        out: dict[str, Knob] = {}
+        for part in self.parts:
+            out.update({k.name: k for k in active_knobs(params, part.dof) if k.name not in out})
+        return tuple(out.values())
+
+    def response(self, model: Model) -> np.ndarray:
+        """The model's measured responses, stacked ``(N,)`` (NaN where one cannot be
+        solved: a model the knobs make singular scores as a bad fit, not a crash)."""
+        out = []
+        for part in self.parts:
+            f = self.frequency_hz[part.points]
+            try:
+                out.append(measured_response(model.params, model.ip_frequency_hz, f, part.dof,
+                                             part.input))
+            except (ModelError, np.linalg.LinAlgError):
+                out.append(np.full(len(f), np.nan + 0j))
+        return out[0] if len(out) == 1 else np.concatenate(out)
+
+    def log_ratio(self, response: np.ndarray) -> np.ndarray:
+        """``ln(data / model)``, phase wrapped to (-pi, pi]; a non-finite point counts as a
+        residual of 1000 (a model that cannot be solved there is a bad fit)."""
+        with np.errstate(all="ignore"):
+            r = self.data_log - np.log(response)
+        r = r.real + 1j * np.angle(np.exp(1j * r.imag))  # phase error wrapped to (-pi, pi]
+        bad = ~np.isfinite(r)
+        if np.any(bad):
+            r = np.where(bad, 1e3 + 0j, r)
+        return r
+
+    def weighted(self, r: np.ndarray) -> np.ndarray:
+        """The normalised residual ``(2N,)``: magnitude parts, then phase parts."""
+        return np.concatenate([r.real / self.sigma, r.imag / self.phase_sigma])
+
+    def with_sigma(self, sigma: np.ndarray, sigma_phase: np.ndarray | None = None) -> Problem:
+        return replace(self, sigma=sigma, sigma_phase=sigma_phase)
+
+    def coarse(self) -> Problem:
+        """Each measurement on every k-th frequency point (and its last), about
+        :data:`COARSE_POINTS` of them (its whole grid when it has fewer than twice that)."""
+        keep, parts, start = [], [], 0
+        for part in self.parts:
+            n = part.stop - part.start
+            step = n // COARSE_POINTS
+            own = (np.arange(n) if step < 2 else np.unique(np.r_[np.arange(0, n, step), n - 1]))
+            keep.append(part.start + own)
+            parts.append(replace(part, start=start, stop=start + len(own)))
+            start += len(own)
+        if start == len(self.frequency_hz):
+            return self
+        index = np.concatenate(keep)
+        return Problem(tuple(parts), self.frequency_hz[index], self.data_log[index],
+                       self.sigma[index], None if self.sigma_phase is None
+                       else self.sigma_phase[index])

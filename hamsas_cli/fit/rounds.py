@@ -1,0 +1,262 @@
+"""Rounds of candidates: each round screens every candidate the residual asks for, gives
+the best a quick fit of all knobs, refits the best of those, and claims the best
+admissible one (docs/fitting.md, "Candidates").
+
+Pure: fitted models in, fitted models out.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+from functools import partial
+
+import numpy as np
+
+from hamsas_cli.fit.candidates import Candidate, candidates, delay_estimate_s, joint_candidate
+from hamsas_cli.fit.effects import Effect
+from hamsas_cli.fit.knobs import Knob, Model
+from hamsas_cli.fit.modelfit import CandidateScore, ModelFit, Modes, fit_model
+from hamsas_cli.fit.parallel import QUICK_BATCH, parallel
+from hamsas_cli.fit.problem import Problem
+from hamsas_cli.fit.verdict import implausible, physical, refusal, signature_present, significant
+
+REFIT_TOP = 2
+"""Candidates refitted with all knobs in each round (the best by their quick fit's BIC)."""
+LOOK_TOP = 4
+"""Candidates given a quick fit of all knobs in each round (the best by screening BIC)."""
+RUNNER_UP_SHARE = 0.5
+"""A first-round runner-up gaining at least this share of the winner's BIC gain is given
+its own second round when the winner's does not reach the noise."""
+FAR_FROM_DECLARED = 3.0
+"""A knob fitted more than this factor from its declared value is treated as one at a
+bound when candidates are refitted (they also start from the declared value). The
+declared family is +-50 % (test_fit_family), so a factor 3 is outside it."""
+
+
+@dataclass(frozen=True)
+class Search:
+    """What every round of a search shares: the problem (one measurement), its knobs and
+    the model's other modes, the declared knob values, and the stage reporter."""
+
+    problem: Problem
+    knobs: tuple[Knob, ...]
+    modes_of: Modes
+    declared: dict[str, float]  # declared value of each knob
+    max_effects: int
+    progress: Callable[[str], None]
+
+    @property
+    def dof(self) -> str:
+        return self.problem.parts[0].dof
+
+    @property
+    def names(self) -> set[str]:
+        return {k.name for k in self.knobs}
+
+    def fit(self, base: Model, candidate: Candidate | None, effects: tuple[Effect, ...],
+            n_extra: int, **options) -> ModelFit:
+        """:func:`fit_model` of this search's problem, knobs and modes."""
+        return fit_model(self.problem, base, self.knobs, candidate, effects, n_extra,
+                         self.modes_of, **options)
+
+
+@dataclass
+class Found:
+    """Where a search got: the model reached, the baseline (a fair comparison may refit
+    it), every score, the reason so far and the accepted scores."""
+
+    current: ModelFit
+    baseline: ModelFit
+    tried: list[CandidateScore] = field(default_factory=list)
+    reason: str = ""
+    accepted: list[CandidateScore] = field(default_factory=list)
+
+
+def _stuck(s: Search, current: ModelFit) -> dict[str, float]:
+    """Knobs the current model pushed to a bound to mimic the missing effect (a wand notch
+    sent to 500 Hz to copy a delay's phase), or far from their declared value without
+    reaching one (a GAS notch from 14 to 136 Hz copying an anti-alias roll-off, blind case
+    b2024_022): their declared values. The candidates are then also screened and refitted
+    from there, since the effect and the knob have to move together."""
+    far = {k.name for k in s.knobs if k.log and s.declared[k.name] > 0}
+    return {p.name: s.declared[p.name] for p in current.parameters
+            if p.name in s.declared and (p.at_bound or (p.name in far and abs(
+                math.log(p.value / s.declared[p.name])) > math.log(FAR_FROM_DECLARED)))}
+
+
+def _order(f: np.ndarray, cf: tuple[Candidate, ModelFit]) -> tuple[bool, float]:
+    """Plausible own values first (a gain of 3 mimicking a misplaced mode must not take the
+    place of the right element), then by BIC."""
+    return bool(implausible(cf[0].effect, cf[1], f)), cf[1].bic
+
+
+def _screened(s: Search, current: ModelFit, pool: list[Candidate], starts: list[Model],
+              extra: int) -> tuple[list[tuple[Candidate, ModelFit]], dict[Effect, Model]]:
+    """Every candidate's screening fit from each start, the best of each, in order."""
+    f = s.problem.grid_hz
+    screenings = parallel([partial(s.fit, start, c, current.effects + c.effects, extra,
+                                   screen_only=True) for start in starts for c in pool])
+    start_of: dict[Effect, Model] = {}
+    screened = []
+    for i, cand in enumerate(pool):
+        fits = screenings[i::len(pool)]  # one per start
+        j = min(range(len(fits)), key=lambda j: fits[j].bic)
+        start_of[cand.effect] = starts[j]
+        screened.append((cand, fits[j]))
+    screened.sort(key=partial(_order, f))
+    return screened, start_of
+
+
+def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, ModelFit]],
+              start_of: dict[Effect, Model], reset: Model | None, extra: int
+              ) -> dict[Effect, ModelFit]:
+    """The best screenings given a quick fit of all knobs (coarse grid), which ranks them
+    better than the screening's held knobs did; the best of those refitted (from the stuck
+    knobs' declared values too, the better of the two kept, a physical one first)."""
+    f = s.problem.grid_hz
+    looks = sorted(zip([c for c, _ in screened[:LOOK_TOP]], parallel([
+        partial(s.fit, start_of[cand.effect], cand, current.effects + cand.effects, extra,
+                screening=fit, quick=True)
+        for cand, fit in screened[:LOOK_TOP]], QUICK_BATCH), strict=True),
+        key=partial(_order, f))
+    refits = []
+    for cand, look in looks[:REFIT_TOP]:
+        effects = current.effects + cand.effects
+        start = current.model.with_knobs({p.name: p.value for p in look.parameters
+                                          if p.name in s.names})
+        refits.append(partial(s.fit, start, cand, effects, extra, scan="coarse",
+                              screening=look))
+        if reset is not None:
+            refits.append(partial(s.fit, reset, cand, effects, extra, scan="coarse"))
+    done = iter(parallel(refits))
+    out = {}
+    for cand, _ in looks[:REFIT_TOP]:
+        fit = next(done)
+        if reset is not None:  # the better of the two, a physical one first
+            fit = min((fit, next(done)), key=lambda m: (not physical(m), m.bic))
+        out[cand.effect] = fit
+    return out
+
+
+def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effect, Candidate]
+            ) -> list[CandidateScore]:
+    """One round's candidates screened, looked at, refitted and scored against
+    ``current``."""
+    f = s.problem.grid_hz
+    done = {e.kind for e in current.effects}
+    extra = current.n_parameters - len(s.knobs) + 1  # earlier effects' + this choice
+    pool = [c for c in candidates(current.model.params, s.dof, current.bands, float(f[-1]),
+                                  delay_estimate_s(f, current.log_ratio))
+            if c.effect.kind not in done and signature_present(c.effect, current, f)]
+    known.update({c.effect: c for c in pool})
+    # Coarse scans find a stuck knob too (the extra attenuation of an axial spring).
+    stuck = _stuck(s, current)
+    reset = current.model.with_knobs(stuck) if stuck else None
+    starts = [current.model] + ([reset] if stuck else [])
+    screened, start_of = _screened(s, current, pool, starts, extra)
+    refitted = _refitted(s, current, screened, start_of, reset, extra)
+    return [CandidateScore(round_, cand.effect, refitted.get(cand.effect, fit),
+                           current.bic - refitted.get(cand.effect, fit).bic,
+                           cand.effect in refitted) for cand, fit in screened]
+
+
+def _fair(s: Search, found: Found, scores: list[CandidateScore]) -> list[CandidateScore]:
+    """Fair comparison: the model without the best candidate, refitted from the knob values
+    the candidate's fit found. If that alone closes the gap, the gain came from a better
+    start, not from the effect: the current model (and the baseline, if it is that) is
+    replaced and the scores measured against it."""
+    current = found.current
+    best = max(scores, key=lambda c: c.delta_bic)
+    if not significant(best.delta_bic, current):
+        return scores
+    restart = current.model.with_knobs({p.name: p.value for p in best.fit.parameters
+                                        if p.name in s.names})
+    again = s.fit(restart, None, current.effects, current.n_parameters - len(s.knobs))
+    again = replace(again, label=current.label)
+    if again.bic >= current.bic:
+        return scores
+    if current is found.baseline:
+        found.baseline = again
+    found.current = again
+    return [replace(c, delta_bic=again.bic - c.fit.bic) for c in scores]
+
+
+def _claimed(found: Found, scores: list[CandidateScore], round_: int,
+             first: Effect | None) -> bool:
+    """Claim the round's best admissible candidate (``first``: the one round 1 must take)
+    and say why in the reason; False when none is admissible."""
+    admissible = sorted((c for c in scores if not c.refusal), key=lambda c: -c.delta_bic)
+    if first is not None and round_ == 1:
+        admissible = [c for c in admissible if c.effect == first]
+    if not admissible:
+        best = max(scores, key=lambda c: c.delta_bic)
+        found.reason += (f"{'; ' if found.reason else ''}no {'further ' if round_ > 1 else ''}"
+                         f"effect claimed: the best candidate, {best.label}, is refused "
+                         f"({best.refusal})")
+        return False
+    best = admissible[0]
+    found.reason += (f"{'; then ' if round_ > 1 else ''}{best.label} lowers the BIC by "
+                     f"{best.delta_bic:.1f} (error {found.current.error_db:.3g} -> "
+                     f"{best.fit.error_db:.3g} dB)")
+    found.accepted.append(best)
+    found.current = best.fit
+    return True
+
+
+def search(s: Search, baseline: ModelFit, first: Effect | None = None) -> Found:
+    """Rounds of candidates from ``baseline`` (``first``: the one round 1 must take)."""
+    found = Found(baseline, baseline)
+    known: dict[Effect, Candidate] = {}
+    for round_ in range(1, s.max_effects + 1):
+        if found.current.consistent_with_noise:
+            break
+        scores = _scores(s, round_, found.current, known)
+        if not scores:
+            break
+        scores = _fair(s, found, scores)
+        f = s.problem.grid_hz
+        scores = [replace(c, refusal=refusal(c, found.current, f)) for c in scores]
+        s.progress(f"round {round_}: {len(scores)} candidates scored"
+                   + (" (the runner-up's way)" if first else ""))
+        found.tried += scores
+        if not _claimed(found, scores, round_, first):
+            break
+    if len(found.accepted) == 2:
+        _refit_both(s, found, known)
+    return found
+
+
+def _refit_both(s: Search, found: Found, known: dict[Effect, Candidate]) -> None:
+    """Round 2 held the first effect's own parameters where round 1 left them (a
+    calibration corner that also took part of a tilt): both are refitted together, with
+    every knob, and reported together when that is no worse."""
+    current = found.current
+    first, second = (known[a.effect] for a in found.accepted)
+    joint = joint_candidate(first, second)
+    plant = found.baseline.model.params
+    start = Model(plant, current.model.ip_frequency_hz).with_knobs(
+        {p.name: p.value for p in current.parameters if p.name in s.names})
+    values = {p.name: p.value for a in found.accepted for p in a.fit.parameters}
+    joint = replace(joint, starts=({k.name: values.get(k.name, k.lower)
+                                    for k in joint.knobs},))
+    n_extra = current.n_parameters - len(s.knobs) - len(joint.knobs)
+    both = s.fit(start, joint, current.effects, n_extra, scan="coarse")
+    own = {k.name for k in joint.knobs}
+    if (both.bic <= current.bic and physical(both)
+            and not any(p.at_bound for p in both.parameters if p.name in own)):
+        found.reason += (f"; both refitted together (error {both.error_db:.3g} dB, "
+                         f"BIC lower by a further {current.bic - both.bic:.1f})")
+        found.current = replace(both, label=current.label)
+        found.accepted[-1] = replace(found.accepted[-1], fit=found.current)
+
+
+def runner_up(found: Found) -> Sequence[CandidateScore]:
+    """Round 1's admissible runners-up that gained at least :data:`RUNNER_UP_SHARE` of the
+    winner's BIC, best first."""
+    accepted = found.accepted
+    return sorted((c for c in found.tried if c.round == 1 and not c.refusal
+                   and accepted and c.effect != accepted[0].effect
+                   and c.delta_bic >= RUNNER_UP_SHARE * accepted[0].delta_bic),
+                  key=lambda c: -c.delta_bic)

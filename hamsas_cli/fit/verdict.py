@@ -1,0 +1,111 @@
+"""The verdict and its rules: when a BIC gain counts, why a candidate is refused, and what
+the fit may honestly say (docs/fitting.md, "Verdict").
+
+Pure: fitted models in, words out.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+from hamsas_cli.errors import HamsasError
+from hamsas_cli.fit.effects import GAIN_RANGE, Effect
+from hamsas_cli.fit.modelfit import CandidateScore, ModelFit
+
+Verdict = Literal["no_missing_effect", "effect_found", "unexplained_residual"]
+
+BIC_THRESHOLD = 10.0
+"""Smallest BIC decrease that adds an effect ("very strong" evidence, Kass & Raftery 1995)."""
+MAX_MODAL_MASS_FRACTION = 0.3
+"""Largest plausible modal mass of an internal resonance, as a fraction of its body's."""
+MAX_ASYMMETRY = 0.4
+"""Largest plausible filter-to-filter stiffness asymmetry: each GAS filter is tuned on its
+own working point, and +-20 % in frequency (+-40 % in stiffness) is the range a tuning
+leaves; beyond it the filters would not hold the same payload."""
+MAX_TILT_HEIGHT_M = 0.1
+"""Largest plausible offset of the GAS springs' plane from the table's centre of mass."""
+
+
+def verdict(baseline: ModelFit, current: ModelFit) -> Verdict:
+    """The honest verdict: the declared model (refitted) at the noise, an effect that
+    brings it there, or a residual nothing explains."""
+    if baseline.consistent_with_noise:
+        return "no_missing_effect"
+    if current is not baseline and current.consistent_with_noise:
+        return "effect_found"
+    return "unexplained_residual"
+
+
+def significant(delta_bic: float, model: ModelFit) -> bool:
+    """A BIC gain counts when it exceeds :data:`BIC_THRESHOLD` after dividing by the
+    reduced chi^2 of the model it improves (a model far from the noise gains large BICs
+    from any extra freedom: the gain is measured in units of its own misfit)."""
+    return delta_bic / max(1.0, model.reduced_chi2) > BIC_THRESHOLD
+
+
+def physical(fit: ModelFit) -> bool:
+    """Whether a fitted model is a valid configuration: knobs each within their bounds can
+    still make a wand a kilometre long (a notch the data leave at 500 Hz over a 20 mHz
+    resonance, benchmarks/blind case b2024_037)."""
+    try:
+        fit.model.config()
+    except HamsasError:
+        return False
+    return True
+
+
+def signature_present(effect: Effect, model: ModelFit, frequency_hz: np.ndarray) -> bool:
+    """Whether the residual has what the effect could explain (a cheap gate before its
+    screening): a readout low-pass or delay acts at the top of the band, a sensor's
+    corner at the bottom; the others may act anywhere."""
+    f = frequency_hz
+    top = any(b.stop_hz >= f[-1] / 2 for b in model.bands)
+    bottom = any(b.start_hz <= 2 * f[0] for b in model.bands)
+    if effect.kind in ("time_delay", "anti_alias"):
+        return top or not model.bands
+    if effect.kind in ("sensor_response", "sensor_calibration", "sensor_gain"):
+        return bottom or not model.bands
+    return True
+
+
+def refusal(score: CandidateScore, model: ModelFit, frequency_hz: np.ndarray) -> str:
+    """Why a candidate is not claimed, or "" (``frequency_hz``: the measured band)."""
+    fit = score.fit
+    why = implausible(score.effect, fit, frequency_hz)
+    if why:
+        return why
+    if fit.error_db > model.error_db * (1 + 1e-3) or (
+            fit.phase_error_deg > model.phase_error_deg * (1 + 1e-3)):
+        return (f"it makes the error worse ({model.error_db:.3g} -> {fit.error_db:.3g} dB, "
+                f"{model.phase_error_deg:.3g} -> {fit.phase_error_deg:.3g} deg)")
+    if not significant(score.delta_bic, model):
+        return (f"BIC gain {score.delta_bic:.1f} not significant at reduced chi^2 "
+                f"{model.reduced_chi2:.3g} (needs > {BIC_THRESHOLD:g} x max(1, chi^2_red))")
+    return ""
+
+
+def implausible(effect: Effect, fit: ModelFit, frequency_hz: np.ndarray) -> str:
+    """Why the fitted values of ``effect``'s own parameters are not physical, or ""."""
+    f = frequency_hz
+    own = [p for p in fit.parameters if p.name.startswith(effect.kind + ".")]
+    values = {p.name.split(".", 1)[1]: p.value for p in own}
+    if "gain" in values and not GAIN_RANGE[0] < values["gain"] < GAIN_RANGE[1]:
+        return (f"flat gain {values['gain']:.3g} outside {GAIN_RANGE[0]:g}-{GAIN_RANGE[1]:g} "
+                "(a wrong channel or unit, not a calibration error)")
+    at_bound = [p.name.split(".", 1)[1] for p in own if p.at_bound]
+    if at_bound:
+        return f"{', '.join(at_bound)} at its bound"
+    if "modal_mass_fraction" in values and values["modal_mass_fraction"] > MAX_MODAL_MASS_FRACTION:
+        return (f"modal mass {values['modal_mass_fraction']:.0%} of the body "
+                f"(> {MAX_MODAL_MASS_FRACTION:.0%})")
+    if "asymmetry" in values and values["asymmetry"] > MAX_ASYMMETRY:
+        return f"asymmetry {values['asymmetry']:.0%} (> {MAX_ASYMMETRY:.0%})"
+    if "height_m" in values and abs(values["height_m"]) > MAX_TILT_HEIGHT_M:
+        return f"spring plane {values['height_m']:+.3g} m off the table (> {MAX_TILT_HEIGHT_M} m)"
+    if effect.kind in ("internal_resonance", "little_pendulum_vertical") and not (
+            f[1] <= values.get("frequency_hz", f[1]) <= f[-2]):
+        return (f"its mode at {values['frequency_hz']:.3g} Hz is outside the measured band's "
+                "resolution")
+    return ""
