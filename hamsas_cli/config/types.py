@@ -17,8 +17,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Annotated, Literal
+from typing import Annotated, Literal, get_args, get_origin
 
+import annotated_types
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 from hamsas_cli.errors import ConfigError
@@ -159,3 +160,25 @@ class Strict(BaseModel):
     """Base of every input schema: unknown keys refused, no coercion, immutable."""
 
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+def accepted_range(model: type[BaseModel], name: str) -> tuple[float, float]:
+    """The range ``[low, high]`` the number field ``name`` of ``model`` accepts: its
+    :class:`Range` and its bounds (``gt``, ``ge``, ``lt``, ``le``; an open bound is given as
+    the limit itself), ``(-inf, inf)`` where it has none. The one home of a schema's limits
+    for code that proposes values (the fit's candidates)."""
+    field = model.model_fields[name]
+    meta = list(field.metadata)
+    for arg in (field.annotation, *get_args(field.annotation)):  # Annotated, or Optional of it
+        if get_origin(arg) is Annotated:
+            meta += get_args(arg)[1:]
+    low, high = -math.inf, math.inf
+    for item in meta:
+        limit = getattr(item, "func", item)
+        if isinstance(limit, Range):
+            low, high = max(low, limit.low), min(high, limit.high)
+        elif isinstance(limit, (annotated_types.Gt, annotated_types.Ge)):
+            low = max(low, float(getattr(limit, "gt", getattr(limit, "ge", -math.inf))))
+        elif isinstance(limit, (annotated_types.Lt, annotated_types.Le)):
+            high = min(high, float(getattr(limit, "lt", getattr(limit, "le", math.inf))))
+    return low, high

@@ -29,6 +29,7 @@ from hamsas_cli.config.effects import (
     TimeDelay,
 )
 from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.config.types import accepted_range
 from hamsas_cli.dofs import dof_group
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import VERTICAL, Knob, Model
@@ -71,6 +72,40 @@ class Candidate:
     def flat_gain(self) -> bool:
         """Whether it is the flat gain alone (a parameter the solver profiles out)."""
         return self.effects == (self.effect,) and self.effect.kind == "sensor_gain"
+
+
+ELEMENTS = {"little_pendulum_vertical": LittlePendulumVertical,
+            "internal_resonance": InternalResonance, "sensor_calibration": SensorCalibration,
+            "tilt_coupling": TiltCoupling, "time_delay": TimeDelay, "anti_alias": AntiAlias,
+            "sensor_response": SensorResponse}
+"""The config element each effect kind becomes (the others, a flat gain and a stiffness
+asymmetry, are no element of their own)."""
+SCHEMA_MARGIN = 1e-6
+"""Relative margin kept inside an element's accepted range when a candidate's bound is
+moved to it (a log coordinate's round trip must not step over the limit)."""
+
+
+def within_schema(candidate: Candidate) -> Candidate:
+    """``candidate`` with its own knobs' bounds and starts inside what its element accepts
+    (:func:`~hamsas_cli.config.types.accepted_range`): a bound beyond the element's range
+    is moved just inside it, a start clipped to the bounds (issue 18 item 0: an anti-alias
+    corner of 30 times a 1100 Hz band, 33 kHz, is no valid ``AntiAlias``)."""
+    element = ELEMENTS.get(candidate.effect.kind) if len(candidate.effects) == 1 else None
+    if element is None:
+        return candidate
+    knobs = []
+    for k in candidate.knobs:
+        low, high = (accepted_range(element, k.name) if k.name in element.model_fields
+                     else (-math.inf, math.inf))
+        lower = k.lower if k.lower >= low else low + SCHEMA_MARGIN * max(abs(low), 1e-300)
+        upper = k.upper if k.upper <= high else high - SCHEMA_MARGIN * abs(high)
+        knobs.append(replace(k, lower=lower, upper=upper))
+    if all(a == b for a, b in zip(knobs, candidate.knobs, strict=True)):
+        return candidate
+    bounds = {k.name: (k.lower, k.upper) for k in knobs}
+    starts = tuple({n: (min(max(v, bounds[n][0]), bounds[n][1]) if n in bounds else v)
+                    for n, v in start.items()} for start in candidate.starts)
+    return replace(candidate, knobs=tuple(knobs), starts=starts)
 
 
 def joint_candidate(first: Candidate, second: Candidate) -> Candidate:
@@ -206,7 +241,7 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
                 (Effect("sensor_response", dof, order, compensated),),
                 own, _readout("sensor_response", dof, order, compensated),
                 tuple({k.name: c for k in own} for c in (3e-3, 3e-2))))
-    return out
+    return [within_schema(c) for c in out]
 
 
 def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
@@ -221,8 +256,9 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
     out = _resonance_candidates(params, dof, peaks) + _calibration_candidates(params, dof)
     if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
         out += _tilt_candidates(params)
-    return (out + [_gain_candidate(dof)] + readout_candidates(params, dof, f_max_hz, delay_s)
+    out += ([_gain_candidate(dof)] + readout_candidates(params, dof, f_max_hz, delay_s)
             + _coupling_candidates(params, dof))
+    return [within_schema(c) for c in out]
 
 
 def _resonance_candidates(params: Parameters, dof: str, peaks: Sequence[float]
