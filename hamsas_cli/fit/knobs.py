@@ -55,10 +55,15 @@ class Model:
         values = dict(values)
         f_ip = values.pop("ip_frequency_hz", self.ip_frequency_hz)
         if LEG_TRANSVERSE_INERTIA in values:
-            inertia = self.params.ip.inertia_kg_m2
-            scale = values.pop(LEG_TRANSVERSE_INERTIA) / math.sqrt(inertia.xx * inertia.yy)
-            values |= {"ip.inertia_kg_m2.xx": inertia.xx * scale,
-                       "ip.inertia_kg_m2.yy": inertia.yy * scale}
+            mean = values.pop(LEG_TRANSVERSE_INERTIA)
+            xx, yy = "ip.inertia_kg_m2.xx", "ip.inertia_kg_m2.yy"
+            if yy in values or xx in values:  # one set too (x or y with rz): the other follows
+                given, other = (yy, xx) if yy in values else (xx, yy)
+                values[other] = mean**2 / values[given]
+            else:
+                inertia = self.params.ip.inertia_kg_m2
+                scale = mean / math.sqrt(inertia.xx * inertia.yy)
+                values |= {xx: inertia.xx * scale, yy: inertia.yy * scale}
         return Model(updated(self.params, values), f_ip)
 
     def with_params(self, params: Parameters) -> Model:

@@ -14,6 +14,7 @@ Pure: arrays and parameters in, arrays out.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -152,3 +153,18 @@ class Problem:
         return Problem(tuple(parts), self.frequency_hz[index], self.data_log[index],
                        self.sigma[index], None if self.sigma_phase is None
                        else self.sigma_phase[index])
+
+
+def stacked(problems: Sequence[Problem]) -> Problem:
+    """Problems one after the other, as one (each part's points moved to its place)."""
+    if len(problems) == 1:
+        return problems[0]
+    parts, start = [], 0
+    for p in problems:
+        for part in p.parts:
+            parts.append(replace(part, start=start + part.start, stop=start + part.stop))
+        start += len(p.frequency_hz)
+    phase = (None if all(p.sigma_phase is None for p in problems)
+             else np.concatenate([p.phase_sigma for p in problems]))
+    return Problem(tuple(parts), *(np.concatenate([getattr(p, name) for p in problems])
+                                   for name in ("frequency_hz", "data_log", "sigma")), phase)

@@ -1,0 +1,51 @@
+"""The joint fit (issue 17 item 2): one set of knobs fitted to several measurements at once.
+
+Truths are built here (the declared model with its knobs perturbed, ``synth``'s noise); the
+fit gets the declared model and the measurements.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hamsas_cli.config import load_config
+from hamsas_cli.fit.joint import fit_measurements
+from hamsas_cli.fit.knobs import Model, active_knobs
+from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
+from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
+
+F_IP = 0.03
+SHARED = "gas.vertical.frequency_hz"
+
+
+@pytest.fixture(scope="module")
+def case():
+    """z and rx of one isolator (both set by the GAS vertical springs), 200 points each."""
+    params = load_config()
+    rng = np.random.default_rng(21)
+    true, f_ip, values = perturbed(params, F_IP, "z", rng, 0.1)
+    f = np.geomspace(0.05, 50, 200)
+    entries = tuple(SetEntry(synthesize(true, f_ip, f, d, NoiseModel(), rng, f"{d}.csv"), d, d,
+                             f"table.{d}", f"{d}.csv") for d in ("z", "rx"))
+    return params, values, entries
+
+
+def test_a_knob_shared_by_two_measurements_is_fitted_once_and_recovered(case):
+    params, truth, entries = case
+    joint = fit_measurements(Model(params, F_IP), MeasurementSet(entries, "set", "set.yaml"))
+    # One value per knob: z's and rx's knobs are the same three, each fitted once.
+    assert [p.name for p in joint.fit.parameters] == [k.name for k in active_knobs(params, "z")]
+    assert [(p.dof, p.start, p.stop) for p in joint.problem.parts] == [("z", 0, 200),
+                                                                     ("rx", 200, 400)]
+    p = joint.parameter(SHARED)
+    # Within 3 sigma of the truth: a Gaussian estimate misses it by more 0.3 % of the time
+    # (seeded, so never here unless the fit or its uncertainty is wrong).
+    assert abs(p.value - truth[SHARED]) < 3 * p.uncertainty, (p, truth[SHARED])
+    assert joint.fit.consistent_with_noise, joint.fit.reduced_chi2
+    # Both measurements constrain it: tighter than either alone (uncertainties from the
+    # joint Jacobian, not the first measurement's).
+    for entry in entries:
+        alone = fit_measurements(Model(params, F_IP), MeasurementSet((entry,), entry.dof,
+                                                                     entry.file))
+        assert p.uncertainty < alone.parameter(SHARED).uncertainty, entry.dof
