@@ -70,16 +70,18 @@ BANDS = (ResidualBand(0.01, 0.03, 0.02, 1.0, 0.0, 9.0, ""),
          ResidualBand(400.0, 9000.0, 5000.0, 1.0, 0.0, 9.0, ""))
 
 
-@pytest.mark.parametrize("f_max_hz", [1.0, 100.0, 1100.0, 9000.0])
+@pytest.mark.parametrize("f_max_hz", [1.0, 100.0, 1100.0, 9000.0, 5e4])
 @pytest.mark.parametrize("dof", ["x", "y", "z", "rx", "ry", "rz"])
 def test_every_candidate_proposes_only_what_its_element_accepts(dof, f_max_hz):
     """Each candidate built at each of its starts and at every corner of its bounds
     (each own knob at its lower, then at its upper bound) is a valid configuration element:
-    no ValidationError, whatever the band (up to 9 kHz) and the residual's peaks."""
+    no ValidationError, whatever the band (up to 50 kHz: no anti-alias corner is left to try
+    there) and the residual's peaks."""
     params = load_config()
     for c in candidates(params, dof, BANDS, f_max_hz, 0.01):
         lowest = {k.name: k.lower for k in c.knobs}
         highest = {k.name: k.upper for k in c.knobs}
+        assert all(k.lower < k.upper for k in c.knobs), c.label
         for values in (*c.starts, lowest, highest):
             assert all(k.lower <= values[k.name] <= k.upper for k in c.knobs), (c.label, values)
             c.build(params, values)  # raises if the element refuses a value

@@ -85,11 +85,12 @@ SCHEMA_MARGIN = 1e-6
 moved to it (a log coordinate's round trip must not step over the limit)."""
 
 
-def within_schema(candidate: Candidate) -> Candidate:
+def within_schema(candidate: Candidate) -> Candidate | None:
     """``candidate`` with its own knobs' bounds and starts inside what its element accepts
     (:func:`~hamsas_cli.config.types.accepted_range`): a bound beyond the element's range
     is moved just inside it, a start clipped to the bounds (issue 18 item 0: an anti-alias
-    corner of 30 times a 1100 Hz band, 33 kHz, is no valid ``AntiAlias``)."""
+    corner of 30 times a 1100 Hz band, 33 kHz, is no valid ``AntiAlias``). None when no
+    value is left (an anti-alias corner of at least 0.3 times a band above 33 kHz)."""
     element = ELEMENTS.get(candidate.effect.kind) if len(candidate.effects) == 1 else None
     if element is None:
         return candidate
@@ -102,6 +103,8 @@ def within_schema(candidate: Candidate) -> Candidate:
         knobs.append(replace(k, lower=lower, upper=upper))
     if all(a == b for a, b in zip(knobs, candidate.knobs, strict=True)):
         return candidate
+    if any(k.lower >= k.upper for k in knobs):
+        return None
     bounds = {k.name: (k.lower, k.upper) for k in knobs}
     starts = tuple({n: (min(max(v, bounds[n][0]), bounds[n][1]) if n in bounds else v)
                     for n, v in start.items()} for start in candidate.starts)
@@ -241,7 +244,7 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
                 (Effect("sensor_response", dof, order, compensated),),
                 own, _readout("sensor_response", dof, order, compensated),
                 tuple({k.name: c for k in own} for c in (3e-3, 3e-2))))
-    return [within_schema(c) for c in out]
+    return [c for c in map(within_schema, out) if c is not None]
 
 
 def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
@@ -258,7 +261,7 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
         out += _tilt_candidates(params)
     out += ([_gain_candidate(dof)] + readout_candidates(params, dof, f_max_hz, delay_s)
             + _coupling_candidates(params, dof))
-    return [within_schema(c) for c in out]
+    return [c for c in map(within_schema, out) if c is not None]
 
 
 def _resonance_candidates(params: Parameters, dof: str, peaks: Sequence[float]
