@@ -8,25 +8,32 @@ the interpreter's imports already cost, never to a duration.
 
 from __future__ import annotations
 
+import contextlib
+import importlib
 import os
 import re
 import resource
+import socket
 import subprocess
 import sys
+import threading
 import tracemalloc
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner, Result
 
 from hamsas_cli.cli import app
-from hamsas_cli.errors import ConfigError, DataError
+from hamsas_cli.errors import ConfigError, DataError, HamsasError
 from hamsas_cli.io.measured import read_measurement
+from hamsas_cli.montecarlo.scaleout import probe_scheduler
 from hamsas_cli.resources import format_bytes, format_count
 from hamsas_cli.studies.sweep import grid_size, parse_axes, parse_axis
 from hamsas_cli.tables import read_table
 
 runner = CliRunner()
+app_module = importlib.import_module("hamsas_cli.cli.app")  # (.app is also the app)
 
 REFUSAL_PEAK_BYTES = 50 * 10**6
 """Allocations a refused command may make [bytes]: loading and validating the config
@@ -213,3 +220,76 @@ def test_an_out_folder_that_cannot_exist_is_one_line(tmp_path):
     result = runner.invoke(app, ["transmissibility", "--points", "50", "--out", "/proc/self/x"])
     assert result.exit_code == 2 and result.stderr.count("\n") == 1, result.output
     assert "expected a folder that exists" in result.stderr
+
+
+def test_an_input_is_size_checked_before_it_is_hashed(tmp_path, monkeypatch):
+    """A 20 GB (sparse) tolerance file was hashed whole for the manifest (~2 min here)
+    before its reader refused it."""
+    big = tmp_path / "big.yaml"
+    with open(big, "wb") as f:
+        f.truncate(20 * 10**9)
+
+    def no_hash(path):
+        raise AssertionError(f"{path} hashed")
+
+    monkeypatch.setattr(app_module, "file_sha256", no_hash)
+    result = runner.invoke(app, ["montecarlo", "--tolerances", str(big), "-n", "2",
+                                 "--out", str(tmp_path / "run")])
+    assert result.exit_code == 2, result.output
+    assert result.stderr.count("\n") == 1
+    assert f"{big}: 20000000000 bytes: expected an input file of at most" in result.stderr
+    assert not (tmp_path / "run").exists()
+
+
+# --------------------------------------------------------------------------- --scheduler
+@contextlib.contextmanager
+def peer(first_bytes: bytes) -> Iterator[str]:
+    """A TCP server on localhost that sends ``first_bytes`` to whoever connects, then
+    stays silent: its ``tcp://`` address."""
+    server = socket.create_server(("127.0.0.1", 0))
+    stop = threading.Event()
+
+    def serve() -> None:
+        server.settimeout(0.1)
+        connections = []
+        while not stop.is_set():
+            try:
+                connection, _ = server.accept()
+            except TimeoutError:
+                continue
+            connection.sendall(first_bytes)
+            connections.append(connection)
+        for connection in connections:
+            connection.close()
+
+    thread = threading.Thread(target=serve, daemon=True)
+    thread.start()
+    try:
+        yield f"tcp://127.0.0.1:{server.getsockname()[1]}"
+    finally:
+        stop.set()
+        thread.join()
+        server.close()
+
+
+@pytest.mark.parametrize(("first_bytes", "match"), [
+    (bytes(range(256)) * 16, "claims 506097522914230528 bytes, not a dask handshake"),
+    ((10**9).to_bytes(8, "little"), "claims 1000000000 bytes"),  # would be allocated
+    (b"", r"no dask handshake within 0\.5 s"),  # a silent peer
+])
+def test_a_peer_that_is_no_dask_scheduler_is_one_line_in_bounded_time(first_bytes, match):
+    with peer(first_bytes) as address, pytest.raises(HamsasError, match=match):
+        probe_scheduler(address, timeout_s=0.5)
+
+
+def test_a_real_dask_scheduler_passes_the_probe():
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=0, processes=False, protocol="tcp://",
+                                  dashboard_address=None) as cluster:
+        probe_scheduler(cluster.scheduler_address, timeout_s=5.0)
+
+
+@pytest.mark.parametrize("address", ["ws://host:8786", "tls://host:8786", "ucx://host:1",
+                                     "tcp://host", "tcp://host:0"])
+def test_a_scheduler_address_of_another_scheme_or_form_is_one_line(tmp_path, address):
+    refused(["montecarlo", "-n", "2", "--scheduler", address], tmp_path, f"--scheduler {address}")

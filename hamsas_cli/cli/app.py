@@ -8,6 +8,7 @@ import errno
 import functools
 import math
 import os
+import stat
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -28,6 +29,7 @@ from hamsas_cli.config.parameters import (
 )
 from hamsas_cli.config.types import FREQUENCY
 from hamsas_cli.errors import HamsasError
+from hamsas_cli.io.data_file import MAX_FILE_BYTES
 from hamsas_cli.io.publish import file_sha256, read_manifest
 from hamsas_cli.io.run import RunIdentity, RunInput, run_folder
 from hamsas_cli.resources import default_memory_limit_bytes, parse_memory, require_memory
@@ -245,6 +247,18 @@ def _jsonable(value: Any) -> Any:
     return value if isinstance(value, (bool, int, float, str, type(None))) else str(value)
 
 
+def input_sha256(path: Path) -> str | None:
+    """SHA-256 of an input file for the run's identity, after its size is checked: a file
+    larger than any hamsas reader accepts (:data:`hamsas_cli.io.data_file.MAX_FILE_BYTES`)
+    is refused in one line before a byte of it is hashed (a 20 GB file took 20-40 s)."""
+    with contextlib.suppress(OSError):  # not there, or not a file: the reader says so
+        info = os.stat(path)
+        if stat.S_ISREG(info.st_mode) and info.st_size > MAX_FILE_BYTES:
+            raise HamsasError(f"{path}: {info.st_size} bytes: expected an input file of at most "
+                              f"{MAX_FILE_BYTES} bytes (the largest any hamsas reader takes)")
+    return file_sha256(path)
+
+
 def run_identity(ctx: typer.Context, command: str, params: Parameters, config: Path | None,
                  inputs: Sequence[tuple[str, Path]] = (), exclude: Sequence[str] = ()
                  ) -> RunIdentity:
@@ -255,13 +269,13 @@ def run_identity(ctx: typer.Context, command: str, params: Parameters, config: P
     ``inputs`` given explicitly as (role, path).
     """
     options: dict[str, Any] = {}
-    files = [RunInput(role, str(path), file_sha256(path)) for role, path in inputs]
+    files = [RunInput(role, str(path), input_sha256(path)) for role, path in inputs]
     for param, value in _given(ctx):
         if param.name in NOT_IN_IDENTITY or param.name in exclude:
             continue
         values = list(value) if isinstance(value, (list, tuple)) else [value]
         if values and all(isinstance(v, Path) for v in values):
-            files += [RunInput(param.name, str(v), file_sha256(v)) for v in values]
+            files += [RunInput(param.name, str(v), input_sha256(v)) for v in values]
         else:
             options[param.name.rstrip("_")] = _jsonable(value)
     source = "the baseline shipped with hamsas" if config is None else str(config)

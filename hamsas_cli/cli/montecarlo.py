@@ -39,7 +39,7 @@ from hamsas_cli.montecarlo.report import (
     POOL_FROM_VARIANTS,
     montecarlo_study,
 )
-from hamsas_cli.montecarlo.scaleout import Progress
+from hamsas_cli.montecarlo.scaleout import Progress, scheduler_endpoint
 from hamsas_cli.montecarlo.study import STATUS_NAMES
 
 
@@ -107,6 +107,8 @@ def montecarlo_command(
     check_band("--fmin --fmax", lo, hi)
     check_band("--band", *band, zero_low=True)
     f_ip = single_ip_frequency(params, ip_freq)
+    if scheduler is not None:
+        scheduler_endpoint(scheduler)  # its scheme and form, before a folder is made
 
     @contextlib.contextmanager
     def progress(n_chunks: int) -> Iterator[Progress]:

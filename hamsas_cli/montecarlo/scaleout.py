@@ -26,6 +26,8 @@ from __future__ import annotations
 import multiprocessing
 import os
 import signal
+import socket
+import struct
 import threading
 import time
 from collections.abc import Callable, Sequence
@@ -109,6 +111,75 @@ def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: 
     return result
 
 
+SCHEDULER_SCHEMES = ("tcp", "inproc")
+"""Scheduler address schemes accepted: ``tcp://`` (what a cluster listens on by default,
+probed before dask connects) and ``inproc://`` (a scheduler in this process: tests).
+``tls://`` would need certificates hamsas cannot pass; ``ws://`` and ``ucx://`` are not
+tested."""
+
+MAX_HANDSHAKE_BYTES = 2**16
+"""Largest first message accepted from a scheduler [bytes]: dask's handshake (its
+versions and compression) takes a few hundred bytes. Random bytes read as a length made
+dask allocate 1.47 EiB."""
+
+
+def _expected_scheduler(address: str, what: str) -> HamsasError:
+    return HamsasError(f"--scheduler {address}: {what}; expected the address of a running "
+                       "dask scheduler, e.g. tcp://host:8786")
+
+
+def scheduler_endpoint(address: str) -> tuple[str, str, int | None]:
+    """(scheme, host, port) of a scheduler address (``host:port`` means ``tcp://``), or
+    one line for a scheme not in :data:`SCHEDULER_SCHEMES` or a port that is no number."""
+    scheme, sep, rest = address.partition("://")
+    if not sep:
+        scheme, rest = "tcp", address
+    if scheme not in SCHEDULER_SCHEMES:
+        raise _expected_scheduler(address, f"scheme {scheme!r} is not supported (only "
+                                  f"{', '.join(s + '://' for s in SCHEDULER_SCHEMES)})")
+    if scheme == "inproc":
+        return scheme, rest, None
+    host, _, port = rest.rpartition(":")
+    if not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise _expected_scheduler(address, "no host:port")
+    return scheme, host.strip("[]"), int(port)
+
+
+def _read_exactly(sock: socket.socket, n: int, deadline: float) -> bytes:
+    data = b""
+    while len(data) < n:
+        sock.settimeout(max(deadline - time.monotonic(), 1e-3))
+        block = sock.recv(n - len(data))
+        if not block:
+            raise ConnectionError("the peer closed the connection")
+        data += block
+    return data
+
+
+def probe_scheduler(address: str, timeout_s: float) -> None:
+    """Check, within ``timeout_s`` seconds in all, that a ``tcp://`` address answers as a
+    dask scheduler: it sends its handshake first, a length-prefixed message of at most
+    :data:`MAX_HANDSHAKE_BYTES`. A silent peer, a refused connection or a peer sending
+    anything else is one line (dask itself waits on a silent peer until it hangs up, and
+    takes random bytes for a frame length to allocate)."""
+    scheme, host, port = scheduler_endpoint(address)
+    if scheme != "tcp":
+        return
+    deadline = time.monotonic() + timeout_s
+    try:
+        with socket.create_connection((host, port), timeout=timeout_s) as sock:
+            (length,) = struct.unpack("<Q", _read_exactly(sock, 8, deadline))
+            if not 8 <= length <= MAX_HANDSHAKE_BYTES:
+                raise _expected_scheduler(address, f"the peer's first message claims "
+                                          f"{length} bytes, not a dask handshake (at most "
+                                          f"{MAX_HANDSHAKE_BYTES})")
+            _read_exactly(sock, length, deadline)
+    except TimeoutError:
+        raise _expected_scheduler(address, f"no dask handshake within {timeout_s:g} s") from None
+    except OSError as exc:
+        raise _expected_scheduler(address, f"cannot connect ({exc.strerror or exc})") from None
+
+
 def run_dask(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], scheduler: Any,
              progress: Progress | None = None, connect_timeout_s: float = 10.0) -> Partial:
     """Run the chunks on a Dask cluster and merge them there.
@@ -127,11 +198,13 @@ def run_dask(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], scheduler:
         raise HamsasError("--scheduler needs dask.distributed: pip install "
                           "'dask[distributed]'") from None
     owned = not isinstance(scheduler, Client)
+    if owned:
+        probe_scheduler(str(scheduler), connect_timeout_s)
     try:
         client = Client(scheduler, timeout=f"{connect_timeout_s}s") if owned else scheduler
-    except (OSError, TimeoutError, ValueError) as exc:
-        raise HamsasError(f"--scheduler {scheduler}: cannot connect ({exc}); expected the "
-                          "address of a running dask scheduler, e.g. tcp://host:8786") from None
+    except Exception as exc:  # a foreign peer at the boundary: any failure is a bad address
+        raise _expected_scheduler(scheduler, f"cannot connect ({type(exc).__name__}: "
+                                  f"{' '.join(str(exc).split())[:200]})") from None
     try:
         shared = client.scatter(plan, broadcast=True)
         chunks = [client.submit(run_chunk, shared, start, stop, pure=False)
