@@ -14,7 +14,7 @@ from hamsas_cli.cli.app import app
 from hamsas_cli.config.parameters import load_config
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import Measurement
-from hamsas_cli.fit.sensor import producible_pairs
+from hamsas_cli.fit.sensor import measured_response, producible_pairs
 from hamsas_cli.io.dtt import parse_dtt_text
 from hamsas_cli.io.measured import parse_csv, read_measurement, write_csv
 from hamsas_cli.io.measurement_set import is_set_file, read_measurement_set
@@ -162,26 +162,68 @@ def fit(tmp_path: Path, *args: str):
     return runner.invoke(app, ["fit", CONFIG, *args, "--max-effects", "0"])
 
 
-@pytest.mark.parametrize("entries, message", [
-    ("  - {file: a.csv, dof: z}\n  - {file: b.csv, dof: x}\n",
-     "2 measurements: the joint fit of 2 measurements is not available yet"),
-    ("  - {file: a.csv, dof: z, input: x}\n",
-     r"measurements[0] (a.csv): input: x: the model gives no z reading of ground x, nor does "
-     "a coupling the fit can add; expected input one of z, rx, ry"),
-    ("  - {file: a.csv, dof: ry, input: z}\n",
-     "measurements[0] (a.csv): input: z: the fit of an off-diagonal measurement (ry reading "
-     "of ground z) is not available yet"),
-])
-def test_what_the_fit_cannot_do_yet_is_refused_in_one_line(tmp_path, entries, message):
+def test_a_pair_the_model_cannot_produce_is_refused_in_one_line(tmp_path):
     (tmp_path / "a.csv").write_text(CSV)
-    (tmp_path / "b.csv").write_text(CSV)
-    path = write_set(tmp_path, "measurements:\n" + entries)
+    path = write_set(tmp_path, "measurements:\n  - {file: a.csv, dof: z, input: x}\n")
     r = fit(tmp_path, str(path), "--out", str(tmp_path / "o"))
     assert r.exit_code == 2, r.output
-    assert message in r.stderr and len(r.stderr.strip().splitlines()) == 1
-    assert not (tmp_path / "o").exists()
+    assert ("measurements[0] (a.csv): input: x: the model gives no z reading of ground x, "
+            "nor does a coupling the fit can add; expected input one of z, rx, ry") in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
     r = fit(tmp_path, str(path), "--dof", "z")
     assert r.exit_code == 2 and "--dof: a measurement set gives each entry's own" in r.stderr
+
+
+def test_a_set_of_several_is_fitted_jointly_into_one_model(tmp_path, monkeypatch):
+    for dof, seed in (("z", 1), ("rx", 2), ("x", 3)):  # one isolator: the declared knobs
+        r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--seed", str(seed),
+                                "--perturb", "0", "--points", "60", "-o",
+                                str(tmp_path / f"{dof}.csv")])
+        assert r.exit_code == 0, r.output
+    path = write_set(tmp_path, "measurements:\n  - file: z.csv\n  - file: rx.csv\n"
+                     "  - file: x.csv\n", "lho.yaml")
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "j"))
+    assert r.exit_code == 0, r.output
+    assert r.stdout.startswith("verdict: no missing effect (joint fit of 3 measurements)")
+    assert "knob gas.vertical.frequency_hz: " in r.stdout
+    report = json.loads((tmp_path / "j" / "fit.json").read_text())
+    assert (report["kind"], report["verdict"]) == ("joint", "no_missing_effect")
+    assert [(m["file"], m["dof"], m["input"], m["points"]) for m in report["measurements"]] \
+        == [("z.csv", "z", "z", 60), ("rx.csv", "rx", "rx", 60), ("x.csv", "x", "x", 60)]
+    assert all(m["consistent_with_noise"] for m in report["measurements"])
+    assert "gas.vertical.frequency_hz" in report["parameters"]  # shared by z and rx: once
+    manifest = json.loads((tmp_path / "j" / "manifest.json").read_text())
+    assert sorted(i["role"] for i in manifest["inputs"]) == ["measured"] * 3 + ["set"]
+    assert load_config(tmp_path / "j" / "fitted.yaml").name == "baseline-fit-lho"
+    r = runner.invoke(app, ["modes", str(tmp_path / "j" / "fitted.yaml")])
+    assert r.exit_code == 0, r.output
+
+
+def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(tmp_path):
+    for dof, seed in (("z", 1), ("rx", 2)):  # knobs drawn 10 % off, apart for each file
+        r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--seed", str(seed),
+                                "--points", "60", "-o", str(tmp_path / f"{dof}.csv")])
+        assert r.exit_code == 0, r.output
+    path = write_set(tmp_path, "measurements:\n  - file: z.csv\n  - file: rx.csv\n")
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "j"))
+    assert r.exit_code == 0, r.output
+    assert r.stdout.startswith("verdict: unexplained residual (joint fit of 2")
+    assert "tries no candidate effect or model form yet" in r.stdout
+
+
+def test_an_off_diagonal_measurement_is_fitted_as_its_pair(tmp_path):
+    params = load_config(CONFIG)
+    f = np.geomspace(0.05, 20, 60)
+    rng = np.random.default_rng(5)
+    h = measured_response(params, params.ip_variants[0].frequency_hz, f, "x", "ry")
+    h = h * np.exp(0.02 * (rng.normal(size=60) + 1j * rng.normal(size=60)))
+    write_csv(tmp_path / "x_from_ry.csv", Measurement(f, h, np.full(60, 0.95), "x", "m"))
+    path = write_set(tmp_path, "measurements:\n  - {file: x_from_ry.csv, dof: x, input: ry}\n")
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "o"))
+    assert r.exit_code == 0, r.output
+    assert r.stdout.startswith("verdict: ") and "x_from_ry.csv (x<-ry): 60 points" in r.stdout
+    report = json.loads((tmp_path / "o" / "fit.json").read_text())
+    assert (report["kind"], report["measurements"][0]["input"]) == ("joint", "ry")
 
 
 def test_a_yaml_file_that_is_no_set_is_named_as_such(tmp_path):

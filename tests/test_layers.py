@@ -106,7 +106,7 @@ def test_imports_go_down_only(module):
 FIT_STEPS = (
     "measurement", "knobs", "sensor", "forward", "synth", "input_checks", "noise", "residuals",
     "problem", "effects", "lsq", "parallel", "candidates", "modelfit", "verdict", "forms", "rounds",
-    "report", "loop", "joint",
+    "report", "loop", "joint", "set_verdict",
 )
 
 

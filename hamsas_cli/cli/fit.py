@@ -31,12 +31,14 @@ from hamsas_cli.cli.app import (
 from hamsas_cli.config.effects import EFFECTS
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.input_checks import InputMistake, likely_input_mistakes
+from hamsas_cli.fit.joint import fit_measurements
 from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
-from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_pairs
+from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
 from hamsas_cli.fit.report import forms_summary
 from hamsas_cli.fit.sensor import producible_pairs
+from hamsas_cli.fit.set_verdict import entry_fits, set_verdict
 from hamsas_cli.fit.synth import (
     MAGNITUDE_NOISE,
     NOISE_FLOOR,
@@ -50,6 +52,7 @@ from hamsas_cli.fit.synth import (
 from hamsas_cli.io.dtt import dtt_channel_listing
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.fit import fitted_or_refusal, write_fit
+from hamsas_cli.io.joint_fit import write_joint_fit
 from hamsas_cli.io.measured import write_csv, write_json
 from hamsas_cli.io.measurement_set import (
     SET_SUFFIXES,
@@ -105,7 +108,8 @@ def fit_command(
 
     Writes fit.json, fit.h5, fit.png (or .pdf, .svg) and fitted.yaml (the config with the
     effect added, named <config>-fit-<measurement>, loadable by every other command) into
-    the run folder, and prints the verdict first.
+    the run folder, and prints the verdict first. A set of several measurements (or one off
+    the diagonal) is fitted jointly: one model, fit.json and fitted.yaml.
     """
 
     if config is None and measured is None:
@@ -122,30 +126,70 @@ def fit_command(
         raise HamsasError(f"--max-effects = {max_effects}: expected 0, 1 or 2")
     f_ip = single_ip_frequency(params, ip_freq)
     measurements, inputs = _measurements(measured, dof, input_channel, output_channel)
-    entry = _fittable(measurements, params, f_ip)
-    data = entry.measurement
-    check_memory(max_memory, f"fit: {len(data)} points", FIT_BYTES_PER_POINT * len(data),
+    if any(e.input_dof != e.dof for e in measurements.entries):
+        check_pairs(measurements, producible_pairs(params, f_ip))
+    n = measurements.points
+    check_memory(max_memory, f"fit: {n} points", FIT_BYTES_PER_POINT * n,
                  "fewer measured points")
-    mistakes = likely_input_mistakes(params, f_ip, data)
+    mistakes = [likely_input_mistakes(params, f_ip, e.measurement, e.input_dof)
+                for e in measurements.entries]
+    name = fitted_name(params.name, measurements.name)
+    entry = measurements.entries[0]
     with run_output(ctx, "fit", params, config, out, force, inputs=inputs,
                     exclude=("config", "measured")) as run:
-        result = fit_measurement(Model(params, f_ip), data, averages=entry.averages or averages,
-                                 max_effects=max_effects,
+        if len(measurements) > 1 or entry.input_dof != entry.dof:
+            _fit_jointly(run.staging, Model(params, f_ip), measurements, averages, name,
+                         mistakes)
+            return
+        result = fit_measurement(Model(params, f_ip), entry.measurement,
+                                 averages=entry.averages or averages, max_effects=max_effects,
                                  progress=stage_reporter(f"hamsas fit {measured.name}"))
         notes = {"measurement_set": measurements.source if inputs[0][0] == "set" else None,
-                 "input": entry.input_dof, "likely_input_mistakes": [
-            {"kind": m.kind, "misfit": m.misfit, "corrected_misfit": m.corrected_misfit,
-             "cause": m.cause} for m in mistakes]}
-        written = write_fit(run.staging, result, entry.path,
-                            fitted_name(params.name, measurements.name), notes)
+                 "input": entry.input_dof, "likely_input_mistakes": _mistakes(mistakes[0])}
+        written = write_fit(run.staging, result, entry.path, name, notes)
         verdict = result.verdict.replace("_", " ") + (
             f" ({', '.join(result.effects)})" if result.effects else "")
         save_figure(plots.plot_fit(result, f"fit of {Path(entry.path).name} ({entry.dof}): "
                                    f"{verdict}"), run.path(f"fit.{figure_format}"))
-        _echo_fit(result, Path(entry.path), entry.dof, mistakes)
+        _echo_fit(result, Path(entry.path), entry.dof, mistakes[0])
         if "fitted.yaml" not in written:
             typer.echo(f"fitted.yaml not written: the fitted model is no valid config "
                        f"({fitted_or_refusal(result)[1]})")
+
+
+def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
+    """fit.json's ``likely_input_mistakes`` of one measurement."""
+    return [{"kind": m.kind, "misfit": m.misfit, "corrected_misfit": m.corrected_misfit,
+             "cause": m.cause} for m in mistakes]
+
+
+def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, averages: int,
+                 name: str, mistakes: Sequence[Sequence[InputMistake]]) -> None:
+    """``hamsas fit SET.yaml`` of several measurements (or one off the diagonal): the joint
+    fit, each measurement scored against its one model, fit.json and fitted.yaml."""
+    joint = fit_measurements(model, measurements, averages=averages)
+    fits = entry_fits(joint)
+    verdict = set_verdict(measurements, fits)
+    written = write_joint_fit(folder, joint, measurements, fits, verdict, name,
+                              [{"likely_input_mistakes": _mistakes(m)} for m in mistakes])
+    typer.echo(f"verdict: {verdict[0].replace('_', ' ')} (joint fit of "
+               f"{len(measurements)} measurement{'s' if len(measurements) > 1 else ''})")
+    for e, found in zip(measurements.entries, mistakes, strict=True):
+        for mistake in found:
+            typer.echo(f"likely input mistake: {e.file}: {mistake.cause}")
+    for e, fit, scale in zip(measurements.entries, fits, joint.noise_scales, strict=True):
+        typer.echo(f"{e.file} ({e.label}): {len(e.measurement)} points, error "
+                   f"{fit.error_db:.3g} dB, {fit.phase_error_deg:.3g} deg, noise scale "
+                   f"{scale:.2g}, {'at' if fit.consistent_with_noise else 'not at'} the noise")
+        for band in fit.bands:
+            typer.echo(f"  residual left: {band.description}")
+    for p in joint.fit.parameters:
+        typer.echo(f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> {p.value:.6g} "
+                   f"± {p.uncertainty:.2g} {p.unit}")
+    typer.echo(f"why: {verdict[1]}")
+    if "fitted.yaml" not in written:
+        typer.echo("fitted.yaml not written: the fitted model is no valid config (fit.json: "
+                   "fitted_config_refused says why)")
 
 
 def _measurements(measured: Path, dof: str | None, input_channel: str | None,
@@ -171,24 +215,6 @@ def _measurements(measured: Path, dof: str | None, input_channel: str | None,
     measurements = read_measurement_set(measured)
     return measurements, [("set", measured)] + [("measured", Path(e.path))
                                                  for e in measurements.entries]
-
-
-def _fittable(measurements: MeasurementSet, params, f_ip: float) -> SetEntry:
-    """The one entry the fit takes, or one line: a pair the model cannot produce, more
-    than one measurement or an off-diagonal one (their fit is not available yet)."""
-    if any(e.input_dof != e.dof for e in measurements.entries):
-        check_pairs(measurements, producible_pairs(params, f_ip))
-    n = len(measurements)
-    if n > 1:
-        raise HamsasError(f"{measurements.source}: {n} measurements: the joint fit of {n} "
-                          "measurements is not available yet; expected a set of one")
-    entry = measurements.entries[0]
-    if entry.input_dof != entry.dof:
-        raise HamsasError(f"{measurements.source}: measurements[0] ({entry.file}): input: "
-                          f"{entry.input_dof}: the fit of an off-diagonal measurement "
-                          f"({entry.dof} reading of ground {entry.input_dof}) is not "
-                          f"available yet; expected input {entry.dof}")
-    return entry
 
 
 def fitted_name(config_name: str, measurement_name: str) -> str:

@@ -165,12 +165,15 @@ def wrong_dof_mistake(data: np.ndarray, dof: str, models: dict[str, np.ndarray]
                     f"measured (--dof {near[0]}, or the set entry's dof)")
 
 
-def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measurement
-                          ) -> list[InputMistake]:
-    """Every check of the module docstring on ``m``, against the declared model."""
+def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measurement,
+                          input: str | None = None) -> list[InputMistake]:
+    """Every check of the module docstring on ``m``, against the declared model; ``input``
+    the ground DOF driven (default: ``m.dof``; off the diagonal, ``wrong_dof`` is not
+    asked: the other DOFs' diagonal responses are no alternative to one pair)."""
     def model(f: np.ndarray, dof: str) -> np.ndarray:
         try:
-            return measured_response(params, ip_frequency_hz, f, dof)
+            return measured_response(params, ip_frequency_hz, f, dof,
+                                     input if dof == m.dof else None)
         except (ModelError, np.linalg.LinAlgError):  # as the fit's forward model: no check
             return np.full(len(f), np.nan + 0j)
 
@@ -181,9 +184,10 @@ def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measure
         lambda: linear_magnitude_mistake(h, declared),
         lambda: phase_in_radians_mistake(h, declared),
         lambda: time_convention_mistake(h, declared),
-        lambda: wrong_dof_mistake(h, m.dof, {d: declared if d == m.dof else model(f, d)
-                                             for d in dofs.TABLE_DOFS}),
     ]
+    if input in (None, m.dof):
+        checks.append(lambda: wrong_dof_mistake(h, m.dof, {
+            d: declared if d == m.dof else model(f, d) for d in dofs.TABLE_DOFS}))
     if misfit(h, declared) <= MIN_MISFIT:  # close to the model: no check can fire
         return []
     return [mistake for check in checks if (mistake := check()) is not None]

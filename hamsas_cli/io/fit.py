@@ -39,13 +39,13 @@ def _number(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
 
 
-def _parameters(fit: ModelFit) -> dict[str, Any]:
+def parameters_report(fit: ModelFit) -> dict[str, Any]:
     return {p.name: {"value": _number(p.value), "uncertainty": _number(p.uncertainty),
                      "unit": p.unit, "start": _number(p.start), "lower": p.lower,
                      "upper": p.upper, "at_bound": p.at_bound} for p in fit.parameters}
 
 
-def _model(fit: ModelFit) -> dict[str, Any]:
+def model_report(fit: ModelFit) -> dict[str, Any]:
     return {
         "label": fit.label, "effects": list(fit.effect_labels), "error_db": fit.error_db,
         "phase_error_deg": fit.phase_error_deg, "chi2": fit.chi2, "bic": fit.bic,
@@ -56,7 +56,7 @@ def _model(fit: ModelFit) -> dict[str, Any]:
                    "magnitude_db": b.magnitude_db, "phase_deg": b.phase_deg,
                    "significance": b.significance, "description": b.description}
                   for b in fit.bands],
-        "parameters": _parameters(fit),
+        "parameters": parameters_report(fit),
     }
 
 
@@ -91,15 +91,15 @@ def fit_report(result: FitResult, source: str, fitted: Parameters | None,
                                "points": len(line.points), "deviation_db": line.deviation_db}
                               for line in result.lines],
         "consistent_with_noise": result.final.consistent_with_noise,
-        "parameters": _parameters(result.final),
-        "baseline": _model(result.baseline),
-        "final": _model(result.final),
+        "parameters": parameters_report(result.final),
+        "baseline": model_report(result.baseline),
+        "final": model_report(result.final),
         "candidates": [{
             "round": c.round, "identifier": c.effect.kind, "label": c.label,
             "error_db": c.fit.error_db, "phase_error_deg": c.fit.phase_error_deg,
             "criterion": {"bic": c.fit.bic, "aic": c.fit.aic, "delta_bic": c.delta_bic},
             "refitted": c.refitted, "refused": c.refusal or None,
-            "parameters": _parameters(c.fit),
+            "parameters": parameters_report(c.fit),
         } for c in result.candidates],
         "fitted_config_hash": config_hash(fitted) if fitted is not None else None,
         "fitted_config_refused": refused,

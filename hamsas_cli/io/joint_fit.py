@@ -1,0 +1,72 @@
+"""Files out of ``hamsas fit SET.yaml`` for a set fitted jointly: fit.json and fitted.yaml.
+
+``fit.json`` (schema ``hamsas.fit``, ``"kind": "joint"``; keys in docs/fitting.md,
+"Measurement sets"): the set's ``verdict`` and ``reason``; ``measurements``, one entry each
+(file, dof, input, channel, points, noise scale, its errors and residual bands against the
+one model, its likely input mistakes); the one set of ``parameters``; the whole model's
+scores. ``fitted.yaml``: the config with the jointly fitted knobs, named after the set.
+Written atomically; a fitted model that is no valid config writes no fitted.yaml and says
+why in ``fitted_config_refused``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from hamsas_cli.config.parameters import config_hash, to_yaml
+from hamsas_cli.errors import HamsasError
+from hamsas_cli.fit.joint import JointFit
+from hamsas_cli.fit.measurement import MeasurementSet
+from hamsas_cli.fit.modelfit import ModelFit
+from hamsas_cli.io.atomic import atomic_path
+from hamsas_cli.io.fit import SCHEMA, SCHEMA_VERSION, model_report, parameters_report
+from hamsas_cli.io.reports import strict_json
+from hamsas_cli.version import __version__
+
+
+def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[ModelFit],
+                 verdict: tuple[str, str], notes: Sequence[Mapping[str, Any]]
+                 ) -> dict[str, Any]:
+    """The content of fit.json for a joint fit (``notes``: each entry's extra keys)."""
+    whole = model_report(joint.fit)
+    return {
+        "schema": SCHEMA, "schema_version": SCHEMA_VERSION, "hamsas_version": __version__,
+        "kind": "joint", "source": measurements.source,
+        "measurement_set": measurements.source, "verdict": verdict[0], "reason": verdict[1],
+        "effects": [], "effect_labels": [], "model_forms": [],
+        "measurements": [
+            {"file": e.file, "path": e.path, "dof": e.dof, "input": e.input_dof,
+             "channel": e.channel, "points": len(e.measurement), "noise_scale": scale,
+             **{k: v for k, v in model_report(fit).items() if k != "parameters"}, **note}
+            for e, fit, scale, note in zip(measurements.entries, fits, joint.noise_scales,
+                                           notes, strict=True)],
+        "parameters": parameters_report(joint.fit),
+        "joint": {k: v for k, v in whole.items() if k not in ("parameters", "bands")},
+    }
+
+
+def write_joint_fit(folder: str | Path, joint: JointFit, measurements: MeasurementSet,
+                    fits: Sequence[ModelFit], verdict: tuple[str, str], name: str,
+                    notes: Sequence[Mapping[str, Any]]) -> dict[str, Path]:
+    """Write fit.json and fitted.yaml (named ``name``) into ``folder``; their paths."""
+    folder = Path(folder)
+    report = joint_report(joint, measurements, fits, verdict, notes)
+    try:
+        fitted, refused = joint.fit.model.config().model_copy(update={"name": name}), None
+    except HamsasError as error:
+        fitted, refused = None, str(error)
+    report["fitted_config_hash"] = config_hash(fitted) if fitted is not None else None
+    report["fitted_config_refused"] = refused
+    paths = {"fit.json": folder / "fit.json"}
+    text = strict_json(report, paths["fit.json"])
+    with atomic_path(paths["fit.json"]) as tmp:
+        tmp.write_text(text + "\n", encoding="utf-8")
+    if fitted is not None:
+        paths["fitted.yaml"] = folder / "fitted.yaml"
+        header = (f"# fitted by hamsas {__version__} to the {len(measurements)} measurements "
+                  f"of {measurements.source} at once; effects added: none.\n# {verdict[1]}\n")
+        with atomic_path(paths["fitted.yaml"]) as tmp:
+            tmp.write_text(header + to_yaml(fitted), encoding="utf-8")
+    return paths
