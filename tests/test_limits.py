@@ -9,23 +9,28 @@ the interpreter's imports already cost, never to a duration.
 from __future__ import annotations
 
 import contextlib
+import gc
 import importlib
 import os
 import re
 import resource
+import signal
 import socket
 import subprocess
 import sys
 import threading
 import tracemalloc
+import warnings
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner, Result
 
+from hamsas_cli import interrupt
 from hamsas_cli.cli import app
 from hamsas_cli.errors import ConfigError, DataError, HamsasError
+from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.measured import read_measurement
 from hamsas_cli.montecarlo.scaleout import probe_scheduler
 from hamsas_cli.resources import format_bytes, format_count
@@ -293,3 +298,52 @@ def test_a_real_dask_scheduler_passes_the_probe():
                                      "tcp://host", "tcp://host:0"])
 def test_a_scheduler_address_of_another_scheme_or_form_is_one_line(tmp_path, address):
     refused(["montecarlo", "-n", "2", "--scheduler", address], tmp_path, f"--scheduler {address}")
+
+
+# --------------------------------------------------------------------------- signals
+@pytest.mark.parametrize("command", [["noise"], ["tune"], ["transmissibility", "--points", "200"]])
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_at_the_wrote_line_is_answered_by_its_code_and_line(tmp_path, command, signum):
+    """From just after the ``wrote`` line the default action used to kill the process
+    (status -2 / -15, no line), or ``tune`` exited 0. Now the signals are blocked before
+    the exit and a pending one answered: its code and one line, or exit 0 when the process
+    was gone first; never the signal's default action."""
+    process = subprocess.Popen([sys.executable, "-m", "hamsas_cli", *command, "--out", "run"],
+                               cwd=tmp_path, text=True, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE,
+                               env={**os.environ, "MPLBACKEND": "Agg"})
+    for line in process.stdout:
+        if line.startswith("wrote "):
+            process.send_signal(signum)
+            break
+    out, err = process.communicate(timeout=300)
+    code = {signal.SIGINT: 130, signal.SIGTERM: 143}[signum]
+    assert process.returncode in (0, code), (process.returncode, err[-2000:])
+    if process.returncode == code:
+        word = "interrupted" if signum == signal.SIGINT else "terminated"
+        assert err == f"hamsas: {word}\n", err[-2000:]
+    else:
+        assert err == "", err[-2000:]
+
+
+def test_a_signal_while_a_figure_is_written_leaves_no_file_open(tmp_path, monkeypatch):
+    """A signal while PIL writes the PNG: PIL closes a file it opened itself only on an
+    ``Exception``, so an interruption left it open (an "unclosed file" ResourceWarning
+    line). The file is now opened, and closed, by hamsas."""
+    import matplotlib.figure
+    from PIL import Image
+
+    def interrupted_write(image, fp, filename):
+        fp.write(b"\x89PNG")
+        raise interrupt.Interrupted(signal.SIGINT)
+
+    monkeypatch.setitem(Image.SAVE, "PNG", interrupted_write)
+    fig = matplotlib.figure.Figure()
+    fig.add_subplot().plot([1, 2], [3, 4])
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        with pytest.raises(interrupt.Interrupted):
+            save_figure(fig, tmp_path / "figure.png")
+        gc.collect()
+    assert [str(w.message) for w in caught if w.category is ResourceWarning] == []
+    assert list(tmp_path.iterdir()) == []

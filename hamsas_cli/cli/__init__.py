@@ -4,6 +4,7 @@
 commands on it when imported here.
 """
 
+import contextlib
 import os
 import signal
 import sys
@@ -27,41 +28,70 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
 def main() -> None:
     """Entry point of the ``hamsas`` script.
 
-    Exit codes: 0 done, 2 a user error (one line), 130 interrupted (Ctrl-C), 143
-    terminated (SIGTERM). An interrupted run ends with one line, no traceback and no
-    temporary or partial file (:mod:`hamsas_cli.interrupt`); it never exits 0.
+    Exit codes: 0 done, 1 a bug (its traceback), 2 a user error (one line), 130
+    interrupted (Ctrl-C), 143 terminated (SIGTERM). An interrupted run ends with one line,
+    no traceback and no temporary or partial file (:mod:`hamsas_cli.interrupt`); it never
+    exits 0, wherever the signal lands: also after the ``wrote`` line (:func:`_leave`).
     """
     interrupt.install()
     warnings.showwarning = _one_line_warning
-    code: object = 0
+    code = 1
     try:
-        code = app(standalone_mode=False)
+        code = _run()
     except interrupt.Interrupted:
         pass
+    except BaseException:  # a bug: its traceback, exit code 1
+        with contextlib.suppress(BaseException):
+            sys.excepthook(*sys.exc_info())
+    finally:
+        _leave(code)
+
+
+def _run() -> int:
+    """The command line's exit code; a usage error as one line."""
+    try:
+        code = app(standalone_mode=False)
     except typer.TyperException as exc:  # a usage error (option type, unknown option): 1 line
         if type(exc).__name__ == "NoArgsIsHelpError":  # plain `hamsas`: the help
             exc.show()
-            sys.exit(0)
+            return 0
         message = " ".join(exc.format_message().split())
         where = f"{exc.ctx.command_path}: " if getattr(exc, "ctx", None) else ""
         print(f"hamsas: error: {where}{message}", file=sys.stderr)
-        sys.exit(2)
+        return 2
     except typer.Abort:
         print("hamsas: interrupted", file=sys.stderr)
-        sys.exit(130)
-    except SystemExit:
-        if interrupt.received() is None:
-            raise
-    signum = interrupt.received()
-    if signum is not None:
-        print(f"hamsas: {'interrupted' if signum == signal.SIGINT else 'terminated'}",
-              file=sys.stderr)
-        # Every `finally` has run (temporary files removed, worker pools killed); exit now,
-        # without the interpreter's exit hooks, which would join a killed pool's threads.
+        return 130
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    return code if isinstance(code, int) else 0
+
+
+def _leave(code: int) -> None:
+    """Exit with ``code``, or with the signal's code and its line if one came.
+
+    SIGINT and SIGTERM are blocked first: one that lands from then on (after the
+    ``wrote`` line, during the exit) stays pending and is answered here, never by the
+    default action that killed the process without a line, nor inside the interpreter's
+    shutdown, where it once aborted it. The exit skips the interpreter's exit hooks, which
+    would join a killed pool's threads; every ``finally`` has run (temporary files
+    removed, worker pools ended).
+    """
+    while True:  # the handler may still raise once, just before the block takes hold
+        try:
+            signal.pthread_sigmask(signal.SIG_BLOCK, set(interrupt.EXIT_CODES))
+            break
+        except interrupt.Interrupted:
+            continue
+    pending = signal.sigpending() & set(interrupt.EXIT_CODES)
+    signum = interrupt.received() or (min(pending) if pending else None)
+    with contextlib.suppress(BaseException):  # a closed stdout must not change the code
+        if signum is not None:
+            print(f"hamsas: {'interrupted' if signum == signal.SIGINT else 'terminated'}",
+                  file=sys.stderr)
         sys.stdout.flush()
         sys.stderr.flush()
-        os._exit(interrupt.EXIT_CODES[signum])
-    sys.exit(code if isinstance(code, int) else 0)
+    os._exit(interrupt.EXIT_CODES[signum] if signum is not None else code)
 
 
 __all__ = ["app", "main"]

@@ -34,5 +34,5 @@ def save_figure(fig: Any, path: str | Path) -> None:
         arrived = f"suffix {path.suffix!r}" if path.suffix else "no suffix"
         raise DataError(f"{path}: figure file with {arrived}: expected one of "
                         + ", ".join(f".{f}" for f in FIGURE_FORMATS))
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format=fmt, dpi=PNG_DPI)
+    with atomic_path(path) as tmp, open(tmp, "wb") as file:  # closed even if interrupted
+        fig.savefig(file, format=fmt, dpi=PNG_DPI)
