@@ -13,6 +13,7 @@ from hamsas_cli.config import load_config
 from hamsas_cli.fit.joint import fit_measurements
 from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
+from hamsas_cli.fit.set_verdict import disagreements, entry_fits, set_verdict, single_fits
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
 
 F_IP = 0.03
@@ -49,3 +50,30 @@ def test_a_knob_shared_by_two_measurements_is_fitted_once_and_recovered(case):
         alone = fit_measurements(Model(params, F_IP), MeasurementSet((entry,), entry.dof,
                                                                      entry.file))
         assert p.uncertainty < alone.parameter(SHARED).uncertainty, entry.dof
+
+
+def test_single_fits_of_one_truth_agree_and_of_two_truths_disagree(case):
+    params, truth, entries = case
+    declared = Model(params, F_IP)
+    agreeing = MeasurementSet(entries, "set", "set.yaml")
+    assert disagreements(agreeing, single_fits(declared, agreeing)) == ()
+    fits = entry_fits(fit_measurements(declared, agreeing))
+    assert set_verdict(agreeing, fits)[0] == "no_missing_effect"
+    # rx measured on a GAS spring 2 % stiffer in frequency than z's: something the model
+    # lacks (the knob's relative σ alone is ~1e-4, so 2 % is far beyond 3 combined σ).
+    f = entries[1].measurement.frequency_hz
+    rx_truth = Model(params, F_IP).with_knobs({**truth, SHARED: truth[SHARED] * 1.02})
+    rx = synthesize(rx_truth.params, rx_truth.ip_frequency_hz, f, "rx", NoiseModel(),
+                    np.random.default_rng(22), "rx.csv")
+    apart_set = MeasurementSet((entries[0], SetEntry(rx, "rx", "rx", "table.rx", "rx.csv")),
+                               "set", "set.yaml")
+    found = disagreements(apart_set, single_fits(declared, apart_set))
+    assert SHARED in [d.knob for d in found], found
+    d = next(d for d in found if d.knob == SHARED)
+    assert [v[0] for v in d.values] == ["z.csv", "rx.csv"] and d.separation > 3
+    (_, z_value, _), (_, rx_value, _) = d.values
+    assert rx_value / z_value == pytest.approx(1.02, abs=0.005)  # each file its own truth
+    # The verdict cannot be "no missing effect" while a disagreement stands unexplained,
+    # even with every measurement at its noise.
+    verdict, reason = set_verdict(agreeing, fits, found)
+    assert verdict == "unexplained_residual" and f"disagree on {SHARED}" in reason

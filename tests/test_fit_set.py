@@ -192,6 +192,7 @@ def test_a_set_of_several_is_fitted_jointly_into_one_model(tmp_path, monkeypatch
         == [("z.csv", "z", "z", 60), ("rx.csv", "rx", "rx", 60), ("x.csv", "x", "x", 60)]
     assert all(m["consistent_with_noise"] for m in report["measurements"])
     assert "gas.vertical.frequency_hz" in report["parameters"]  # shared by z and rx: once
+    assert report["disagreements"] == [] and "disagreement:" not in r.stdout
     manifest = json.loads((tmp_path / "j" / "manifest.json").read_text())
     assert sorted(i["role"] for i in manifest["inputs"]) == ["measured"] * 3 + ["set"]
     assert load_config(tmp_path / "j" / "fitted.yaml").name == "baseline-fit-lho"
@@ -209,6 +210,13 @@ def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(tmp
     assert r.exit_code == 0, r.output
     assert r.stdout.startswith("verdict: unexplained residual (joint fit of 2")
     assert "tries no candidate effect or model form yet" in r.stdout
+    # The GAS vertical frequency, drawn apart for z and rx, is put apart by their single fits.
+    assert "disagreement: gas.vertical.frequency_hz: z.csv " in r.stdout
+    report = json.loads((tmp_path / "j" / "fit.json").read_text())
+    apart = {d["knob"]: d for d in report["disagreements"]}
+    assert [v["file"] for v in apart["gas.vertical.frequency_hz"]["values"]] == ["z.csv",
+                                                                                 "rx.csv"]
+    assert apart["gas.vertical.frequency_hz"]["separation_sigma"] > 3
 
 
 def test_an_off_diagonal_measurement_is_fitted_as_its_pair(tmp_path):

@@ -38,7 +38,7 @@ from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
 from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
 from hamsas_cli.fit.report import forms_summary
 from hamsas_cli.fit.sensor import producible_pairs
-from hamsas_cli.fit.set_verdict import entry_fits, set_verdict
+from hamsas_cli.fit.set_verdict import disagreements, entry_fits, set_verdict, single_fits
 from hamsas_cli.fit.synth import (
     MAGNITUDE_NOISE,
     NOISE_FLOOR,
@@ -166,12 +166,16 @@ def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
 def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, averages: int,
                  name: str, mistakes: Sequence[Sequence[InputMistake]]) -> None:
     """``hamsas fit SET.yaml`` of several measurements (or one off the diagonal): the joint
-    fit, each measurement scored against its one model, fit.json and fitted.yaml."""
+    fit, each measurement scored against its one model, the single fits' disagreements,
+    fit.json and fitted.yaml."""
     joint = fit_measurements(model, measurements, averages=averages)
     fits = entry_fits(joint)
-    verdict = set_verdict(measurements, fits)
+    apart = (disagreements(measurements, single_fits(model, measurements, averages=averages))
+             if len(measurements) > 1 else ())
+    verdict = set_verdict(measurements, fits, apart)
     written = write_joint_fit(folder, joint, measurements, fits, verdict, name,
-                              [{"likely_input_mistakes": _mistakes(m)} for m in mistakes])
+                              [{"likely_input_mistakes": _mistakes(m)} for m in mistakes],
+                              apart)
     typer.echo(f"verdict: {verdict[0].replace('_', ' ')} (joint fit of "
                f"{len(measurements)} measurement{'s' if len(measurements) > 1 else ''})")
     for e, found in zip(measurements.entries, mistakes, strict=True):
@@ -183,6 +187,8 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                    f"{scale:.2g}, {'at' if fit.consistent_with_noise else 'not at'} the noise")
         for band in fit.bands:
             typer.echo(f"  residual left: {band.description}")
+    for d in apart:
+        typer.echo(f"disagreement: {d.description}")
     for p in joint.fit.parameters:
         typer.echo(f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> {p.value:.6g} "
                    f"± {p.uncertainty:.2g} {p.unit}")

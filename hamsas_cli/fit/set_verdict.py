@@ -3,23 +3,97 @@
 :func:`~hamsas_cli.fit.joint.fit_measurements` fits one set of knobs to every measurement
 of a set at once. Here each measurement is scored alone against that one model
 (:func:`~hamsas_cli.fit.modelfit.score` on its own points: its errors, its residual bands,
-whether it is at its noise), counting as its parameters the knobs of its own DOF. The set's
-verdict is ``no_missing_effect`` when every measurement is at its noise, else
+whether it is at its noise), counting as its parameters the knobs of its own DOF. Each
+measurement is also fitted alone (:func:`single_fits`: the same knob-only refit on a set of
+one), and where two of those single fits put a knob they share further apart than
+:data:`DISAGREEMENT_SIGMA` combined standard uncertainties (:func:`disagreements`), that is
+evidence of an effect missing from the model. The set's verdict is ``no_missing_effect``
+when every measurement is at its noise and no single fits disagree, else
 ``unexplained_residual``: the joint fit tries no candidate effect and no other model form
-yet (docs/fitting.md, "Measurement sets"), so it names no effect.
+yet (docs/fitting.md, "Measurement sets"), so it names no effect and leaves every
+disagreement unexplained.
 
 Pure: a joint fit in, scores out.
 """
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
-from hamsas_cli.fit.joint import JointFit
-from hamsas_cli.fit.knobs import active_knobs
+import numpy as np
+
+from hamsas_cli.fit.joint import JointFit, fit_measurements
+from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import MeasurementSet
 from hamsas_cli.fit.modelfit import ModelFit, other_modes, score
 from hamsas_cli.fit.problem import Problem
+
+DISAGREEMENT_SIGMA = 3.0
+"""Single fits disagree on a knob when ``|a - b| > 3 sqrt(s_a^2 + s_b^2)``: two Gaussian
+estimates of one value lie that far apart 0.27 % of the time."""
+
+
+@dataclass(frozen=True)
+class Disagreement:
+    """A knob that single fits of a set's measurements put apart beyond their uncertainties.
+
+    Attributes
+    ----------
+    knob : str
+        The knob (a dotted config key, or ``ip_frequency_hz``).
+    unit : str
+        Its unit.
+    values : tuple of (str, float, float)
+        Every single fit that has the knob: the file, the value and its standard uncertainty
+        (in ``unit``), in set order.
+    separation : float
+        The largest ``|a - b| / sqrt(s_a^2 + s_b^2)`` over the pairs of ``values``.
+    """
+
+    knob: str
+    unit: str
+    values: tuple[tuple[str, float, float], ...]
+    separation: float
+
+    @property
+    def description(self) -> str:
+        """One line: the knob and each file's value ± σ."""
+        unit = "" if self.unit in ("", "1") else f" {self.unit}"
+        each = ", ".join(f"{file} {v:.6g} ± {s:.2g}{unit}" for file, v, s in self.values)
+        return f"{self.knob}: {each} (single fits {self.separation:.3g} σ apart)"
+
+
+def single_fits(model: Model, measurements: MeasurementSet, *, averages: int = 10
+                ) -> tuple[JointFit, ...]:
+    """Each entry fitted alone: the joint fit's knob-only refit on a set of one (declared
+    forms, no candidate), in set order."""
+    return tuple(fit_measurements(model, MeasurementSet((e,), e.file, e.file),
+                                  averages=averages) for e in measurements.entries)
+
+
+def disagreements(measurements: MeasurementSet, singles: tuple[JointFit, ...]
+                  ) -> tuple[Disagreement, ...]:
+    """The knobs shared by two or more single fits on which some two of them disagree
+    (:data:`DISAGREEMENT_SIGMA`), in the order of the first fit that has them. A fit whose
+    knob has no finite uncertainty (unconstrained by its file) takes no part."""
+    found: dict[str, list[tuple[str, float, float]]] = {}
+    units: dict[str, str] = {}
+    for e, single in zip(measurements.entries, singles, strict=True):
+        for p in single.fit.parameters:
+            if not (np.isfinite(p.value) and np.isfinite(p.uncertainty) and p.uncertainty > 0):
+                continue
+            found.setdefault(p.name, []).append((e.file, p.value, p.uncertainty))
+            units[p.name] = p.unit
+    out = []
+    for knob, values in found.items():
+        if len(values) < 2:
+            continue
+        v, s = np.array([x[1] for x in values]), np.array([x[2] for x in values])
+        separation = float((np.abs(v[:, None] - v[None, :])
+                            / np.hypot(s[:, None], s[None, :])).max())
+        if separation > DISAGREEMENT_SIGMA:
+            out.append(Disagreement(knob, units[knob], tuple(values), separation))
+    return tuple(out)
 
 
 def entry_fits(joint: JointFit) -> tuple[ModelFit, ...]:
@@ -36,16 +110,25 @@ def entry_fits(joint: JointFit) -> tuple[ModelFit, ...]:
     return tuple(out)
 
 
-def set_verdict(measurements: MeasurementSet, fits: tuple[ModelFit, ...]
-                ) -> tuple[str, str]:
-    """The set's verdict and the reason in words."""
+def set_verdict(measurements: MeasurementSet, fits: tuple[ModelFit, ...],
+                apart: tuple[Disagreement, ...] = ()) -> tuple[str, str]:
+    """The set's verdict and the reason in words (``apart``: the single fits'
+    :func:`disagreements`, each left unexplained by a joint model without effects)."""
     off = [e.file for e, fit in zip(measurements.entries, fits, strict=True)
            if not fit.consistent_with_noise]
     n = len(measurements)
-    if not off:
+    if not off and not apart:
         return "no_missing_effect", (f"the declared model, refitted to all {n} measurements "
-                                     "at once, is consistent with the noise of each")
+                                     "at once, is consistent with the noise of each, and "
+                                     "their single fits agree on every knob they share")
+    why = []
+    if off:
+        why.append(f"the declared model, refitted to all {n} measurements at once, is not at "
+                   f"the noise of {', '.join(off)}")
+    if apart:
+        why.append("single fits of the files disagree on "
+                   + ", ".join(f"{d.knob} ({d.separation:.3g} σ apart)" for d in apart)
+                   + ", evidence of an effect the joint model leaves unexplained")
     return "unexplained_residual", (
-        f"the declared model, refitted to all {n} measurements at once, is not at the noise "
-        f"of {', '.join(off)}; the joint fit tries no candidate effect or model form yet "
+        "; ".join(why) + "; the joint fit tries no candidate effect or model form yet "
         "(fit a file alone for those)")

@@ -4,7 +4,8 @@
 "Measurement sets"): the set's ``verdict`` and ``reason``; ``measurements``, one entry each
 (file, dof, input, channel, points, noise scale, its errors and residual bands against the
 one model, its likely input mistakes); the one set of ``parameters``; the whole model's
-scores. ``fitted.yaml``: the config with the jointly fitted knobs, named after the set.
+scores; the ``disagreements`` of the files' single fits. ``fitted.yaml``: the config with
+the jointly fitted knobs, named after the set.
 Written atomically; a fitted model that is no valid config writes no fitted.yaml and says
 why in ``fitted_config_refused``.
 """
@@ -20,6 +21,7 @@ from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.joint import JointFit
 from hamsas_cli.fit.measurement import MeasurementSet
 from hamsas_cli.fit.modelfit import ModelFit
+from hamsas_cli.fit.set_verdict import Disagreement
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.fit import SCHEMA, SCHEMA_VERSION, model_report, parameters_report
 from hamsas_cli.io.reports import strict_json
@@ -27,9 +29,10 @@ from hamsas_cli.version import __version__
 
 
 def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[ModelFit],
-                 verdict: tuple[str, str], notes: Sequence[Mapping[str, Any]]
-                 ) -> dict[str, Any]:
-    """The content of fit.json for a joint fit (``notes``: each entry's extra keys)."""
+                 verdict: tuple[str, str], notes: Sequence[Mapping[str, Any]],
+                 apart: Sequence[Disagreement] = ()) -> dict[str, Any]:
+    """The content of fit.json for a joint fit (``notes``: each entry's extra keys;
+    ``apart``: the single fits' disagreements)."""
     whole = model_report(joint.fit)
     return {
         "schema": SCHEMA, "schema_version": SCHEMA_VERSION, "hamsas_version": __version__,
@@ -43,16 +46,21 @@ def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[M
             for e, fit, scale, note in zip(measurements.entries, fits, joint.noise_scales,
                                            notes, strict=True)],
         "parameters": parameters_report(joint.fit),
+        "disagreements": [
+            {"knob": d.knob, "unit": d.unit, "separation_sigma": d.separation,
+             "values": [{"file": f, "value": v, "uncertainty": s} for f, v, s in d.values]}
+            for d in apart],
         "joint": {k: v for k, v in whole.items() if k not in ("parameters", "bands")},
     }
 
 
 def write_joint_fit(folder: str | Path, joint: JointFit, measurements: MeasurementSet,
                     fits: Sequence[ModelFit], verdict: tuple[str, str], name: str,
-                    notes: Sequence[Mapping[str, Any]]) -> dict[str, Path]:
+                    notes: Sequence[Mapping[str, Any]], apart: Sequence[Disagreement] = ()
+                    ) -> dict[str, Path]:
     """Write fit.json and fitted.yaml (named ``name``) into ``folder``; their paths."""
     folder = Path(folder)
-    report = joint_report(joint, measurements, fits, verdict, notes)
+    report = joint_report(joint, measurements, fits, verdict, notes, apart)
     try:
         fitted, refused = joint.fit.model.config().model_copy(update={"name": name}), None
     except HamsasError as error:
