@@ -231,13 +231,30 @@ def fitted_name(config_name: str, measurement_name: str) -> str:
     return "".join(c if c.isalnum() or c in "._-" else "_" for c in name)[:64]
 
 
+def _verdict_line(result) -> str:
+    """The first line of stdout: the verdict, the claimed effects, what each partial one
+    reached and the plausibility warning."""
+    reach = {r.label: r for r in result.reached}
+    partial = [label + (f" {reach[label].error_db[0]:.3g} -> {reach[label].error_db[1]:.3g} dB"
+                        if label in reach else "") for label in result.partial]
+    return (f"verdict: {result.verdict.replace('_', ' ')}"
+            + (f" ({', '.join(result.effects)})" if result.effects else "")
+            + (f"; partial: {', '.join(partial)}" if partial else "")
+            + (f"; {result.warning}" if result.warning else ""))
+
+
+def _value(p, value: float | None = None) -> str:
+    """A fitted parameter ``value ± sigma unit`` (its own value when ``value`` is None)."""
+    sigma = f" ± {p.uncertainty:.2g}" if math.isfinite(p.uncertainty) else " (unconstrained)"
+    unit = "" if p.unit == "1" else f" {p.unit}"
+    return f"{p.value if value is None else value:.4g}{sigma}{unit}"
+
+
 def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake] = ()
               ) -> None:
     """The console report of ``hamsas fit``: the verdict first, then the evidence."""
 
-    typer.echo(f"verdict: {result.verdict.replace('_', ' ')}"
-               + (f" ({', '.join(result.effects)})" if result.effects else "")
-               + (f"; partial: {', '.join(result.partial)}" if result.partial else ""))
+    typer.echo(_verdict_line(result))
     for mistake in mistakes:
         typer.echo(f"likely input mistake: {measured.name}: {mistake.cause}")
     for dimension, chosen, gain in forms_summary(result):
@@ -248,18 +265,28 @@ def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake]
     typer.echo(f"{measured} ({dof}): {result.points_total} points, {result.points_used:.0f} "
                f"carrying weight ({result.points_down_weighted} down-weighted); noise from "
                f"{result.sigma_source}, scale {result.noise_scale:.2g}")
+    for p, declared in result.moved_knobs():
+        typer.echo(f"knob moved: {p.name} {declared:.4g} -> {_value(p)}")
+    for label, own in result.effect_parameters():
+        typer.echo(f"effect: {label}: " + (", ".join(
+            f"{p.name.split('.', 1)[1]} {_value(p)}" for p in own) or "no own parameter"))
     rows = [result.baseline] + ([result.final] if result.final is not result.baseline else [])
     if result.best is not None and result.best is not result.final:
         rows.append(result.best)
-    labels = ["baseline" if not fit.effects else "+ " + " + ".join(fit.effect_labels)
-              for fit in rows]
+    labels = ["refitted (forms chosen)" if not fit.effects
+              else "+ " + " + ".join(fit.effect_labels) for fit in rows]
+    if result.declared is not None:
+        rows, labels = [result.declared] + rows, ["declared (as given)"] + labels
     width = max(44, *map(len, labels))
     typer.echo(f"{'model':<{width}} {'error_dB':>9} {'phase_deg':>9} {'BIC':>11} {'noise?':>6}")
     for fit, label in zip(rows, labels, strict=True):
         typer.echo(f"{label:<{width}} {fit.error_db:>9.3f} {fit.phase_error_deg:>9.2f} "
                    f"{fit.bic:>11.1f} {'yes' if fit.consistent_with_noise else 'no':>6}")
-    typer.echo(f"error {result.baseline.error_db:.3g} dB -> {result.final.error_db:.3g} dB; "
-               f"effect claimed: {', '.join(result.effects) or 'none'}")
+    steps = ([("as given", result.declared)] if result.declared is not None else []) + [
+        ("refitted", result.baseline), ("final", result.final)]
+    typer.echo("error: " + " -> ".join(f"{name} {fit.error_db:.3g} dB, "
+                                       f"{fit.phase_error_deg:.3g} deg" for name, fit in steps)
+               + f"; effect claimed: {', '.join(result.effects) or 'none'}")
     typer.echo(f"why: {result.reason}")
     for band in (result.best or result.final).bands:
         typer.echo(f"residual left: {band.description}")

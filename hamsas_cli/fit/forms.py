@@ -22,6 +22,7 @@ from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Model, damped_elements
 from hamsas_cli.fit.modelfit import ModelFit, Modes, fit_model
 from hamsas_cli.fit.parallel import QUICK_BATCH, parallel
+from hamsas_cli.fit.plausibility import FarKnob, far_knobs, newly_far
 from hamsas_cli.fit.problem import Problem
 from hamsas_cli.fit.verdict import physical, significant
 
@@ -43,6 +44,7 @@ class FormHypothesis:
     reduced_chi2: float
     declared: bool  # the configuration's own value
     chosen: bool  # the value the final baseline uses
+    implausible: tuple[FarKnob, ...] = ()  # knobs its best fit drove far from declared
 
 
 def model_forms(params: Parameters, dof: str) -> list[Form]:
@@ -135,7 +137,9 @@ def choose_model_forms(problem: Problem, baseline: ModelFit, modes_of: Modes,
     BIC are refitted on the whole grid, and the lowest BIC of those wins if its gain over
     the current model is significant (:func:`~hamsas_cli.fit.verdict.significant`) or it is
     as good with fewer parameters (a mixed form whose fraction went to 0 or 1 gives way to
-    the pure form). After a change the new model's neighbours are tried once more.
+    the pure form), unless its fit drove a knob far from its declared value that the
+    current one did not (:func:`~hamsas_cli.fit.plausibility.far_knobs`: the gain then rests
+    on that knob). After a change the new model's neighbours are tried once more.
     Returns the chosen model and, for every value of every choice, its best fit's BIC.
     """
     forms = [form for form in problem_forms(baseline.model.params, problem)
@@ -202,7 +206,10 @@ def _sweep(problem: Problem, space: _Space, current: ModelFit, fit: partial,
                key=lambda m: (not physical(m), m.bic))
     best = min([same] + refined, key=lambda m: (not physical(m), m.bic))
     simpler = best.n_parameters < same.n_parameters
-    changed = _key(best.model.params, problem, dims) != now and (
+    # A gain that rests on a knob driven far from its declared value decides nothing.
+    plausible = not newly_far(far_knobs(best.parameters, space.reset),
+                              far_knobs(same.parameters, space.reset))
+    changed = _key(best.model.params, problem, dims) != now and plausible and (
         significant(same.bic - best.bic, same) or (simpler and best.bic < same.bic)
         or (physical(best) and not physical(same)))
     return (best if changed else same), changed
@@ -219,5 +226,6 @@ def _hypotheses(space: _Space, tried: dict[tuple[str, ...], ModelFit],
             if fits:
                 m = min(fits, key=lambda m: m.bic)
                 table.append(FormHypothesis(d, v, m.bic, m.reduced_chi2,
-                                            v == config_values.get(d), v == chosen[i]))
+                                            v == config_values.get(d), v == chosen[i],
+                                            far_knobs(m.parameters, space.reset)))
     return table

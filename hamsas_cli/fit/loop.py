@@ -39,8 +39,9 @@ from hamsas_cli.fit.noise import (
     scaled_sigma,
     standard_error,
 )
+from hamsas_cli.fit.plausibility import far_knobs, newly_far
 from hamsas_cli.fit.problem import Part, Problem
-from hamsas_cli.fit.report import FitResult, reason_text
+from hamsas_cli.fit.report import FitResult, Reach, reason_text
 from hamsas_cli.fit.residuals import (
     LINE_SIGMA,
     MeasurementLine,
@@ -225,11 +226,20 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     found = _searched(s, w.baseline, max_effects)
     forms = _reformed(s, found, forms, model)
     current, baseline = found.current, found.baseline
-    verdict = judged(baseline, current)
-    reason = reason_text(verdict, found.reason, current)
+    far_baseline = far_knobs(baseline.parameters, s.declared)
+    far_current = far_knobs(current.parameters, s.declared)
+    verdict = judged(baseline, current, far_baseline, far_current)
+    reason = reason_text(verdict, found.reason, current, far_current)
     final = current if verdict == "effect_found" else baseline
     partial = tuple(c.label for c in found.accepted) if verdict == "unexplained_residual" else ()
+    reached = tuple(Reach(c.label, (b.error_db, c.fit.error_db),
+                          (b.phase_error_deg, c.fit.phase_error_deg))
+                    for b, c in zip(found.before, found.accepted, strict=True))
+    far_final = far_current if final is current else far_baseline
+    implausible = far_final + newly_far(far_current, far_final)
+    as_given = score(w.problem, "declared", (), model, (), 0, other_modes(model, w.problem))
     return FitResult(measurement.dof, f, measurement.values, w.problem.sigma, sigma_source,
                      w.scale, len(f), n_eff, int(np.sum(weights < 0.1 * np.median(weights))),
                      baseline, final, tuple(found.tried), reason, verdict, noise_free,
-                     tuple(forms), tuple(w.lines), partial, current)
+                     tuple(forms), tuple(w.lines), partial, current, as_given, s.declared,
+                     implausible, reached)

@@ -6,15 +6,31 @@ Pure: fitted models in, a result object and words out.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.fit.forms import FormHypothesis
-from hamsas_cli.fit.modelfit import CandidateScore, ModelFit
+from hamsas_cli.fit.modelfit import CandidateScore, FittedParameter, ModelFit
+from hamsas_cli.fit.plausibility import FarKnob, plausibility_warning
 from hamsas_cli.fit.residuals import MeasurementLine
 from hamsas_cli.fit.verdict import Verdict
+
+MOVED_SIGMA = 3.0
+"""A knob *moved* (the terminal lists it) when its fitted value lies more than this many
+standard uncertainties from its declared one."""
+
+
+@dataclass(frozen=True)
+class Reach:
+    """What one accepted effect did to the errors: those of the model it was added to and
+    of the model with it [dB, deg]."""
+
+    label: str
+    error_db: tuple[float, float]
+    phase_error_deg: tuple[float, float]
 
 
 @dataclass(frozen=True)
@@ -40,6 +56,10 @@ class FitResult:
     lines: tuple[MeasurementLine, ...] = ()
     partial: tuple[str, ...] = ()  # labels of effects that helped but did not reach the noise
     best: ModelFit | None = None  # the best model tried (with partial effects)
+    declared: ModelFit | None = None  # the config exactly as given: no refit, no form change
+    declared_values: Mapping[str, float] = field(default_factory=dict)  # of each knob
+    implausible: tuple[FarKnob, ...] = ()  # knobs of the final or best model far off
+    reached: tuple[Reach, ...] = ()  # each accepted effect's errors, before and after
 
     @property
     def effects(self) -> tuple[str, ...]:
@@ -51,9 +71,39 @@ class FitResult:
         return self.final.model.config()
 
 
-def reason_text(verdict: Verdict, reason: str, current: ModelFit) -> str:
-    """The reason for the verdict in words, from what the rounds said (``reason``) and the
-    model they reached (``current``)."""
+    @property
+    def warning(self) -> str:
+        """The plausibility warning of the verdict line, or "" (docs/fitting.md)."""
+        return plausibility_warning(self.implausible)
+
+    def moved_knobs(self) -> list[tuple[FittedParameter, float]]:
+        """The final model's knobs that the data moved from their declared values (beyond
+        :data:`MOVED_SIGMA`), each with its declared value."""
+        out = []
+        for p in self.final.parameters:
+            d = self.declared_values.get(p.name)
+            if d is not None and not abs(p.value - d) <= MOVED_SIGMA * p.uncertainty:
+                out.append((p, d))
+        return out
+
+    def effect_parameters(self, fit: ModelFit | None = None
+                          ) -> list[tuple[str, list[FittedParameter]]]:
+        """Each effect of ``fit`` (default: the final model) with its own fitted
+        parameters (``sensor_calibration.frequency_hz`` ...), in order."""
+        fit = self.final if fit is None else fit
+        return [(e.label, [p for p in fit.parameters if p.name.startswith(e.kind + ".")])
+                for e in fit.effects]
+
+
+def reason_text(verdict: Verdict, reason: str, current: ModelFit,
+                implausible: tuple[FarKnob, ...] = ()) -> str:
+    """The reason for the verdict in words, from what the rounds said (``reason``), the
+    model they reached (``current``) and the knobs it drove far (``implausible``)."""
+    if implausible and current.consistent_with_noise:
+        return ("the model reaches the noise only with knobs far from their declared values "
+                f"({', '.join(k.text for k in implausible)}): a missing effect they mimic, a "
+                "wrong declared value or a mistake in the input"
+                + (f" ({reason})" if reason else ""))
     if verdict == "no_missing_effect":
         return ("the declared model, refitted, is consistent with the noise"
                 + (f" ({reason})" if reason else ""))
@@ -78,6 +128,11 @@ def forms_summary(result: FitResult) -> list[tuple[str, str, str]]:
         runner = others[0]
         gain = runner.bic - chosen.bic
         how = (f"BIC lower by {gain:.4g} than {runner.value}" if gain > 0 else
-               f"declared; {runner.value} lowers the BIC by {-gain:.1f}, not significant")
+               f"declared; {runner.value} lowers the BIC by {-gain:.1f}"
+               + (f" only with {', '.join(k.text for k in runner.implausible)}: not decided"
+                  if runner.implausible else ", not significant"))
+        if chosen.implausible:
+            how += (f"; not decided: it rests on "
+                    f"{', '.join(k.text for k in chosen.implausible)}")
         out.append((dimension, chosen.value + (" (declared)" if chosen.declared else ""), how))
     return out

@@ -65,13 +65,15 @@ class Search:
 @dataclass
 class Found:
     """Where a search got: the model reached, the baseline (a fair comparison may refit
-    it), every score, the reason so far and the accepted scores."""
+    it), every score, the reason so far, the accepted scores and the model each of them
+    was added to."""
 
     current: ModelFit
     baseline: ModelFit
     tried: list[CandidateScore] = field(default_factory=list)
     reason: str = ""
     accepted: list[CandidateScore] = field(default_factory=list)
+    before: list[ModelFit] = field(default_factory=list)  # the model each was added to
 
 
 def _stuck(s: Search, current: ModelFit) -> dict[str, float]:
@@ -201,6 +203,7 @@ def _claimed(found: Found, scores: list[CandidateScore], round_: int,
                      f"{best.delta_bic:.1f} (error {found.current.error_db:.3g} -> "
                      f"{best.fit.error_db:.3g} dB)")
     found.accepted.append(best)
+    found.before.append(found.current)
     found.current = best.fit
     return True
 

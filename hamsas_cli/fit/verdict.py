@@ -6,6 +6,7 @@ Pure: fitted models in, words out.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Literal
 
 import numpy as np
@@ -13,6 +14,7 @@ import numpy as np
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.effects import GAIN_RANGE, Effect
 from hamsas_cli.fit.modelfit import CandidateScore, ModelFit
+from hamsas_cli.fit.plausibility import FarKnob
 
 Verdict = Literal["no_missing_effect", "effect_found", "unexplained_residual"]
 
@@ -28,12 +30,16 @@ MAX_TILT_HEIGHT_M = 0.1
 """Largest plausible offset of the GAS springs' plane from the table's centre of mass."""
 
 
-def verdict(baseline: ModelFit, current: ModelFit) -> Verdict:
+def verdict(baseline: ModelFit, current: ModelFit, far_baseline: Sequence[FarKnob] = (),
+            far_current: Sequence[FarKnob] = ()) -> Verdict:
     """The honest verdict: the declared model (refitted) at the noise, an effect that
-    brings it there, or a residual nothing explains."""
-    if baseline.consistent_with_noise:
+    brings it there, or a residual nothing explains. A model at the noise only with knobs
+    far from their declared values (``far_baseline``, ``far_current``:
+    :func:`~hamsas_cli.fit.plausibility.far_knobs`) explains nothing plausibly: its
+    residual counts as unexplained (docs/fitting.md, "Plausibility")."""
+    if baseline.consistent_with_noise and not far_baseline:
         return "no_missing_effect"
-    if current is not baseline and current.consistent_with_noise:
+    if current is not baseline and current.consistent_with_noise and not far_current:
         return "effect_found"
     return "unexplained_residual"
 
@@ -76,14 +82,29 @@ def refusal(score: CandidateScore, model: ModelFit, frequency_hz: np.ndarray) ->
     why = implausible(score.effect, fit, frequency_hz)
     if why:
         return why
-    if fit.error_db > model.error_db * (1 + 1e-3) or (
-            fit.phase_error_deg > model.phase_error_deg * (1 + 1e-3)):
-        return (f"it makes the error worse ({model.error_db:.3g} -> {fit.error_db:.3g} dB, "
-                f"{model.phase_error_deg:.3g} -> {fit.phase_error_deg:.3g} deg)")
+    worse = worse_error(model, fit)
+    if worse:
+        return worse
     if not significant(score.delta_bic, model):
         return (f"BIC gain {score.delta_bic:.1f} not significant at reduced chi^2 "
                 f"{model.reduced_chi2:.3g} (needs > {BIC_THRESHOLD:g} x max(1, chi^2_red))")
     return ""
+
+
+def worse_error(model: ModelFit, fit: ModelFit) -> str:
+    """Which error ``fit`` makes worse than ``model`` (beyond 0.1 %), the other's change
+    beside it, or "" when neither is: a candidate that lowers the magnitude error while it
+    raises the phase error trades one misfit for another."""
+    pairs = ((model.error_db, fit.error_db, "magnitude", "dB"),
+             (model.phase_error_deg, fit.phase_error_deg, "phase", "deg"))
+    worse = [p for p in pairs if p[1] > p[0] * (1 + 1e-3)]
+    if not worse:
+        return ""
+    text = " and ".join(f"{what} error ({a:.3g} -> {b:.3g} {unit})"
+                        for a, b, what, unit in worse)
+    other = [f"{what} {a:.3g} -> {b:.3g} {unit}" for a, b, what, unit in pairs
+             if not any(w[2] == what for w in worse)]
+    return f"it makes the {text} worse" + (f" ({other[0]})" if other else "")
 
 
 def implausible(effect: Effect, fit: ModelFit, frequency_hz: np.ndarray) -> str:

@@ -39,10 +39,36 @@ def _number(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
 
 
-def parameters_report(fit: ModelFit) -> dict[str, Any]:
+def parameters_report(fit: ModelFit, declared: Mapping[str, float] | None = None
+                      ) -> dict[str, Any]:
+    declared = declared or {}
     return {p.name: {"value": _number(p.value), "uncertainty": _number(p.uncertainty),
                      "unit": p.unit, "start": _number(p.start), "lower": p.lower,
-                     "upper": p.upper, "at_bound": p.at_bound} for p in fit.parameters}
+                     "upper": p.upper, "at_bound": p.at_bound,
+                     "declared": declared.get(p.name)} for p in fit.parameters}
+
+
+def _errors(fit: ModelFit | None) -> dict[str, float] | None:
+    return None if fit is None else {"error_db": fit.error_db,
+                                     "phase_error_deg": fit.phase_error_deg}
+
+
+def _plausibility(result: FitResult) -> dict[str, Any]:
+    """fit.json's errors of the three models, the knobs far from declared, each accepted
+    effect's errors before and after (docs/fitting.md, "Outputs")."""
+    return {
+        "errors": {"declared": _errors(result.declared), "refitted": _errors(result.baseline),
+                   "final": _errors(result.final)},
+        "plausibility_warning": result.warning or None,
+        "implausible_knobs": [{"name": k.name, "declared": k.declared, "fitted": k.fitted,
+                               "uncertainty": _number(k.uncertainty), "unit": k.unit,
+                               "ratio": k.ratio, "plausible_factor": k.factor}
+                              for k in result.implausible],
+        "effect_steps": [{"label": r.label, "error_db": list(r.error_db),
+                          "phase_error_deg": list(r.phase_error_deg)}
+                         for r in result.reached],
+        "declared": model_report(result.declared) if result.declared is not None else None,
+    }
 
 
 def model_report(fit: ModelFit) -> dict[str, Any]:
@@ -85,13 +111,15 @@ def fit_report(result: FitResult, source: str, fitted: Parameters | None,
                          "delta_bic": _number(h.bic - min(
                              g.bic for g in result.forms if g.dimension == h.dimension)),
                          "reduced_chi2": _number(h.reduced_chi2), "declared": h.declared,
-                         "chosen": h.chosen} for h in result.forms],
+                         "chosen": h.chosen,
+                         "implausible_knobs": [k.name for k in h.implausible]}
+                        for h in result.forms],
         "measurement_lines": [{"frequency_hz": line.frequency_hz, "kind": line.kind,
                                "label": line.label,
                                "points": len(line.points), "deviation_db": line.deviation_db}
                               for line in result.lines],
         "consistent_with_noise": result.final.consistent_with_noise,
-        "parameters": parameters_report(result.final),
+        "parameters": parameters_report(result.final, result.declared_values),
         "baseline": model_report(result.baseline),
         "final": model_report(result.final),
         "candidates": [{
@@ -103,7 +131,7 @@ def fit_report(result: FitResult, source: str, fitted: Parameters | None,
         } for c in result.candidates],
         "fitted_config_hash": config_hash(fitted) if fitted is not None else None,
         "fitted_config_refused": refused,
-    }
+    } | _plausibility(result)
 
 
 def fitted_or_refusal(result: FitResult) -> tuple[Parameters | None, str | None]:
@@ -148,7 +176,8 @@ def write_fit(folder: str | Path, result: FitResult, source: str, name: str | No
     with atomic_path(paths["fit.json"]) as tmp:
         tmp.write_text(text + "\n", encoding="utf-8")
     header = (f"# fitted by hamsas {__version__} to {source} (dof {result.dof}); effects "
-              f"added: {', '.join(result.effects) or 'none'}.\n# {result.reason}\n")
+              f"added: {', '.join(result.effects) or 'none'}.\n# {result.reason}\n"
+              + (f"# {result.warning}\n" if result.warning else ""))
     yaml_text = to_yaml(fitted) if fitted is not None else ""
     if fitted is not None:
         with atomic_path(paths["fitted.yaml"]) as tmp:
