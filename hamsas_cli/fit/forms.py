@@ -218,14 +218,16 @@ def _sweep(problem: Problem, space: _Space, current: ModelFit, fit: partial,
 def _hypotheses(space: _Space, tried: dict[tuple[str, ...], ModelFit],
                 chosen: tuple[str, ...], config_values: dict[str, str]
                 ) -> list[FormHypothesis]:
-    """For every value of every choice, its best fit's BIC."""
+    """For every value of every choice, its best fit's BIC: the best of its fits whose
+    knobs stay near their declared values, if any does."""
+    far = {c: far_knobs(m.parameters, space.reset) for c, m in tried.items()}
     table = []
     for i, d in enumerate(space.dims):
         for v in space.options[d]:
-            fits = [m for c, m in tried.items() if c[i] == v]
+            fits = [c for c in tried if c[i] == v]
             if fits:
-                m = min(fits, key=lambda m: m.bic)
-                table.append(FormHypothesis(d, v, m.bic, m.reduced_chi2,
+                c = min(fits, key=lambda c: (bool(far[c]), tried[c].bic))
+                table.append(FormHypothesis(d, v, tried[c].bic, tried[c].reduced_chi2,
                                             v == config_values.get(d), v == chosen[i],
-                                            far_knobs(m.parameters, space.reset)))
+                                            far[c]))
     return table

@@ -35,8 +35,8 @@ from hamsas_cli.fit.modelfit import ModelFit, Modes, fit_model, other_modes, sco
 from hamsas_cli.fit.noise import (
     NOISE_FREE_SIGMA,
     SIGMA_FLOOR,
-    local_scatter,
     scaled_sigma,
+    scatter_sigma,
     standard_error,
 )
 from hamsas_cli.fit.plausibility import far_knobs, newly_far
@@ -98,7 +98,7 @@ def _first_problem(model: Model, m: Measurement, averages: int
         sigma = standard_error(m.coherence, n_avg)
         source = f"coherence, {n_avg} averages"
     else:
-        sigma = local_scatter(data_log - np.log(problem.response(model)))
+        sigma = scatter_sigma(data_log - np.log(problem.response(model)), data_log.real)
         source = "scatter of the data (no coherence given)"
     lines = measurement_lines(f, data_log, sigma, m.coherence)
     if lines:  # reported, not fitted: their points carry (almost) no weight
@@ -166,7 +166,8 @@ def _formed(w: _Weighted, declared: Model, progress: Callable[[str], None]
     w = _Weighted(w.problem, baseline, w.lines, w.sigma, w.scale,
                   other_modes(baseline.model, w.problem))
     if not w.problem.parts[0].coherent:
-        sigma = local_scatter(w.problem.data_log - np.log(baseline.response))
+        sigma = scatter_sigma(w.problem.data_log - np.log(baseline.response),
+                              w.problem.data_log.real)
         w = _rescaled(w, _with_lines(sigma, w.lines))
     return w, forms
 
