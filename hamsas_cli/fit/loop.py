@@ -136,7 +136,9 @@ def _rescaled(w: _Weighted, sigma: np.ndarray) -> _Weighted:
 def _declared_fit(model: Model, problem: Problem, lines: list[MeasurementLine]
                   ) -> _Weighted:
     """The declared model fitted; isolated points of its residual reported with the lines,
-    given no weight, and the baseline refitted; then the noise scale."""
+    given no weight, and the baseline refitted; without coherence the scatter measured
+    again about it (about the declared model, a misfit's sharp features had counted as
+    noise); then the noise scale."""
     knobs = problem.knobs(model.params)
     modes_of = other_modes(model, problem)
     baseline = fit_model(problem, model, knobs, None, (), 0, modes_of, scan="full")
@@ -150,6 +152,9 @@ def _declared_fit(model: Model, problem: Problem, lines: list[MeasurementLine]
         sigma[[g.points[0] for g in glitches]] = LINE_SIGMA
         problem = problem.with_sigma(sigma)
         baseline = fit_model(problem, baseline.model, knobs, None, (), 0, modes_of)
+    if not problem.parts[0].coherent:  # the scatter again, about the refitted model
+        sigma = _with_lines(scatter_sigma(problem.data_log - np.log(baseline.response),
+                                          problem.data_log.real), lines)
     return _rescaled(_Weighted(problem, baseline, lines, sigma, 1.0, modes_of), sigma)
 
 

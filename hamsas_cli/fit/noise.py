@@ -132,17 +132,18 @@ def floor_scatter(log_ratio: np.ndarray, log_magnitude: np.ndarray) -> np.ndarra
     """Point-by-point noise of a log residual without coherence, as an in-band part and a
     sensor floor: ``sigma^2 = a + b / |H|^2`` [neper^2].
 
-    ``log_magnitude`` is ``ln |H|`` of the data (its running median over 9 points is the
-    ``|H|`` used). The squared complex second differences of the residual, over 12, have
-    mean ``(s_(i-1)^2 + 4 s_i^2 + s_(i+1)^2) / 6`` and an exponential distribution; ``a, b
-    >= 0`` are their maximum-likelihood values, by reweighted least squares
+    ``log_magnitude`` is ``ln |H|`` of the data (its running median over 5 points is the
+    ``|H|`` used: a wider one would fill a sharp notch). The squared complex second
+    differences of the residual, over 12, have mean ``(s_(i-1)^2 + 4 s_i^2 + s_(i+1)^2) /
+    6`` and an exponential distribution; ``a, b >= 0`` are their maximum-likelihood
+    values, by reweighted least squares
     (:data:`FLOOR_ITERATIONS`; each square clipped at :data:`FLOOR_CLIP` times its mean).
     """
     n = len(log_ratio)
     if n < 5:
         return np.full(n, 1e-6)
     d = np.abs(log_ratio[:-2] - 2 * log_ratio[1:-1] + log_ratio[2:]) ** 2 / 12
-    window = np.lib.stride_tricks.sliding_window_view(np.pad(log_magnitude, 4, mode="edge"), 9)
+    window = np.lib.stride_tricks.sliding_window_view(np.pad(log_magnitude, 2, mode="edge"), 5)
     u = np.exp(-2 * np.median(window, axis=1))
     u = u / np.median(u)  # (b's scale: the median point's floor share)
     v = (u[:-2] + 4 * u[1:-1] + u[2:]) / 6
