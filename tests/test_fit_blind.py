@@ -149,13 +149,9 @@ def test_blind_fit_names_the_undeclared_effect(baseline, name):
         assert _chosen(result, "gas.vertical.damping.type") == "hysteretic", result.forms
         assert result.effects == (), result.reason
         assert result.final.error_db < 1.10 * truth_error
-        if case.coherence:
-            assert result.verdict == "no_missing_effect", result.reason
-        else:
-            # Without coherence the scatter is measured in windows of 50 points, which
-            # underestimate it in the notch (23 Hz) where the sensor floor dominates: the
-            # notch is left as an unexplained band, honestly, and nothing is claimed.
-            assert result.verdict in ("no_missing_effect", "unexplained_residual")
+        # Without coherence too: the scatter's sensor-floor part follows the notch (23
+        # Hz), where windows of 50 points had underestimated it and left a band.
+        assert result.verdict == "no_missing_effect", result.reason
         return
     assert result.verdict == "effect_found", result.reason
     assert result.effects, result.reason

@@ -92,19 +92,27 @@ def plot_transmissibility(
 
 
 def plot_fit(result, title: str = "") -> Figure:
-    """Measured data, baseline fit and final fit (Bode), and the residual before and after.
+    """Measured data, the declared model as given, the refitted one and the final fit
+    (Bode), and the residual of each.
 
     ``result`` is a :class:`hamsas_cli.fit.report.FitResult`; the shaded band in the residual
-    panels is +-1 standard error (``sigma``) of the data.
+    panels is +-1 standard error (``sigma``) of the data. The residual axes are scaled to
+    the refitted model's residual (the declared one's may run off them: its error is in
+    its legend).
     """
     f = result.frequency_hz
     fig, axes = _subplots(4, 1, sharex=True, figsize=(8, 10),
                           gridspec_kw={"height_ratios": [2, 1, 1, 1]})
     ax_mag, ax_phase, ax_rm, ax_rp = axes
     ax_mag.semilogx(f, _db(result.data), ".", ms=2.5, color="0.4", label="measured")
-    base, final = result.baseline, result.final
-    ax_mag.semilogx(f, _db(base.response), color=BLUE, label="baseline fit")
+    base, final, declared = result.baseline, result.final, result.declared
     center = phase_window_center_deg(final.response)
+    if declared is not None:
+        ax_mag.semilogx(f, _db(declared.response), color=ORANGE, ls=":",
+                        label="declared, as given (no refit)")
+        ax_phase.semilogx(f, wrapped_phase_deg(declared.response, center), color=ORANGE,
+                          ls=":")
+    ax_mag.semilogx(f, _db(base.response), color=BLUE, label="refitted (forms chosen)")
     ax_phase.semilogx(f, phase_in_window_deg(result.data, center), ".", ms=2.5,
                       color="0.4")  # dots: no line to break
     ax_phase.set_yticks(np.arange(center - 180, center + 181, 90))
@@ -118,8 +126,12 @@ def plot_fit(result, title: str = "") -> Figure:
                                   (ax_rp, "imag", 180 / np.pi, "deg")):
         ax.fill_between(f, -scale * result.sigma, scale * result.sigma, color="0.85",
                         label="±1 σ (noise)")
+        if declared is not None:
+            ax.semilogx(f, scale * getattr(declared.log_ratio, part), color=ORANGE, lw=0.8,
+                        ls=":", label=f"declared ({declared.error_db:.3g} dB, "
+                        f"{declared.phase_error_deg:.3g}°)")
         ax.semilogx(f, scale * getattr(base.log_ratio, part), color=BLUE, lw=0.8,
-                    label=f"baseline ({base.error_db:.3g} dB, {base.phase_error_deg:.3g}°)")
+                    label=f"refitted ({base.error_db:.3g} dB, {base.phase_error_deg:.3g}°)")
         if final is not base:
             ax.semilogx(f, scale * getattr(final.log_ratio, part), color=VERMILLION, lw=0.8,
                         label=f"final ({final.error_db:.3g} dB, {final.phase_error_deg:.3g}°)")
