@@ -186,3 +186,35 @@ def test_rad_per_s_is_never_called_clean(tmp_path):
     assert errors["declared"]["error_db"] > 5 * errors["refitted"]["error_db"]
     assert errors["final"]["error_db"] <= errors["refitted"]["error_db"] * (1 + 1e-9)
     assert "declared (as given)" in r.stdout and "knob moved: gas.vertical.frequency_hz" in r.stdout
+
+
+def test_a_form_whose_gain_rests_on_a_far_knob_is_not_decided():
+    """The issue's x fit: the leg's centre of mass read from the bottom lowers the BIC by
+    6.9 only with the little pendulum's wire at 4.4 mm against 30 mm."""
+    from hamsas_cli.fit.forms import FormHypothesis
+    from hamsas_cli.fit.report import FitResult, forms_summary
+
+    wire = far_knobs([_P("little_pendulum.length_m", 0.0044, 2e-6, "m")],
+                     {"little_pendulum.length_m": 0.03})
+    dim = "ip.centre_of_mass_measured_from"
+    forms = (FormHypothesis(dim, "top", 1000.0, 1.0, True, True),
+             FormHypothesis(dim, "bottom", 993.1, 1.0, False, False, wire))
+    fit = _fit(True)
+    result = FitResult("x", np.ones(3), np.ones(3), np.ones(3), "", 1.0, 3, 3.0, 0, fit, fit,
+                       (), "", forms=forms)
+    ((_, chosen, how),) = forms_summary(result)
+    assert chosen == "top (declared)"
+    assert "bottom lowers the BIC by 6.9 only with little_pendulum.length_m 0.03 -> 0.0044 m" in how
+    assert how.endswith("not decided")
+
+
+def test_the_verdict_line_says_what_each_partial_effect_reached():
+    from hamsas_cli.cli.fit import _verdict_line
+    from hamsas_cli.fit.report import FitResult, Reach
+
+    fit = _fit(False)
+    result = FitResult("rx", np.ones(3), np.ones(3), np.ones(3), "", 1.0, 3, 3.0, 0, fit, fit,
+                       (), "", "unexplained_residual", partial=("sensor_calibration(rx)",),
+                       reached=(Reach("sensor_calibration(rx)", (1.21, 0.23), (3.0, 1.0)),))
+    assert _verdict_line(result) == ("verdict: unexplained residual; partial: "
+                                     "sensor_calibration(rx) 1.21 -> 0.23 dB")
