@@ -3,6 +3,7 @@ the app of :mod:`hamsas_cli.cli`). Nothing physical here."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Annotated, Literal
