@@ -218,3 +218,31 @@ def test_the_verdict_line_says_what_each_partial_effect_reached():
                        reached=(Reach("sensor_calibration(rx)", (1.21, 0.23), (3.0, 1.0)),))
     assert _verdict_line(result) == ("verdict: unexplained residual; partial: "
                                      "sensor_calibration(rx) 1.21 -> 0.23 dB")
+
+
+def test_a_set_in_rad_per_s_is_no_clean_joint_model(tmp_path):
+    """Two files of one isolator with angular frequency under frequency_hz, fitted as a
+    set: the joint knobs move ~2 pi, the set's verdict line names them and rad/s; each
+    measurement's errors as given stand far above its refitted ones."""
+    from hamsas_cli.fit.measurement import Measurement
+    from hamsas_cli.io.measured import write_csv
+
+    params = load_config()
+    f = np.geomspace(0.01, 100, 60)
+    for dof in ("z", "rx"):
+        m = synthesize(params, 0.03, f, dof, NoiseModel(), np.random.default_rng(1))
+        write_csv(tmp_path / f"{dof}.csv",
+                  Measurement(2 * np.pi * f, m.values, m.coherence, dof, dof), [f"dof: {dof}"])
+    (tmp_path / "set.yaml").write_text("measurements:\n  - file: z.csv\n  - file: rx.csv\n")
+    r = runner.invoke(app, ["fit", CONFIG, str(tmp_path / "set.yaml"), "--out",
+                            str(tmp_path / "j")])
+    assert r.exit_code == 0, r.output
+    first = r.stdout.splitlines()[0]
+    assert first.startswith("verdict: unexplained residual (joint fit of 2 measurements); "
+                            "implausible: gas.vertical.frequency_hz 0.03 -> "), first
+    assert "rad/s" in first
+    report = json.loads((tmp_path / "j" / "fit.json").read_text())
+    assert "rad/s" in report["plausibility_warning"]
+    for entry in report["measurements"]:
+        errors = entry["errors"]
+        assert errors["declared"]["error_db"] > 5 * errors["refitted"]["error_db"], errors

@@ -37,6 +37,7 @@ from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
 from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
+from hamsas_cli.fit.plausibility import far_knobs, plausibility_warning
 from hamsas_cli.fit.report import forms_summary
 from hamsas_cli.fit.sensor import producible_pairs
 from hamsas_cli.fit.set_verdict import disagreements, entry_fits, set_verdict, single_fits
@@ -52,7 +53,7 @@ from hamsas_cli.fit.synth import (
 )
 from hamsas_cli.io.dtt import dtt_channel_listing
 from hamsas_cli.io.figures import save_figure
-from hamsas_cli.io.fit import fitted_or_refusal, write_fit
+from hamsas_cli.io.fit import errors_report, fitted_or_refusal, implausible_report, write_fit
 from hamsas_cli.io.joint_fit import write_joint_fit
 from hamsas_cli.io.measured import write_csv, write_json
 from hamsas_cli.io.measurement_set import (
@@ -170,22 +171,32 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     fit, each measurement scored against its one model, the single fits' disagreements,
     fit.json and fitted.yaml."""
     joint = fit_measurements(model, measurements, averages=averages)
-    fits = entry_fits(joint)
+    fits, as_given = entry_fits(joint), entry_fits(joint, model)
     apart = (disagreements(measurements, single_fits(model, measurements, averages=averages))
              if len(measurements) > 1 else ())
-    verdict = set_verdict(measurements, fits, apart)
+    far = far_knobs(joint.fit.parameters, {p.name: model.knob(p.name)
+                                           for p in joint.fit.parameters})
+    verdict = set_verdict(measurements, fits, apart, far)
     written = write_joint_fit(folder, joint, measurements, fits, verdict, name,
-                              [{"likely_input_mistakes": _mistakes(m)} for m in mistakes],
-                              apart)
+                              [{"likely_input_mistakes": _mistakes(m),
+                                "errors": errors_report(declared, fit, fit)}
+                               for m, declared, fit in zip(mistakes, as_given, fits,
+                                                           strict=True)],
+                              apart, implausible_report(far))
+    warning = plausibility_warning(far)
     typer.echo(f"verdict: {verdict[0].replace('_', ' ')} (joint fit of "
-               f"{len(measurements)} measurement{'s' if len(measurements) > 1 else ''})")
+               f"{len(measurements)} measurement{'s' if len(measurements) > 1 else ''})"
+               + (f"; {warning}" if warning else ""))
     for e, found in zip(measurements.entries, mistakes, strict=True):
         for mistake in found:
             typer.echo(f"likely input mistake: {e.file}: {mistake.cause}")
-    for e, fit, scale in zip(measurements.entries, fits, joint.noise_scales, strict=True):
-        typer.echo(f"{e.file} ({e.label}): {len(e.measurement)} points, error "
-                   f"{fit.error_db:.3g} dB, {fit.phase_error_deg:.3g} deg, noise scale "
-                   f"{scale:.2g}, {'at' if fit.consistent_with_noise else 'not at'} the noise")
+    for e, fit, declared, scale in zip(measurements.entries, fits, as_given, joint.noise_scales,
+                                       strict=True):
+        typer.echo(f"{e.file} ({e.label}): {len(e.measurement)} points, error as given "
+                   f"{declared.error_db:.3g} dB, {declared.phase_error_deg:.3g} deg -> "
+                   f"refitted {fit.error_db:.3g} dB, {fit.phase_error_deg:.3g} deg, noise "
+                   f"scale {scale:.2g}, {'at' if fit.consistent_with_noise else 'not at'} "
+                   "the noise")
         for band in fit.bands:
             typer.echo(f"  residual left: {band.description}")
     for d in apart:

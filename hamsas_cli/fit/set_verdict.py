@@ -26,6 +26,7 @@ from hamsas_cli.fit.joint import JointFit, fit_measurements
 from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import MeasurementSet
 from hamsas_cli.fit.modelfit import ModelFit, other_modes, score
+from hamsas_cli.fit.plausibility import FarKnob
 from hamsas_cli.fit.problem import Problem
 
 DISAGREEMENT_SIGMA = 3.0
@@ -96,27 +97,38 @@ def disagreements(measurements: MeasurementSet, singles: tuple[JointFit, ...]
     return tuple(out)
 
 
-def entry_fits(joint: JointFit) -> tuple[ModelFit, ...]:
-    """The joint model scored on each measurement's points alone, in set order."""
-    model, p = joint.fit.model, joint.problem
+def entry_fits(joint: JointFit, declared: Model | None = None) -> tuple[ModelFit, ...]:
+    """The joint model (or the ``declared`` one as given: no refit, no parameter) scored
+    on each measurement's points alone, in set order."""
+    model, p = (joint.fit.model if declared is None else declared), joint.problem
     out = []
     for part in p.parts:
         points = part.points
         own = Problem((replace(part, start=0, stop=part.stop - part.start),),
                       p.frequency_hz[points], p.data_log[points], p.sigma[points],
                       None if p.sigma_phase is None else p.sigma_phase[points])
-        out.append(score(own, part.source, (), model, joint.fit.parameters,
-                         len(active_knobs(model.params, part.dof)), other_modes(model, own)))
+        fitted = joint.fit.parameters if declared is None else ()
+        n = len(active_knobs(model.params, part.dof)) if declared is None else 0
+        out.append(score(own, part.source, (), model, fitted, n, other_modes(model, own)))
     return tuple(out)
 
 
 def set_verdict(measurements: MeasurementSet, fits: tuple[ModelFit, ...],
-                apart: tuple[Disagreement, ...] = ()) -> tuple[str, str]:
+                apart: tuple[Disagreement, ...] = (), far: tuple[FarKnob, ...] = ()
+                ) -> tuple[str, str]:
     """The set's verdict and the reason in words (``apart``: the single fits'
-    :func:`disagreements`, each left unexplained by a joint model without effects)."""
+    :func:`disagreements`, each left unexplained by a joint model without effects;
+    ``far``: the joint model's knobs far from their declared values,
+    :func:`~hamsas_cli.fit.plausibility.far_knobs`)."""
     off = [e.file for e, fit in zip(measurements.entries, fits, strict=True)
            if not fit.consistent_with_noise]
     n = len(measurements)
+    if far:
+        return "unexplained_residual", (
+            f"the declared model, refitted to all {n} measurements at once, reaches "
+            + ("the noise" if not off else "its fit") + " only with knobs far from their "
+            f"declared values ({', '.join(k.text for k in far)}): a missing effect they "
+            "mimic, a wrong declared value or a mistake in the input")
     if not off and not apart:
         return "no_missing_effect", (f"the declared model, refitted to all {n} measurements "
                                      "at once, is consistent with the noise of each, and "

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +23,7 @@ from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError, HamsasError
 from hamsas_cli.fit.modelfit import ModelFit
+from hamsas_cli.fit.plausibility import FarKnob, plausibility_warning
 from hamsas_cli.fit.report import FitResult
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.h5file import atomic_h5
@@ -48,22 +49,30 @@ def parameters_report(fit: ModelFit, declared: Mapping[str, float] | None = None
                      "declared": declared.get(p.name)} for p in fit.parameters}
 
 
-def _errors(fit: ModelFit | None) -> dict[str, float] | None:
-    return None if fit is None else {"error_db": fit.error_db,
-                                     "phase_error_deg": fit.phase_error_deg}
+def errors_report(declared: ModelFit | None, refitted: ModelFit, final: ModelFit
+                  ) -> dict[str, dict[str, float] | None]:
+    """fit.json's ``errors``: the config as given, refitted, final (docs/fitting.md)."""
+    return {name: None if fit is None else {"error_db": fit.error_db,
+                                            "phase_error_deg": fit.phase_error_deg}
+            for name, fit in (("declared", declared), ("refitted", refitted),
+                              ("final", final))}
+
+
+def implausible_report(knobs: Sequence[FarKnob]) -> dict[str, Any]:
+    """fit.json's ``plausibility_warning`` and ``implausible_knobs`` (docs/fitting.md)."""
+    return {"plausibility_warning": plausibility_warning(knobs) or None,
+            "implausible_knobs": [{"name": k.name, "declared": k.declared, "fitted": k.fitted,
+                                   "uncertainty": _number(k.uncertainty), "unit": k.unit,
+                                   "ratio": k.ratio, "plausible_factor": k.factor}
+                                  for k in knobs]}
 
 
 def _plausibility(result: FitResult) -> dict[str, Any]:
     """fit.json's errors of the three models, the knobs far from declared, each accepted
     effect's errors before and after (docs/fitting.md, "Outputs")."""
     return {
-        "errors": {"declared": _errors(result.declared), "refitted": _errors(result.baseline),
-                   "final": _errors(result.final)},
-        "plausibility_warning": result.warning or None,
-        "implausible_knobs": [{"name": k.name, "declared": k.declared, "fitted": k.fitted,
-                               "uncertainty": _number(k.uncertainty), "unit": k.unit,
-                               "ratio": k.ratio, "plausible_factor": k.factor}
-                              for k in result.implausible],
+        "errors": errors_report(result.declared, result.baseline, result.final),
+        **implausible_report(result.implausible),
         "effect_steps": [{"label": r.label, "error_db": list(r.error_db),
                           "phase_error_deg": list(r.phase_error_deg)}
                          for r in result.reached],

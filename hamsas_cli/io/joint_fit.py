@@ -56,11 +56,12 @@ def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[M
 
 def write_joint_fit(folder: str | Path, joint: JointFit, measurements: MeasurementSet,
                     fits: Sequence[ModelFit], verdict: tuple[str, str], name: str,
-                    notes: Sequence[Mapping[str, Any]], apart: Sequence[Disagreement] = ()
-                    ) -> dict[str, Path]:
-    """Write fit.json and fitted.yaml (named ``name``) into ``folder``; their paths."""
+                    notes: Sequence[Mapping[str, Any]], apart: Sequence[Disagreement] = (),
+                    extra: Mapping[str, Any] | None = None) -> dict[str, Path]:
+    """Write fit.json and fitted.yaml (named ``name``) into ``folder``; their paths
+    (``extra``: more top-level keys of fit.json, ``plausibility_warning`` ...)."""
     folder = Path(folder)
-    report = joint_report(joint, measurements, fits, verdict, notes, apart)
+    report = joint_report(joint, measurements, fits, verdict, notes, apart) | dict(extra or {})
     try:
         fitted, refused = joint.fit.model.config().model_copy(update={"name": name}), None
     except HamsasError as error:
