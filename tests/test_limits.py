@@ -19,6 +19,7 @@ import socket
 import subprocess
 import sys
 import threading
+import time
 import tracemalloc
 import warnings
 from collections.abc import Iterator
@@ -347,3 +348,45 @@ def test_a_signal_while_a_figure_is_written_leaves_no_file_open(tmp_path, monkey
         gc.collect()
     assert [str(w.message) for w in caught if w.category is ResourceWarning] == []
     assert list(tmp_path.iterdir()) == []
+
+
+def _children(pid: int) -> set[int]:
+    """The live processes whose parent is ``pid`` (Linux /proc)."""
+    found = set()
+    for stat_file in Path("/proc").glob("[0-9]*/stat"):
+        with contextlib.suppress(OSError, IndexError, ValueError):
+            fields = stat_file.read_text().rsplit(")", 1)[1].split()
+            if int(fields[1]) == pid and fields[0] != "Z":
+                found.add(int(stat_file.parent.name))
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+def test_pool_workers_die_with_their_parent_on_sigkill(tmp_path):
+    """SIGKILL of ``montecarlo`` left pool workers running (2 of 36 runs)."""
+    process = subprocess.Popen(
+        [sys.executable, "-m", "hamsas_cli", "montecarlo", "-n", "100000", "--points", "100",
+         "--workers", "2", "--chunk", "50", "--out", "run"], cwd=tmp_path,
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env={**os.environ,
+                                                                   "MPLBACKEND": "Agg"})
+    workers: set[int] = set()
+    for _ in range(1200):  # the pool starts within a few seconds; at most 120 s
+        workers = {w for c in _children(process.pid) for w in _children(c)}
+        if len(workers) >= 2 or process.poll() is not None:
+            break
+        time.sleep(0.1)
+    process.kill()
+    process.wait()
+    assert len(workers) >= 2, "the pool never started"
+    for _ in range(100):  # the kernel kills them at once (PR_SET_PDEATHSIG); at most 10 s
+        if not any(_alive(w) for w in workers):
+            break
+        time.sleep(0.1)
+    alive = [w for w in workers if _alive(w)]
+    assert alive == [], f"workers {alive} outlived their parent"
+
+
+def _alive(pid: int) -> bool:
+    with contextlib.suppress(OSError, IndexError):
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    return False

@@ -23,14 +23,18 @@ are the parallelism. Dask's worker processes are started with one BLAS thread al
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import multiprocessing
+import multiprocessing.util
 import os
 import signal
 import socket
 import struct
+import sys
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any
 
@@ -46,34 +50,71 @@ PARENT_POLL_S = 0.5
 """How often a worker checks that the process that started the pool is alive [s]."""
 
 
+PR_SET_PDEATHSIG = 1
+"""Linux ``prctl`` option: the signal a process gets when its parent dies."""
+
+
+def _die_with_parent() -> None:
+    """On Linux, SIGKILL this worker when its parent (the forkserver, which ends when the
+    hamsas process does) dies: ``prctl(PR_SET_PDEATHSIG)``, no polling delay."""
+    if not sys.platform.startswith("linux"):
+        return
+    with contextlib.suppress(OSError, AttributeError):
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL))
+
+
 def _init_worker(parent_pid: int) -> None:
     """A worker keeps BLAS on one thread for its life (the limit is not undone), ignores
-    Ctrl-C (the parent handles it and ends the pool), and ends itself within
-    :data:`PARENT_POLL_S` when the parent is gone -- even on SIGKILL, which the parent
-    cannot handle (a daemon thread polls it)."""
+    Ctrl-C (the parent handles it and ends the pool), and ends when the parent is gone --
+    even on SIGKILL, which the parent cannot handle: by the kernel on Linux
+    (:func:`_die_with_parent`), and everywhere within :data:`PARENT_POLL_S` (a daemon thread
+    polls the parent, and its own parent, which a dead parent's forkserver leaves: a
+    killed parent that is not yet reaped still answers ``kill(pid, 0)``)."""
+    forkserver = os.getppid()
+    _die_with_parent()
     one_blas_thread()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
     def watch() -> None:
         while True:
-            time.sleep(PARENT_POLL_S)
             try:
                 os.kill(parent_pid, 0)
             except ProcessLookupError:
                 os._exit(1)
+            if os.getppid() != forkserver:
+                os._exit(1)
+            time.sleep(PARENT_POLL_S)
 
     threading.Thread(target=watch, daemon=True).start()
 
 
 def _terminate(pool: ProcessPoolExecutor) -> None:
-    """Cancel what has not started and kill the workers (their chunks are lost anyway)."""
+    """Cancel what has not started and kill the workers (their chunks are lost anyway);
+    then release the pool's named semaphores, which the interpreter's exit hooks (skipped
+    by an interrupted run) would have released, else the resource tracker reports them as
+    "leaked" after the run's last line."""
     processes = list(getattr(pool, "_processes", {}).values())  # the executor's own list
     pool.shutdown(wait=False, cancel_futures=True)
     for process in processes:
         process.kill()
     for process in processes:
         process.join(timeout=5)
+    multiprocessing.util._run_finalizers(0)  # what multiprocessing's atexit hook runs first
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """SIGINT and SIGTERM held while the pool starts: the forkserver and the resource
+    tracker started meanwhile inherit the blocked mask, so a Ctrl-C (sent to the whole
+    process group) cannot print a traceback of their start-up; one that came is delivered
+    here at the end, to the parent, which ends the pool."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    before = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, before)
 
 
 def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: int = 1,
@@ -91,10 +132,12 @@ def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: 
                     progress(1)
     else:
         context = multiprocessing.get_context("forkserver")
-        pool = ProcessPoolExecutor(min(workers, len(ranges)), mp_context=context,
-                                   initializer=_init_worker, initargs=(os.getpid(),))
+        pool: ProcessPoolExecutor | None = None
         try:
-            pending = {pool.submit(run_chunk, plan, start, stop) for start, stop in ranges}
+            with _signals_held():
+                pool = ProcessPoolExecutor(min(workers, len(ranges)), mp_context=context,
+                                           initializer=_init_worker, initargs=(os.getpid(),))
+                pending = {pool.submit(run_chunk, plan, start, stop) for start, stop in ranges}
             while pending:  # merge each partial as it arrives, then drop it (and its future)
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for future in done:
@@ -104,7 +147,8 @@ def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: 
                         progress(1)
                 del done, future, part
         except BaseException:  # Ctrl-C, SIGTERM, an error: end the workers now, not later
-            _terminate(pool)
+            if pool is not None:
+                _terminate(pool)
             raise
         pool.shutdown()
     assert result is not None  # ranges is not empty (chunk_ranges guarantees it)
