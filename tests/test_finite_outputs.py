@@ -4,8 +4,9 @@ Each case the issue found is refused in one line or written finite; every HDF5 a
 writer refuses a non-finite number, naming the dataset (or key) and the file, before the
 file exists; the few datasets where a non-finite value has a meaning say so in a
 ``non_finite`` attribute. JSON is parsed with a strict parser (NaN and Infinity tokens
-raise). CLI checks run ``hamsas`` in a subprocess into a tmp folder and assert on file
-existence only (``**/`` globs): the CLI's folder layout is being changed elsewhere.
+raise). CLI checks run the CLI in-process (typer's CliRunner: what is checked is the
+command's exit code, its stderr and its files, not the process) into a tmp folder and
+assert on file existence only (``**/`` globs).
 """
 
 from __future__ import annotations
@@ -13,16 +14,14 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import os
-import subprocess
-import sys
-from pathlib import Path
 
 import h5py
 import numpy as np
 import pytest
 from conftest import LOSSLESS, variant
+from typer.testing import CliRunner, Result
 
+from hamsas_cli.cli import app
 from hamsas_cli.config.parameters import baseline_path, config_hash, to_yaml
 from hamsas_cli.errors import DataError, HamsasWarning, ModelError
 from hamsas_cli.io.hdf5 import require_finite, write_noise, write_sweep, write_transmissibility
@@ -36,7 +35,7 @@ from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.transmissibility import Transmissibility, log_grid, transmissibility
 from hamsas_cli.studies.sweep import batch_transmissibility, features, sweep_features
 
-HAMSAS = Path(sys.executable).with_name("hamsas")
+runner = CliRunner()
 
 
 def strict_loads(text: str) -> object:
@@ -48,16 +47,15 @@ def strict_loads(text: str) -> object:
     return json.loads(text, parse_constant=refuse)
 
 
-def run(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    env = {**os.environ, "MPLBACKEND": "Agg"}
-    return subprocess.run([str(HAMSAS), *args], capture_output=True, text=True, cwd=cwd,
-                          env=env, timeout=300)
+def run(*args: str) -> Result:
+    """``hamsas ARGS`` in-process; a warning raises here (pytest's ``-W error``)."""
+    return runner.invoke(app, list(args))
 
 
-def refused_in_one_line(result: subprocess.CompletedProcess[str], *words: str) -> str:
+def refused_in_one_line(result: Result, *words: str) -> str:
     """Exit 2, exactly one line on stderr, ``hamsas: error:``, no traceback; the line."""
     lines = result.stderr.strip().splitlines()
-    assert result.returncode == 2, result.stderr + result.stdout
+    assert result.exit_code == 2, result.stderr + result.stdout
     assert len(lines) == 1 and lines[0].startswith("hamsas: error:"), result.stderr
     assert "Traceback" not in result.stderr + result.stdout
     for word in words:
@@ -80,7 +78,7 @@ def test_a_ground_asd_of_1e200_is_refused_in_one_line(tmp_path):
     csv.write_text("frequency_hz,x_m_per_rthz,y_m_per_rthz,z_m_per_rthz\n"
                    "0.01,1e200,1e200,1e200\n1000,1e200,1e200,1e200\n")
     result = run("noise", "--ip-freq", "0.03", "--ground", str(csv), "--out",
-                 str(tmp_path / "out"), cwd=tmp_path)
+                 str(tmp_path / "out"))
     refused_in_one_line(result, "big.csv", "x_m_per_rthz = 1e+200", "1 m/sqrt(Hz)")
     assert not list(tmp_path.glob("out/**/noise.h5"))
 
@@ -107,9 +105,8 @@ def test_a_dof_no_input_reaches_has_an_infinite_margin_marked_not_a_warning(tmp_
     table's roll below it, its PSD is 0 and its margin +inf, which noise.h5 declares. The
     division used to warn (a traceback under -W error)."""
     result = run("noise", "--ip-freq", "0.03", "--set", "noise.tilt.band_hz.0=0.1",
-                 "--set", "noise.frequency_grid.points=40", "--out", str(tmp_path / "out"),
-                 cwd=tmp_path)
-    assert result.returncode == 0 and "Warning" not in result.stderr, result.stderr
+                 "--set", "noise.frequency_grid.points=40", "--out", str(tmp_path / "out"))
+    assert result.exit_code == 0 and "Warning" not in result.stderr, result.stderr
     (path,) = tmp_path.glob("out/**/noise.h5")
     with h5py.File(path) as f:
         margin = f["budget/rx/margin"]
@@ -119,9 +116,8 @@ def test_a_dof_no_input_reaches_has_an_infinite_margin_marked_not_a_warning(tmp_
 # --------------------------------------------------------------------------- damp --gain 1
 def test_damp_gain_1_writes_strict_json_with_documented_nulls(tmp_path):
     result = run("damp", "--ip-freq", "0.03", "--gain", "1", "--set",
-                 "noise.frequency_grid.points=400", "--out", str(tmp_path / "out"),
-                 cwd=tmp_path)
-    assert result.returncode == 0, result.stderr
+                 "noise.frequency_grid.points=400", "--out", str(tmp_path / "out"))
+    assert result.exit_code == 0, result.stderr
     (path,) = tmp_path.glob("out/**/damp.json")
     document = strict_loads(path.read_text())
     # |L| < 1 everywhere: no gain crossover, so no phase margin and no crossover frequency
@@ -185,8 +181,7 @@ def test_the_sweep_command_refuses_it_in_one_line(tmp_path, lossless):
     _, f_mode = lossless
     fixes = [x for item in LOSSLESS for x in ("--fix", item)]
     result = run("sweep", "--set", "gas.vertical.notch_frequency_hz=20,21", *fixes, "--fix",
-                 f"noise.frequency_grid.fmax_hz={f_mode!r}", "--out", str(tmp_path / "out"),
-                 cwd=tmp_path)
+                 f"noise.frequency_grid.fmax_hz={f_mode!r}", "--out", str(tmp_path / "out"))
     refused_in_one_line(result, "sweep point 1", "undamped mode", "spring_box.x")
     assert not list(tmp_path.glob("out/**/sweep.h5"))
 
@@ -196,8 +191,8 @@ def test_a_lossless_model_is_plotted_and_written(tmp_path, lossless):
     plot's solve then refused every lossless model); Q = inf is written and marked."""
     result = run("transmissibility", "--ip-freq", "0.03", "--points", "300",
                  *[x for item in LOSSLESS for x in ("--set", item)],
-                 "--out", str(tmp_path / "out"), cwd=tmp_path)
-    assert result.returncode == 0, result.stderr
+                 "--out", str(tmp_path / "out"))
+    assert result.exit_code == 0, result.stderr
     (path,) = tmp_path.glob("out/**/transmissibility.h5")
     with h5py.File(path) as f:
         q = f["modes/quality_factor"]
@@ -213,7 +208,7 @@ def test_montecarlo_refuses_a_band_off_the_grid(baseline, tmp_path):
                          ip_frequency_hz=0.03, fmin_hz=0.01, fmax_hz=0.5, points=50,
                          chunk=4, workers=1)
     result = run("montecarlo", "-n", "4", "--points", "50", "--fmax", "0.5", "--out",
-                 str(tmp_path / "out"), cwd=tmp_path)
+                 str(tmp_path / "out"))
     refused_in_one_line(result, "--band", "0.8-1.5 Hz")
     assert not list(tmp_path.glob("out/**/montecarlo.h5"))
 
@@ -253,8 +248,8 @@ def test_montecarlo_files_hold_no_unexplained_non_finite(baseline, tmp_path):
 
 
 # --------------------------------------------------------------------------- modes
-def test_modes_ip_freq_1e_minus_10_is_refused_by_validation(tmp_path):
-    refused_in_one_line(run("modes", "--ip-freq", "1e-10", cwd=tmp_path), "--ip-freq",
+def test_modes_ip_freq_1e_minus_10_is_refused_by_validation():
+    refused_in_one_line(run("modes", "--ip-freq", "1e-10"), "--ip-freq",
                         "0.0001 to 10000")
 
 

@@ -89,22 +89,28 @@ def test_a_run_of_the_config_as_it_stands_is_named_by_config_and_command(tmp_pat
                                                "ip20mhz/statespace.h5"}
 
 
+#: One IP variant on a coarse grid: which run owns a folder does not depend on how many
+#: variants or points it computed (each variant costs its figures, ~1 s of CPU).
+ONE_VARIANT = ["--ip-freq", "0.03", "--points", "64"]
+SMALL_NOISE = ["noise", "--ip-freq", "0.03", "--set", "noise.frequency_grid.points=40"]
+
+
 def test_a_folder_of_another_run_is_refused_and_kept_unless_force(tmp_path):
     out = tmp_path / "run"
-    first = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out)])
+    first = runner.invoke(app, ["transmissibility", *ONE_VARIANT, "--out", str(out)])
     assert first.exit_code == 0, first.output
     before = (out / "manifest.json").read_bytes()
 
-    other = runner.invoke(app, ["noise", "--out", str(out)])
+    other = runner.invoke(app, [*SMALL_NOISE, "--out", str(out)])
     line = one_line_error(other)
     assert str(out) in line and "--force" in line and "transmissibility" in line
     assert (out / "manifest.json").read_bytes() == before  # nothing touched
 
-    same = runner.invoke(app, ["transmissibility", "--points", "64", "--out", str(out)])
+    same = runner.invoke(app, ["transmissibility", *ONE_VARIANT, "--out", str(out)])
     assert same.exit_code == 0, same.output  # the same run again: replaced silently
     assert manifest(out)["identity"] == json.loads(before)["identity"]
 
-    forced = runner.invoke(app, ["noise", "--out", str(out), "--force"])
+    forced = runner.invoke(app, [*SMALL_NOISE, "--out", str(out), "--force"])
     assert forced.exit_code == 0, forced.output
     m = assert_complete_set(out)  # replaced as a whole: no transmissibility file left
     assert m["command"] == "noise"
@@ -141,7 +147,8 @@ def test_input_files_are_recorded_with_their_hashes(tmp_path):
     requirement = tmp_path / "requirement.csv"
     requirement.write_text("frequency_hz,requirement_m_per_rthz\n0.01,1e-6\n100,1e-9\n")
     out = tmp_path / "run"
-    result = runner.invoke(app, ["noise", "--requirement", str(requirement), "--out", str(out)])
+    result = runner.invoke(app, [*SMALL_NOISE, "--requirement", str(requirement),
+                                 "--out", str(out)])
     assert result.exit_code == 0, result.output
     m = assert_complete_set(out)
     assert m["inputs"] == [{"role": "requirement", "path": str(requirement),
