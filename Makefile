@@ -22,7 +22,7 @@ run: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/ruff check .
-	MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --durations=15
+	MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --dist worksteal --durations=15
 
 clean:
 	rm -rf out $(VENV) *.egg-info

@@ -164,8 +164,8 @@ def test_config_data_files_resolve_beside_the_config_then_shipped(tmp_path):
     config = tmp_path / "mine.yaml"
     config.write_text(text)
     (tmp_path / "here.csv").write_text("frequency_hz,z_m_per_rthz\n0.05,2e-9\n100,2e-9\n")
-    result = runner.invoke(app, [
-        "noise", str(config), "--out", str(tmp_path / "o"),
+    result = runner.invoke(app, [  # one variant: where a file is found is not per variant
+        "noise", str(config), "--ip-freq", "0.03", "--out", str(tmp_path / "o"),
         "--set", "noise.frequency_grid.points=100"])
     assert result.exit_code == 0, result.output
     assert str(tmp_path / "here.csv") in result.output
