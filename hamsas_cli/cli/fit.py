@@ -64,8 +64,10 @@ from hamsas_cli.io.measurement_set import (
 )
 from hamsas_cli.io.provenance import SYNTH_TRUTH_SCHEMA, check_replaceable
 
-FIT_BYTES_PER_POINT = 2500
-"""Peak memory of ``hamsas fit`` per measured point [bytes] (tracemalloc: ~2.3 kB)."""
+FIT_BYTES_PER_POINT = 3500
+"""Peak memory of ``hamsas fit`` per measured point [bytes], beyond its start-up: the
+maximum resident size grows by 3.4 kB per point from 4000 to 20000 synth points (the fit,
+fit.png and fit.h5; the fit alone allocates 1.9-2.5 kB, tracemalloc). docs/reliability.md."""
 
 DofOpt = Annotated[Dof, typer.Option("--dof", help="DOF measured.")]
 
