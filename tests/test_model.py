@@ -11,7 +11,13 @@ from conftest import variant
 from hamsas_cli import dofs
 from hamsas_cli.config import load_config
 from hamsas_cli.errors import ModelError
-from hamsas_cli.model.assembly import assemble, check_static_stability, freeze
+from hamsas_cli.model.assembly import (
+    assemble,
+    check_static_stability,
+    component_labels,
+    coupled_groups,
+    freeze,
+)
 from hamsas_cli.solve.kernel import dynamic_stiffness
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.transmissibility import transmissibility
@@ -222,3 +228,18 @@ def test_mixed_damping_splits_one_loss_angle_at_the_tuned_frequency(alpha):
     assert loss == pytest.approx((1 - alpha) * 2.0 / 4.0, rel=1e-15, abs=0)
     for omega, angle in ((3.0, 1 / 4), (6.0, (2 * alpha + 1 - alpha) / 4)):
         assert (loss + omega * c) / 2.0 == pytest.approx(angle, rel=1e-14)
+
+
+def test_component_labels_by_hand():
+    """Edges 0-1, 1-2 (a chain: 0 and 2 linked through 1), 4-5; node 3 alone."""
+    linked = np.zeros((6, 6), dtype=bool)
+    for i, j in ((0, 1), (2, 1), (5, 4)):  # one direction each: the graph is undirected
+        linked[i, j] = True
+    assert component_labels(linked).tolist() == [0, 0, 0, 3, 4, 4]
+
+
+def test_symmetric_baseline_groups_are_the_six_chains(baseline):
+    """The symmetric model's coupled groups: x, y, z, roll, pitch, yaw chains, 12 DOF."""
+    groups = coupled_groups(assemble(baseline, ip_frequency_hz=0.03))
+    assert len(groups) == 6
+    assert sorted(np.concatenate(groups).tolist()) == list(range(12))

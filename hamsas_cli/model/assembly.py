@@ -13,7 +13,6 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.sparse.csgraph import connected_components
 
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters
@@ -242,8 +241,24 @@ def coupled_groups(model: Model) -> list[np.ndarray]:
     """
     linked = coupling_pattern((model.mass, model.stiffness, model.damping, model.loss),
                               model.n_free)
-    count, labels = connected_components(linked, directed=False)
-    return [np.flatnonzero(labels == g) for g in range(count)]
+    labels = component_labels(linked)
+    return [np.flatnonzero(labels == g) for g in np.unique(labels)]
+
+
+def component_labels(linked: np.ndarray) -> np.ndarray:
+    """``(n,)`` int: for each node of the undirected graph ``linked`` (an ``(n, n)`` bool
+    adjacency), the lowest node of its connected component.
+
+    The transitive closure by repeated squaring of the reachability matrix (at most
+    log2(n) products of an n <= ~20 matrix): what ``scipy.sparse.csgraph`` would give,
+    without its import at start-up.
+    """
+    reach = linked | linked.T | np.eye(len(linked), dtype=bool)
+    while True:
+        wider = reach @ reach
+        if np.array_equal(wider, reach):
+            return reach.argmax(axis=1)
+        reach = wider
 
 
 COUPLING_TOLERANCE = 1e-12
@@ -267,5 +282,5 @@ def driven_coordinates(matrices: Sequence[np.ndarray], n_free: int, j: int) -> n
     drives through any of ``matrices`` (the only ones a ground motion in ``j`` moves)."""
     linked = coupling_pattern(matrices, n_free)
     drive = sum(np.abs(a[:n_free, j]) for a in matrices) > 0
-    _, labels = connected_components(linked, directed=False)
+    labels = component_labels(linked)
     return np.flatnonzero(np.isin(labels, labels[drive]))

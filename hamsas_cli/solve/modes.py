@@ -7,7 +7,6 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import eigh
 
 from hamsas_cli import dofs
 from hamsas_cli.errors import HamsasWarning
@@ -61,6 +60,8 @@ def modes(model: Model) -> list[Mode]:
     that the stability tolerance lets through) has no Q: it is NaN, with a
     :class:`~hamsas_cli.errors.HamsasWarning` naming the mode.
     """
+    from scipy.linalg import eigh  # loads late (start-up: benchmarks/bench_startup.py)
+
     check_static_stability(model)
     result: list[Mode] = []
     for group in coupled_groups(model):

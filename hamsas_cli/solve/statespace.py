@@ -49,8 +49,6 @@ from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.linalg import eigh
-from scipy.optimize import linprog
 
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.assembly import Model, assemble_terms
@@ -173,11 +171,11 @@ class Approximation:
                f"{self.worst_deg_hz:.4g} Hz)")
         if self.method == "exact":
             return f"exact: viscous damping only; {err}"
-        target = f"target {TARGET_DB:g} dB/{TARGET_DEG:g} deg"
         met = self.max_error_db <= TARGET_DB and self.max_error_deg <= TARGET_DEG
         best = f"{self.best_ratio * TARGET_DB:.2g} dB/{self.best_ratio * TARGET_DEG:.2g} deg"
-        verdict = (f"meets the {target}" if met else f"{target} not met: the best passive "
-                   f"fit reaches ~{best} (first order; docs/model.md)")
+        verdict = (f"within {TARGET_DB:g} dB/{TARGET_DEG:g} deg" if met else
+                   "this error is the export's bound: no passive first-order fit does better "
+                   f"than ~{best} (docs/model.md)")
         return (f"fitted: hysteretic K'' as a Maxwell series, {self.branches} branches x "
                 f"{self.directions} directions ({self.extra_states} states) + static offset "
                 f"+ inertance; {err}; {verdict}")
@@ -304,6 +302,8 @@ def _minimax(rows: tuple[np.ndarray, np.ndarray], basis: np.ndarray,
 
     ``rows`` = (frequency index, ``J = dlnT/dh``) of every fitted entry; ``B x = h``.
     """
+    from scipy.optimize import linprog  # loads late (start-up: benchmarks/bench_startup.py)
+
     index, jac = rows
     a = jac[:, None] * basis[index]
     b = 1j * jac
@@ -351,6 +351,8 @@ def fit_loss(model: Model, band_hz: tuple[float, float] = DEFAULT_BAND_HZ,
         With the fitted ``h`` and ``predicted_ratio``; the measured error is filled in by
         :func:`state_space`.
     """
+    from scipy.linalg import eigh  # loads late (start-up: benchmarks/bench_startup.py)
+
     lo, hi = _check_band(band_hz)
     if branches is not None and branches < 1:
         raise ModelError(f"--branches {branches}: expected at least 1")

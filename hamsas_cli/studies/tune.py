@@ -24,7 +24,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
 
 from hamsas_cli import dofs
 from hamsas_cli.config.edits import with_values
@@ -86,6 +85,8 @@ def counterweight_for_notch(params: Parameters, ip_frequency_hz: float, notch_hz
     ModelError
         If no value of the free parameter inside its bounds does it.
     """
+    from scipy.optimize import brentq  # loads late (start-up: benchmarks/bench_startup.py)
+
     g = _notch_condition(params, ip_frequency_hz, notch_hz)
     lo, hi = free_bounds(params)
     cw = params.ip.counterweight
@@ -162,6 +163,8 @@ def optimise_counterweight(params: Parameters, objective: Callable[[Parameters],
     have several minima: a notch either side of a peak), then bounded Brent refines it
     between the scan's neighbours. Returns the optimal parameters and the objective there.
     """
+    from scipy.optimize import minimize_scalar  # loads late (start-up: benchmarks/bench_startup.py)
+
     lo, hi = free_bounds(params)
     values = np.linspace(lo, hi, scan)
     scores = [objective(with_counterweight(params, v)) for v in values]  # a few dozen models
