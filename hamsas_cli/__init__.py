@@ -1,11 +1,11 @@
 """hamsas: the lumped-element model of the Advanced LIGO HAM-SAS attenuator (LIGO-T060037).
 
-Public API::
+Public API (``dir(hamsas_cli)`` lists it; README, "Python API")::
 
     from hamsas_cli import load_config, assemble, transmissibility, modes
-    params = load_config()                    # the shipped baseline
+    params = load_config()                      # the shipped baseline
     model = assemble(params, ip_frequency_hz=0.03)
-    T = transmissibility(model, frequency_hz)  # (nfreq, 6, 6) ground -> table
+    T = transmissibility(model, frequency_hz)   # T.values: (nfreq, 6, 6) ground -> table
 """
 
 from __future__ import annotations
@@ -34,3 +34,7 @@ def __getattr__(name: str):
 
 
 __all__ = ["__version__", *_API]
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)

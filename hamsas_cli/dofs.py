@@ -76,6 +76,18 @@ BODY_COORDINATES: dict[str, tuple[str, ...]] = {
     "ground": GROUND_DOFS,
 }
 
+#: What sets the mode a free coordinate dominates (``hamsas modes``): the table's x, y and
+#: yaw ride on the IP legs, its z, roll and pitch on the GAS vertical springs; the spring
+#: box moves against the table on the GAS horizontal springs, and the IP leg tops
+#: (``ip.*``) between flexure and wires: the little-pendulum mode (T060037 sec. 4, 103 Hz).
+MODE_ELEMENT: dict[str, str] = {
+    "table.x": "IP", "table.y": "IP", "table.rz": "IP yaw",
+    "table.z": "GAS vertical", "table.rx": "GAS roll", "table.ry": "GAS pitch",
+    "spring_box.x": "GAS horizontal", "spring_box.y": "GAS horizontal",
+    "spring_box.rz": "GAS yaw",
+    "ip.x": "little pendulum", "ip.y": "little pendulum", "ip.rz": "little pendulum yaw",
+}
+
 #: The joint each free coordinate hangs from: freezing a DOF makes it move
 #: rigidly with its parent (the report's "freeze all DOF but one" check).
 PARENT: dict[str, str] = {

@@ -288,7 +288,7 @@ def test_read_text_takes_regular_files_within_the_size_limit(tmp_path):
 
 @pytest.mark.parametrize(("key", "low", "high"), [
     ("feedback.highpass_hz", 1e-4, 1e4),
-    ("ip_variants.0.frequency_hz", 1e-4, 1e4),
+    ("ip_variants.0.frequency_hz", 1e-4, 1.0),
     ("spring_box.mass_kg", 1e-6, 1e6),
     ("ip.spacing_x_m", 1e-6, 1e3),
     ("gas.spacing_y_m", 1e-6, 1e3),
@@ -323,7 +323,7 @@ def test_set_errors_blame_the_set_or_name_the_file_with_it():
     with pytest.raises(ConfigError, match=r"baseline\.yaml with --set ip\.length_m=0\.1: "
                                           r"ip\.centre_of_mass_m = 0\.534: expected a distance"):
         load_config(None, ["ip.length_m=0.1"])
-    with pytest.raises(ConfigError, match=r"^--set 'x': expected KEY\.PATH=VALUE$"):
+    with pytest.raises(ConfigError, match=r"^--set 'x': expected KEY\.PATH=VALUE \(use KEY=VALUE, no space\)$"):
         load_config(None, ["x"])
 
 
@@ -337,9 +337,9 @@ def test_a_wand_without_physical_size_is_refused():
 
 def test_ip_freq_words_the_range(baseline):
     with pytest.raises(ConfigError, match=r"^--ip-freq = 1e\+20: expected a number \[Hz\] from "
-                                          r"0\.0001 to 10000 \(below 0\.1 mHz"):
+                                          r"0\.0001 to 1 \(an inverted pendulum is tuned"):
         with_ip_variants(baseline, [1e20])
-    assert with_ip_variants(baseline, [1e4]).ip_variants[0].name == "ip1e07mhz"
+    assert with_ip_variants(baseline, [1.0]).ip_variants[0].name == "ip1000mhz"
 
 
 def test_shipped_baseline_and_tolerances_are_within_the_ranges(baseline):

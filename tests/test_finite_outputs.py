@@ -250,7 +250,7 @@ def test_montecarlo_files_hold_no_unexplained_non_finite(baseline, tmp_path):
 # --------------------------------------------------------------------------- modes
 def test_modes_ip_freq_1e_minus_10_is_refused_by_validation():
     refused_in_one_line(run("modes", "--ip-freq", "1e-10"), "--ip-freq",
-                        "0.0001 to 10000")
+                        "0.0001 to 1 (")
 
 
 def test_an_undefined_q_is_a_warning_naming_the_mode(baseline):

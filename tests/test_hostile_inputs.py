@@ -495,7 +495,7 @@ def test_a_large_file_is_refused_with_its_size(tmp_path):
     ("gas.horizontal.counterweight_mass_kg=5e-324", "needs a wand payload arm"),
     ("little_pendulum.length_m=5e-324", "from 1e-06 to 1000"),
     ("ip.length_m=1e300", "from 1e-06 to 1000"),
-    ("ip_variants.0.frequency_hz=1e300", "from 0.0001 to 10000"),
+    ("ip_variants.0.frequency_hz=1e300", "from 0.0001 to 1 (an inverted pendulum"),
     ("ip_variants.9=1", "--set ip_variants.9: '9': expected an index 0-1"),
     ("gravity_m_s2.x=1", "--set gravity_m_s2.x: 'x' cannot follow a value"),
 ])
@@ -525,8 +525,8 @@ def test_values_that_break_a_division_are_refused_in_the_file(tmp_path, key, val
 
 def test_ip_freq_out_of_range_gives_the_physical_reason():
     line = _one_line(["modes", "--ip-freq", "1e10"])
-    assert line.startswith("hamsas: error: --ip-freq = 10000000000.0: expected a number [Hz] "
-                           "from 0.0001 to 10000 (below 0.1 mHz"), line
+    assert line.startswith("hamsas: error: --ip-freq = 1e+10: expected a number [Hz] "
+                           "from 0.0001 to 1 (an inverted pendulum is tuned"), line
     assert "pattern" not in line
 
 

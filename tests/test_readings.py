@@ -310,12 +310,12 @@ def test_readings_module_is_pure():
 
 
 def test_seed_notes_table_is_current(readings):
-    # docs/seed-notes.md embeds the table; regenerate it with `hamsas seed-notes`.
+    # docs/seed-notes.md embeds the table; regenerate it with `hamsas seed-notes --format md`.
     text = SEED_NOTES.read_text(encoding="utf-8")
     assert text.count(START) == 1 and text.count(END) == 1
     block = text.split(START, 1)[1].split(END, 1)[0].strip("\n")
     assert block == format_markdown(readings), (
-        "docs/seed-notes.md is stale: paste the output of `hamsas seed-notes` between "
+        "docs/seed-notes.md is stale: paste the output of `hamsas seed-notes --format md` between "
         f"{START} and {END}"
     )
 

@@ -134,8 +134,8 @@ def test_the_target_is_out_of_reach_of_a_passive_fit(hysteretic):
     _, ss = hysteretic
     assert 2.5 < ss.approximation.best_ratio < ss.approximation.predicted_ratio * 1.0001
     assert ss.approximation.predicted_ratio <= 1.02 * ss.approximation.best_ratio
-    assert ss.approximation.max_error_db > TARGET_DB  # the line printed says "not met"
-    assert "not met" in ss.damping_note
+    assert ss.approximation.max_error_db > TARGET_DB  # the line printed states it as a bound
+    assert "the export's bound" in ss.damping_note and "not met" not in ss.damping_note
 
 
 def test_reported_error_equals_the_error_measured_here(hysteretic):
@@ -174,7 +174,7 @@ def test_fewer_branches_cost_accuracy(baseline):
     assert two.max_error_db > BASELINE_DB  # 2.6 dB: why the default is 3
     narrow = state_space(model, (1.0, 100.0)).approximation  # above the IP: target met
     assert narrow.max_error_db <= TARGET_DB and narrow.max_error_deg <= TARGET_DEG
-    assert "meets the target" in state_space(model, (1.0, 100.0)).damping_note
+    assert "within 0.5 dB/3 deg" in state_space(model, (1.0, 100.0)).damping_note
 
 
 def test_dc_gain_is_identity_and_python_control_agrees(hysteretic):

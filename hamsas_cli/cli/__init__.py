@@ -56,7 +56,9 @@ def _run() -> int:
             exc.show()
             return 0
         message = " ".join(exc.format_message().split())
-        where = f"{exc.ctx.command_path}: " if getattr(exc, "ctx", None) else ""
+        # the subcommand it is about ("modes: "), never "hamsas: " twice
+        command = exc.ctx.command_path.partition(" ")[2] if getattr(exc, "ctx", None) else ""
+        where = f"{command}: " if command else ""
         print(f"hamsas: error: {where}{message}", file=sys.stderr)
         return 2
     except typer.Abort:

@@ -10,6 +10,7 @@ import math
 import os
 import stat
 import sys
+import textwrap
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -27,7 +28,7 @@ from hamsas_cli.config.parameters import (
     one_line,
     with_ip_variants,
 )
-from hamsas_cli.config.types import FREQUENCY
+from hamsas_cli.config.types import FREQUENCY, IP_FREQUENCY
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.data_file import MAX_FILE_BYTES
 from hamsas_cli.io.publish import file_sha256, read_manifest
@@ -111,7 +112,7 @@ def single_ip_frequency(params: Parameters, ip_freq: float | None) -> float:
     ``montecarlo``): ``--ip-freq``, or the config's first variant; or one line."""
     if ip_freq is None:
         return params.ip_variants[0].frequency_hz
-    return FREQUENCY.check("--ip-freq", ip_freq)  # the range of ip_variants.*.frequency_hz
+    return IP_FREQUENCY.check("--ip-freq", ip_freq)  # the range of ip_variants.*.frequency_hz
 
 
 MAX_SEED = 2**63 - 1
@@ -186,6 +187,7 @@ def _params(config: Path | None, ip_freq: list[float] | None, overrides: list[st
     the frequency range, with the reason).
     """
     source = str(config) if config is not None else str(baseline_path())
+    check_key_value("--set", overrides, config)
     try:
         params = load_config(config, overrides or ())
         if ip_freq:
@@ -194,6 +196,23 @@ def _params(config: Path | None, ip_freq: list[float] | None, overrides: list[st
         exc.args = (one_line(str(exc)),)
         raise
     return params, source
+
+
+def echo_legend(text: str) -> None:
+    """The legend under a table: what its columns hold, with units, as ``# `` lines of at
+    most 100 characters."""
+    for line in textwrap.wrap(text, 98, break_on_hyphens=False):
+        typer.echo(f"# {line}")
+
+
+def check_key_value(option: str, items: Sequence[str] | None, config: Path | None) -> None:
+    """Refuse ``--set KEY VALUE`` (a space: VALUE became the CONFIG argument) in one line,
+    before the file named by the value is looked for."""
+    for item in items or ():
+        if "=" not in item:
+            value = "VALUE" if config is None else one_line(str(config))
+            raise HamsasError(f"{option} {one_line(item)}: expected KEY=VALUE; use "
+                              f"{option} {one_line(item)}={value} (no space)")
 
 
 def _version(value: bool) -> None:

@@ -23,8 +23,10 @@ from hamsas_cli.cli.app import (
     _params,
     app,
     check_band,
+    check_key_value,
     check_memory,
     coupling_text,
+    echo_legend,
     run_output,
     shown_source,
     user_errors,
@@ -66,7 +68,7 @@ from hamsas_cli.solve.transmissibility import (
 )
 from hamsas_cli.studies.damp import damp_memory_bytes, damp_study
 from hamsas_cli.studies.inputs import config_noise_inputs
-from hamsas_cli.studies.readings import format_markdown, seed_readings
+from hamsas_cli.studies.readings import format_markdown, format_text, seed_readings
 from hamsas_cli.studies.sweep import (
     configure,
     coupled_mode_hz,
@@ -329,6 +331,11 @@ def _echo_noise_table(settings: Any, inputs: Any, budgets: dict[str, Any]) -> No
             budget = b[dof]
             typer.echo(f"{dof:<4} {name:<10} {budget.cumulative_rms[0]:>10.3g} "
                        f"{budget.unit:<4}  {_verdict(budget)}")
+    grid = settings.frequency_grid
+    echo_legend(f"rms: the table's RMS motion over the noise grid, {grid.fmin_hz:g}-"
+                f"{grid.fmax_hz:g} Hz [unit]; margin: requirement ASD / table ASD at a "
+                "frequency, below 1 a violation (VIOLATED in: the bands where it is); Nx the "
+                "requirement: the ASD there is N times the requirement")
 
 
 @app.command("tune")
@@ -590,6 +597,7 @@ def sweep_command(
 
     if not set_:
         raise HamsasError("hamsas sweep: expected at least one --set KEY=start:stop:n")
+    check_key_value("--set", set_, config)
     base, source = _params(config, None, fix)
     axes = parse_axes(set_)
     keys = [a.key for a in axes]
@@ -630,15 +638,20 @@ def sweep_command(
 def _echo_sweep(keys: list[str], points: np.ndarray, result: dict[str, Any]) -> None:
     """The console table of ``hamsas sweep``: one row per grid point."""
     header = "".join(f"{k:>16}" for k in keys)
-    typer.echo(f"{header} {'mode_hz':>8} {'T_x10Hz':>8} "
+    typer.echo(f"{header} {'mode_hz':>8} {'Tx10Hz_dB':>9} "
                + "".join(f"{'margin_' + d:>10}" for d in dofs.TABLE_DOFS)
                + f" {'x_0.8-1.5':>10} {'coupl_dB':>9}")
     for k, point in enumerate(points):
         typer.echo("".join(f"{v:>16.6g}" for v in point)
-                   + f" {result['coupled_mode_hz'][k]:>8.4f} {result['t_x_10hz_db'][k]:>8.1f}"
+                   + f" {result['coupled_mode_hz'][k]:>8.4f} {result['t_x_10hz_db'][k]:>9.1f}"
                    + "".join(f"{m:>10.3g}" for m in result["min_margin"][k])
                    + f" {result['min_margin_x_0.8_1.5hz'][k]:>10.3g}"
                    + " " + coupling_text(result['max_cross_coupling_db'][k], 9))
+    echo_legend("mode_hz: the coupled horizontal mode (~1.2 Hz) [Hz]; Tx10Hz_dB: |T_xx| at "
+                "10 Hz [dB]; margin_<dof>: the smallest requirement margin (requirement ASD / "
+                "table ASD) over the noise grid, below 1 a violation; x_0.8-1.5: x's in the "
+                "note's 0.8-1.5 Hz band; coupl_dB: the largest cross-coupling max |T_ij|/|T_jj| "
+                "over the grid [dB]")
 
 
 MAX_BRANCHES = 30
@@ -744,7 +757,8 @@ def modes_command(
                 "ip_frequency_hz": v.frequency_hz,
                 "modes": [{"mode": i, "frequency_hz": m.frequency_hz,
                            "quality_factor": m.quality_factor, "dominant_dof": m.dominant_dof,
-                           "body": m.body, "energy_fraction": m.energy_fraction}
+                           "body": m.body, "energy_fraction": m.energy_fraction,
+                           "element": dofs.MODE_ELEMENT.get(m.dominant_dof, "")}
                           for i, m in enumerate(mode_list, start=1)],
             } for v, mode_list in tables},
         })
@@ -752,12 +766,17 @@ def modes_command(
     for variant, mode_list in tables:
         typer.echo(f"# {variant.name}: IP tuned to {variant.frequency_hz:g} Hz")
         typer.echo(f"{'mode':>4} {'frequency_hz':>13} {'Q':>9}  {'dominant_dof':<15} "
-                   f"{'body':<11} {'energy':>6}")
+                   f"{'body':<11} {'energy':>6}  mode of")
         for i, m in enumerate(mode_list, start=1):
             q = ("inf" if math.isinf(m.quality_factor) else "undefined"
                  if math.isnan(m.quality_factor) else f"{m.quality_factor:.3g}")
             typer.echo(f"{i:>4} {m.frequency_hz:>13.5g} {q:>9}  {m.dominant_dof:<15} "
-                       f"{m.body:<11} {m.energy_fraction:>6.2f}")
+                       f"{m.body:<11} {m.energy_fraction:>6.2f}  "
+                       f"{dofs.MODE_ELEMENT.get(m.dominant_dof, '')}")
+    echo_legend("frequency_hz: undamped natural frequency [Hz]; Q: modal quality factor; "
+                "dominant_dof: the coordinate with the largest share of the mode's kinetic "
+                "energy (ip.*: the IP leg tops), energy: that share (0-1); mode of: the "
+                "element that sets it")
 
 
 @app.command("derived")
@@ -790,11 +809,18 @@ def derived_command(
 
 @app.command("seed-notes")
 @user_errors
-def seed_notes_command(config: ConfigArg = None, set_: SetOpt = None) -> None:
-    """Where the T060037 table and text disagree: what each reading implies (markdown)."""
+def seed_notes_command(
+    config: ConfigArg = None,
+    set_: SetOpt = None,
+    output_format: Annotated[Literal["text", "md"], typer.Option(
+        "--format", help="text: wrapped for a terminal; md: the Markdown table of "
+        "docs/seed-notes.md.")] = "text",
+) -> None:
+    """Where the T060037 table and text disagree: what each reading implies."""
 
     params, _ = _params(config, None, set_)
-    typer.echo(format_markdown(seed_readings(params)), nl=False)
+    render = format_markdown if output_format == "md" else format_text
+    typer.echo(render(seed_readings(params)))
 
 
 # `hamsas fit` and `hamsas synth` live in cli_fit.py, `hamsas montecarlo` in

@@ -24,6 +24,7 @@ from hamsas_cli.cli.app import (
     check_band,
     check_seed,
     coupling_text,
+    echo_legend,
     memory_limit,
     progress_reporter,
     run_output,
@@ -160,3 +161,8 @@ def montecarlo_command(
             table, ground = report.largest_median_pair
             typer.echo(f"largest median pair: {table} <- ground {ground} "
                        f"{report.largest_median_pair_db:.1f} dB")
+        echo_legend(f"margin: a variant's smallest requirement margin (requirement ASD / table "
+                    f"ASD, below 1 a violation) over the grid, {lo:g}-{hi:g} Hz; band: the same "
+                    f"in --band {band[0]:g}-{band[1]:g} Hz; 5%, 50%, 95%: percentiles over the "
+                    "variants, nominal: the design's own; P(met): the fraction of variants with "
+                    f"margin >= 1 over the grid, P({band[0]:g}-{band[1]:g}Hz): in the band")

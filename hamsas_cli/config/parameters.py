@@ -33,6 +33,7 @@ from pydantic import (
 
 from hamsas_cli.config.effects import Effects  # the optional effects: section (hamsas fit)
 from hamsas_cli.config.types import (
+    IP_FREQUENCY,
     LENGTH,
     MASS,
     CounterweightMass,
@@ -41,6 +42,7 @@ from hamsas_cli.config.types import (
     Fraction,
     Frequency,
     Gravity,
+    IPFrequency,
     Length,
     Mass,
     MomentOfInertia,
@@ -304,7 +306,7 @@ class IPVariant(Strict):
     """
 
     name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]+$", max_length=64)]
-    frequency_hz: Frequency
+    frequency_hz: IPFrequency
 
     @field_validator("name")
     @classmethod
@@ -611,6 +613,9 @@ def read_yaml(path: str | Path) -> dict[str, Any]:
 def parse_yaml(text: str, source: str = "<string>") -> dict[str, Any]:
     """Parse YAML text into a mapping (see :func:`read_yaml`)."""
     data = load_yaml(text, source)
+    if data is None:
+        raise ConfigError(f"{source}: the file is empty: expected a mapping of keys (a file "
+                          "with only some keys starts with `extends: baseline`)")
     if not isinstance(data, dict):
         raise ConfigError(
             f"{source}: top level is {type(data).__name__}, expected a mapping of keys"
@@ -781,13 +786,30 @@ def apply_overrides(data: dict[str, Any], overrides: Sequence[str], source: str)
     data = copy.deepcopy(data)
     for item in overrides:
         if "=" not in item:
-            raise ConfigError(f"--set {format_value(item)}: expected KEY.PATH=VALUE")
+            raise ConfigError(f"--set {format_value(item)}: expected KEY.PATH=VALUE (use "
+                              "KEY=VALUE, no space)")
         key, _, raw = item.partition("=")
         where = f"--set {_shown(item)}"
         value = load_yaml(raw, where, "expected a YAML value, e.g. 0.03, [1, 1, 1, 1], "
                           "viscous or '1e3' for a string")
+        if key.strip() == IP_FREQUENCY_KEY:
+            data["ip_variants"] = [_ip_variant(value, f"--set {IP_FREQUENCY_KEY}")]
+            continue
         set_dotted(data, key.strip(), value, f"--set {_shown(key.strip())}")
     return data
+
+
+IP_FREQUENCY_KEY = "ip.frequency_hz"
+"""``--set ip.frequency_hz=F``: the IP tuning, as ``--ip-freq F`` (one variant, named for
+``F``); the config's key is ``ip_variants.<i>.frequency_hz``."""
+
+
+def _ip_variant(value: Any, where: str) -> dict[str, Any]:
+    """The variant ``{name, frequency_hz}`` of an IP frequency given as ``value``, or one line."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ConfigError(f"{where} = {format_value(value)}: expected a number [Hz]")
+    f = IP_FREQUENCY.check(where, float(value))
+    return {"name": variant_name(f), "frequency_hz": f}
 
 
 def _index(node: Any, part: str) -> int | None:
@@ -892,6 +914,10 @@ def read_config(path: str | Path | None = None
         seen.append(os.path.realpath(path))
         base = own.pop("extends", None)
         if base is None:
+            if "schema_version" not in own:
+                raise ConfigError(f"{path}: neither extends: nor schema_version: a file with "
+                                  "only some keys needs `extends: baseline` first (docs/"
+                                  "config.md); a full configuration says `schema_version: 1`")
             break
         where = f"{path}: extends = {format_value(base)}"
         if not isinstance(base, str) or not base.strip() or "\0" in base:
@@ -1006,8 +1032,8 @@ def with_ip_variants(params: Parameters, frequencies_hz: Sequence[float]) -> Par
     (the range of ``ip_variants.*.frequency_hz``).
     """
     data = params.model_dump(mode="python")
-    set_dotted(data, "ip_variants",
-               [{"name": variant_name(f), "frequency_hz": f} for f in frequencies_hz], "--ip-freq")
+    set_dotted(data, "ip_variants", [_ip_variant(f, "--ip-freq") for f in frequencies_hz],
+               "--ip-freq")
 
     def describe(error: dict[str, Any], source: str) -> str:
         loc = tuple(error["loc"])

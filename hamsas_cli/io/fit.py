@@ -163,7 +163,6 @@ def write_fit(folder: str | Path, result: FitResult, source: str, name: str | No
     together make, say, a wand too long) writes no fitted.yaml: fit.json says why in
     ``fitted_config_refused``, and the fit's numbers are kept.
     """
-    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
 
     folder = Path(folder)
     fitted, refused = fitted_or_refusal(result)

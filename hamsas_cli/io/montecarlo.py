@@ -66,7 +66,6 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
         A non-finite number where none has a meaning (:data:`MONTECARLO_NON_FINITE`),
         before the file is opened.
     """
-    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
 
     nominal_coupling_db = amplitude_db(result.nominal_cross_coupling, COUPLING_FLOOR_DB)
     require_finite(path, {

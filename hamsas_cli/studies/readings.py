@@ -5,8 +5,9 @@ itself in a few places and is silent in others (``docs/physics.md``,
 "Where the seed disagrees with itself"). For each such place,
 :func:`seed_readings` builds the configuration each reading implies (the
 disputed value changed, everything else as configured), runs the model on it
-and returns the numbers as :class:`Reading` rows; :func:`format_markdown` renders
-them as the table of ``docs/seed-notes.md`` (``hamsas seed-notes``).
+and returns the numbers as :class:`Reading` rows; :func:`format_text` renders them for a
+terminal (``hamsas seed-notes``), :func:`format_markdown` as the table of
+``docs/seed-notes.md`` (``hamsas seed-notes --format md``).
 
 Nothing here is fitted or tuned: the alternative readings are made by dumping the
 validated parameters, changing one value and validating again, so each reading
@@ -16,6 +17,7 @@ is a configuration the CLI could run with ``--set``.
 from __future__ import annotations
 
 import math
+import textwrap
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -436,6 +438,35 @@ def seed_readings(params: Parameters) -> list[Reading]:
         *_ip_damping(params),
         *_wand_geometry(params),
     ]
+
+
+def format_text(readings: Sequence[Reading], width: int = 88) -> str:
+    """Render readings as wrapped text for a terminal (:func:`format_markdown`'s content).
+
+    One block per topic; under it each quantity with its unit, each reading's value (the
+    chosen one marked ``<- chosen``) and the note, wrapped at ``width`` characters.
+
+    Returns
+    -------
+    str
+        Newline-terminated lines, no trailing newline.
+    """
+    lines: list[str] = []
+    topic = None
+    for r in readings:
+        if r.topic != topic:
+            lines += ([""] if lines else []) + [r.topic.upper()]
+            topic = r.topic
+        lines.append(f"  {r.quantity} [{r.unit}]")
+        chosen = {c.strip() for c in r.chosen.split(" and ")}
+        for label, v in r.values.items():
+            mark = "   <- chosen" if label in chosen else ""
+            lines.append(f"    {label}: {format_value(v)}{mark}")
+        if not chosen & set(r.values):
+            lines.append(f"    chosen: {r.chosen}")
+        lines += textwrap.wrap(r.note, width, initial_indent="    ",
+                               subsequent_indent="    ", break_on_hyphens=False)
+    return "\n".join(lines)
 
 
 def format_value(value: float) -> str:

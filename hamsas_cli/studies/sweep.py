@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hamsas_cli.config.parameters import Parameters, apply_overrides, validate
-from hamsas_cli.config.types import FREQUENCY
+from hamsas_cli.config.types import IP_FREQUENCY as IP_FREQUENCY_RANGE
 from hamsas_cli.errors import ConfigError, ModelError
 from hamsas_cli.model.assembly import Model, check_static_stability, statically_stable
 from hamsas_cli.noise.budget import cumulative_rms, filtered_psd_terms, requirement_per_dof
@@ -75,7 +75,7 @@ def parse_axis(spec: str) -> Axis:
     """``KEY=start:stop:n``, ``KEY=log:start:stop:n`` or ``KEY=v1,v2,...`` -> Axis.
 
     An IP-frequency axis (:data:`IP_FREQUENCY`) is held to the range of
-    ``ip_variants.*.frequency_hz`` (:data:`hamsas_cli.config.types.FREQUENCY`); other
+    ``ip_variants.*.frequency_hz`` (:data:`hamsas_cli.config.types.IP_FREQUENCY`); other
     keys are validated with each point's config (:func:`configure`).
     """
     if "=" not in spec:
@@ -104,7 +104,7 @@ def parse_axis(spec: str) -> Axis:
         raise ConfigError(f"--set {spec!r}: expected finite values")
     if key in IP_FREQUENCY:  # the ends bound every value of a linear or log axis
         for v in ends:
-            FREQUENCY.check(f"--set {key}", v)
+            IP_FREQUENCY_RANGE.check(f"--set {key}", v)
     return axis
 
 
@@ -142,7 +142,7 @@ def configure(base: Parameters, axes: Sequence[Axis], point: Sequence[float], so
     overrides = []
     for axis, value in zip(axes, point, strict=True):
         if axis.key in IP_FREQUENCY:
-            ip_frequency = FREQUENCY.check(f"--set {axis.key}", float(value))
+            ip_frequency = IP_FREQUENCY_RANGE.check(f"--set {axis.key}", float(value))
         else:
             v = float(value)  # integral values as YAML ints, so integer keys validate
             overrides.append(f"{axis.key}={int(v) if v.is_integer() else v!r}")
