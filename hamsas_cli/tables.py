@@ -159,6 +159,16 @@ def _file_kind(mode: int) -> str:
     return "a special file"
 
 
+def split_column(entry: str | Path) -> tuple[Path, str | None]:
+    """``FILE:COLUMN`` -> (FILE, COLUMN); a plain ``FILE`` (or an existing file whose name
+    holds a colon) -> (FILE, None). Where a command line names one column of a table."""
+    text = str(entry)
+    path, sep, column = text.rpartition(":")
+    if sep and path and column and "/" not in column and not os.path.exists(text):
+        return Path(path), column
+    return Path(text), None
+
+
 def read_table(path: str | Path, required: Sequence[str] = ()) -> Table:
     """Read a CSV table (format in the module docstring).
 

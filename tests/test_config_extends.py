@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.config.edits import with_values
 from hamsas_cli.config.parameters import (
     MAX_EXTENDS,

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.io.hdf5 import GWPY_GROUP, key_unit, read_transmissibility
 
 runner = CliRunner()

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import Measurement
 from hamsas_cli.io.dtt import dtt_channel_listing, parse_dtt_text, read_dtt_xml

@@ -18,7 +18,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.config import load_config
 from hamsas_cli.config.effects import AntiAlias, Effects, SensorResponse, TimeDelay
 from hamsas_cli.fit.effects import Effect

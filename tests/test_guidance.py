@@ -131,3 +131,21 @@ def test_seed_notes_is_text_in_a_terminal_and_markdown_on_request():
     assert "<- chosen" in text.output and not any(line.startswith("|") for line in text.output.splitlines())
     md = runner.invoke(app, ["seed-notes", "--format", "md"])
     assert md.exit_code == 0 and md.output.startswith("| topic | quantity |")
+
+
+def test_ground_file_column_takes_one_column(tmp_path):
+    """``--ground FILE:COLUMN``: that column alone (by its name or the part before
+    ``_asd_m_per_rthz``); a plain FILE: the envelope of all; an unknown column: one line."""
+    from hamsas_cli.noise.ground import site_spectra
+    from hamsas_cli.tables import read_table, split_column
+
+    csv = tmp_path / "site.csv"
+    csv.write_text("frequency_hz,x_asd_m_per_rthz,z_asd_m_per_rthz\n0.1,1e-6,2e-7\n1,1e-8,3e-9\n")
+    path, column = split_column(f"{csv}:z")
+    assert (path, column) == (csv, "z")
+    assert split_column(csv) == (csv, None)
+    (one,) = site_spectra(read_table(path), column)
+    assert one.name == "site.csv:z_asd_m_per_rthz" and one.asd.tolist() == [2e-7, 3e-9]
+    assert len(site_spectra(read_table(csv))) == 2
+    line = one_line(["noise", "--ground", f"{csv}:q", "--out", str(tmp_path / "run")])
+    assert f"{csv}: no column 'q'" in line and not (tmp_path / "run").exists()

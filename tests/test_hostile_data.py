@@ -39,7 +39,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import MAX_POINTS, MIN_USABLE_POINTS, Measurement
 from hamsas_cli.io import measured_h5

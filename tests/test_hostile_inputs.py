@@ -37,8 +37,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner, Result
 
-from hamsas_cli.cli import app
 from hamsas_cli.cli import montecarlo as montecarlo_cli
+from hamsas_cli.cli.root import app
 from hamsas_cli.config.parameters import (
     MAX_DEPTH,
     MAX_NODES,

@@ -21,7 +21,7 @@ import h5py
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 
 runner = CliRunner()
 

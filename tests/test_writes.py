@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.errors import DataError
 from hamsas_cli.io.atomic import atomic_path
 

@@ -1,7 +1,8 @@
 """Floor 7: the ``hamsas`` command line. Commands parse, call the library, render, write.
 
-:mod:`.app` holds the typer app and the common options; each command module registers its
-commands on it when imported here.
+:mod:`.root` holds the typer app, whose commands' modules are imported when a command is
+used (:data:`.root.COMMANDS`); :mod:`.app` the common options; each command module
+registers its commands on the app when imported.
 """
 
 import contextlib
@@ -13,8 +14,7 @@ import warnings
 import typer
 
 from hamsas_cli import interrupt
-from hamsas_cli.cli import commands, config_command, fit, montecarlo  # noqa: F401  (registers the commands)
-from hamsas_cli.cli.app import app
+from hamsas_cli.cli import root
 from hamsas_cli.errors import HamsasWarning
 
 
@@ -50,7 +50,7 @@ def main() -> None:
 def _run() -> int:
     """The command line's exit code; a usage error as one line."""
     try:
-        code = app(standalone_mode=False)
+        code = root.app(standalone_mode=False)
     except typer.TyperException as exc:  # a usage error (option type, unknown option): 1 line
         if type(exc).__name__ == "NoArgsIsHelpError":  # plain `hamsas`: the help
             exc.show()
@@ -96,4 +96,6 @@ def _leave(code: int) -> None:
     os._exit(interrupt.EXIT_CODES[signum] if signum is not None else code)
 
 
-__all__ = ["app", "main"]
+__all__ = ["main"]
+# The typer app is hamsas_cli.cli.root.app (hamsas_cli.cli.app is the module of the common
+# options: importing it makes that name the module).

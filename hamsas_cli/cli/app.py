@@ -20,6 +20,7 @@ from typing import Annotated, Any, Literal, TypeVar
 import typer
 
 from hamsas_cli import dofs
+from hamsas_cli.cli.root import app  # noqa: F401  (re-exported: the commands register on it)
 from hamsas_cli.config.parameters import (
     Parameters,
     baseline_path,
@@ -35,17 +36,8 @@ from hamsas_cli.io.publish import file_sha256, read_manifest
 from hamsas_cli.io.run import RunIdentity, RunInput, run_folder
 from hamsas_cli.resources import default_memory_limit_bytes, parse_memory, require_memory
 from hamsas_cli.run_layout import FIGURE_FORMATS
+from hamsas_cli.tables import split_column
 from hamsas_cli.units import ROUND_OFF_COUPLING_DB
-from hamsas_cli.version import __version__
-
-app = typer.Typer(
-    add_completion=False,
-    no_args_is_help=True,
-    help="HAM-SAS lumped-element model (LIGO-T060037): transmissibility, modes, derived values.",
-    pretty_exceptions_enable=False,
-    rich_markup_mode=None,  # plain help: "[Hz]" and "[dB]" are units, not markup
-)
-
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -215,20 +207,6 @@ def check_key_value(option: str, items: Sequence[str] | None, config: Path | Non
                               f"{option} {one_line(item)}={value} (no space)")
 
 
-def _version(value: bool) -> None:
-    if value:
-        typer.echo(f"hamsas {__version__}")
-        raise typer.Exit()
-
-
-@app.callback()
-def _main(
-    version: Annotated[bool, typer.Option("--version", callback=_version, is_eager=True,
-                                          help="Print the version and exit.")] = False,
-) -> None:
-    """HAM-SAS lumped-element model (LIGO-T060037)."""
-
-
 NOT_IN_IDENTITY = frozenset({"config", "out", "force", "json_", "workers", "scheduler",
                              "chunk", "list_channels", "output", "max_memory"})
 """Options that do not change a run's result (where it goes, how it is printed or
@@ -294,7 +272,8 @@ def run_identity(ctx: typer.Context, command: str, params: Parameters, config: P
             continue
         values = list(value) if isinstance(value, (list, tuple)) else [value]
         if values and all(isinstance(v, Path) for v in values):
-            files += [RunInput(param.name, str(v), input_sha256(v)) for v in values]
+            files += [RunInput(param.name, str(v), input_sha256(split_column(v)[0]))
+                      for v in values]
         else:
             options[param.name.rstrip("_")] = _jsonable(value)
     source = "the baseline shipped with hamsas" if config is None else str(config)

@@ -233,8 +233,10 @@ def noise_command(
     config: ConfigArg = None,
     ip_freq: IPFreqOpt = None,
     ground: Annotated[list[Path] | None, typer.Option(
-        "--ground", help="Site ground spectrum CSV (frequency_hz, *_m_per_rthz columns) "
-        "replacing the config's site spectra; repeat for an envelope of several.")] = None,
+        "--ground", metavar="FILE[:COLUMN]", help="Site ground spectrum CSV (frequency_hz, "
+        "*_m_per_rthz columns) replacing the config's site spectra: the envelope of its "
+        "columns, or FILE:COLUMN one (z for z_asd_m_per_rthz); repeat for an envelope of "
+        "several.")] = None,
     requirement: Annotated[Path | None, typer.Option(
         help="Requirement CSV (frequency_hz and the config's requirement column, or one "
         "other column) replacing the config's.")] = None,

@@ -99,6 +99,53 @@ IP_FREQUENCY = Range(1e-4, 1.0, "Hz", "an inverted pendulum is tuned by its load
                      "the 0.1-0.3 Hz microseism", hint=_millihertz_slip)
 """The IP tuning [Hz]: ``ip_variants.*.frequency_hz``, ``--ip-freq``, ``ip.frequency_hz``."""
 
+MASS = Range(1e-6, 1e6, "kg", "a milligram to a thousand tonnes: all masses share one mass "
+             "matrix, and a wider spread makes it numerically singular")
+"""Rigid-body and leg masses [kg] (counterweights: the same upper bound, 0 allowed)."""
+
+LENGTH = Range(1e-6, 1e3, "m", "a micrometre to a kilometre: lengths are squared and "
+               "divided by (tensions W/l, anti-springs W L/L^2, lever arms)")
+"""Spacings, leg and pendulum lengths, lever arms [m]."""
+
+OFFSET = Range(-1e3, 1e3, "m", "a displacement of an attachment point or centre of mass "
+               "within the kilometre the lengths allow")
+"""Position offsets and the counterweight position [m] (either sign)."""
+
+INERTIA = Range(1e-12, 1e12, "kg m^2", "a body of 1e-6 to 1e6 kg and 1 mm to 1 km in size: "
+                "the inertias sit in the mass matrix with the masses")
+"""Principal moments of inertia [kg m^2]."""
+
+GRAVITY = Range(1e-3, 1e3, "m/s^2", "the load W = m g sets the pendulum tensions and IP "
+                "anti-springs; from a small asteroid to 100 g")
+"""The gravitational acceleration [m/s^2]."""
+
+SCALE = Range(1e-3, 1e3, "", "a multiplier of a designed stiffness (1 = nominal); beyond a "
+              "factor 1000 the design it scales no longer describes the part")
+"""Stiffness multipliers (dimensionless)."""
+
+QUALITY = Range(1e-3, math.inf, "", "below 1e-3 the loss k/Q or the dashpot k/(Q omega) "
+                "outgrows the stiffness it damps a thousandfold; .inf is lossless")
+"""Quality factors (inf allowed)."""
+
+DAMPING_RATIO = Range(1e-4, 1e4, "", "a sensor's damping ratio zeta from a ringing "
+                      "1e-4 to an overdamped 1e4")
+"""Damping ratios (dimensionless)."""
+
+ASD = Range(1e-30, 1.0, "m/sqrt(Hz)", "a displacement noise from far below any sensor to "
+            "1 m/sqrt(Hz); it is interpolated in log-log")
+"""Sensor noise at 1 Hz [m/sqrt(Hz)]."""
+
+SLOPE = Range(-10.0, 10.0, "", "a power law f^slope over the 1e-4 to 1e4 Hz band stays "
+              "within the float range for |slope| <= 10")
+"""Power-law slopes of sensor noises."""
+
+GAIN = Range(1e-6, 1e9, "N s/m", "a velocity gain from a negligible dashpot to one that "
+             "would hold a thousand tonnes at 1 mHz")
+"""Feedback velocity gains [N s/m]."""
+
+TILT_SCALE = Range(0.0, 1e6, "", "a multiplier of the Rayleigh-wave tilt model (1 = the model)")
+"""Tilt scale (dimensionless, 0 allowed)."""
+
 
 Positive = Annotated[float, Field(gt=0), AfterValidator(finite)]
 NonNegative = Annotated[float, Field(ge=0), AfterValidator(finite)]

@@ -14,8 +14,9 @@ import json
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+import h5py
 import numpy as np
 
 from hamsas_cli import dofs
@@ -30,9 +31,6 @@ from hamsas_cli.io.hdf5 import require_finite
 from hamsas_cli.io.provenance import provenance
 from hamsas_cli.io.reports import strict_json
 from hamsas_cli.version import __version__
-
-if TYPE_CHECKING:
-    pass
 
 SCHEMA = "hamsas.fit"
 SCHEMA_VERSION = 1
@@ -163,7 +161,6 @@ def write_fit(folder: str | Path, result: FitResult, source: str, name: str | No
     together make, say, a wand too long) writes no fitted.yaml: fit.json says why in
     ``fitted_config_refused``, and the fit's numbers are kept.
     """
-
     folder = Path(folder)
     fitted, refused = fitted_or_refusal(result)
     if fitted is not None and name is not None:
@@ -207,8 +204,6 @@ def write_fit(folder: str | Path, result: FitResult, source: str, name: str | No
 
 def read_fit_h5(path: str | Path) -> dict[str, Any]:
     """Datasets and attributes of a ``fit.h5`` (for tests and notebooks)."""
-    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
-
     with h5py.File(path, "r") as f:
         if f.attrs.get("schema") != SCHEMA:
 

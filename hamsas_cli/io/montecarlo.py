@@ -12,8 +12,9 @@ Every dataset has a ``units`` attribute. Written atomically, after
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+import h5py
 import numpy as np
 
 from hamsas_cli import dofs
@@ -32,9 +33,6 @@ from hamsas_cli.montecarlo.study import (
 from hamsas_cli.montecarlo.tolerances import SAMPLE_BLOCK, Tolerances
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT
 from hamsas_cli.units import COUPLING_FLOOR_DB, amplitude_db
-
-if TYPE_CHECKING:
-    import h5py
 
 SCHEMA = "hamsas.montecarlo"
 SCHEMA_VERSION = 1
@@ -66,7 +64,6 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
         A non-finite number where none has a meaning (:data:`MONTECARLO_NON_FINITE`),
         before the file is opened.
     """
-
     nominal_coupling_db = amplitude_db(result.nominal_cross_coupling, COUPLING_FLOOR_DB)
     require_finite(path, {
         "frequency_hz": result.frequency_hz,
@@ -150,8 +147,6 @@ def write_montecarlo(path: str | Path, result: MonteCarloResult, tolerances: Tol
 
 def read_montecarlo(path: str | Path) -> dict[str, Any]:
     """Read a ``montecarlo.h5`` back: attributes and every dataset by its path."""
-    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
-
     try:
         f = h5py.File(path, "r")
     except OSError as exc:

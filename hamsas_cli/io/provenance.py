@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import h5py
 import numpy as np
 
 from hamsas_cli.errors import DataError
@@ -34,8 +35,6 @@ def provenance(schema: str, schema_version: int, *, config_yaml: str, config_has
 
 def strings(values: Sequence[str]) -> np.ndarray:
     """A string dataset's values (variable-length UTF-8)."""
-    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
-
     return np.array(values, dtype=h5py.string_dtype())
 
 

@@ -30,6 +30,7 @@ from hamsas_cli.tables import (
     check_positive,
     read_table,
     shown_columns,
+    split_column,
 )
 
 
@@ -113,14 +114,22 @@ class Spectrum:
 ASD_SUFFIX = "_m_per_rthz"
 
 
-def site_spectra(table: Table) -> list[Spectrum]:
-    """Every ``*_m_per_rthz`` column of a site-spectrum table (``frequency_hz`` first)."""
+def site_spectra(table: Table, column: str | None = None) -> list[Spectrum]:
+    """Every ``*_m_per_rthz`` column of a site-spectrum table (``frequency_hz`` first), or
+    the one ``column`` names (its full name, or the part before ``_asd_m_per_rthz``: ``z``)."""
     f = check_frequency_axis(table)
     names = [n for n in table.names if n != "frequency_hz"]
     wrong = [n for n in names if not n.endswith(ASD_SUFFIX)]
     if not names or wrong:
         raise DataError(f"{table.path}: columns {shown_columns(table.names)}: expected "
                         f"frequency_hz and displacement ASD columns named *{ASD_SUFFIX}")
+    if column is not None:
+        chosen = [n for n in names if column in (n, n.removesuffix(ASD_SUFFIX),
+                                                 n.removesuffix("_asd" + ASD_SUFFIX))]
+        if not chosen:
+            raise DataError(f"{table.path}: no column {column!r} (after the ':'): expected one "
+                            f"of {', '.join(names)} (or the part before _asd{ASD_SUFFIX})")
+        names = chosen
     return [Spectrum(f"{table.path.name}:{n}", f, check_asd_range(table, n)) for n in names]
 
 
@@ -320,14 +329,17 @@ def load_noise_inputs(
     """Read the files the config (or the command line) names and build the inputs.
 
     ``ground_files`` and ``requirement_file``, when given, replace the config's site
-    spectra and requirement file (paths as given, relative to the working folder).
+    spectra and requirement file (paths as given, relative to the working folder); a
+    ground file ``FILE:COLUMN`` takes that one column (:func:`site_spectra`), not the
+    envelope of all.
     """
     if ground_files:
-        site_paths = [Path(p) for p in ground_files]
+        sites = [split_column(p) for p in ground_files]
     else:
-        site_paths = [resolve_data_file(n, config_path, f"noise.ground.site_spectra.{i}")
-                      for i, n in enumerate(settings.ground.site_spectra)]
-    spectra = [s for p in site_paths for s in site_spectra(read_table(p))]
+        sites = [(resolve_data_file(n, config_path, f"noise.ground.site_spectra.{i}"), None)
+                 for i, n in enumerate(settings.ground.site_spectra)]
+    spectra = [s for p, column in sites for s in site_spectra(read_table(p), column)]
+    site_paths = [p if column is None else f"{p}:{column}" for p, column in sites]
     nlnm_path = resolve_data_file(settings.ground.low_noise_model, config_path,
                                   "noise.ground.low_noise_model")
     nlnm = PetersonModel.from_table(read_table(nlnm_path))
