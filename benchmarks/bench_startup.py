@@ -1,9 +1,10 @@
 """Start-up of the ``hamsas`` command against the imports it cannot avoid, side by side.
 
 Runs each command as a fresh process, interleaved (one of each per round, so a change of the
-machine's load hits all of them alike), and prints the median wall time of each and its
-ratio to ``python -c "import numpy"``. Issue 19's bounds: ``hamsas --help`` at most 2.5x,
-``hamsas modes`` at most 4x (numpy, scipy.linalg, pydantic and yaml alone are about 3x).
+machine's load hits all of them alike), and prints the median wall time and CPU time (user +
+system) of each and their ratios to ``python -c "import numpy"``. Issue 19's bounds:
+``hamsas --help`` at most 2.5x, ``hamsas modes`` at most 4x (numpy, scipy.linalg, pydantic
+and yaml alone are about 3x).
 
     python benchmarks/bench_startup.py               # table, 15 rounds
     python benchmarks/bench_startup.py --rounds 30 --json
@@ -18,6 +19,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import statistics
 import subprocess
 import sys
@@ -41,12 +43,16 @@ ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
 (the warm-up run writes them; without, every start compiles hamsas from source)."""
 
 
-def wall_time(argv: list[str]) -> float:
-    """Seconds from start to exit of one run of ``argv`` (its output discarded)."""
+def run_times(argv: list[str]) -> tuple[float, float]:
+    """(wall, CPU) seconds of one run of ``argv`` (output discarded). CPU = user + system
+    of the child: what the start-up costs, less sensitive to a busy machine than the wall."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True,
                    env=dict(ENV, MPLBACKEND="Agg"))
-    return time.perf_counter() - start
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def main() -> None:
@@ -55,17 +61,22 @@ def main() -> None:
     parser.add_argument("--json", action="store_true", help="JSON on stdout")
     args = parser.parse_args()
     load_before = os.getloadavg()[0]
-    for argv in COMMANDS.values():  # warm the file cache once
-        wall_time(argv)
-    times: dict[str, list[float]] = {name: [] for name in COMMANDS}
+    for argv in COMMANDS.values():  # warm the file cache (and write the bytecode) once
+        run_times(argv)
+    wall: dict[str, list[float]] = {name: [] for name in COMMANDS}
+    cpu: dict[str, list[float]] = {name: [] for name in COMMANDS}
     for _ in range(args.rounds):
         for name, argv in COMMANDS.items():
-            times[name].append(wall_time(argv))
+            w, c = run_times(argv)
+            wall[name].append(w)
+            cpu[name].append(c)
     load_after = os.getloadavg()[0]
-    median = {name: statistics.median(t) for name, t in times.items()}
-    unit = median['python -c "import numpy"']
-    rows = [{"command": name, "median_s": median[name], "min_s": min(times[name]),
-             "ratio": median[name] / unit, "bound": BOUNDS.get(name)} for name in COMMANDS]
+    numpy = 'python -c "import numpy"'
+    rows = [{"command": name, "median_s": statistics.median(wall[name]),
+             "min_s": min(wall[name]), "cpu_s": statistics.median(cpu[name]),
+             "ratio": statistics.median(wall[name]) / statistics.median(wall[numpy]),
+             "cpu_ratio": statistics.median(cpu[name]) / statistics.median(cpu[numpy]),
+             "bound": BOUNDS.get(name)} for name in COMMANDS]
     machine = {"machine": platform.machine(), "cpus": os.cpu_count(),
                "python": platform.python_version(), "rounds": args.rounds,
                "load_before": load_before, "load_after": load_after}
@@ -74,11 +85,11 @@ def main() -> None:
         return
     print(f"{machine['machine']}, {machine['cpus']} CPUs, Python {machine['python']}, "
           f"{args.rounds} rounds, load average {load_before:.2f} -> {load_after:.2f}")
-    print(f"{'command':<56} | median [s] |  min [s] | x numpy | bound")
+    print(f"{'command':<56} | wall [s] | x numpy | CPU [s] | x numpy | bound")
     for r in rows:
         bound = f"{r['bound']:.1f}x" if r["bound"] else ""
-        print(f"{r['command']:<56} | {r['median_s']:10.3f} | {r['min_s']:8.3f} | "
-              f"{r['ratio']:7.2f} | {bound}")
+        print(f"{r['command']:<56} | {r['median_s']:8.3f} | {r['ratio']:7.2f} | "
+              f"{r['cpu_s']:7.3f} | {r['cpu_ratio']:7.2f} | {bound}")
 
 
 if __name__ == "__main__":
