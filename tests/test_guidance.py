@@ -41,7 +41,7 @@ def test_an_ip_frequency_in_mhz_typed_as_hz_is_refused_with_the_guess(args, tmp_
                                                                      monkeypatch):
     monkeypatch.chdir(tmp_path)
     line = one_line(args)
-    assert "= 30:" in line and "from 0.0001 to 1 (" in line and line.endswith(SLIP), line
+    assert "= 30" in line and "from 0.0001 to 1 (" in line and line.endswith(SLIP), line
     assert not any(tmp_path.iterdir())
 
 

@@ -15,7 +15,6 @@ from collections.abc import Callable, Sequence
 from typing import Literal
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from hamsas_cli.fit.forward import Forward
 from hamsas_cli.fit.knobs import Knob, Model
@@ -125,6 +124,8 @@ def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
     the knobs' values, its column after theirs in ``J`` (the unprojected Jacobian, for the
     uncertainties).
     """
+    from scipy.optimize import least_squares  # loads late (start-up: benchmarks/bench_startup.py)
+
     objective = Objective(problem, knobs, start, model, gain)
     o = objective
     options = dict(bounds=(o.lower, o.upper), method="trf", x_scale="jac", jac=o.jacobian,

@@ -18,11 +18,12 @@ import io
 import os
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
-
-import h5py
+from typing import TYPE_CHECKING, Any
 
 from hamsas_cli.io.atomic import atomic_path
+
+if TYPE_CHECKING:
+    import h5py
 
 
 class DiskSink(io.RawIOBase):
@@ -98,6 +99,8 @@ class DiskSink(io.RawIOBase):
 def created_h5(tmp: Path, shown: str | Path, **kwargs: Any) -> Iterator[h5py.File]:
     """A new HDF5 file at ``tmp`` (h5py keywords: ``libver``); a disk error while it is
     written is raised after the file is closed, as ``OSError(errno, strerror, shown)``."""
+    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
+
     sink = DiskSink(Path(tmp))
     try:
         with h5py.File(sink, "w", **kwargs) as f:

@@ -29,8 +29,8 @@ import hashlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import h5py
 import numpy as np
 
 from hamsas_cli import dofs
@@ -44,6 +44,9 @@ from hamsas_cli.noise.ground import NoiseInputs
 from hamsas_cli.solve.modes import Mode
 from hamsas_cli.solve.statespace import ERROR_COVERS, Approximation, StateSpace
 from hamsas_cli.solve.transmissibility import Transmissibility
+
+if TYPE_CHECKING:
+    import h5py
 
 SCHEMA = "hamsas.transmissibility"
 SCHEMA_VERSION = 1
@@ -124,9 +127,6 @@ def input_hash(config_hash: str, variant: str, frequency_hz: np.ndarray) -> str:
     return h.hexdigest()
 
 
-UTF8 = h5py.string_dtype("utf-8")
-"""Every string hamsas writes: variable-length UTF-8 (read back as str with ``.asstr()``)."""
-
 GWPY_GROUP = "gwpy"
 """Group of the datasets that follow gwpy's FrequencySeries contract (and only it)."""
 
@@ -160,14 +160,9 @@ def key_unit(key: str) -> str:
     return next((unit for suffix, unit in _KEY_SUFFIX_UNITS if name.endswith(suffix)), "")
 
 
-def _utf8(values: object) -> np.ndarray:
-    """An array of UTF-8 strings (a dataset's values or an array attribute)."""
-    return np.array(values, dtype=UTF8)
-
-
 def _units(obj: h5py.HLObject, units: str | Sequence[object], description: str = "") -> None:
     """``units`` (an astropy unit string, or an array of them) and ``description``."""
-    obj.attrs["units"] = units if isinstance(units, str) else _utf8(units)
+    obj.attrs["units"] = units if isinstance(units, str) else strings(units)
     if description:
         obj.attrs["description"] = description
 
@@ -239,8 +234,8 @@ def _write_model(g: h5py.Group, model: Model) -> None:
     """The model's coordinates, matrices (units per entry) and output map into ``g``."""
     coord_units = [dofs.unit(c) for c in model.coordinates]
     g.attrs["n_free"] = model.n_free
-    _units(g.create_dataset("coordinates", data=_utf8(model.coordinates)), "")
-    _units(g.create_dataset("coordinate_units", data=_utf8(coord_units)), "")
+    _units(g.create_dataset("coordinates", data=strings(model.coordinates)), "")
+    _units(g.create_dataset("coordinate_units", data=strings(coord_units)), "")
     for name, kind, matrix in (("mass_matrix", "mass", model.mass),
                                ("stiffness_matrix", "stiffness", model.stiffness),
                                ("damping_matrix", "damping", model.damping),
@@ -263,7 +258,7 @@ def _write_modes(m: h5py.Group, mode_list: list[Mode]) -> None:
            "Hz", "undamped natural frequency of each mode")
     _units(m.create_dataset("quality_factor", data=[x.quality_factor for x in mode_list]),
            "", "modal quality factor (inf: lossless)")
-    _units(m.create_dataset("dominant_dof", data=_utf8([x.dominant_dof
+    _units(m.create_dataset("dominant_dof", data=strings([x.dominant_dof
                                                         for x in mode_list])), "")
 
 
@@ -311,7 +306,7 @@ def write_transmissibility(
         t = _transmissibility_dataset(f, result, "ground-to-table transmissibility")
         for axis, (name, values) in enumerate((("output_dofs", result.outputs),
                                                ("input_dofs", result.inputs)), start=1):
-            names = f.create_dataset(name, data=_utf8(values))
+            names = f.create_dataset(name, data=strings(values))
             _units(names, "")
             names.make_scale(name.removesuffix("_dofs"))
             t.dims[axis].attach_scale(names)
@@ -321,7 +316,7 @@ def write_transmissibility(
                 f.create_group(REFINED_GROUP), refined, "the ground-to-table "
                 "transmissibility on frequency_hz plus each mode's resonance and half-power "
                 "points, every peak at its height (what the figures draw)")
-        _units(f.create_dataset("dof_units", data=_utf8(
+        _units(f.create_dataset("dof_units", data=strings(
             [dofs.transmissibility_unit(d) for d in result.outputs])), "",
             "unit of the diagonal element of each output DOF")
         _write_model(f.create_group("model"), model)
@@ -350,6 +345,8 @@ class StoredTransmissibility:
 
 def read_transmissibility(path: str | Path) -> StoredTransmissibility:
     """Read a ``transmissibility.h5`` written by hamsas (dispatching on the schema version)."""
+    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
+
     path = Path(path)
     try:
         f = h5py.File(path, "r")
@@ -576,6 +573,8 @@ def read_statespace(path: str | Path) -> StateSpace:
 
     Version-1 files (before the fitted hysteresis) read with ``approximation=None``.
     """
+    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
+
     path = Path(path)
     if path.suffix == ".mat":
         from scipy.io import loadmat
@@ -650,7 +649,7 @@ def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
     with atomic_h5(path) as f:
         f.attrs.update(provenance(SWEEP_SCHEMA, SWEEP_SCHEMA_VERSION, config_yaml=config_yaml,
                                   config_hash=config_hash, source=source))
-        key_scale = f.create_dataset("keys", data=_utf8(keys))
+        key_scale = f.create_dataset("keys", data=strings(keys))
         _units(key_scale, "")
         key_scale.make_scale("key")
         grid = f.create_dataset("points", data=points)
@@ -659,7 +658,7 @@ def write_sweep(path: str | Path, keys: list[str], points: np.ndarray,
                "its name ends in; none: dimensionless)")
         grid.dims[1].attach_scale(key_scale)
         grid.dims[0].label, grid.dims[1].label = "point", "key"
-        dof_scale = f.create_dataset("table_dofs", data=_utf8(list(dofs.TABLE_DOFS)))
+        dof_scale = f.create_dataset("table_dofs", data=strings(list(dofs.TABLE_DOFS)))
         _units(dof_scale, "")
         dof_scale.make_scale("table_dof")
         g = f.create_group("features")

@@ -16,14 +16,16 @@ import os
 import stat
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import h5py
 import numpy as np
 
 from hamsas_cli.errors import DataError
 from hamsas_cli.tables import read_text
 from hamsas_cli.version import __version__
+
+if TYPE_CHECKING:
+    pass
 
 
 def provenance(schema: str, schema_version: int, *, config_yaml: str, config_hash: str,
@@ -35,6 +37,8 @@ def provenance(schema: str, schema_version: int, *, config_yaml: str, config_has
 
 def strings(values: Sequence[str]) -> np.ndarray:
     """A string dataset's values (variable-length UTF-8)."""
+    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
+
     return np.array(values, dtype=h5py.string_dtype())
 
 
@@ -69,6 +73,8 @@ def hamsas_schema(path: Path) -> str | None:
     """The schema that a file hamsas wrote declares (``hamsas.statespace``,
     ``hamsas.synth_csv``, ...), or None for any other file: its provenance is read where
     the writers put it (:data:`_PROVENANCE_WHERE`), never guessed from its name."""
+    import h5py  # loads late (start-up: benchmarks/bench_startup.py)
+
     suffix = path.suffix.lower()
     try:
         head = _head(path, 4096)
