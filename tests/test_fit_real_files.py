@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.config import load_config
 from hamsas_cli.fit.candidates import candidates
 from hamsas_cli.fit.residuals import ResidualBand

@@ -29,7 +29,7 @@ import pytest
 from typer.testing import CliRunner, Result
 
 from hamsas_cli import interrupt
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.errors import ConfigError, DataError, HamsasError
 from hamsas_cli.io.figures import save_figure
 from hamsas_cli.io.measured import read_measurement
@@ -107,7 +107,7 @@ def test_a_float_out_of_its_physical_range_is_one_line(tmp_path, args, match):
 
 def test_every_ip_frequency_input_has_the_range_of_ip_variants(tmp_path):
     """``--ip-freq`` of fit and a sweep point say what ``ip_variants`` say, range and reason."""
-    reason = "below 0.1 mHz a stage's stiffness"
+    reason = "an inverted pendulum is tuned by its load to tens of mHz"
     for args in (["transmissibility", "--ip-freq", "1e5"], ["fit", "--ip-freq", "1e5", "m.csv"],
                  ["sweep", "--set", "ip.frequency_hz=0.03,1e5"]):
         refused(args, tmp_path, reason)

@@ -23,7 +23,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.config.parameters import load_config
 from hamsas_cli.errors import ConfigError, DataError
 from hamsas_cli.io import publish as publish_module
