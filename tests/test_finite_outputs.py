@@ -21,7 +21,7 @@ import pytest
 from conftest import LOSSLESS, variant
 from typer.testing import CliRunner, Result
 
-from hamsas_cli.cli import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.config.parameters import baseline_path, config_hash, to_yaml
 from hamsas_cli.errors import DataError, HamsasWarning, ModelError
 from hamsas_cli.io.hdf5 import require_finite, write_noise, write_sweep, write_transmissibility
