@@ -204,14 +204,20 @@ def _sweep(problem: Problem, space: _Space, current: ModelFit, fit: partial,
     # A fit that is no valid config (a wand made too long) loses to any that is.
     same = min([current] + [m for m in refined if _key(m.model.params, problem, dims) == now],
                key=lambda m: (not physical(m), m.bic))
-    best = min([same] + refined, key=lambda m: (not physical(m), m.bic))
+    def far(m: ModelFit) -> tuple[FarKnob, ...]:
+        return far_knobs(m.parameters, space.reset)
+
+    best = min([same] + refined, key=lambda m: (not physical(m), bool(far(m)), m.bic))
     simpler = best.n_parameters < same.n_parameters
-    # A gain that rests on a knob driven far from its declared value decides nothing.
-    plausible = not newly_far(far_knobs(best.parameters, space.reset),
-                              far_knobs(same.parameters, space.reset))
+    # A gain that rests on a knob driven far from its declared value decides nothing; a
+    # form whose knobs stay plausible wins over one that needs a far knob when the data do
+    # not reject it (a leg's centre of mass read from the top that an x fit could match
+    # only with a little-pendulum wire 6.6x its declared length).
+    plausible = not newly_far(far(best), far(same))
     changed = _key(best.model.params, problem, dims) != now and plausible and (
         significant(same.bic - best.bic, same) or (simpler and best.bic < same.bic)
-        or (physical(best) and not physical(same)))
+        or (physical(best) and not physical(same))
+        or (bool(far(same)) and not significant(best.bic - same.bic, best)))
     return (best if changed else same), changed
 
 

@@ -127,7 +127,9 @@ def forms_summary(result: FitResult) -> list[tuple[str, str, str]]:
             continue
         runner = others[0]
         gain = runner.bic - chosen.bic
-        how = (f"BIC lower by {gain:.4g} than {runner.value}" if gain > 0 else
+        how = (f"BIC lower by {gain:.4g} than {runner.value}"
+               + (f" (which needs {', '.join(k.text for k in runner.implausible)})"
+                  if runner.implausible else "") if gain > 0 else
                f"declared; {runner.value} lowers the BIC by {-gain:.1f}"
                + (f" only with {', '.join(k.text for k in runner.implausible)}: not decided"
                   if runner.implausible else ", not significant"))
