@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli.app import app
+from hamsas_cli.cli.root import app
 from hamsas_cli.config import load_config
 from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
