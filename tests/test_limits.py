@@ -225,6 +225,7 @@ def test_a_deleted_current_folder_is_one_line(tmp_path):
 def test_an_out_folder_that_cannot_exist_is_one_line(tmp_path):
     result = runner.invoke(app, ["transmissibility", "--points", "50", "--out", "/proc/self/x"])
     assert result.exit_code == 2 and result.stderr.count("\n") == 1, result.output
+    assert result.stderr.startswith("hamsas: error: /proc/self/x: ")  # not the staging name
     assert "expected a folder that exists" in result.stderr
 
 

@@ -301,6 +301,16 @@ class Run:
         return self.folder.joinpath(*parts)
 
 
+def _published_path(filename: object, folder: Path) -> Path | None:
+    """The path a file of the private staging folder beside ``folder`` (``.<name>.*``,
+    :func:`hamsas_cli.io.run.run_folder`) will have once published, or None if
+    ``filename`` is not in it."""
+    if not isinstance(filename, str) or not Path(filename).is_relative_to(folder.parent):
+        return None
+    first, *rest = Path(filename).relative_to(folder.parent).parts or ("",)
+    return folder.joinpath(*rest) if first.startswith(f".{folder.name}.") else None
+
+
 @contextlib.contextmanager
 def run_output(ctx: typer.Context, command: str, params: Parameters, config: Path | None,
                out: Path | None, force: bool, inputs: Sequence[tuple[str, Path]] = (),
@@ -309,15 +319,14 @@ def run_output(ctx: typer.Context, command: str, params: Parameters, config: Pat
     saying what was written (unless ``quiet``: ``--json`` prints the paths itself)."""
     identity = run_identity(ctx, command, params, config, inputs, exclude)
     folder = out if out is not None else identity.default_folder()
-    with run_folder(folder, identity, command_line(ctx), force) as staging:
-        try:
+    try:
+        with run_folder(folder, identity, command_line(ctx), force) as staging:
             yield Run(staging, folder)
-        except OSError as exc:  # a full disk: named by the path the file was to have
-            inside = exc.filename and Path(exc.filename).is_relative_to(staging)
-            if not inside:
-                raise
-            shown = folder / Path(exc.filename).relative_to(staging)
-            raise OSError(exc.errno, exc.strerror, str(shown)) from None
+    except OSError as exc:  # a full disk, a vanished folder: named by the published path
+        shown = _published_path(exc.filename, folder)
+        if shown is None:
+            raise
+        raise OSError(exc.errno, exc.strerror, str(shown)) from None
     if not quiet:
         manifest = read_manifest(folder) or {}
         entries: dict[str, int] = {}
