@@ -428,6 +428,10 @@ def _echo_tune(v: Any) -> None:
                    f"{c.peak_t_x_db_note_band:>12.1f} dB "
                    f"{c.min_margin_x_note_band:>15.3g} {c.min_margin_x:>13.3g} "
                    f"{c.rms_x_m:>9.3g}")
+    echo_legend("|T|: |T_xx| [dB] at the coupled ~1.2 Hz mode and its largest in the note's "
+                "0.8-1.5 Hz band; margin: the smallest requirement margin of x (requirement "
+                "ASD / table ASD, below 1 a violation) in that band and over the noise grid; "
+                "rms: x's RMS over the noise grid [m]; +-1 %: the tuned value mistuned")
 
 
 @app.command("damp")
@@ -512,6 +516,11 @@ def damp_command(
                 typer.echo(f"{key:<26} open {pair.open:>10.4g}   closed {pair.closed:>10.4g}")
             typer.echo(f"{'sensor noise rms x [m]':<26} {v.sensor_noise_rms_x_m:.3g}; "
                        f"closed-loop x: {_verdict(v.budget_closed_x)}")
+            echo_legend("open: without the loop, closed: with it; x margin: the smallest "
+                        "requirement margin of x (requirement ASD / table ASD, below 1 a "
+                        "violation) in the note's 0.8-1.5 Hz band and over the noise grid; rms: "
+                        "over the noise grid [m], the sensor noise's through the loop included "
+                        "in closed")
 
 
 @app.command("coupling")
