@@ -6,6 +6,8 @@ fit gets the declared model and the measurements.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -57,8 +59,9 @@ def test_single_fits_of_one_truth_agree_and_of_two_truths_disagree(case):
     declared = Model(params, F_IP)
     agreeing = MeasurementSet(entries, "set", "set.yaml")
     assert disagreements(agreeing, single_fits(declared, agreeing)) == ()
-    fits = entry_fits(fit_measurements(declared, agreeing))
-    assert set_verdict(agreeing, fits)[0] == "no_missing_effect"
+    joint = fit_measurements(declared, agreeing)
+    fits = entry_fits(joint)
+    assert set_verdict(joint, agreeing, fits)[0] == "no_missing_effect"
     # rx measured on a GAS spring 2 % stiffer in frequency than z's: something the model
     # lacks (the knob's relative σ alone is ~1e-4, so 2 % is far beyond 3 combined σ).
     f = entries[1].measurement.frequency_hz
@@ -75,5 +78,37 @@ def test_single_fits_of_one_truth_agree_and_of_two_truths_disagree(case):
     assert rx_value / z_value == pytest.approx(1.02, abs=0.005)  # each file its own truth
     # The verdict cannot be "no missing effect" while a disagreement stands unexplained,
     # even with every measurement at its noise.
-    verdict, reason = set_verdict(agreeing, fits, found)
+    verdict, reason = set_verdict(joint, agreeing, fits, found)
     assert verdict == "unexplained_residual" and f"disagree on {SHARED}" in reason
+
+
+def test_a_gain_error_of_one_sensor_is_named_on_that_sensor_only():
+    """x, y and z of one perturbed truth, the y sensor reading 5 % high: the candidates of
+    every DOF are tried on the whole set, and the flat gain is claimed on y alone."""
+    params = load_config()
+    rng = np.random.default_rng(31)
+    true, f_ip, _ = perturbed(params, F_IP, "x", rng, 0.1)
+    true, f_ip, _ = perturbed(true, f_ip, "z", rng, 0.1)
+    f = np.geomspace(0.01, 100, 120)  # down to where the table follows the ground
+    entries = []
+    for d in ("x", "y", "z"):
+        m = synthesize(true, f_ip, f, d, NoiseModel(), rng, f"{d}.csv")
+        if d == "y":  # the gain scales the reading, not its scatter
+            m = replace(m, values=1.05 * m.values)
+        entries.append(SetEntry(m, d, d, f"table.{d}", f"{d}.csv"))
+    measurements = MeasurementSet(tuple(entries), "set", "set.yaml")
+    joint = fit_measurements(Model(params, F_IP), measurements, max_effects=2)
+    assert joint.fit.effect_labels == ("sensor_gain(y)",), joint.reason
+    gain = joint.parameter("sensor_gain.gain")
+    # Within 3 sigma (0.27 % for a Gaussian estimate; seeded).
+    assert abs(gain.value - 1.05) < 3 * gain.uncertainty, gain
+    fits = entry_fits(joint)
+    assert all(fit.consistent_with_noise for fit in fits), [f.reduced_chi2 for f in fits]
+    # The gain acts on y's points only: without it, the same knobs score x and z alike
+    # (to rounding) and y 5 % off (0.42 dB).
+    knobs = tuple(p for p in joint.fit.parameters if p.name != "sensor_gain.gain")
+    plain = entry_fits(replace(joint, fit=replace(joint.fit, effects=(), parameters=knobs)))
+    assert [f.error_db for f in plain[::2]] == pytest.approx([f.error_db for f in fits[::2]],
+                                                              rel=1e-12)
+    assert plain[1].error_db > 0.3 > fits[1].error_db, (plain[1].error_db, fits[1].error_db)
+    assert set_verdict(joint, measurements, fits)[0] == "effect_found"

@@ -206,12 +206,13 @@ def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(tmp
                                 "--points", "60", "-o", str(tmp_path / f"{dof}.csv")])
         assert r.exit_code == 0, r.output
     path = write_set(tmp_path, "measurements:\n  - file: z.csv\n  - file: rx.csv\n")
-    r = fit(tmp_path, str(path), "--out", str(tmp_path / "j"))
+    # No effect allowed: the disagreement alone keeps the verdict off "no missing effect".
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "j"), "--max-effects", "0")
     assert r.exit_code == 0, r.output
     assert r.stdout.startswith("verdict: unexplained residual (joint fit of 2")
-    assert "tries no candidate effect or model form yet" in r.stdout
     # The GAS vertical frequency, drawn apart for z and rx, is put apart by their single fits.
     assert "disagreement: gas.vertical.frequency_hz: z.csv " in r.stdout
+    assert "single fits of the files disagree on gas.vertical.frequency_hz" in r.stdout
     report = json.loads((tmp_path / "j" / "fit.json").read_text())
     apart = {d["knob"]: d for d in report["disagreements"]}
     assert [v["file"] for v in apart["gas.vertical.frequency_hz"]["values"]] == ["z.csv",

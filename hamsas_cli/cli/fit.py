@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -143,7 +144,7 @@ def fit_command(
                     exclude=("config", "measured")) as run:
         if len(measurements) > 1 or entry.input_dof != entry.dof:
             _fit_jointly(run.staging, Model(params, f_ip), measurements, averages, name,
-                         mistakes)
+                         mistakes, max_effects)
             return
         result = fit_measurement(Model(params, f_ip), entry.measurement,
                                  averages=entry.averages or averages, max_effects=max_effects,
@@ -168,44 +169,56 @@ def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
 
 
 def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, averages: int,
-                 name: str, mistakes: Sequence[Sequence[InputMistake]]) -> None:
+                 name: str, mistakes: Sequence[Sequence[InputMistake]], max_effects: int
+                 ) -> None:
     """``hamsas fit SET.yaml`` of several measurements (or one off the diagonal): the joint
     fit, each measurement scored against its one model, the single fits' disagreements,
     fit.json and fitted.yaml."""
-    joint = fit_measurements(model, measurements, averages=averages)
+    progress = stage_reporter(f"hamsas fit {Path(measurements.source).name}")
+    joint = fit_measurements(model, measurements, averages=averages, max_effects=max_effects,
+                             progress=progress)
     fits, as_given = entry_fits(joint), entry_fits(joint, model)
+    refitted = entry_fits(replace(joint, fit=joint.baseline)) if joint.claimed else fits
     apart = (disagreements(measurements, single_fits(model, measurements, averages=averages))
              if len(measurements) > 1 else ())
     far = far_knobs(joint.fit.parameters, {p.name: model.knob(p.name)
-                                           for p in joint.fit.parameters})
-    verdict = set_verdict(measurements, fits, apart, far)
+                                           for p in joint.baseline.parameters})
+    verdict = set_verdict(joint, measurements, fits, apart, far)
     written = write_joint_fit(folder, joint, measurements, fits, verdict, name,
                               [{"likely_input_mistakes": _mistakes(m),
-                                "errors": errors_report(declared, fit, fit)}
-                               for m, declared, fit in zip(mistakes, as_given, fits,
-                                                           strict=True)],
+                                "errors": errors_report(declared, refit, fit)}
+                               for m, declared, refit, fit in zip(mistakes, as_given, refitted,
+                                                                  fits, strict=True)],
                               apart, implausible_report(far))
     warning = plausibility_warning(far)
-    typer.echo(f"verdict: {verdict[0].replace('_', ' ')} (joint fit of "
-               f"{len(measurements)} measurement{'s' if len(measurements) > 1 else ''})"
+    labels = ", ".join(joint.fit.effect_labels)
+    typer.echo(f"verdict: {verdict[0].replace('_', ' ')}"
+               + (f" ({labels})" if labels and verdict[0] == "effect_found" else "")
+               + (f"; partial: {labels}" if labels and verdict[0] != "effect_found" else "")
+               + f" (joint fit of {len(measurements)} measurement"
+               + f"{'s' if len(measurements) > 1 else ''})"
                + (f"; {warning}" if warning else ""))
     for e, found in zip(measurements.entries, mistakes, strict=True):
         for mistake in found:
             typer.echo(f"likely input mistake: {e.file}: {mistake.cause}")
-    for e, fit, declared, scale in zip(measurements.entries, fits, as_given, joint.noise_scales,
-                                       strict=True):
+    for e, fit, refit, declared, scale in zip(measurements.entries, fits, refitted, as_given,
+                                              joint.noise_scales, strict=True):
         typer.echo(f"{e.file} ({e.label}): {len(e.measurement)} points, error as given "
                    f"{declared.error_db:.3g} dB, {declared.phase_error_deg:.3g} deg -> "
-                   f"refitted {fit.error_db:.3g} dB, {fit.phase_error_deg:.3g} deg, noise "
-                   f"scale {scale:.2g}, {'at' if fit.consistent_with_noise else 'not at'} "
-                   "the noise")
+                   f"refitted {refit.error_db:.3g} dB, {refit.phase_error_deg:.3g} deg"
+                   + (f" -> final {fit.error_db:.3g} dB, {fit.phase_error_deg:.3g} deg"
+                      if joint.claimed else "")
+                   + f", noise scale {scale:.2g}, "
+                   f"{'at' if fit.consistent_with_noise else 'not at'} the noise")
         for band in fit.bands:
             typer.echo(f"  residual left: {band.description}")
     for d in apart:
         typer.echo(f"disagreement: {d.description}")
-    for p in joint.fit.parameters:
-        typer.echo(f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> {p.value:.6g} "
-                   f"± {p.uncertainty:.2g} {p.unit}")
+    knobs = {p.name for p in joint.baseline.parameters}
+    for p in joint.fit.parameters:  # the knobs declared -> fitted, each effect's own values
+        typer.echo(f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> " if p.name in knobs
+                   else f"effect {p.name}: ", nl=False)
+        typer.echo(f"{p.value:.6g} ± {p.uncertainty:.2g} {p.unit}")
     typer.echo(f"why: {verdict[1]}")
     if "fitted.yaml" not in written:
         typer.echo("fitted.yaml not written: the fitted model is no valid config (fit.json: "

@@ -51,16 +51,20 @@ class Objective:
     """The normalised residual of a problem as a function of the solver's coordinates.
 
     The coordinates are relative to the start, ``x = ln(v / v0) / 0.3`` (a unit step is a
-    35 % change) or ``(v - v0) / (range / 20)`` for a signed knob. ``gain``: the measurement
-    has a flat gain ``g`` (``sensor_gain``); ``ln g`` only shifts ``Re r``, so it is
-    profiled out at every evaluation (its optimum is the weighted mean of ``Re r``:
-    variable projection, exact).
+    35 % change) or ``(v - v0) / (range / 20)`` for a signed knob. ``gain``: the DOF whose
+    sensor has a flat gain ``g`` (``sensor_gain``), or None; ``ln g`` only shifts ``Re r``
+    of the points that sensor read, so it is profiled out at every evaluation (its optimum
+    is the weighted mean of their ``Re r``: variable projection, exact).
     """
 
     def __init__(self, problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
-                 model: Callable[[np.ndarray], Model], gain: bool) -> None:
-        self.problem, self.knobs, self.gain = problem, tuple(knobs), gain
+                 model: Callable[[np.ndarray], Model], gain: str | None) -> None:
+        self.problem, self.knobs = problem, tuple(knobs)
         self.w_m = 1 / problem.sigma**2  # weights of Re r
+        self.gain = None  # 1 on the points the gain scales, 0 elsewhere
+        if gain is not None:
+            self.gain = problem.read_by(gain).astype(float)
+            self.w_g = self.gain * self.w_m / np.sum(self.gain * self.w_m)
         self.step = np.array([LOG_STEP if k.log else (k.upper - k.lower) / 20 for k in knobs])
         start = np.asarray(start, dtype=float)
         self.origin = np.array([k.to_x(v) for k, v in zip(knobs, start, strict=True)])
@@ -80,7 +84,7 @@ class Objective:
     def log_ratio(self, x: np.ndarray) -> np.ndarray:
         """``ln(data / model)`` at ``x``, the flat gain profiled out when there is one."""
         r = self.problem.log_ratio(self.forward.response(x))
-        return r - np.sum(self.w_m * r.real) / np.sum(self.w_m) if self.gain else r
+        return r if self.gain is None else r - self.gain * np.sum(self.w_g * r.real)
 
     def residual(self, x: np.ndarray) -> np.ndarray:
         return self.problem.weighted(self.log_ratio(x))
@@ -94,22 +98,23 @@ class Objective:
 
     def jacobian(self, x: np.ndarray) -> np.ndarray:
         j = self.unprojected(x)
-        if self.gain:  # minus d(ln g)/dx = the weighted mean of d Re r / dx, in each real row
-            n, sigma = len(self.problem.frequency_hz), self.problem.sigma
-            j[:n] -= np.outer(1 / sigma, np.sum(j[:n] / sigma[:, None], 0) / np.sum(self.w_m))
+        if self.gain is not None:  # minus d(ln g)/dx = the weighted mean of d Re r / dx over
+            n, sigma = len(self.problem.frequency_hz), self.problem.sigma  # the gain's points,
+            j[:n] -= np.outer(self.gain / sigma,  # in each of their real rows
+                              np.sum((self.w_g * sigma)[:, None] * j[:n], 0))
         return j
 
     def gain_and_column(self, x: np.ndarray) -> tuple[float, np.ndarray]:
         """The profiled gain at ``x`` and its column of the Jacobian, ``d z / d ln g``."""
         r = self.problem.log_ratio(self.forward.response(x))
-        g = math.exp(np.sum(self.w_m * r.real) / np.sum(self.w_m))
+        g = math.exp(np.sum(self.w_g * r.real))
         n = len(self.problem.frequency_hz)
-        return g, np.concatenate([-1 / self.problem.sigma, np.zeros(n)])
+        return g, np.concatenate([-self.gain / self.problem.sigma, np.zeros(n)])
 
 
 def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
           model: Callable[[np.ndarray], Model], max_nfev: int, robust: bool = False,
-          scan: Literal["full", "coarse"] | None = None, gain: bool = False
+          scan: Literal["full", "coarse"] | None = None, gain: str | None = None
           ) -> tuple[np.ndarray, np.ndarray, float]:
     """Weighted least squares over ``knobs`` from ``start``. Returns (values, J, chi2).
 
@@ -120,9 +125,9 @@ def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
     first runs a Cauchy loss (residuals beyond a few sigma count less), which keeps a
     sharp feature that is still misplaced (a wand notch) from pushing the solver into a
     wrong basin; ``scan`` then looks for a better basin (:func:`profile_scan`) and refits
-    from it. ``gain``: the flat gain of the measurement, profiled out, is returned after
-    the knobs' values, its column after theirs in ``J`` (the unprojected Jacobian, for the
-    uncertainties).
+    from it. ``gain``: the DOF whose sensor has a flat gain (or None); that gain, profiled
+    out (:class:`Objective`), is returned after the knobs' values, its column after theirs
+    in ``J`` (the unprojected Jacobian, for the uncertainties).
     """
     from scipy.optimize import least_squares  # loads late (start-up: benchmarks/bench_startup.py)
 
@@ -145,7 +150,7 @@ def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
             sol = least_squares(o.residual, x_scan, max_nfev=max_nfev, **options)
         x, jac = sol.x, sol.jac
     z = o.residual(x)
-    if not gain:
+    if gain is None:
         return o.values(x), jac / o.step, float(z @ z)
     g, column = o.gain_and_column(x)
     jac = o.unprojected(x) / o.step if len(knobs) else jac

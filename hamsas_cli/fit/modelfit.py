@@ -129,8 +129,10 @@ def score(problem: Problem, label: str, effects: tuple[Effect, ...], model: Mode
     """A fitted model measured against the data and their noise."""
     response = problem.response(model)
     gain = [p.value for p in fitted if p.name == GAIN.name]
-    if gain:  # a flat gain of the measurement (sensor_gain): not in params
-        response = response * gain[0]
+    if gain:  # a flat gain of one sensor's readings (sensor_gain): not in params
+        where = next((e.where for e in effects if e.kind == "sensor_gain"), None)
+        read = problem.read_by(where) if where is not None else True
+        response = np.where(read, response * gain[0], response)
     r = problem.log_ratio(response)
     z = problem.weighted(r)
     chi2 = float(z @ z)
@@ -187,7 +189,7 @@ class _Screened:
 
 
 def _screen(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: Candidate,
-            current: dict[str, float], gain: bool) -> _Screened:
+            current: dict[str, float], gain: str | None) -> _Screened:
     """The candidate's own parameters (and the knobs it names as related) fitted from each
     of its starts, the other knobs held at ``current``; held own knobs are freed after,
     from the best start."""
@@ -233,7 +235,7 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
     if quick:
         max_nfev, scan = QUICK_NFEV, None
     own = candidate.knobs if candidate else ()
-    gain = any(e.kind == "sensor_gain" for e in effects)
+    gain = next((e.where for e in effects if e.kind == "sensor_gain"), None)
     names = [k.name for k in knobs]
     current = {k.name: base.knob(k.name) for k in knobs}
     own_start: dict[str, float] = {}
@@ -264,8 +266,8 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
     else:
         start = [base.knob(k.name) for k in related] + [
             candidate.starts[0][k.name] for k in solved[len(related):]]
-    all_knobs = solved + ((GAIN,) if gain else ())
-    start = list(start) + ([1.0] if gain else [])
+    all_knobs = solved + ((GAIN,) if gain is not None else ())
+    start = list(start) + ([1.0] if gain is not None else [])
     sigma = uncertainties(all_knobs, values, jac)
     final, final_own = dict(current), dict(own_start)
     for k, v in zip(solved, values, strict=False):  # (the gain, last, is no parameter)

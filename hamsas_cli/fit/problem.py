@@ -98,6 +98,14 @@ class Problem:
             return self.frequency_hz
         return np.unique(self.frequency_hz)
 
+    def read_by(self, dof: str) -> np.ndarray:
+        """``(N,)`` bool: the points of the measurements read by ``dof``'s sensor (where
+        that sensor's readout effects act)."""
+        mask = np.zeros(len(self.frequency_hz), dtype=bool)
+        for part in self.parts:
+            mask[part.points] = part.dof == dof
+        return mask
+
     def knobs(self, params: Parameters) -> tuple[Knob, ...]:
         """The union of the measurements' knobs, each once, in the first one's order."""
         out: dict[str, Knob] = {}

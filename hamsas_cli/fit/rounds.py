@@ -37,7 +37,7 @@ declared family is +-50 % (test_fit_family), so a factor 3 is outside it."""
 
 @dataclass(frozen=True)
 class Search:
-    """What every round of a search shares: the problem (one measurement), its knobs and
+    """What every round of a search shares: the problem (its measurements), its knobs and
     the model's other modes, the declared knob values, and the stage reporter."""
 
     problem: Problem
@@ -46,10 +46,6 @@ class Search:
     declared: dict[str, float]  # declared value of each knob
     max_effects: int
     progress: Callable[[str], None]
-
-    @property
-    def dof(self) -> str:
-        return self.problem.parts[0].dof
 
     @property
     def names(self) -> set[str]:
@@ -142,6 +138,22 @@ def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, Mode
     return out
 
 
+def _pool(s: Search, current: ModelFit) -> list[Candidate]:
+    """The candidates of every DOF the problem's measurements read, each effect once (a
+    plant effect shared by every measurement it touches; a readout effect of a DOF acting
+    on the measurements that DOF's sensor read), a DOF's delay estimated on its first
+    measurement."""
+    pool: dict[Effect, Candidate] = {}
+    f_max = float(s.problem.grid_hz[-1])
+    for dof in dict.fromkeys(part.dof for part in s.problem.parts):
+        part = next(p for p in s.problem.parts if p.dof == dof)
+        delay = delay_estimate_s(s.problem.frequency_hz[part.points],
+                                 current.log_ratio[part.points])
+        for c in candidates(current.model.params, dof, current.bands, f_max, delay):
+            pool.setdefault(c.effect, c)
+    return list(pool.values())
+
+
 def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effect, Candidate]
             ) -> list[CandidateScore]:
     """One round's candidates screened, looked at, refitted and scored against
@@ -149,9 +161,8 @@ def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effect, Candi
     f = s.problem.grid_hz
     done = {e.kind for e in current.effects}
     extra = current.n_parameters - len(s.knobs) + 1  # earlier effects' + this choice
-    pool = [c for c in candidates(current.model.params, s.dof, current.bands, float(f[-1]),
-                                  delay_estimate_s(f, current.log_ratio))
-            if c.effect.kind not in done and signature_present(c.effect, current, f)]
+    pool = [c for c in _pool(s, current) if c.effect.kind not in done
+            and signature_present(c.effect, current, f)]
     known.update({c.effect: c for c in pool})
     # Coarse scans find a stuck knob too (the extra attenuation of an axial spring).
     stuck = _stuck(s, current)

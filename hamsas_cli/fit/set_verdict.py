@@ -7,11 +7,10 @@ whether it is at its noise), counting as its parameters the knobs of its own DOF
 measurement is also fitted alone (:func:`single_fits`: the same knob-only refit on a set of
 one), and where two of those single fits put a knob they share further apart than
 :data:`DISAGREEMENT_SIGMA` combined standard uncertainties (:func:`disagreements`), that is
-evidence of an effect missing from the model. The set's verdict is ``no_missing_effect``
-when every measurement is at its noise and no single fits disagree, else
-``unexplained_residual``: the joint fit tries no candidate effect and no other model form
-yet (docs/fitting.md, "Measurement sets"), so it names no effect and leaves every
-disagreement unexplained.
+evidence of an effect missing from the model. The set's verdict (:func:`set_verdict`) is
+``effect_found`` when the joint fit claimed effects and the model with them is at the noise
+of every measurement, ``no_missing_effect`` when the declared model is and no single fits
+disagree, else ``unexplained_residual`` (docs/fitting.md, "Measurement sets").
 
 Pure: a joint fit in, scores out.
 """
@@ -108,39 +107,47 @@ def entry_fits(joint: JointFit, declared: Model | None = None) -> tuple[ModelFit
                       p.frequency_hz[points], p.data_log[points], p.sigma[points],
                       None if p.sigma_phase is None else p.sigma_phase[points])
         fitted = joint.fit.parameters if declared is None else ()
+        effects = joint.fit.effects if declared is None else ()
         n = len(active_knobs(model.params, part.dof)) if declared is None else 0
-        out.append(score(own, part.source, (), model, fitted, n, other_modes(model, own)))
+        out.append(score(own, part.source, effects, model, fitted, n, other_modes(model, own)))
     return tuple(out)
 
 
-def set_verdict(measurements: MeasurementSet, fits: tuple[ModelFit, ...],
+def set_verdict(joint: JointFit, measurements: MeasurementSet, fits: tuple[ModelFit, ...],
                 apart: tuple[Disagreement, ...] = (), far: tuple[FarKnob, ...] = ()
                 ) -> tuple[str, str]:
-    """The set's verdict and the reason in words (``apart``: the single fits'
-    :func:`disagreements`, each left unexplained by a joint model without effects;
-    ``far``: the joint model's knobs far from their declared values,
-    :func:`~hamsas_cli.fit.plausibility.far_knobs`)."""
+    """The set's verdict and the reason in words.
+
+    ``fits``: the joint model scored on each measurement (:func:`entry_fits`); ``apart``:
+    the single fits' :func:`disagreements`; ``far``: the joint model's knobs far from their
+    declared values (:func:`~hamsas_cli.fit.plausibility.far_knobs`), which make it
+    ``unexplained_residual`` whatever else. ``effect_found`` when effects were claimed and
+    the joint model with them is at the noise of every measurement (so it explains the
+    disagreements too); ``no_missing_effect`` when the declared model is, and no single
+    fits disagree; else ``unexplained_residual``.
+    """
     off = [e.file for e, fit in zip(measurements.entries, fits, strict=True)
            if not fit.consistent_with_noise]
-    n = len(measurements)
+    n, labels = len(measurements), ", ".join(joint.fit.effect_labels)
+    knobs = ", ".join(f"{d.knob} ({d.separation:.3g} σ apart)" for d in apart)
+    model = (f"the declared model with {labels}" if labels else "the declared model")
+    at_noise = f"{model}, refitted to all {n} measurements at once"
     if far:
-        return "unexplained_residual", (
-            f"the declared model, refitted to all {n} measurements at once, reaches "
-            + ("the noise" if not off else "its fit") + " only with knobs far from their "
-            f"declared values ({', '.join(k.text for k in far)}): a missing effect they "
-            "mimic, a wrong declared value or a mistake in the input")
-    if not off and not apart:
-        return "no_missing_effect", (f"the declared model, refitted to all {n} measurements "
-                                     "at once, is consistent with the noise of each, and "
-                                     "their single fits agree on every knob they share")
-    why = []
-    if off:
-        why.append(f"the declared model, refitted to all {n} measurements at once, is not at "
-                   f"the noise of {', '.join(off)}")
+        return "unexplained_residual", "; ".join(([joint.reason] if joint.reason else []) + [
+            f"{at_noise}, reaches " + ("the noise" if not off else "its fit") + " only with "
+            f"knobs far from their declared values ({', '.join(k.text for k in far)}): a "
+            "missing effect they mimic, a wrong declared value or a mistake in the input"])
+    if not off and (labels or not apart):
+        return ("effect_found" if labels else "no_missing_effect"), "; ".join(
+            ([joint.reason] if labels else [])
+            + [f"{at_noise}, is consistent with the noise of each"
+               + (f", which explains the single fits' disagreement on {knobs}" if apart
+                  else "" if labels else ", and their single fits agree on every knob "
+                  "they share")])
+    why = ([joint.reason] if joint.reason else []) + (
+        [f"{at_noise}, is not at the noise of {', '.join(off)}"] if off else [])
     if apart:
-        why.append("single fits of the files disagree on "
-                   + ", ".join(f"{d.knob} ({d.separation:.3g} σ apart)" for d in apart)
-                   + ", evidence of an effect the joint model leaves unexplained")
-    return "unexplained_residual", (
-        "; ".join(why) + "; the joint fit tries no candidate effect or model form yet "
-        "(fit a file alone for those)")
+        why.append(f"single fits of the files disagree on {knobs}, evidence of an effect "
+                   "the joint model leaves unexplained")
+    return "unexplained_residual", "; ".join(why) + (
+        "; no other model form is tried on a set yet (fit a file alone for those)")

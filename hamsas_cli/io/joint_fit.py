@@ -4,8 +4,9 @@
 "Measurement sets"): the set's ``verdict`` and ``reason``; ``measurements``, one entry each
 (file, dof, input, channel, points, noise scale, its errors and residual bands against the
 one model, its likely input mistakes); the one set of ``parameters``; the whole model's
-scores; the ``disagreements`` of the files' single fits. ``fitted.yaml``: the config with
-the jointly fitted knobs, named after the set.
+scores; the ``disagreements`` of the files' single fits; the effects claimed and every
+candidate tried. ``fitted.yaml``: the config with the jointly fitted knobs and effects,
+named after the set.
 Written atomically; a fitted model that is no valid config writes no fitted.yaml and says
 why in ``fitted_config_refused``.
 """
@@ -38,7 +39,11 @@ def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[M
         "schema": SCHEMA, "schema_version": SCHEMA_VERSION, "hamsas_version": __version__,
         "kind": "joint", "source": measurements.source,
         "measurement_set": measurements.source, "verdict": verdict[0], "reason": verdict[1],
-        "effects": [], "effect_labels": [], "model_forms": [],
+        "effects": [e.kind for e in joint.fit.effects],
+        "effect_labels": list(joint.fit.effect_labels),
+        "partial_effects": (list(joint.fit.effect_labels)
+                            if verdict[0] == "unexplained_residual" else []),
+        "model_forms": [],
         "measurements": [
             {"file": e.file, "path": e.path, "dof": e.dof, "input": e.input_dof,
              "channel": e.channel, "points": len(e.measurement), "noise_scale": scale,
@@ -51,6 +56,12 @@ def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[M
              "values": [{"file": f, "value": v, "uncertainty": s} for f, v, s in d.values]}
             for d in apart],
         "joint": {k: v for k, v in whole.items() if k not in ("parameters", "bands")},
+        "baseline": {k: v for k, v in model_report(joint.baseline).items()
+                     if k not in ("parameters", "bands")},
+        "candidates": [{"round": c.round, "identifier": c.effect.kind, "label": c.label,
+                        "delta_bic": c.delta_bic, "error_db": c.fit.error_db,
+                        "refitted": c.refitted, "refused": c.refusal or None}
+                       for c in joint.tried],
     }
 
 
@@ -75,7 +86,8 @@ def write_joint_fit(folder: str | Path, joint: JointFit, measurements: Measureme
     if fitted is not None:
         paths["fitted.yaml"] = folder / "fitted.yaml"
         header = (f"# fitted by hamsas {__version__} to the {len(measurements)} measurements "
-                  f"of {measurements.source} at once; effects added: none.\n# {verdict[1]}\n")
+                  f"of {measurements.source} at once; effects added: "
+                  f"{', '.join(joint.fit.effect_labels) or 'none'}.\n# {verdict[1]}\n")
         with atomic_path(paths["fitted.yaml"]) as tmp:
             tmp.write_text(header + to_yaml(fitted), encoding="utf-8")
     return paths
