@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
+from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
+from unittest import mock
 
 import pytest
 
@@ -34,3 +38,26 @@ LOSSLESS = (
     "ip.damping.quality_factor=.inf",
     "little_pendulum.damping.quality_factor=.inf",
 )
+
+
+def _empty_figure_file(self: Any, fname: Any, **kwargs: Any) -> None:
+    if not hasattr(fname, "write"):  # a path; an open file is left empty
+        Path(fname).write_bytes(b"")
+
+
+def unsaved_figures() -> contextlib.AbstractContextManager[Any]:
+    """Within it, every figure is built but saved as an empty file (no layout, no pixels).
+
+    For tests of what a run writes beside its figures (folders, manifests, HDF5, JSON):
+    the run's set stays whole and goes through the same atomic writes, and ~1 s of CPU a
+    figure is saved. What the figures show is tested where they are saved for real
+    (test_figures.py, test_figure_layout.py: every command's figures).
+    """
+    return mock.patch("matplotlib.figure.Figure.savefig", _empty_figure_file)
+
+
+@pytest.fixture
+def no_figure_pixels() -> Iterator[None]:
+    """:func:`unsaved_figures` for one test."""
+    with unsaved_figures():
+        yield

@@ -102,7 +102,7 @@ def test_derived_prints_wand_arm():
     assert "gas.horizontal.wand_payload_arm_m" in result.output
 
 
-def test_solver_option_is_recorded_and_checked(tmp_path):
+def test_solver_option_is_recorded_and_checked(tmp_path, no_figure_pixels):
     for solver in ("direct", "modal"):
         result = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", "50",
                                      "--solver", solver, "--out", str(tmp_path / solver)])

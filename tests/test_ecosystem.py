@@ -16,12 +16,16 @@ import math
 import h5py
 import numpy as np
 import pytest
+from conftest import unsaved_figures
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.root import app
 from hamsas_cli.io.hdf5 import GWPY_GROUP, key_unit, read_transmissibility
 
 runner = CliRunner()
+#: Figures built, saved empty (conftest.unsaved_figures): these tests are about what a run
+#: writes beside them (HDF5 attributes, JSON).
+pytestmark = pytest.mark.usefixtures("no_figure_pixels")
 
 #: Every unit string hamsas writes to transmissibility.h5, noise.h5 and sweep.h5 (and the
 #: config-key units of sweep.h5). astropy 8.0.3 parsed each of them with
@@ -48,6 +52,11 @@ N_T, N_NOISE = 60, 80
 @pytest.fixture(scope="module")
 def files(tmp_path_factory) -> dict[str, object]:
     out = tmp_path_factory.mktemp("eco")
+    with unsaved_figures():
+        return _files(out)
+
+
+def _files(out) -> dict[str, object]:
     t = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", str(N_T),
                             "--out", str(out / "t")])
     assert t.exit_code == 0, t.output

@@ -110,7 +110,7 @@ def test_noise_command_writes_budgets_and_summary(tmp_path):
         assert f"x    {variant}" in result.output
 
 
-def test_noise_ip_freq_and_user_files(tmp_path):
+def test_noise_ip_freq_and_user_files(tmp_path, no_figure_pixels):
     site = tmp_path / "my_site.csv"
     site.write_text("# a flat site, 1e-8 m/rtHz\nfrequency_hz,flat_m_per_rthz\n"
                     "0.05,1e-8\n100,1e-8\n")
@@ -151,7 +151,7 @@ def test_noise_bad_ground_file_exit_2_one_line_nothing_written(tmp_path, content
     assert not out.exists()
 
 
-def test_config_data_files_resolve_beside_the_config_then_shipped(tmp_path):
+def test_config_data_files_resolve_beside_the_config_then_shipped(tmp_path, no_figure_pixels):
     # A user's config in another folder: its own site file found beside it, the rest
     # (NLNM, phase velocity, requirement) from the data shipped with hamsas.
     from hamsas_cli.config.parameters import baseline_path

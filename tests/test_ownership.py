@@ -19,6 +19,7 @@ from pathlib import Path
 
 import h5py
 import pytest
+from conftest import unsaved_figures
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
@@ -39,6 +40,9 @@ from hamsas_cli.io.publish import (
 from hamsas_cli.run_layout import FIGURE_FORMATS, RESERVED_NAMES
 
 runner = CliRunner()
+#: Figures built, saved empty (conftest.unsaved_figures): these tests are about what a run
+#: writes beside them (what is refused, kept or replaced).
+pytestmark = pytest.mark.usefixtures("no_figure_pixels")
 PACKAGE = Path(__file__).resolve().parents[1] / "hamsas_cli"
 
 
@@ -157,7 +161,8 @@ RUN = ["transmissibility", "--ip-freq", "0.03", "--points", "50"]
 def real_run(tmp_path_factory) -> Path:
     """One real run folder, copied by each test that needs one (a run costs seconds)."""
     folder = tmp_path_factory.mktemp("real") / "run"
-    result = runner.invoke(app, [*RUN, "--out", str(folder)])
+    with unsaved_figures():
+        result = runner.invoke(app, [*RUN, "--out", str(folder)])
     assert result.exit_code == 0, result.output
     return folder
 

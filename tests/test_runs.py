@@ -24,6 +24,9 @@ from typer.testing import CliRunner
 from hamsas_cli.cli.root import app
 
 runner = CliRunner()
+#: Figures built, saved empty (conftest.unsaved_figures): these tests are about what a run
+#: writes beside them (folders, manifests; the subprocesses save theirs).
+pytestmark = pytest.mark.usefixtures("no_figure_pixels")
 
 
 def sha256(path: Path) -> str:
