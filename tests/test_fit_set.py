@@ -207,7 +207,7 @@ def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(tmp
         assert r.exit_code == 0, r.output
     path = write_set(tmp_path, "measurements:\n  - file: z.csv\n  - file: rx.csv\n")
     # No effect allowed: the disagreement alone keeps the verdict off "no missing effect".
-    r = fit(tmp_path, str(path), "--out", str(tmp_path / "j"), "--max-effects", "0")
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "j"))  # (fit(): --max-effects 0)
     assert r.exit_code == 0, r.output
     assert r.stdout.startswith("verdict: unexplained residual (joint fit of 2")
     # The GAS vertical frequency, drawn apart for z and rx, is put apart by their single fits.
@@ -218,6 +218,34 @@ def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(tmp
     assert [v["file"] for v in apart["gas.vertical.frequency_hz"]["values"]] == ["z.csv",
                                                                                  "rx.csv"]
     assert apart["gas.vertical.frequency_hz"]["separation_sigma"] > 3
+
+
+def test_a_set_with_one_mis_calibrated_sensor_names_it_in_one_fitted_model(tmp_path):
+    """x, y and z of the declared isolator, the y sensor reading 5 % high: the set's one
+    model claims sensor_gain(y) (the gain on y's points alone), its fitted.yaml is named
+    after the set and loads in another command."""
+    for dof, seed in (("x", 1), ("y", 2), ("z", 3)):
+        path = tmp_path / f"{dof}.csv"
+        r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--seed", str(seed),
+                                "--perturb", "0", "--points", "100", "-o", str(path)])
+        assert r.exit_code == 0, r.output
+        if dof == "y":  # the gain scales the reading, not its scatter
+            m = read_measurement(path, "y")
+            write_csv(path, Measurement(m.frequency_hz, 1.05 * m.values, m.coherence, "y",
+                                        "y"), ["dof: y"])
+    path = write_set(tmp_path, "measurements:\n  - file: x.csv\n  - file: y.csv\n"
+                     "  - file: z.csv\n", "lho.yaml")
+    r = runner.invoke(app, ["fit", CONFIG, str(path), "--out", str(tmp_path / "j")])
+    assert r.exit_code == 0, r.output
+    assert r.stdout.startswith("verdict: effect found (sensor_gain(y)) (joint fit of 3"), \
+        r.stdout
+    assert "effect sensor_gain.gain: 1.0" in r.stdout
+    report = json.loads((tmp_path / "j" / "fit.json").read_text())
+    assert (report["verdict"], report["effect_labels"]) == ("effect_found", ["sensor_gain(y)"])
+    assert all(m["consistent_with_noise"] for m in report["measurements"])
+    assert load_config(tmp_path / "j" / "fitted.yaml").name == "baseline-fit-lho"
+    r = runner.invoke(app, ["modes", str(tmp_path / "j" / "fitted.yaml")])
+    assert r.exit_code == 0, r.output
 
 
 def test_an_off_diagonal_measurement_is_fitted_as_its_pair(tmp_path):
