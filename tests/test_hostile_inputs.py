@@ -349,8 +349,10 @@ def test_any_set_on_a_writing_command_writes_a_finite_set_or_nothing(items, comm
 
 
 def _stub_savefig(self: Any, fname: Any, **kwargs: Any) -> None:
-    """Figures say nothing about the input; an empty file keeps the run's set whole."""
-    Path(fname).write_bytes(b"")
+    """Figures say nothing about the input; an empty file keeps the run's set whole
+    (``fname`` is the file hamsas opened, or a path)."""
+    if not hasattr(fname, "write"):
+        Path(fname).write_bytes(b"")
 
 
 @FUZZ

@@ -75,7 +75,17 @@ class Range:
         try:
             return self(float(v))
         except (ValueError, TypeError) as exc:
-            raise ConfigError(f"{where} = {v!r}: {exc}") from None
+            raise ConfigError(f"{where} = {_shown(v)}: {exc}") from None
+
+
+def _shown(v: object) -> str:
+    """A value as an error line shows it: ``1e+10``, ``0.03``; ``repr`` where ``:g``
+    would round it."""
+    try:
+        short = f"{float(v):g}"  # type: ignore[arg-type]
+        return short if float(short) == float(v) else repr(v)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return repr(v)
 
 
 # The ranges. Reasons are the ones the error line gives.
