@@ -436,7 +436,8 @@ def test_elements_module_names_the_terms_frozen_design_relies_on(baseline):
         assert expected in names
 
 
-def test_cli_montecarlo_on_a_dask_scheduler(tmp_path):
+def test_cli_montecarlo_on_a_dask_scheduler(tmp_path, no_figure_pixels):
+    # the same numbers on a scheduler: the figures drawn from them are built, saved empty
     distributed = pytest.importorskip("distributed")
     tol = tmp_path / "tol.yaml"
     tol.write_text(SMALL)

@@ -98,7 +98,7 @@ def test_optimiser_finds_the_notch_when_the_objective_is_the_notch_depth(baselin
     assert best.ip.counterweight.mass_kg == pytest.approx(expected, rel=1e-4)
 
 
-def test_tune_command_writes_a_loadable_tuned_config(tmp_path):
+def test_tune_command_writes_a_loadable_tuned_config(tmp_path, no_figure_pixels):
     result = runner.invoke(app, ["tune", "--ip-freq", "0.03", "--notch-at", "1.3",
                                  "--out", str(tmp_path),
                                  "--set", "noise.frequency_grid.points=200"])
@@ -112,7 +112,7 @@ def test_tune_command_writes_a_loadable_tuned_config(tmp_path):
     assert not (tmp_path / "b").exists()
 
 
-def test_tune_optimise_improves_its_objective(tmp_path):
+def test_tune_optimise_improves_its_objective(tmp_path, no_figure_pixels):
     result = runner.invoke(app, ["tune", "--ip-freq", "0.03", "--optimise", "x",
                                  "--band", "0.5", "40", "--out", str(tmp_path),
                                  "--set", "noise.frequency_grid.points=300",
