@@ -391,3 +391,18 @@ def _alive(pid: int) -> bool:
     with contextlib.suppress(OSError, IndexError):
         return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
     return False
+
+
+def test_a_run_refused_inside_its_command_leaves_no_empty_folders(tmp_path, monkeypatch):
+    """Issue 18 (limits' note): montecarlo's memory check runs inside its run folder, whose
+    parents (out/baseline/) were created first and left behind, empty. They go with the
+    refusal; a parent that held anything before stays."""
+    monkeypatch.chdir(tmp_path)
+    args = ["montecarlo", "--max-memory", "1", "-n", "100", "--seed", "1"]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 2 and "--max-memory" in result.output, result.output
+    assert list(tmp_path.iterdir()) == []
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "notes.txt").write_text("mine")
+    assert runner.invoke(app, args).exit_code == 2
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["notes.txt", "out"]

@@ -143,6 +143,27 @@ def manifest_document(identity: RunIdentity, command_line: Sequence[str], starte
     }
 
 
+def _missing_parents(folder: Path) -> list[Path]:
+    """The folders above ``folder`` that do not exist yet, deepest first."""
+    missing = []
+    for parent in folder.absolute().parents:
+        if os.path.lexists(parent):
+            break
+        missing.append(parent)
+    return missing
+
+
+def _remove_if_empty(created: Sequence[Path]) -> None:
+    """Remove the folders a run created above its folder, deepest first, while they are
+    empty: a run refused or interrupted leaves no empty ``out/<name>/`` behind, and a
+    folder that holds anything (a published run, someone else's file) stays."""
+    for parent in created:
+        try:
+            parent.rmdir()
+        except OSError:
+            return
+
+
 @contextlib.contextmanager
 def run_folder(folder: str | Path, identity: RunIdentity, command_line: Sequence[str],
                force: bool = False) -> Iterator[Path]:
@@ -167,6 +188,7 @@ def run_folder(folder: str | Path, identity: RunIdentity, command_line: Sequence
     check_target(folder, identity.key, this, force)
     with contextlib.ExitStack() as stack:
         try:
+            stack.callback(_remove_if_empty, _missing_parents(folder))
             folder.parent.mkdir(parents=True, exist_ok=True)
             staging = stack.enter_context(locked_folder(folder, ".tmp"))
         except (FileExistsError, NotADirectoryError):
