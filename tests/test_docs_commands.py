@@ -52,7 +52,6 @@ NOT_RUN = {
     r"--scheduler tcp://host": "needs a Dask cluster at a placeholder address",
     r"HAMSAS_FUZZ_EXAMPLES=2000": "a campaign of hours; its 300-example line runs",
     r"pytest -m docs_long tests/test_docs_commands.py": "these tests themselves",
-    r"benchmarks/blind/run.py": "48 or more fits: a campaign of tens of minutes",
 }
 
 FENCE = re.compile(r"^(\s*)```(\S*)\s*$")
