@@ -131,9 +131,10 @@ def body_of(name: str) -> str:
     return name.split(".")[0]
 
 
-def transmissibility_unit(dof: str) -> str:
-    """Unit of a ground-to-table transmissibility element with output ``dof``."""
-    return f"{unit(dof)}/{unit(dof)}"
+def transmissibility_unit(dof: str, input_dof: str | None = None) -> str:
+    """Unit of a ground-to-table transmissibility element with output ``dof`` and input
+    ``input_dof`` (default: ``dof``, the diagonal)."""
+    return f"{unit(dof)}/{unit(input_dof or dof)}"
 
 
 VERTICAL_DOFS = ("z", "rx", "ry")

@@ -6,16 +6,18 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import h5py
 import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hamsas_cli.cli.app import app
+from hamsas_cli.cli.app import app, single_ip_frequency
 from hamsas_cli.config.parameters import load_config
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import Measurement
 from hamsas_cli.fit.sensor import measured_response, producible_pairs
 from hamsas_cli.io.dtt import parse_dtt_text
+from hamsas_cli.io.fit import read_fit_h5
 from hamsas_cli.io.measured import parse_csv, read_measurement, write_csv
 from hamsas_cli.io.measurement_set import is_set_file, read_measurement_set
 
@@ -312,3 +314,38 @@ def test_a_units_mistake_is_named_on_the_terminal_and_in_fit_json(tmp_path):
     assert [x["kind"] for x in report["likely_input_mistakes"]] == ["frequency_in_rad_per_s"]
     assert report["likely_input_mistakes"][0]["corrected_misfit"] < report[
         "likely_input_mistakes"][0]["misfit"]
+
+
+def test_a_set_run_writes_its_figure_and_a_fit_h5_that_reads_back(tmp_path):
+    for dof, seed in (("z", 1), ("ry", 2)):
+        r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--seed", str(seed),
+                                "--points", "40", "-o", str(tmp_path / f"{dof}.csv")])
+        assert r.exit_code == 0, r.output
+    path = write_set(tmp_path, "measurements:\n  - file: z.csv\n  - file: ry.csv\n")
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "j"))
+    assert r.exit_code == 0, r.output
+    manifest = json.loads((tmp_path / "j" / "manifest.json").read_text())
+    assert {"fit.png", "fit.h5", "fit.json", "fitted.yaml"} <= {f["path"]
+                                                               for f in manifest["files"]}
+    assert (tmp_path / "j" / "fit.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    h5 = read_fit_h5(tmp_path / "j" / "fit.h5")
+    assert (h5["attrs"]["kind"], json.loads(h5["attrs"]["fit_json"])["kind"]) == ("joint",) * 2
+    params = load_config(CONFIG)
+    for k, dof in enumerate(("z", "ry")):
+        group = h5["measurements"][str(k)]
+        assert (group["attrs"]["dof"], group["attrs"]["input"]) == (dof, dof)
+        data = read_measurement(tmp_path / f"{dof}.csv", dof)
+        np.testing.assert_array_equal(group["frequency_hz"], data.frequency_hz)
+        np.testing.assert_array_equal(group["measured"], data.values)
+        # the declared model as given is the config's own response, not refitted
+        # (rtol: the same forward model, so only round-off may differ)
+        declared = measured_response(params, single_ip_frequency(params, None),
+                                     data.frequency_hz, dof)
+        np.testing.assert_allclose(group["declared_response"], declared, rtol=1e-12)
+        for name in ("refitted_response", "final_response"):
+            assert group[name].shape == data.values.shape and np.all(np.isfinite(group[name]))
+        assert group["attrs"]["file"] == f"{dof}.csv"
+    with h5py.File(tmp_path / "j" / "fit.h5") as f:
+        units = {name: f[f"measurements/1/{name}"].attrs["units"]
+                 for name in ("frequency_hz", "measured", "declared_response")}
+    assert units == {"frequency_hz": "Hz", "measured": "rad/rad", "declared_response": "rad/rad"}

@@ -31,6 +31,7 @@ from hamsas_cli.cli.app import (
     user_errors,
 )
 from hamsas_cli.config.effects import EFFECTS
+from hamsas_cli.dofs import transmissibility_unit
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.input_checks import InputMistake, likely_input_mistakes
 from hamsas_cli.fit.joint import fit_measurements
@@ -114,7 +115,8 @@ def fit_command(
     Writes fit.json, fit.h5, fit.png (or .pdf, .svg) and fitted.yaml (the config with the
     effect added, named <config>-fit-<measurement>, loadable by every other command) into
     the run folder, and prints the verdict first. A set of several measurements (or one off
-    the diagonal) is fitted jointly: one model, fit.json and fitted.yaml.
+    the diagonal) is fitted jointly: one model; fit.json, fit.h5, fit.png
+    (one panel pair per measurement) and fitted.yaml.
     """
 
     if config is None and measured is None:
@@ -144,7 +146,7 @@ def fit_command(
                     exclude=("config", "measured")) as run:
         if len(measurements) > 1 or entry.input_dof != entry.dof:
             _fit_jointly(run.staging, Model(params, f_ip), measurements, averages, name,
-                         mistakes, max_effects)
+                         mistakes, max_effects, run.path(f"fit.{figure_format}"))
             return
         result = fit_measurement(Model(params, f_ip), entry.measurement,
                                  averages=entry.averages or averages, max_effects=max_effects,
@@ -169,11 +171,11 @@ def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
 
 
 def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, averages: int,
-                 name: str, mistakes: Sequence[Sequence[InputMistake]], max_effects: int
-                 ) -> None:
+                 name: str, mistakes: Sequence[Sequence[InputMistake]], max_effects: int,
+                 figure: Path) -> None:
     """``hamsas fit SET.yaml`` of several measurements (or one off the diagonal): the joint
     fit, each measurement scored against its one model, the single fits' disagreements,
-    fit.json and fitted.yaml."""
+    fit.json, fit.h5, fitted.yaml and the figure."""
     progress = stage_reporter(f"hamsas fit {Path(measurements.source).name}")
     joint = fit_measurements(model, measurements, averages=averages, max_effects=max_effects,
                              progress=progress)
@@ -184,7 +186,8 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     far = far_knobs(joint.fit.parameters, {p.name: model.knob(p.name)
                                            for p in joint.baseline.parameters})
     verdict = set_verdict(joint, measurements, fits, apart, far)
-    written = write_joint_fit(folder, joint, measurements, fits, verdict, name,
+    written = write_joint_fit(folder, joint, measurements, (as_given, refitted, fits),
+                              verdict, name,
                               [{"likely_input_mistakes": _mistakes(m),
                                 "errors": errors_report(declared, refit, fit)}
                                for m, declared, refit, fit in zip(mistakes, as_given, refitted,
@@ -192,6 +195,12 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                               apart, implausible_report(far))
     warning = plausibility_warning(far)
     labels = ", ".join(joint.fit.effect_labels)
+    save_figure(plots.plot_set_fit(
+        [(f"{Path(e.file).name} ({e.label})", transmissibility_unit(e.dof, e.input_dof),
+          e.measurement.frequency_hz, e.measurement.values) for e in measurements.entries],
+        as_given, refitted, fits if joint.claimed else None,
+        f"joint fit of {Path(measurements.source).name}: {verdict[0].replace('_', ' ')}"
+        + (f" ({labels})" if labels else "")), figure)
     typer.echo(f"verdict: {verdict[0].replace('_', ' ')}"
                + (f" ({labels})" if labels and verdict[0] == "effect_found" else "")
                + (f"; partial: {labels}" if labels and verdict[0] != "effect_found" else "")

@@ -203,11 +203,13 @@ def write_fit(folder: str | Path, result: FitResult, source: str, name: str | No
 
 
 def read_fit_h5(path: str | Path) -> dict[str, Any]:
-    """Datasets and attributes of a ``fit.h5`` (for tests and notebooks)."""
+    """Datasets and attributes of a ``fit.h5`` (for tests and notebooks): a group (a joint
+    fit's ``measurements/<k>``) as a dict of the same form."""
+    def read(group) -> dict[str, Any]:
+        return {k: read(v) if isinstance(v, h5py.Group) else v[()] for k, v in group.items()
+                } | {"attrs": dict(group.attrs)}
+
     with h5py.File(path, "r") as f:
         if f.attrs.get("schema") != SCHEMA:
-
             raise DataError(f"{path}: schema = {f.attrs.get('schema')!r}, expected {SCHEMA!r}")
-        out: dict[str, Any] = {k: f[k][()] for k in f}
-        out["attrs"] = dict(f.attrs)
-    return out
+        return read(f)

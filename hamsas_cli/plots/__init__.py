@@ -7,7 +7,12 @@ the Monte Carlo in :mod:`~hamsas_cli.plots.studies`, the style they share (palet
 legends outside the axes, phase windows) in :mod:`~hamsas_cli.plots.style`.
 """
 
-from hamsas_cli.plots.bode import plot_fit, plot_loop_gain, plot_transmissibility
+from hamsas_cli.plots.bode import (
+    plot_fit,
+    plot_loop_gain,
+    plot_set_fit,
+    plot_transmissibility,
+)
 from hamsas_cli.plots.noise import plot_noise
 from hamsas_cli.plots.studies import (
     plot_cross_coupling_histogram,
@@ -29,6 +34,7 @@ from hamsas_cli.plots.style import (
 __all__ = [
     "DOF_COLORS", "DOF_LABELS", "VARIANT_PALETTE", "key_label", "phase_in_window_deg",
     "phase_window_center_deg", "plot_cross_coupling_histogram", "plot_fit", "plot_loop_gain",
-    "plot_montecarlo_bands", "plot_montecarlo_margins", "plot_noise", "plot_sweep",
+    "plot_montecarlo_bands", "plot_montecarlo_margins", "plot_noise", "plot_set_fit",
+    "plot_sweep",
     "plot_transmissibility", "variant_color", "wrapped_phase_deg",
 ]

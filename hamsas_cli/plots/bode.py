@@ -104,24 +104,9 @@ def plot_fit(result, title: str = "") -> Figure:
     fig, axes = _subplots(4, 1, sharex=True, figsize=(8, 10),
                           gridspec_kw={"height_ratios": [2, 1, 1, 1]})
     ax_mag, ax_phase, ax_rm, ax_rp = axes
-    ax_mag.semilogx(f, _db(result.data), ".", ms=2.5, color="0.4", label="measured")
     base, final, declared = result.baseline, result.final, result.declared
-    center = phase_window_center_deg(final.response)
-    if declared is not None:
-        ax_mag.semilogx(f, _db(declared.response), color=ORANGE, ls=":",
-                        label="declared, as given (no refit)")
-        ax_phase.semilogx(f, wrapped_phase_deg(declared.response, center), color=ORANGE,
-                          ls=":")
-    ax_mag.semilogx(f, _db(base.response), color=BLUE, label="refitted (forms chosen)")
-    ax_phase.semilogx(f, phase_in_window_deg(result.data, center), ".", ms=2.5,
-                      color="0.4")  # dots: no line to break
-    ax_phase.set_yticks(np.arange(center - 180, center + 181, 90))
-    ax_phase.semilogx(f, wrapped_phase_deg(base.response, center), color=BLUE)
-    if final is not base:
-        label = "final fit: + " + ", ".join(final.effect_labels)
-        ax_mag.semilogx(f, _db(final.response), color=VERMILLION, ls="--", label=label)
-        ax_phase.semilogx(f, wrapped_phase_deg(final.response, center), color=VERMILLION,
-                          ls="--")
+    _fit_bode(ax_mag, ax_phase, f, result.data, declared, base,
+              final if final is not base else None)
     for ax, part, scale, unit in ((ax_rm, "real", DB_PER_NEPER, "dB"),
                                   (ax_rp, "imag", 180 / np.pi, "deg")):
         ax.fill_between(f, -scale * result.sigma, scale * result.sigma, color="0.85",
@@ -143,13 +128,77 @@ def plot_fit(result, title: str = "") -> Figure:
         ax.legend(fontsize="x-small", loc="upper left")
     unit = dofs.transmissibility_unit(result.dof)
     ax_mag.set_ylabel(f"magnitude [dB re 1 {unit}]")
-    ax_phase.set_ylabel("phase [deg]")
     ax_rp.set_xlabel("frequency [Hz]")
-    for ax in (ax_mag, ax_phase):
-        ax.grid(True, which="both", alpha=0.3)
     ax_mag.legend(fontsize="small", loc="lower left")
     ax_mag.set_title(_title(title or
                             f"fit of the measured {DOF_LABELS[result.dof]} transmissibility"))
+    return fig
+
+
+def _fit_bode(ax_mag, ax_phase, f, data, declared, refitted, final, *, errors: bool = False
+              ) -> None:
+    """Measured dots, the declared model as given (dotted, when not None), the refitted
+    one and the final one (dashed, when not None) on a magnitude and a phase axis; with
+    ``errors``, each model's error (dB, deg) in its legend entry."""
+
+    def label(name: str, fit) -> str:
+        return name + (f" ({fit.error_db:.3g} dB, {fit.phase_error_deg:.3g}°)" if errors
+                       else "")
+
+    center = phase_window_center_deg((final or refitted).response)
+    ax_mag.semilogx(f, _db(data), ".", ms=2.5, color="0.4", label="measured")
+    ax_phase.semilogx(f, phase_in_window_deg(data, center), ".", ms=2.5,
+                      color="0.4")  # dots: no line to break
+    curves = [(declared, ORANGE, ":", "declared, as given (no refit)"),
+              (refitted, BLUE, "-", "refitted (forms chosen)"),
+              (final, VERMILLION, "--", "final fit: + " + ", ".join(
+                  final.effect_labels) if final is not None else "")]
+    for fit, color, ls, name in curves:
+        if fit is not None:
+            ax_mag.semilogx(f, _db(fit.response), color=color, ls=ls, label=label(name, fit))
+            ax_phase.semilogx(f, wrapped_phase_deg(fit.response, center), color=color, ls=ls)
+    ax_phase.set_yticks(np.arange(center - 180, center + 181, 90))
+    ax_phase.set_ylabel("phase [deg]")
+    for ax in (ax_mag, ax_phase):
+        ax.grid(True, which="both", alpha=0.3)
+
+
+def plot_set_fit(panels: Sequence[tuple[str, str, np.ndarray, np.ndarray]], declared,
+                 refitted, final, title: str = "", columns: int = 3) -> Figure:
+    """A measurement set fitted jointly: one magnitude-over-phase pair per measurement, in
+    a grid of ``columns``, each with its data, the declared model as given, the refitted
+    one and the final one (when effects were claimed) and their errors.
+
+    Parameters
+    ----------
+    panels : sequence of (label, unit, frequency_hz, data)
+        Each measurement's title (``"x.csv (x)"``), transmissibility unit (``"m/m"``),
+        frequency [Hz] and measured transmissibility (complex, ``(npoints,)``).
+    declared, refitted, final : sequence of ModelFit
+        The three models scored on each measurement, in set order
+        (:func:`~hamsas_cli.fit.set_verdict.entry_fits`); ``final`` None when no effect was
+        claimed.
+    """
+    n = len(panels)
+    columns = min(columns, n)
+    rows = -(-n // columns)
+    fig, axes = _subplots(2 * rows, columns, sharex=True, squeeze=False,
+                          figsize=(4.2 * columns + 0.6, 4.6 * rows + 0.8),
+                          gridspec_kw={"height_ratios": [2, 1] * rows})
+    for k, (label, unit, f, data) in enumerate(panels):
+        ax_mag, ax_phase = axes[2 * (k // columns), k % columns], axes[
+            2 * (k // columns) + 1, k % columns]
+        _fit_bode(ax_mag, ax_phase, f, data, declared[k], refitted[k],
+                  None if final is None else final[k], errors=True)
+        ax_mag.set_title(label, fontsize="medium")
+        ax_mag.set_ylabel(f"magnitude [dB re 1 {unit}]")
+        ax_mag.legend(fontsize="xx-small", loc="lower left")
+        if k // columns == rows - 1:
+            ax_phase.set_xlabel("frequency [Hz]")
+    for k in range(n, rows * columns):  # the grid's empty places
+        axes[2 * (k // columns), k % columns].set_visible(False)
+        axes[2 * (k // columns) + 1, k % columns].set_visible(False)
+    fig.suptitle(_title(title or f"joint fit of {n} measurements"))
     return fig
 
 
