@@ -61,3 +61,12 @@ def no_figure_pixels() -> Iterator[None]:
     """:func:`unsaved_figures` for one test."""
     with unsaved_figures():
         yield
+
+
+def one_line_error(result: Any) -> str:
+    """The one ``hamsas: error:`` line of a CLI result that exited 2, without a traceback."""
+    assert result.exit_code == 2, result.output
+    lines = [line for line in result.output.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("hamsas: error:"), result.output
+    assert "Traceback" not in result.output
+    return lines[0]

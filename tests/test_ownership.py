@@ -19,7 +19,7 @@ from pathlib import Path
 
 import h5py
 import pytest
-from conftest import unsaved_figures
+from conftest import one_line_error, unsaved_figures
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
@@ -44,14 +44,6 @@ runner = CliRunner()
 #: writes beside them (what is refused, kept or replaced).
 pytestmark = pytest.mark.usefixtures("no_figure_pixels")
 PACKAGE = Path(__file__).resolve().parents[1] / "hamsas_cli"
-
-
-def one_line_error(result) -> str:
-    assert result.exit_code == 2, result.output
-    lines = [line for line in result.output.splitlines() if line.strip()]
-    assert len(lines) == 1 and lines[0].startswith("hamsas: error:"), result.output
-    assert "Traceback" not in result.output
-    return lines[0]
 
 
 def snapshot(folder: Path) -> dict[str, bytes | str]:

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import h5py
 import pytest
+from conftest import one_line_error
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.root import app
@@ -47,14 +48,6 @@ def assert_complete_set(folder: Path) -> dict:
         assert sha256(folder / f["path"]) == f["sha256"], f["path"]
         assert (folder / f["path"]).stat().st_size == f["bytes"]
     return m
-
-
-def one_line_error(result) -> str:
-    assert result.exit_code == 2, result.output
-    lines = [line for line in result.output.splitlines() if line.strip()]
-    assert len(lines) == 1 and lines[0].startswith("hamsas: error:"), result.output
-    assert "Traceback" not in result.output
-    return lines[0]
 
 
 def test_two_different_runs_land_in_two_folders_with_their_manifests(tmp_path, monkeypatch):

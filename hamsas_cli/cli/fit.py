@@ -65,6 +65,7 @@ from hamsas_cli.io.measurement_set import (
     single_measurement_set,
 )
 from hamsas_cli.io.provenance import SYNTH_TRUTH_SCHEMA, check_replaceable
+from hamsas_cli.io.run import folder_name
 
 FIT_BYTES_PER_POINT = 3500
 """Peak memory of ``hamsas fit`` per measured point [bytes], beyond its start-up: the
@@ -263,8 +264,7 @@ def fitted_name(config_name: str, measurement_name: str) -> str:
     """The fitted config's ``name``: ``<config name>-fit-<set or file stem>`` in the
     characters a run folder's name keeps, at most 64 (so that later runs of fitted.yaml
     land in their own ``out/<name>/``, not in the declared config's)."""
-    name = f"{config_name}-fit-{measurement_name}"
-    return "".join(c if c.isalnum() or c in "._-" else "_" for c in name)[:64]
+    return folder_name(f"{config_name}-fit-{measurement_name}")[:64]
 
 
 def _verdict_line(result) -> str:

@@ -96,10 +96,15 @@ class RunIdentity:
 
     def default_folder(self, root: str | Path = "out") -> Path:
         """``<root>/<config name>/<command>``, with ``-<8 hex of the key>`` unless plain."""
-        name = "".join(c if c.isalnum() or c in "._-" else "_" for c in self.config_name)
-        name = name.strip(".") or "config"
-        return Path(root) / name / (self.command if self.plain
+        return Path(root) / folder_name(self.config_name) / (self.command if self.plain
                                     else f"{self.command}-{self.key[:8]}")
+
+
+def folder_name(name: str) -> str:
+    """``name`` in the characters a run folder's name keeps (letters, digits, ``._-``; any
+    other one becomes ``_``), without leading or trailing dots; ``config`` if nothing is
+    left."""
+    return "".join(c if c.isalnum() or c in "._-" else "_" for c in name).strip(".") or "config"
 
 
 def _software() -> dict[str, str]:
