@@ -123,7 +123,10 @@ def test_noise_ip_freq_and_user_files(tmp_path, no_figure_pixels):
     assert (tmp_path / "o" / "ip20mhz" / "noise.h5").exists()
     assert not (tmp_path / "o" / "ip30mhz").exists()
     # a 1e-3 m/rtHz requirement is met everywhere
-    assert result.output.count("met (") == 6 and "VIOLATED" not in result.output
+    # (the table's legend line names "VIOLATED in:"; the six DOF rows are what is judged)
+    rows = [line for line in result.output.splitlines()
+            if "met (" in line or "VIOLATED in " in line]
+    assert len(rows) == 6 and all("met (" in row for row in rows), result.output
     with h5py.File(tmp_path / "o" / "ip20mhz" / "noise.h5", "r") as f:
         ground = f["ground"]["z"][()]
         grid = f["frequency_hz"][()]
