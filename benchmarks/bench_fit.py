@@ -9,6 +9,13 @@ candidate, up to two effects, write fit.json, fit.h5, fit.png, fitted.yaml)::
     python benchmarks/bench_fit.py --json     # the same as JSON
     python benchmarks/bench_fit.py --command "python -c '...'"   # another version's CLI
     python benchmarks/bench_fit.py --in-process   # fit_measurement alone, no CLI
+    python benchmarks/bench_fit.py --only set --repeats 1   # the set case alone
+
+The set case: the six diagonal measurements of one isolator (600 points each, one truth:
+the baseline with each DOF's knobs in turn perturbed as ``hamsas synth --perturb 0.1``
+does, so a knob two DOFs share is drawn once per DOF in turn, no effect), fitted jointly
+(``hamsas fit SET.yaml``) against the six files fitted one after another (``hamsas fit
+FILE --dof D``), each a fresh process, in this run; the ratio is joint / sum of singles.
 
 Timings are wall-clock medians of ``--repeats`` runs on this machine (2 cores shared).
 ``--in-process`` times ``fit_measurement`` in this process (its two forked workers
@@ -44,6 +51,7 @@ from hamsas_cli.io.measured import write_csv
 CASES = [("z", "none"), ("z", "hysteretic_damping"), ("z", "little_pendulum_vertical"),
          ("x", "none"), ("x", "internal_resonance"), ("x", "tilt_coupling")]
 POINTS = 600
+SET_DOFS = ("x", "y", "z", "rx", "ry", "rz")
 
 
 def synthetic(params, dof: str, effect: str, seed: int, with_truth: bool = False):
@@ -56,6 +64,50 @@ def synthetic(params, dof: str, effect: str, seed: int, with_truth: bool = False
     return (data, true, f_ip) if with_truth else data
 
 
+def set_files(params, folder: Path, seed: int) -> Path:
+    """The six diagonal measurements of one perturbed isolator and their SET.yaml."""
+    rng = np.random.default_rng(seed)
+    true, f_ip = params, 0.03
+    for dof in SET_DOFS:  # one truth: each DOF's knobs perturbed in turn
+        true, f_ip, _ = perturbed(true, f_ip, dof, rng, 0.1)
+    f = np.geomspace(0.01, 100, POINTS)
+    lines = ["measurements:"]
+    for dof in SET_DOFS:
+        write_csv(folder / f"{dof}.csv", synthesize(true, f_ip, f, dof, NoiseModel(), rng),
+                  [f"dof: {dof}"])
+        lines += [f"  - file: {dof}.csv", f"    dof: {dof}"]
+    path = folder / "set.yaml"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def timed(command: list[str]) -> float:
+    """Wall time of one ``hamsas`` command in a fresh process [s]."""
+    t = time.perf_counter()
+    subprocess.run(command, check=True, capture_output=True,
+                   env={**os.environ, "MPLBACKEND": "Agg"})
+    return time.perf_counter() - t
+
+
+def set_case(params, command: list[str], repeats: int, folder: Path) -> dict:
+    """The joint fit of the six diagonals against the six single fits one after another."""
+    path = set_files(params, folder, len(CASES))
+    joint, singles = [], []
+    for k in range(repeats):
+        out = folder / f"joint_{k}"
+        joint.append(timed([*command, "fit", "configs/baseline.yaml", str(path),
+                            "--out", str(out)]))
+        singles.append(sum(timed([*command, "fit", "configs/baseline.yaml",
+                                  str(folder / f"{dof}.csv"), "--dof", dof, "--out",
+                                  str(folder / f"single_{dof}_{k}")]) for dof in SET_DOFS))
+    report = json.loads((out / "fit.json").read_text())
+    joint_s, singles_s = statistics.median(joint), statistics.median(singles)
+    return {"measurements": len(SET_DOFS), "points_each": POINTS,
+            "verdict": report["verdict"], "effects_found": report["effect_labels"],
+            "joint_s": round(joint_s, 2), "six_singles_s": round(singles_s, 2),
+            "ratio": round(joint_s / singles_s, 3)}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true")
@@ -66,12 +118,16 @@ def main() -> None:
                         help="the hamsas command to time (e.g. an older checkout's: "
                         "'python -c \"import sys; sys.path.insert(0, DIR); from "
                         "hamsas_cli.cli import main; main()\"')")
+    parser.add_argument("--only", choices=("single", "set"), default=None,
+                        help="the single cases or the set case alone (default: both)")
     args = parser.parse_args()
     params = load_config()
     command = shlex.split(args.command)
-    rows = []
+    rows, joint = [], None
     with tempfile.TemporaryDirectory() as tmp:
-        for seed, (dof, effect) in enumerate(CASES):
+        if args.only != "single" and not args.in_process:
+            joint = set_case(params, command, args.repeats, Path(tmp))
+        for seed, (dof, effect) in enumerate(CASES if args.only != "set" else ()):
             m = synthetic(params, dof, effect, seed)
             csv = Path(tmp) / f"{dof}_{effect}.csv"
             write_csv(csv, m)
@@ -99,17 +155,25 @@ def main() -> None:
                          "baseline_error_db": round(report["baseline_error_db"], 3),
                          "final_error_db": round(report["final_error_db"], 3),
                          "fit_s": round(statistics.median(times), 2)})
-    median = statistics.median(r["fit_s"] for r in rows)
+    median = statistics.median(r["fit_s"] for r in rows) if rows else None
     report = {"points": POINTS, "machine": f"{platform.processor() or platform.machine()}, "
               f"{os.cpu_count()} cores", "python": platform.python_version(),
               "command": "in process" if args.in_process else args.command, "cases": rows,
-              "median_fit_s": median}
+              "median_fit_s": median, "set": joint,
+              "load_average": os.getloadavg()[0]}
     if args.json:
         print(json.dumps(report, indent=2))
         return
     what = "fit_measurement in process" if args.in_process else "hamsas fit end to end"
     print(f"{what} on {POINTS} points ({report['machine']}, Python "
           f"{report['python']}); median of {args.repeats} runs per case")
+    if joint is not None:
+        print(f"set of {joint['measurements']} diagonals x {POINTS} points: joint "
+              f"{joint['joint_s']:.2f} s ({joint['verdict']}), six single fits one after "
+              f"another {joint['six_singles_s']:.2f} s, joint / sum of singles "
+              f"{joint['ratio']:.2f}")
+    if not rows:
+        return
     print(f"{'dof':<4} {'effect in data':<26} {'verdict':<20} {'found':<30} {'error dB':>16} "
           f"{'fit s':>6}")
     for r in rows:
