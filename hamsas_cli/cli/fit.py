@@ -226,9 +226,8 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
         typer.echo(f"disagreement: {d.description}")
     knobs = {p.name for p in joint.baseline.parameters}
     for p in joint.fit.parameters:  # the knobs declared -> fitted, each effect's own values
-        typer.echo(f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> " if p.name in knobs
-                   else f"effect {p.name}: ", nl=False)
-        typer.echo(f"{p.value:.6g} ± {p.uncertainty:.2g} {p.unit}")
+        typer.echo((f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> " if p.name in knobs
+                    else f"effect {p.name}: ") + _value(p))
     typer.echo(f"why: {verdict[1]}")
     if "fitted.yaml" not in written:
         typer.echo("fitted.yaml not written: the fitted model is no valid config (fit.json: "
