@@ -50,10 +50,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from hamsas_cli.dofs import TABLE_DOFS
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.assembly import Model, assemble_terms
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.transmissibility import transmissibility
+from hamsas_cli.units import DB_PER_NEPER
 
 if TYPE_CHECKING:
     import control
@@ -94,8 +96,6 @@ best of all candidates (baseline: 3 branches; 6 reach 3.013, 3 reach 3.029 x tar
 
 _FIT_PER_DECADE, _FIT_WINDOW = 30, (4.0, 17)
 _ERROR_PER_DECADE, _ERROR_WINDOW = 200, (6.0, 61)
-_DB_PER_NEPER = 20 / math.log(10)
-_TABLE = ("x", "y", "z", "rx", "ry", "rz")
 
 
 @dataclass(frozen=True)
@@ -308,7 +308,7 @@ def _minimax(rows: tuple[np.ndarray, np.ndarray], basis: np.ndarray,
     a = jac[:, None] * basis[index]
     b = 1j * jac
     blocks, rhs = [], []
-    for part, tol in ((np.real, TARGET_DB / _DB_PER_NEPER), (np.imag, math.radians(TARGET_DEG))):
+    for part, tol in ((np.real, TARGET_DB / DB_PER_NEPER), (np.imag, math.radians(TARGET_DEG))):
         ar, br = part(a) / tol, part(b) / tol
         one = np.ones((len(br), 1))
         blocks += [np.hstack([ar, -one]), np.hstack([-ar, -one])]
@@ -471,14 +471,14 @@ def measure_error(model: Model, ss: StateSpace,
     fitted = frequency_response(ss, grid)[:, :6, :6]
     significant = np.abs(direct) > SIGNIFICANT
     ratio = np.where(significant, fitted / np.where(significant, direct, 1.0), 1.0)
-    err_db = np.abs(_DB_PER_NEPER * np.log(np.abs(ratio)))
+    err_db = np.abs(DB_PER_NEPER * np.log(np.abs(ratio)))
     err_deg = np.abs(np.degrees(np.angle(ratio)))
     out: dict[str, float | str] = {}
     for key, err in (("db", err_db), ("deg", err_deg)):
         k, i, j = np.unravel_index(int(np.argmax(err)), err.shape)
         out[f"max_error_{key}"] = float(err[k, i, j])
         out[f"worst_{key}_hz"] = float(grid[k])
-        out[f"worst_{key}_entry"] = f"{_TABLE[i]}/{_TABLE[j]}"
+        out[f"worst_{key}_entry"] = f"{TABLE_DOFS[i]}/{TABLE_DOFS[j]}"
     return out
 
 
@@ -510,7 +510,7 @@ def state_space(model: Model, band_hz: tuple[float, float] = DEFAULT_BAND_HZ,
               + tuple(f"s_{signal_name(x)}" for x in coords) + internal)
     inputs = (tuple(signal_name(x) for x in ground_names)
               + tuple(f"force_{signal_name(x)}" for x in coords))
-    outputs = (tuple(f"table_{x}" for x in _TABLE)
+    outputs = (tuple(f"table_{x}" for x in TABLE_DOFS)
                + tuple(f"q_{signal_name(x)}" for x in coords))
     for kind, names in (("state", states), ("input", inputs), ("output", outputs)):
         if len(set(names)) != len(names):
