@@ -81,6 +81,28 @@ def test_response_equals_the_plain_forward_model(baseline, index):
                                        measured_response(*_pair(build(point)), F, dof), rtol=1e-9)
 
 
+def test_a_knob_of_another_dof_moved_keeps_the_response_right(baseline):
+    # x read over the knobs of x and z, as in a joint fit: moving z's knobs one at a time
+    # (a profile scan) may reuse x's last solve, which must then still be x's response
+    names = list(dict.fromkeys(k.name for dof in ("x", "z") for k in active_knobs(baseline,
+                                                                                   dof)))
+    origin = np.log([Model(baseline, 0.03).knob(k) for k in names])
+
+    def build(x):
+        return Model(baseline, 0.03).with_knobs(
+            dict(zip(names, np.exp(origin + 0.3 * x).tolist(), strict=True)))
+
+    forward = Forward(F, "x", build, np.zeros(len(names)))
+    x = np.zeros(len(names))
+    forward.log_jacobian(x, np.full(len(names), 10.0))
+    for k in range(len(names)):
+        x = x.copy()
+        x[k] += 0.1
+        # The same linear systems solved by two routes: rounding only.
+        np.testing.assert_allclose(forward.response(x),
+                                   measured_response(*_pair(build(x)), F, "x"), rtol=1e-9)
+
+
 @pytest.mark.parametrize("index", range(9))
 def test_jacobian_equals_a_finite_difference_of_the_whole_response(baseline, index):
     name, dof, params = _structures(baseline)[index]

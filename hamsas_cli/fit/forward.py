@@ -176,6 +176,7 @@ class Forward:
         self._part_m: list[np.ndarray] = [np.zeros((4, self.n, self.n)) for _ in self.parts]
         self._point: tuple[np.ndarray, Parameters, np.ndarray, np.ndarray, np.ndarray,
                            np.ndarray] | None = None
+        self._solved: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     # ------------------------------------------------------------------ pieces
     def _part_matrices(self, i: int, params: Parameters, fi: float) -> np.ndarray:
@@ -205,11 +206,17 @@ class Forward:
             params, fi = _unpacked(self.build(x))
             mats = self._matrices(x, params, fi)
             s = _driven(mats, self.n_free, self.j)
-            q = np.zeros((len(self.f), len(s)), dtype=complex)
-            if len(s):
-                with np.errstate(all="ignore"):
-                    q = -_batched_solve(self._z(mats, s, s),
-                                        self._z(mats, s, np.array([self.j])))[..., 0]
+            block = mats[:, s][:, :, np.append(s, self.j)]  # all the solve below reads
+            if (self._solved is not None and np.array_equal(self._solved[0], s)
+                    and np.array_equal(self._solved[1], block)):
+                q = self._solved[2]  # a knob of another DOF moved: the same solve
+            else:
+                q = np.zeros((len(self.f), len(s)), dtype=complex)
+                if len(s):
+                    with np.errstate(all="ignore"):
+                        q = -_batched_solve(self._z(mats, s, s),
+                                            self._z(mats, s, np.array([self.j])))[..., 0]
+                self._solved = (s, block, q)
             column = self.output[:, self.j] + q @ self.output[:, s].T
             reading = sensor_signal(params, self.f, column, self.dof)
         except (ModelError, np.linalg.LinAlgError):
