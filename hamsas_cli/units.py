@@ -1,4 +1,5 @@
-"""Decibels, written once: every dB in hamsas (tables, files, figures) comes from here."""
+"""Decibels and config-key units, written once: every dB in hamsas (tables, files, figures)
+and every unit read from a config key's name (HDF5 ``units``, axis labels) comes from here."""
 
 from __future__ import annotations
 
@@ -41,3 +42,17 @@ def power_db(ratio: np.ndarray | float) -> np.ndarray:
     """``10 log10 ratio`` [dB] of a power ratio (``|T|^2``, a PSD ratio); zero gives -inf."""
     with np.errstate(divide="ignore"):
         return 10 * np.log10(ratio)
+
+
+KEY_SUFFIX_UNITS = (
+    ("_m_per_rthz", "m/Hz^(1/2)"), ("_kg_m2", "kg m^2"), ("_m_s2", "m/s^2"),
+    ("_n_s_m", "N s/m"), ("_m_s", "m/s"), ("_hz", "Hz"), ("_kg", "kg"), ("_m", "m"),
+    ("_s", "s"), ("_rad", "rad"), ("_db", "dB"),
+)
+"""(suffix of a config key's name, astropy unit string), longest suffix first."""
+
+
+def key_unit(key: str) -> str:
+    """Astropy unit string of a config key, read from its name (``""``: dimensionless)."""
+    name = key.split(".")[-1]
+    return next((unit for suffix, unit in KEY_SUFFIX_UNITS if name.endswith(suffix)), "")

@@ -44,6 +44,7 @@ from hamsas_cli.noise.ground import NoiseInputs
 from hamsas_cli.solve.modes import Mode
 from hamsas_cli.solve.statespace import ERROR_COVERS, Approximation, StateSpace
 from hamsas_cli.solve.transmissibility import Transmissibility
+from hamsas_cli.units import key_unit
 
 if TYPE_CHECKING:
     import h5py
@@ -147,19 +148,6 @@ _MATRIX_ENTRY_UNITS = {
 
 #: Unit of a config key from its name's suffix (the config puts the SI unit in each key
 #: name; a key without one is dimensionless). Longest suffixes first.
-_KEY_SUFFIX_UNITS = (
-    ("_m_per_rthz", "m/Hz^(1/2)"), ("_kg_m2", "kg m^2"), ("_m_s2", "m/s^2"),
-    ("_n_s_m", "N s/m"), ("_m_s", "m/s"), ("_hz", "Hz"), ("_kg", "kg"), ("_m", "m"),
-    ("_s", "s"), ("_rad", "rad"), ("_db", "dB"),
-)
-
-
-def key_unit(key: str) -> str:
-    """Astropy unit string of a config key, read from its name (``""``: dimensionless)."""
-    name = key.split(".")[-1]
-    return next((unit for suffix, unit in _KEY_SUFFIX_UNITS if name.endswith(suffix)), "")
-
-
 def _units(obj: h5py.HLObject, units: str | Sequence[object], description: str = "") -> None:
     """``units`` (an astropy unit string, or an array of them) and ``description``."""
     obj.attrs["units"] = units if isinstance(units, str) else strings(units)

@@ -16,7 +16,7 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 
-from hamsas_cli.units import amplitude_db
+from hamsas_cli.units import amplitude_db, key_unit
 
 FIGURE_FLOOR_DB = -400.0
 """Where an exact zero is drawn on a dB axis (1e-20), so that it stays on the figure."""
@@ -73,13 +73,9 @@ _VARIANT_STYLES = (("-", 2.8), ((0, (6, 2)), 1.7), ((0, (1.5, 1.5)), 1.7),
 """(line style, width [pt]) of the 1st, 2nd, ... variant: each later curve is thinner,
 broken and drawn on top, so that two equal curves both stay visible."""
 
-_KEY_UNITS = (
-    ("_m_per_rthz", r"m/$\sqrt{\mathrm{Hz}}$"), ("_kg_m2", r"kg m$^2$"),
-    ("_m_s2", r"m/s$^2$"), ("_n_s_m", "N s/m"), ("_m_s", "m/s"), ("_hz", "Hz"),
-    ("_kg", "kg"), ("_m", "m"), ("_s", "s"), ("_rad", "rad"), ("_db", "dB"),
-)
-"""Unit of a config key from its name's suffix, longest suffix first (the same suffixes as
-:func:`hamsas_cli.io.hdf5.key_unit`, which this floor may not import)."""
+_MATHTEXT_UNITS = {"m/Hz^(1/2)": r"m/$\sqrt{\mathrm{Hz}}$", "kg m^2": r"kg m$^2$",
+                   "m/s^2": r"m/s$^2$"}
+"""A unit string of :func:`hamsas_cli.units.key_unit` as an axis label draws it."""
 
 
 def variant_color(name: str) -> str:
@@ -127,8 +123,8 @@ def key_label(key: str, unit: str | None = None) -> str:
     -> m, ``_kg`` -> kg, ...); a key without a known suffix is dimensionless, ``[1]``.
     """
     if unit is None:
-        name = key.split(".")[-1]
-        unit = next((u for suffix, u in _KEY_UNITS if name.endswith(suffix)), "")
+        unit = key_unit(key)
+        unit = _MATHTEXT_UNITS.get(unit, unit)
     return f"{key} [{unit or 1}]"
 
 
