@@ -32,6 +32,14 @@ UNITS: dict[str, int] = {
 
 _MEMORY = re.compile(r"\s*([0-9]*\.?[0-9]+(?:[eE][+-]?[0-9]+)?)\s*([A-Za-z]*)\s*")
 
+RUN_BYTES = 200 * 10**6
+"""What every command grows by beyond its start-up whatever its size [bytes], added to each
+estimate by :func:`require_memory`: the late imports (scipy, matplotlib, h5py, control) and
+drawing the figures. The growth of the maximum resident size beyond start-up of the
+smallest runs measured 114 MB (sweep) to 197 MB (transmissibility), the intercept of two
+sizes of each command; re-measure: ``python benchmarks/bench_memory.py``
+(docs/reliability.md, "Memory limits")."""
+
 DEFAULT_FRACTION = 0.5
 """The default limit as a fraction of the available memory: what is left covers the
 interpreter, the other programs, and an estimate that is low by up to a factor 2
@@ -129,7 +137,8 @@ def require_memory(what: str, needed_bytes: int, limit_bytes: int,
     what : str
         What needs it, with its sizes: ``"transmissibility: 1e+08 points x 2 variants"``.
     needed_bytes : int
-        The estimate [bytes] (an estimator of the computation).
+        The estimate [bytes] of the computation (its estimator); :data:`RUN_BYTES` is
+        added, so the total compares with the growth beyond the process's start-up.
     limit_bytes : int
         The limit [bytes]: ``--max-memory``, or :func:`default_memory_limit_bytes`.
     remedy : str
@@ -141,6 +150,7 @@ def require_memory(what: str, needed_bytes: int, limit_bytes: int,
         ``transmissibility: 1e+08 points x 2 variants need ~19.2 GB; the limit is 3.9 GB
         (--max-memory): fewer --points, or raise --max-memory``.
     """
+    needed_bytes = int(needed_bytes) + RUN_BYTES
     if needed_bytes > limit_bytes:
         raise ConfigError(f"{what} need ~{format_bytes(needed_bytes)}; the limit is "
                           f"{format_bytes(limit_bytes)} (--max-memory): {remedy}, or raise "

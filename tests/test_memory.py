@@ -1,6 +1,9 @@
-"""Memory limits (issue 12, item 3): sizes, the one-line refusal, and honest estimates.
+"""Memory limits (issue 12, item 3; issue 18, item 5): sizes, the one-line refusal, and
+honest estimates.
 
-Each estimator is held to a factor 2 of the peak tracemalloc measures on a modest run
+Every writing command is held to its ``need ~X``: the growth of its maximum resident size
+beyond start-up at most 1.25x the estimate, the estimate at most 4x the growth
+(:data:`OVER`, :data:`UNDER`; the last test). Each estimator is held to a factor 2 of the peak tracemalloc measures on a modest run
 (numpy registers its buffers with tracemalloc, so the peak is the arrays' real high-water
 mark). Why 2: the default limit is half of the available memory
 (:data:`hamsas_cli.resources.DEFAULT_FRACTION`), so a run whose estimate passes it needs at
@@ -12,8 +15,11 @@ that change between versions; a looser one would make the limit meaningless.
 
 from __future__ import annotations
 
+import contextlib
 import gc
+import sys
 import tracemalloc
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -94,10 +100,13 @@ def test_parse_memory_refuses_in_one_line(text):
 
 
 def test_require_memory_names_what_and_the_numbers():
-    require_memory("fits", 10**9, 10**9)  # at the limit: allowed
+    """The estimate given plus what every run costs (RUN_BYTES) meets the limit."""
+    require_memory("fits", 10**9 - resources.RUN_BYTES, 10**9)  # at the limit: allowed
+    with pytest.raises(ConfigError, match="need ~1 GB"):
+        require_memory("fits", 10**9 - resources.RUN_BYTES + 1, 10**9)
     with pytest.raises(ConfigError) as error:
-        require_memory("transmissibility: 1e+08 points x 2 variants", 19_200_000_000,
-                       3_900_000_000, "fewer --points")
+        require_memory("transmissibility: 1e+08 points x 2 variants",
+                       19_200_000_000 - resources.RUN_BYTES, 3_900_000_000, "fewer --points")
     assert str(error.value) == (
         "transmissibility: 1e+08 points x 2 variants need ~19.2 GB; the limit is 3.9 GB "
         "(--max-memory): fewer --points, or raise --max-memory")
@@ -156,7 +165,8 @@ def test_a_huge_transmissibility_is_refused_with_its_numbers(baseline):
     needed = transmissibility_memory_bytes(model, 10**8, results=2)
     assert needed > 2 * 10**8 * 36 * 16  # two results of 576 B per point at least
     with pytest.raises(ConfigError, match=rf"^transmissibility: 1e\+08 points x 2 variants "
-                       rf"need ~{format_bytes(needed)}; the limit is 3\.9 GB"):
+                       rf"need ~{format_bytes(needed + resources.RUN_BYTES)}; the limit is "
+                       r"3\.9 GB"):
         require_memory("transmissibility: 1e+08 points x 2 variants", needed, 3_900_000_000,
                        "fewer --points")
 
@@ -271,3 +281,48 @@ def test_each_command_refuses_above_max_memory_before_writing(tmp_path, args):
     line = result.output.strip()
     assert "\n" not in line and "the limit is 1 MB (--max-memory)" in line and "need ~" in line
     assert not out.exists() and not list(tmp_path.iterdir())
+
+
+# --------------------------------------------------------------------------- whole commands
+BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
+sys.path.insert(0, str(BENCH))
+
+import bench_memory  # noqa: E402
+
+OVER = 1.25
+"""The growth may exceed the estimate by at most this factor (issue 18 item 5): with the
+default limit at half the available memory, a run that passes uses at most 5/8 of it."""
+
+UNDER = 4.0
+"""The estimate may exceed the growth by at most this factor: one :data:`hamsas_cli.resources.RUN_BYTES` stands
+for every command's late imports and figures, 60 MB (synth) to 200 MB (transmissibility),
+so the lightest runs are over by ~3; the 10x of the old Monte Carlo histogram fails."""
+
+
+@pytest.mark.parametrize("args", [
+    ["transmissibility", "--points", "4000"],
+    ["noise", "--set", "noise.frequency_grid.points=4000"],
+    ["tune", "--set", "noise.frequency_grid.points=2000"],
+    ["damp", "--set", "noise.frequency_grid.points=1000"],
+    ["sweep", "--set", "ip.frequency_hz=0.02:0.04:10"],
+    ["montecarlo", "--workers", "1", "-n", "100", "--points", "200"],
+    ["montecarlo", "--workers", "1", "-n", "40", "--points", "20000"],
+    ["statespace"],
+    ["synth", "--dof", "x", "--points", "2000"],
+    ["fit", "m2000.csv", "--dof", "x"],
+], ids=lambda args: " ".join(args[:3]))
+def test_the_estimate_holds_the_growth_beyond_start_up(args):
+    """Each command, in a fresh process: the growth of its maximum resident size beyond
+    start-up (VmHWM, docs/reliability.md) against the ``need ~X`` it refuses with.
+    Sizes are small (a few s of CPU each); benchmarks/bench_memory.py runs larger ones."""
+    def refused(args, folder):  # in this process: no second start-up to pay for
+        with contextlib.chdir(folder):
+            result = CliRunner().invoke(app, [*args, "--max-memory", "1", "--out", "r"])
+        assert result.exit_code == 2, result.output
+        return bench_memory.stated_bytes(result.output)
+
+    estimate, growth = bench_memory.measure(args, refused)
+    assert growth <= OVER * estimate, (
+        f"grew {format_bytes(growth)} beyond start-up, estimate {format_bytes(estimate)}")
+    assert estimate <= UNDER * growth, (
+        f"estimate {format_bytes(estimate)}, grew only {format_bytes(growth)}")

@@ -694,6 +694,7 @@ def statespace_command(
         help="Maxwell branches per loss direction (default: the fewest that meet 0.5 dB/3 deg,"
              " or else come within 2 % of the best passive fit; 3 on the baseline).")] = None,
     set_: SetOpt = None,
+    max_memory: MaxMemoryOpt = None,
 ) -> None:
     """State-space model (A, B, C, D; named states, inputs, outputs) for time-domain work.
 
@@ -728,6 +729,9 @@ def statespace_command(
         raise HamsasError(f"-o {output}: the config has {len(variants)} IP variants ("
                           f"{', '.join(v.name for v in variants)}); expected one (--ip-freq "
                           "F), or a run folder (--out) for one file per variant")
+    # one variant at a time on a fixed fit grid: RUN_BYTES covers it (166 MB measured,
+    # python benchmarks/bench_memory.py --only statespace)
+    check_memory(max_memory, f"statespace: {len(variants)} variants", 0)
     chash, yaml_text = config_hash(params), to_yaml(params)
 
     def export(variant: Any, path: Path, shown: Path) -> None:

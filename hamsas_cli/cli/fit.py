@@ -70,7 +70,15 @@ from hamsas_cli.io.run import folder_name
 FIT_BYTES_PER_POINT = 3500
 """Peak memory of ``hamsas fit`` per measured point [bytes], beyond its start-up: the
 maximum resident size grows by 3.4 kB per point from 4000 to 20000 synth points (the fit,
-fit.png and fit.h5; the fit alone allocates 1.9-2.5 kB, tracemalloc). docs/reliability.md."""
+fit.png and fit.h5; the fit alone allocates 1.9-2.5 kB, tracemalloc), on top of
+:data:`hamsas_cli.resources.RUN_BYTES`. Re-measure: ``python benchmarks/bench_memory.py
+--only fit``. docs/reliability.md."""
+
+SYNTH_BYTES_PER_POINT = 1200
+"""Peak memory of ``hamsas synth`` per point [bytes], beyond its start-up: the maximum
+resident size grows by 1.2 kB per point from 4000 to 20000 points (66 to 85 MB, most of it
+:data:`hamsas_cli.resources.RUN_BYTES`). Re-measure: ``python benchmarks/bench_memory.py
+--only synth``."""
 
 DofOpt = Annotated[Dof, typer.Option("--dof", help="DOF measured.")]
 
@@ -357,6 +365,7 @@ def synth_command(
     = -110.0,
     averages: Annotated[int, typer.Option(help="Averages (sets coherence vs noise).")] = 10,
     set_: SetOpt = None,
+    max_memory: MaxMemoryOpt = None,
 ) -> None:
     """Measured-like test data: the model plus an effect, perturbed knobs, realistic noise.
 
@@ -378,6 +387,8 @@ def synth_command(
     if not 2 <= points <= MAX_MEASURED_POINTS:  # from the integer, before any array
         raise HamsasError(f"--points {points}: expected 2 to {MAX_MEASURED_POINTS} (the most "
                           "hamsas fit reads)")
+    check_memory(max_memory, f"synth: {points} points", SYNTH_BYTES_PER_POINT * points,
+                 "fewer --points")
     for name, limits, value in (("--perturb", PERTURBATION, perturb),
                                 ("--noise-db", MAGNITUDE_NOISE, noise_db),
                                 ("--noise-deg", PHASE_NOISE, noise_deg),

@@ -75,6 +75,13 @@ cross-couplings (plus 8 bytes per tolerance key: its deviations)."""
 HISTOGRAM_COPIES = 2
 """Merged histograms held at once (the merged one and the next merge's result)."""
 
+HISTOGRAM_WINDOW_BINS = 400
+"""Bins a histogram's window spans [count]: 317-381 of the :data:`N_BINS` on the shipped
+tolerances (200 to 2000 variants, 1000 to 100000 points); wider tolerances widen it. The
+estimate used to take all 2402 bins, 6x over (``montecarlo --points 100000`` refused on a
+machine that runs it). Re-measure: ``python benchmarks/bench_memory.py --only montecarlo``.
+"""
+
 PLAN_POINT_BYTES = 600
 """The plan's arrays per frequency [bytes]: the grid, the ground and requirement PSDs, the
 nominal |T_ii|^2 and its evaluation, and the noise inputs they come from."""
@@ -353,7 +360,7 @@ def run_chunk(plan: MonteCarloPlan, start: int, stop: int) -> Partial:
         cell = np.arange(6 * nf).reshape(6, nf)[None]
         flat = (cell * width + (bins - lo))[solved]
         counts = np.bincount(flat, minlength=6 * nf * width).reshape(6, nf, width)
-        histogram = Histogram(lo, counts.astype(np.int64))
+        histogram = Histogram(lo, counts.astype(np.int64, copy=False))
     segment = Segment(start, result.status, result.condition, result.min_margin,
                       result.band_margin, result.cross_coupling)
     return Partial(histogram, (segment,))
@@ -368,8 +375,8 @@ def montecarlo_memory_bytes(n_variants: int, n_frequencies: int, n_keys: int, ch
     (:data:`VARIANT_ROW_BYTES` and their deviations) and :data:`HISTOGRAM_COPIES` merged
     histograms. When they are gathered: the rows twice (the segments and their
     concatenation), their 6 x 6 cross-couplings in dB, and the histograms. The histogram
-    is taken over all :data:`N_BINS` bins, an upper bound: the window its counts occupy
-    depends on the variants (390 of 2402 bins on the shipped tolerances). Plus the plan's
+    is taken over :data:`HISTOGRAM_WINDOW_BINS` bins, the window its counts occupy on the
+    shipped tolerances (measured; wider tolerances widen it). Plus the plan's
     inputs on the grid (:data:`PLAN_POINT_BYTES` per frequency) and
     :data:`WORKER_PROCESS_BYTES` per local worker process beyond this one. The chunks
     bound the working set, so more variants cost time and only their rows' memory.
@@ -387,7 +394,7 @@ def montecarlo_memory_bytes(n_variants: int, n_frequencies: int, n_keys: int, ch
     n, nf = int(n_variants), int(n_frequencies)
     running = max(int(workers), 1) * min(int(chunk), n)
     row = VARIANT_ROW_BYTES + 8 * int(n_keys)
-    histogram = 6 * nf * N_BINS * 8
+    histogram = 6 * nf * min(HISTOGRAM_WINDOW_BINS, N_BINS) * 8
     chunks = 0 if workers == 0 else running * (CHUNK_VARIANT_BYTES + CHUNK_POINT_BYTES * nf)
     while_running = chunks + n * row + HISTOGRAM_COPIES * histogram
     gathering = n * (2 * row + 36 * 8) + HISTOGRAM_COPIES * histogram
