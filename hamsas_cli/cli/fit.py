@@ -67,12 +67,12 @@ from hamsas_cli.io.measurement_set import (
 from hamsas_cli.io.provenance import SYNTH_TRUTH_SCHEMA, check_replaceable
 from hamsas_cli.io.run import folder_name
 
-FIT_BYTES_PER_POINT = 3500
-"""Peak memory of ``hamsas fit`` per measured point [bytes], beyond its start-up: the
-maximum resident size grows by 3.4 kB per point from 4000 to 20000 synth points (the fit,
-fit.png and fit.h5; the fit alone allocates 1.9-2.5 kB, tracemalloc), on top of
-:data:`hamsas_cli.resources.RUN_BYTES`. Re-measure: ``python benchmarks/bench_memory.py
---only fit``. docs/reliability.md."""
+FIT_BYTES_PER_POINT = 11_000
+"""Peak memory of ``hamsas fit`` per measured point [bytes], beyond its start-up and
+:data:`hamsas_cli.resources.RUN_BYTES`: the high-water mark grows from 172 MB at 4000 to
+347 MB at 20000 synth points, 10.9 kB per point (the fit, fit.png and fit.h5; 3.5 kB,
+measured as the slope of ru_maxrss, left a 20000-point fit 1.28x over its estimate).
+Re-measure: ``python benchmarks/bench_memory.py --only fit``. docs/reliability.md."""
 
 SYNTH_BYTES_PER_POINT = 1200
 """Peak memory of ``hamsas synth`` per point [bytes], beyond its start-up: the maximum
