@@ -15,6 +15,7 @@ from hamsas_cli.config import load_config
 from hamsas_cli.fit.joint import fit_measurements
 from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
+from hamsas_cli.fit.problem import Part, Problem
 from hamsas_cli.fit.set_verdict import disagreements, entry_fits, set_verdict, single_fits
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
 
@@ -112,3 +113,23 @@ def test_a_gain_error_of_one_sensor_is_named_on_that_sensor_only():
                                                               rel=1e-12)
     assert plain[1].error_db > 0.3 > fits[1].error_db, (plain[1].error_db, fits[1].error_db)
     assert set_verdict(joint, measurements, fits)[0] == "effect_found"
+
+
+def _parts_problem(dofs: tuple[str, ...]) -> Problem:
+    parts = tuple(Part(d, d, d, f"{d}.csv", 10 * i, 10 * (i + 1), True)
+                  for i, d in enumerate(dofs))
+    n = 10 * len(dofs)
+    return Problem(parts, np.tile(np.geomspace(0.1, 10, 10), len(dofs)), np.zeros(n, complex),
+                   np.ones(n))
+
+
+def test_the_legs_inertia_is_fitted_once_per_quantity_in_a_set(baseline):
+    """x fits the legs' pitch inertia (yy), y their roll inertia (xx), rz the two scaled
+    together: with x, y and rz in one set, the third is no quantity of its own (it made
+    the joint Jacobian singular: '± inf' on a six-DOF set)."""
+    names = {k.name for k in _parts_problem(("x", "y", "rz")).knobs(baseline)}
+    assert {"ip.inertia_kg_m2.xx", "ip.inertia_kg_m2.yy"} <= names
+    assert "ip.inertia_kg_m2.xx_yy" not in names
+    # with only one of x, y, the rz knob still carries the other inertia
+    assert "ip.inertia_kg_m2.xx_yy" in {k.name for k in _parts_problem(("x", "rz")).knobs(
+        baseline)}

@@ -21,7 +21,7 @@ import numpy as np
 
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
-from hamsas_cli.fit.knobs import Knob, Model, active_knobs
+from hamsas_cli.fit.knobs import LEG_TRANSVERSE_INERTIA, Knob, Model, active_knobs
 from hamsas_cli.fit.sensor import measured_response
 
 COARSE_POINTS = 100
@@ -107,10 +107,16 @@ class Problem:
         return mask
 
     def knobs(self, params: Parameters) -> tuple[Knob, ...]:
-        """The union of the measurements' knobs, each once, in the first one's order."""
+        """The union of the measurements' knobs, each once, in the first one's order.
+
+        With x and y both measured, the legs' pitch and roll inertia are knobs of their
+        own, and rz's knob of the two scaled together (their geometric mean) would be a
+        third one for two quantities: it is left out (its value follows from them)."""
         out: dict[str, Knob] = {}
         for part in self.parts:
             out.update({k.name: k for k in active_knobs(params, part.dof) if k.name not in out})
+        if {"ip.inertia_kg_m2.xx", "ip.inertia_kg_m2.yy"} <= out.keys():
+            out.pop(LEG_TRANSVERSE_INERTIA, None)
         return tuple(out.values())
 
     def response(self, model: Model) -> np.ndarray:
