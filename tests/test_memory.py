@@ -303,13 +303,13 @@ so the lightest runs are over by ~3; the 10x of the old Monte Carlo histogram fa
     ["transmissibility", "--points", "4000"],
     ["noise", "--set", "noise.frequency_grid.points=4000"],
     ["tune", "--set", "noise.frequency_grid.points=2000"],
-    ["damp", "--set", "noise.frequency_grid.points=1000"],
+    ["damp", "--set", "noise.frequency_grid.points=500"],
     ["sweep", "--set", "ip.frequency_hz=0.02:0.04:10"],
     ["montecarlo", "--workers", "1", "-n", "100", "--points", "200"],
     ["montecarlo", "--workers", "1", "-n", "40", "--points", "20000"],
     ["statespace"],
     ["synth", "--dof", "x", "--points", "2000"],
-    ["fit", "m2000.csv", "--dof", "x"],
+    ["fit", "m600.csv", "--dof", "x"],
 ], ids=lambda args: " ".join(args[:3]))
 def test_the_estimate_holds_the_growth_beyond_start_up(args):
     """Each command, in a fresh process: the growth of its maximum resident size beyond
