@@ -138,6 +138,9 @@ def test_a_set_reads_every_reader_s_files_relative_to_itself(tmp_path):
     ("measurements:\n  - {file: a.csv}\n", r"measurements\[0\] \(a\.csv\): .*a\.csv: no DOF"),
     ("measurements:\n  - {file: bad.csv, dof: z}\n",
      r"measurements\[0\] \(bad\.csv\): .*bad\.csv: line 3: imag: 'oops': expected a number"),
+    ("measurements:\n  - {file: a.csv, dof: z, output_channel: H1:ISI-TABLE_Z}\n",
+     r"measurements\[0\] \(a\.csv\): .*a\.csv: output_channel given: channels choose a "
+     r"transfer function inside a DTT XML file; a \.csv file holds one"),
     ("measurements:\n  - {file: a.csv, dof: z}\n  - {file: ./a.csv, dof: z}\n",
      r"measurements\[1\] \(\./a\.csv\): the same data, dof z and input z as "
      r"measurements\[0\]: expected each measurement once"),
@@ -349,3 +352,12 @@ def test_a_set_run_writes_its_figure_and_a_fit_h5_that_reads_back(tmp_path):
         units = {name: f[f"measurements/1/{name}"].attrs["units"]
                  for name in ("frequency_hz", "measured", "declared_response")}
     assert units == {"frequency_hz": "Hz", "measured": "rad/rad", "declared_response": "rad/rad"}
+
+
+def test_a_channel_given_for_a_file_without_channels_is_refused(tmp_path):
+    """Review of issue 17: --output-channel on a CSV was ignored, and fit.json then named
+    it as the entry's channel although nothing had checked it."""
+    (tmp_path / "a.csv").write_text(CSV)
+    with pytest.raises(DataError, match=r"input_channel/output_channel given") as info:
+        read_measurement(tmp_path / "a.csv", "z", input_channel="A", output_channel="B")
+    assert "\n" not in str(info.value)

@@ -198,6 +198,12 @@ def read_measurement(
     """
     path = Path(path)
     suffix = path.suffix.lower()
+    given = [n for n, v in (("input_channel", input_channel),
+                            ("output_channel", output_channel)) if v is not None]
+    if given and suffix != ".xml":
+        raise DataError(f"{path}: {'/'.join(given)} given: channels choose a transfer "
+                        f"function inside a DTT XML file; a {suffix or 'file'} file holds one "
+                        "(nothing would check the channel): expected no channel")
     if suffix in (".h5", ".hdf5", ".xml"):  # no DOF stated: the file is checked first
         m = (read_hamsas_h5(path, dof or "z") if suffix != ".xml"
              else read_dtt_xml(path, dof or "z", input_channel, output_channel))
