@@ -6,7 +6,7 @@ import copy
 import math
 import os
 import re
-import time
+import tracemalloc
 from pathlib import Path
 
 import pytest
@@ -222,9 +222,15 @@ def test_alias_budget_and_expansion_budget():
         "a: &x 1\nb: [" + ", ".join(["*x"] * (MAX_ALIASES + 1)) + "]\n")
     bomb = ["l0: &l0 [a, a, a, a, a, a, a, a, a, a]"]
     bomb += [f"l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 10) + "]" for i in range(1, 7)]
-    start = time.perf_counter()
-    assert f"expands to more than {MAX_NODES} values" in refused("\n".join(bomb))
-    assert time.perf_counter() - start < 2.0
+    # refused while read, not after building it: 10^7 leaves would take >= 80 MB of list
+    # slots; the read stays far below (allocations traced, not time: the machine may be busy)
+    tracemalloc.start()
+    try:
+        assert f"expands to more than {MAX_NODES} values" in refused("\n".join(bomb))
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 20e6, peak
     assert "used inside its own anchor" in refused("a: &x [1, *x]")
 
 
@@ -254,9 +260,15 @@ def test_error_lines_never_repr_a_huge_value():
     shared: list = ["lol"] * 10
     for _ in range(8):
         shared = [shared] * 10  # 10^9 leaves, a few hundred objects
-    start = time.perf_counter()
-    shown = format_value(shared)
-    assert len(shown) <= 80 and time.perf_counter() - start < 0.1
+    # a repr of 10^9 leaves would allocate gigabytes: the shown value is built from a few
+    # hundred objects at most (allocations traced, not time)
+    tracemalloc.start()
+    try:
+        shown = format_value(shared)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert len(shown) <= 80 and peak < 1e6, (shown, peak)
     data = raw_baseline()
     data["optical_table"]["mass_kg"] = shared
     message = error_for(data)

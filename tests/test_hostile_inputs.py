@@ -23,7 +23,6 @@ import re
 import signal
 import tempfile
 import threading
-import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -419,10 +418,10 @@ def _one_line(args: list[str], out: Path | None = None) -> str:
 
 
 def test_alias_bomb_is_refused_while_read():
-    start = time.perf_counter()
+    # a hang is caught by _one_line's deadline; that the read never builds the expansion
+    # is proved by its allocations (tests/test_config.py), not by a wall-clock bound
     line = _one_line(["modes", str(HOSTILE / "alias_bomb.yaml")])
     assert f"expands to more than {MAX_NODES} values" in line, line
-    assert time.perf_counter() - start < 5.0
     assert len(line) < 300
 
 
