@@ -162,3 +162,19 @@ def test_montecarlo_workers_end_with_their_parent(tmp_path, signum):
     if signum == signal.SIGTERM:
         assert proc.returncode == 143 and "terminated" in err and "Traceback" not in err
         assert not (tmp_path / "mc").exists()
+
+
+def test_a_reader_that_closes_the_pipe_loses_no_run(tmp_path):
+    """Review (issue 18): `hamsas ... | head -1` raised EPIPE at the first line after the
+    reader left, inside the command: the run was discarded and the exit code was 1 (a bug's)
+    with no line. The run now finishes, publishes its folder and exits 0."""
+    out = tmp_path / "run"
+    proc = subprocess.Popen([*HAMSAS, "transmissibility", "--points", "60", "--ip-freq", "0.03",
+                             "--out", str(out)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, env={**os.environ, "MPLBACKEND": "Agg"})
+    proc.stdout.close()  # the reader is gone before the first line
+    err = proc.stderr.read().decode()
+    proc.stderr.close()
+    assert proc.wait(timeout=120) == 0, err
+    assert "Traceback" not in err and err.strip() == "", err
+    assert (out / "manifest.json").is_file() and (out / "ip30mhz" / "transmissibility.h5").is_file()

@@ -25,6 +25,35 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
     print(f"hamsas: warning: {kind}{' '.join(str(message).split())}", file=sys.stderr)
 
 
+class _ReaderGone:
+    """A text stream that stops writing, silently, once its reader has closed the pipe
+    (``hamsas fit ... | head -1``): the run goes on and publishes its folder, and the
+    exit code is the run's. Without it the first line after the pipe closed raised
+    EPIPE inside the command, its run was discarded and click exited 1, the code of a
+    bug, with no line."""
+
+    def __init__(self, stream) -> None:
+        self._stream, self._gone = stream, False
+
+    def write(self, text: str) -> int:
+        if not self._gone:
+            try:
+                return self._stream.write(text)
+            except BrokenPipeError:
+                self._gone = True
+        return len(text)
+
+    def flush(self) -> None:
+        if not self._gone:
+            try:
+                self._stream.flush()
+            except BrokenPipeError:
+                self._gone = True
+
+    def __getattr__(self, name: str):
+        return getattr(self._stream, name)
+
+
 def main() -> None:
     """Entry point of the ``hamsas`` script.
 
@@ -35,6 +64,7 @@ def main() -> None:
     """
     interrupt.install()
     warnings.showwarning = _one_line_warning
+    sys.stdout = _ReaderGone(sys.stdout)
     code = 1
     try:
         code = _run()
