@@ -15,18 +15,15 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hamsas_cli.config.parameters import (
-    MAX_ALIASES,
-    MAX_DEPTH,
-    MAX_NODES,
     baseline_path,
     config_hash,
-    format_value,
     load_config,
     parse_yaml,
     read_yaml,
     validate,
     with_ip_variants,
 )
+from hamsas_cli.config.yaml_text import MAX_ALIASES, MAX_DEPTH, MAX_NODES, format_value
 from hamsas_cli.errors import ConfigError, DataError
 from hamsas_cli.montecarlo.tolerances import load_tolerances
 from hamsas_cli.tables import read_text

@@ -38,14 +38,8 @@ from typer.testing import CliRunner, Result
 
 from hamsas_cli.cli import montecarlo as montecarlo_cli
 from hamsas_cli.cli.root import app
-from hamsas_cli.config.parameters import (
-    MAX_DEPTH,
-    MAX_NODES,
-    MAX_YAML_BYTES,
-    baseline_path,
-    load_config,
-    read_yaml,
-)
+from hamsas_cli.config.parameters import baseline_path, load_config, read_yaml
+from hamsas_cli.config.yaml_text import MAX_DEPTH, MAX_NODES, MAX_YAML_BYTES
 from hamsas_cli.montecarlo.tolerances import load_tolerances, shipped_tolerances_path
 
 HOSTILE = Path(__file__).resolve().parent / "data" / "hostile"

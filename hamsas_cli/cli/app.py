@@ -26,10 +26,10 @@ from hamsas_cli.config.parameters import (
     baseline_path,
     config_hash,
     load_config,
-    one_line,
     with_ip_variants,
 )
 from hamsas_cli.config.types import FREQUENCY, IP_FREQUENCY
+from hamsas_cli.config.yaml_text import one_line
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.io.data_file import MAX_FILE_BYTES
 from hamsas_cli.io.publish import file_sha256, read_manifest

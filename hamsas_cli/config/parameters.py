@@ -15,7 +15,6 @@ import json
 import math
 import os
 import re
-import reprlib
 from collections.abc import Callable, Sequence
 from importlib import resources
 from pathlib import Path
@@ -56,190 +55,17 @@ from hamsas_cli.config.types import (
     TiltScale,
     VelocityGain,
 )
+from hamsas_cli.config.yaml_text import (
+    MAX_YAML_BYTES,
+    format_value,
+    load_yaml,
+    shortened,
+)
 from hamsas_cli.errors import ConfigError
 from hamsas_cli.run_layout import reserved_name_problem
 from hamsas_cli.tables import read_text
 
 SCHEMA_VERSION = 1
-
-
-# --------------------------------------------------------------------------- YAML
-MAX_DEPTH = 50
-"""Deepest nesting of mappings and lists a YAML input may have (the baseline: 4)."""
-
-MAX_ALIASES = 1000
-"""Most alias uses (``*name``) in one YAML input (the baseline: none)."""
-
-MAX_NODES = 100_000
-"""Most nodes a YAML input may expand to, aliases expanded (the baseline: ~250); a
-"billion laughs" file of a few KB expands to 10^9 and is refused while it is read."""
-
-MAX_YAML_BYTES = 1_000_000
-"""Largest YAML input file [bytes] (the baseline: ~8 KB)."""
-
-MAX_SHOWN = 80
-"""Longest value (or key) an error line shows; the rest is cut to ``...``."""
-
-
-class _Refused(Exception):
-    """A YAML input beyond a resource limit or with a duplicate key (a one-line error)."""
-
-    def __init__(self, problem: str, mark: Any = None) -> None:
-        super().__init__(problem)
-        self.problem = problem
-        self.mark = mark
-
-
-class _FloatSafeLoader(yaml.SafeLoader):
-    """SafeLoader that reads ``1e4`` and ``.inf`` style numbers as floats, within limits.
-
-    PyYAML follows YAML 1.1, where ``1e4`` (no dot) is a *string*; pygwinc
-    installs the same resolver for the same reason. While composing, it refuses nesting
-    deeper than :data:`MAX_DEPTH`, more than :data:`MAX_ALIASES` aliases, a document
-    that expands to more than :data:`MAX_NODES` nodes, and an alias inside its own
-    anchor (a recursive structure); once composed, a key given twice in a mapping.
-    """
-
-    def __init__(self, stream: str) -> None:
-        super().__init__(stream)
-        self._depth = 0
-        self._aliases = 0
-        self._sizes: dict[int, int] = {}  # id(node) -> its node count, aliases expanded
-
-    def compose_node(self, parent: Any, index: Any) -> Any:
-        event = self.peek_event()
-        if isinstance(event, yaml.AliasEvent):
-            self._aliases += 1
-            if self._aliases > MAX_ALIASES:
-                raise _Refused(f"more than {MAX_ALIASES} alias uses (*name): expected a "
-                               "parameter file, not an alias expansion", event.start_mark)
-            node = super().compose_node(parent, index)
-            if id(node) not in self._sizes:
-                raise _Refused(f"alias *{_shown(event.anchor)} is used inside its own "
-                               "anchor (a recursive structure)", event.start_mark)
-            return node
-        self._depth += 1
-        if self._depth > MAX_DEPTH:
-            raise _Refused(f"nesting deeper than {MAX_DEPTH} levels: expected a parameter "
-                           "file", event.start_mark)
-        try:
-            node = super().compose_node(parent, index)
-        finally:
-            self._depth -= 1
-        if isinstance(node, yaml.MappingNode):
-            children = [n for pair in node.value for n in pair]
-        elif isinstance(node, yaml.SequenceNode):
-            children = node.value
-        else:
-            children = []
-        size = 1 + sum(self._sizes[id(child)] for child in children)
-        if size > MAX_NODES:
-            raise _Refused(f"expands to more than {MAX_NODES} values (aliases expanded): "
-                           "expected a parameter file", node.start_mark)
-        self._sizes[id(node)] = size
-        return node
-
-    def get_single_node(self) -> Any:
-        node = super().get_single_node()
-        if node is not None:
-            self._check_keys(node, (), set())
-        return node
-
-    def _check_keys(self, node: Any, path: tuple[str, ...], seen: set[int]) -> None:
-        """Refuse a key given twice in one mapping (YAML keeps the last one silently)."""
-        if id(node) in seen:  # an aliased node: checked where it was defined
-            return
-        seen.add(id(node))
-        if isinstance(node, yaml.SequenceNode):
-            for i, child in enumerate(node.value):
-                self._check_keys(child, (*path, str(i)), seen)
-        elif isinstance(node, yaml.MappingNode):
-            lines: dict[Any, int] = {}
-            for key_node, value_node in node.value:
-                here = path
-                if isinstance(key_node, yaml.ScalarNode) and key_node.tag != MERGE_TAG:
-                    key = self.construct_object(key_node, deep=True)
-                    line = key_node.start_mark.line + 1
-                    here = (*path, _shown(str(key)))
-                    first = lines.get(key)
-                    if first is not None:
-                        twice = f"on line {line}" if first == line else \
-                            f"(lines {first} and {line})"
-                        raise _Refused(f"{'.'.join(here)} given twice {twice}: expected "
-                                       "each key once")
-                    lines[key] = line
-                self._check_keys(value_node, here, seen)
-
-
-MERGE_TAG = "tag:yaml.org,2002:merge"
-
-_FloatSafeLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
-        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
-        |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.(?:inf|Inf|INF)
-        |\.(?:nan|NaN|NAN))$""",
-        re.X,
-    ),
-    list("-+0123456789."),
-)
-
-
-def _shown(text: str, limit: int = MAX_SHOWN) -> str:
-    """``text`` as an error line shows it: control characters escaped (a ``\\r`` or
-    ``\\n`` in a key must not break the line), cut to ``limit`` characters."""
-    text = one_line(text[: 4 * limit])
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def one_line(text: str) -> str:
-    """``text`` with every non-printable character (newlines, ``\\r``, NUL, ...) escaped
-    as in a Python literal: an error message is one line whatever the input held."""
-    if text.isprintable():
-        return text
-    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
-
-
-def format_value(value: Any, limit: int = MAX_SHOWN) -> str:
-    """A value as an error line shows it: its repr, bounded in size and time.
-
-    ``reprlib`` stops at a few levels and items, so a huge (or alias-shared) structure
-    costs no more than a small one; the result is cut to ``limit`` characters.
-    """
-    return _shown(_REPR.repr(value), limit)
-
-
-_REPR = reprlib.Repr()
-_REPR.maxlevel, _REPR.maxlist, _REPR.maxdict, _REPR.maxtuple = 3, 6, 6, 6
-_REPR.maxstring = _REPR.maxother = _REPR.maxlong = MAX_SHOWN
-
-
-def load_yaml(text: str, source: str, expected: str = "expected valid YAML") -> Any:
-    """Parse YAML text with :class:`_FloatSafeLoader`; any failure is a one-line ConfigError
-    ``<source>: line L, column C: <problem> (<expected>)``."""
-    single_line = "\n" not in text
-    loader = None
-    try:
-        loader = _FloatSafeLoader(text)  # its reader already refuses control characters
-        return loader.get_single_data()
-    except (_Refused, yaml.YAMLError) as exc:
-        mark = getattr(exc, "mark", None) if isinstance(exc, _Refused) else getattr(
-            exc, "problem_mark", None)
-        where = ""
-        if mark is not None:
-            where = (f" column {mark.column + 1}:" if single_line
-                     else f" line {mark.line + 1}, column {mark.column + 1}:")
-        problem = (getattr(exc, "problem", None) or str(exc).split("\n")[0]
-                   or "invalid YAML")
-        suffix = "" if isinstance(exc, _Refused) else f" ({expected})"
-        raise ConfigError(f"{source}:{where} {_shown(problem, 160)}{suffix}") from None
-    except (ValueError, TypeError, OverflowError) as exc:  # an explicit tag's constructor
-        raise ConfigError(f"{source}: {_shown(str(exc), 160)} ({expected})") from None
-    finally:
-        if loader is not None:
-            loader.dispose()
 
 
 # --------------------------------------------------------------------------- types
@@ -671,7 +497,7 @@ def _range_at(loc: Sequence[int | str]) -> Range | None:
 
 
 def _key(part: int | str) -> str:
-    text = _shown(str(part), 40)
+    text = shortened(str(part), 40)
     return text if text.isprintable() and text.strip() == text and text else repr(text)
 
 
@@ -691,12 +517,12 @@ def _describe(error: dict[str, Any], source: str, shown_path: str | None = None)
     msg = error["msg"]
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
-    msg = _shown(msg[0].lower() + msg[1:], 400) if msg else "invalid"
+    msg = shortened(msg[0].lower() + msg[1:], 400) if msg else "invalid"
     if kind == "extra_forbidden":
         parent = _model_at(loc[:-1])
         hint = ""
         if parent is not None:
-            close = difflib.get_close_matches(_shown(str(loc[-1]), 40),
+            close = difflib.get_close_matches(shortened(str(loc[-1]), 40),
                                               list(parent.model_fields), n=1)
             if close:
                 hint = f"; did you mean '{close[0]}'?"
@@ -752,7 +578,7 @@ def validate(data: dict[str, Any], source: str = "<config>",
 def _blame(overrides: Sequence[str], files: Sequence[tuple[str, dict[str, Any]]]
            ) -> Callable[[dict[str, Any], str], str]:
     keys = [item.partition("=")[0].strip() for item in overrides]
-    shown = _shown(" ".join(_shown(item, 40) for item in overrides), 120)
+    shown = shortened(" ".join(shortened(item, 40) for item in overrides), 120)
 
     def describe(error: dict[str, Any], source: str) -> str:
         path = ".".join(str(p) for p in error["loc"])
@@ -789,13 +615,13 @@ def apply_overrides(data: dict[str, Any], overrides: Sequence[str], source: str)
             raise ConfigError(f"--set {format_value(item)}: expected KEY.PATH=VALUE (use "
                               "KEY=VALUE, no space)")
         key, _, raw = item.partition("=")
-        where = f"--set {_shown(item)}"
+        where = f"--set {shortened(item)}"
         value = load_yaml(raw, where, "expected a YAML value, e.g. 0.03, [1, 1, 1, 1], "
                           "viscous or '1e3' for a string")
         if key.strip() == IP_FREQUENCY_KEY:
             data["ip_variants"] = [_ip_variant(value, f"--set {IP_FREQUENCY_KEY}")]
             continue
-        set_dotted(data, key.strip(), value, f"--set {_shown(key.strip())}")
+        set_dotted(data, key.strip(), value, f"--set {shortened(key.strip())}")
     return data
 
 
@@ -829,7 +655,7 @@ def _walk(data: Any, parts: Sequence[str], where: str) -> Any:
         elif isinstance(node, dict) and part in node:
             node = node[part]
         else:
-            missing = _shown(".".join(parts[: i + 1]))
+            missing = shortened(".".join(parts[: i + 1]))
             raise ConfigError(f"{where}: no key '{missing}' in the configuration")
     return node
 
@@ -858,10 +684,10 @@ def set_dotted(data: dict[str, Any], key: str, value: Any, where: str) -> None:
             _rename_variant(node, value)
         node[last] = value  # unknown keys are then rejected by validate()
     elif isinstance(node, list):
-        raise ConfigError(f"{where}: '{_shown(last)}': expected an index 0-{len(node) - 1} "
+        raise ConfigError(f"{where}: '{shortened(last)}': expected an index 0-{len(node) - 1} "
                           f"(a list of {len(node)})")
     else:
-        raise ConfigError(f"{where}: '{_shown(last)}' cannot follow a value "
+        raise ConfigError(f"{where}: '{shortened(last)}' cannot follow a value "
                           f"({format_value(node)}): expected a key of a mapping")
 
 
@@ -929,11 +755,11 @@ def read_config(path: str | Path | None = None
         path = baseline_path() if base == "baseline" else Path(seen[-1]).parent / base
         chain = " -> ".join(name for name, _ in files) + f" -> {path}"
         if os.path.realpath(path) in seen:  # (no Path.resolve: a symlink loop raises)
-            raise ConfigError(f"{where}: a cycle {_shown(chain, 400)}: expected a chain "
+            raise ConfigError(f"{where}: a cycle {shortened(chain, 400)}: expected a chain "
                               "ending at a file without extends")
         if len(files) > MAX_EXTENDS:
             raise ConfigError(f"{where}: more than {MAX_EXTENDS} bases "
-                              f"({_shown(chain, 400)}): expected at most {MAX_EXTENDS}")
+                              f"({shortened(chain, 400)}): expected at most {MAX_EXTENDS}")
     data: dict[str, Any] = {}
     for _, own in reversed(files):
         data = merged(data, own)

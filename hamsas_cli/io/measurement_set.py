@@ -30,7 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from hamsas_cli import dofs
-from hamsas_cli.config.parameters import MAX_YAML_BYTES, format_value, load_yaml
+from hamsas_cli.config.yaml_text import MAX_YAML_BYTES, format_value, load_yaml
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_entries
 from hamsas_cli.io.measured import read_measurement

@@ -44,15 +44,9 @@ from pydantic import (
     model_validator,
 )
 
-from hamsas_cli.config.parameters import (
-    MAX_YAML_BYTES,
-    Parameters,
-    error_line,
-    format_value,
-    one_line,
-    parse_yaml,
-)
+from hamsas_cli.config.parameters import Parameters, error_line, parse_yaml
 from hamsas_cli.config.types import Strict, finite
+from hamsas_cli.config.yaml_text import MAX_YAML_BYTES, format_value, one_line
 from hamsas_cli.errors import ConfigError
 from hamsas_cli.tables import read_text
 
