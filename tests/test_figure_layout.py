@@ -25,7 +25,7 @@ from matplotlib.path import Path as MplPath
 from matplotlib.transforms import Bbox
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import commands, montecarlo
+from hamsas_cli.cli import commands, montecarlo, studies
 from hamsas_cli.cli.app import app
 
 runner = CliRunner()
@@ -63,7 +63,7 @@ def runs(tmp_path_factory):
     run folder."""
     saved, folders = [], {}
     patch = pytest.MonkeyPatch()
-    for module in (commands, montecarlo):
+    for module in (commands, montecarlo, studies):
         patch.setattr(module, "save_figure",
                       lambda fig, path: saved.append((path.name, fig)))
     try:

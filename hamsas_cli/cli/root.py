@@ -21,21 +21,22 @@ from hamsas_cli.version import __version__
 
 _COMMANDS = "hamsas_cli.cli.commands"
 _FIT = "hamsas_cli.cli.fit"
+_STUDIES = "hamsas_cli.cli.studies"
 COMMANDS: dict[str, tuple[str, str]] = {
     "transmissibility": (_COMMANDS,
         "Ground-to-table 6x6 transmissibility for every IP variant: HDF5 + PNG per variant."),
     "noise": (_COMMANDS,
         "Seismic noise budget per DOF and IP variant: ground through T, against the "
         "requirement."),
-    "tune": (_COMMANDS,
+    "tune": (_STUDIES,
         "Tune the IP counterweight (mass or position, as ip.counterweight.free says)."),
-    "damp": (_COMMANDS,
+    "damp": (_STUDIES,
         "Velocity damping of the 1.2 Hz mode: a loop on the spring box (the note's third "
         "remedy)."),
     "coupling": (_COMMANDS,
         "Cross-couplings of the 6x6 transmissibility in dB: max over the band of "
         "|T_ij|/|T_jj|."),
-    "sweep": (_COMMANDS,
+    "sweep": (_STUDIES,
         "Sweep parameters: mode, saturation, requirement margins, couplings per grid point."),
     "statespace": (_COMMANDS,
         "State-space model (A, B, C, D; named states, inputs, outputs) for time-domain work."),
