@@ -24,6 +24,7 @@ import blind_measure as bm  # noqa: E402
 import blind_model as bp  # noqa: E402
 import blind_score as bs  # noqa: E402
 import blind_sets  # noqa: E402
+import blind_shapes  # noqa: E402
 import blind_write as bw  # noqa: E402
 from blind_classes import answers  # noqa: E402
 
@@ -61,11 +62,77 @@ def _oscillator(names, mass, springs):
     return bp.Plant(coords, len(names), m, k, np.zeros((n, n)), np.zeros((n, n)), out)
 
 
-def test_shelf_levels_off_below_its_corner_and_is_one_above():
-    for order in (1, 2):
-        s = bm.shelf(np.array([1e-5, 1e5]), 0.8, 0.3, order)
-        # |s| -> g far below the corner, -> 1 far above; the residue is (f/f_c) to first order
-        assert abs(s[0] - 0.8) < 1e-4 and abs(s[1] - 1.0) < 1e-5
+@pytest.mark.parametrize("seed", range(6))
+def test_each_shelf_drawn_gains_its_deficit_far_below_and_one_far_above(seed):
+    ends = np.array([1e-7, 1e7])   # 5 decades beyond every corner: residue ~ f/f_c < 1e-5
+    for form in ("ladder", "biquad"):
+        rng = np.random.default_rng(seed)
+        while True:   # the draw picks its form; take the first of the wanted one
+            spec = {"name": "shelf_calibration", **blind_shapes.draw_shelf(rng)}
+            if spec["shelf_form"] == form:
+                break
+        assert 0.7 <= spec["low_gain"] <= 0.95
+        s = be.response_factor(spec, ends)
+        assert abs(s[0] - spec["low_gain"]) < 1e-5 and abs(s[1] - 1.0) < 1e-5
+
+
+def test_the_ladder_is_its_sections_in_series_and_no_one_corner_shelf():
+    f = np.array([0.3])
+    # two sections by hand: (0.9 + i f/0.1)/(1 + i f/0.1) * (0.8 + i f/1)/(1 + i f/1)
+    by_hand = (0.9 + 3j) / (1 + 3j) * (0.8 + 0.3j) / (1 + 0.3j)
+    assert bm.ladder_shelf(f, [0.9, 0.8], [0.1, 1.0])[0] == pytest.approx(by_hand, rel=1e-12)
+    for seed in range(20):
+        spec = blind_shapes.draw_shelf(np.random.default_rng(seed))
+        if spec["shelf_form"] == "ladder":   # neighbours a factor 2-5 apart, none ~ all of g
+            assert np.all(np.diff(np.log10(spec["corners_hz"])) >= np.log10(2.0) - 1e-12)
+            assert np.prod(spec["section_gains"]) == pytest.approx(spec["low_gain"], rel=1e-12)
+
+
+def test_the_biquad_shelf_has_its_complex_poles_at_the_corner():
+    g, fc, zeta = 0.8, 0.5, 0.4
+    # at f = f_c (s = i): (g - 1 + 2 i sqrt(g)) / (2 i zeta)
+    at_corner = (g - 1 + 2j * np.sqrt(g)) / (2j * zeta)
+    assert bm.biquad_shelf(np.array([fc]), g, fc, zeta)[0] == pytest.approx(at_corner, rel=1e-12)
+    for seed in range(20):   # the zeros stay a factor 1.6 from the nominal sensor's 0.2 Hz
+        spec = blind_shapes.draw_shelf(np.random.default_rng(seed))
+        if spec["shelf_form"] == "biquad":
+            zero_hz = np.sqrt(spec["low_gain"]) * spec["corner_hz"]
+            assert abs(np.log(zero_hz / 0.2)) >= np.log(1.6) - 1e-9
+            assert 0.3 <= spec["damping_ratio"] <= 0.6
+
+
+def test_a_rocking_coupling_is_c0_below_its_mount_c0_q_at_it_and_falls_above():
+    c0, fm, q = 0.01, 10.0, 5.0
+    c = bm.rocking_coupling(np.array([1e-6, fm, 1e4]), c0, fm, q)
+    assert c[0] == pytest.approx(c0, rel=1e-6)            # f/(f_m Q) = 2e-8 off
+    assert c[1] == pytest.approx(-1j * c0 * q, rel=1e-12)  # 1 / (i / Q) at f_m
+    # -c0 (f_m/f)^2, the next term f_m / (f Q) = 2e-4 of it
+    assert c[2] == pytest.approx(-c0 * (fm / 1e4) ** 2, rel=1e-3)
+    # an x sensor on a rocking mount reads x + c(f) rz: the pure-yaw reading is c(f)
+    spec = {"name": "sensor_coupling", "channel": "x", "from": "rz", "to": "x",
+            "epsilon": c0, "form": "rocking", "mount_hz": fm, "mount_quality_factor": q}
+    response = np.zeros((F.size, 6, 6), dtype=complex)
+    response[:, bp.DOFS.index("rz"), bp.DOFS.index("rz")] = 1.0
+    reading = bm.sensor_reading(response, be.sensor_of([spec], F, "x", "x"), "rz")
+    assert np.allclose(reading, bm.rocking_coupling(F, c0, fm, q), rtol=1e-12, atol=0)
+
+
+def test_a_frame_spring_off_centre_splits_two_frame_modes():
+    # a frame alone (a vanishing table spring): mass-normalised K of the pair (x, ry) is
+    # [[w_x^2, eps w_x w_ry], [eps w_x w_ry, w_ry^2]], eigenvalues by hand
+    plant = _oscillator(["table.x"], {"table.x": 900.0}, [("table.x", "ground.x", 1e-9)])
+    fx, fry, eps = 20.0, 21.0, 0.2
+    freqs = [fx, 30.0, 35.0, 40.0, fry, 45.0]
+    framed = bp.couple_frame(bp.add_support_frame(plant, 500.0, 50.0, freqs, np.inf),
+                             "x", "ry", eps)
+    nf = framed.n_free
+    w2 = np.sort(np.linalg.eigvals(np.linalg.solve(framed.mass[:nf, :nf],
+                                                   framed.stiffness[:nf, :nf])).real)
+    a, b = (2 * np.pi * fx) ** 2, (2 * np.pi * fry) ** 2
+    split = np.sqrt(((a - b) / 2) ** 2 + eps ** 2 * a * b)
+    expected = sorted([(a + b) / 2 - split, (a + b) / 2 + split])
+    near = [w for w in w2 if a / 2 < w < 2 * b]
+    assert len(near) == 2 and np.allclose(near, expected, rtol=1e-9)
 
 
 def test_support_frame_gives_the_two_mass_chain():
@@ -200,3 +267,50 @@ def test_a_set_is_files_of_one_isolator_read_by_their_sensors(name):
         assert any(e["input"] != e["dof"] for e in entries)
     if name == "control":
         assert len({e["dof"] for e in entries}) < len(entries)          # a repeated sweep
+
+
+def _scored(truth_class, seed, labels, effects=None):
+    """The outcome of a made-up fit.json claiming ``labels`` on a case as planned."""
+    p = blind_sets.plan(truth_class, np.random.default_rng(seed))
+    truth = {**answers(truth_class, p["where"]), "is_set": p["is_set"]}
+    dof = p["entries"][0]["dof"]
+    labels = [lab.format(dof=dof, other="rz" if dof != "rz" else "x") for lab in labels]
+    fit = {"verdict": "effect_found", "effect_labels": labels,
+           "effects": effects or [lab.split("(")[0] for lab in labels]}
+    verdict, _, key, _ = bs.answer_of(fit)
+    return bs.score({"status": "ok", "verdict": verdict, "answer": key}, truth, fit)["outcome"]
+
+
+@pytest.mark.parametrize("truth_class, labels, outcome", [
+    ("shape:shelf_calibration", ["sensor_shelf({dof}, 2 poles)"], "correct"),
+    ("shape:shelf_calibration", ["sensor_calibration({dof})"], "correct"),
+    ("shape:shelf_calibration", ["sensor_shelf({other}, 1 pole)"], "false_claim"),  # wrong DOF
+    ("shape:shelf_calibration", ["calibration_drift({dof})"], "false_claim"),       # loose word
+    ("shape:support_resonance", ["support_resonance({dof})"], "correct"),
+    ("shape:support_resonance", ["support_resonance({other})"], "false_claim"),
+    ("shape:support_resonance", ["frame_resonance({dof})"], "false_claim"),
+    ("shape:support_resonance", ["little_pendulum_vertical"], "false_claim"),
+    ("shape:yaw_in_x", ["sensor_coupling(rz->x)"], "correct"),
+    ("shape:yaw_in_x", ["cross_coupling(x<->rz)"], "correct"),
+    ("shape:yaw_in_x", ["lever_arm(rz->x)"], "false_claim"),
+    ("shape:yaw_in_x", ["sensor_coupling(ry->x)"], "false_claim"),
+])
+def test_a_claim_counts_only_with_the_documented_label_in_the_right_place(
+        truth_class, labels, outcome):
+    assert _scored(truth_class, 3, labels) == outcome
+
+
+def test_a_sensor_coupling_set_wants_its_direction():
+    for seed in range(40):   # the first set drawn with x and rz, any direction
+        p = blind_sets.plan("set:cross_coupling_sensor", np.random.default_rng(seed))
+        (spec,) = p["effects"]
+        if set(spec["pair"]) in ({"x", "rz"}, {"y", "rz"}):
+            break
+    else:
+        pytest.fail("no x/y-rz sensor coupling set in 40 seeds (drawn 1/3 of the time)")
+    a, b = spec["pair"]
+    assert _scored("set:cross_coupling_sensor", seed, [f"sensor_coupling({a}->{b})"]) == "correct"
+    assert _scored("set:cross_coupling_sensor", seed,
+                   [f"sensor_coupling({b}->{a})"]) == "false_claim"
+    # the diagonals see a 1 % coupling second order only: the off-diagonal file shows it
+    assert {e["file"] for e in p["entries"]} == {f"{a}.csv", f"{b}.csv", f"{b}_from_{a}.csv"}

@@ -14,6 +14,7 @@ import blind_effects as be
 import blind_measure as bm
 import blind_model as bp
 import blind_sets
+import blind_shapes
 import numpy as np
 from blind_classes import answers, draw_dof, effect_names
 from blind_hamsas import read_plant, run_hamsas
@@ -48,8 +49,8 @@ def _new_plan(rng, truth_class):
     specs, redraws = [], []
     for kw in p["effects"]:
         args = {k: kw.get(k) for k in ("dof", "channel", "pair")}
-        specs.append(be.draw_new_effect(kw["name"], rng, **args))
-        redraws.append(lambda r, n=kw["name"], a=args: be.draw_new_effect(n, r, **a))
+        specs.append(blind_shapes.draw_new_effect(kw["name"], rng, **args))
+        redraws.append(lambda r, n=kw["name"], a=args: blind_shapes.draw_new_effect(n, r, **a))
     entries = []
     for k, e in enumerate(p["entries"]):
         sweep = {key: base[key] for key in ("grid", "noise")} if k == 0 else draw_sweep(rng)

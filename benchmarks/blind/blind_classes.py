@@ -56,29 +56,29 @@ SHAPES = ("shelf_calibration", "support_resonance", "yaw_in_x")
 MISTAKES = ("rad_per_s", "linear_db", "phase_rad", "conjugate", "wrong_dof")
 SETS = ("control", "sensor_among_three", "cross_coupling_sensor", "cross_coupling_plant",
         "yaw_in_x", "support_resonance", "shelf_calibration")
-# Effect names the fitter may give each kind (regular expressions, matched whole): the
-# candidates are being widened as these cases are written, so a kind is matched by its
-# physics, not by one spelling.
+# The effect labels that name each kind's physics (regular expressions, matched whole
+# against a label's kind): the identifiers docs/fitting.md lists for it, and the names of
+# the candidates being added for issue 17 (``sensor_shelf(dof, n poles)``,
+# ``support_resonance(dof)``, ``sensor_coupling(q->d)``). A near word (``calibration_x``,
+# ``frame_mode``, ``lever_arm``) is not the label of a documented element.
 KIND_RE = {
-    "sensor_calibration": r"sensor_(calibration|shelf|gain|response)\w*|calibration\w*",
-    "support_resonance": r"\w*(support|frame|floor|foundation|pier|pedestal|below_legs"
-                         r"|under_legs|ground_structure)\w*",
-    "cross_coupling": r"\w*(cross_coupling|lever_arm|sensor_offset|sensor_position)\w*",
+    "sensor_calibration": r"sensor_(calibration|shelf|gain|response)",
+    "support_resonance": r"support_resonance",
+    "cross_coupling": r"(cross|sensor)_coupling",
 }
 # What the fitter may say of each input mistake (regular expressions, case-insensitive,
 # searched in fit.json's likely-cause and warning text or in the refusal's one line; a
-# space also matches an underscore, so a kind such as ``wrong_dof`` is read as its words).
+# space also matches an underscore, so a kind such as ``wrong_dof`` is read as its words):
+# the kind docs/fitting.md ("Input checks") gives it, or words naming that one mistake.
 _W, _E = r"(?<![a-z])", r"(?![a-z])"     # word edges that see "_" as an edge too
 CAUSE_RE = {
-    "rad_per_s": rf"rad_per_s|rad\s*/\s*s|radians? per second|angular frequenc|2\s*(π|pi){_E}",
-    "linear_db": rf"linear_db|(?<!non)linear (magnitude|scale|units?|amplitude)|not in db{_E}"
-                 rf"|magnitude.{{0,40}}(?<!non)linear|(?<!non)linear.{{0,40}}{_W}db{_E}",
-    "phase_rad": rf"phase_rad|radian(?!s? per second)|in rad{_E}(?!\s*/)"
-                 rf"|phase.{{0,40}}{_W}rad{_E}(?!\s*/)",
-    "conjugate": r"conjugat|time convention|e\^\{?\s*[-−+]\s*i|sign of the phase",
-    "wrong_dof": rf"wrong dof|another dof|other dof|dof mismatch|mismatch.{{0,40}}{_W}dof"
-                 rf"|{_W}dof{_E}.{{0,40}}(mismatch|differ|header|says|not)|--dof"
-                 rf"|looks like (an? )?(x|y|z|rx|ry|rz){_E}|degree of freedom",
+    "rad_per_s": rf"rad_per_s|rad\s*/\s*s{_E}|radians? per second|angular frequenc",
+    "linear_db": rf"linear_db|linear_magnitude_in_db|(?<!non)linear (magnitude|amplitude)"
+                 rf"|not in db{_E}|magnitude.{{0,40}}(?<!non)linear",
+    "phase_rad": rf"phase_rad|phase_in_radians|phase.{{0,40}}(radians{_E}|{_W}rad{_E}(?!\s*/))",
+    "conjugate": r"conjugat|time convention|e\^\{?\s*[-−+]\s*i",
+    "wrong_dof": rf"wrong dof|another dof|dof mismatch|mismatch.{{0,40}}{_W}dof{_E}"
+                 rf"|looks like (an? )?(x|y|z|rx|ry|rz){_E}",
 }
 
 

@@ -1,5 +1,6 @@
-"""The effects of the blind benchmark: what each one's parameters are drawn from, and where
-it acts (the plant's matrices, a hamsas setting, or one sensor channel's reading).
+"""The effects of the blind benchmark: what each classic one's parameters are drawn from, and
+where every effect acts (the plant's matrices, a hamsas setting, or one sensor channel's reading;
+issue 17's draws are in ``blind_shapes.py``).
 
 Plant effects change the matrices (``blind_model.py``); sensor effects multiply one
 channel's reading or change which table motions it reads (``blind_measure.py``). A spec
@@ -146,103 +147,26 @@ MAX_EFFECT_DB = 30.0         # ... and not more than this anywhere the coherence
 SETTINGS_EFFECTS = ("hysteretic_damping", "cross_coupling", "ip_viscous", "mixed_damping",
                     "com_offset")
 ARTEFACTS = ("mains", "outliers", "low_coherence_band")
-LIKE_UNIT_PAIRS = (("x", "y"), ("x", "z"), ("y", "z"), ("rx", "ry"), ("rx", "rz"), ("ry", "rz"))
-PLANT_PAIRS = (("z", "x"), ("x", "z"), ("z", "rx"), ("x", "ry"), ("y", "rx"), ("rz", "x"),
-               ("ry", "rz"), ("y", "z"))
-
-
-def draw_new_effect(name, rng, dof=None, channel=None, pair=None):
-    """Parameters of an issue-17 effect, with its ``kind`` and ``where`` it acts.
-
-    Parameters and returns as :func:`_draw_new_effect`, plus ``kind`` (the physics a
-    correct answer names: ``sensor_calibration``, ``support_resonance``,
-    ``cross_coupling``) and ``where`` (a sentence: which sensor, which DOFs, which body).
-    """
-    spec = _draw_new_effect(name, rng, dof, channel, pair)
-    kind, where = {
-        "shelf_calibration": ("sensor_calibration", f"sensor {channel}: a shelf"),
-        "odd_sensor": ("sensor_calibration", f"sensor {channel}, one of three"),
-        "support_resonance": ("support_resonance", "plant: a frame between the ground sensor "
-                              f"and the IP feet, seen in {dof}"),
-        "com_offset": ("cross_coupling", "plant: the table's centre of mass off the yaw axis "
-                       "(x <-> rz)"),
-        "yaw_lever_arm": ("cross_coupling", f"sensor {channel}: rz -> x (off the yaw axis)"),
-        "sensor_coupling": ("cross_coupling",
-                            f"sensor {channel}: {pair[0] if pair else ''} -> "
-                            f"{pair[1] if pair else ''}"),
-        "gas_coupling": ("cross_coupling", f"plant: the {pair[0] if pair else ''} and "
-                         f"{pair[1] if pair else ''} filters (both ways)"),
-    }[name]
-    return {**spec, "kind": kind, "where": where}
-
-
-def _draw_new_effect(name, rng, dof=None, channel=None, pair=None):
-    """Parameters of an issue-17 effect (a shape no candidate has, or one acting in a set).
+def coupling_of(spec, frequency_hz):
+    """A coupling spec's coefficient over the grid: constant, or rocking on its mount.
 
     Parameters
     ----------
-    name : str
-        ``shelf_calibration``, ``support_resonance``, ``com_offset``, ``yaw_lever_arm``,
-        ``odd_sensor``, ``sensor_coupling`` or ``gas_coupling``.
-    rng : numpy.random.Generator
-        Case generator.
-    dof : str, optional
-        The DOF the effect is seen in (support resonance: its frame DOF's frequency is the
-        one drawn in 10-40 Hz).
-    channel : str, optional
-        The sensor channel a readout effect acts on.
-    pair : tuple of str, optional
-        (from, to) of a coupling.
+    spec : dict
+        A ``yaw_lever_arm`` (``lever_arm_m``) or ``sensor_coupling`` (``epsilon``) spec.
+    frequency_hz : numpy.ndarray
+        Grid [Hz].
 
     Returns
     -------
-    dict
-        The spec: ``name``, ``acts_on`` (``plant``, ``setting`` or ``sensor``), its
-        parameters and, for a sensor, ``channel``.
+    numpy.ndarray
+        (nfreq,) complex coefficient (``blind_measure.rocking_coupling`` when rocking).
     """
-    if name == "shelf_calibration":
-        return {"name": name, "acts_on": "sensor", "channel": channel,
-                "low_gain": float(1.0 - rng.uniform(0.05, 0.3)),
-                "corner_hz": float(10 ** rng.uniform(np.log10(0.05), np.log10(2.0))),
-                "order": int(rng.choice([1, 2]))}
-    if name == "odd_sensor":   # one sensor of three: a gain, a shelf or a moved corner
-        form = str(rng.choice(["gain", "shelf", "corner"]))
-        spec = {"name": name, "acts_on": "sensor", "channel": channel, "form": form}
-        if form == "gain":
-            spec["gain"] = float(1.0 + rng.choice([-1, 1]) * rng.uniform(0.03, 0.1))
-        elif form == "shelf":
-            spec.update(draw_new_effect("shelf_calibration", rng, channel=channel))
-            spec.update(name=name, form=form)
-        else:
-            spec.update(nominal_hz=SENSOR_NOMINAL[0], nominal_quality_factor=SENSOR_NOMINAL[1],
-                        true_hz=SENSOR_NOMINAL[0] * float(np.exp(rng.choice([-1, 1])
-                                                                 * rng.uniform(0.1, 0.4))),
-                        true_quality_factor=SENSOR_NOMINAL[1])
-        return spec
-    if name == "support_resonance":
-        main = float(10 ** rng.uniform(1.0, np.log10(40.0)))
-        freqs = main * rng.uniform(0.7, 1.5, size=6)
-        freqs[bp.DOFS.index(dof)] = main
-        mass = float(rng.uniform(300.0, 1500.0))
-        return {"name": name, "acts_on": "plant", "main_dof": dof, "mass_kg": mass,
-                "inertia_kg_m2": float(mass * rng.uniform(0.3, 0.6) ** 2),
-                "frequency_hz": [float(v) for v in freqs],
-                "quality_factor": float(10 ** rng.uniform(np.log10(5.0), np.log10(50.0)))}
-    if name == "com_offset":   # the table's centre of mass off the yaw axis: x couples to rz
-        offset = float(rng.choice([-1, 1]) * rng.uniform(0.02, 0.05))
-        vec = [0.0, offset, 0.0]
-        return {"name": name, "acts_on": "setting", "offset_m": vec,
-                "settings": {"optical_table.centre_of_mass_offset_m": fmt(vec)}}
-    if name == "yaw_lever_arm":
-        return {"name": name, "acts_on": "sensor", "channel": channel, "dof": "x",
-                "lever_arm_m": float(rng.choice([-1, 1]) * rng.uniform(0.2, 1.0))}
-    if name == "sensor_coupling":
-        return {"name": name, "acts_on": "sensor", "channel": channel, "from": pair[0],
-                "to": pair[1], "epsilon": float(rng.choice([-1, 1]) * rng.uniform(0.005, 0.02))}
-    if name == "gas_coupling":
-        return {"name": name, "acts_on": "plant", "from": pair[0], "to": pair[1],
-                "fraction": float(rng.choice([-1, 1]) * rng.uniform(0.005, 0.02))}
-    raise ValueError(name)
+    c0 = spec["lever_arm_m"] if spec["name"] == "yaw_lever_arm" else spec["epsilon"]
+    if spec.get("form") == "rocking":
+        return bm.rocking_coupling(frequency_hz, c0, spec["mount_hz"],
+                                   spec["mount_quality_factor"])
+    return np.full(np.shape(frequency_hz), c0, dtype=complex)
 
 
 def acts_on(spec, channel):
@@ -285,9 +209,9 @@ def sensor_of(specs, frequency_hz, dof, channel):
     lever, coupling = 0.0, {}
     for s in specs:
         if s["name"] == "yaw_lever_arm" and acts_on(s, channel):
-            lever += s["lever_arm_m"]
+            lever = lever + coupling_of(s, frequency_hz)
         if s["name"] == "sensor_coupling" and acts_on(s, channel):
-            coupling[s["from"]] = coupling.get(s["from"], 0.0) + s["epsilon"]
+            coupling[s["from"]] = coupling.get(s["from"], 0.0) + coupling_of(s, frequency_hz)
     return bm.sensor_row(frequency_hz, dof, lever, coupling)
 
 
@@ -327,8 +251,12 @@ def apply_plant_effect(plant, spec, base):
     if name == "gas_coupling":
         return bp.add_gas_coupling(plant, spec["from"], spec["to"], spec["fraction"])
     if name == "support_resonance":
-        return bp.add_support_frame(plant, spec["mass_kg"], spec["inertia_kg_m2"],
-                                    spec["frequency_hz"], spec["quality_factor"])
+        framed = bp.add_support_frame(plant, spec["mass_kg"], spec["inertia_kg_m2"],
+                                      spec["frequency_hz"], spec["quality_factor"])
+        if spec.get("form") == "two_modes":
+            framed = bp.couple_frame(framed, spec["main_dof"], spec["partner_dof"],
+                                     spec["coupling"])
+        return framed
     return plant
 
 
@@ -387,7 +315,9 @@ def response_factor(spec, frequency_hz):
     if name == "calibration_gain" or (name == "odd_sensor" and spec["form"] == "gain"):
         return np.full(f.shape, spec["gain"], dtype=complex)
     if name == "shelf_calibration" or (name == "odd_sensor" and spec["form"] == "shelf"):
-        return bm.shelf(f, spec["low_gain"], spec["corner_hz"], spec["order"])
+        if spec["shelf_form"] == "ladder":
+            return bm.ladder_shelf(f, spec["section_gains"], spec["corners_hz"])
+        return bm.biquad_shelf(f, spec["low_gain"], spec["corner_hz"], spec["damping_ratio"])
     if name == "odd_sensor" and spec["form"] == "corner":
         return bm.second_order_sensor(f, spec["true_hz"], spec["true_quality_factor"]) \
             / bm.second_order_sensor(f, spec["nominal_hz"], spec["nominal_quality_factor"])

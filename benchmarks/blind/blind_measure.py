@@ -18,7 +18,8 @@ def sensor_row(frequency_hz, dof, lever_arm_m=0.0, coupling=None):
     A horizontal inertial sensor tilted by r_y reads a_x - g r_y, i.e. a displacement
     x + g r_y / omega^2 (likewise y - g r_x / omega^2). An x sensor at y = l (off the yaw
     axis) reads x - l r_z, a y sensor at x = l reads y + l r_z. A coupling adds
-    ``epsilon`` times another DOF (a sensor whose axis is not the DOF's).
+    ``epsilon`` times another DOF (a sensor whose axis is not the DOF's); a lever arm or
+    an epsilon may be an (nfreq,) array (an axis that rocks on its mount).
 
     Parameters
     ----------
@@ -26,10 +27,11 @@ def sensor_row(frequency_hz, dof, lever_arm_m=0.0, coupling=None):
         (nfreq,) grid [Hz], > 0.
     dof : str
         The DOF the sensor is meant to read.
-    lever_arm_m : float, optional
-        l [m] for an x or y sensor (0: on the yaw axis).
+    lever_arm_m : float or numpy.ndarray, optional
+        l [m] for an x or y sensor (0: on the yaw axis), or (nfreq,) complex l(f).
     coupling : dict, optional
-        ``{other_dof: epsilon}`` [reading unit per unit of the other DOF].
+        ``{other_dof: epsilon}`` [reading unit per unit of the other DOF], each a float
+        or an (nfreq,) complex array.
 
     Returns
     -------
@@ -47,7 +49,7 @@ def sensor_row(frequency_hz, dof, lever_arm_m=0.0, coupling=None):
     elif dof == "y":
         row[:, rx] -= tilt
         row[:, rz] += lever_arm_m
-    elif lever_arm_m:
+    elif np.any(lever_arm_m):
         raise ValueError(f"a lever arm needs an x or y sensor, not {dof}")
     for other, epsilon in (coupling or {}).items():
         row[:, DOFS.index(other)] += epsilon
@@ -74,12 +76,41 @@ def sensor_reading(response, row, input_dof):
     return np.einsum("kj,kj->k", row, response[:, :, DOFS.index(input_dof)])
 
 
-def shelf(frequency_hz, low_gain, corner_hz, order):
-    """A calibration shelf: ((g^(1/n) + i f/f_c) / (1 + i f/f_c))^n.
+def ladder_shelf(frequency_hz, section_gains, corners_hz):
+    """A distributed calibration shelf: first-order sections with spread corners,
+    prod_k (g_k + i f/f_k) / (1 + i f/f_k).
 
-    Tends to 1 far above the corner and levels off at ``low_gain`` far below it (a
-    deficit for g < 1), unlike a sensor corner put in the wrong place, whose ratio keeps
-    growing as (f_nom / f)^2.
+    Each section is a lag-lead step of low-frequency gain g_k and pole f_k (zero at
+    g_k f_k): the product tends to prod g_k far below the lowest corner and to 1 far
+    above the highest. With the corners a factor 2-5 apart it is no n-pole shelf of one
+    corner (that one puts every pole at f_c and every zero at g^(1/n) f_c).
+
+    Parameters
+    ----------
+    frequency_hz : numpy.ndarray
+        (nfreq,) grid [Hz].
+    section_gains : sequence of float
+        (m,) g_k, each section's gain far below its corner.
+    corners_hz : sequence of float
+        (m,) f_k [Hz], the sections' poles.
+
+    Returns
+    -------
+    numpy.ndarray
+        (nfreq,) complex factor.
+    """
+    s = 1j * np.asarray(frequency_hz, dtype=float)[:, None] / np.asarray(corners_hz)[None, :]
+    return np.prod((np.asarray(section_gains)[None, :] + s) / (1.0 + s), axis=1)
+
+
+def biquad_shelf(frequency_hz, low_gain, corner_hz, damping_ratio):
+    """A calibration shelf with a complex pole pair:
+    (g + 2 sqrt(g) s + s^2) / (1 + 2 zeta s + s^2), s = i f / f_c.
+
+    The gain is g far below the corner and 1 far above it; the poles are a pair of
+    damping ratio zeta at f_c, the zeros a real double zero at sqrt(g) f_c (zeta 1).
+    A sensor's H_true/H_nominal has both pairs complex, its zeros at the nominal
+    0.2 Hz with Q 0.707 (zeta 0.707); the draws keep sqrt(g) f_c away from 0.2 Hz.
 
     Parameters
     ----------
@@ -88,17 +119,45 @@ def shelf(frequency_hz, low_gain, corner_hz, order):
     low_gain : float
         g, the gain far below the corner.
     corner_hz : float
-        f_c [Hz], the pole; the zero sits at g^(1/n) f_c.
-    order : int
-        n, 1 or 2.
+        f_c [Hz], the poles' frequency.
+    damping_ratio : float
+        zeta of the poles (0.3-0.6: a shallow overshoot near the corner).
 
     Returns
     -------
     numpy.ndarray
         Complex factor.
     """
-    s = 1j * np.asarray(frequency_hz) / corner_hz
-    return ((low_gain ** (1.0 / order) + s) / (1.0 + s)) ** order
+    s = 1j * np.asarray(frequency_hz, dtype=float) / corner_hz
+    return (low_gain + 2.0 * np.sqrt(low_gain) * s + s ** 2) / (1.0 + 2.0 * damping_ratio * s
+                                                               + s ** 2)
+
+
+def rocking_coupling(frequency_hz, low_coefficient, mount_hz, quality_factor):
+    """Coupling coefficient of a sensor whose axis rocks on its mount's resonance,
+    c(f) = c0 / (1 - (f/f_m)^2 + i f / (f_m Q)).
+
+    The mount's tilt follows the drive as a damped oscillator does: the static
+    misalignment c0 below f_m, c0 Q at it, falling as c0 (f_m/f)^2 above.
+
+    Parameters
+    ----------
+    frequency_hz : numpy.ndarray
+        Grid [Hz].
+    low_coefficient : float
+        c0 [reading unit per unit of the other DOF], the coupling far below f_m.
+    mount_hz : float
+        f_m [Hz], the mount's rocking resonance.
+    quality_factor : float
+        Its Q.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex c(f).
+    """
+    r = np.asarray(frequency_hz, dtype=float) / mount_hz
+    return low_coefficient / (1.0 - r ** 2 + 1j * r / quality_factor)
 
 
 def delay(frequency_hz, delay_s):

@@ -403,6 +403,47 @@ def add_support_frame(plant, mass_kg, inertia_kg_m2, frequency_hz, quality_facto
     return new
 
 
+def couple_frame(plant, dof, partner_dof, coupling):
+    """Couple two of a support frame's DOFs: a frame spring acting off the frame's centre.
+
+    A spring k_d whose line of action misses the frame's centre by an arm h has energy
+    1/2 k_d (u_d - h u_p)^2, u the frame's motion over the ground: a cross stiffness
+    -k_d h between DOF d and its partner p (and k_d h^2 more on p). Written here as
+    kappa (u_d u_p^T + u_p u_d^T) with kappa = epsilon sqrt(k_d k_p), k the frame springs:
+    with the two frequencies close, the frame modes of d and p mix and split into two
+    close modes, both seen in d. The stiffness stays positive definite for |epsilon| < 1;
+    the cross term carries the frame springs' hysteretic loss kappa / Q.
+
+    Parameters
+    ----------
+    plant : Plant
+        A plant from :func:`add_support_frame` (not modified).
+    dof, partner_dof : str
+        The frame DOFs coupled.
+    coupling : float
+        epsilon = kappa / sqrt(k_d k_p).
+
+    Returns
+    -------
+    Plant
+        Same coordinates, K changed.
+    """
+    spring = plant.notes["support_frame"]["stiffness"]
+    n = len(plant.coordinates)
+    rows = []
+    for d in (dof, partner_dof):
+        row = np.zeros(n)
+        row[plant.index(f"frame.{d}")], row[plant.index(f"ground.{d}")] = 1.0, -1.0
+        rows.append(row)
+    kappa = coupling * np.sqrt(spring[DOFS.index(dof)] * spring[DOFS.index(partner_dof)])
+    cross = np.outer(rows[0], rows[1]) + np.outer(rows[1], rows[0])
+    q = plant.notes["support_frame"]["quality_factor"]
+    loss = plant.loss + (kappa / q * cross if np.isfinite(q) else 0.0)   # the same spring's loss
+    return replace(plant, stiffness=plant.stiffness + kappa * cross, loss=loss,
+                   notes={**plant.notes, "frame_coupling": {
+        "dofs": [dof, partner_dof], "coupling": coupling, "stiffness": float(kappa)}})
+
+
 def add_gas_coupling(plant, from_dof, to_dof, fraction):
     """A coupling stiffness between two table DOFs' GAS deflections.
 

@@ -13,8 +13,8 @@ import re
 
 import numpy as np
 from blind_classes import SHAPES
-from blind_effects import LIKE_UNIT_PAIRS, PLANT_PAIRS
 from blind_model import DOFS
+from blind_shapes import LIKE_UNIT_PAIRS, PLANT_PAIRS, YAW_PAIRS
 from blind_truth import DOF_WEIGHTS
 
 
@@ -84,7 +84,7 @@ def plan(truth_class, rng):
     dict
         ``is_set``; ``entries`` (``file``, ``dof``, ``input``, ``channel``,
         ``label_dof`` the DOF the file is labelled with, ``mistake``); ``effects`` (keyword
-        arguments of ``blind_effects.draw_new_effect``); ``where`` (kind -> regexes of
+        arguments of ``blind_shapes.draw_new_effect``); ``where`` (kind -> regexes of
         the place a correct label names).
     """
     family, name = truth_class.split(":", 1)
@@ -127,6 +127,8 @@ def _set_plan(name, rng):
                 "where": {"sensor_calibration": [re.escape(f"{dof}_s{odd}")]}}
     if name in ("cross_coupling_sensor", "cross_coupling_plant"):
         pairs = LIKE_UNIT_PAIRS if name.endswith("sensor") else PLANT_PAIRS
+        if name.endswith("sensor") and rng.uniform() < 1 / 3:
+            pairs = YAW_PAIRS   # x (or y) and rz: seen only in the file driven in the other
         a, b = pairs[int(rng.integers(len(pairs)))]
         if name.endswith("sensor") and rng.uniform() < 0.5:
             a, b = b, a
@@ -163,10 +165,11 @@ def _effects(name, dof, entry):
 
 
 def _where(name, entries, dof):
-    """Where a shape's correct label acts (none for the support frame: a plant effect)."""
+    """Where a shape's correct label acts (the support frame: any DOF the case measures)."""
     if name == "shelf_calibration":
         mine = [e for e in entries if e["dof"] == dof][0]
         return {"sensor_calibration": [dof_re(dof), re.escape(mine["file"].removesuffix(".csv"))]}
     if name == "yaw_in_x":   # the sensor's lever arm (rz into x), or the plant's x-rz offset
-        return {"cross_coupling": [pair_re("rz", "x", either=True), r"lever"]}
-    return {}
+        return {"cross_coupling": [pair_re("rz", "x", either=True)]}
+    # the frame is seen in every DOF measured: a label naming one of them
+    return {"support_resonance": [dof_re(d) for d in sorted({e["dof"] for e in entries})]}
