@@ -66,6 +66,12 @@ def shown_columns(names: Sequence[str], most: int = 8) -> str:
 MAX_TEXT_BYTES = 10_000_000
 """Largest text input file [bytes] by default (the largest hamsas ships is ~0.6 MB)."""
 
+MAX_FILE_BYTES = 64 * 2**20
+"""Largest measured file read at all [bytes]: 20000 points (``fit.measurement.MAX_POINTS``)
+of any format take a few MB; a bigger file is refused before it is read into memory. Its
+home is here, beside :data:`MAX_TEXT_BYTES`, so that the command line's size check
+(``cli/app.py``) does not import the fit room through ``io/data_file.py``."""
+
 
 def read_text(path: str | Path, what: str, error: type[Exception] = DataError,
               max_bytes: int = MAX_TEXT_BYTES) -> str:

@@ -1,7 +1,8 @@
 """Start-up: the command line imports a heavy package only where a command uses it.
 
 Behaviour, not timing (``benchmarks/bench_startup.py`` measures the times): in a fresh
-interpreter, ``hamsas --help`` and ``hamsas modes`` leave the packages below unimported.
+interpreter, ``hamsas --help`` and ``hamsas modes`` leave the packages below unimported, and
+``hamsas modes`` the modules of hamsas it does not use.
 """
 
 from __future__ import annotations
@@ -35,7 +36,15 @@ print(json.dumps(sorted(m for m in {heavy!r} if m in sys.modules)))
 MODEL = ("numpy", "pydantic", "yaml", "scipy", "hamsas_cli.config")
 
 
-@pytest.mark.parametrize(("argv", "unused"), [(["--help"], HEAVY + MODEL), (["modes"], HEAVY)],
+#: ``hamsas modes`` prints a table: the model and the modal solver, none of the room's modules
+#: that draw, write files, budget noise, export state space or fit (cli/modes.py).
+NOT_FOR_MODES = ("hamsas_cli.plots", "hamsas_cli.io.hdf5", "hamsas_cli.io.figures",
+                 "hamsas_cli.noise", "hamsas_cli.solve.statespace", "hamsas_cli.fit",
+                 "hamsas_cli.studies", "hamsas_cli.cli.commands")
+
+
+@pytest.mark.parametrize(("argv", "unused"), [(["--help"], HEAVY + MODEL),
+                                              (["modes"], HEAVY + NOT_FOR_MODES)],
                          ids=["--help", "modes"])
 def test_a_quick_command_imports_no_heavy_package(argv, unused):
     done = subprocess.run([sys.executable, "-c", RUN.format(argv=argv, heavy=unused)],

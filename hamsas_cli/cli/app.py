@@ -31,12 +31,11 @@ from hamsas_cli.config.parameters import (
 from hamsas_cli.config.types import FREQUENCY, IP_FREQUENCY
 from hamsas_cli.config.yaml_text import one_line
 from hamsas_cli.errors import HamsasError
-from hamsas_cli.io.data_file import MAX_FILE_BYTES
 from hamsas_cli.io.publish import file_sha256, read_manifest
 from hamsas_cli.io.run import RunIdentity, RunInput, run_folder
 from hamsas_cli.resources import default_memory_limit_bytes, parse_memory, require_memory
 from hamsas_cli.run_layout import FIGURE_FORMATS
-from hamsas_cli.tables import split_column
+from hamsas_cli.tables import MAX_FILE_BYTES, split_column
 from hamsas_cli.units import ROUND_OFF_COUPLING_DB
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -246,7 +245,7 @@ def _jsonable(value: Any) -> Any:
 
 def input_sha256(path: Path) -> str | None:
     """SHA-256 of an input file for the run's identity, after its size is checked: a file
-    larger than any hamsas reader accepts (:data:`hamsas_cli.io.data_file.MAX_FILE_BYTES`)
+    larger than any hamsas reader accepts (:data:`hamsas_cli.tables.MAX_FILE_BYTES`)
     is refused in one line before a byte of it is hashed (a 20 GB file took 20-40 s)."""
     with contextlib.suppress(OSError):  # not there, or not a file: the reader says so
         info = os.stat(path)

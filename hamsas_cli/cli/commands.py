@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -29,6 +27,7 @@ from hamsas_cli.cli.app import (
     shown_source,
     user_errors,
 )
+from hamsas_cli.cli.json_out import JsonOpt, echo_json, json_plain  # noqa: F401  (re-exported)
 from hamsas_cli.config.edits import with_values
 from hamsas_cli.config.parameters import (
     MAX_POINTS,
@@ -60,32 +59,6 @@ from hamsas_cli.solve.transmissibility import (
 from hamsas_cli.studies.inputs import config_noise_inputs
 from hamsas_cli.studies.readings import format_markdown, format_text, seed_readings
 from hamsas_cli.units import COUPLING_FLOOR_DB, ROUND_OFF_COUPLING_DB, amplitude_db
-
-JsonOpt = Annotated[bool, typer.Option(
-    "--json", help="Print one JSON document instead of the table (units in the key names or "
-    "a 'units' field; NaN and infinity as null); files are still written.")]
-
-
-def json_plain(value: Any) -> Any:
-    """``value`` as JSON types: numpy scalars and arrays unpacked, NaN and +-inf as None."""
-    if isinstance(value, dict):
-        return {str(k): json_plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple, np.ndarray)):
-        return [json_plain(v) for v in value]
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, (int, np.integer)):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        return float(value) if math.isfinite(value) else None
-    if isinstance(value, Path):
-        return str(value)
-    return value
-
-
-def echo_json(document: dict[str, Any]) -> None:
-    """Print ``document`` as one strict JSON document (no NaN or Infinity tokens)."""
-    typer.echo(json.dumps(json_plain(document), indent=2, allow_nan=False))
 
 
 @app.command("transmissibility")
@@ -464,48 +437,6 @@ def statespace_command(
         for variant in variants:  # a handful of variants, one state space each
             name = f"statespace.{file_format}"
             export(variant, run.path(variant.name, name), run.shown(variant.name, name))
-
-
-@app.command("modes")
-@user_errors
-def modes_command(
-    config: ConfigArg = None,
-    ip_freq: IPFreqOpt = None,
-    set_: SetOpt = None,
-    json_: JsonOpt = False,
-) -> None:
-    """Modal table for each IP variant: frequency, Q, dominant DOF and body."""
-    params, _ = _params(config, ip_freq, set_)
-    tables = [(v, modes(assemble(params, v.frequency_hz))) for v in params.ip_variants]
-    if json_:
-        echo_json({
-            "command": "modes",
-            "units": {"frequency_hz": "Hz", "quality_factor": "", "energy_fraction": ""},
-            "notes": {"quality_factor": "null: infinite (a lossless mode)"},
-            "variants": {v.name: {
-                "ip_frequency_hz": v.frequency_hz,
-                "modes": [{"mode": i, "frequency_hz": m.frequency_hz,
-                           "quality_factor": m.quality_factor, "dominant_dof": m.dominant_dof,
-                           "body": m.body, "energy_fraction": m.energy_fraction,
-                           "element": dofs.MODE_ELEMENT.get(m.dominant_dof, "")}
-                          for i, m in enumerate(mode_list, start=1)],
-            } for v, mode_list in tables},
-        })
-        return
-    for variant, mode_list in tables:
-        typer.echo(f"# {variant.name}: IP tuned to {variant.frequency_hz:g} Hz")
-        typer.echo(f"{'mode':>4} {'frequency_hz':>13} {'Q':>9}  {'dominant_dof':<15} "
-                   f"{'body':<11} {'energy':>6}  mode of")
-        for i, m in enumerate(mode_list, start=1):
-            q = ("inf" if math.isinf(m.quality_factor) else "undefined"
-                 if math.isnan(m.quality_factor) else f"{m.quality_factor:.3g}")
-            typer.echo(f"{i:>4} {m.frequency_hz:>13.5g} {q:>9}  {m.dominant_dof:<15} "
-                       f"{m.body:<11} {m.energy_fraction:>6.2f}  "
-                       f"{dofs.MODE_ELEMENT.get(m.dominant_dof, '')}")
-    echo_legend("frequency_hz: undamped natural frequency [Hz]; Q: modal quality factor; "
-                "dominant_dof: the coordinate with the largest share of the mode's kinetic "
-                "energy (ip.*: the IP leg tops), energy: that share (0-1); mode of: the "
-                "element that sets it")
 
 
 @app.command("derived")

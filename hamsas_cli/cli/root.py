@@ -40,7 +40,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "Sweep parameters: mode, saturation, requirement margins, couplings per grid point."),
     "statespace": (_COMMANDS,
         "State-space model (A, B, C, D; named states, inputs, outputs) for time-domain work."),
-    "modes": (_COMMANDS,
+    "modes": ("hamsas_cli.cli.modes",
         "Modal table for each IP variant: frequency, Q, dominant DOF and body."),
     "derived": (_COMMANDS,
         "Quantities the model derives from the table: wand arms, stiffnesses, saturations."),

@@ -17,11 +17,7 @@ from pathlib import Path
 from hamsas_cli import dofs
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import too_many_points
-from hamsas_cli.tables import read_bytes, read_text
-
-MAX_FILE_BYTES = 64 * 2**20
-"""Largest measured file read at all [bytes]: 20000 points (:data:`MAX_POINTS`) of any
-format take a few MB; a bigger file is refused before it is read into memory."""
+from hamsas_cli.tables import MAX_FILE_BYTES, read_bytes, read_text
 
 
 def one_line(text: object) -> str:
