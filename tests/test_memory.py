@@ -32,7 +32,12 @@ from hamsas_cli.config.parameters import baseline_path
 from hamsas_cli.errors import ConfigError
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.montecarlo.report import montecarlo_study
-from hamsas_cli.montecarlo.study import montecarlo_memory_bytes
+from hamsas_cli.montecarlo.study import (
+    HISTOGRAM_COPIES,
+    HISTOGRAM_WINDOW_BINS,
+    montecarlo_memory_bytes,
+)
+from hamsas_cli.montecarlo.tolerances import load_tolerances
 from hamsas_cli.noise.budget import noise_budget, noise_budget_memory_bytes
 from hamsas_cli.noise.ground import load_noise_inputs
 from hamsas_cli.resources import (
@@ -242,8 +247,8 @@ def test_tune_is_estimated_by_its_kept_results(baseline):
 
 
 def test_montecarlo_estimate_within_2_of_the_measured_peak(baseline):
-    """A run where the per-variant rows dominate; where the histogram does (many points,
-    few variants), the estimate takes its full 2402 bins, an upper bound (docstring)."""
+    """A run where the per-variant rows dominate (the shipped tolerances: the histogram's
+    window is below :data:`HISTOGRAM_WINDOW_BINS`)."""
     n, points, chunk = 8000, 20, 250
 
     def run():
@@ -254,6 +259,59 @@ def test_montecarlo_estimate_within_2_of_the_measured_peak(baseline):
     measured, report = peak_bytes(run)
     within_2(montecarlo_memory_bytes(n, points, len(report.tolerances.keys), chunk, 1),
              measured)
+
+
+WIDE_TOLERANCES = """schema_version: 1
+description: "wide: 10x the shipped positions, 6-12x the shipped stiffnesses"
+parameters:
+  gas.position_offset_m.*.*: {distribution: uniform, absolute: 5.0e-3}
+  ip.position_offset_m.*.*: {distribution: uniform, absolute: 5.0e-3}
+  gas.stiffness_scale.vertical.*: {distribution: normal, relative: 0.12}
+  gas.stiffness_scale.horizontal.*: {distribution: normal, relative: 0.12}
+  optical_table.mass_kg: {distribution: normal, relative: 0.1}
+"""
+
+
+def test_a_wide_tolerance_window_is_estimated_by_its_width(baseline, tmp_path):
+    """Issue 18: the estimate took a 400-bin histogram window (the shipped tolerances'
+    317-381); wide tolerances spread the deviations over more bins, and the peak grew past
+    the estimate (3x at 1542 bins). The window really is wider here, and the estimate at
+    the window measured holds the peak within 2."""
+    wide = tmp_path / "wide.yaml"
+    wide.write_text(WIDE_TOLERANCES)
+    n, points, chunk = 100, 500, 50
+
+    def run():
+        return montecarlo_study(baseline, wide, baseline_path(), n_variants=n, seed=3,
+                                ip_frequency_hz=0.03, fmin_hz=0.01, fmax_hz=40,
+                                points=points, chunk=chunk, workers=1)
+
+    measured, report = peak_bytes(run)
+    window = report.result.histogram.counts.shape[2]
+    assert window > 2 * HISTOGRAM_WINDOW_BINS, window
+    within_2(montecarlo_memory_bytes(n, points, len(report.tolerances.keys), chunk, 1,
+                                     window_bins=window), measured)
+
+
+def test_a_window_wider_than_the_limit_allows_is_refused_before_it_is_allocated(baseline,
+                                                                               tmp_path):
+    """The study passes the up-front check (its estimate at 400 bins is below the limit),
+    then its deviations span more bins than the limit allows: one line, exit 2, nothing
+    written, and no histogram of that width was allocated (the check precedes it)."""
+    (tmp_path / "wide.yaml").write_text(WIDE_TOLERANCES)
+    args = ["montecarlo", "--tolerances", "wide.yaml", "-n", "250", "--points", "1000",
+            "--chunk", "125", "--workers", "1", "--out", "run"]
+    nf, keys = 1000, len(load_tolerances(tmp_path / "wide.yaml", baseline).keys)
+    fits = montecarlo_memory_bytes(250, nf, keys, 125, 1) + resources.RUN_BYTES
+    limit = fits + 6 * nf * 8 * HISTOGRAM_COPIES * 100  # room for 100 bins more than 400
+    with contextlib.chdir(tmp_path):
+        result = CliRunner().invoke(app, [*args, "--max-memory", str(limit)])
+    assert result.exit_code == 2, result.output
+    line = result.output.strip()
+    assert "\n" not in line and "(--max-memory) allows" in line, line
+    allowed = int(line.split("more than the ")[1].split()[0])
+    assert HISTOGRAM_WINDOW_BINS + 99 <= allowed <= HISTOGRAM_WINDOW_BINS + 101, line
+    assert list(tmp_path.iterdir()) == [tmp_path / "wide.yaml"]
 
 
 def test_montecarlo_refuses_above_the_limit_before_any_grid(baseline):

@@ -14,7 +14,7 @@ import contextlib
 import os
 from collections.abc import Callable
 from contextlib import AbstractContextManager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -27,6 +27,7 @@ from hamsas_cli.montecarlo.study import (
     STATUS_NAMES,
     MonteCarloResult,
     chunk_ranges,
+    histogram_window_limit,
     montecarlo_memory_bytes,
     plan_montecarlo,
     summarize,
@@ -178,6 +179,9 @@ def montecarlo_study(params: Parameters, tolerances_file: Path | None, source: s
                            requirement_asd=inputs.requirement_asd,
                            lever_arm_m=params.noise.requirement.lever_arm_m,
                            ip_frequency_hz=ip_frequency_hz, band_hz=band_hz)
+    window = histogram_window_limit(memory_limit_bytes, n_variants, points, len(tol.keys),
+                                    chunk, local)
+    plan = replace(plan, max_window_bins=window, memory_limit_bytes=memory_limit_bytes)
     ranges = chunk_ranges(n_variants, chunk)
     with progress(len(ranges)) as update:
         if scheduler:

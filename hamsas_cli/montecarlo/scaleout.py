@@ -123,11 +123,12 @@ def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: 
     if workers < 1:
         raise HamsasError(f"--workers = {workers}: expected at least 1")
     result: Partial | None = None
+    limits = (plan.max_window_bins, plan.memory_limit_bytes)  # of the merged window
     if workers == 1 or len(ranges) == 1:
         with one_blas_thread():
             for start, stop in ranges:
                 part = run_chunk(plan, start, stop)
-                result = part if result is None else merge(result, part)
+                result = part if result is None else merge(result, part, *limits)
                 if progress is not None:
                     progress(1)
     else:
@@ -142,7 +143,7 @@ def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: 
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for future in done:
                     part = future.result()
-                    result = part if result is None else merge(result, part)
+                    result = part if result is None else merge(result, part, *limits)
                     if progress is not None:
                         progress(1)
                 del done, future, part

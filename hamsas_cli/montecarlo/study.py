@@ -31,11 +31,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from hamsas_cli.config.parameters import Parameters
-from hamsas_cli.errors import ModelError
+from hamsas_cli.errors import ConfigError, ModelError
 from hamsas_cli.model.assembly import statically_stable
 from hamsas_cli.model.perturbed import PerturbedModel, perturbed_model
 from hamsas_cli.montecarlo.tolerances import Tolerances, sample_deviations
 from hamsas_cli.noise.budget import requirement_per_dof
+from hamsas_cli.resources import RUN_BYTES, format_bytes
 from hamsas_cli.solve.batch import ResponseEvaluator, batch_modal_form
 from hamsas_cli.solve.features import lever_arm_units
 from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT, batch_direct_response
@@ -72,14 +73,17 @@ VARIANT_ROW_BYTES = 1 + 8 + 2 * 6 * 8 + 36 * 8
 """What the study keeps of each variant [bytes]: status, condition, the two margins, the
 cross-couplings (plus 8 bytes per tolerance key: its deviations)."""
 
-HISTOGRAM_COPIES = 2
-"""Merged histograms held at once (the merged one and the next merge's result)."""
+HISTOGRAM_COPIES = 3
+"""Histograms held at once in the process that merges: the merged one, a chunk's, and
+their merge (a wide-tolerance run, 1542 bins, measured 2.7 copies)."""
 
 HISTOGRAM_WINDOW_BINS = 400
 """Bins a histogram's window spans [count]: 317-381 of the :data:`N_BINS` on the shipped
 tolerances (200 to 2000 variants, 1000 to 100000 points); wider tolerances widen it. The
 estimate used to take all 2402 bins, 6x over (``montecarlo --points 100000`` refused on a
 machine that runs it). Re-measure: ``python benchmarks/bench_memory.py --only montecarlo``.
+A window wider than the limit allows (:func:`histogram_window_limit`, in the plan) is
+refused before it is allocated (:func:`check_window`).
 """
 
 PLAN_POINT_BYTES = 600
@@ -118,6 +122,10 @@ class MonteCarloPlan:
     nominal : Evaluation or None
         The nominal model's evaluation (its margins and cross-couplings; set by
         :func:`plan_montecarlo`).
+    max_window_bins : int
+        Widest histogram window the memory limit allows (:func:`histogram_window_limit`).
+    memory_limit_bytes : int or None
+        That limit (``--max-memory``) [bytes], named when a window is refused.
     """
 
     model: PerturbedModel
@@ -131,6 +139,8 @@ class MonteCarloPlan:
     lever_arm_m: float
     nominal_abs2: np.ndarray
     nominal: Evaluation | None = None
+    max_window_bins: int = N_BINS
+    memory_limit_bytes: int | None = None
 
     @property
     def band(self) -> np.ndarray:
@@ -189,14 +199,18 @@ class Partial:
     segments: tuple[Segment, ...]
 
 
-def merge(a: Partial, b: Partial) -> Partial:
-    """Combine two partials (associative, commutative: integer counts, disjoint rows)."""
+def merge(a: Partial, b: Partial, max_window_bins: int | None = None,
+          memory_limit_bytes: int | None = None) -> Partial:
+    """Combine two partials (associative, commutative: integer counts, disjoint rows);
+    a merged window wider than ``max_window_bins`` is refused first (:func:`check_window`)."""
     if a.histogram is None or b.histogram is None:
         histogram = a.histogram or b.histogram
     else:
         lo = min(a.histogram.offset, b.histogram.offset)
         hi = max(a.histogram.offset + a.histogram.counts.shape[2],
                  b.histogram.offset + b.histogram.counts.shape[2])
+        if max_window_bins is not None:
+            check_window(hi - lo, max_window_bins, memory_limit_bytes)
         counts = np.zeros((*a.histogram.counts.shape[:2], hi - lo), np.int64)
         for h in (a.histogram, b.histogram):
             counts[..., h.offset - lo:h.offset - lo + h.counts.shape[2]] += h.counts
@@ -357,6 +371,7 @@ def run_chunk(plan: MonteCarloPlan, start: int, stop: int) -> Partial:
         nf = len(plan.frequency_hz)
         lo, hi = int(bins[solved].min()), int(bins[solved].max())
         width = hi - lo + 1
+        check_window(width, plan.max_window_bins, plan.memory_limit_bytes)
         cell = np.arange(6 * nf).reshape(6, nf)[None]
         flat = (cell * width + (bins - lo))[solved]
         counts = np.bincount(flat, minlength=6 * nf * width).reshape(6, nf, width)
@@ -366,8 +381,33 @@ def run_chunk(plan: MonteCarloPlan, start: int, stop: int) -> Partial:
     return Partial(histogram, (segment,))
 
 
+def check_window(width: int, max_window_bins: int, limit_bytes: int | None) -> None:
+    """Refuse, in one line and before it is allocated, a histogram window of ``width``
+    bins wider than the memory limit allows (tolerances wider than the estimate took)."""
+    if width > max_window_bins:
+        raise ConfigError(
+            f"montecarlo: the |T_ii| deviations span {width} histogram bins of "
+            f"{BIN_WIDTH_DB:g} dB (wide tolerances), more than the {max_window_bins} the "
+            f"limit {format_bytes(limit_bytes or 0)} (--max-memory) allows: fewer --points, "
+            "narrower tolerances, or raise --max-memory")
+
+
+def histogram_window_limit(limit_bytes: int | None, n_variants: int, n_frequencies: int,
+                           n_keys: int, chunk: int, workers: int = 1) -> int:
+    """The widest histogram window [bins] whose :func:`montecarlo_memory_bytes` (plus
+    :data:`hamsas_cli.resources.RUN_BYTES`) stays within ``limit_bytes`` (None: all
+    :data:`N_BINS`); the estimate is affine in the window."""
+    if limit_bytes is None:
+        return N_BINS
+    args = (n_variants, n_frequencies, n_keys, chunk, workers)
+    base = montecarlo_memory_bytes(*args, window_bins=0)
+    per_bin = montecarlo_memory_bytes(*args, window_bins=1) - base
+    return int(min(max((limit_bytes - RUN_BYTES - base) // per_bin, 0), N_BINS))
+
+
 def montecarlo_memory_bytes(n_variants: int, n_frequencies: int, n_keys: int, chunk: int,
-                            workers: int = 1) -> int:
+                            workers: int = 1,
+                            window_bins: int = HISTOGRAM_WINDOW_BINS) -> int:
     """Peak memory [bytes] of a Monte Carlo study, the larger of its two phases.
 
     While the chunks run: each running chunk (:data:`CHUNK_VARIANT_BYTES` per variant,
@@ -389,15 +429,19 @@ def montecarlo_memory_bytes(n_variants: int, n_frequencies: int, n_keys: int, ch
         Variants per chunk.
     workers : int
         Chunks running at once in local processes (1: in this process; 0: on a Dask
-        cluster, which holds them elsewhere).
+        cluster, which holds them elsewhere); each local worker beyond the first holds one
+        histogram more (its chunk's).
+    window_bins : int
+        The histogram's window [bins] (default :data:`HISTOGRAM_WINDOW_BINS`).
     """
     n, nf = int(n_variants), int(n_frequencies)
     running = max(int(workers), 1) * min(int(chunk), n)
     row = VARIANT_ROW_BYTES + 8 * int(n_keys)
-    histogram = 6 * nf * min(HISTOGRAM_WINDOW_BINS, N_BINS) * 8
+    histogram = 6 * nf * min(int(window_bins), N_BINS) * 8 * (
+        HISTOGRAM_COPIES + max(int(workers) - 1, 0))
     chunks = 0 if workers == 0 else running * (CHUNK_VARIANT_BYTES + CHUNK_POINT_BYTES * nf)
-    while_running = chunks + n * row + HISTOGRAM_COPIES * histogram
-    gathering = n * (2 * row + 36 * 8) + HISTOGRAM_COPIES * histogram
+    while_running = chunks + n * row + histogram
+    gathering = n * (2 * row + 36 * 8) + histogram
     return int(max(while_running, gathering) + PLAN_POINT_BYTES * nf
                + max(int(workers) - 1, 0) * WORKER_PROCESS_BYTES)
 
