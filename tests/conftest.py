@@ -63,6 +63,25 @@ def no_figure_pixels() -> Iterator[None]:
         yield
 
 
+def run_entry_point(args: list[str], capsys: pytest.CaptureFixture[str],
+                    monkeypatch: pytest.MonkeyPatch) -> tuple[int, str, str]:
+    """``hamsas args`` through the script's own parsing and error handling, in this process:
+    (exit code, stdout, stderr).
+
+    ``hamsas_cli.cli._run`` is what ``main`` calls between installing the signal handlers and
+    exiting: usage errors (a choice, a type) become their one line there, as in the script.
+    For an error case it gives what a subprocess gives without a second start-up (~1 s of
+    imports each); a test of the signals, the pipe or the exit itself still needs the process.
+    """
+    from hamsas_cli import cli
+
+    monkeypatch.setattr("sys.argv", ["hamsas", *args])
+    capsys.readouterr()
+    code = cli._run()
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
 def one_line_error(result: Any) -> str:
     """The one ``hamsas: error:`` line of a CLI result that exited 2, without a traceback."""
     assert result.exit_code == 2, result.output

@@ -9,6 +9,7 @@ import sys
 
 import numpy as np
 import pytest
+from conftest import run_entry_point
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app
@@ -103,18 +104,29 @@ def test_a_fitted_config_with_extra_coordinates_exports_to_state_space(tmp_path)
     (["synth", CONFIG, "--seed", "-1"], "--seed -1: expected an integer from 0 to 2**63 - 1"),
     (["montecarlo", "-n", "2", "--seed", str(2**64)], f"--seed {2**64}: expected an integer"),
 ])
-def test_user_errors_are_one_line_and_exit_2(tmp_path, args, message):
+def test_user_errors_are_one_line_and_exit_2(tmp_path, capsys, monkeypatch, args, message):
     bad = tmp_path / "bad.csv"
     bad.write_text("frequency_hz,real,imag\n1,1,0\n2,1,oops\n")
     args = [str(bad) if a == "{bad}" else a for a in args]
     if args[0] == "synth":
         args += ["-o", str(tmp_path / "s.csv")]
-    # The real entry point: usage errors (a choice, a type) become one line there.
-    r = subprocess.run([sys.executable, "-m", "hamsas_cli",
-                        *args], capture_output=True, text=True, timeout=120)
+    # The script's own parsing: usage errors (a choice, a type) become one line there. In
+    # this process (conftest.run_entry_point); the next test runs one case as the script.
+    code, out, err = run_entry_point(args, capsys, monkeypatch)
+    assert code == 2, err
+    assert message in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1 and not out
+    assert not (tmp_path / "s.csv").exists()
+
+
+def test_a_usage_error_is_one_line_from_the_script_too():
+    """The same line from ``python -m hamsas_cli`` (signal handlers, the exit): the in-process
+    cases above call what the script calls."""
+    r = subprocess.run([sys.executable, "-m", "hamsas_cli", "fit", CONFIG, "x.csv", "--dof",
+                        "q"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2, r.stderr
-    assert message in r.stderr and "Traceback" not in r.stderr
-    assert len(r.stderr.strip().splitlines()) == 1 and not r.stdout
+    assert "'--dof': Value error, 'q' is not one of" in r.stderr and not r.stdout
+    assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
 
 
 def test_config_is_optional_for_synth_and_fit(tmp_path):

@@ -66,9 +66,12 @@ from hamsas_cli.studies.sweep import (
 from hamsas_cli.studies.tune import tune_study
 
 
-def peak_bytes(fn) -> tuple[int, object]:
-    """tracemalloc's peak [bytes] while ``fn()`` runs (after a warm-up call), and its value."""
-    fn()
+def peak_bytes(fn, warm_up=None) -> tuple[int, object]:
+    """tracemalloc's peak [bytes] while ``fn()`` runs (after a warm-up call), and its value.
+
+    The warm-up (``warm_up()``, else ``fn()``) imports and caches what the run touches once,
+    so that the peak is the run's own arrays; a smaller run of the same code does that."""
+    (warm_up or fn)()
     gc.collect()
     tracemalloc.start()
     try:
@@ -251,12 +254,13 @@ def test_montecarlo_estimate_within_2_of_the_measured_peak(baseline):
     window is below :data:`HISTOGRAM_WINDOW_BINS`)."""
     n, points, chunk = 8000, 20, 250
 
-    def run():
-        return montecarlo_study(baseline, None, baseline_path(), n_variants=n, seed=3,
-                                ip_frequency_hz=0.03, fmin_hz=0.01, fmax_hz=40,
+    def run(n_variants=n):
+        return montecarlo_study(baseline, None, baseline_path(), n_variants=n_variants,
+                                seed=3, ip_frequency_hz=0.03, fmin_hz=0.01, fmax_hz=40,
                                 points=points, chunk=chunk, workers=1)
 
-    measured, report = peak_bytes(run)
+    # warm-up: one chunk of the same run (every import and cache; 8000 variants took ~9 s)
+    measured, report = peak_bytes(run, warm_up=lambda: run(chunk))
     within_2(montecarlo_memory_bytes(n, points, len(report.tolerances.keys), chunk, 1),
              measured)
 
