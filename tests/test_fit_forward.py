@@ -13,6 +13,7 @@ from hamsas_cli.config.effects import (
     InternalResonance,
     LittlePendulumVertical,
     SensorCalibration,
+    SupportResonance,
     TiltCoupling,
 )
 from hamsas_cli.errors import ModelError
@@ -42,7 +43,22 @@ def _structures(baseline):
         ("lpv_rx", "rx", with_effects(baseline, little_pendulum_vertical=LittlePendulumVertical(
             frequency_hz=15.0, damping=EffectDamping(quality_factor=30.0)))),
         ("cross_z", "z", cross_coupled(baseline, "z", "rx", 0.2)),
+        ("support_x", "x", with_effects(baseline, support_resonance=[SUPPORT])),
     ]
+
+
+SUPPORT = SupportResonance(dof="x", frequency_hz=20.0, quality_factor=15.0)
+SUPPORT_OWN = (("support.frequency_hz", 20.0), ("support.quality_factor", 15.0))
+"""The support frame's own parameters as extra knobs (a list entry has no dotted key)."""
+
+
+def _own(params, own):
+    """``params`` with the extra knobs' values set: a dotted key, or the support frame's."""
+    if "support.frequency_hz" not in own:
+        return updated(params, own)
+    return with_effects(params, support_resonance=[SupportResonance(
+        dof="x", frequency_hz=own["support.frequency_hz"],
+        quality_factor=own["support.quality_factor"])])
 
 
 def _pair(model):
@@ -60,12 +76,12 @@ def _forward(params, dof, extra=()):
         values = dict(zip(knobs, np.exp(origin + 0.3 * x).tolist(), strict=True))
         own = {k: values.pop(k) for k, _ in extra}
         model = Model(params, 0.03).with_knobs(values)
-        return model.with_params(updated(model.params, own))
+        return model.with_params(_own(model.params, own))
 
     return Forward(F, dof, build, np.zeros(len(knobs))), build, len(knobs)
 
 
-@pytest.mark.parametrize("index", range(9))
+@pytest.mark.parametrize("index", range(10))
 def test_response_equals_the_plain_forward_model(baseline, index):
     name, dof, params = _structures(baseline)[index]
     forward, build, n = _forward(params, dof)
@@ -103,10 +119,11 @@ def test_a_knob_of_another_dof_moved_keeps_the_response_right(baseline):
                                    measured_response(*_pair(build(x)), F, "x"), rtol=1e-9)
 
 
-@pytest.mark.parametrize("index", range(9))
+@pytest.mark.parametrize("index", range(10))
 def test_jacobian_equals_a_finite_difference_of_the_whole_response(baseline, index):
     name, dof, params = _structures(baseline)[index]
-    extra = (("effects.tilt_coupling.height_m", 0.004),) if name == "tilt_x" else ()
+    extra = ((("effects.tilt_coupling.height_m", 0.004),) if name == "tilt_x"
+             else SUPPORT_OWN if name == "support_x" else ())
     forward, build, n = _forward(params, dof, extra)
     x = np.random.default_rng(10 + index).normal(scale=0.1, size=n)
     jac = forward.log_jacobian(x, np.full(n, 10.0))

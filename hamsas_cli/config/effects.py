@@ -152,6 +152,19 @@ class SensorResponse(Strict):
         return self
 
 
+class SupportResonance(Strict):
+    """The IP feet stand on a support frame that is a mass on a spring to the floor in
+    ground DOF ``dof``, where the ground sensor sits (docs/model.md, "Support frame"):
+    the feet move ``S(f) = (1 + i f/(f0 Q)) / (1 - (f/f0)^2 + i f/(f0 Q))`` times the
+    floor, ``f0 = frequency_hz`` (the frame's resonance as loaded by the isolator) and
+    ``Q = quality_factor`` (a viscously damped frame). Every response driven in ``dof``
+    is multiplied by ``S``; the frame is no coordinate of the model."""
+
+    dof: Dof
+    frequency_hz: Frequency
+    quality_factor: QualityFactor
+
+
 class Effects(Strict):
     """Model extensions switched on in a configuration (all off by default)."""
 
@@ -162,12 +175,22 @@ class Effects(Strict):
     time_delay: list[TimeDelay] = []
     anti_alias: list[AntiAlias] = []
     sensor_response: list[SensorResponse] = []
+    support_resonance: list[SupportResonance] = []
+
+    @model_validator(mode="after")
+    def _one_support_per_dof(self) -> Effects:
+        dofs = [s.dof for s in self.support_resonance]
+        repeated = sorted({d for d in dofs if dofs.count(d) > 1})
+        if repeated:
+            raise ValueError(f"support_resonance: one per ground DOF; got {len(dofs)} "
+                             f"entries with {', '.join(repeated)} repeated")
+        return self
 
 
 EffectName = Literal[
     "hysteretic_damping", "little_pendulum_vertical", "internal_resonance",
     "sensor_calibration", "tilt_coupling", "cross_coupling", "time_delay", "anti_alias",
-    "sensor_response",
+    "sensor_response", "support_resonance",
 ]
 
 

@@ -25,6 +25,7 @@ from hamsas_cli.config.effects import (
     LittlePendulumVertical,
     SensorCalibration,
     SensorResponse,
+    SupportResonance,
     TiltCoupling,
     TimeDelay,
 )
@@ -77,7 +78,7 @@ class Candidate:
 ELEMENTS = {"little_pendulum_vertical": LittlePendulumVertical,
             "internal_resonance": InternalResonance, "sensor_calibration": SensorCalibration,
             "tilt_coupling": TiltCoupling, "time_delay": TimeDelay, "anti_alias": AntiAlias,
-            "sensor_response": SensorResponse}
+            "sensor_response": SensorResponse, "support_resonance": SupportResonance}
 """The config element each effect kind becomes (the others, a flat gain and a stiffness
 asymmetry, are no element of their own)."""
 SCHEMA_MARGIN = 1e-6
@@ -144,6 +145,14 @@ def _sensor(dof: str) -> Builder:
     def build(p: Parameters, v: dict[str, float]) -> Parameters:
         existing = list(p.effects.sensor_calibration) if p.effects else []
         return with_effects(p, sensor_calibration=existing + [SensorCalibration(
+            dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"])])
+    return build
+
+
+def _support(dof: str) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(p.effects.support_resonance) if p.effects else []
+        return with_effects(p, support_resonance=existing + [SupportResonance(
             dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"])])
     return build
 
@@ -248,8 +257,10 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
 
 
 def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
-               f_max_hz: float = 100.0, delay_s: float | None = None) -> list[Candidate]:
-    """The candidate effects that apply to ``dof`` given the current model.
+               f_max_hz: float = 100.0, delay_s: float | None = None,
+               input: str | None = None) -> list[Candidate]:
+    """The candidate effects that apply to a measurement of ``dof`` driven in ground DOF
+    ``input`` (default: ``dof``) given the current model.
 
     (A change of damping form is not a candidate: it is a model-form hypothesis of the
     baseline, :func:`hamsas_cli.fit.forms.model_forms`.)
@@ -257,6 +268,7 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
     peaks = sorted({round(b.peak_hz, 6) for b in bands})[:4]
     effects = params.effects
     out = _resonance_candidates(params, dof, peaks) + _calibration_candidates(params, dof)
+    out += support_candidates(params, input or dof, bands)
     if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
         out += _tilt_candidates(params)
     out += ([_gain_candidate(dof)] + readout_candidates(params, dof, f_max_hz, delay_s)
@@ -287,6 +299,31 @@ def _resonance_candidates(params: Parameters, dof: str, peaks: Sequence[float]
             tuple({"frequency_hz": f, "quality_factor": 30.0, "modal_mass_fraction": 0.05}
                   for f in freqs)))
     return out
+
+
+SUPPORT_BAND_HZ = (3.0, 200.0)
+"""Residual peaks [Hz] a support frame's resonance starts from: a frame (a pier, a
+stand, a cross-beam under the feet) loaded by the isolator rings at tens of Hz; below
+3 Hz the peaks are the isolator's own modes."""
+
+
+def support_candidates(params: Parameters, input: str, bands: Sequence[ResidualBand] = ()
+                       ) -> list[Candidate]:
+    """A resonance of the support frame under the IP feet in ground DOF ``input``
+    (docs/fitting.md, "Candidates"), once per ground DOF: a plant effect, acting on
+    every measurement driven in ``input``. Starts: the residual's peaks in
+    :data:`SUPPORT_BAND_HZ` and the typical 15 and 40 Hz, Q 20."""
+    effects = params.effects
+    if effects and any(e.dof == input for e in effects.support_resonance):
+        return []
+    low, high = SUPPORT_BAND_HZ
+    peaks = sorted({round(b.peak_hz, 6) for b in bands if low <= b.peak_hz <= high})[:4]
+    return [Candidate(
+        (Effect("support_resonance", input),),
+        (Knob("frequency_hz", 1.0, 300.0, "Hz"), Knob("quality_factor", 1.0, 1e3, "1")),
+        _support(input),
+        tuple({"frequency_hz": f, "quality_factor": 20.0}
+              for f in distinct(peaks + [15.0, 40.0])))]
 
 
 def _tilt_candidates(params: Parameters) -> list[Candidate]:

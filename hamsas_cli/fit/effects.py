@@ -14,7 +14,8 @@ from hamsas_cli.fit.knobs import Knob
 
 EffectKind = Literal[
     "little_pendulum_vertical", "internal_resonance", "sensor_calibration", "tilt_coupling",
-    "sensor_gain", "time_delay", "anti_alias", "sensor_response", "cross_coupling"]
+    "sensor_gain", "time_delay", "anti_alias", "sensor_response", "cross_coupling",
+    "support_resonance"]
 
 
 @dataclass(frozen=True)

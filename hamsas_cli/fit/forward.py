@@ -20,8 +20,9 @@ of free coordinates the ground DOF drives, read the table sensor -- with two sav
       dZ/dx_k = (Z(x + h e_k) - Z(x)) / h    (only the parts that depend on x_k)
 
   with one batched solve for all right-hand sides. The sensor (tilt term, calibration)
-  is linear in the table motion for fixed parameters: its derivative is the readout of
-  ``dq`` plus the finite difference of the readout itself.
+  and the support frame's ``S`` of the driven ground DOF (a factor on the column) are
+  linear in the table motion for fixed parameters: the derivative is the readout of
+  ``S dq`` plus the finite difference of ``S`` and the readout themselves.
 
 The Jacobian equals scipy's two-point difference of the whole response to that
 difference's own truncation error (tests/test_fit_forward.py); the residual itself is
@@ -55,6 +56,7 @@ from hamsas_cli.model.extensions import (
     extended_terms,
     model_coordinates,
 )
+from hamsas_cli.model.support import support_factor
 from hamsas_cli.solve.kernel import angular_frequency, dynamic_stiffness_of
 
 Build = Callable[[np.ndarray], Model]
@@ -198,6 +200,11 @@ class Forward:
         ix = np.ix_(rows, cols)
         return dynamic_stiffness_of(*(a[ix] for a in mats), self.w[:, None, None])
 
+    def _frame(self, params: Parameters) -> np.ndarray:
+        """The support frame's ``S`` of the driven ground DOF, ``(nfreq, 1)`` (1 without)."""
+        support = params.effects.support_resonance if params.effects else ()
+        return support_factor(support, self.f, self.input)[:, None]
+
     # ------------------------------------------------------------------ public
     def response(self, x: np.ndarray) -> np.ndarray:
         """The measured response at ``x``, ``(nfreq,)`` complex (NaN where it fails)."""
@@ -218,7 +225,7 @@ class Forward:
                                             self._z(mats, s, np.array([self.j])))[..., 0]
                 self._solved = (s, block, q)
             column = self.output[:, self.j] + q @ self.output[:, s].T
-            reading = sensor_signal(params, self.f, column, self.dof)
+            reading = sensor_signal(params, self.f, column * self._frame(params), self.dof)
         except (ModelError, np.linalg.LinAlgError):
             self._point = None
             return np.full(len(self.f), np.nan + 0j)
@@ -238,7 +245,8 @@ class Forward:
         if self._point is None:
             return np.zeros((len(self.f), n_x), dtype=complex)
         _, params, mats, column, s_x, q_x = self._point
-        reading = sensor_signal(params, self.f, column, self.dof)
+        frame = self._frame(params)
+        reading = sensor_signal(params, self.f, column * frame, self.dof)
         h = DIFF_STEP * np.maximum(1.0, np.abs(x))
         h = np.where(x + h > upper, -h, h)
         found = [np.zeros(n_x, dtype=bool) for _ in self.parts]
@@ -286,9 +294,9 @@ class Forward:
         d_reading = np.empty((len(self.f), n_x), dtype=complex)
         for k, pk in enumerate(steps):
             d_column = dq[:, :, k] @ self.output[:, s].T
-            d_reading[:, k] = (sensor_signal(params, self.f, d_column, self.dof)  # linear
-                               + (sensor_signal(pk, self.f, column, self.dof) - reading)
-                               / h[k])
+            d_reading[:, k] = (sensor_signal(params, self.f, d_column * frame, self.dof)
+                               + (sensor_signal(pk, self.f, column * self._frame(pk),
+                                                self.dof) - reading) / h[k])
         with np.errstate(all="ignore"):
             out = d_reading / reading[:, None]
         return np.where(np.isfinite(out), out, 0.0)

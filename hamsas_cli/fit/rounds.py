@@ -14,7 +14,13 @@ from functools import partial
 
 import numpy as np
 
-from hamsas_cli.fit.candidates import Candidate, candidates, delay_estimate_s, joint_candidate
+from hamsas_cli.fit.candidates import (
+    Candidate,
+    candidates,
+    delay_estimate_s,
+    joint_candidate,
+    support_candidates,
+)
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Knob, Model
 from hamsas_cli.fit.modelfit import CandidateScore, ModelFit, Modes, fit_model
@@ -142,15 +148,20 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
     """The candidates of every DOF the problem's measurements read, each effect once (a
     plant effect shared by every measurement it touches; a readout effect of a DOF acting
     on the measurements that DOF's sensor read), a DOF's delay estimated on its first
-    measurement."""
+    measurement; a support frame resonance of every ground DOF driven (it multiplies
+    every measurement driven in that DOF, diagonal or ``input:``)."""
     pool: dict[Effect, Candidate] = {}
     f_max = float(s.problem.grid_hz[-1])
     for dof in dict.fromkeys(part.dof for part in s.problem.parts):
         part = next(p for p in s.problem.parts if p.dof == dof)
         delay = delay_estimate_s(s.problem.frequency_hz[part.points],
                                  current.log_ratio[part.points])
-        for c in candidates(current.model.params, dof, current.bands, f_max, delay):
+        for c in candidates(current.model.params, dof, current.bands, f_max, delay,
+                            part.input):
             pool.setdefault(c.effect, c)
+    for ground in dict.fromkeys(part.input for part in s.problem.parts):
+        for c in support_candidates(current.model.params, ground, current.bands):
+            pool.setdefault(c.effect, c)  # every ground DOF driven, off-diagonal ones too
     return list(pool.values())
 
 

@@ -30,6 +30,7 @@ from hamsas_cli.config.effects import (
     LittlePendulumVertical,
     SensorCalibration,
     SensorResponse,
+    SupportResonance,
     TiltCoupling,
     TimeDelay,
 )
@@ -105,7 +106,8 @@ def with_default_effect(params: Parameters, dof: str, effect: str) -> Parameters
     table sensor's corner 15 % above its nominal 0.2 Hz (-1.2 dB below it); GAS horizontal
     springs 2 mm below the table's centre of mass; 25 % filter-stiffness asymmetry
     coupling the first partner DOF; a 3 ms readout delay; a 4-pole anti-alias low-pass at
-    150 Hz; an uncompensated 3-pole sensor high-pass at 20 mHz.
+    150 Hz; an uncompensated 3-pole sensor high-pass at 20 mHz; a support frame under the
+    IP feet resonating at 20 Hz, Q 20, in the DOF driven.
     """
     group = dof_group(dof)
     if effect == "hysteretic_damping":
@@ -138,4 +140,7 @@ def with_default_effect(params: Parameters, dof: str, effect: str) -> Parameters
     if effect == "sensor_response":
         return with_effects(params, sensor_response=[SensorResponse(dof=dof, order=3,
                                                                     corner_hz=0.02)])
+    if effect == "support_resonance":
+        return with_effects(params, support_resonance=[SupportResonance(
+            dof=dof, frequency_hz=20.0, quality_factor=20.0)])
     raise HamsasError(f"--effect {effect!r}: expected one of {', '.join(EFFECTS)} or none")

@@ -125,7 +125,8 @@ def implausible(effect: Effect, fit: ModelFit, frequency_hz: np.ndarray) -> str:
         return f"asymmetry {values['asymmetry']:.0%} (> {MAX_ASYMMETRY:.0%})"
     if "height_m" in values and abs(values["height_m"]) > MAX_TILT_HEIGHT_M:
         return f"spring plane {values['height_m']:+.3g} m off the table (> {MAX_TILT_HEIGHT_M} m)"
-    if effect.kind in ("internal_resonance", "little_pendulum_vertical") and not (
+    if effect.kind in ("internal_resonance", "little_pendulum_vertical",
+                       "support_resonance") and not (
             f[1] <= values.get("frequency_hz", f[1]) <= f[-2]):
         return (f"its mode at {values['frequency_hz']:.3g} Hz is outside the measured band's "
                 "resolution")

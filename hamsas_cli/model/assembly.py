@@ -10,11 +10,12 @@ motion. The ground enters as prescribed base motion (docs/model.md).
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from hamsas_cli import dofs
+from hamsas_cli.config.effects import SupportResonance
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.elements import (
@@ -44,6 +45,10 @@ class Model:
     parents : mapping of str to str
         The joint each extra coordinate of an extended model hangs from (and any standard
         one it re-hangs), on top of :data:`dofs.PARENT`; used by :func:`freeze`.
+    support : tuple of SupportResonance
+        The support frame's resonances under the IP feet, per ground DOF (no coordinate:
+        every response driven in that DOF is multiplied by its
+        :func:`~hamsas_cli.model.support.support_transmissibility`).
     """
 
     coordinates: tuple[str, ...]
@@ -55,6 +60,7 @@ class Model:
     output: np.ndarray
     terms: tuple[Term, ...] = field(default=(), repr=False)
     parents: Mapping[str, str] = field(default_factory=dict, repr=False)
+    support: tuple[SupportResonance, ...] = ()
 
     @property
     def free(self) -> slice:
@@ -137,6 +143,7 @@ def freeze(model: Model, keep: Iterable[str]) -> Model:
         model.output @ reduction,
         model.terms,
         model.parents,
+        model.support,
     )
 
 
@@ -198,7 +205,9 @@ def assemble_with_effects(params: Parameters, ip_frequency_hz: float) -> Model:
     coordinates = model_coordinates(params)
     terms = (extended_terms(params, all_elements(params, ip_frequency_hz))
              + effect_terms(params))
-    return _sum_terms(terms, coordinates, len(coordinates) - dofs.N_GROUND, parents(params))
+    model = _sum_terms(terms, coordinates, len(coordinates) - dofs.N_GROUND, parents(params))
+    support = tuple(params.effects.support_resonance) if params.effects else ()
+    return replace(model, support=support) if support else model
 
 
 def summed_matrices(terms: Sequence[Term], n: int) -> dict[str, np.ndarray]:

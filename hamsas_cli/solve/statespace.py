@@ -500,7 +500,17 @@ def state_space(model: Model, band_hz: tuple[float, float] = DEFAULT_BAND_HZ,
     -------
     StateSpace
         ``approximation`` says what was used and the error measured by :func:`measure_error`.
+
+    Raises
+    ------
+    ModelError
+        If the model has a support frame resonance (``support_resonance``): it is a filter
+        of the ground input, not of the plant, and is refused rather than left out.
     """
+    if model.support:
+        raise ModelError(
+            "effects.support_resonance filters the ground input and is no state of the "
+            "isolator: remove it to export the plant (docs/model.md, Support frame)")
     band_hz = _check_band(band_hz)
     fit = fit_loss(model, band_hz, branches) if np.any(model.loss) else None
     a, b, c, d, internal = _realise(model, fit)

@@ -43,6 +43,7 @@ from hamsas_cli.model.assembly import (
     coupled_groups,
     driven_coordinates,
 )
+from hamsas_cli.model.support import support_factor, support_factors
 from hamsas_cli.solve.kernel import (
     MODAL_CONDITION_LIMIT,
     _is_symmetric,
@@ -509,7 +510,8 @@ def transmissibility(model: Model, frequency_hz: np.ndarray,
     Returns
     -------
     Transmissibility
-        ``values`` (nfreq, 6, 6) complex; ``solver`` says which one ran.
+        ``values`` (nfreq, 6, 6) complex, each ground column times the support frame's
+        ``S_j`` (:func:`supported`); ``solver`` says which one ran.
 
     Raises
     ------
@@ -536,8 +538,17 @@ def transmissibility(model: Model, frequency_hz: np.ndarray,
                 values = modal_response(form, f)
             except SingularPoint as exc:  # the same message as the direct solve's
                 raise singular_point_error(model, exc.frequency_hz) from None
-            return Transmissibility(f, values, solver="modal")
-    return Transmissibility(f, direct_response(model, f), solver="direct")
+            return Transmissibility(f, supported(model, f, values), solver="modal")
+    return Transmissibility(f, supported(model, f, direct_response(model, f)), solver="direct")
+
+
+def supported(model: Model, frequency_hz: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """``values`` (``(nfreq, 6, 6)`` or a stack ``(..., nfreq, 6, 6)``) with each ground
+    column ``j`` multiplied by the support frame's ``S_j`` (:mod:`hamsas_cli.model.support`);
+    ``values`` itself without a frame resonance."""
+    if not model.support:
+        return values
+    return values * support_factors(model.support, frequency_hz)[:, None, :]
 
 
 def transmissibility_memory_bytes(model: Model, n_points: int, solver: Solver = "auto",
@@ -583,7 +594,8 @@ def ground_response(model: Model, frequency_hz: np.ndarray, dof: str) -> np.ndar
 
     Solves only the coupled groups of free coordinates the ground DOF drives (the
     decoupled model's 3 x 3 or 1 x 1 blocks), batched over frequency; equal to
-    ``transmissibility(model, f).values[:, :, j]`` (tests/test_fit_effects.py).
+    ``transmissibility(model, f).values[:, :, j]`` (tests/test_fit_effects.py), the
+    support frame's ``S_j`` included.
     """
     f = np.asarray(frequency_hz, dtype=float)
     j = model.n_free + dofs.TABLE_DOFS.index(dof)
@@ -591,8 +603,9 @@ def ground_response(model: Model, frequency_hz: np.ndarray, dof: str) -> np.ndar
     s = driven_coordinates(kinds, model.n_free, j)
     out = np.zeros((len(f), len(dofs.TABLE_DOFS)), dtype=complex)
     out += model.output[:, j]
+    frame = support_factor(model.support, f, dof)[:, None]
     if not len(s):
-        return out
+        return out * frame
     w = angular_frequency(f)[:, None, None]
 
     def z(rows: Any, cols: Any) -> np.ndarray:
@@ -601,4 +614,4 @@ def ground_response(model: Model, frequency_hz: np.ndarray, dof: str) -> np.ndar
 
     with np.errstate(all="ignore"):
         q = -np.linalg.solve(z(s, s), z(s, [j]))[..., 0]
-    return out + q @ model.output[:, s].T
+    return (out + q @ model.output[:, s].T) * frame

@@ -22,6 +22,7 @@ from hamsas_cli.config.parameters import Parameters, apply_overrides, validate
 from hamsas_cli.config.types import IP_FREQUENCY as IP_FREQUENCY_RANGE
 from hamsas_cli.errors import ConfigError, ModelError
 from hamsas_cli.model.assembly import Model, check_static_stability, statically_stable
+from hamsas_cli.model.support import support_factors
 from hamsas_cli.noise.budget import cumulative_rms, filtered_psd_terms, requirement_per_dof
 from hamsas_cli.solve.batch import batch_modal_form, batch_modal_response
 from hamsas_cli.solve.features import NOTE_BAND_HZ, cross_coupling
@@ -192,6 +193,8 @@ def batch_transmissibility(models: Sequence[Model], frequency_hz: np.ndarray,
     if not np.all(np.isfinite(out)):
         raise ModelError("a sweep point's dynamic stiffness is singular on the grid (an "
                          "undamped mode on a grid point): give the elements finite Q")
+    if any(m.support for m in models):  # a support frame's S_j on each ground column
+        out *= np.stack([support_factors(m.support, f) for m in models])[:, :, None, :]
     return out
 
 

@@ -1,0 +1,112 @@
+"""A resonance of the support frame under the IP feet (``support_resonance``): the factor
+S(f) by hand, every command's response multiplied by it, and the fit naming it."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hamsas_cli.config.edits import with_effects
+from hamsas_cli.config.effects import Effects, SupportResonance
+from hamsas_cli.errors import ModelError
+from hamsas_cli.fit.candidates import candidates
+from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.loop import fit_measurement
+from hamsas_cli.fit.synth import NoiseModel, synthesize, with_default_effect
+from hamsas_cli.model.assembly import assemble
+from hamsas_cli.model.support import support_transmissibility
+from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.statespace import state_space
+from hamsas_cli.solve.transmissibility import ground_response, transmissibility
+
+
+@pytest.mark.parametrize("q", [0.7, 5.0, 20.0, 300.0])
+def test_support_factor_limits_by_hand(q):
+    f0 = 20.0
+    # Far below: the frame moves with the floor, S = 1 + O((f/f0)^2).
+    np.testing.assert_allclose(support_transmissibility(np.array([1e-3]), f0, q), 1.0,
+                               rtol=1e-8)
+    # At f0: S = (1 + i/Q) / (i/Q) = 1 - iQ, so |S| = sqrt(1 + Q^2) exactly, phase -atan Q.
+    s0 = support_transmissibility(np.array([f0]), f0, q)[0]
+    assert abs(s0) == pytest.approx(math.sqrt(1 + q * q), rel=1e-12)
+    assert s0 == pytest.approx(1 - 1j * q, rel=1e-12)
+    # Far above: S -> (i r/Q) / (-r^2) = -i / (Q r), one decade down per decade (the
+    # dashpot's force still reaches the frame), and -90 deg. The next term, -1/r^2, is
+    # Q/r of it: 1e-3 at r = 1000 Q, 1e-4 at r = 1e4 Q.
+    r = np.array([1e3 * q, 1e4 * q])
+    s = support_transmissibility(r * f0, f0, q)
+    assert np.log10(abs(s[1]) / abs(s[0])) == pytest.approx(-1.0, abs=1e-3)
+    np.testing.assert_allclose(s, -1j / (q * r), rtol=1.1e-3)
+
+
+def test_transmissibility_is_the_plain_one_times_s_by_hand(baseline):
+    frame = SupportResonance(dof="x", frequency_hz=20.0, quality_factor=10.0)
+    params = with_effects(baseline, support_resonance=[frame])
+    f = np.array([0.05, 1.0, 20.0, 60.0])
+    plain = transmissibility(assemble(baseline, 0.03), f).values
+    framed = transmissibility(assemble(params, 0.03), f).values
+    # S by hand at r = f/f0: r = 1 -> 1 - 10i; r = 3 -> (1 + 0.3i)/(-8 + 0.3i);
+    # r = 0.05 -> (1 + 0.005i)/(0.9975 + 0.005i); r = 0.0025 -> ~1.
+    s = np.array([(1 + 0.00025j) / (1 - 0.0025**2 + 0.00025j),
+                  (1 + 0.005j) / (0.9975 + 0.005j), 1 - 10j, (1 + 0.3j) / (-8 + 0.3j)])
+    np.testing.assert_allclose(framed[:, :, 0], plain[:, :, 0] * s[:, None], rtol=1e-9,
+                               atol=1e-14)
+    # The other ground columns are untouched (the frame moves in x only).
+    # (The effects: path assembles in another order: couplings that are exactly 0 in the
+    # plain model come out ~1e-15, assembly rounding.)
+    np.testing.assert_allclose(framed[:, :, 1:], plain[:, :, 1:], rtol=1e-9, atol=1e-13)
+    # The fit's column (one ground DOF) agrees.
+    np.testing.assert_allclose(ground_response(assemble(params, 0.03), f, "x"),
+                               framed[:, :, 0], rtol=1e-9, atol=1e-14)
+
+
+def test_frame_is_no_coordinate_and_statespace_refuses_it(baseline):
+    params = with_effects(baseline, support_resonance=[SupportResonance(
+        dof="z", frequency_hz=20.0, quality_factor=20.0)])
+    model = assemble(params, 0.03)
+    plain = assemble(baseline, 0.03)
+    assert model.coordinates == plain.coordinates
+    np.testing.assert_allclose([m.frequency_hz for m in modes(model)],  # rounding only
+                               [m.frequency_hz for m in modes(plain)], rtol=1e-12)
+    with pytest.raises(ModelError, match="support_resonance"):
+        state_space(model)
+
+
+def test_one_support_resonance_per_ground_dof():
+    frame = SupportResonance(dof="x", frequency_hz=20.0, quality_factor=20.0)
+    with pytest.raises(ValueError, match="one per ground DOF"):
+        Effects(support_resonance=[frame, frame])
+
+
+F = np.geomspace(0.01, 100, 200)
+
+
+def test_a_support_resonance_is_fitted_and_named(baseline):
+    true = with_default_effect(baseline, "z", "support_resonance")  # 20 Hz, Q 20
+    data = synthesize(true, 0.03, F, "z", NoiseModel(), np.random.default_rng(7))
+    result = fit_measurement(Model(baseline, 0.03), data)
+    assert result.effects == ("support_resonance(z)",), result.reason
+    assert result.verdict == "effect_found", result.reason
+    own = {p.name: p for p in result.final.parameters if p.name.startswith("support")}
+    # Within 4 standard uncertainties: the noise is the only error of these data (no
+    # perturbed knobs), so the fitted values scatter about the truth by their uncertainty;
+    # 4 sigma keeps a draw's chance of failing below 1e-4 per parameter.
+    for name, value in (("frequency_hz", 20.0), ("quality_factor", 20.0)):
+        p = own[f"support_resonance.{name}"]
+        assert abs(p.value - value) <= 4 * p.uncertainty, (name, p.value, p.uncertainty)
+
+
+def test_a_clean_measurement_claims_no_support_resonance(baseline):
+    data = synthesize(baseline, 0.03, F, "z", NoiseModel(), np.random.default_rng(8))
+    result = fit_measurement(Model(baseline, 0.03), data)
+    assert result.effects == (), result.reason
+
+
+def test_the_candidate_is_for_the_ground_dof_driven(baseline):
+    effects = [c.effect for c in candidates(baseline, "x", input="rz")]
+    assert [e.where for e in effects if e.kind == "support_resonance"] == ["rz"]
+    framed = with_effects(baseline, support_resonance=[SupportResonance(
+        dof="x", frequency_hz=20.0, quality_factor=20.0)])
+    assert not [c for c in candidates(framed, "x") if c.effect.kind == "support_resonance"]
