@@ -3,23 +3,30 @@ S(f) by hand, every command's response multiplied by it, and the fit naming it."
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
 import pytest
+from typer.testing import CliRunner
 
+from hamsas_cli.cli.app import app
 from hamsas_cli.config.edits import with_effects
 from hamsas_cli.config.effects import Effects, SupportResonance
+from hamsas_cli.config.parameters import to_yaml
 from hamsas_cli.errors import ModelError
 from hamsas_cli.fit.candidates import candidates
 from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.synth import NoiseModel, synthesize, with_default_effect
+from hamsas_cli.io.hdf5 import read_transmissibility
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.support import support_transmissibility
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.statespace import state_space
 from hamsas_cli.solve.transmissibility import ground_response, transmissibility
+
+runner = CliRunner()
 
 
 @pytest.mark.parametrize("q", [0.7, 5.0, 20.0, 300.0])
@@ -110,3 +117,43 @@ def test_the_candidate_is_for_the_ground_dof_driven(baseline):
     framed = with_effects(baseline, support_resonance=[SupportResonance(
         dof="x", frequency_hz=20.0, quality_factor=20.0)])
     assert not [c for c in candidates(framed, "x") if c.effect.kind == "support_resonance"]
+
+
+def _framed_config(tmp_path, baseline):
+    frame = SupportResonance(dof="y", frequency_hz=20.0, quality_factor=10.0)
+    path = tmp_path / "framed.yaml"
+    path.write_text(to_yaml(with_effects(baseline, support_resonance=[frame])))
+    return path
+
+
+def test_the_transmissibility_command_multiplies_the_driven_column_by_s(tmp_path, baseline):
+    config = _framed_config(tmp_path, baseline)
+    args = ["transmissibility", "--points", "64", "--ip-freq", "0.03"]
+    assert runner.invoke(app, [*args, str(config), "--out", str(tmp_path / "a")]).exit_code == 0
+    assert runner.invoke(app, [*args, "--out", str(tmp_path / "b")]).exit_code == 0
+    framed = read_transmissibility(next((tmp_path / "a").rglob("*.h5"))).result
+    plain = read_transmissibility(next((tmp_path / "b").rglob("*.h5"))).result
+    f = framed.frequency_hz
+    r = f / 20.0
+    s = (1 + 1j * r / 10) / (1 - r**2 + 1j * r / 10)  # the frame's S, written out here
+    np.testing.assert_allclose(framed.element("y"), plain.element("y") * s, rtol=1e-9,
+                               atol=1e-14)
+    np.testing.assert_allclose(framed.element("x"), plain.element("x"), rtol=1e-9)
+
+
+def test_statespace_refuses_a_support_frame_in_one_line(tmp_path, baseline):
+    result = runner.invoke(app, ["statespace", str(_framed_config(tmp_path, baseline)),
+                                 "--ip-freq", "0.03", "-o", str(tmp_path / "ss.h5")])
+    assert result.exit_code == 2
+    assert "support_resonance" in result.output and "Traceback" not in result.output
+    assert not (tmp_path / "ss.h5").exists()
+
+
+def test_synth_adds_a_support_resonance(tmp_path):
+    out = tmp_path / "d.csv"
+    result = runner.invoke(app, ["synth", "--dof", "x", "--effect", "support_resonance",
+                                 "--points", "50", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    truth = json.loads((tmp_path / "d.truth.json").read_text())
+    assert truth["effects"]["support_resonance"] == [
+        {"dof": "x", "frequency_hz": 20.0, "quality_factor": 20.0}]
