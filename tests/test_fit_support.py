@@ -157,3 +157,25 @@ def test_synth_adds_a_support_resonance(tmp_path):
     truth = json.loads((tmp_path / "d.truth.json").read_text())
     assert truth["effects"]["support_resonance"] == [
         {"dof": "x", "frequency_hz": 20.0, "quality_factor": 20.0}]
+
+
+def test_an_off_diagonal_entry_driven_in_the_frame_dof_carries_s(baseline):
+    # A joint fit's entry "x read, rz driven" is a Forward with input rz (fit/lsq.py): the
+    # frame under the feet in rz multiplies it, and leaves the x-driven entry alone.
+    from hamsas_cli.config.edits import cross_coupled
+    from hamsas_cli.fit.forward import Forward
+    from hamsas_cli.fit.sensor import measured_response
+
+    coupled = cross_coupled(baseline, "x", "rz", 0.2)
+    framed = with_effects(coupled, support_resonance=[SupportResonance(
+        dof="rz", frequency_hz=20.0, quality_factor=10.0)])
+    r = F / 20.0
+    s = (1 + 0.1j * r) / (1 - r**2 + 0.1j * r)
+    for input, factor in (("rz", s), ("x", 1.0)):
+        forward = Forward(F, "x", lambda x: Model(framed, 0.03), np.zeros(1), input=input)
+        plain = measured_response(coupled, 0.03, F, "x", input)
+        # The same linear systems by two assembly routes (effects: or not): rounding only,
+        # but an asymmetry coupling near DC is a cancellation of O(1) terms (3e-5 of them at
+        # 10 mHz), which lifts 1e-16 rounding to ~1e-8 of it.
+        np.testing.assert_allclose(forward.response(np.zeros(1)), plain * factor,
+                                   rtol=1e-7, atol=1e-14)
