@@ -156,10 +156,10 @@ def _draw_new_effect(name, rng, dof=None, channel=None, pair=None):
         return {"name": name, "acts_on": "sensor", "channel": channel, "dof": "x",
                 "lever_arm_m": float(rng.choice([-1, 1]) * rng.uniform(0.2, 1.0)),
                 **_draw_rocking(rng, 0.5)}
-    if name == "sensor_coupling":   # 60 %: an axis that rocks on its mount
+    if name == "sensor_coupling":   # 75 %: an axis that rocks on its mount
         return {"name": name, "acts_on": "sensor", "channel": channel, "from": pair[0],
                 "to": pair[1], "epsilon": float(rng.choice([-1, 1]) * rng.uniform(0.005, 0.02)),
-                **_draw_rocking(rng, 0.6)}
+                **_draw_rocking(rng, 0.75)}
     if name == "gas_coupling":
         return {"name": name, "acts_on": "plant", "from": pair[0], "to": pair[1],
                 "fraction": float(rng.choice([-1, 1]) * rng.uniform(0.005, 0.02))}
