@@ -15,7 +15,10 @@ from hamsas_cli.fit.knobs import Knob
 EffectKind = Literal[
     "little_pendulum_vertical", "internal_resonance", "sensor_calibration", "tilt_coupling",
     "sensor_gain", "time_delay", "anti_alias", "sensor_response", "cross_coupling",
-    "support_resonance"]
+    "support_resonance", "sensor_coupling"]
+CouplingVia = Literal["centre_of_mass"]
+"""A plant cross coupling other than the GAS filters' stiffness asymmetry: the table's
+centre of mass off the yaw axis (a coupling through the mass matrix)."""
 
 
 @dataclass(frozen=True)
@@ -37,6 +40,9 @@ class Effect:
         Poles of a sensor response that the readout compensates (0: none).
     loss : str or None
         ``tilt_coupling``: the GAS vertical loss form tried with it, when not the declared.
+    via : CouplingVia or None
+        ``cross_coupling``: the element that couples, when not the GAS filters' stiffness
+        asymmetry (whose ``where`` is ``from->to``; a mass coupling's is ``rz<->x``).
     """
 
     kind: EffectKind
@@ -44,6 +50,7 @@ class Effect:
     order: int | None = None
     compensated: int = 0
     loss: str | None = None
+    via: CouplingVia | None = None
 
     @property
     def label(self) -> str:
@@ -55,13 +62,15 @@ class Effect:
         if self.kind == "sensor_response":
             return (f"{self.kind}({self.where}, {self.order} poles"
                     + (f", {self.compensated} compensated)" if self.compensated else ")"))
+        if self.via is not None:
+            return f"{self.kind}({self.where}, {self.via.replace('_', ' ')})"
         return f"{self.kind}({self.where})" if self.where else self.kind
 
     @property
     def readout(self) -> bool:
         """Whether it acts in the sensor's readout (per sensor channel), not the plant."""
         return self.kind in ("sensor_calibration", "sensor_gain", "time_delay", "anti_alias",
-                             "sensor_response")
+                             "sensor_response", "sensor_coupling")
 
 
 GAIN_RANGE = (0.5, 2.0)

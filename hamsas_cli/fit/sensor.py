@@ -11,7 +11,13 @@ import math
 import numpy as np
 
 from hamsas_cli import dofs
-from hamsas_cli.config.edits import CROSS_COUPLINGS, cross_coupled, with_effects
+from hamsas_cli.config.edits import (
+    CROSS_COUPLINGS,
+    MASS_COUPLINGS,
+    cross_coupled,
+    mass_offset,
+    with_effects,
+)
 from hamsas_cli.config.effects import SensorCalibration, TiltCoupling
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.model.assembly import assemble
@@ -74,8 +80,10 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
 
     A horizontal inertial sensor reads its translation plus ``g / omega^2`` times the
     table tilt about the perpendicular axis (x: ``+ g ry / w^2``, y: ``- g rx / w^2``);
-    zero tilt in the decoupled model. Then any ``sensor_calibration`` of that DOF and its
-    readout chain (:func:`readout_chain`).
+    zero tilt in the decoupled model. A ``sensor_coupling`` of that DOF adds its
+    coefficient times the table's motion in its ``from_dof`` (``column[d] + c column[q]``,
+    docs/fitting.md, "Sensor coupling"). Then any ``sensor_calibration`` of that DOF and
+    its readout chain (:func:`readout_chain`), which act on the whole reading.
     """
     i = dofs.TABLE_DOFS.index
     reading = column[:, i(dof)]
@@ -84,6 +92,9 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
         reading = reading + (g_w2 * column[:, i("ry")] if dof == "x"
                              else -g_w2 * column[:, i("rx")])
     if params.effects is not None:
+        for c in params.effects.sensor_coupling:
+            if c.dof == dof:
+                reading = reading + c.coefficient * column[:, i(c.from_dof)]
         for cal in params.effects.sensor_calibration:
             if cal.dof == dof:
                 reading = reading * sensor_ratio(frequency_hz, cal)
@@ -112,14 +123,25 @@ symmetric model's yaw reading of ground x is ~1e-19 rad/m; the smallest coupling
 variants of :func:`producible_pairs` make is many orders above), not a coupling."""
 
 
+def moved_dofs(params: Parameters, ip_frequency_hz: float, input: str) -> tuple[str, ...]:
+    """The table DOFs that ground motion in ``input`` moves in this model (its response
+    above :data:`COUPLING_FLOOR` somewhere on :data:`PAIR_GRID_HZ`): what a sensor
+    coupling into a measurement driven there can read."""
+    column = ground_response(assemble(params, ip_frequency_hz), PAIR_GRID_HZ, input)
+    return tuple(d for k, d in enumerate(dofs.TABLE_DOFS)
+                 if np.max(np.abs(column[:, k])) > COUPLING_FLOOR)
+
+
 def producible_pairs(params: Parameters, ip_frequency_hz: float) -> frozenset[tuple[str, str]]:
     """The (DOF read, ground DOF driven) pairs a measurement can show: the declared model's
     response, or the one a coupling the fit can add makes (a filter-stiffness asymmetry,
-    :data:`~hamsas_cli.config.edits.CROSS_COUPLINGS`; GAS springs off the table's centre of
-    mass, ``tilt_coupling``). Every diagonal pair is among them."""
+    :data:`~hamsas_cli.config.edits.CROSS_COUPLINGS`; the table's centre of mass off the
+    yaw axis, :data:`~hamsas_cli.config.edits.MASS_COUPLINGS`; GAS springs off the table's
+    centre of mass, ``tilt_coupling``). Every diagonal pair is among them."""
     variants = [params, with_effects(params, tilt_coupling=TiltCoupling(height_m=0.01))]
     variants += [cross_coupled(params, d, q, 0.1)
                  for d, couplings in CROSS_COUPLINGS.items() for q, _, _ in couplings]
+    variants += [mass_offset(params, axis, 0.01) for axis in MASS_COUPLINGS]
     out = {(d, d) for d in dofs.TABLE_DOFS}
     for p in variants:
         model = assemble(p, ip_frequency_hz)
