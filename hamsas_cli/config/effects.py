@@ -44,6 +44,11 @@ DELAY = Range(0.0, 1.0, "s", "a readout latency from none to a second: a digital
               "sampling at 16 kHz or more adds microseconds to milliseconds")
 """Readout delay [s]."""
 
+LOW_GAIN = Range(0.2, 5.0, "", "a calibration's low-frequency compensation short or over by "
+                 "up to a factor 5, 14 dB; beyond it the channel, its unit or the sensor's "
+                 "sensitivity is wrong, not the compensation")
+"""Low-frequency level of a ``sensor_shelf``, measured/true as f -> 0 (dimensionless)."""
+
 
 class EffectDamping(Strict):
     """Loss of an added element: the quality factor of its own resonance."""
@@ -192,6 +197,20 @@ class SensorCoupling(Strict):
         return self
 
 
+class SensorShelf(Strict):
+    """A calibration error of shelf form on the table sensor of ``dof``: the chain's
+    low-frequency compensation is short (or over) by a constant factor below a corner, so
+    the measurement, over the truth, tends to ``low_gain`` as f -> 0 and to 1 far above
+    ``corner_hz``. ``order`` identical first-order shelves, each
+    ``(g^(1/n) + i f/f_c) / (1 + i f/f_c)`` (e^{+i omega t}): a deficit (g < 1) leads in
+    phase, an excess lags (docs/fitting.md, "Shelf")."""
+
+    dof: Dof
+    order: Annotated[int, Field(ge=1, le=2)]
+    low_gain: Annotated[float, Field(gt=0), AfterValidator(LOW_GAIN)]
+    corner_hz: Frequency
+
+
 class Effects(Strict):
     """Model extensions switched on in a configuration (all off by default)."""
 
@@ -202,6 +221,7 @@ class Effects(Strict):
     time_delay: list[TimeDelay] = []
     anti_alias: list[AntiAlias] = []
     sensor_response: list[SensorResponse] = []
+    sensor_shelf: list[SensorShelf] = []
     support_resonance: list[SupportResonance] = []
     sensor_coupling: list[SensorCoupling] = []
 
@@ -218,7 +238,7 @@ class Effects(Strict):
 EffectName = Literal[
     "hysteretic_damping", "little_pendulum_vertical", "internal_resonance",
     "sensor_calibration", "tilt_coupling", "cross_coupling", "time_delay", "anti_alias",
-    "sensor_response", "support_resonance",
+    "sensor_response", "support_resonance", "sensor_shelf",
 ]
 
 

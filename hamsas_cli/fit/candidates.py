@@ -33,6 +33,7 @@ from hamsas_cli.config.effects import (
     SensorCalibration,
     SensorCoupling,
     SensorResponse,
+    SensorShelf,
     SupportResonance,
     TiltCoupling,
     TimeDelay,
@@ -87,7 +88,7 @@ ELEMENTS = {"little_pendulum_vertical": LittlePendulumVertical,
             "internal_resonance": InternalResonance, "sensor_calibration": SensorCalibration,
             "tilt_coupling": TiltCoupling, "time_delay": TimeDelay, "anti_alias": AntiAlias,
             "sensor_response": SensorResponse, "support_resonance": SupportResonance,
-            "sensor_coupling": SensorCoupling}
+            "sensor_coupling": SensorCoupling, "sensor_shelf": SensorShelf}
 """The config element each effect kind becomes (the others, a flat gain and a stiffness
 asymmetry, are no element of their own)."""
 SCHEMA_MARGIN = 1e-6
@@ -163,6 +164,14 @@ def _support(dof: str) -> Builder:
         existing = list(p.effects.support_resonance) if p.effects else []
         return with_effects(p, support_resonance=existing + [SupportResonance(
             dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"])])
+    return build
+
+
+def _shelf(dof: str, order: int) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(p.effects.sensor_shelf) if p.effects else []
+        return with_effects(p, sensor_shelf=existing + [SensorShelf(
+            dof=dof, order=order, low_gain=v["low_gain"], corner_hz=v["corner_hz"])])
     return build
 
 
@@ -268,9 +277,10 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
 def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
                f_max_hz: float = 100.0, delay_s: float | None = None,
                input: str | None = None, moved: Sequence[str] = (),
-               others: Sequence[str] = ()) -> list[Candidate]:
+               others: Sequence[str] = (), f_min_hz: float = 1e-3) -> list[Candidate]:
     """The candidate effects that apply to a measurement of ``dof`` driven in ground DOF
-    ``input`` (default: ``dof``) given the current model.
+    ``input`` (default: ``dof``) given the current model (``f_min_hz``, ``f_max_hz``: the
+    measured band's edges [Hz]).
 
     ``moved``: the table DOFs the current model moves under the drives of ``dof``'s
     measurements (:func:`~hamsas_cli.fit.sensor.moved_dofs`): a sensor coupling from one
@@ -284,6 +294,7 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
     effects = params.effects
     out = _resonance_candidates(params, dof, peaks) + _calibration_candidates(params, dof)
     out += support_candidates(params, input or dof, bands)
+    out += shelf_candidates(params, dof, bands, f_min_hz, f_max_hz)
     if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
         out += _tilt_candidates(params)
     out += ([_gain_candidate(dof)] + readout_candidates(params, dof, f_max_hz, delay_s)
@@ -377,6 +388,49 @@ def _calibration_candidates(params: Parameters, dof: str) -> list[Candidate]:
             _sensor(dof),
             tuple({"frequency_hz": nominal * r, "quality_factor": q0} for r in (0.85, 1.15))))
     return out
+
+
+SHELF_GAIN = (0.3, 3.0)
+"""Bounds of a fitted shelf's low-frequency level, measured/true (a compensation short or
+over by up to a factor 3, 10 dB; the element accepts 0.2-5)."""
+SHELF_CORNER_HZ = (1e-3, 10.0)
+"""Bounds of a fitted shelf's corner [Hz], further kept inside the measured band: a corner
+below it is a flat level of 1 there, one above it a flat gain (``sensor_gain``)."""
+
+
+def shelf_start(bands: Sequence[ResidualBand], f_min_hz: float) -> dict[str, float] | None:
+    """The shelf the residual suggests: a band from the bottom of the measured range (it
+    starts within a factor 2 of ``f_min_hz``) ending at ``stop_hz`` with the level
+    ``magnitude_db`` at its peak is a shelf of that level with its corner at the band's
+    end. None without such a band."""
+    low = [b for b in bands if b.start_hz <= 2 * f_min_hz and b.magnitude_db != 0]
+    if not low:
+        return None
+    b = min(low, key=lambda b: b.start_hz)
+    return {"low_gain": 10 ** (b.magnitude_db / 20), "corner_hz": b.stop_hz}
+
+
+def shelf_candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand],
+                     f_min_hz: float, f_max_hz: float) -> list[Candidate]:
+    """A calibration error of shelf form (docs/fitting.md, "Shelf") of 1 or 2 stages, once
+    per DOF: its level from a deficit or an excess, its corner inside the measured band
+    ``f_min_hz``-``f_max_hz`` [Hz]; starts from the residual's low band
+    (:func:`shelf_start`), then from a deficit and an excess at two typical corners."""
+    effects = params.effects
+    if effects and any(s.dof == dof for s in effects.sensor_shelf):
+        return []
+    corner = Knob("corner_hz", max(SHELF_CORNER_HZ[0], f_min_hz),
+                  min(SHELF_CORNER_HZ[1], f_max_hz), "Hz")
+    if corner.lower >= corner.upper:
+        return []
+    knobs = (Knob("low_gain", *SHELF_GAIN, "1"), corner)
+    typical = [{"low_gain": g, "corner_hz": c} for g, c in ((0.7, 0.05), (1.4, 0.5))]
+    found = shelf_start(bands, f_min_hz)
+    clip = {k.name: (k.lower * 1.01, k.upper / 1.01) for k in knobs}
+    starts = tuple({n: float(np.clip(v, *clip[n])) for n, v in start.items()}
+                   for start in ([found] if found else []) + typical)
+    return [Candidate((Effect("sensor_shelf", dof, order),), knobs, _shelf(dof, order), starts)
+            for order in (1, 2)]
 
 
 def _gain_candidate(dof: str) -> Candidate:

@@ -157,7 +157,7 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
     measurements, and from each other DOF the set reads with the plant coupling that makes
     it visible."""
     pool: dict[Effects, Candidate] = {}
-    f_max = float(s.problem.grid_hz[-1])
+    f_min, f_max = float(s.problem.grid_hz[0]), float(s.problem.grid_hz[-1])
     model = current.model
     moved = {j: moved_dofs(model.params, model.ip_frequency_hz, j)
              for j in dict.fromkeys(part.input for part in s.problem.parts)}
@@ -169,7 +169,7 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
         seen = tuple(dict.fromkeys(q for p in parts for q in moved[p.input]))
         others = tuple(d for d in read if d != dof)
         for c in candidates(model.params, dof, current.bands, f_max, delay, parts[0].input,
-                            seen, others):
+                            seen, others, f_min_hz=f_min):
             pool.setdefault(c.effects, c)
     for ground in dict.fromkeys(part.input for part in s.problem.parts):
         for c in support_candidates(model.params, ground, current.bands):

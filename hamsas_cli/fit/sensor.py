@@ -1,7 +1,8 @@
 """The table sensor of a measurement: what it reads per unit ground motion.
 
 A horizontal inertial sensor reads translation plus ``g/omega^2`` times tilt; a
-``sensor_calibration`` effect multiplies by the true/nominal response ratio.
+``sensor_calibration`` effect multiplies by the true/nominal response ratio, the readout
+chain (delays, low-passes, sensor high-passes, calibration shelves) by its own factors.
 """
 
 from __future__ import annotations
@@ -50,10 +51,23 @@ def butterworth(frequency_hz: np.ndarray, order: int, corner_hz: float,
     return np.prod(numerator / (s - poles), axis=1)
 
 
+def shelf(frequency_hz: np.ndarray, order: int, low_gain: float, corner_hz: float
+          ) -> np.ndarray:
+    """A calibration shelf of ``order`` identical first-order stages (e^{+i omega t}).
+
+    ``H = ((g^(1/n) + i f/f_c) / (1 + i f/f_c))^n`` with ``g = low_gain`` (measured/true
+    as f -> 0) and ``f_c = corner_hz`` [Hz]: ``H -> g`` as f -> 0 and -> 1 for
+    ``f >> f_c``; each stage has its zero at ``f_c g^(1/n)`` and its pole at ``f_c``, so a
+    deficit (g < 1) is a phase lead, an excess a lag (docs/fitting.md, "Shelf").
+    """
+    x = 1j * np.asarray(frequency_hz, dtype=float) / corner_hz
+    return ((low_gain ** (1 / order) + x) / (1 + x)) ** order
+
+
 def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.ndarray:
     """The readout chain of ``dof``'s measurement, ``(nfreq,)`` complex: the product of
-    its time delays, anti-alias low-passes and the uncompensated part of sensor
-    high-passes (1 with none)."""
+    its time delays, anti-alias low-passes, the uncompensated part of sensor high-passes
+    and calibration shelves (:func:`shelf`) (1 with none)."""
     out = np.ones(len(frequency_hz), dtype=complex)
     effects = params.effects
     if effects is None:
@@ -71,6 +85,9 @@ def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.
             if r.compensated_order:
                 out = out / butterworth(frequency_hz, r.compensated_order,
                                         r.compensated_corner_hz or r.corner_hz, "high")
+    for sh in effects.sensor_shelf:
+        if sh.dof == dof:
+            out = out * shelf(frequency_hz, sh.order, sh.low_gain, sh.corner_hz)
     return out
 
 

@@ -75,7 +75,7 @@ def signature_present(effect: Effect, model: ModelFit, frequency_hz: np.ndarray)
     bottom = any(b.start_hz <= 2 * f[0] for b in model.bands)
     if effect.kind in ("time_delay", "anti_alias"):
         return top or not model.bands
-    if effect.kind in ("sensor_response", "sensor_calibration", "sensor_gain"):
+    if effect.kind in ("sensor_response", "sensor_calibration", "sensor_gain", "sensor_shelf"):
         return bottom or not model.bands
     return True
 
