@@ -17,7 +17,7 @@ from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.problem import Part, Problem
 from hamsas_cli.fit.set_verdict import disagreements, entry_fits, set_verdict, single_fits
-from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
+from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 
 F_IP = 0.03
 SHARED = "gas.vertical.frequency_hz"
@@ -111,8 +111,6 @@ def test_a_gain_error_of_one_sensor_is_named_on_that_sensor_only():
     plain = entry_fits(replace(joint, fit=replace(joint.fit, effects=(), parameters=knobs)))
     assert [f.error_db for f in plain[::2]] == pytest.approx([f.error_db for f in fits[::2]],
                                                               rel=1e-12)
-    # 0.3 dB: between the gain's own size, 20 log10(1.05) = 0.42 dB, and the synthesized
-    # noise the fit is left with (0.2 dB in band, NoiseModel.magnitude_db).
     assert plain[1].error_db > 0.3 > fits[1].error_db, (plain[1].error_db, fits[1].error_db)
     assert set_verdict(joint, measurements, fits)[0] == "effect_found"
 
@@ -135,3 +133,27 @@ def test_the_legs_inertia_is_fitted_once_per_quantity_in_a_set(baseline):
     # with only one of x, y, the rz knob still carries the other inertia
     assert "ip.inertia_kg_m2.xx_yy" in {k.name for k in _parts_problem(("x", "rz")).knobs(
         baseline)}
+
+
+def test_a_set_whose_truth_has_another_damping_form_chooses_it_once(case):
+    """z and rx of an isolator whose GAS vertical springs lose energy hysteretically, the
+    config declaring them viscous: the set chooses the form once (one row per value of the
+    choice, both measurements deciding it together), fits with it and writes it into the
+    model. A viscous spring's loss grows as f against a hysteretic one's flat loss, so
+    near the GAS resonance and above it the two differ by far more than 0.2 dB of noise."""
+    params, _, _ = case
+    rng = np.random.default_rng(23)
+    true, f_ip, _ = perturbed(params, F_IP, "z", rng, 0.05)
+    true = with_default_effect(true, "z", "hysteretic_damping")
+    f = np.geomspace(0.05, 50, 150)
+    entries = tuple(SetEntry(synthesize(true, f_ip, f, d, NoiseModel(), rng, f"{d}.csv"), d, d,
+                             f"table.{d}", f"{d}.csv") for d in ("z", "rx"))
+    joint = fit_measurements(Model(params, F_IP), MeasurementSet(entries, "set", "set.yaml"))
+    dim = "gas.vertical.damping.type"
+    rows = [h for h in joint.forms if h.dimension == dim]
+    assert sorted(h.value for h in rows) == ["hysteretic", "mixed", "viscous"], joint.forms
+    (chosen,) = [h for h in rows if h.chosen]
+    assert (chosen.value, chosen.declared) == ("hysteretic", False), rows
+    assert joint.fit.model.params.gas.vertical.damping.type == "hysteretic"
+    assert joint.fit.consistent_with_noise, joint.fit.reduced_chi2
+    assert all(fit.consistent_with_noise for fit in entry_fits(joint))

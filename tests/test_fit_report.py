@@ -202,7 +202,7 @@ def test_a_form_whose_gain_rests_on_a_far_knob_is_not_decided():
     fit = _fit(True)
     result = FitResult("x", np.ones(3), np.ones(3), np.ones(3), "", 1.0, 3, 3.0, 0, fit, fit,
                        (), "", forms=forms)
-    ((_, chosen, how),) = forms_summary(result)
+    ((_, chosen, how),) = forms_summary(result.forms)
     assert chosen == "top (declared)"
     assert "bottom lowers the BIC by 6.9 only with little_pendulum.length_m 0.03 -> 0.0044 m" in how
     assert how.endswith("not decided")

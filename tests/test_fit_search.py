@@ -188,7 +188,7 @@ def test_a_second_forward_of_the_same_structure_reuses_the_dependencies(baseline
     first = Forward(f, dof, build, np.zeros(len(knobs)), knobs)
     first.log_jacobian(np.zeros(len(knobs)), upper)
     second = Forward(f, dof, build, np.zeros(len(knobs)), knobs)
-    assert second._measured and not all(d.all() for d in second.depends)
+    assert second.matrices._measured and not all(d.all() for d in second.depends)
     fresh = Forward(f, dof, build, np.zeros(len(knobs)))  # no names: measured anew
     np.testing.assert_array_equal(second.log_jacobian(x, upper), fresh.log_jacobian(x, upper))
     assert [d.tolist() for d in second.depends] == [d.tolist() for d in fresh.depends]

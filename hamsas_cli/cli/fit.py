@@ -42,7 +42,13 @@ from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
 from hamsas_cli.fit.plausibility import far_knobs, plausibility_warning
 from hamsas_cli.fit.report import forms_summary
 from hamsas_cli.fit.sensor import producible_pairs
-from hamsas_cli.fit.set_verdict import disagreements, entry_fits, set_verdict, single_fits
+from hamsas_cli.fit.set_verdict import (
+    disagreements,
+    entry_fits,
+    formed_declared,
+    set_verdict,
+    single_fits,
+)
 from hamsas_cli.fit.synth import (
     MAGNITUDE_NOISE,
     NOISE_FLOOR,
@@ -190,7 +196,8 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                              progress=progress)
     fits, as_given = entry_fits(joint), entry_fits(joint, model)
     refitted = entry_fits(replace(joint, fit=joint.baseline)) if joint.claimed else fits
-    apart = (disagreements(measurements, single_fits(model, measurements, averages=averages))
+    apart = (disagreements(measurements, single_fits(formed_declared(joint, model),
+                                                     measurements, averages=averages))
              if len(measurements) > 1 else ())
     far = far_knobs(joint.fit.parameters, {p.name: model.knob(p.name)
                                            for p in joint.baseline.parameters})
@@ -204,20 +211,23 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                               apart, implausible_report(far))
     warning = plausibility_warning(far)
     labels = ", ".join(joint.fit.effect_labels)
-    words = verdict[0].replace("_", " ") + (
-        (f" ({labels})" if verdict[0] == "effect_found" else f"; partial: {labels}")
-        if labels else "")
     save_figure(plots.plot_set_fit(
         [(f"{Path(e.file).name} ({e.label})", transmissibility_unit(e.dof, e.input_dof),
           e.measurement.frequency_hz, e.measurement.values) for e in measurements.entries],
         as_given, refitted, fits if joint.claimed else None,
-        f"joint fit of {Path(measurements.source).name}: {words}"), figure)
-    typer.echo(f"verdict: {words} (joint fit of {len(measurements)} measurement"
+        f"joint fit of {Path(measurements.source).name}: {verdict[0].replace('_', ' ')}"
+        + (f" ({labels})" if labels else "")), figure)
+    typer.echo(f"verdict: {verdict[0].replace('_', ' ')}"
+               + (f" ({labels})" if labels and verdict[0] == "effect_found" else "")
+               + (f"; partial: {labels}" if labels and verdict[0] != "effect_found" else "")
+               + f" (joint fit of {len(measurements)} measurement"
                + f"{'s' if len(measurements) > 1 else ''})"
                + (f"; {warning}" if warning else ""))
     for e, found in zip(measurements.entries, mistakes, strict=True):
         for mistake in found:
             typer.echo(f"likely input mistake: {e.file}: {mistake.cause}")
+    for dimension, chosen, gain in forms_summary(joint.forms):
+        typer.echo(f"model form: {dimension} = {chosen} ({gain})")
     for e, fit, refit, declared, scale in zip(measurements.entries, fits, refitted, as_given,
                                               joint.noise_scales, strict=True):
         typer.echo(f"{e.file} ({e.label}): {len(e.measurement)} points, error as given "
@@ -299,7 +309,7 @@ def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake]
     typer.echo(_verdict_line(result))
     for mistake in mistakes:
         typer.echo(f"likely input mistake: {measured.name}: {mistake.cause}")
-    for dimension, chosen, gain in forms_summary(result):
+    for dimension, chosen, gain in forms_summary(result.forms):
         typer.echo(f"model form: {dimension} = {chosen} ({gain})")
     for line in result.lines:
         typer.echo(f"{line.kind}: {line.label} at {line.frequency_hz:.4g} Hz "

@@ -77,11 +77,23 @@ def model_forms(params: Parameters, dof: str) -> list[Form]:
 
 
 def problem_forms(params: Parameters, problem: Problem) -> list[Form]:
-    """The model-form choices of every measurement of ``problem``, each once."""
+    """The model-form choices of every measurement of ``problem``, each once (the union of
+    the choices each DOF's measurements decide)."""
     out: dict[str, Form] = {}
     for part in problem.parts:
         out.update({f[0]: f for f in model_forms(params, part.dof) if f[0] not in out})
     return list(out.values())
+
+
+def _groups(params: Parameters, problem: Problem, dims: Sequence[str]
+            ) -> tuple[tuple[int, ...], ...]:
+    """For each DOF the problem measures, the indices in ``dims`` of the choices its data
+    decide, each group once: the choices whose combinations are tried together."""
+    out: dict[tuple[int, ...], None] = {}
+    for dof in dict.fromkeys(part.dof for part in problem.parts):
+        own = {f[0] for f in model_forms(params, dof)}
+        out[tuple(i for i, d in enumerate(dims) if d in own)] = None
+    return tuple(g for g in out if g)
 
 
 def _key(params: Parameters, problem: Problem, dims: Sequence[str]) -> tuple[str, ...]:
@@ -117,9 +129,24 @@ class _Space:
     options: dict[str, list[str]]
     edits_of: dict[tuple[str, str], dict]
     reset: dict[str, float]
+    groups: tuple[tuple[int, ...], ...]  # the choices each DOF decides (see _groups)
 
     def edited(self, params: Parameters, combo: Sequence[str]) -> Parameters:
         return _edited(params, self.dims, self.edits_of, combo)
+
+    def combinations(self, now: tuple[str, ...]) -> list[tuple[str, ...]]:
+        """Every combination of the values of each DOF's choices, the others at ``now``
+        (each once; for one DOF, every combination of every choice). Across DOFs whose
+        choices differ the combinations are not multiplied: a form one DOF's data cannot
+        see does not mimic another's (the six diagonals: 38 hypotheses, not 108)."""
+        out: dict[tuple[str, ...], None] = {}
+        for group in self.groups:
+            for values in itertools.product(*(self.options[self.dims[i]] for i in group)):
+                combo = list(now)
+                for i, v in zip(group, values, strict=True):
+                    combo[i] = v
+                out[tuple(combo)] = None
+        return list(out)
 
 
 def choose_model_forms(problem: Problem, baseline: ModelFit, modes_of: Modes,
@@ -133,13 +160,15 @@ def choose_model_forms(problem: Problem, baseline: ModelFit, modes_of: Modes,
     included) from the ``declared`` knob values: a model in a wrong form pushes its knobs
     to mimic the right one (a knob at its bound), and the right form is then found from
     where the configuration started, not from there. Each hypothesis is fitted quickly
-    (:func:`~hamsas_cli.fit.modelfit.fit_model`, ``quick``), the best :data:`REFINE_TOP` by
-    BIC are refitted on the whole grid, and the lowest BIC of those wins if its gain over
-    the current model is significant (:func:`~hamsas_cli.fit.verdict.significant`) or it is
-    as good with fewer parameters (a mixed form whose fraction went to 0 or 1 gives way to
-    the pure form), unless its fit drove a knob far from its declared value that the
-    current one did not (:func:`~hamsas_cli.fit.plausibility.far_knobs`: the gain then rests
-    on that knob). After a change the new model's neighbours are tried once more.
+    (:func:`~hamsas_cli.fit.modelfit.fit_model`, ``quick``; on a set of measurements, the
+    combinations of each DOF's own choices: :meth:`_Space.combinations`), the best
+    :data:`REFINE_TOP` by BIC are refitted on the whole grid, and the lowest BIC of those wins
+    if its gain over the current model is significant
+    (:func:`~hamsas_cli.fit.verdict.significant`) or it is as good with fewer parameters (a
+    mixed form whose fraction went to 0 or 1 gives way to the pure form), unless its fit drove a
+    knob far from its declared value that the current one did not
+    (:func:`~hamsas_cli.fit.plausibility.far_knobs`: the gain then rests on that knob). After a
+    change the new model's neighbours are tried once more.
     Returns the chosen model and, for every value of every choice, its best fit's BIC.
     """
     forms = [form for form in problem_forms(baseline.model.params, problem)
@@ -149,7 +178,8 @@ def choose_model_forms(problem: Problem, baseline: ModelFit, modes_of: Modes,
         return baseline, []
     space = _Space(dims, {d: [v for v, _ in values] for d, _, values in forms},
                    {(d, v): e for d, _, values in forms for v, e in values},
-                   {k.name: declared.knob(k.name) for k in problem.knobs(declared.params)})
+                   {k.name: declared.knob(k.name) for k in problem.knobs(declared.params)},
+                   _groups(baseline.model.params, problem, dims))
     fit = partial(_form_fit, problem, baseline.effects, n_extra, modes_of)
     current = baseline
     tried: dict[tuple[str, ...], ModelFit] = {_key(baseline.model.params, problem, dims):
@@ -184,7 +214,7 @@ def _sweep(problem: Problem, space: _Space, current: ModelFit, fit: partial,
     starts = [at.with_params(space.edited(at.params, c)) for c in neighbours if c not in far]
     if first and not current.consistent_with_noise:
         starts += [at.with_params(space.edited(at.params, c)).with_knobs(space.reset)
-                   for c in itertools.product(*(options[d] for d in dims))]
+                   for c in space.combinations(now)]
     quick = [m for m in parallel([partial(fit, m, True) for m in starts], QUICK_BATCH)
              if m is not None]
     quick.sort(key=lambda m: m.bic)
@@ -237,3 +267,4 @@ def _hypotheses(space: _Space, tried: dict[tuple[str, ...], ModelFit],
                                             v == config_values.get(d), v == chosen[i],
                                             far[c]))
     return table
+

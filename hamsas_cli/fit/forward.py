@@ -130,6 +130,95 @@ def _batched_solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.linalg.solve(a, b)
 
 
+class PartMatrices:
+    """The model's matrices part by part at a parameter vector, and their finite
+    differences, cached. They do not depend on what is measured, so the :class:`Forward`
+    of every measurement of a problem shares one (each part rebuilt once per step, not once
+    per measurement: docs/fitting.md, "Speed").
+
+    Parameters are those of :class:`Forward` (``build``, ``x0``, ``names``).
+    """
+
+    def __init__(self, build: Build, x0: np.ndarray, names: Sequence[str] | None = None
+                 ) -> None:
+        self.build = build
+        x0 = np.asarray(x0, dtype=float)
+        params, fi = _unpacked(build(x0))
+        self.params = params
+        self.parts = model_parts(params, fi)
+        self.coordinates = model_coordinates(params)
+        self.n = len(self.coordinates)
+        n_x = len(np.atleast_1d(x0))
+        # Which parameters each part depends on: unknown (all) until the first Jacobian,
+        # unless measured before for this structure and these names.
+        self._key = None if names is None else (
+            tuple(names), _structure(params), tuple(n for n, _ in self.parts))
+        known = _DEPENDS_CACHE.get(self._key) if self._key is not None else None
+        self.depends: list[np.ndarray] = (
+            [d.copy() for d in known] if known else [np.ones(n_x, dtype=bool) for _ in self.parts])
+        self._measured = known is not None
+        self._part_x: list[np.ndarray | None] = [None] * len(self.parts)
+        self._part_m: list[np.ndarray] = [np.zeros((4, self.n, self.n)) for _ in self.parts]
+        self._at: tuple[np.ndarray, Parameters, float, np.ndarray] | None = None
+        self._steps: tuple[np.ndarray, np.ndarray, list[Parameters], np.ndarray] | None = None
+
+    def _part_matrices(self, i: int, params: Parameters, fi: float) -> np.ndarray:
+        m = summed_matrices(self.parts[i][1](params, fi), self.n)
+        return np.stack([m[k] for k in KINDS])
+
+    def at(self, x: np.ndarray) -> tuple[Parameters, float, np.ndarray]:
+        """The model at ``x`` and its (4, n, n) mass, stiffness, damping and loss (parts
+        rebuilt as needed). Raises what the model's build raises."""
+        if self._at is not None and np.array_equal(self._at[0], x):
+            return self._at[1:]
+        self._at = None
+        params, fi = _unpacked(self.build(x))
+        total = np.zeros((4, self.n, self.n))
+        for i in range(len(self.parts)):
+            cached = self._part_x[i]
+            if cached is None or np.any((cached != x) & self.depends[i]):
+                self._part_m[i] = self._part_matrices(i, params, fi)
+                self._part_x[i] = x.copy()
+            total += self._part_m[i]
+        self._at = (x.copy(), params, fi, total)
+        return params, fi, total
+
+    def derivatives(self, x: np.ndarray, h: np.ndarray
+                    ) -> tuple[list[Parameters], np.ndarray]:
+        """The model at ``x + h_k e_k`` for every ``k``, and ``(n_x, 4, n, n)`` the
+        matrices' finite differences ``dZ/dx_k`` (only the parts that depend on ``x_k``).
+        The first call measures which parts each parameter changes. Raises what the
+        model's build raises."""
+        if (self._steps is not None and np.array_equal(self._steps[0], x)
+                and np.array_equal(self._steps[1], h)):
+            return self._steps[2], self._steps[3]
+        self.at(x)
+        n_x = len(x)
+        found = [np.zeros(n_x, dtype=bool) for _ in self.parts]
+        d_mats = np.zeros((n_x, 4, self.n, self.n))
+        steps: list[Parameters] = []
+        for k in range(n_x):
+            xk = x.copy()
+            xk[k] += h[k]
+            pk, fk = _unpacked(self.build(xk))
+            steps.append(pk)
+            for i in range(len(self.parts)):
+                if not self.depends[i][k]:
+                    continue
+                change = self._part_matrices(i, pk, fk) - self._part_m[i]
+                if np.any(change):
+                    found[i][k] = True
+                    d_mats[k] += change / h[k]
+        if not self._measured:
+            self.depends, self._measured = found, True
+            if self._key is not None:
+                if len(_DEPENDS_CACHE) > 256:
+                    _DEPENDS_CACHE.clear()
+                _DEPENDS_CACHE[self._key] = [d.copy() for d in found]
+        self._steps = (x.copy(), h.copy(), steps, d_mats)
+        return steps, d_mats
+
+
 class Forward:
     """Measured response of one model structure as a function of a parameter vector.
 
@@ -149,53 +238,41 @@ class Forward:
         measured once for a model structure and reused by later instances.
     input : str, optional
         The ground DOF driven (default: ``dof``).
+    matrices : PartMatrices, optional
+        The matrices of the same ``build``, shared with other measurements' Forwards
+        (default: its own).
     """
 
     def __init__(self, frequency_hz: np.ndarray, dof: str, build: Build, x0: np.ndarray,
-                 names: Sequence[str] | None = None, input: str | None = None) -> None:
+                 names: Sequence[str] | None = None, input: str | None = None,
+                 matrices: PartMatrices | None = None) -> None:
         self.f = np.asarray(frequency_hz, dtype=float)
         self.w = angular_frequency(self.f)
         self.dof = dof
         self.build = build
-        params, fi = _unpacked(build(np.asarray(x0, dtype=float)))
-        self.parts = model_parts(params, fi)
-        self.coordinates = model_coordinates(params)
+        self.matrices = matrices or PartMatrices(build, x0, names)
+        self.coordinates = self.matrices.coordinates
         self.n = len(self.coordinates)
         self.n_free = self.n - dofs.N_GROUND
         self.input = input or dof
         self.j = self.n_free + dofs.TABLE_DOFS.index(self.input)
         self.output = table_output(self.coordinates)
-        n_x = len(np.atleast_1d(x0))
-        # Which parameters each part depends on: unknown (all) until the first Jacobian,
-        # unless measured before for this structure and these names.
-        self._key = None if names is None else (
-            tuple(names), dof, self.input, _structure(params), tuple(n for n, _ in self.parts))
-        known = _DEPENDS_CACHE.get(self._key) if self._key is not None else None
-        self.depends: list[np.ndarray] = (
-            [d.copy() for d in known] if known else [np.ones(n_x, dtype=bool) for _ in self.parts])
-        self._measured = known is not None
-        self._part_x: list[np.ndarray | None] = [None] * len(self.parts)
-        self._part_m: list[np.ndarray] = [np.zeros((4, self.n, self.n)) for _ in self.parts]
         self._point: tuple[np.ndarray, Parameters, np.ndarray, np.ndarray, np.ndarray,
                            np.ndarray] | None = None
         self._solved: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
+    @property
+    def parts(self) -> list[tuple[str, Part]]:
+        """The model's parts (:func:`model_parts`)."""
+        return self.matrices.parts
+
+    @property
+    def depends(self) -> list[np.ndarray]:
+        """Which parameters each part of the model depends on (measured at the first
+        Jacobian)."""
+        return self.matrices.depends
+
     # ------------------------------------------------------------------ pieces
-    def _part_matrices(self, i: int, params: Parameters, fi: float) -> np.ndarray:
-        m = summed_matrices(self.parts[i][1](params, fi), self.n)
-        return np.stack([m[k] for k in KINDS])
-
-    def _matrices(self, x: np.ndarray, params: Parameters, fi: float) -> np.ndarray:
-        """(4, n, n) mass, stiffness, damping, loss at ``x`` (parts rebuilt as needed)."""
-        total = np.zeros((4, self.n, self.n))
-        for i in range(len(self.parts)):
-            cached = self._part_x[i]
-            if cached is None or np.any((cached != x) & self.depends[i]):
-                self._part_m[i] = self._part_matrices(i, params, fi)
-                self._part_x[i] = x.copy()
-            total += self._part_m[i]
-        return total
-
     def _z(self, mats: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         ix = np.ix_(rows, cols)
         return dynamic_stiffness_of(*(a[ix] for a in mats), self.w[:, None, None])
@@ -210,8 +287,7 @@ class Forward:
         """The measured response at ``x``, ``(nfreq,)`` complex (NaN where it fails)."""
         x = np.array(x, dtype=float)
         try:
-            params, fi = _unpacked(self.build(x))
-            mats = self._matrices(x, params, fi)
+            params, _, mats = self.matrices.at(x)
             s = _driven(mats, self.n_free, self.j)
             block = mats[:, s][:, :, np.append(s, self.j)]  # all the solve below reads
             if (self._solved is not None and np.array_equal(self._solved[0], s)
@@ -249,30 +325,10 @@ class Forward:
         reading = sensor_signal(params, self.f, column * frame, self.dof)
         h = DIFF_STEP * np.maximum(1.0, np.abs(x))
         h = np.where(x + h > upper, -h, h)
-        found = [np.zeros(n_x, dtype=bool) for _ in self.parts]
-        d_mats = np.zeros((n_x, 4, self.n, self.n))
-        steps: list[Parameters] = []
         try:
-            for k in range(n_x):
-                xk = x.copy()
-                xk[k] += h[k]
-                pk, fk = _unpacked(self.build(xk))
-                steps.append(pk)
-                for i in range(len(self.parts)):
-                    if not self.depends[i][k]:
-                        continue
-                    change = self._part_matrices(i, pk, fk) - self._part_m[i]
-                    if np.any(change):
-                        found[i][k] = True
-                        d_mats[k] += change / h[k]
+            steps, d_mats = self.matrices.derivatives(x, h)
         except (ModelError, np.linalg.LinAlgError):
             return np.zeros((len(self.f), n_x), dtype=complex)
-        if not self._measured:
-            self.depends, self._measured = found, True
-            if self._key is not None:
-                if len(_DEPENDS_CACHE) > 256:
-                    _DEPENDS_CACHE.clear()
-                _DEPENDS_CACHE[self._key] = [d.copy() for d in found]
         # The driven set over the model and its derivatives (a parameter may couple more).
         s = _driven(np.concatenate([mats, np.abs(d_mats).sum(axis=0)]), self.n_free, self.j)
         dq = np.zeros((len(self.f), len(s), n_x), dtype=complex)

@@ -6,37 +6,45 @@ the knobs the union of their DOFs' (one value per knob, shared where the physics
 same: the GAS vertical frequency in z, rx and ry, the IP frequency in x, y and rz), fitted by
 the same least squares as one measurement (:func:`~hamsas_cli.fit.modelfit.fit_model`), so
 the uncertainties come from the joint Jacobian. Each measurement keeps its own standard
-errors and noise scale. The declared model forms are kept. When that model is not at the
-noise, the candidates of every DOF read are tried on the whole set, in the rounds of a
-single fit (:func:`~hamsas_cli.fit.rounds.search`, the same ΔBIC and plausibility rules): a
-plant effect acts on every measurement it touches, a readout effect of a DOF's sensor on
-the measurements that sensor read only.
+errors and noise scale. The model forms are chosen once for the set, on the stacked
+problem, as for one measurement (:func:`~hamsas_cli.fit.forms.choose_model_forms`: every
+choice some measured DOF decides, by ΔBIC with the plausibility rule); a measurement
+without coherence then has its scatter measured again about the model chosen. When that
+model is not at the noise, the candidates of every DOF read are tried on the whole set, in
+the rounds of a single fit (:func:`~hamsas_cli.fit.rounds.search`, the same ΔBIC and
+plausibility rules): a plant effect acts on every measurement it touches, a readout effect
+of a DOF's sensor on the measurements that sensor read only; with effects claimed the
+forms are chosen again (:func:`~hamsas_cli.fit.loop.reformed`, the single fit's step).
 
 Pure: arrays and parameters in, a result object out.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from hamsas_cli.errors import DataError
+from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
 from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.loop import reformed
+from hamsas_cli.fit.lsq import one_solver_thread
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.modelfit import (
     CandidateScore,
     FittedParameter,
     ModelFit,
+    Modes,
     fit_model,
     other_modes,
+    score,
 )
 from hamsas_cli.fit.noise import local_scatter, scaled_sigma, standard_error
 from hamsas_cli.fit.problem import Part, Problem, stacked
 from hamsas_cli.fit.residuals import LINE_SIGMA, measurement_lines
 from hamsas_cli.fit.rounds import Search, search
-from hamsas_cli.solve.kernel import one_blas_thread
 
 
 @dataclass(frozen=True)
@@ -60,6 +68,9 @@ class JointFit:
         The candidates claimed, in order (their effects are ``fit.effects``).
     reason : str
         What the rounds claimed or refused, in words ("" when none ran).
+    forms : tuple of FormHypothesis
+        Every value of every model-form choice the set decides, with its best fit's BIC
+        (``chosen``: the one ``fit`` uses).
     """
 
     problem: Problem
@@ -69,6 +80,7 @@ class JointFit:
     tried: tuple[CandidateScore, ...] = ()
     claimed: tuple[CandidateScore, ...] = ()
     reason: str = ""
+    forms: tuple[FormHypothesis, ...] = ()
 
     def parameter(self, name: str) -> FittedParameter:
         """The fitted knob ``name`` (a dotted config key, or ``ip_frequency_hz``)."""
@@ -92,40 +104,74 @@ def _entry_problem(model: Model, entry: SetEntry, averages: int) -> Problem:
     return problem.with_sigma(sigma)
 
 
-def _rescaled(problem: Problem, log_ratio: np.ndarray) -> tuple[Problem, tuple[float, ...]]:
+def _rescaled(problem: Problem, log_ratio: np.ndarray, scales: Sequence[float] | None = None
+              ) -> tuple[Problem, tuple[float, ...]]:
     """Each measurement's standard errors scaled by the scatter its residual really has
-    (:func:`~hamsas_cli.fit.noise.scaled_sigma`, the residual normalised by its own)."""
+    (:func:`~hamsas_cli.fit.noise.scaled_sigma`, the residual normalised by its own).
+    ``scales``: the parts already scaled, their scale (the others' None): kept as they are."""
     sigma, phase = problem.sigma.copy(), problem.phase_sigma.copy()
-    scales, apart = [], False
-    for part in problem.parts:
+    out, apart = [], problem.sigma_phase is not None
+    for k, part in enumerate(problem.parts):
+        if scales is not None and scales[k] is not None:
+            out.append(scales[k])
+            continue
         own, r = problem.sigma[part.points], log_ratio[part.points]
         s, s_phase, scale = scaled_sigma(np.concatenate([r.real / own, r.imag / own]), own,
                                          part.coherent)
         sigma[part.points] = s
         phase[part.points] = s if s_phase is None else s_phase
-        scales.append(scale)
+        out.append(scale)
         apart = apart or s_phase is not None
-    return problem.with_sigma(sigma, phase if apart else None), tuple(scales)
+    return problem.with_sigma(sigma, phase if apart else None), tuple(out)
+
+
+def _formed(problem: Problem, fit: ModelFit, modes_of: Modes, declared: Model,
+            scales: tuple[float, ...]
+            ) -> tuple[Problem, ModelFit, Modes, tuple[float, ...], list[FormHypothesis]]:
+    """The model forms the set's data choose (one choice each, on the stacked problem);
+    each measurement without coherence has its scatter measured again about the model
+    chosen (about the declared forms, a misfit's sharp features had counted as noise),
+    its lines kept without weight, and its noise scale measured again."""
+    baseline, forms = choose_model_forms(problem, fit, modes_of, declared)
+    if baseline is fit:
+        return problem, fit, modes_of, scales, forms
+    modes_of = other_modes(baseline.model, problem)
+    loose = [k for k, part in enumerate(problem.parts) if not part.coherent]
+    if loose:
+        sigma = problem.sigma.copy()
+        for k in loose:
+            points = problem.parts[k].points
+            lines = problem.sigma[points] >= LINE_SIGMA / 10
+            own = local_scatter(problem.data_log[points] - np.log(baseline.response[points]))
+            sigma[points] = np.where(lines, LINE_SIGMA, own)
+        problem, scales = _rescaled(problem.with_sigma(sigma), baseline.log_ratio,
+                                    [None if k in loose else s for k, s in enumerate(scales)])
+        baseline = score(problem, baseline.label, baseline.effects, baseline.model,
+                         baseline.parameters, baseline.n_parameters, modes_of)
+    return problem, baseline, modes_of, scales, forms
 
 
 def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: int = 10,
-                     max_effects: int = 0, progress: Callable[[str], None] | None = None
-                     ) -> JointFit:
+                     max_effects: int = 0, progress: Callable[[str], None] | None = None,
+                     forms: bool = True) -> JointFit:
     """Fit one set of knobs to every measurement of ``measurements`` at once.
 
     Parameters
     ----------
     model : Model
-        The declared model (the starting point of the knobs; its forms are kept).
+        The declared model (the starting point of the knobs and of the forms).
     measurements : MeasurementSet
         The measurements of one isolator (off-diagonal entries included: each is the
         reading of its DOF's sensor with the ground driven in its input DOF).
     averages : int
         Averages behind a coherence when neither the file nor the entry says.
     max_effects : int
-        Effects claimed at most (0: the knobs only).
+        Effects claimed at most (0: the knobs and the forms only).
     progress : callable or None
-        Called with a line after each round of candidates.
+        Called with a line after each stage (the declared model fitted, the forms
+        decided, each round of candidates).
+    forms : bool
+        Whether the data choose the model forms (False: ``model``'s are kept).
 
     Raises
     ------
@@ -137,18 +183,27 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
     if len(problem.frequency_hz) <= len(knobs):
         raise DataError(f"{measurements.source}: {len(problem.frequency_hz)} points: expected "
                         f"more than the {len(knobs)} parameters fitted")
-    with one_blas_thread():
+    say = progress or (lambda _: None)
+    with one_solver_thread():
         modes_of = other_modes(model, problem)
         fit = fit_model(problem, model, knobs, None, (), 0, modes_of, scan="full")
         problem, scales = _rescaled(problem, fit.log_ratio)
         # refitted from there with the final weights: the uncertainties are theirs
         fit = replace(fit_model(problem, fit.model, knobs, None, (), 0, modes_of,
                                 robust=False), label="joint")
+        say("declared model fitted")
+        chosen: list[FormHypothesis] = []
+        if forms:
+            problem, fit, modes_of, scales, chosen = _formed(problem, fit, modes_of, model,
+                                                             scales)
+            say("model forms decided")
         if max_effects == 0 or fit.consistent_with_noise:
-            return JointFit(problem, fit, scales, fit)
-        declared = {k.name: model.knob(k.name) for k in knobs}
-        found = search(Search(problem, knobs, modes_of, declared, max_effects,
-                              progress or (lambda _: None)), fit)
+            return JointFit(problem, fit, scales, fit, forms=tuple(chosen))
+        knobs = problem.knobs(fit.model.params)  # (a mixed form has a knob more)
+        s = Search(problem, knobs, modes_of, {k.name: model.knob(k.name) for k in knobs},
+                   max_effects, say)
+        found = search(s, fit)
+        chosen = reformed(s, found, chosen, model) if forms else chosen
     baseline = replace(found.baseline, label="joint")
     return JointFit(problem, replace(found.current, label="joint"), scales, baseline,
-                    tuple(found.tried), tuple(found.accepted), found.reason)
+                    tuple(found.tried), tuple(found.accepted), found.reason, tuple(chosen))

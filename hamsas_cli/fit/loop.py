@@ -30,6 +30,7 @@ import numpy as np
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
 from hamsas_cli.fit.knobs import Model, active_knobs
+from hamsas_cli.fit.lsq import one_solver_thread
 from hamsas_cli.fit.measurement import Measurement
 from hamsas_cli.fit.modelfit import ModelFit, Modes, fit_model, other_modes, score
 from hamsas_cli.fit.noise import (
@@ -50,7 +51,6 @@ from hamsas_cli.fit.residuals import (
 )
 from hamsas_cli.fit.rounds import Found, Search, runner_up, search
 from hamsas_cli.fit.verdict import verdict as judged
-from hamsas_cli.solve.kernel import one_blas_thread
 
 
 def fit_measurement(
@@ -72,7 +72,7 @@ def fit_measurement(
     DataError
         Fewer points than the baseline has parameters (plus one).
     """
-    with one_blas_thread():
+    with one_solver_thread():
         return _fit_measurement(model, measurement, averages, max_effects,
                                 progress or (lambda stage: None))
 
@@ -185,17 +185,20 @@ def _searched(s: Search, baseline: ModelFit, max_effects: int) -> Found:
     found = search(s, baseline)
     others = runner_up(found)
     if max_effects >= 2 and not found.current.consistent_with_noise and others:
-        other_way = search(s, baseline, first=others[0].effects)
+        other_way = search(s, baseline, first=others[0].effect)
         if (other_way.current.consistent_with_noise, -other_way.current.bic) > (
                 found.current.consistent_with_noise, -found.current.bic):
             return other_way
     return found
 
 
-def _reformed(s: Search, found: Found, forms: list[FormHypothesis], declared: Model
-              ) -> list[FormHypothesis]:
-    """The forms were chosen without the effects; with them another form may fit (a mixed
-    loss that mimicked a sensor error before the sensor error was there)."""
+def reformed(s: Search, found: Found, forms: list[FormHypothesis], declared: Model
+             ) -> list[FormHypothesis]:
+    """The forms chosen again after the rounds of candidates (``found.current`` replaced
+    when they change): they were chosen without the effects, and with them another form
+    may fit (a mixed loss that mimicked a sensor error before the sensor error was
+    there). Tried when effects were claimed and a form had changed or the model is not at
+    the noise. Returns the hypotheses, those of the choices decided again replaced."""
     current = found.current
     changed = [h.dimension for h in forms if h.chosen and not h.declared]
     if not (found.accepted and (changed or not current.consistent_with_noise)):
@@ -230,7 +233,7 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     s = Search(w.problem, knobs, w.modes_of, {k.name: model.knob(k.name) for k in knobs},
                max_effects, progress)
     found = _searched(s, w.baseline, max_effects)
-    forms = _reformed(s, found, forms, model)
+    forms = reformed(s, found, forms, model)
     current, baseline = found.current, found.baseline
     far_baseline = far_knobs(baseline.parameters, s.declared)
     far_current = far_knobs(current.parameters, s.declared)

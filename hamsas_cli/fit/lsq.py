@@ -12,13 +12,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from contextlib import AbstractContextManager
 from typing import Literal
 
 import numpy as np
 
-from hamsas_cli.fit.forward import Forward
+from hamsas_cli.fit.forward import Forward, PartMatrices
 from hamsas_cli.fit.knobs import Knob, Model
 from hamsas_cli.fit.problem import Problem
+from hamsas_cli.solve.kernel import one_blas_thread
 
 SCAN_ROUNDS = 2
 """Profile scans (each followed by a local fit from the best point found) per solve."""
@@ -31,12 +33,15 @@ LOG_STEP = 0.3
 
 
 class _Stacked:
-    """The :class:`Forward` of each measurement of a problem, their outputs stacked."""
+    """The :class:`Forward` of each measurement of a problem, their outputs stacked; the
+    model's matrices, the same whatever is measured, built once for all of them
+    (:class:`~hamsas_cli.fit.forward.PartMatrices`)."""
 
     def __init__(self, problem: Problem, build: Callable[[np.ndarray], Model],
                  x0: np.ndarray, names: Sequence[str]) -> None:
+        matrices = PartMatrices(build, x0, names)
         self.forwards = [Forward(problem.frequency_hz[p.points], p.dof, build, x0, names,
-                                 input=p.input) for p in problem.parts]
+                                 input=p.input, matrices=matrices) for p in problem.parts]
 
     def response(self, x: np.ndarray) -> np.ndarray:
         out = [f.response(x) for f in self.forwards]
@@ -110,6 +115,16 @@ class Objective:
         g = math.exp(np.sum(self.w_g * r.real))
         n = len(self.problem.frequency_hz)
         return g, np.concatenate([-self.gain / self.problem.sigma, np.zeros(n)])
+
+
+def one_solver_thread() -> AbstractContextManager[object]:
+    """One BLAS thread while the context lasts, for the solver's own library too: scipy
+    (and its OpenBLAS) loaded first, so that the limit covers it. Without it, the
+    least-squares SVDs of a six-measurement set ran on every thread of a busy machine:
+    0.36 s each against 6 ms on one (7200 x 11, load 12 on 2 cores)."""
+    from scipy.optimize import least_squares  # noqa: F401 (loads late: bench_startup.py)
+
+    return one_blas_thread()
 
 
 def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],

@@ -6,7 +6,7 @@ Pure: fitted models in, a result object and words out.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -115,11 +115,12 @@ def reason_text(verdict: Verdict, reason: str, current: ModelFit,
             + (f"; partial: {reason}" if reason else ""))
 
 
-def forms_summary(result: FitResult) -> list[tuple[str, str, str]]:
-    """Per model-form choice: (dimension, chosen value, how strongly the data prefer it)."""
+def forms_summary(forms: Sequence[FormHypothesis]) -> list[tuple[str, str, str]]:
+    """Per model-form choice of a fit (one measurement's or a set's ``forms``): (dimension,
+    chosen value, how strongly the data prefer it)."""
     out = []
-    for dimension in dict.fromkeys(h.dimension for h in result.forms):
-        rows = sorted((h for h in result.forms if h.dimension == dimension),
+    for dimension in dict.fromkeys(h.dimension for h in forms):
+        rows = sorted((h for h in forms if h.dimension == dimension),
                       key=lambda h: h.bic)
         chosen = next(h for h in rows if h.chosen)
         others = [h for h in rows if h is not chosen]

@@ -18,6 +18,7 @@ Pure: a joint fit in, scores out.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import partial
 
 import numpy as np
 
@@ -25,6 +26,7 @@ from hamsas_cli.fit.joint import JointFit, fit_measurements
 from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import MeasurementSet
 from hamsas_cli.fit.modelfit import ModelFit, other_modes, score
+from hamsas_cli.fit.parallel import parallel
 from hamsas_cli.fit.plausibility import FarKnob
 from hamsas_cli.fit.problem import Problem
 
@@ -65,10 +67,22 @@ class Disagreement:
 
 def single_fits(model: Model, measurements: MeasurementSet, *, averages: int = 10
                 ) -> tuple[JointFit, ...]:
-    """Each entry fitted alone: the joint fit's knob-only refit on a set of one (declared
-    forms, no candidate), in set order."""
-    return tuple(fit_measurements(model, MeasurementSet((e,), e.file, e.file),
-                                  averages=averages) for e in measurements.entries)
+    """Each entry fitted alone: the joint fit's knob-only refit on a set of one (``model``'s
+    forms kept, no candidate), in set order; independent, so fitted two at a time
+    (:func:`~hamsas_cli.fit.parallel.parallel`)."""
+    return tuple(parallel([partial(fit_measurements, model,
+                                   MeasurementSet((e,), e.file, e.file), averages=averages,
+                                   forms=False) for e in measurements.entries]))
+
+
+def formed_declared(joint: JointFit, declared: Model) -> Model:
+    """The ``declared`` model in the forms the joint fit chose, its knobs at their
+    declared values (where the single fits start: they then disagree on knobs, not on
+    forms)."""
+    model = Model(joint.baseline.model.params, declared.ip_frequency_hz)
+    problem = joint.problem
+    return model.with_knobs({k.name: declared.knob(k.name)
+                             for k in problem.knobs(declared.params)})
 
 
 def disagreements(measurements: MeasurementSet, singles: tuple[JointFit, ...]
@@ -149,5 +163,4 @@ def set_verdict(joint: JointFit, measurements: MeasurementSet, fits: tuple[Model
     if apart:
         why.append(f"single fits of the files disagree on {knobs}, evidence of an effect "
                    "the joint model leaves unexplained")
-    return "unexplained_residual", "; ".join(why) + (
-        "; no other model form is tried on a set yet (fit a file alone for those)")
+    return "unexplained_residual", "; ".join(why)

@@ -22,6 +22,7 @@ import numpy as np
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError, HamsasError
+from hamsas_cli.fit.forms import FormHypothesis
 from hamsas_cli.fit.modelfit import ModelFit
 from hamsas_cli.fit.plausibility import FarKnob, plausibility_warning
 from hamsas_cli.fit.report import FitResult
@@ -95,6 +96,18 @@ def model_report(fit: ModelFit) -> dict[str, Any]:
     }
 
 
+def forms_report(forms: Sequence[FormHypothesis]) -> list[dict[str, Any]]:
+    """fit.json's ``model_forms`` (one measurement's or a set's): every value of every
+    choice, its best fit's BIC and ΔBIC to the choice's best, whether declared and
+    chosen, the knobs its fit drove far."""
+    return [{"dimension": h.dimension, "value": h.value, "bic": _number(h.bic),
+             "delta_bic": _number(h.bic - min(g.bic for g in forms
+                                              if g.dimension == h.dimension)),
+             "reduced_chi2": _number(h.reduced_chi2), "declared": h.declared,
+             "chosen": h.chosen, "implausible_knobs": [k.name for k in h.implausible]}
+            for h in forms]
+
+
 def fit_report(result: FitResult, source: str, fitted: Parameters | None,
                refused: str | None = None) -> dict[str, Any]:
     """The content of ``fit.json`` (``fitted`` None: no valid config, ``refused`` says why)."""
@@ -116,13 +129,7 @@ def fit_report(result: FitResult, source: str, fitted: Parameters | None,
         "effect_labels": list(result.effects),
         "reason": result.reason,
         "partial_effects": list(result.partial),
-        "model_forms": [{"dimension": h.dimension, "value": h.value, "bic": _number(h.bic),
-                         "delta_bic": _number(h.bic - min(
-                             g.bic for g in result.forms if g.dimension == h.dimension)),
-                         "reduced_chi2": _number(h.reduced_chi2), "declared": h.declared,
-                         "chosen": h.chosen,
-                         "implausible_knobs": [k.name for k in h.implausible]}
-                        for h in result.forms],
+        "model_forms": forms_report(result.forms),
         "measurement_lines": [{"frequency_hz": line.frequency_hz, "kind": line.kind,
                                "label": line.label,
                                "points": len(line.points), "deviation_db": line.deviation_db}

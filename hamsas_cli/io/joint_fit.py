@@ -3,14 +3,15 @@
 ``fit.json`` (schema ``hamsas.fit``, ``"kind": "joint"``; keys in docs/fitting.md,
 "Measurement sets"): the set's ``verdict`` and ``reason``; ``measurements``, one entry each
 (file, dof, input, channel, points, noise scale, its errors and residual bands against the
-one model, its likely input mistakes); the one set of ``parameters``; the whole model's
-scores; the ``disagreements`` of the files' single fits; the effects claimed and every
-candidate tried. ``fitted.yaml``: the config with the jointly fitted knobs and effects,
-named after the set. ``fit.h5`` (schema ``hamsas.fit``, ``kind = "joint"``): the fit.json
-text as an attribute, and a group ``measurements/<k>`` per entry in set order (attributes
-file, dof, input, channel) holding its ``frequency_hz``, ``measured``, ``sigma`` and the
-``declared_response`` (as given, no refit), ``refitted_response`` (forms chosen, no
-effect) and ``final_response`` of the one model on its points, each with ``units``.
+one model, its likely input mistakes); the one set of ``parameters``; the ``model_forms``
+chosen once for the set (as one measurement's); the whole model's scores; the
+``disagreements`` of the files' single fits; the effects claimed and every candidate tried.
+``fitted.yaml``: the config with the jointly fitted knobs and effects, named after the set.
+``fit.h5`` (schema ``hamsas.fit``, ``kind = "joint"``): the fit.json text as an attribute,
+and a group ``measurements/<k>`` per entry in set order (attributes file, dof, input,
+channel) holding its ``frequency_hz``, ``measured``, ``sigma`` and the ``declared_response``
+(as given, no refit), ``refitted_response`` (forms chosen, no effect) and ``final_response``
+of the one model on its points, each with ``units``.
 Written atomically (every number checked finite before any file is written); a fitted
 model that is no valid config writes no fitted.yaml and says why in
 ``fitted_config_refused``.
@@ -31,7 +32,13 @@ from hamsas_cli.fit.measurement import MeasurementSet
 from hamsas_cli.fit.modelfit import ModelFit
 from hamsas_cli.fit.set_verdict import Disagreement
 from hamsas_cli.io.atomic import atomic_path
-from hamsas_cli.io.fit import SCHEMA, SCHEMA_VERSION, model_report, parameters_report
+from hamsas_cli.io.fit import (
+    SCHEMA,
+    SCHEMA_VERSION,
+    forms_report,
+    model_report,
+    parameters_report,
+)
 from hamsas_cli.io.h5file import atomic_h5
 from hamsas_cli.io.hdf5 import require_finite
 from hamsas_cli.io.provenance import provenance
@@ -53,7 +60,7 @@ def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[M
         "effect_labels": list(joint.fit.effect_labels),
         "partial_effects": (list(joint.fit.effect_labels)
                             if verdict[0] == "unexplained_residual" else []),
-        "model_forms": [],
+        "model_forms": forms_report(joint.forms),
         "measurements": [
             {"file": e.file, "path": e.path, "dof": e.dof, "input": e.input_dof,
              "channel": e.channel, "points": len(e.measurement), "noise_scale": scale,

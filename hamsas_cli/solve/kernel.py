@@ -8,6 +8,7 @@ solvers share. Time dependence e^{+i omega t}: ``Z = K + i K'' + i w C - w^2 M``
 from __future__ import annotations
 
 import functools
+import sys
 from contextlib import AbstractContextManager
 
 import numpy as np
@@ -218,8 +219,10 @@ def residues_and_moments(free: tuple[np.ndarray, np.ndarray, np.ndarray],
 
 
 @functools.cache
-def _blas_controller() -> object:
-    """threadpoolctl's controller of the loaded BLAS libraries (made once)."""
+def _blas_controller(scipy_loaded: bool) -> object:
+    """threadpoolctl's controller of the loaded BLAS libraries (made once, and once more
+    when scipy's linear algebra has loaded: scipy carries an OpenBLAS of its own, which a
+    controller made before it loaded does not know, and would leave on every thread)."""
     from threadpoolctl import ThreadpoolController
 
     return ThreadpoolController()
@@ -234,7 +237,8 @@ def one_blas_thread() -> AbstractContextManager[object]:
     on a 2-core machine with one core taken by another job. The limit is process-wide
     while it lasts (threadpoolctl's design).
     """
-    return _blas_controller().limit(limits=1, user_api="blas")  # type: ignore[attr-defined]
+    controller = _blas_controller("scipy.linalg" in sys.modules)
+    return controller.limit(limits=1, user_api="blas")  # type: ignore[attr-defined]
 
 
 def batch_direct_response(matrices: dict[str, np.ndarray], output: np.ndarray, n_free: int,
