@@ -10,8 +10,10 @@ by the CLI at exit) raises again if a signal came, whatever swallowed the first 
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
+import time
 
 EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
 """Exit code per signal (128 + the signal number, the shell's convention)."""
@@ -34,6 +36,18 @@ class Interrupted(BaseException):  # noqa: N818  (a BaseException like KeyboardI
 def _handler(signum: int, frame: object) -> None:
     _received.append(signum)
     raise Interrupted(signum)
+
+
+def _remember(signum: int, frame: object) -> None:
+    _received.append(signum)
+
+
+def remember_only() -> None:
+    """From now on SIGINT and SIGTERM are remembered, never raised (the exit: a signal
+    handled by another thread, which the main thread's mask does not cover, used to raise
+    inside it, a traceback and exit 1)."""
+    for signum in EXIT_CODES:
+        signal.signal(signum, _remember)
 
 
 def _unraisable(info: sys.UnraisableHookArgs) -> None:
@@ -63,3 +77,29 @@ def check() -> None:
     """Raise :class:`Interrupted` if a signal came (even if its first raise was lost)."""
     if _received:
         raise Interrupted(_received[0])
+
+
+PAUSE_ENV = "HAMSAS_TEST_PAUSE"
+"""An environment variable for tests: the name of a :func:`pause` point, where the run
+waits for a signal, so that a test sends it exactly there (never after a guessed delay)."""
+
+PAUSE_LIMIT_S = 60.0
+"""Longest wait at a pause point [s]: a test that sends no signal still ends."""
+
+
+def pause(point: str) -> None:
+    """At the named point, if :data:`PAUSE_ENV` names it, say so on stderr
+    (``hamsas: test: paused at <point>``) and wait until SIGINT or SIGTERM comes: its
+    handler raises here, or, where the signals are blocked, it stays pending and the
+    run goes on. Otherwise nothing. The points: ``pool`` (the Monte Carlo pool started,
+    signals held), ``staging`` (the run folder's staging made, nothing computed),
+    ``staged`` (every file staged, no manifest), ``wrote`` (after the ``wrote`` line),
+    ``exit`` (the exit, signals blocked)."""
+    if os.environ.get(PAUSE_ENV) != point:
+        return
+    sys.stderr.write(f"hamsas: test: paused at {point}\n")  # for the test, not the user
+    sys.stderr.flush()
+    deadline = time.monotonic() + PAUSE_LIMIT_S
+    while (time.monotonic() < deadline and not _received
+           and not signal.sigpending() & set(EXIT_CODES)):
+        time.sleep(0.01)  # an unblocked signal's handler raises Interrupted from here

@@ -89,3 +89,43 @@ def one_line_error(result: Any) -> str:
     assert len(lines) == 1 and lines[0].startswith("hamsas: error:"), result.output
     assert "Traceback" not in result.output
     return lines[0]
+
+
+class Paused:
+    """A ``hamsas`` run in a fresh process and session, stopped at a pause point
+    (:func:`hamsas_cli.interrupt.pause`) until a signal comes: a test sends it exactly
+    there, never after a guessed delay, so it can neither miss the point nor pass because
+    the run ended first."""
+
+    def __init__(self, args: list[str], point: str, cwd: Path) -> None:
+        import subprocess
+        import sys
+
+        from hamsas_cli.interrupt import PAUSE_ENV
+
+        self.point = point
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "hamsas_cli", *args], cwd=cwd, text=True,
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True,
+            env={**os.environ, "MPLBACKEND": "Agg", PAUSE_ENV: point})
+        self.marker = f"hamsas: test: paused at {point}\n"
+        before = []
+        for line in self.process.stderr:  # the run's own lines up to the pause
+            if line == self.marker:
+                break
+            before.append(line)
+        else:
+            self.process.wait()
+            raise AssertionError(f"the run never reached {point!r} (exit "
+                                 f"{self.process.returncode}): {''.join(before)[-2000:]}")
+        self.before = "".join(before)
+
+    def signal(self, signum: int, group: bool = False) -> tuple[int, str, str]:
+        """Send ``signum`` (to the whole session's group, as a terminal's Ctrl-C does, if
+        ``group``); the exit code, stdout, and the stderr lines after the pause."""
+        if group:
+            os.killpg(self.process.pid, signum)
+        else:
+            self.process.send_signal(signum)
+        out, err = self.process.communicate(timeout=120)
+        return self.process.returncode, out, err

@@ -314,3 +314,18 @@ def test_a_sensor_coupling_set_wants_its_direction():
                    [f"sensor_coupling({b}->{a})"]) == "false_claim"
     # the diagonals see a 1 % coupling second order only: the off-diagonal file shows it
     assert {e["file"] for e in p["entries"]} == {f"{a}.csv", f"{b}.csv", f"{b}_from_{a}.csv"}
+
+
+def test_each_documented_input_check_names_its_own_mistake_and_no_other():
+    # docs/fitting.md, "Input checks": the kinds fit.json's likely_input_mistakes carry
+    kinds = {"rad_per_s": "frequency_in_rad_per_s", "linear_db": "linear_magnitude_in_db_column",
+             "phase_rad": "phase_in_radians", "conjugate": "opposite_time_convention",
+             "wrong_dof": "wrong_dof"}
+    for mistake, kind in kinds.items():
+        fit = {"verdict": "no_missing_effect", "likely_input_mistakes": [{"kind": kind}]}
+        named = [m for m, p in bs.CAUSE_RE.items() if bs.cause_named(p, fit)]
+        assert named == [mistake], kind
+    # a generic word is no cause: a warning about the DOF or 2 pi names none
+    vague = {"verdict": "no_missing_effect",
+             "warnings": ["check --dof and the degree of freedom; 2 pi f"]}
+    assert not [m for m, p in bs.CAUSE_RE.items() if bs.cause_named(p, vague)]

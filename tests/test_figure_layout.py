@@ -25,7 +25,7 @@ from matplotlib.path import Path as MplPath
 from matplotlib.transforms import Bbox
 from typer.testing import CliRunner
 
-from hamsas_cli.cli import commands, montecarlo, studies
+from hamsas_cli.cli import commands, fit, montecarlo, studies
 from hamsas_cli.cli.app import app
 
 runner = CliRunner()
@@ -42,8 +42,14 @@ COMMANDS = {
     "montecarlo": ["montecarlo", "--tolerances", "configs/tolerances.yaml", "-n", "40",
                    "--seed", "1", "--points", "120", "--workers", "1"],
 }
+FITS = {
+    "fit": ["fit", "{z}", "--max-effects", "1"],
+    "fit_set": ["fit", "{set}", "--max-effects", "0"],
+}
 """Each command on a small grid (a few seconds in all), ``damp`` as issue 19 ran it;
-``tune`` and ``damp`` for one IP variant (each variant's figures are drawn alike)."""
+``tune`` and ``damp`` for one IP variant (each variant's figures are drawn alike); the fit
+of one file with an effect to find (declared, refitted and final drawn) and of a set of three
+side by side (``{z}``, ``{set}``: files the fixture synthesizes, 150 points each)."""
 
 REQUIREMENT = r"requirement( / \S+ m lever arm)?$"
 LIMITS = {
@@ -62,13 +68,23 @@ def runs(tmp_path_factory):
     """(command, file name, Figure) of every figure each command saves, and each command's
     run folder."""
     saved, folders = [], {}
+    data = tmp_path_factory.mktemp("measured")
+    for name, dof, effect, seed in (("z", "z", "sensor_calibration", "0"),
+                                    ("x", "x", "none", "0"), ("z2", "z", "none", "3")):
+        result = runner.invoke(app, ["synth", "--dof", dof, "--effect", effect, "--points",
+                                     "150", "--seed", seed, "-o", str(data / f"{name}.csv")])
+        assert result.exit_code == 0, result.output
+    (data / "set.yaml").write_text("measurements:\n  - {file: z.csv, dof: z}\n"
+                                   "  - {file: x.csv, dof: x}\n  - {file: z2.csv, dof: z}\n")
+    files = {"z": str(data / "z.csv"), "set": str(data / "set.yaml")}
     patch = pytest.MonkeyPatch()
-    for module in (commands, montecarlo, studies):
+    for module in (commands, fit, montecarlo, studies):
         patch.setattr(module, "save_figure",
                       lambda fig, path: saved.append((path.name, fig)))
     try:
         out = []
-        for name, args in COMMANDS.items():
+        for name, args in {**COMMANDS, **{name: [a.format(**files) for a in args]
+                                           for name, args in FITS.items()}}.items():
             folder = folders[name] = tmp_path_factory.mktemp(name)
             result = runner.invoke(app, [*args, "--out", str(folder)])
             assert result.exit_code == 0, (name, result.output)
@@ -94,7 +110,8 @@ def test_every_command_draws_its_figures(figures):
                           ("damp", "damp_noise_x.png"), ("damp", "damp_loop_gain.png"),
                           ("sweep", "sweep_margin.png"),
                           ("montecarlo", "montecarlo_margins.png"),
-                          ("montecarlo", "montecarlo_cross_coupling.png")]:
+                          ("montecarlo", "montecarlo_cross_coupling.png"),
+                          ("fit", "fit.png"), ("fit_set", "fit.png")]:
         assert (command, file) in names
 
 
@@ -116,6 +133,10 @@ def test_titles_are_at_most_two_lines_inside_the_figure(figures):
             extent = title.get_window_extent()
             assert box.x0 - 1 <= extent.x0 and extent.x1 <= box.x1 + 1, (name, extent, box)
             assert extent.y1 <= box.y1 + 1, (name, title.get_text())
+        extents = [t.get_window_extent() for t in _titles(fig)]
+        for i, a in enumerate(extents):  # side by side (a set's panels): none overlaps
+            for b in extents[i + 1:]:
+                assert not a.overlaps(b), (name, a, b)
 
 
 def _inside(ax, points: np.ndarray) -> bool:

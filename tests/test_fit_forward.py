@@ -7,12 +7,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hamsas_cli.config.edits import cross_coupled, updated, with_effects
+from hamsas_cli.config.edits import cross_coupled, mass_offset, updated, with_effects
 from hamsas_cli.config.effects import (
     EffectDamping,
     InternalResonance,
     LittlePendulumVertical,
     SensorCalibration,
+    SensorCoupling,
     SupportResonance,
     TiltCoupling,
 )
@@ -44,6 +45,7 @@ def _structures(baseline):
             frequency_hz=15.0, damping=EffectDamping(quality_factor=30.0)))),
         ("cross_z", "z", cross_coupled(baseline, "z", "rx", 0.2)),
         ("support_x", "x", with_effects(baseline, support_resonance=[SUPPORT])),
+        ("coupled_x", "x", _coupled(baseline, {"offset": 0.03, "lever": 0.5})),
     ]
 
 
@@ -53,12 +55,22 @@ SUPPORT_OWN = (("support.frequency_hz", 20.0), ("support.quality_factor", 15.0))
 
 
 def _own(params, own):
-    """``params`` with the extra knobs' values set: a dotted key, or the support frame's."""
+    """``params`` with the extra knobs' values set: a dotted key, the support frame's, or
+    the couplings'."""
+    if "offset" in own:
+        return _coupled(params, own)
     if "support.frequency_hz" not in own:
         return updated(params, own)
     return with_effects(params, support_resonance=[SupportResonance(
         dof="x", frequency_hz=own["support.frequency_hz"],
         quality_factor=own["support.quality_factor"])])
+
+
+def _coupled(params, own):
+    """The table's centre of mass ``offset`` [m] off the yaw axis in y, and the x sensor
+    ``lever`` [m] off it (reading ``x - lever rz``)."""
+    return with_effects(mass_offset(params, 1, own["offset"]), sensor_coupling=[
+        SensorCoupling(dof="x", from_dof="rz", coefficient=-own["lever"])])
 
 
 def _pair(model):
@@ -81,7 +93,7 @@ def _forward(params, dof, extra=()):
     return Forward(F, dof, build, np.zeros(len(knobs))), build, len(knobs)
 
 
-@pytest.mark.parametrize("index", range(10))
+@pytest.mark.parametrize("index", range(11))
 def test_response_equals_the_plain_forward_model(baseline, index):
     name, dof, params = _structures(baseline)[index]
     forward, build, n = _forward(params, dof)
@@ -119,11 +131,12 @@ def test_a_knob_of_another_dof_moved_keeps_the_response_right(baseline):
                                    measured_response(*_pair(build(x)), F, "x"), rtol=1e-9)
 
 
-@pytest.mark.parametrize("index", range(10))
+@pytest.mark.parametrize("index", range(11))
 def test_jacobian_equals_a_finite_difference_of_the_whole_response(baseline, index):
     name, dof, params = _structures(baseline)[index]
     extra = ((("effects.tilt_coupling.height_m", 0.004),) if name == "tilt_x"
-             else SUPPORT_OWN if name == "support_x" else ())
+             else SUPPORT_OWN if name == "support_x"
+             else (("offset", 0.03), ("lever", 0.5)) if name == "coupled_x" else ())
     forward, build, n = _forward(params, dof, extra)
     x = np.random.default_rng(10 + index).normal(scale=0.1, size=n)
     jac = forward.log_jacobian(x, np.full(n, 10.0))

@@ -75,7 +75,7 @@ def test_clean_data_name_no_mistake(dof, seed):
 
 @pytest.mark.parametrize("effect", ["hysteretic_damping", "sensor_calibration", "time_delay",
                                     "anti_alias", "sensor_response", "internal_resonance",
-                                    "cross_coupling", "little_pendulum_vertical"])
+                                    "cross_coupling", "little_pendulum_vertical", "sensor_shelf"])
 def test_an_effect_the_model_lacks_is_no_input_mistake(effect):
     # hysteretic damping takes the z data far from the declared (viscous) model -- the
     # fit's business, not a units mistake

@@ -111,6 +111,8 @@ def test_a_gain_error_of_one_sensor_is_named_on_that_sensor_only():
     plain = entry_fits(replace(joint, fit=replace(joint.fit, effects=(), parameters=knobs)))
     assert [f.error_db for f in plain[::2]] == pytest.approx([f.error_db for f in fits[::2]],
                                                               rel=1e-12)
+    # 0.3 dB: between the gain's own size, 20 log10(1.05) = 0.42 dB, and the synthesized
+    # noise the fit is left with (0.2 dB in band, NoiseModel.magnitude_db).
     assert plain[1].error_db > 0.3 > fits[1].error_db, (plain[1].error_db, fits[1].error_db)
     assert set_verdict(joint, measurements, fits)[0] == "effect_found"
 

@@ -21,6 +21,7 @@ from typer.testing import CliRunner
 
 from hamsas_cli.cli.root import app
 from hamsas_cli.config import load_config
+from hamsas_cli.dofs import TABLE_DOFS
 from hamsas_cli.fit.candidates import candidates
 from hamsas_cli.fit.residuals import ResidualBand
 
@@ -76,9 +77,13 @@ def test_every_candidate_proposes_only_what_its_element_accepts(dof, f_max_hz):
     """Each candidate built at each of its starts and at every corner of its bounds
     (each own knob at its lower, then at its upper bound) is a valid configuration element:
     no ValidationError, whatever the band (up to 50 kHz: no anti-alias corner is left to try
-    there) and the residual's peaks."""
+    there) and the residual's peaks; the sensor couplings from every DOF, and each with
+    the plant coupling that shows it."""
     params = load_config()
-    for c in candidates(params, dof, BANDS, f_max_hz, 0.01):
+    pool = [c for moved, others in (((), ()), (TABLE_DOFS, ()), ((dof,), TABLE_DOFS))
+            for c in candidates(params, dof, BANDS, f_max_hz, 0.01, moved=moved,
+                                  others=others)]
+    for c in pool:
         lowest = {k.name: k.lower for k in c.knobs}
         highest = {k.name: k.upper for k in c.knobs}
         assert all(k.lower < k.upper for k in c.knobs), c.label

@@ -26,6 +26,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from conftest import Paused
 from typer.testing import CliRunner, Result
 
 from hamsas_cli import interrupt
@@ -303,29 +304,23 @@ def test_a_scheduler_address_of_another_scheme_or_form_is_one_line(tmp_path, add
 
 
 # --------------------------------------------------------------------------- signals
-@pytest.mark.parametrize("command", [["noise"], ["tune"], ["transmissibility", "--points", "200"]])
+@pytest.mark.parametrize(("command", "point"), [
+    (["noise"], "wrote"), (["tune"], "wrote"),
+    (["transmissibility", "--points", "50", "--ip-freq", "0.03"], "wrote"),
+    (["transmissibility", "--points", "50", "--ip-freq", "0.03"], "exit")])
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
-def test_a_signal_at_the_wrote_line_is_answered_by_its_code_and_line(tmp_path, command, signum):
+def test_a_signal_at_the_wrote_line_is_answered_by_its_code_and_line(tmp_path, command, point,
+                                                                     signum):
     """From just after the ``wrote`` line the default action used to kill the process
-    (status -2 / -15, no line), or ``tune`` exited 0. Now the signals are blocked before
-    the exit and a pending one answered: its code and one line, or exit 0 when the process
-    was gone first; never the signal's default action."""
-    process = subprocess.Popen([sys.executable, "-m", "hamsas_cli", *command, "--out", "run"],
-                               cwd=tmp_path, text=True, stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE,
-                               env={**os.environ, "MPLBACKEND": "Agg"})
-    for line in process.stdout:
-        if line.startswith("wrote "):
-            process.send_signal(signum)
-            break
-    out, err = process.communicate(timeout=300)
-    code = {signal.SIGINT: 130, signal.SIGTERM: 143}[signum]
-    assert process.returncode in (0, code), (process.returncode, err[-2000:])
-    if process.returncode == code:
-        word = "interrupted" if signum == signal.SIGINT else "terminated"
-        assert err == f"hamsas: {word}\n", err[-2000:]
-    else:
-        assert err == "", err[-2000:]
+    (status -2 / -15, no line), or ``tune`` exited 0. The run pauses right after that
+    line, or in its exit with the signals blocked, until the signal comes: the answer is
+    the signal's code and its one line, the run folder already published whole."""
+    run = Paused([*command, "--out", "run"], point, tmp_path)
+    returncode, out, err = run.signal(signum)
+    code, word = {signal.SIGINT: (130, "interrupted"), signal.SIGTERM: (143, "terminated")}[signum]
+    assert (returncode, err) == (code, f"hamsas: {word}\n"), (returncode, err[-2000:])
+    assert run.before == "" and out.splitlines()[-1].startswith("wrote run/"), out[-2000:]
+    assert (tmp_path / "run" / "manifest.json").is_file()
 
 
 def test_a_signal_while_a_figure_is_written_leaves_no_file_open(tmp_path, monkeypatch):

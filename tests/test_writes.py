@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import subprocess
@@ -10,6 +11,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import Paused
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.root import app
@@ -96,25 +98,72 @@ def test_a_folder_given_as_a_file_is_refused(tmp_path):
         pass
 
 
+SIGNALS = [(signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")]
+
+
 @pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
-@pytest.mark.parametrize(("signum", "code", "word"), [(signal.SIGTERM, 143, "terminated"),
-                                                       (signal.SIGINT, 130, "interrupted")])
-def test_a_signal_mid_run_ends_it_with_its_code_and_no_temporary_file(tmp_path, signum,
+@pytest.mark.parametrize("point", ["staging", "staged"])
+@pytest.mark.parametrize(("signum", "code", "word"), SIGNALS)
+def test_a_signal_mid_run_ends_it_with_its_code_and_no_temporary_file(tmp_path, point, signum,
                                                                       code, word):
-    """A long transmissibility run (2e5 points, ~8 s), signalled once it is computing: the
-    documented exit code, one line on stderr, no traceback, no temporary file left."""
-    out = tmp_path / "out"
-    proc = subprocess.Popen([*HAMSAS, "transmissibility", "--points", "200000", "--out",
-                             str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
-    time.sleep(4.0)  # past the imports (~1-2 s), inside the solve or the write
-    proc.send_signal(signum)
-    _, err = proc.communicate(timeout=60)
-    if proc.returncode == 0:
-        pytest.skip("the run finished before the signal (a fast machine)")
-    assert proc.returncode == code, err
-    assert word in err and "Traceback" not in err
-    assert _leftovers(out) == [] if out.exists() else True
+    """A transmissibility run signalled exactly where it is computing (its staging folder
+    made, nothing in it) and where it has staged every file but not its manifest: the
+    documented exit code, one line on stderr, no traceback, nothing left (the run paused
+    at that point until the signal came: it cannot end first and skip the check)."""
+    run = Paused(["transmissibility", "--points", "200", "--out", "out"], point, tmp_path)
+    returncode, out, err = run.signal(signum)
+    assert (returncode, err) == (code, f"hamsas: {word}\n"), err[-2000:]
+    assert run.before == "" and "wrote" not in out
+    assert list(tmp_path.iterdir()) == []
+
+
+def _session(sid: int) -> list[int]:
+    """The live processes of session ``sid`` (Linux /proc)."""
+    found = []
+    for stat_file in Path("/proc").glob("[0-9]*/stat"):
+        with contextlib.suppress(OSError, IndexError, ValueError):
+            fields = stat_file.read_text().rsplit(")", 1)[1].split()
+            if int(fields[3]) == sid and fields[0] not in "ZX":
+                found.append(int(stat_file.parent.name))
+    return found
+
+
+def _deaf_to(pid: int, signums: set[int]) -> bool:
+    """Whether process ``pid`` blocks or ignores every signal of ``signums`` (its
+    /proc status masks): a signal sent to it now cannot interrupt what it is doing."""
+    masks = {}
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        name, _, value = line.partition(":")
+        if name in ("SigBlk", "SigIgn"):
+            masks[name] = int(value, 16)
+    return all((masks["SigBlk"] | masks["SigIgn"]) >> (s - 1) & 1 for s in signums)
+
+
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
+@pytest.mark.parametrize(("signum", "code", "word"), SIGNALS)
+def test_a_signal_while_the_pool_starts_is_one_line(tmp_path, signum, code, word):
+    """Issue 18: a Ctrl-C while the Monte Carlo pool started printed a forkserver
+    traceback. The signals are held while it starts, but starting the resource tracker
+    unblocked them, so the forkserver and its workers started open to them. Paused at the
+    pool's start, every process of the run (the run, the resource tracker, the forkserver,
+    the workers still importing) now blocks or ignores both; the signal to the whole
+    group, as a terminal sends it, gives the code and one line, and leaves no process and
+    no file."""
+    args = ["montecarlo", "-n", "4", "--chunk", "2", "--workers", "2", "--points", "50",
+            "--out", "mc"]
+    run = Paused(args, "pool", tmp_path)
+    processes = _session(run.process.pid)
+    assert len(processes) >= 4, processes  # the run, tracker, forkserver, a worker at least
+    deaf = {pid: _deaf_to(pid, {signal.SIGINT, signal.SIGTERM}) for pid in processes}
+    returncode, _, err = run.signal(signum, group=True)
+    assert all(deaf.values()), deaf
+    assert (returncode, err) == (code, f"hamsas: {word}\n"), err[-3000:]
+    for _ in range(100):  # the workers die with the run (SIGKILL from it, or PDEATHSIG)
+        if not _session(run.process.pid):
+            break
+        time.sleep(0.05)
+    assert _session(run.process.pid) == []
+    assert list(tmp_path.iterdir()) == []
 
 
 def _marked(marker: str) -> list[int]:

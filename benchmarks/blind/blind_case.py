@@ -131,9 +131,13 @@ def _truth_plant(run, specs):
     return None, truth_settings
 
 
-def _redraw_until_visible(specs, redraws, entries, sized_on, base, rng):
+def _redraw_until_visible(specs, redraws, entries, sized_on, base, rng, declared=None):
     """Redraw each matrix or readout effect (up to ``MAX_DRAWS``) until it moves chi^2 by
     ``MIN_EFFECT_CHI2`` over the case's files and no file by more than ``MAX_EFFECT_DB``.
+
+    A file whose path the ``declared`` plant lacks (an off-diagonal pair only the case's
+    settings effect opens, as x driven in rz with the centre of mass off) has no declared
+    response to distort: the dB bound is not applied there.
 
     Returns
     -------
@@ -145,6 +149,8 @@ def _redraw_until_visible(specs, redraws, entries, sized_on, base, rng):
         e["coh_ref"] = bm.coherence_model(e["reference"], e["noise"]["band_coherence"],
                                           e["noise"]["floor_db"])
         e["sig_ref"] = bm.sigma_from_coherence(e["coh_ref"], e["noise"]["averages"])
+        e["declared_nil"] = declared is not None and bool(np.all(
+            np.abs(measure(declared, [], e, base)[0]) < 1e-6 * np.abs(e["reference"])))
     attempts = {}
     for k, spec in enumerate(specs):
         if spec["name"] in be.SETTINGS_EFFECTS or spec["name"] in be.ARTEFACTS:
@@ -153,7 +159,8 @@ def _redraw_until_visible(specs, redraws, entries, sized_on, base, rng):
         while True:
             sizes = [be.effect_size(measure(sized_on, [spec], e, base)[0], e["reference"],
                                     e["sig_ref"], e["coh_ref"], e["noise"]) for e in entries]
-            dbs = [s["max_abs_db"] for s in sizes if s["max_abs_db"] is not None]
+            dbs = [s["max_abs_db"] for s, e in zip(sizes, entries, strict=True)
+                   if s["max_abs_db"] is not None and not e["declared_nil"]]
             ok = sum(s["chi2"] for s in sizes) >= be.MIN_EFFECT_CHI2 and (
                 not dbs or max(dbs) <= be.MAX_EFFECT_DB)
             if ok or tries >= MAX_DRAWS:
@@ -236,7 +243,7 @@ def build_case(index, case_seed, truth_class, hamsas, work):
     # A classic effect is sized on the declared plant (as it always was); a new one on the
     # truth plant, whose settings (a centre-of-mass offset) it may need to show at all.
     attempts = _redraw_until_visible(specs, redraws, entries, declared if classic else plant,
-                                     base, rng)
+                                     base, rng, None if classic else declared)
     final_plant = None
     for e in entries:
         e["true"], final_plant = measure(plant, specs, e, base)
@@ -245,7 +252,7 @@ def build_case(index, case_seed, truth_class, hamsas, work):
     for e in entries:
         measured, coherence, applied = _noisy(e, specs, rng)
         files.append({**{k: v for k, v in e.items() if k not in (
-            "coh_ref", "sig_ref", "reference", "true")}, "measured": measured,
+            "coh_ref", "sig_ref", "reference", "true", "declared_nil")}, "measured": measured,
             "coherence": coherence})
         records.append(_true_model_record(e, measured, coherence, applied))
     truth = {

@@ -165,11 +165,12 @@ def _effects(name, dof, entry):
 
 
 def _where(name, entries, dof):
-    """Where a shape's correct label acts (the support frame: any DOF the case measures)."""
+    """Where a shape's correct label acts (the support frame: any ground DOF driven)."""
     if name == "shelf_calibration":
         mine = [e for e in entries if e["dof"] == dof][0]
         return {"sensor_calibration": [dof_re(dof), re.escape(mine["file"].removesuffix(".csv"))]}
     if name == "yaw_in_x":   # the sensor's lever arm (rz into x), or the plant's x-rz offset
         return {"cross_coupling": [pair_re("rz", "x", either=True)]}
-    # the frame is seen in every DOF measured: a label naming one of them
-    return {"support_resonance": [dof_re(d) for d in sorted({e["dof"] for e in entries})]}
+    # the frame is seen in every ground DOF a file drives: a label naming one of them
+    # (docs/fitting.md: ``support_resonance(j)``, j the ground DOF driven)
+    return {"support_resonance": [dof_re(d) for d in sorted({e["input"] for e in entries})]}

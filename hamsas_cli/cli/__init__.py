@@ -102,19 +102,22 @@ def _run() -> int:
 def _leave(code: int) -> None:
     """Exit with ``code``, or with the signal's code and its line if one came.
 
-    SIGINT and SIGTERM are blocked first: one that lands from then on (after the
-    ``wrote`` line, during the exit) stays pending and is answered here, never by the
+    SIGINT and SIGTERM are only remembered from here on, and blocked: one that lands from
+    then on (after the ``wrote`` line, during the exit) is answered here, never by the
     default action that killed the process without a line, nor inside the interpreter's
-    shutdown, where it once aborted it. The exit skips the interpreter's exit hooks, which
-    would join a killed pool's threads; every ``finally`` has run (temporary files
-    removed, worker pools ended).
+    shutdown, where it once aborted it, nor raised here (another thread, which the block
+    does not cover, may take it: a traceback, exit 1). The exit skips the interpreter's
+    exit hooks, which would join a killed pool's threads; every ``finally`` has run
+    (temporary files removed, worker pools ended).
     """
     while True:  # the handler may still raise once, just before the block takes hold
         try:
+            interrupt.remember_only()
             signal.pthread_sigmask(signal.SIG_BLOCK, set(interrupt.EXIT_CODES))
             break
         except interrupt.Interrupted:
             continue
+    interrupt.pause("exit")
     pending = signal.sigpending() & set(interrupt.EXIT_CODES)
     signum = interrupt.received() or (min(pending) if pending else None)
     with contextlib.suppress(BaseException):  # a closed stdout must not change the code

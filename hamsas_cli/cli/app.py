@@ -19,7 +19,7 @@ from typing import Annotated, Any, Literal, TypeVar
 
 import typer
 
-from hamsas_cli import dofs
+from hamsas_cli import dofs, interrupt
 from hamsas_cli.cli.root import app  # noqa: F401  (re-exported: the commands register on it)
 from hamsas_cli.config.parameters import (
     Parameters,
@@ -336,6 +336,7 @@ def run_output(ctx: typer.Context, command: str, params: Parameters, config: Pat
                           else name
                           for name, n in entries.items())
         typer.echo(f"wrote {folder}/: {shown}, manifest.json")
+        interrupt.pause("wrote")
 
 
 PROGRESS_EVERY_S = 5.0

@@ -211,16 +211,15 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                               apart, implausible_report(far))
     warning = plausibility_warning(far)
     labels = ", ".join(joint.fit.effect_labels)
+    words = verdict[0].replace("_", " ") + (
+        (f" ({labels})" if verdict[0] == "effect_found" else f"; partial: {labels}")
+        if labels else "")
     save_figure(plots.plot_set_fit(
         [(f"{Path(e.file).name} ({e.label})", transmissibility_unit(e.dof, e.input_dof),
           e.measurement.frequency_hz, e.measurement.values) for e in measurements.entries],
         as_given, refitted, fits if joint.claimed else None,
-        f"joint fit of {Path(measurements.source).name}: {verdict[0].replace('_', ' ')}"
-        + (f" ({labels})" if labels else "")), figure)
-    typer.echo(f"verdict: {verdict[0].replace('_', ' ')}"
-               + (f" ({labels})" if labels and verdict[0] == "effect_found" else "")
-               + (f"; partial: {labels}" if labels and verdict[0] != "effect_found" else "")
-               + f" (joint fit of {len(measurements)} measurement"
+        f"joint fit of {Path(measurements.source).name}: {words}"), figure)
+    typer.echo(f"verdict: {words} (joint fit of {len(measurements)} measurement"
                + f"{'s' if len(measurements) > 1 else ''})"
                + (f"; {warning}" if warning else ""))
     for e, found in zip(measurements.entries, mistakes, strict=True):

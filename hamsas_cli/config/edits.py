@@ -42,6 +42,25 @@ CROSS_COUPLINGS: dict[str, tuple[tuple[str, str, tuple[float, ...]], ...]] = {
 }
 
 
+#: The table's centre of mass off its axes in the horizontal plane couples DOFs through the
+#: mass matrix: per index of ``optical_table.centre_of_mass_offset_m`` (0: along x, 1: along
+#: y), the (rotation, translation) pairs it couples. Off by ``e`` in y, the mass moves by
+#: ``x - e rz`` along x and ``z + e rx`` along z; off by ``e`` in x, by ``y + e rz`` and
+#: ``z - e ry`` (docs/fitting.md, "Candidates").
+MASS_COUPLINGS: dict[int, tuple[tuple[str, str], ...]] = {
+    0: (("rz", "y"), ("ry", "z")),
+    1: (("rz", "x"), ("rx", "z")),
+}
+
+
+def mass_offset(params: Parameters, axis: int, offset_m: float) -> Parameters:
+    """``params`` with the table's centre of mass moved to ``offset_m`` [m] along ``axis``
+    (0: x, 1: y; :data:`MASS_COUPLINGS`), its other offsets kept."""
+    offset = list(params.optical_table.centre_of_mass_offset_m)
+    offset[axis] = offset_m
+    return updated(params, {"optical_table.centre_of_mass_offset_m": offset})
+
+
 def updated(params: Parameters, values: Mapping[str, Any]) -> Parameters:
     """``params`` with dotted keys replaced (``"gas.vertical.frequency_hz": 0.04``).
 

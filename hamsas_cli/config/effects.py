@@ -34,9 +34,20 @@ HEIGHT = Range(-1.0, 1.0, "m", "the GAS springs act within a metre of the table'
                "of mass: the table is 0.2 m thick, the filters sit below it")
 """Height of the horizontal springs' line of action below the table's centre of mass [m]."""
 
+COUPLING = Range(-10.0, 10.0, "m, rad/m or 1", "a sensor reading another DOF: a lever "
+                 "arm within the table's few metres (m), a rotation sensor's pair of "
+                 "translation sensors mismatched by under 10 % per metre of base (rad/m), "
+                 "a misalignment under 10 rad (1, same kind)")
+"""A sensor's coefficient of another DOF's motion [m/rad, rad/m or 1]."""
+
 DELAY = Range(0.0, 1.0, "s", "a readout latency from none to a second: a digital chain "
               "sampling at 16 kHz or more adds microseconds to milliseconds")
 """Readout delay [s]."""
+
+LOW_GAIN = Range(0.2, 5.0, "", "a calibration's low-frequency compensation short or over by "
+                 "up to a factor 5, 14 dB; beyond it the channel, its unit or the sensor's "
+                 "sensitivity is wrong, not the compensation")
+"""Low-frequency level of a ``sensor_shelf``, measured/true as f -> 0 (dimensionless)."""
 
 
 class EffectDamping(Strict):
@@ -165,6 +176,41 @@ class SupportResonance(Strict):
     quality_factor: QualityFactor
 
 
+class SensorCoupling(Strict):
+    """The table sensor of ``dof`` also reads the table's motion in ``from_dof``: it reads
+    ``q_dof + coefficient q_from_dof`` (docs/fitting.md, "Sensor coupling"). The unit of
+    ``coefficient`` is the reading's per the other DOF's: a lever arm [m] for a translation
+    sensor reading a rotation (an x sensor at ``y = l`` off the yaw axis reads
+    ``x - l rz``: ``coefficient = -l``; a y sensor at ``x = l`` reads ``y + l rz``); [rad/m]
+    for a rotation sensor reading a translation; [1] for the same kind (an x sensor whose
+    axis is turned by a small angle ``a`` towards y reads ``x + a y``)."""
+
+    dof: Dof
+    from_dof: Dof
+    coefficient: Annotated[float, AfterValidator(COUPLING)]
+
+    @model_validator(mode="after")
+    def _another_dof(self) -> SensorCoupling:
+        if self.from_dof == self.dof:
+            raise ValueError(f"from_dof {self.from_dof}: expected another DOF than dof (a "
+                             "sensor reading its own DOF more or less is a gain: sensor_gain)")
+        return self
+
+
+class SensorShelf(Strict):
+    """A calibration error of shelf form on the table sensor of ``dof``: the chain's
+    low-frequency compensation is short (or over) by a constant factor below a corner, so
+    the measurement, over the truth, tends to ``low_gain`` as f -> 0 and to 1 far above
+    ``corner_hz``. ``order`` identical first-order shelves, each
+    ``(g^(1/n) + i f/f_c) / (1 + i f/f_c)`` (e^{+i omega t}): a deficit (g < 1) leads in
+    phase, an excess lags (docs/fitting.md, "Shelf")."""
+
+    dof: Dof
+    order: Annotated[int, Field(ge=1, le=2)]
+    low_gain: Annotated[float, Field(gt=0), AfterValidator(LOW_GAIN)]
+    corner_hz: Frequency
+
+
 class Effects(Strict):
     """Model extensions switched on in a configuration (all off by default)."""
 
@@ -175,7 +221,9 @@ class Effects(Strict):
     time_delay: list[TimeDelay] = []
     anti_alias: list[AntiAlias] = []
     sensor_response: list[SensorResponse] = []
+    sensor_shelf: list[SensorShelf] = []
     support_resonance: list[SupportResonance] = []
+    sensor_coupling: list[SensorCoupling] = []
 
     @model_validator(mode="after")
     def _one_support_per_dof(self) -> Effects:
@@ -190,7 +238,7 @@ class Effects(Strict):
 EffectName = Literal[
     "hysteretic_damping", "little_pendulum_vertical", "internal_resonance",
     "sensor_calibration", "tilt_coupling", "cross_coupling", "time_delay", "anti_alias",
-    "sensor_response", "support_resonance",
+    "sensor_response", "support_resonance", "sensor_shelf",
 ]
 
 

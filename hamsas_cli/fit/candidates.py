@@ -17,21 +17,30 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from hamsas_cli.config.edits import CROSS_COUPLINGS, cross_coupled, updated, with_effects
+from hamsas_cli.config.edits import (
+    CROSS_COUPLINGS,
+    MASS_COUPLINGS,
+    cross_coupled,
+    mass_offset,
+    updated,
+    with_effects,
+)
 from hamsas_cli.config.effects import (
     AntiAlias,
     EffectDamping,
     InternalResonance,
     LittlePendulumVertical,
     SensorCalibration,
+    SensorCoupling,
     SensorResponse,
+    SensorShelf,
     SupportResonance,
     TiltCoupling,
     TimeDelay,
 )
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.config.types import accepted_range
-from hamsas_cli.dofs import dof_group
+from hamsas_cli.dofs import ANGULAR_DOFS, dof_group
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import VERTICAL, Knob, Model
 from hamsas_cli.fit.residuals import ResidualBand
@@ -78,7 +87,8 @@ class Candidate:
 ELEMENTS = {"little_pendulum_vertical": LittlePendulumVertical,
             "internal_resonance": InternalResonance, "sensor_calibration": SensorCalibration,
             "tilt_coupling": TiltCoupling, "time_delay": TimeDelay, "anti_alias": AntiAlias,
-            "sensor_response": SensorResponse, "support_resonance": SupportResonance}
+            "sensor_response": SensorResponse, "support_resonance": SupportResonance,
+            "sensor_coupling": SensorCoupling, "sensor_shelf": SensorShelf}
 """The config element each effect kind becomes (the others, a flat gain and a stiffness
 asymmetry, are no element of their own)."""
 SCHEMA_MARGIN = 1e-6
@@ -154,6 +164,14 @@ def _support(dof: str) -> Builder:
         existing = list(p.effects.support_resonance) if p.effects else []
         return with_effects(p, support_resonance=existing + [SupportResonance(
             dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"])])
+    return build
+
+
+def _shelf(dof: str, order: int) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(p.effects.sensor_shelf) if p.effects else []
+        return with_effects(p, sensor_shelf=existing + [SensorShelf(
+            dof=dof, order=order, low_gain=v["low_gain"], corner_hz=v["corner_hz"])])
     return build
 
 
@@ -258,10 +276,17 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
 
 def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
                f_max_hz: float = 100.0, delay_s: float | None = None,
-               input: str | None = None) -> list[Candidate]:
+               input: str | None = None, moved: Sequence[str] = (),
+               others: Sequence[str] = (), f_min_hz: float = 1e-3) -> list[Candidate]:
     """The candidate effects that apply to a measurement of ``dof`` driven in ground DOF
-    ``input`` (default: ``dof``) given the current model.
+    ``input`` (default: ``dof``) given the current model (``f_min_hz``, ``f_max_hz``: the
+    measured band's edges [Hz]).
 
+    ``moved``: the table DOFs the current model moves under the drives of ``dof``'s
+    measurements (:func:`~hamsas_cli.fit.sensor.moved_dofs`): a sensor coupling from one
+    of them is a candidate, from any other it reads nothing. ``others``: the DOFs the
+    set's other measurements read: a sensor coupling from one of them that only a plant
+    coupling can make visible is tried with it (:func:`coupled_pair_candidates`).
     (A change of damping form is not a candidate: it is a model-form hypothesis of the
     baseline, :func:`hamsas_cli.fit.forms.model_forms`.)
     """
@@ -269,10 +294,13 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
     effects = params.effects
     out = _resonance_candidates(params, dof, peaks) + _calibration_candidates(params, dof)
     out += support_candidates(params, input or dof, bands)
+    out += shelf_candidates(params, dof, bands, f_min_hz, f_max_hz)
     if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
         out += _tilt_candidates(params)
     out += ([_gain_candidate(dof)] + readout_candidates(params, dof, f_max_hz, delay_s)
-            + _coupling_candidates(params, dof))
+            + _coupling_candidates(params, dof) + _mass_candidates(dof)
+            + sensor_coupling_candidates(params, dof, moved)
+            + coupled_pair_candidates(params, dof, moved, others))
     return [c for c in map(within_schema, out) if c is not None]
 
 
@@ -362,6 +390,49 @@ def _calibration_candidates(params: Parameters, dof: str) -> list[Candidate]:
     return out
 
 
+SHELF_GAIN = (0.3, 3.0)
+"""Bounds of a fitted shelf's low-frequency level, measured/true (a compensation short or
+over by up to a factor 3, 10 dB; the element accepts 0.2-5)."""
+SHELF_CORNER_HZ = (1e-3, 10.0)
+"""Bounds of a fitted shelf's corner [Hz], further kept inside the measured band: a corner
+below it is a flat level of 1 there, one above it a flat gain (``sensor_gain``)."""
+
+
+def shelf_start(bands: Sequence[ResidualBand], f_min_hz: float) -> dict[str, float] | None:
+    """The shelf the residual suggests: a band from the bottom of the measured range (it
+    starts within a factor 2 of ``f_min_hz``) ending at ``stop_hz`` with the level
+    ``magnitude_db`` at its peak is a shelf of that level with its corner at the band's
+    end. None without such a band."""
+    low = [b for b in bands if b.start_hz <= 2 * f_min_hz and b.magnitude_db != 0]
+    if not low:
+        return None
+    b = min(low, key=lambda b: b.start_hz)
+    return {"low_gain": 10 ** (b.magnitude_db / 20), "corner_hz": b.stop_hz}
+
+
+def shelf_candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand],
+                     f_min_hz: float, f_max_hz: float) -> list[Candidate]:
+    """A calibration error of shelf form (docs/fitting.md, "Shelf") of 1 or 2 stages, once
+    per DOF: its level from a deficit or an excess, its corner inside the measured band
+    ``f_min_hz``-``f_max_hz`` [Hz]; starts from the residual's low band
+    (:func:`shelf_start`), then from a deficit and an excess at two typical corners."""
+    effects = params.effects
+    if effects and any(s.dof == dof for s in effects.sensor_shelf):
+        return []
+    corner = Knob("corner_hz", max(SHELF_CORNER_HZ[0], f_min_hz),
+                  min(SHELF_CORNER_HZ[1], f_max_hz), "Hz")
+    if corner.lower >= corner.upper:
+        return []
+    knobs = (Knob("low_gain", *SHELF_GAIN, "1"), corner)
+    typical = [{"low_gain": g, "corner_hz": c} for g, c in ((0.7, 0.05), (1.4, 0.5))]
+    found = shelf_start(bands, f_min_hz)
+    clip = {k.name: (k.lower * 1.01, k.upper / 1.01) for k in knobs}
+    starts = tuple({n: float(np.clip(v, *clip[n])) for n, v in start.items()}
+                   for start in ([found] if found else []) + typical)
+    return [Candidate((Effect("sensor_shelf", dof, order),), knobs, _shelf(dof, order), starts)
+            for order in (1, 2)]
+
+
 def _gain_candidate(dof: str) -> Candidate:
     """A flat gain error of the table sensor's calibration."""
     # A flat gain error of the table sensor's calibration (measured = g x true): ln g only
@@ -384,4 +455,108 @@ def _coupling_candidates(params: Parameters, dof: str) -> list[Candidate]:
                 (Knob("asymmetry", 1e-3, 0.6, "1"),),
                 _coupled(dof, partner),
                 tuple({"asymmetry": a} for a in (0.1, 0.3))))
+    return out
+
+
+MASS_OFFSET = Knob("offset_m", -0.2, 0.2, "m", log=False)
+"""The table's centre of mass off an axis [m]: signed, within the table's 0.2 m of its
+geometric centre either way (the payload's layout moves it by centimetres)."""
+
+
+def _mass(axis: int) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        return mass_offset(p, axis, v["offset_m"])
+    return build
+
+
+def _mass_candidate(axis: int) -> Candidate:
+    pairs = MASS_COUPLINGS[axis]
+    return Candidate(
+        (Effect("cross_coupling", ", ".join(f"{a}<->{b}" for a, b in pairs),
+                via="centre_of_mass"),),
+        (MASS_OFFSET,), _mass(axis), tuple({"offset_m": e} for e in (-0.02, 0.02)))
+
+
+def _mass_axes(dof: str) -> list[int]:
+    """The axes along which the centre of mass couples ``dof`` to another DOF."""
+    return [axis for axis, pairs in MASS_COUPLINGS.items() if any(dof in p for p in pairs)]
+
+
+def _mass_candidates(dof: str) -> list[Candidate]:
+    """The table's centre of mass off the yaw axis in the horizontal plane, coupling the
+    DOFs of :data:`~hamsas_cli.config.edits.MASS_COUPLINGS` through the mass matrix (y:
+    x with rz and z with rx), one candidate per axis that touches ``dof``; its knob is the
+    offset (``optical_table.centre_of_mass_offset_m``), started 2 cm off either way."""
+    return [_mass_candidate(axis) for axis in _mass_axes(dof)]
+
+
+SENSOR_COUPLING_BOUNDS = {"same": 0.3, "lever": 2.0, "per_metre": 2.0}
+"""Bounds (+-) of a sensor coupling's coefficient by kind: a same-kind coupling [1] of an
+axis turned by under 0.3 rad; a translation sensor's lever arm [m] within 2 m of the axis
+(the table is 2 m across); a rotation sensor reading translation [rad/m]: its translation
+pair's mismatch over their base, under 2 rad/m."""
+
+COUPLING_UNITS = {"same": "1", "lever": "m", "per_metre": "rad/m"}
+"""The unit of a sensor coupling's coefficient by kind (the reading's per the other DOF's)."""
+
+
+def _coupling_kind(dof: str, from_dof: str) -> str:
+    rotation, from_rotation = dof in ANGULAR_DOFS, from_dof in ANGULAR_DOFS
+    if rotation == from_rotation:
+        return "same"
+    return "per_metre" if rotation else "lever"
+
+
+def _sensor_coupled(dof: str, from_dof: str) -> Builder:
+    def build(p: Parameters, v: dict[str, float]) -> Parameters:
+        existing = list(p.effects.sensor_coupling) if p.effects else []
+        return with_effects(p, sensor_coupling=existing + [SensorCoupling(
+            dof=dof, from_dof=from_dof, coefficient=v["coefficient"])])
+    return build
+
+
+def sensor_coupling_candidates(params: Parameters, dof: str, moved: Sequence[str]
+                               ) -> list[Candidate]:
+    """``sensor_coupling(q->dof)`` for each DOF ``q`` in ``moved`` but ``dof`` (the table
+    DOFs the measurements' drives move: a coupling from another reads nothing), once per
+    pair; its coefficient started at 5 % of its bound either way."""
+    effects = params.effects
+    have = {c.from_dof for c in effects.sensor_coupling if c.dof == dof} if effects else set()
+    out = []
+    for q in moved:
+        if q == dof or q in have:
+            continue
+        kind = _coupling_kind(dof, q)
+        bound, unit = SENSOR_COUPLING_BOUNDS[kind], COUPLING_UNITS[kind]
+        out.append(Candidate(
+            (Effect("sensor_coupling", f"{q}->{dof}"),),
+            (Knob("coefficient", -bound, bound, unit, log=False),), _sensor_coupled(dof, q),
+            tuple({"coefficient": s * 0.05 * bound} for s in (-1, 1))))
+    return out
+
+
+def coupled_pair_candidates(params: Parameters, dof: str, moved: Sequence[str],
+                            others: Sequence[str]) -> list[Candidate]:
+    """A plant coupling and the sensor coupling it makes visible, as one candidate: the
+    table's centre of mass off an axis moves ``q`` under ``dof``'s drive and ``dof``'s
+    sensor reads ``q`` (an x sensor off the yaw axis on a table whose centre of mass is:
+    neither alone changes the x reading, their product does). Only for ``q`` a DOF of the
+    set's other measurements (``others``), whose data tell the plant's share (the yaw
+    mode in rz) from the sensor's; its own parameters started at the sign combinations
+    of each one's starts."""
+    effects = params.effects
+    if effects is not None and effects.sensor_coupling:
+        return []
+    out = []
+    for axis in _mass_axes(dof):
+        partner = next(a if b == dof else b for a, b in MASS_COUPLINGS[axis] if dof in (a, b))
+        if partner in moved or partner not in others:
+            continue
+        mass = _mass_candidate(axis)
+        reading = sensor_coupling_candidates(params, dof, (partner,))[0]
+        joint = joint_candidate(mass, reading)
+        starts = tuple({f"{mass.effect.kind}.{k}": a[k] for k in a}
+                       | {f"{reading.effect.kind}.{k}": b[k] for k in b}
+                       for a in mass.starts for b in reading.starts)
+        out.append(replace(joint, starts=starts))
     return out

@@ -14,8 +14,11 @@ from hamsas_cli.fit.knobs import Knob
 
 EffectKind = Literal[
     "little_pendulum_vertical", "internal_resonance", "sensor_calibration", "tilt_coupling",
-    "sensor_gain", "time_delay", "anti_alias", "sensor_response", "cross_coupling",
-    "support_resonance"]
+    "sensor_gain", "time_delay", "anti_alias", "sensor_response", "sensor_shelf",
+    "cross_coupling", "support_resonance", "sensor_coupling"]
+CouplingVia = Literal["centre_of_mass"]
+"""A plant cross coupling other than the GAS filters' stiffness asymmetry: the table's
+centre of mass off the yaw axis (a coupling through the mass matrix)."""
 
 
 @dataclass(frozen=True)
@@ -32,11 +35,15 @@ class Effect:
         ``from->to`` pair of DOFs (``"rz->x"``), or ``""`` (the whole plant: a tilt, the
         little pendulum's vertical mode).
     order : int or None
-        Poles of a readout filter (``anti_alias``, ``sensor_response``).
+        Poles of a readout filter (``anti_alias``, ``sensor_response``), stages of a
+        calibration shelf (``sensor_shelf``, one pole and one zero each).
     compensated : int
         Poles of a sensor response that the readout compensates (0: none).
     loss : str or None
         ``tilt_coupling``: the GAS vertical loss form tried with it, when not the declared.
+    via : CouplingVia or None
+        ``cross_coupling``: the element that couples, when not the GAS filters' stiffness
+        asymmetry (whose ``where`` is ``from->to``; a mass coupling's is ``rz<->x``).
     """
 
     kind: EffectKind
@@ -44,6 +51,7 @@ class Effect:
     order: int | None = None
     compensated: int = 0
     loss: str | None = None
+    via: CouplingVia | None = None
 
     @property
     def label(self) -> str:
@@ -52,16 +60,20 @@ class Effect:
             return self.kind + (f"(gas.vertical {self.loss})" if self.loss else "")
         if self.kind == "anti_alias":
             return f"{self.kind}({self.where}, {self.order} poles)"
+        if self.kind == "sensor_shelf":
+            return f"{self.kind}({self.where}, {self.order} pole{'s' * (self.order != 1)})"
         if self.kind == "sensor_response":
             return (f"{self.kind}({self.where}, {self.order} poles"
                     + (f", {self.compensated} compensated)" if self.compensated else ")"))
+        if self.via is not None:
+            return f"{self.kind}({self.where}, {self.via.replace('_', ' ')})"
         return f"{self.kind}({self.where})" if self.where else self.kind
 
     @property
     def readout(self) -> bool:
         """Whether it acts in the sensor's readout (per sensor channel), not the plant."""
         return self.kind in ("sensor_calibration", "sensor_gain", "time_delay", "anti_alias",
-                             "sensor_response")
+                             "sensor_response", "sensor_coupling", "sensor_shelf")
 
 
 GAIN_RANGE = (0.5, 2.0)

@@ -185,7 +185,7 @@ def _searched(s: Search, baseline: ModelFit, max_effects: int) -> Found:
     found = search(s, baseline)
     others = runner_up(found)
     if max_effects >= 2 and not found.current.consistent_with_noise and others:
-        other_way = search(s, baseline, first=others[0].effect)
+        other_way = search(s, baseline, first=others[0].effects)
         if (other_way.current.consistent_with_noise, -other_way.current.bic) > (
                 found.current.consistent_with_noise, -found.current.bic):
             return other_way

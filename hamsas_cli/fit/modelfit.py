@@ -90,10 +90,16 @@ class CandidateScore:
     delta_bic: float  # BIC of the model it was added to minus its own (> 0: better)
     refitted: bool  # all knobs refitted (else: screening fit of its own parameters only)
     refusal: str = ""  # why it is not claimed ("" = admissible)
+    also: tuple[Effect, ...] = ()  # the effects tried with it, as one candidate
+
+    @property
+    def effects(self) -> tuple[Effect, ...]:
+        """The effects of the candidate: ``effect``, then those tried with it."""
+        return (self.effect, *self.also)
 
     @property
     def label(self) -> str:
-        return self.effect.label
+        return " + ".join(e.label for e in self.effects)
 
 
 def other_modes(model: Model, problem: Problem) -> Modes:

@@ -26,8 +26,11 @@ from hamsas_cli.fit.knobs import Knob, Model
 from hamsas_cli.fit.modelfit import CandidateScore, ModelFit, Modes, fit_model
 from hamsas_cli.fit.parallel import QUICK_BATCH, parallel
 from hamsas_cli.fit.problem import Problem
+from hamsas_cli.fit.sensor import moved_dofs
 from hamsas_cli.fit.verdict import implausible, physical, refusal, signature_present, significant
 
+Effects = tuple[Effect, ...]
+"""A candidate's effects (one, or a plant coupling with the sensor coupling it shows)."""
 REFIT_TOP = 2
 """Candidates refitted with all knobs in each round (the best by their quick fit's BIC)."""
 LOOK_TOP = 4
@@ -93,35 +96,35 @@ def _stuck(s: Search, current: ModelFit) -> dict[str, float]:
 def _order(f: np.ndarray, cf: tuple[Candidate, ModelFit]) -> tuple[bool, float]:
     """Plausible own values first (a gain of 3 mimicking a misplaced mode must not take the
     place of the right element), then by BIC."""
-    return bool(implausible(cf[0].effect, cf[1], f)), cf[1].bic
+    return any(implausible(e, cf[1], f) for e in cf[0].effects), cf[1].bic
 
 
 def _screened(s: Search, current: ModelFit, pool: list[Candidate], starts: list[Model],
-              extra: int) -> tuple[list[tuple[Candidate, ModelFit]], dict[Effect, Model]]:
+              extra: int) -> tuple[list[tuple[Candidate, ModelFit]], dict[Effects, Model]]:
     """Every candidate's screening fit from each start, the best of each, in order."""
     f = s.problem.grid_hz
     screenings = parallel([partial(s.fit, start, c, current.effects + c.effects, extra,
                                    screen_only=True) for start in starts for c in pool])
-    start_of: dict[Effect, Model] = {}
+    start_of: dict[Effects, Model] = {}
     screened = []
     for i, cand in enumerate(pool):
         fits = screenings[i::len(pool)]  # one per start
         j = min(range(len(fits)), key=lambda j: fits[j].bic)
-        start_of[cand.effect] = starts[j]
+        start_of[cand.effects] = starts[j]
         screened.append((cand, fits[j]))
     screened.sort(key=partial(_order, f))
     return screened, start_of
 
 
 def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, ModelFit]],
-              start_of: dict[Effect, Model], reset: Model | None, extra: int
-              ) -> dict[Effect, ModelFit]:
+              start_of: dict[Effects, Model], reset: Model | None, extra: int
+              ) -> dict[Effects, ModelFit]:
     """The best screenings given a quick fit of all knobs (coarse grid), which ranks them
     better than the screening's held knobs did; the best of those refitted (from the stuck
     knobs' declared values too, the better of the two kept, a physical one first)."""
     f = s.problem.grid_hz
     looks = sorted(zip([c for c, _ in screened[:LOOK_TOP]], parallel([
-        partial(s.fit, start_of[cand.effect], cand, current.effects + cand.effects, extra,
+        partial(s.fit, start_of[cand.effects], cand, current.effects + cand.effects, extra,
                 screening=fit, quick=True)
         for cand, fit in screened[:LOOK_TOP]], QUICK_BATCH), strict=True),
         key=partial(_order, f))
@@ -140,7 +143,7 @@ def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, Mode
         fit = next(done)
         if reset is not None:  # the better of the two, a physical one first
             fit = min((fit, next(done)), key=lambda m: (not physical(m), m.bic))
-        out[cand.effect] = fit
+        out[cand.effects] = fit
     return out
 
 
@@ -149,41 +152,51 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
     plant effect shared by every measurement it touches; a readout effect of a DOF acting
     on the measurements that DOF's sensor read), a DOF's delay estimated on its first
     measurement; a support frame resonance of every ground DOF driven (it multiplies
-    every measurement driven in that DOF, diagonal or ``input:``)."""
-    pool: dict[Effect, Candidate] = {}
-    f_max = float(s.problem.grid_hz[-1])
-    for dof in dict.fromkeys(part.dof for part in s.problem.parts):
-        part = next(p for p in s.problem.parts if p.dof == dof)
-        delay = delay_estimate_s(s.problem.frequency_hz[part.points],
-                                 current.log_ratio[part.points])
-        for c in candidates(current.model.params, dof, current.bands, f_max, delay,
-                            part.input):
-            pool.setdefault(c.effect, c)
+    every measurement driven in that DOF, diagonal or ``input:``); a sensor coupling into a
+    DOF from each table DOF the current model moves under the drives of that DOF's
+    measurements, and from each other DOF the set reads with the plant coupling that makes
+    it visible."""
+    pool: dict[Effects, Candidate] = {}
+    f_min, f_max = float(s.problem.grid_hz[0]), float(s.problem.grid_hz[-1])
+    model = current.model
+    moved = {j: moved_dofs(model.params, model.ip_frequency_hz, j)
+             for j in dict.fromkeys(part.input for part in s.problem.parts)}
+    read = tuple(dict.fromkeys(part.dof for part in s.problem.parts))
+    for dof in read:
+        parts = [p for p in s.problem.parts if p.dof == dof]
+        delay = delay_estimate_s(s.problem.frequency_hz[parts[0].points],
+                                 current.log_ratio[parts[0].points])
+        seen = tuple(dict.fromkeys(q for p in parts for q in moved[p.input]))
+        others = tuple(d for d in read if d != dof)
+        for c in candidates(model.params, dof, current.bands, f_max, delay, parts[0].input,
+                            seen, others, f_min_hz=f_min):
+            pool.setdefault(c.effects, c)
     for ground in dict.fromkeys(part.input for part in s.problem.parts):
-        for c in support_candidates(current.model.params, ground, current.bands):
-            pool.setdefault(c.effect, c)  # every ground DOF driven, off-diagonal ones too
+        for c in support_candidates(model.params, ground, current.bands):
+            pool.setdefault(c.effects, c)  # every ground DOF driven, off-diagonal ones too
     return list(pool.values())
 
 
-def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effect, Candidate]
+def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effects, Candidate]
             ) -> list[CandidateScore]:
     """One round's candidates screened, looked at, refitted and scored against
     ``current``."""
     f = s.problem.grid_hz
     done = {e.kind for e in current.effects}
     extra = current.n_parameters - len(s.knobs) + 1  # earlier effects' + this choice
-    pool = [c for c in _pool(s, current) if c.effect.kind not in done
-            and signature_present(c.effect, current, f)]
-    known.update({c.effect: c for c in pool})
+    pool = [c for c in _pool(s, current) if not any(e.kind in done for e in c.effects)
+            and all(signature_present(e, current, f) for e in c.effects)]
+    known.update({c.effects: c for c in pool})
     # Coarse scans find a stuck knob too (the extra attenuation of an axial spring).
     stuck = _stuck(s, current)
     reset = current.model.with_knobs(stuck) if stuck else None
     starts = [current.model] + ([reset] if stuck else [])
     screened, start_of = _screened(s, current, pool, starts, extra)
     refitted = _refitted(s, current, screened, start_of, reset, extra)
-    return [CandidateScore(round_, cand.effect, refitted.get(cand.effect, fit),
-                           current.bic - refitted.get(cand.effect, fit).bic,
-                           cand.effect in refitted) for cand, fit in screened]
+    return [CandidateScore(round_, cand.effect, refitted.get(cand.effects, fit),
+                           current.bic - refitted.get(cand.effects, fit).bic,
+                           cand.effects in refitted, also=cand.effects[1:])
+            for cand, fit in screened]
 
 
 def _fair(s: Search, found: Found, scores: list[CandidateScore]) -> list[CandidateScore]:
@@ -208,12 +221,12 @@ def _fair(s: Search, found: Found, scores: list[CandidateScore]) -> list[Candida
 
 
 def _claimed(found: Found, scores: list[CandidateScore], round_: int,
-             first: Effect | None) -> bool:
+             first: Effects | None) -> bool:
     """Claim the round's best admissible candidate (``first``: the one round 1 must take)
     and say why in the reason; False when none is admissible."""
     admissible = sorted((c for c in scores if not c.refusal), key=lambda c: -c.delta_bic)
     if first is not None and round_ == 1:
-        admissible = [c for c in admissible if c.effect == first]
+        admissible = [c for c in admissible if c.effects == first]
     if not admissible:
         best = max(scores, key=lambda c: c.delta_bic)
         found.reason += (f"{'; ' if found.reason else ''}no {'further ' if round_ > 1 else ''}"
@@ -230,10 +243,10 @@ def _claimed(found: Found, scores: list[CandidateScore], round_: int,
     return True
 
 
-def search(s: Search, baseline: ModelFit, first: Effect | None = None) -> Found:
+def search(s: Search, baseline: ModelFit, first: Effects | None = None) -> Found:
     """Rounds of candidates from ``baseline`` (``first``: the one round 1 must take)."""
     found = Found(baseline, baseline)
-    known: dict[Effect, Candidate] = {}
+    known: dict[Effects, Candidate] = {}
     for round_ in range(1, s.max_effects + 1):
         if found.current.consistent_with_noise:
             break
@@ -248,17 +261,17 @@ def search(s: Search, baseline: ModelFit, first: Effect | None = None) -> Found:
         found.tried += scores
         if not _claimed(found, scores, round_, first):
             break
-    if len(found.accepted) == 2:
+    if len(found.accepted) == 2 and all(len(a.effects) == 1 for a in found.accepted):
         _refit_both(s, found, known)
     return found
 
 
-def _refit_both(s: Search, found: Found, known: dict[Effect, Candidate]) -> None:
+def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> None:
     """Round 2 held the first effect's own parameters where round 1 left them (a
     calibration corner that also took part of a tilt): both are refitted together, with
     every knob, and reported together when that is no worse."""
     current = found.current
-    first, second = (known[a.effect] for a in found.accepted)
+    first, second = (known[a.effects] for a in found.accepted)
     joint = joint_candidate(first, second)
     plant = found.baseline.model.params
     start = Model(plant, current.model.ip_frequency_hz).with_knobs(
@@ -282,6 +295,6 @@ def runner_up(found: Found) -> Sequence[CandidateScore]:
     winner's BIC, best first."""
     accepted = found.accepted
     return sorted((c for c in found.tried if c.round == 1 and not c.refusal
-                   and accepted and c.effect != accepted[0].effect
+                   and accepted and c.effects != accepted[0].effects
                    and c.delta_bic >= RUNNER_UP_SHARE * accepted[0].delta_bic),
                   key=lambda c: -c.delta_bic)

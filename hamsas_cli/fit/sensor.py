@@ -1,7 +1,8 @@
 """The table sensor of a measurement: what it reads per unit ground motion.
 
 A horizontal inertial sensor reads translation plus ``g/omega^2`` times tilt; a
-``sensor_calibration`` effect multiplies by the true/nominal response ratio.
+``sensor_calibration`` effect multiplies by the true/nominal response ratio, the readout
+chain (delays, low-passes, sensor high-passes, calibration shelves) by its own factors.
 """
 
 from __future__ import annotations
@@ -11,7 +12,13 @@ import math
 import numpy as np
 
 from hamsas_cli import dofs
-from hamsas_cli.config.edits import CROSS_COUPLINGS, cross_coupled, with_effects
+from hamsas_cli.config.edits import (
+    CROSS_COUPLINGS,
+    MASS_COUPLINGS,
+    cross_coupled,
+    mass_offset,
+    with_effects,
+)
 from hamsas_cli.config.effects import SensorCalibration, TiltCoupling
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.model.assembly import assemble
@@ -44,10 +51,23 @@ def butterworth(frequency_hz: np.ndarray, order: int, corner_hz: float,
     return np.prod(numerator / (s - poles), axis=1)
 
 
+def shelf(frequency_hz: np.ndarray, order: int, low_gain: float, corner_hz: float
+          ) -> np.ndarray:
+    """A calibration shelf of ``order`` identical first-order stages (e^{+i omega t}).
+
+    ``H = ((g^(1/n) + i f/f_c) / (1 + i f/f_c))^n`` with ``g = low_gain`` (measured/true
+    as f -> 0) and ``f_c = corner_hz`` [Hz]: ``H -> g`` as f -> 0 and -> 1 for
+    ``f >> f_c``; each stage has its zero at ``f_c g^(1/n)`` and its pole at ``f_c``, so a
+    deficit (g < 1) is a phase lead, an excess a lag (docs/fitting.md, "Shelf").
+    """
+    x = 1j * np.asarray(frequency_hz, dtype=float) / corner_hz
+    return ((low_gain ** (1 / order) + x) / (1 + x)) ** order
+
+
 def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.ndarray:
     """The readout chain of ``dof``'s measurement, ``(nfreq,)`` complex: the product of
-    its time delays, anti-alias low-passes and the uncompensated part of sensor
-    high-passes (1 with none)."""
+    its time delays, anti-alias low-passes, the uncompensated part of sensor high-passes
+    and calibration shelves (:func:`shelf`) (1 with none)."""
     out = np.ones(len(frequency_hz), dtype=complex)
     effects = params.effects
     if effects is None:
@@ -65,6 +85,9 @@ def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.
             if r.compensated_order:
                 out = out / butterworth(frequency_hz, r.compensated_order,
                                         r.compensated_corner_hz or r.corner_hz, "high")
+    for sh in effects.sensor_shelf:
+        if sh.dof == dof:
+            out = out * shelf(frequency_hz, sh.order, sh.low_gain, sh.corner_hz)
     return out
 
 
@@ -74,8 +97,10 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
 
     A horizontal inertial sensor reads its translation plus ``g / omega^2`` times the
     table tilt about the perpendicular axis (x: ``+ g ry / w^2``, y: ``- g rx / w^2``);
-    zero tilt in the decoupled model. Then any ``sensor_calibration`` of that DOF and its
-    readout chain (:func:`readout_chain`).
+    zero tilt in the decoupled model. A ``sensor_coupling`` of that DOF adds its
+    coefficient times the table's motion in its ``from_dof`` (``column[d] + c column[q]``,
+    docs/fitting.md, "Sensor coupling"). Then any ``sensor_calibration`` of that DOF and
+    its readout chain (:func:`readout_chain`), which act on the whole reading.
     """
     i = dofs.TABLE_DOFS.index
     reading = column[:, i(dof)]
@@ -84,6 +109,9 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
         reading = reading + (g_w2 * column[:, i("ry")] if dof == "x"
                              else -g_w2 * column[:, i("rx")])
     if params.effects is not None:
+        for c in params.effects.sensor_coupling:
+            if c.dof == dof:
+                reading = reading + c.coefficient * column[:, i(c.from_dof)]
         for cal in params.effects.sensor_calibration:
             if cal.dof == dof:
                 reading = reading * sensor_ratio(frequency_hz, cal)
@@ -112,14 +140,25 @@ symmetric model's yaw reading of ground x is ~1e-19 rad/m; the smallest coupling
 variants of :func:`producible_pairs` make is many orders above), not a coupling."""
 
 
+def moved_dofs(params: Parameters, ip_frequency_hz: float, input: str) -> tuple[str, ...]:
+    """The table DOFs that ground motion in ``input`` moves in this model (its response
+    above :data:`COUPLING_FLOOR` somewhere on :data:`PAIR_GRID_HZ`): what a sensor
+    coupling into a measurement driven there can read."""
+    column = ground_response(assemble(params, ip_frequency_hz), PAIR_GRID_HZ, input)
+    return tuple(d for k, d in enumerate(dofs.TABLE_DOFS)
+                 if np.max(np.abs(column[:, k])) > COUPLING_FLOOR)
+
+
 def producible_pairs(params: Parameters, ip_frequency_hz: float) -> frozenset[tuple[str, str]]:
     """The (DOF read, ground DOF driven) pairs a measurement can show: the declared model's
     response, or the one a coupling the fit can add makes (a filter-stiffness asymmetry,
-    :data:`~hamsas_cli.config.edits.CROSS_COUPLINGS`; GAS springs off the table's centre of
-    mass, ``tilt_coupling``). Every diagonal pair is among them."""
+    :data:`~hamsas_cli.config.edits.CROSS_COUPLINGS`; the table's centre of mass off the
+    yaw axis, :data:`~hamsas_cli.config.edits.MASS_COUPLINGS`; GAS springs off the table's
+    centre of mass, ``tilt_coupling``). Every diagonal pair is among them."""
     variants = [params, with_effects(params, tilt_coupling=TiltCoupling(height_m=0.01))]
     variants += [cross_coupled(params, d, q, 0.1)
                  for d, couplings in CROSS_COUPLINGS.items() for q, _, _ in couplings]
+    variants += [mass_offset(params, axis, 0.01) for axis in MASS_COUPLINGS]
     out = {(d, d) for d in dofs.TABLE_DOFS}
     for p in variants:
         model = assemble(p, ip_frequency_hz)

@@ -30,6 +30,7 @@ from hamsas_cli.config.effects import (
     LittlePendulumVertical,
     SensorCalibration,
     SensorResponse,
+    SensorShelf,
     SupportResonance,
     TiltCoupling,
     TimeDelay,
@@ -107,7 +108,8 @@ def with_default_effect(params: Parameters, dof: str, effect: str) -> Parameters
     springs 2 mm below the table's centre of mass; 25 % filter-stiffness asymmetry
     coupling the first partner DOF; a 3 ms readout delay; a 4-pole anti-alias low-pass at
     150 Hz; an uncompensated 3-pole sensor high-pass at 20 mHz; a support frame under the
-    IP feet resonating at 20 Hz, Q 20, in the DOF driven.
+    IP feet resonating at 20 Hz, Q 20, in the DOF driven; a 2-stage calibration shelf 30 %
+    short (-3.1 dB) below 0.1 Hz.
     """
     group = dof_group(dof)
     if effect == "hysteretic_damping":
@@ -143,4 +145,7 @@ def with_default_effect(params: Parameters, dof: str, effect: str) -> Parameters
     if effect == "support_resonance":
         return with_effects(params, support_resonance=[SupportResonance(
             dof=dof, frequency_hz=20.0, quality_factor=20.0)])
+    if effect == "sensor_shelf":
+        return with_effects(params, sensor_shelf=[SensorShelf(dof=dof, order=2, low_gain=0.7,
+                                                              corner_hz=0.1)])
     raise HamsasError(f"--effect {effect!r}: expected one of {', '.join(EFFECTS)} or none")

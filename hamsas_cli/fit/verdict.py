@@ -28,6 +28,10 @@ own working point, and +-20 % in frequency (+-40 % in stiffness) is the range a 
 leaves; beyond it the filters would not hold the same payload."""
 MAX_TILT_HEIGHT_M = 0.1
 """Largest plausible offset of the GAS springs' plane from the table's centre of mass."""
+MAX_MASS_OFFSET_M = 0.1
+"""Largest plausible offset of the table's centre of mass from its axes in the horizontal
+plane: a payload on a 2 m table moves it by centimetres; 10 cm would need a third of the
+table's mass at its edge."""
 
 
 def verdict(baseline: ModelFit, current: ModelFit, far_baseline: Sequence[FarKnob] = (),
@@ -71,7 +75,7 @@ def signature_present(effect: Effect, model: ModelFit, frequency_hz: np.ndarray)
     bottom = any(b.start_hz <= 2 * f[0] for b in model.bands)
     if effect.kind in ("time_delay", "anti_alias"):
         return top or not model.bands
-    if effect.kind in ("sensor_response", "sensor_calibration", "sensor_gain"):
+    if effect.kind in ("sensor_response", "sensor_calibration", "sensor_gain", "sensor_shelf"):
         return bottom or not model.bands
     return True
 
@@ -79,9 +83,10 @@ def signature_present(effect: Effect, model: ModelFit, frequency_hz: np.ndarray)
 def refusal(score: CandidateScore, model: ModelFit, frequency_hz: np.ndarray) -> str:
     """Why a candidate is not claimed, or "" (``frequency_hz``: the measured band)."""
     fit = score.fit
-    why = implausible(score.effect, fit, frequency_hz)
-    if why:
-        return why
+    for effect in score.effects:
+        why = implausible(effect, fit, frequency_hz)
+        if why:
+            return why
     worse = worse_error(model, fit)
     if worse:
         return worse
@@ -125,6 +130,9 @@ def implausible(effect: Effect, fit: ModelFit, frequency_hz: np.ndarray) -> str:
         return f"asymmetry {values['asymmetry']:.0%} (> {MAX_ASYMMETRY:.0%})"
     if "height_m" in values and abs(values["height_m"]) > MAX_TILT_HEIGHT_M:
         return f"spring plane {values['height_m']:+.3g} m off the table (> {MAX_TILT_HEIGHT_M} m)"
+    if "offset_m" in values and abs(values["offset_m"]) > MAX_MASS_OFFSET_M:
+        return (f"centre of mass {values['offset_m']:+.3g} m off the table's axis "
+                f"(> {MAX_MASS_OFFSET_M} m)")
     if effect.kind in ("internal_resonance", "little_pendulum_vertical",
                        "support_resonance") and not (
             f[1] <= values.get("frequency_hz", f[1]) <= f[-2]):

@@ -202,7 +202,9 @@ def run_folder(folder: str | Path, identity: RunIdentity, command_line: Sequence
         except PermissionError:
             raise DataError(f"{folder.parent}: not writable; expected a folder you can write "
                             "to") from None
+        interrupt.pause("staging")
         yield staging
+        interrupt.pause("staged")
         interrupt.check()
         document = manifest_document(identity, command_line, started, _files(staging))
         (staging / MANIFEST).write_text(json.dumps(document, indent=2, allow_nan=False)

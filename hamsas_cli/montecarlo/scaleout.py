@@ -26,6 +26,7 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import multiprocessing
+import multiprocessing.resource_tracker
 import multiprocessing.util
 import os
 import signal
@@ -38,6 +39,7 @@ from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any
 
+from hamsas_cli import interrupt
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.montecarlo.study import MonteCarloPlan, Partial, merge, run_chunk
 from hamsas_cli.solve.kernel import one_blas_thread
@@ -105,10 +107,14 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
 
 @contextlib.contextmanager
 def _signals_held() -> Iterator[None]:
-    """SIGINT and SIGTERM held while the pool starts: the forkserver and the resource
-    tracker started meanwhile inherit the blocked mask, so a Ctrl-C (sent to the whole
+    """SIGINT and SIGTERM held while the pool starts: the forkserver and its workers
+    started meanwhile inherit the blocked mask, so a Ctrl-C (sent to the whole
     process group) cannot print a traceback of their start-up; one that came is delivered
-    here at the end, to the parent, which ends the pool."""
+    here at the end, to the parent, which ends the pool. The resource tracker starts
+    first: starting it unblocks SIGINT and SIGTERM (``multiprocessing.resource_tracker``
+    blocks them around its spawn, then unblocks them, whatever the mask was), so started
+    inside, it let the forkserver start with them open (a traceback, issue 18)."""
+    multiprocessing.resource_tracker.ensure_running()
     held = {signal.SIGINT, signal.SIGTERM}
     before = signal.pthread_sigmask(signal.SIG_BLOCK, held)
     try:
@@ -139,6 +145,7 @@ def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: 
                 pool = ProcessPoolExecutor(min(workers, len(ranges)), mp_context=context,
                                            initializer=_init_worker, initargs=(os.getpid(),))
                 pending = {pool.submit(run_chunk, plan, start, stop) for start, stop in ranges}
+                interrupt.pause("pool")
             while pending:  # merge each partial as it arrives, then drop it (and its future)
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for future in done:

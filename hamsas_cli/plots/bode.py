@@ -98,38 +98,35 @@ def plot_fit(result, title: str = "") -> Figure:
     ``result`` is a :class:`hamsas_cli.fit.report.FitResult`; the shaded band in the residual
     panels is +-1 standard error (``sigma``) of the data. The residual axes are scaled to
     the refitted model's residual (the declared one's may run off them: its error is in
-    its legend).
+    its legend entry). One legend, below the axes: each model's line style and its error
+    (dB, deg) once for all four panels.
     """
     f = result.frequency_hz
-    fig, axes = _subplots(4, 1, sharex=True, figsize=(8, 10),
+    fig, axes = _subplots(4, 1, sharex=True, figsize=(8, 10.5),
                           gridspec_kw={"height_ratios": [2, 1, 1, 1]})
     ax_mag, ax_phase, ax_rm, ax_rp = axes
     base, final, declared = result.baseline, result.final, result.declared
     _fit_bode(ax_mag, ax_phase, f, result.data, declared, base,
-              final if final is not base else None)
+              final if final is not base else None, errors=True)
+    curves = [(declared, ORANGE, ":"), (base, BLUE, "-")] + (
+        [(final, VERMILLION, "--")] if final is not base else [])
     for ax, part, scale, unit in ((ax_rm, "real", DB_PER_NEPER, "dB"),
                                   (ax_rp, "imag", 180 / np.pi, "deg")):
         ax.fill_between(f, -scale * result.sigma, scale * result.sigma, color="0.85",
-                        label="±1 σ (noise)")
-        if declared is not None:
-            ax.semilogx(f, scale * getattr(declared.log_ratio, part), color=ORANGE, lw=0.8,
-                        ls=":", label=f"declared ({declared.error_db:.3g} dB, "
-                        f"{declared.phase_error_deg:.3g}°)")
-        ax.semilogx(f, scale * getattr(base.log_ratio, part), color=BLUE, lw=0.8,
-                    label=f"refitted ({base.error_db:.3g} dB, {base.phase_error_deg:.3g}°)")
-        if final is not base:
-            ax.semilogx(f, scale * getattr(final.log_ratio, part), color=VERMILLION, lw=0.8,
-                        label=f"final ({final.error_db:.3g} dB, {final.phase_error_deg:.3g}°)")
+                        label="±1 σ of the data (noise)")
+        for fit, color, ls in curves:  # labelled once, in the magnitude panel's entries
+            if fit is not None:
+                ax.semilogx(f, scale * getattr(fit.log_ratio, part), color=color, lw=0.8,
+                            ls=ls)
         ax.set_ylabel(f"{'magnitude' if unit == 'dB' else 'phase'} residual [{unit}]")
         lim = np.nanpercentile(np.abs(scale * getattr(base.log_ratio, part)), 99) * 1.2
         ax.set_ylim(-max(lim, 3 * scale * np.median(result.sigma)),
                     max(lim, 3 * scale * np.median(result.sigma)))
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize="x-small", loc="upper left")
     unit = dofs.transmissibility_unit(result.dof)
     ax_mag.set_ylabel(f"magnitude [dB re 1 {unit}]")
     ax_rp.set_xlabel("frequency [Hz]")
-    ax_mag.legend(fontsize="small", loc="lower left")
+    _legend(fig, (ax_mag, ax_rm))
     ax_mag.set_title(_title(title or
                             f"fit of the measured {DOF_LABELS[result.dof]} transmissibility"))
     return fig
@@ -167,7 +164,8 @@ def plot_set_fit(panels: Sequence[tuple[str, str, np.ndarray, np.ndarray]], decl
                  refitted, final, title: str = "", columns: int = 3) -> Figure:
     """A measurement set fitted jointly: one magnitude-over-phase pair per measurement, in
     a grid of ``columns``, each with its data, the declared model as given, the refitted
-    one and the final one (when effects were claimed) and their errors.
+    one and the final one (when effects were claimed), their errors (magnitude dB, phase
+    deg) in the panel's title; one legend for the figure, below the axes.
 
     Parameters
     ----------
@@ -188,16 +186,19 @@ def plot_set_fit(panels: Sequence[tuple[str, str, np.ndarray, np.ndarray]], decl
     for k, (label, unit, f, data) in enumerate(panels):
         ax_mag, ax_phase = axes[2 * (k // columns), k % columns], axes[
             2 * (k // columns) + 1, k % columns]
-        _fit_bode(ax_mag, ax_phase, f, data, declared[k], refitted[k],
-                  None if final is None else final[k], errors=True)
-        ax_mag.set_title(label, fontsize="medium")
+        last = None if final is None else final[k]
+        _fit_bode(ax_mag, ax_phase, f, data, declared[k], refitted[k], last)
+        ax_mag.set_title(label + "\nerror dB/°: " + " · ".join(
+            f"{name} {fit.error_db:.3g}/{fit.phase_error_deg:.3g}"
+            for name, fit in (("given", declared[k]), ("refit", refitted[k]),
+                              ("final", last)) if fit is not None), fontsize="small")
         ax_mag.set_ylabel(f"magnitude [dB re 1 {unit}]")
-        ax_mag.legend(fontsize="xx-small", loc="lower left")
         if k // columns == rows - 1:
             ax_phase.set_xlabel("frequency [Hz]")
     for k in range(n, rows * columns):  # the grid's empty places
         axes[2 * (k // columns), k % columns].set_visible(False)
         axes[2 * (k // columns) + 1, k % columns].set_visible(False)
+    _legend(fig, (axes[0, 0],), ncols=4)
     fig.suptitle(_title(title or f"joint fit of {n} measurements"))
     return fig
 
