@@ -24,7 +24,11 @@ from hamsas_cli.model.assembly import assemble
 from hamsas_cli.model.support import support_transmissibility
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.statespace import state_space
-from hamsas_cli.solve.transmissibility import ground_response, transmissibility
+from hamsas_cli.solve.transmissibility import (
+    ground_response,
+    plotting_grid,
+    transmissibility,
+)
 
 runner = CliRunner()
 
@@ -79,6 +83,9 @@ def test_frame_is_no_coordinate_and_statespace_refuses_it(baseline):
                                [m.frequency_hz for m in modes(plain)], rtol=1e-12)
     with pytest.raises(ModelError, match="support_resonance"):
         state_space(model)
+    # ...but a figure's grid holds its peak and half-power points (f0 (1 +- 1/2Q)).
+    grid = plotting_grid(model, np.geomspace(1.0, 100.0, 5))
+    assert {19.5, 20.0, 20.5} <= set(np.round(grid, 9))
 
 
 def test_one_support_resonance_per_ground_dof():

@@ -34,7 +34,11 @@ def modes_command(
     set_: SetOpt = None,
     json_: JsonOpt = False,
 ) -> None:
-    """Modal table for each IP variant: frequency, Q, dominant DOF and body."""
+    """Modal table for each IP variant: frequency, Q, dominant DOF and body.
+
+    The isolator's modes only: a support_resonance (the frame under the IP feet) filters
+    the ground input and is not listed.
+    """
     params, _ = _params(config, ip_freq, set_)
     tables = [(v, modes(assemble(params, v.frequency_hz))) for v in params.ip_variants]
     if json_:

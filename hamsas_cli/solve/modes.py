@@ -1,4 +1,9 @@
-"""Normal modes of a :class:`~hamsas_cli.model.Model`: frequency, Q, dominant DOF."""
+"""Normal modes of a :class:`~hamsas_cli.model.Model`: frequency, Q, dominant DOF.
+
+The modes of the isolator's coordinates only: a support frame under the IP feet
+(``support_resonance``, :mod:`hamsas_cli.model.support`) is a filter of the ground input,
+no coordinate, and its resonance is not listed (docs/model.md sec. 3b).
+"""
 
 from __future__ import annotations
 

@@ -450,9 +450,12 @@ def resonance_points(model: Model) -> np.ndarray:
 def plotting_grid(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
     """``frequency_hz`` with the model's resonances and half-power points inside its range
     added (sorted, unique): a curve drawn on it shows every peak at its height, whatever
-    the grid (a Q = 2e4 line is narrower than a step of a 3000-point grid)."""
+    the grid (a Q = 2e4 line is narrower than a step of a 3000-point grid); a support
+    frame's resonance and half-power points too (no mode of the model's)."""
     f = np.asarray(frequency_hz, dtype=float)
-    extra = resonance_points(model)
+    frame = [s.frequency_hz * (1 + k / (2 * s.quality_factor))
+             for s in model.support for k in (-1, 0, 1)]
+    extra = np.concatenate([resonance_points(model), frame])
     extra = extra[(extra > f[0]) & (extra < f[-1])]
     return np.union1d(f, extra)
 
