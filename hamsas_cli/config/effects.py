@@ -102,7 +102,7 @@ class SensorCalibration(Strict):
     """The table sensor's true response differs from the nominal one it was calibrated
     with: an inertial sensor of natural frequency ``frequency_hz`` and quality factor
     ``quality_factor`` read as one of ``nominal_*``. The measured transmissibility is
-    multiplied by ``H_true / H_nominal``, which tends to ``(f_nominal / f)^2`` below the
+    multiplied by ``H_true / H_nominal``, which tends to ``(f_nominal / f_true)^2`` below the
     corner (a low-frequency gain error) and to 1 above it."""
 
     dof: Dof
