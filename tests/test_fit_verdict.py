@@ -321,10 +321,14 @@ def test_a_long_fit_says_in_a_log_which_stage_it_is_at(tmp_path, monkeypatch):
     stages = [line.split(": ", 1)[1].rsplit(",", 1)[0] for line in lines]
     assert stages[:2] == ["declared model fitted", "model forms decided"], lines
     assert stages[2].startswith("round 1: ") and lines[0].endswith(" s elapsed")
+    # The quiet cases need a stage, not the rounds: --max-effects 0 still ends "declared
+    # model fitted", which the first run printed (a third of the time of a whole fit).
     monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 1e9)
-    quiet = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(tmp_path / "q")])
+    quiet = runner.invoke(app, ["fit", str(data), "--dof", "z", "--max-effects", "0",
+                                "--out", str(tmp_path / "q")])
     assert quiet.exit_code == 0 and "hamsas fit data.csv:" not in quiet.stderr
     monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 0.0)
     monkeypatch.setenv(app_module.NO_PROGRESS_ENV, "1")  # switched off: quiet however slow
-    off = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(tmp_path / "o")])
+    off = runner.invoke(app, ["fit", str(data), "--dof", "z", "--max-effects", "0",
+                              "--out", str(tmp_path / "o")])
     assert off.exit_code == 0 and "hamsas fit data.csv:" not in off.stderr
