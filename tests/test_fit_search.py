@@ -128,9 +128,7 @@ def test_tilt_is_found_when_the_table_tilts_more_easily_than_declared(baseline):
     true = updated(true, {"gas.vertical.frequency_hz": 0.6 * v.frequency_hz,
                           "gas.vertical.damping.quality_factor": 1.4 * v.damping.quality_factor})
     true = with_effects(true, tilt_coupling=TiltCoupling(height_m=-3e-4))
-    # 200 points (50 a decade) resolve the tilt mode and the low-frequency gain the claim
-    # is about; 400 only narrowed the uncertainties the bounds below are counted in.
-    f = np.geomspace(0.01, 100, 200)
+    f = np.geomspace(0.01, 100, 400)
     data = synthesize(true, f_ip, f, "x", NoiseModel(), rng)
     result = fit_measurement(Model(baseline, 0.03), data)
     assert result.effects == ("tilt_coupling",), result.reason
@@ -159,9 +157,7 @@ def test_a_calibration_and_a_tilt_are_found_together_and_both_reported(baseline)
     true = with_effects(true, tilt_coupling=TiltCoupling(height_m=4.7e-4),
                         sensor_calibration=[SensorCalibration(
                             dof="x", frequency_hz=0.147, quality_factor=1.14)])
-    # 200 points, as in the tilt test above: the joint refit is the claim, each bound in
-    # the fit's own standard uncertainties (which 400 points only narrowed).
-    f = np.geomspace(0.01, 100, 200)
+    f = np.geomspace(0.01, 100, 400)
     data = synthesize(true, f_ip, f, "x", NoiseModel(), rng)
     result = fit_measurement(Model(baseline, 0.03), data)
     assert result.verdict == "effect_found", result.reason
