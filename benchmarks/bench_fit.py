@@ -50,7 +50,9 @@ from hamsas_cli.io.measured import write_csv
 
 CASES = [("z", "none"), ("z", "hysteretic_damping"), ("z", "little_pendulum_vertical"),
          ("x", "none"), ("x", "internal_resonance"), ("x", "tilt_coupling")]
-POINTS = 600
+POINTS = int(os.environ.get("HAMSAS_BENCH_FIT_POINTS", "600"))
+"""Points of each measurement: 600 as ``hamsas synth`` makes them. ``HAMSAS_BENCH_FIT_POINTS``
+sets fewer (tests/test_docs_commands.py runs this script with 100: that it runs, not how fast)."""
 SET_DOFS = ("x", "y", "z", "rx", "ry", "rz")
 
 

@@ -39,7 +39,10 @@ from hamsas_cli.solve.transmissibility import (
     transmissibility,
 )
 
-SIZES = (1_000, 10_000, 100_000)
+SIZES = tuple(int(n) for n in
+              os.environ.get("HAMSAS_BENCH_SOLVER_SIZES", "1000,10000,100000").split(","))
+"""Grid sizes N [points]; ``HAMSAS_BENCH_SOLVER_SIZES=500,1000`` sets others
+(tests/test_docs_commands.py runs this script so: that it runs, not how fast)."""
 FMIN_HZ, FMAX_HZ = 1e-3, 1e3
 IP_FREQUENCY_HZ = 0.03
 

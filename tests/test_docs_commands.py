@@ -17,7 +17,8 @@ says which it is.
 Tiers: a block whose commands are all quick (``hamsas`` with a subcommand in :data:`QUICK`)
 runs always. Any other block is marked ``docs_long`` (minutes: solves, fits, benchmarks,
 fuzz campaigns) and is deselected by default (pyproject's ``addopts``); **CI runs them with
-``pytest -m docs_long tests/test_docs_commands.py``**. Commands of the set-up itself
+``pytest -m docs_long tests/test_docs_commands.py``** (``.ci/run``, after ``make test``), each
+long count sized down as :data:`SIZED` says (the tier in a few minutes on 2 cores). Commands of the set-up itself
 (``make``, ``source .venv/bin/activate``), ``pip install`` (network) and the few listed in
 :data:`NOT_RUN` (with the reason) are not run.
 """
@@ -53,6 +54,39 @@ NOT_RUN = {
     r"HAMSAS_FUZZ_EXAMPLES=2000": "a campaign of hours; its 300-example line runs",
     r"pytest -m docs_long tests/test_docs_commands.py": "these tests themselves",
 }
+
+#: Long commands the docs give at their full size, run here at a size the CI tier affords
+#: (the whole tier in a few minutes): pattern -> (replacement, why). Only the count changes:
+#: the command, its options and the code it runs are as written, and the doc beside it
+#: says what the test runs. The full sizes are the optional long runs the docs state.
+SIZED = {
+    r"HAMSAS_FAMILY_CASES=50\b": ("HAMSAS_FAMILY_CASES=2",
+                                  "50 fits take minutes; 2 run the same test"),
+    r"HAMSAS_FUZZ_EXAMPLES=300\b": ("HAMSAS_FUZZ_EXAMPLES=30",
+                                    "the counts file is written from any number of examples"),
+    r"(hamsas montecarlo .*)-n 10000\b": (r"\1-n 1000", "a tenth: the same chunks, bands"),
+    r"bench_startup\.py": ("bench_startup.py --rounds 2",
+                            "2 rounds (a later --rounds wins): the table, not its medians"),
+    r"--rounds 5\b": ("--rounds 2", "as above"),
+    r"bench_montecarlo\.py": ("bench_montecarlo.py --variants 500 --subsample 2",
+                               "its own quick look, smaller (a later option wins)"),
+    r"^(nice )?python benchmarks/bench_fit\.py": (
+        r"HAMSAS_BENCH_FIT_POINTS=100 \g<0> --repeats 1",
+        "100 points, one run per case (a later --repeats wins)"),
+    r"--repeats 3\b": ("--repeats 1", "as above"),
+    r"^python benchmarks/bench_solver\.py": (r"HAMSAS_BENCH_SOLVER_SIZES=500,1000 \g<0>",
+                                             "two small grids, not 1e3-1e5 points"),
+    r"bench_input_checks\.py --seeds 30\b": ("bench_input_checks.py --seeds 1",
+                                              "one data set per DOF: the table's rows"),
+}
+
+
+def sized(text: str) -> str:
+    """The command as this test runs it: :data:`SIZED` applied."""
+    for pattern, (replacement, _) in SIZED.items():
+        text = re.sub(pattern, replacement, text)
+    return text
+
 
 FENCE = re.compile(r"^(\s*)```(\S*)\s*$")
 
@@ -175,7 +209,7 @@ def _run(command: Command, block: Block, where: Path) -> subprocess.CompletedPro
     if block.language == "python":
         argv = [sys.executable, "-c", command.text]
     else:
-        argv = ["bash", "-o", "pipefail", "-c", command.text]
+        argv = ["bash", "-o", "pipefail", "-c", sized(command.text)]
     return subprocess.run(argv, cwd=where, env=env, capture_output=True, text=True,
                           stdin=subprocess.DEVNULL, timeout=3600)
 
