@@ -19,8 +19,14 @@ from hamsas_cli.config.effects import SensorCoupling, TiltCoupling
 from hamsas_cli.fit.candidates import candidates
 from hamsas_cli.fit.joint import fit_measurements
 from hamsas_cli.fit.knobs import Model
-from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
-from hamsas_cli.fit.sensor import moved_dofs, producible_pairs, sensor_signal
+from hamsas_cli.fit.measurement import Measurement, MeasurementSet, SetEntry
+from hamsas_cli.fit.sensor import (
+    can_read,
+    measured_response,
+    moved_dofs,
+    producible_pairs,
+    sensor_signal,
+)
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
 
 F_IP = 0.03
@@ -86,6 +92,16 @@ def test_the_centre_of_mass_off_the_yaw_axis_makes_the_x_yaw_pairs(baseline):
     assert {("x", "rz"), ("rz", "x"), ("y", "rz"), ("rz", "y")} <= pairs
 
 
+def test_what_a_sensor_can_read_by_a_coupling():
+    """A point moves by u + theta x r: an x sensor off an axis reads pitch (at a height)
+    or yaw (off in y), never roll about its own axis; a yaw sensor (a pair of horizontal
+    sensors) reads x or y by their gains' mismatch, never z; any DOF of its own kind by a
+    turned axis; never itself (that is its gain)."""
+    assert can_read("x", "ry") and can_read("x", "rz") and not can_read("x", "rx")
+    assert can_read("rz", "x") and can_read("rz", "y") and not can_read("rz", "z")
+    assert can_read("z", "x") and can_read("rx", "rz") and not can_read("y", "y")
+
+
 # --------------------------------------------------------------------------- a set
 def _set(params, true, f_ip, dofs, seed, points=150):
     rng = np.random.default_rng(seed)
@@ -116,6 +132,30 @@ def test_yaw_read_by_an_x_sensor_off_the_axis_is_a_coupling_not_a_tilt(baseline)
     e = joint.parameter("cross_coupling.offset_m").value
     c = joint.parameter("sensor_coupling.coefficient").value
     assert e * c == pytest.approx(0.03 * -0.5, rel=0.2), (e, c)
+
+
+def test_an_entry_only_a_sensor_coupling_reads_is_fitted_by_it(baseline):
+    """x, y and y read under ground x (y<-x), the y sensor reading y + 0.01 x: the declared
+    table does not move in y under ground x, so that entry is read through the coupling
+    alone; the set names it and measures it."""
+    rng = np.random.default_rng(8)
+    true, f_ip, _ = perturbed(baseline, F_IP, "x", rng, 0.05)
+    true = with_effects(true, sensor_coupling=[
+        SensorCoupling(dof="y", from_dof="x", coefficient=0.01)])
+    f = np.geomspace(0.01, 100, 120)
+    entries = [SetEntry(synthesize(true, f_ip, f, d, NoiseModel(), rng, f"{d}.csv"), d, d,
+                        f"table.{d}", f"{d}.csv") for d in ("x", "y")]
+    noise = 0.02 * (rng.normal(size=len(f)) + 1j * rng.normal(size=len(f)))
+    h = measured_response(true, f_ip, f, "y", "x") * np.exp(noise)
+    entries.append(SetEntry(Measurement(f, h, np.full(len(f), 0.99), "y", "m"), "y", "x",
+                            "table.y", "y_from_x.csv"))
+    joint = fit_measurements(Model(baseline, F_IP),
+                             MeasurementSet(tuple(entries), "set", "set.yaml"), max_effects=1)
+    assert joint.fit.effect_labels == ("sensor_coupling(x->y)",), joint.reason
+    c = joint.parameter("sensor_coupling.coefficient")
+    # Within 4 of its standard uncertainties (a Gaussian estimate misses by more 6e-5 of
+    # the time; seeded).
+    assert abs(c.value - 0.01) < 4 * c.uncertainty, c
 
 
 def test_a_clean_set_claims_no_coupling(baseline):

@@ -160,7 +160,10 @@ def test_the_pairs_the_model_can_produce():
     assert {("x", "x"), ("rz", "rz")} <= pairs
     assert ("x", "ry") in pairs  # the x sensor reads the table's pitch (g / w^2)
     assert ("ry", "z") in pairs  # a filter-stiffness asymmetry pitches the table
-    assert ("z", "x") not in pairs and ("rz", "z") not in pairs
+    assert ("z", "x") in pairs  # a z sensor whose axis leans towards x reads x
+    # No lever arm or turned axis makes a z sensor read yaw about its own axis, nor a yaw
+    # sensor (a pair of horizontal ones) read z; and no plant coupling the fit adds does.
+    assert ("z", "rz") not in pairs and ("rz", "z") not in pairs
 
 
 def fit(tmp_path: Path, *args: str):
@@ -169,11 +172,12 @@ def fit(tmp_path: Path, *args: str):
 
 def test_a_pair_the_model_cannot_produce_is_refused_in_one_line(tmp_path):
     (tmp_path / "a.csv").write_text(CSV)
-    path = write_set(tmp_path, "measurements:\n  - {file: a.csv, dof: z, input: x}\n")
+    path = write_set(tmp_path, "measurements:\n  - {file: a.csv, dof: z, input: rz}\n")
     r = fit(tmp_path, str(path), "--out", str(tmp_path / "o"))
     assert r.exit_code == 2, r.output
-    assert ("measurements[0] (a.csv): input: x: the model gives no z reading of ground x, "
-            "nor does a coupling the fit can add; expected input one of z, rx, ry") in r.stderr
+    assert ("measurements[0] (a.csv): input: rz: the model gives no z reading of ground rz, "
+            "nor does a coupling the fit can add; expected input one of x, y, z, rx, ry"
+            ) in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
     r = fit(tmp_path, str(path), "--dof", "z")
     assert r.exit_code == 2 and "--dof: a measurement set gives each entry's own" in r.stderr

@@ -44,6 +44,7 @@ from hamsas_cli.dofs import ANGULAR_DOFS, dof_group
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import VERTICAL, Knob, Model
 from hamsas_cli.fit.residuals import ResidualBand
+from hamsas_cli.fit.sensor import can_read
 
 Builder = Callable[[Parameters, dict[str, float]], Parameters]
 """Parameters and the candidate's own values -> the parameters with the effect in."""
@@ -517,14 +518,15 @@ def _sensor_coupled(dof: str, from_dof: str) -> Builder:
 
 def sensor_coupling_candidates(params: Parameters, dof: str, moved: Sequence[str]
                                ) -> list[Candidate]:
-    """``sensor_coupling(q->dof)`` for each DOF ``q`` in ``moved`` but ``dof`` (the table
-    DOFs the measurements' drives move: a coupling from another reads nothing), once per
-    pair; its coefficient started at 5 % of its bound either way."""
+    """``sensor_coupling(q->dof)`` for each DOF ``q`` in ``moved`` the sensor can read
+    (:func:`~hamsas_cli.fit.sensor.can_read`; ``moved``: the table DOFs the measurements'
+    drives move, a coupling from another reads nothing), once per pair; its coefficient
+    started at 5 % of its bound either way."""
     effects = params.effects
     have = {c.from_dof for c in effects.sensor_coupling if c.dof == dof} if effects else set()
     out = []
     for q in moved:
-        if q == dof or q in have:
+        if not can_read(dof, q) or q in have:
             continue
         kind = _coupling_kind(dof, q)
         bound, unit = SENSOR_COUPLING_BOUNDS[kind], COUPLING_UNITS[kind]

@@ -134,13 +134,16 @@ class Problem:
 
     def log_ratio(self, response: np.ndarray) -> np.ndarray:
         """``ln(data / model)``, phase wrapped to (-pi, pi]; a non-finite point counts as a
-        residual of 1000 (a model that cannot be solved there is a bad fit)."""
+        residual of 1000 in magnitude and pi in phase (a model that cannot be solved there,
+        or reads nothing there -- a pair only a coupling can produce -- is a bad fit in
+        both: a zero phase error there would make any model that reads it score worse in
+        phase)."""
         with np.errstate(all="ignore"):
             r = self.data_log - np.log(response)
         r = r.real + 1j * np.angle(np.exp(1j * r.imag))  # phase error wrapped to (-pi, pi]
         bad = ~np.isfinite(r)
         if np.any(bad):
-            r = np.where(bad, 1e3 + 0j, r)
+            r = np.where(bad, 1e3 + 1j * np.pi, r)
         return r
 
     def weighted(self, r: np.ndarray) -> np.ndarray:

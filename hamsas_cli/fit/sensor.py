@@ -140,6 +140,19 @@ symmetric model's yaw reading of ground x is ~1e-19 rad/m; the smallest coupling
 variants of :func:`producible_pairs` make is many orders above), not a coupling."""
 
 
+def can_read(dof: str, from_dof: str) -> bool:
+    """Whether the sensor of ``dof`` can read the table's motion in ``from_dof`` by a
+    coupling (docs/fitting.md, "Sensor coupling"): any other DOF of its kind (an axis
+    turned towards it), a rotation about another axis than its own if a translation (a
+    lever arm: a point's motion is ``u + theta x r``, which has no component along the
+    axis ``theta`` turns about), a translation across its axis if a rotation (a
+    differential pair of sensors across it, their gains mismatched). Never its own DOF."""
+    if from_dof == dof:
+        return False
+    rotation, from_rotation = dof in dofs.ANGULAR_DOFS, from_dof in dofs.ANGULAR_DOFS
+    return rotation == from_rotation or dof[-1] != from_dof[-1]
+
+
 def moved_dofs(params: Parameters, ip_frequency_hz: float, input: str) -> tuple[str, ...]:
     """The table DOFs that ground motion in ``input`` moves in this model (its response
     above :data:`COUPLING_FLOOR` somewhere on :data:`PAIR_GRID_HZ`): what a sensor
@@ -154,7 +167,9 @@ def producible_pairs(params: Parameters, ip_frequency_hz: float) -> frozenset[tu
     response, or the one a coupling the fit can add makes (a filter-stiffness asymmetry,
     :data:`~hamsas_cli.config.edits.CROSS_COUPLINGS`; the table's centre of mass off the
     yaw axis, :data:`~hamsas_cli.config.edits.MASS_COUPLINGS`; GAS springs off the table's
-    centre of mass, ``tilt_coupling``). Every diagonal pair is among them."""
+    centre of mass, ``tilt_coupling``), or the declared model's motion in another DOF that
+    the sensor reads by a ``sensor_coupling`` (:func:`can_read`: a z sensor reading x, not
+    a yaw one reading z). Every diagonal pair is among them."""
     variants = [params, with_effects(params, tilt_coupling=TiltCoupling(height_m=0.01))]
     variants += [cross_coupled(params, d, q, 0.1)
                  for d, couplings in CROSS_COUPLINGS.items() for q, _, _ in couplings]
@@ -168,4 +183,7 @@ def producible_pairs(params: Parameters, ip_frequency_hz: float) -> frozenset[tu
                                 for d in dofs.TABLE_DOFS], axis=1)
             out |= {(d, j) for k, d in enumerate(dofs.TABLE_DOFS)
                     if np.max(np.abs(reading[:, k])) > COUPLING_FLOOR}
+    for j in dofs.TABLE_DOFS:
+        moved = moved_dofs(params, ip_frequency_hz, j)
+        out |= {(d, j) for d in dofs.TABLE_DOFS if any(can_read(d, q) for q in moved)}
     return frozenset(out)
