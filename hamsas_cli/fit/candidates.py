@@ -408,7 +408,10 @@ def shelf_start(bands: Sequence[ResidualBand], f_min_hz: float) -> dict[str, flo
     if not low:
         return None
     b = min(low, key=lambda b: b.start_hz)
-    return {"low_gain": 10 ** (b.magnitude_db / 20), "corner_hz": b.stop_hz}
+    # (clipped to +-400 dB before the power: an entry the model reads nothing of has a band
+    # of ~9000 dB, whose gain overflows; the start is clipped to the knob's bounds after)
+    level_db = min(max(b.magnitude_db, -400.0), 400.0)
+    return {"low_gain": 10 ** (level_db / 20), "corner_hz": b.stop_hz}
 
 
 def shelf_candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand],
