@@ -365,3 +365,31 @@ def test_a_channel_given_for_a_file_without_channels_is_refused(tmp_path):
     with pytest.raises(DataError, match=r"input_channel/output_channel given") as info:
         read_measurement(tmp_path / "a.csv", "z", input_channel="A", output_channel="B")
     assert "\n" not in str(info.value)
+
+
+def test_an_effect_claimed_before_the_forms_are_chosen_again_keeps_its_size(tmp_path):
+    """z with the sensor's resonance moved and rx clean: after the effect the set's GAS
+    loss form is chosen again (back to the declared viscous one here); the effect's own parameters, held
+    in that refit, are still reported with their uncertainty (they vanished from the
+    terminal and fit.json once, although fitted.yaml had them)."""
+    for dof, effect, seed in (("z", "sensor_calibration", "2"), ("rx", "none", "3")):
+        r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--effect", effect, "--seed",
+                                seed, "--perturb", "0", "--points", "150", "-o",
+                                str(tmp_path / f"{dof}.csv")])
+        assert r.exit_code == 0, r.output
+    path = write_set(tmp_path, "measurements:\n  - {file: z.csv, dof: z}\n"
+                     "  - {file: rx.csv, dof: rx}\n")
+    r = runner.invoke(app, ["fit", CONFIG, str(path), "--out", str(tmp_path / "j")])
+    assert r.exit_code == 0, r.output
+    assert r.stdout.startswith("verdict: effect found (sensor_calibration(z))"), r.stdout
+    report = json.loads((tmp_path / "j" / "fit.json").read_text())
+    own = {name: p for name, p in report["parameters"].items()
+           if name.startswith("sensor_calibration.")}
+    assert set(own) == {"sensor_calibration.frequency_hz", "sensor_calibration.quality_factor"}
+    assert all(p["uncertainty"] > 0 for p in own.values()), own
+    assert "effect sensor_calibration.frequency_hz: " in r.stdout
+    # only the chosen form's knobs: a viscous loss has no viscous fraction
+    chosen = next(h["value"] for h in report["model_forms"]
+                  if h["dimension"] == "gas.vertical.damping.type" and h["chosen"])
+    if chosen == "viscous":
+        assert not any("viscous_fraction" in name for name in report["parameters"])

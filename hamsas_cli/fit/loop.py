@@ -23,7 +23,7 @@ Pure: arrays and parameters in, result objects out (no files, no printing).
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -209,7 +209,11 @@ def reformed(s: Search, found: Found, forms: list[FormHypothesis], declared: Mod
     if again is current:
         return forms
     kept = {h.dimension for h in forms_again}
-    found.current = again
+    # The effects' own parameters were held where the rounds fitted them: they are
+    # reported as fitted there (value and standard uncertainty), not dropped. (The knobs
+    # are the new forms' own: a knob of the form left behind is not carried.)
+    found.current = replace(again, parameters=again.parameters + tuple(
+        p for p in current.parameters if p.name not in s.names))
     return [h for h in forms if h.dimension not in kept] + forms_again
 
 
