@@ -44,7 +44,7 @@ from hamsas_cli.fit.modelfit import (
 from hamsas_cli.fit.noise import local_scatter, scaled_sigma, standard_error
 from hamsas_cli.fit.problem import Part, Problem, stacked
 from hamsas_cli.fit.residuals import LINE_SIGMA, measurement_lines
-from hamsas_cli.fit.rounds import Search, search
+from hamsas_cli.fit.rounds import Found, Search, search
 
 
 @dataclass(frozen=True)
@@ -151,6 +151,18 @@ def _formed(problem: Problem, fit: ModelFit, modes_of: Modes, declared: Model,
     return problem, baseline, modes_of, scales, forms
 
 
+def _rounds(problem: Problem, start: ModelFit, modes_of: Modes, declared: Model,
+            max_effects: int, say: Callable[[str], None], chosen: list[FormHypothesis],
+            forms: bool) -> tuple[Found, list[FormHypothesis]]:
+    """The rounds of candidates from ``start`` (:func:`~hamsas_cli.fit.rounds.search`), then
+    (``forms``) the forms chosen again with the effects found."""
+    knobs = problem.knobs(start.model.params)  # (a mixed form has a knob more)
+    s = Search(problem, knobs, modes_of, {k.name: declared.knob(k.name) for k in knobs},
+               max_effects, say)
+    found = search(s, start)
+    return found, (reformed(s, found, chosen, declared) if forms else chosen)
+
+
 def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: int = 10,
                      max_effects: int = 0, progress: Callable[[str], None] | None = None,
                      forms: bool = True) -> JointFit:
@@ -192,6 +204,7 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
         fit = replace(fit_model(problem, fit.model, knobs, None, (), 0, modes_of,
                                 robust=False), label="joint")
         say("declared model fitted")
+        declared_fit, declared_modes = fit, modes_of
         chosen: list[FormHypothesis] = []
         if forms:
             problem, fit, modes_of, scales, chosen = _formed(problem, fit, modes_of, model,
@@ -199,11 +212,29 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
             say("model forms decided")
         if max_effects == 0 or fit.consistent_with_noise:
             return JointFit(problem, fit, scales, fit, forms=tuple(chosen))
-        knobs = problem.knobs(fit.model.params)  # (a mixed form has a knob more)
-        s = Search(problem, knobs, modes_of, {k.name: model.knob(k.name) for k in knobs},
-                   max_effects, say)
-        found = search(s, fit)
-        chosen = reformed(s, found, chosen, model) if forms else chosen
+        found, after = _rounds(problem, fit, modes_of, model, max_effects, say, chosen, forms)
+        if fit is not declared_fit and not found.current.consistent_with_noise:
+            # A form changed before any effect may mimic part of a missing one (a mixed IP
+            # loss taking part of a tilt, which a shelf then took for the rest): the
+            # rounds from the declared forms too, on the same weights, the better end kept
+            # (at the noise first, then BIC), as a single fit tries its runner-up's way.
+            say("the rounds again from the declared forms")
+            start = score(problem, "joint", (), declared_fit.model, declared_fit.parameters,
+                          declared_fit.n_parameters, declared_modes)
+            other, other_forms = _rounds(problem, start, declared_modes, model, max_effects,
+                                         say, [replace(h, chosen=h.declared) for h in chosen],
+                                         forms)
+            # the changed choices decided again with the effects in (their table too)
+            dims = [h.dimension for h in chosen if h.chosen and not h.declared]
+            n_extra = other.current.n_parameters - len(problem.knobs(model.params))
+            again, table = choose_model_forms(problem, other.current, declared_modes, model,
+                                              n_extra, only=dims)
+            other.current = again
+            other_forms = [h for h in other_forms if h.dimension not in dims] + table
+            if (other.current.consistent_with_noise, -other.current.bic) > (
+                    found.current.consistent_with_noise, -found.current.bic):
+                found, after = other, other_forms
+        chosen = after
     baseline = replace(found.baseline, label="joint")
     return JointFit(problem, replace(found.current, label="joint"), scales, baseline,
                     tuple(found.tried), tuple(found.accepted), found.reason, tuple(chosen))
