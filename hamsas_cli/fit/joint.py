@@ -226,10 +226,13 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
                                          forms)
             # the changed choices decided again with the effects in (their table too)
             dims = [h.dimension for h in chosen if h.chosen and not h.declared]
-            n_extra = other.current.n_parameters - len(problem.knobs(model.params))
+            names = {k.name for k in problem.knobs(model.params)}
             again, table = choose_model_forms(problem, other.current, declared_modes, model,
-                                              n_extra, only=dims)
-            other.current = again
+                                              other.current.n_parameters - len(names),
+                                              only=dims)
+            if again is not other.current:  # the effects' own parameters kept (as reformed)
+                other.current = replace(again, parameters=again.parameters + tuple(
+                    p for p in other.current.parameters if p.name not in names))
             other_forms = [h for h in other_forms if h.dimension not in dims] + table
             if (other.current.consistent_with_noise, -other.current.bic) > (
                     found.current.consistent_with_noise, -found.current.bic):
