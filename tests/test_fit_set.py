@@ -141,6 +141,17 @@ def test_a_set_reads_every_reader_s_files_relative_to_itself(tmp_path):
     ("measurements:\n  - {file: a.csv, dof: z, output_channel: H1:ISI-TABLE_Z}\n",
      r"measurements\[0\] \(a\.csv\): .*a\.csv: output_channel given: channels choose a "
      r"transfer function inside a DTT XML file; a \.csv file holds one"),
+    ("measurements:\n  - {file: a.csv, dof: z, sensor: z s2}\n",
+     r"measurements\[0\]: sensor: 'z s2': expected the name of the table sensor that read it "
+     r"\(letters, digits, _-:\., at most 128\)"),
+    ("measurements:\n  - {file: a.csv, dof: z, sensor: 3}\n",
+     r"measurements\[0\]: sensor: 3: expected the name of the table sensor"),
+    ("measurements:\n  - {file: a.csv, dof: z, sensor: x}\n",
+     r"measurements\[0\] \(a\.csv\): sensor: 'x': a DOF's name: expected the sensor's own"),
+    ("measurements:\n  - {file: a.csv, dof: z, sensor: s1}\n"
+     "  - {file: a.csv, dof: rx, sensor: s1}\n",
+     r"measurements\[1\] \(a\.csv\): sensor: 's1': reads z in measurements\[0\] and rx "
+     r"here: expected one DOF per sensor"),
     ("measurements:\n  - {file: a.csv, dof: z}\n  - {file: ./a.csv, dof: z}\n",
      r"measurements\[1\] \(\./a\.csv\): the same data, dof z and input z as "
      r"measurements\[0\]: expected each measurement once"),
@@ -393,3 +404,74 @@ def test_an_effect_claimed_before_the_forms_are_chosen_again_keeps_its_size(tmp_
                   if h["dimension"] == "gas.vertical.damping.type" and h["chosen"])
     if chosen == "viscous":
         assert not any("viscous_fraction" in name for name in report["parameters"])
+
+
+def test_three_x_sensors_one_reading_high_name_it_alone(tmp_path):
+    """Three x files of the declared isolator read by sensors x_s1, x_s2, x_s3, x_s2
+    reading 5 % high: the one model claims sensor_gain(x_s2) (not the x DOF's: the three
+    files name three sensors), its gain within its sigma of 1.05, and the other two
+    files' readings untouched: on one frequency grid, one model's final response of x_s2
+    is the gain times x_s1's, and x_s3's is x_s1's exactly."""
+    for k in (1, 2, 3):
+        path = tmp_path / f"x{k}.csv"
+        r = runner.invoke(app, ["synth", CONFIG, "--dof", "x", "--seed", str(k),
+                                "--perturb", "0", "--points", "100", "-o", str(path)])
+        assert r.exit_code == 0, r.output
+        if k == 2:  # the gain scales the reading, not its scatter
+            m = read_measurement(path, "x")
+            write_csv(path, Measurement(m.frequency_hz, 1.05 * m.values, m.coherence, "x",
+                                        "x"), ["dof: x"])
+    path = write_set(tmp_path, "measurements:\n" + "".join(
+        f"  - {{file: x{k}.csv, sensor: x_s{k}}}\n" for k in (1, 2, 3)))
+    assert [e.channel for e in read_measurement_set(path).entries] == ["x_s1", "x_s2", "x_s3"]
+    r = runner.invoke(app, ["fit", CONFIG, str(path), "--out", str(tmp_path / "j")])
+    assert r.exit_code == 0, r.output
+    report = json.loads((tmp_path / "j" / "fit.json").read_text())
+    assert (report["verdict"], report["effect_labels"]) == ("effect_found",
+                                                            ["sensor_gain(x_s2)"]), r.stdout
+    assert [m["channel"] for m in report["measurements"]] == ["x_s1", "x_s2", "x_s3"]
+    gain = report["parameters"]["sensor_gain.gain"]
+    assert abs(gain["value"] - 1.05) < gain["uncertainty"], gain
+    with h5py.File(tmp_path / "j" / "fit.h5") as f:
+        final = [f[f"measurements/{k}/final_response"][()] for k in range(3)]
+    assert np.allclose(final[1], gain["value"] * final[0], rtol=1e-12, atol=0)
+    assert np.array_equal(final[2], final[0])
+
+
+def test_a_readout_effect_acts_on_its_sensor_or_on_every_sensor_of_its_dof(tmp_path):
+    """An old config's readout effect (no ``sensor``) loads and acts on every sensor of its
+    DOF; one naming x_s2 acts on x_s2's readings alone: a delay t multiplies them by
+    exp(-i 2 pi f t) (docs/fitting.md), the other sensors' by 1."""
+    text = Path(CONFIG).read_text()
+    old = tmp_path / "old.yaml"
+    old.write_text(text + "effects:\n  time_delay:\n    - {dof: x, delay_s: 0.002}\n")
+    named = tmp_path / "named.yaml"
+    named.write_text(text + "effects:\n  time_delay:\n"
+                     "    - {dof: x, sensor: x_s2, delay_s: 0.002}\n")
+    base, old_p, named_p = (load_config(p) for p in (CONFIG, old, named))
+    assert old_p.effects.time_delay[0].sensor is None
+    f, fi = np.geomspace(0.1, 50, 7), base.ip_variants[0].frequency_hz
+    bare = measured_response(base, fi, f, "x")
+    delay = np.exp(-2j * np.pi * f * 0.002)
+    for sensor in (None, "x_s1", "x_s2"):  # every sensor of x, the default one too
+        assert np.allclose(measured_response(old_p, fi, f, "x", sensor=sensor), bare * delay,
+                           rtol=1e-12, atol=0)
+    assert np.array_equal(measured_response(named_p, fi, f, "x", sensor="x_s1"), bare)
+    assert np.array_equal(measured_response(named_p, fi, f, "x"), bare)
+    assert np.allclose(measured_response(named_p, fi, f, "x", sensor="x_s2"), bare * delay,
+                       rtol=1e-12, atol=0)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text + "effects:\n  time_delay:\n    - {dof: x, sensor: x s2, "
+                   "delay_s: 0.002}\n")
+    r = runner.invoke(app, ["modes", str(bad)])
+    assert r.exit_code == 2 and "sensor" in r.stderr, r.output
+    assert len(r.stderr.strip().splitlines()) == 1, r.stderr
+
+
+def test_a_bad_sensor_in_a_set_is_one_line_and_exit_2(tmp_path):
+    (tmp_path / "a.csv").write_text(CSV)
+    path = write_set(tmp_path, "measurements:\n  - {file: a.csv, dof: z, sensor: 'z/2'}\n")
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "o"))
+    assert r.exit_code == 2, r.output
+    assert "measurements[0]: sensor: 'z/2': expected the name of the table sensor" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "o").exists()

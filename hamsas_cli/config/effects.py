@@ -23,6 +23,7 @@ from hamsas_cli.config.types import (
     MomentOfInertia,
     QualityFactor,
     Range,
+    SensorName,
     Strict,
 )
 
@@ -106,6 +107,7 @@ class SensorCalibration(Strict):
     corner (a low-frequency gain error) and to 1 above it."""
 
     dof: Dof
+    sensor: SensorName | None = None  # the one sensor of dof it acts on (None: all), reads()
     frequency_hz: Frequency
     quality_factor: QualityFactor
     nominal_frequency_hz: Frequency = 0.2
@@ -127,6 +129,7 @@ class TimeDelay(Strict):
     growing in proportion to frequency with no change of magnitude."""
 
     dof: Dof
+    sensor: SensorName | None = None  # the one sensor of dof it acts on (None: all), reads()
     delay_s: Annotated[float, AfterValidator(DELAY)]
 
 
@@ -136,6 +139,7 @@ class AntiAlias(Strict):
     phase lag from the poles ``f_c exp(i pi (2k + n - 1) / 2n)``."""
 
     dof: Dof
+    sensor: SensorName | None = None  # the one sensor of dof it acts on (None: all), reads()
     order: Annotated[int, Field(ge=1, le=8)]
     corner_hz: Frequency
 
@@ -150,6 +154,7 @@ class SensorResponse(Strict):
     Generalises :class:`SensorCalibration`, which is a second-order mis-calibration only."""
 
     dof: Dof
+    sensor: SensorName | None = None  # the one sensor of dof it acts on (None: all), reads()
     order: Annotated[int, Field(ge=1, le=8)]
     corner_hz: Frequency
     compensated_order: Annotated[int, Field(ge=0, le=7)] = 0
@@ -186,6 +191,7 @@ class SensorCoupling(Strict):
     axis is turned by a small angle ``a`` towards y reads ``x + a y``)."""
 
     dof: Dof
+    sensor: SensorName | None = None  # the one sensor of dof it acts on (None: all), reads()
     from_dof: Dof
     coefficient: Annotated[float, AfterValidator(COUPLING)]
 
@@ -206,9 +212,32 @@ class SensorShelf(Strict):
     phase, an excess lags (docs/fitting.md, "Shelf")."""
 
     dof: Dof
+    sensor: SensorName | None = None  # the one sensor of dof it acts on (None: all), reads()
     order: Annotated[int, Field(ge=1, le=2)]
     low_gain: Annotated[float, Field(gt=0), AfterValidator(LOW_GAIN)]
     corner_hz: Frequency
+
+
+Readout = (SensorCalibration | TimeDelay | AntiAlias | SensorResponse | SensorCoupling
+           | SensorShelf)
+"""A readout element (:data:`READOUT`)."""
+
+READOUT = ("sensor_calibration", "time_delay", "anti_alias", "sensor_response",
+           "sensor_coupling", "sensor_shelf")
+"""The ``effects:`` lists of readout elements: each acts on the readings of one DOF's
+sensors, all of them or the one its ``sensor`` names (:func:`reads`)."""
+
+
+def default_sensor(dof: str) -> str:
+    """The name of the sensor that read a measurement of ``dof`` no entry names another
+    for (``table.x``): every such measurement of a DOF is read by one sensor."""
+    return f"table.{dof}"
+
+
+def reads(element: Readout, dof: str, sensor: str | None = None) -> bool:
+    """Whether readout ``element`` acts on a reading of ``dof`` by ``sensor`` (None: the
+    DOF's :func:`default_sensor`): its DOF is ``dof`` and it names no sensor or this one."""
+    return element.dof == dof and element.sensor in (None, sensor or default_sensor(dof))
 
 
 class Effects(Strict):

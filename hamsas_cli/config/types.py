@@ -164,6 +164,10 @@ QualityFactor = Annotated[float, AfterValidator(not_nan), Field(gt=0), AfterVali
 DampingType = Literal["viscous", "hysteretic", "mixed"]
 Fraction = Annotated[float, Field(ge=0, le=1), AfterValidator(finite)]
 Dof = Literal["x", "y", "z", "rx", "ry", "rz"]
+SENSOR_NAME_PATTERN = r"^[A-Za-z0-9_.:-]+$"
+"""A table sensor's name (a set entry's ``sensor:``, a readout effect's): letters, digits and
+``_-:.``, as a DTT channel is spelt (``H1:ISI-HAM2_BLND_X_IN1``, ``x_s2``)."""
+SensorName = Annotated[str, Field(pattern=SENSOR_NAME_PATTERN, max_length=128)]
 
 # Ranged quantities of the parameter file. ``> 0`` (or ``>= 0``) is checked first, so a
 # sign error keeps pydantic's plain "input should be greater than 0".

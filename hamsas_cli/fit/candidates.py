@@ -37,6 +37,7 @@ from hamsas_cli.config.effects import (
     SupportResonance,
     TiltCoupling,
     TimeDelay,
+    reads,
 )
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.config.types import accepted_range
@@ -152,12 +153,19 @@ def _internal(body: str, dof: str) -> Builder:
     return build
 
 
-def _sensor(dof: str) -> Builder:
+def _sensor(dof: str, sensor: str | None = None) -> Builder:
     def build(p: Parameters, v: dict[str, float]) -> Parameters:
         existing = list(p.effects.sensor_calibration) if p.effects else []
         return with_effects(p, sensor_calibration=existing + [SensorCalibration(
-            dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"])])
+            dof=dof, sensor=sensor, frequency_hz=v["frequency_hz"],
+            quality_factor=v["quality_factor"])])
     return build
+
+
+def _acting(elements: Sequence, dof: str, sensor: str | None) -> bool:
+    """Whether one of the readout ``elements`` acts on ``sensor`` of ``dof`` (None: on any
+    sensor of ``dof``, a candidate for all of them)."""
+    return any(e.dof == dof if sensor is None else reads(e, dof, sensor) for e in elements)
 
 
 def _support(dof: str) -> Builder:
@@ -168,11 +176,11 @@ def _support(dof: str) -> Builder:
     return build
 
 
-def _shelf(dof: str, order: int) -> Builder:
+def _shelf(dof: str, order: int, sensor: str | None = None) -> Builder:
     def build(p: Parameters, v: dict[str, float]) -> Parameters:
         existing = list(p.effects.sensor_shelf) if p.effects else []
         return with_effects(p, sensor_shelf=existing + [SensorShelf(
-            dof=dof, order=order, low_gain=v["low_gain"], corner_hz=v["corner_hz"])])
+            dof=dof, sensor=sensor, order=order, low_gain=v["low_gain"], corner_hz=v["corner_hz"])])
     return build
 
 
@@ -214,14 +222,15 @@ def distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:
     return kept
 
 
-def _readout(kind: str, dof: str, order: int | None = None, compensated: int = 0
-             ) -> Builder:
+def _readout(kind: str, dof: str, order: int | None = None, compensated: int = 0,
+             sensor: str | None = None) -> Builder:
     def build(p: Parameters, v: dict[str, float]) -> Parameters:
         existing = list(getattr(p.effects, kind)) if p.effects else []
-        element = (TimeDelay(dof=dof, delay_s=v["delay_s"]) if kind == "time_delay" else
-                   AntiAlias(dof=dof, order=order, corner_hz=v["corner_hz"])
+        element = (TimeDelay(dof=dof, sensor=sensor, delay_s=v["delay_s"])
+                   if kind == "time_delay" else
+                   AntiAlias(dof=dof, sensor=sensor, order=order, corner_hz=v["corner_hz"])
                    if kind == "anti_alias" else
-                   SensorResponse(dof=dof, order=order, corner_hz=v["corner_hz"],
+                   SensorResponse(dof=dof, sensor=sensor, order=order, corner_hz=v["corner_hz"],
                                   compensated_order=compensated,
                                   compensated_corner_hz=v.get("compensated_corner_hz")))
         return with_effects(p, **{kind: existing + [element]})
@@ -241,27 +250,32 @@ def delay_estimate_s(frequency_hz: np.ndarray, log_ratio: np.ndarray) -> float |
 
 
 def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
-                       delay_s: float | None = None) -> list[Candidate]:
+                       delay_s: float | None = None, sensor: str | None = None
+                       ) -> list[Candidate]:
     """The readout chain's candidates (docs/fitting.md): a delay, an anti-alias low-pass of
     2 or 4 poles, an uncompensated sensor high-pass of 1 or 3 poles (2 is
     ``sensor_calibration``'s), a 3-pole sensor read as a 2-pole one. Each only once per
-    DOF. ``delay_s``: the residual's own estimate (:func:`delay_estimate_s`), tried first."""
+    DOF. ``delay_s``: the residual's own estimate (:func:`delay_estimate_s`), tried first.
+    ``sensor``: the one sensor of ``dof`` they act on (None: all of them); it names where
+    they act (``time_delay(x_s2)``) and goes into the element written."""
     effects = params.effects
     have = {kind for kind in ("time_delay", "anti_alias", "sensor_response")
-            if effects and any(e.dof == dof for e in getattr(effects, kind))}
+            if effects and _acting(getattr(effects, kind), dof, sensor)}
+    where = sensor or dof
     out: list[Candidate] = []
     if "time_delay" not in have:
-        out.append(Candidate((Effect("time_delay", dof),),
-                             (Knob("delay_s", 1e-5, 0.05, "s"),), _readout("time_delay", dof),
+        out.append(Candidate((Effect("time_delay", where),),
+                             (Knob("delay_s", 1e-5, 0.05, "s"),),
+                             _readout("time_delay", dof, sensor=sensor),
                              tuple({"delay_s": t} for t in distinct(
                                  ([delay_s] if delay_s and 2e-5 < delay_s < 0.04 else [])
                                  + [1e-3, 5e-3]))))
     if "anti_alias" not in have:
         for order in (2, 4):
             out.append(Candidate(
-                (Effect("anti_alias", dof, order),),
+                (Effect("anti_alias", where, order),),
                 (Knob("corner_hz", 0.3 * f_max_hz, 30 * f_max_hz, "Hz"),),
-                _readout("anti_alias", dof, order),
+                _readout("anti_alias", dof, order, sensor=sensor),
                 tuple({"corner_hz": r * f_max_hz} for r in (1.0, 3.0))))
     if "sensor_response" not in have:
         corner = Knob("corner_hz", 1e-4, 1.0, "Hz")
@@ -269,8 +283,8 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
             # a compensation has its own corner: the nominal one it was made for
             own = (corner, replace(corner, name="compensated_corner_hz"))[:1 + (compensated > 0)]
             out.append(Candidate(
-                (Effect("sensor_response", dof, order, compensated),),
-                own, _readout("sensor_response", dof, order, compensated),
+                (Effect("sensor_response", where, order, compensated),),
+                own, _readout("sensor_response", dof, order, compensated, sensor),
                 tuple({k.name: c for k in own} for c in (3e-3, 3e-2))))
     return [c for c in map(within_schema, out) if c is not None]
 
@@ -278,7 +292,8 @@ def readout_candidates(params: Parameters, dof: str, f_max_hz: float,
 def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
                f_max_hz: float = 100.0, delay_s: float | None = None,
                input: str | None = None, moved: Sequence[str] = (),
-               others: Sequence[str] = (), f_min_hz: float = 1e-3) -> list[Candidate]:
+               others: Sequence[str] = (), f_min_hz: float = 1e-3,
+               sensor: str | None = None) -> list[Candidate]:
     """The candidate effects that apply to a measurement of ``dof`` driven in ground DOF
     ``input`` (default: ``dof``) given the current model (``f_min_hz``, ``f_max_hz``: the
     measured band's edges [Hz]).
@@ -288,20 +303,24 @@ def candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand] = (),
     of them is a candidate, from any other it reads nothing. ``others``: the DOFs the
     set's other measurements read: a sensor coupling from one of them that only a plant
     coupling can make visible is tried with it (:func:`coupled_pair_candidates`).
+    ``sensor``: the readout candidates are those of this one sensor of ``dof`` (None: of
+    all its sensors at once, when the set reads ``dof`` with one).
     (A change of damping form is not a candidate: it is a model-form hypothesis of the
     baseline, :func:`hamsas_cli.fit.forms.model_forms`.)
     """
     peaks = sorted({round(b.peak_hz, 6) for b in bands})[:4]
     effects = params.effects
-    out = _resonance_candidates(params, dof, peaks) + _calibration_candidates(params, dof)
+    out = (_resonance_candidates(params, dof, peaks)
+           + _calibration_candidates(params, dof, sensor))
     out += support_candidates(params, input or dof, bands)
-    out += shelf_candidates(params, dof, bands, f_min_hz, f_max_hz)
+    out += shelf_candidates(params, dof, bands, f_min_hz, f_max_hz, sensor)
     if dof in ("x", "y") and (effects is None or effects.tilt_coupling is None):
         out += _tilt_candidates(params)
-    out += ([_gain_candidate(dof)] + readout_candidates(params, dof, f_max_hz, delay_s)
+    out += ([_gain_candidate(dof, sensor)]
+            + readout_candidates(params, dof, f_max_hz, delay_s, sensor)
             + _coupling_candidates(params, dof) + _mass_candidates(dof)
-            + sensor_coupling_candidates(params, dof, moved)
-            + coupled_pair_candidates(params, dof, moved, others))
+            + sensor_coupling_candidates(params, dof, moved, sensor)
+            + coupled_pair_candidates(params, dof, moved, others, sensor))
     return [c for c in map(within_schema, out) if c is not None]
 
 
@@ -375,18 +394,19 @@ def _tilt_candidates(params: Parameters) -> list[Candidate]:
         starts, held=tuple(k.name for k in PITCH)) for kind in kinds]
 
 
-def _calibration_candidates(params: Parameters, dof: str) -> list[Candidate]:
-    """A sensor calibration error (its resonance moved), once per DOF."""
+def _calibration_candidates(params: Parameters, dof: str, sensor: str | None = None
+                            ) -> list[Candidate]:
+    """A sensor calibration error (its resonance moved), once per DOF (or ``sensor``)."""
     effects = params.effects
     out: list[Candidate] = []
-    if not (effects and any(c.dof == dof for c in effects.sensor_calibration)):
+    if not (effects and _acting(effects.sensor_calibration, dof, sensor)):
         nominal = SensorCalibration.model_fields["nominal_frequency_hz"].default
         q0 = SensorCalibration.model_fields["nominal_quality_factor"].default
         out.append(Candidate(
-            (Effect("sensor_calibration", dof),),
+            (Effect("sensor_calibration", sensor or dof),),
             (Knob("frequency_hz", nominal / 3, nominal * 3, "Hz"),
              Knob("quality_factor", 0.1, 10.0, "1")),
-            _sensor(dof),
+            _sensor(dof, sensor),
             tuple({"frequency_hz": nominal * r, "quality_factor": q0} for r in (0.85, 1.15))))
     return out
 
@@ -415,13 +435,15 @@ def shelf_start(bands: Sequence[ResidualBand], f_min_hz: float) -> dict[str, flo
 
 
 def shelf_candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand],
-                     f_min_hz: float, f_max_hz: float) -> list[Candidate]:
+                     f_min_hz: float, f_max_hz: float, sensor: str | None = None
+                     ) -> list[Candidate]:
     """A calibration error of shelf form (docs/fitting.md, "Shelf") of 1 or 2 stages, once
     per DOF: its level from a deficit or an excess, its corner inside the measured band
     ``f_min_hz``-``f_max_hz`` [Hz]; starts from the residual's low band
-    (:func:`shelf_start`), then from a deficit and an excess at two typical corners."""
+    (:func:`shelf_start`), then from a deficit and an excess at two typical corners.
+    ``sensor``: of that one sensor of ``dof`` (None: of all of them)."""
     effects = params.effects
-    if effects and any(s.dof == dof for s in effects.sensor_shelf):
+    if effects and _acting(effects.sensor_shelf, dof, sensor):
         return []
     corner = Knob("corner_hz", max(SHELF_CORNER_HZ[0], f_min_hz),
                   min(SHELF_CORNER_HZ[1], f_max_hz), "Hz")
@@ -433,17 +455,18 @@ def shelf_candidates(params: Parameters, dof: str, bands: Sequence[ResidualBand]
     clip = {k.name: (k.lower * 1.01, k.upper / 1.01) for k in knobs}
     starts = tuple({n: float(np.clip(v, *clip[n])) for n, v in start.items()}
                    for start in ([found] if found else []) + typical)
-    return [Candidate((Effect("sensor_shelf", dof, order),), knobs, _shelf(dof, order), starts)
-            for order in (1, 2)]
+    return [Candidate((Effect("sensor_shelf", sensor or dof, order),), knobs,
+                      _shelf(dof, order, sensor), starts) for order in (1, 2)]
 
 
-def _gain_candidate(dof: str) -> Candidate:
-    """A flat gain error of the table sensor's calibration."""
+def _gain_candidate(dof: str, sensor: str | None = None) -> Candidate:
+    """A flat gain error of the table sensor's calibration (of ``sensor``, None: of every
+    sensor of ``dof``; :meth:`~hamsas_cli.fit.problem.Problem.read_by` of its ``where``)."""
     # A flat gain error of the table sensor's calibration (measured = g x true): ln g only
     # shifts ln|H|, profiled out in every fit that has it (lsq.solve). Above the lowest
     # mode |T| scales as its frequency squared, which the baseline has moved to absorb the
     # gain there: the screening frees it.
-    return Candidate((Effect("sensor_gain", dof),), (), _unchanged,
+    return Candidate((Effect("sensor_gain", sensor or dof),), (), _unchanged,
                      related=("gas.vertical.frequency_hz" if dof_group(dof) == "vertical"
                               else "ip_frequency_hz",))
 
@@ -511,22 +534,24 @@ def _coupling_kind(dof: str, from_dof: str) -> str:
     return "per_metre" if rotation else "lever"
 
 
-def _sensor_coupled(dof: str, from_dof: str) -> Builder:
+def _sensor_coupled(dof: str, from_dof: str, sensor: str | None = None) -> Builder:
     def build(p: Parameters, v: dict[str, float]) -> Parameters:
         existing = list(p.effects.sensor_coupling) if p.effects else []
         return with_effects(p, sensor_coupling=existing + [SensorCoupling(
-            dof=dof, from_dof=from_dof, coefficient=v["coefficient"])])
+            dof=dof, sensor=sensor, from_dof=from_dof, coefficient=v["coefficient"])])
     return build
 
 
-def sensor_coupling_candidates(params: Parameters, dof: str, moved: Sequence[str]
-                               ) -> list[Candidate]:
+def sensor_coupling_candidates(params: Parameters, dof: str, moved: Sequence[str],
+                               sensor: str | None = None) -> list[Candidate]:
     """``sensor_coupling(q->dof)`` for each DOF ``q`` in ``moved`` the sensor can read
     (:func:`~hamsas_cli.fit.sensor.can_read`; ``moved``: the table DOFs the measurements'
-    drives move, a coupling from another reads nothing), once per pair; its coefficient
+    drives move, a coupling from another reads nothing), once per pair (and ``sensor``:
+    ``q->sensor``, None: every sensor of ``dof``); its coefficient
     started at 5 % of its bound either way."""
     effects = params.effects
-    have = {c.from_dof for c in effects.sensor_coupling if c.dof == dof} if effects else set()
+    have = ({c.from_dof for c in effects.sensor_coupling if _acting((c,), dof, sensor)}
+            if effects else set())
     out = []
     for q in moved:
         if not can_read(dof, q) or q in have:
@@ -534,21 +559,23 @@ def sensor_coupling_candidates(params: Parameters, dof: str, moved: Sequence[str
         kind = _coupling_kind(dof, q)
         bound, unit = SENSOR_COUPLING_BOUNDS[kind], COUPLING_UNITS[kind]
         out.append(Candidate(
-            (Effect("sensor_coupling", f"{q}->{dof}"),),
-            (Knob("coefficient", -bound, bound, unit, log=False),), _sensor_coupled(dof, q),
+            (Effect("sensor_coupling", f"{q}->{sensor or dof}"),),
+            (Knob("coefficient", -bound, bound, unit, log=False),),
+            _sensor_coupled(dof, q, sensor),
             tuple({"coefficient": s * 0.05 * bound} for s in (-1, 1))))
     return out
 
 
 def coupled_pair_candidates(params: Parameters, dof: str, moved: Sequence[str],
-                            others: Sequence[str]) -> list[Candidate]:
+                            others: Sequence[str], sensor: str | None = None
+                            ) -> list[Candidate]:
     """A plant coupling and the sensor coupling it makes visible, as one candidate: the
     table's centre of mass off an axis moves ``q`` under ``dof``'s drive and ``dof``'s
     sensor reads ``q`` (an x sensor off the yaw axis on a table whose centre of mass is:
     neither alone changes the x reading, their product does). Only for ``q`` a DOF of the
     set's other measurements (``others``), whose data tell the plant's share (the yaw
     mode in rz) from the sensor's; its own parameters started at the sign combinations
-    of each one's starts."""
+    of each one's starts (``sensor``: as in :func:`sensor_coupling_candidates`)."""
     effects = params.effects
     if effects is not None and effects.sensor_coupling:
         return []
@@ -558,7 +585,7 @@ def coupled_pair_candidates(params: Parameters, dof: str, moved: Sequence[str],
         if partner in moved or partner not in others:
             continue
         mass = _mass_candidate(axis)
-        reading = sensor_coupling_candidates(params, dof, (partner,))[0]
+        reading = sensor_coupling_candidates(params, dof, (partner,), sensor)[0]
         joint = joint_candidate(mass, reading)
         starts = tuple({f"{mass.effect.kind}.{k}": a[k] for k in a}
                        | {f"{reading.effect.kind}.{k}": b[k] for k in b}

@@ -241,14 +241,18 @@ class Forward:
     matrices : PartMatrices, optional
         The matrices of the same ``build``, shared with other measurements' Forwards
         (default: its own).
+    sensor : str, optional
+        The sensor of ``dof`` that read it (default: the DOF's own): which readout
+        effects act (:func:`~hamsas_cli.config.effects.reads`).
     """
 
     def __init__(self, frequency_hz: np.ndarray, dof: str, build: Build, x0: np.ndarray,
                  names: Sequence[str] | None = None, input: str | None = None,
-                 matrices: PartMatrices | None = None) -> None:
+                 matrices: PartMatrices | None = None, sensor: str | None = None) -> None:
         self.f = np.asarray(frequency_hz, dtype=float)
         self.w = angular_frequency(self.f)
         self.dof = dof
+        self.sensor = sensor
         self.build = build
         self.matrices = matrices or PartMatrices(build, x0, names)
         self.coordinates = self.matrices.coordinates
@@ -301,7 +305,8 @@ class Forward:
                                             self._z(mats, s, np.array([self.j])))[..., 0]
                 self._solved = (s, block, q)
             column = self.output[:, self.j] + q @ self.output[:, s].T
-            reading = sensor_signal(params, self.f, column * self._frame(params), self.dof)
+            reading = sensor_signal(params, self.f, column * self._frame(params), self.dof,
+                                    self.sensor)
         except (ModelError, np.linalg.LinAlgError):
             self._point = None
             return np.full(len(self.f), np.nan + 0j)
@@ -322,7 +327,7 @@ class Forward:
             return np.zeros((len(self.f), n_x), dtype=complex)
         _, params, mats, column, s_x, q_x = self._point
         frame = self._frame(params)
-        reading = sensor_signal(params, self.f, column * frame, self.dof)
+        reading = sensor_signal(params, self.f, column * frame, self.dof, self.sensor)
         h = DIFF_STEP * np.maximum(1.0, np.abs(x))
         h = np.where(x + h > upper, -h, h)
         try:
@@ -350,9 +355,10 @@ class Forward:
         d_reading = np.empty((len(self.f), n_x), dtype=complex)
         for k, pk in enumerate(steps):
             d_column = dq[:, :, k] @ self.output[:, s].T
-            d_reading[:, k] = (sensor_signal(params, self.f, d_column * frame, self.dof)
+            d_reading[:, k] = (sensor_signal(params, self.f, d_column * frame, self.dof,
+                                             self.sensor)
                                + (sensor_signal(pk, self.f, column * self._frame(pk),
-                                                self.dof) - reading) / h[k])
+                                                self.dof, self.sensor) - reading) / h[k])
         with np.errstate(all="ignore"):
             out = d_reading / reading[:, None]
         return np.where(np.isfinite(out), out, 0.0)

@@ -41,7 +41,8 @@ class _Stacked:
                  x0: np.ndarray, names: Sequence[str]) -> None:
         matrices = PartMatrices(build, x0, names)
         self.forwards = [Forward(problem.frequency_hz[p.points], p.dof, build, x0, names,
-                                 input=p.input, matrices=matrices) for p in problem.parts]
+                                 input=p.input, sensor=p.sensor, matrices=matrices)
+                         for p in problem.parts]
 
     def response(self, x: np.ndarray) -> np.ndarray:
         out = [f.response(x) for f in self.forwards]
@@ -56,10 +57,11 @@ class Objective:
     """The normalised residual of a problem as a function of the solver's coordinates.
 
     The coordinates are relative to the start, ``x = ln(v / v0) / 0.3`` (a unit step is a
-    35 % change) or ``(v - v0) / (range / 20)`` for a signed knob. ``gain``: the DOF whose
-    sensor has a flat gain ``g`` (``sensor_gain``), or None; ``ln g`` only shifts ``Re r``
-    of the points that sensor read, so it is profiled out at every evaluation (its optimum
-    is the weighted mean of their ``Re r``: variable projection, exact).
+    35 % change) or ``(v - v0) / (range / 20)`` for a signed knob. ``gain``: where a flat
+    gain ``g`` acts (``sensor_gain``'s ``Effect.where``: a DOF's sensors or one sensor,
+    :meth:`Problem.read_by`), or None; ``ln g`` only shifts ``Re r`` of the points read
+    there, so it is profiled out at every evaluation (its optimum is the weighted mean of
+    their ``Re r``: variable projection, exact).
     """
 
     def __init__(self, problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
@@ -140,8 +142,8 @@ def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
     first runs a Cauchy loss (residuals beyond a few sigma count less), which keeps a
     sharp feature that is still misplaced (a wand notch) from pushing the solver into a
     wrong basin; ``scan`` then looks for a better basin (:func:`profile_scan`) and refits
-    from it. ``gain``: the DOF whose sensor has a flat gain (or None); that gain, profiled
-    out (:class:`Objective`), is returned after the knobs' values, its column after theirs
+    from it. ``gain``: where a flat gain acts (or None); that gain, profiled out
+    (:class:`Objective`), is returned after the knobs' values, its column after theirs
     in ``J`` (the unprojected Jacobian, for the uncertainties).
     """
     from scipy.optimize import least_squares  # loads late (start-up: benchmarks/bench_startup.py)

@@ -171,8 +171,10 @@ class SetEntry:
     input_dof : str
         The ground DOF driven (the input); :attr:`dof` for a diagonal transmissibility.
     channel : str
-        The sensor channel's identity: the DTT output channel when given, else
-        ``"table.<dof>"`` (readout effects belong to a channel).
+        The name of the table sensor that read it: the set entry's ``sensor``, else the
+        DTT output channel when given, else ``"table.<dof>"``
+        (:func:`~hamsas_cli.config.effects.default_sensor`). Readout effects belong to a
+        sensor (:func:`~hamsas_cli.config.effects.reads`).
     path : str
         The measured file, as found (relative paths of a set file resolved).
     averages : int or None
@@ -228,13 +230,25 @@ class MeasurementSet:
 
 
 def check_entries(entries: Sequence[SetEntry], source: str) -> None:
-    """One line for an empty set or two entries measuring the same thing (the same file and
-    channel pair, DOF and input): ``<source>: measurements[i] (<file>): ...``."""
+    """One line for an empty set, two entries measuring the same thing (the same file and
+    channel pair, DOF and input), or a sensor named after a DOF or reading two (a readout
+    effect names where it acts by a DOF or one sensor):
+    ``<source>: measurements[i] (<file>): ...``."""
     if not entries:
         raise DataError(f"{source}: measurements: an empty list: expected at least one entry "
                         "(file, dof)")
     seen: dict[tuple[str, str, str], int] = {}
+    dof_of: dict[str, tuple[str, int]] = {}
     for i, e in enumerate(entries):
+        where = f"{source}: measurements[{i}] ({e.file}): sensor: {e.channel!r}"
+        if e.channel in dofs.TABLE_DOFS:
+            raise DataError(f"{where}: a DOF's name: expected the sensor's own (a readout "
+                            f"effect at {e.channel} acts on every sensor of DOF {e.channel}; "
+                            f"unnamed, a sensor of {e.dof} is table.{e.dof})")
+        dof, first = dof_of.setdefault(e.channel, (e.dof, i))
+        if dof != e.dof:
+            raise DataError(f"{where}: reads {dof} in measurements[{first}] and {e.dof} "
+                            "here: expected one DOF per sensor")
         key = (e.measurement.source, e.dof, e.input_dof)  # a DTT source names its channels
         if key in seen:
             raise DataError(f"{source}: measurements[{i}] ({e.file}): the same data, dof "

@@ -40,8 +40,9 @@ class Part:
     input : str
         The ground DOF driven (``dof`` for a diagonal transmissibility).
     sensor : str
-        The sensor channel whose readout effects apply (a DOF: the config's readout
-        effects are keyed by the DOF their sensor reads).
+        The name of the table sensor of ``dof`` that read it (a set entry's ``sensor:``,
+        its DTT output channel, else ``table.<dof>``): the readout effects of ``dof`` that
+        name no sensor or this one act on it (:func:`~hamsas_cli.config.effects.reads`).
     source : str
         Where the measurement was read from, for messages.
     start, stop : int
@@ -98,12 +99,20 @@ class Problem:
             return self.frequency_hz
         return np.unique(self.frequency_hz)
 
-    def read_by(self, dof: str) -> np.ndarray:
-        """``(N,)`` bool: the points of the measurements read by ``dof``'s sensor (where
-        that sensor's readout effects act)."""
+    def sensors(self, dof: str) -> tuple[str, ...]:
+        """The distinct sensors that read ``dof`` in this problem, in stack order."""
+        return tuple(dict.fromkeys(p.sensor for p in self.parts if p.dof == dof))
+
+    def read_by(self, where: str) -> np.ndarray:
+        """``(N,)`` bool: the points a readout effect acting at ``where`` acts on: those
+        read by the sensor named ``where``, or, when no measurement names it, by every
+        sensor of DOF ``where`` (a readout effect's ``Effect.where`` is a sensor when its
+        DOF has several in the set, else the DOF; no sensor is named after a DOF,
+        :func:`~hamsas_cli.fit.measurement.check_entries`)."""
+        named = any(p.sensor == where for p in self.parts)
         mask = np.zeros(len(self.frequency_hz), dtype=bool)
         for part in self.parts:
-            mask[part.points] = part.dof == dof
+            mask[part.points] = (part.sensor if named else part.dof) == where
         return mask
 
     def knobs(self, params: Parameters) -> tuple[Knob, ...]:
@@ -127,7 +136,7 @@ class Problem:
             f = self.frequency_hz[part.points]
             try:
                 out.append(measured_response(model.params, model.ip_frequency_hz, f, part.dof,
-                                             part.input))
+                                             part.input, part.sensor))
             except (ModelError, np.linalg.LinAlgError):
                 out.append(np.full(len(f), np.nan + 0j))
         return out[0] if len(out) == 1 else np.concatenate(out)

@@ -150,12 +150,13 @@ def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, Mode
 def _pool(s: Search, current: ModelFit) -> list[Candidate]:
     """The candidates of every DOF the problem's measurements read, each effect once (a
     plant effect shared by every measurement it touches; a readout effect of a DOF acting
-    on the measurements that DOF's sensor read), a DOF's delay estimated on its first
-    measurement; a support frame resonance of every ground DOF driven (it multiplies
-    every measurement driven in that DOF, diagonal or ``input:``); a sensor coupling into a
-    DOF from each table DOF the current model moves under the drives of that DOF's
-    measurements, and from each other DOF the set reads with the plant coupling that makes
-    it visible."""
+    on the measurements that DOF's sensor read, or, when the set reads the DOF with two
+    or more sensors, of each sensor on its own measurements), a sensor's delay estimated
+    on its first measurement; a support frame resonance of every ground DOF driven (it
+    multiplies every measurement driven in that DOF, diagonal or ``input:``); a sensor
+    coupling into a DOF from each table DOF the current model moves under the drives of
+    that DOF's measurements, and from each other DOF the set reads with the plant coupling
+    that makes it visible."""
     pool: dict[Effects, Candidate] = {}
     f_min, f_max = float(s.problem.grid_hz[0]), float(s.problem.grid_hz[-1])
     model = current.model
@@ -164,13 +165,16 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
     read = tuple(dict.fromkeys(part.dof for part in s.problem.parts))
     for dof in read:
         parts = [p for p in s.problem.parts if p.dof == dof]
-        delay = delay_estimate_s(s.problem.frequency_hz[parts[0].points],
-                                 current.log_ratio[parts[0].points])
         seen = tuple(dict.fromkeys(q for p in parts for q in moved[p.input]))
         others = tuple(d for d in read if d != dof)
-        for c in candidates(model.params, dof, current.bands, f_max, delay, parts[0].input,
-                            seen, others, f_min_hz=f_min):
-            pool.setdefault(c.effects, c)
+        sensors = s.problem.sensors(dof)
+        for sensor in sensors if len(sensors) > 1 else (None,):
+            first = next(p for p in parts if sensor in (None, p.sensor))
+            delay = delay_estimate_s(s.problem.frequency_hz[first.points],
+                                     current.log_ratio[first.points])
+            for c in candidates(model.params, dof, current.bands, f_max, delay, first.input,
+                                seen, others, sensor, f_min_hz=f_min):
+                pool.setdefault(c.effects, c)
     for ground in dict.fromkeys(part.input for part in s.problem.parts):
         for c in support_candidates(model.params, ground, current.bands):
             pool.setdefault(c.effects, c)  # every ground DOF driven, off-diagonal ones too

@@ -19,7 +19,7 @@ from hamsas_cli.config.edits import (
     mass_offset,
     with_effects,
 )
-from hamsas_cli.config.effects import SensorCalibration, TiltCoupling
+from hamsas_cli.config.effects import SensorCalibration, TiltCoupling, reads
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.solve.kernel import angular_frequency
@@ -64,43 +64,49 @@ def shelf(frequency_hz: np.ndarray, order: int, low_gain: float, corner_hz: floa
     return ((low_gain ** (1 / order) + x) / (1 + x)) ** order
 
 
-def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str) -> np.ndarray:
-    """The readout chain of ``dof``'s measurement, ``(nfreq,)`` complex: the product of
-    its time delays, anti-alias low-passes, the uncompensated part of sensor high-passes
-    and calibration shelves (:func:`shelf`) (1 with none)."""
+def readout_chain(params: Parameters, frequency_hz: np.ndarray, dof: str,
+                  sensor: str | None = None) -> np.ndarray:
+    """The readout chain of a measurement of ``dof`` read by ``sensor`` (None: the DOF's
+    default sensor), ``(nfreq,)`` complex: the product of the time delays, anti-alias
+    low-passes, uncompensated parts of sensor high-passes and calibration shelves
+    (:func:`shelf`) that act on it (:func:`~hamsas_cli.config.effects.reads`; 1 with
+    none)."""
     out = np.ones(len(frequency_hz), dtype=complex)
     effects = params.effects
     if effects is None:
         return out
     w = angular_frequency(frequency_hz)
     for d in effects.time_delay:
-        if d.dof == dof:
+        if reads(d, dof, sensor):
             out = out * np.exp(-1j * w * d.delay_s)
     for a in effects.anti_alias:
-        if a.dof == dof:
+        if reads(a, dof, sensor):
             out = out * butterworth(frequency_hz, a.order, a.corner_hz, "low")
     for r in effects.sensor_response:
-        if r.dof == dof:
+        if reads(r, dof, sensor):
             out = out * butterworth(frequency_hz, r.order, r.corner_hz, "high")
             if r.compensated_order:
                 out = out / butterworth(frequency_hz, r.compensated_order,
                                         r.compensated_corner_hz or r.corner_hz, "high")
     for sh in effects.sensor_shelf:
-        if sh.dof == dof:
+        if reads(sh, dof, sensor):
             out = out * shelf(frequency_hz, sh.order, sh.low_gain, sh.corner_hz)
     return out
 
 
 def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarray,
-                   dof: str) -> np.ndarray:
-    """What the table sensor of ``dof`` reads, per unit ground motion.
+                  dof: str, sensor: str | None = None) -> np.ndarray:
+    """What ``sensor``, a table sensor of ``dof`` (None: the DOF's default one), reads per
+    unit ground motion.
 
     A horizontal inertial sensor reads its translation plus ``g / omega^2`` times the
     table tilt about the perpendicular axis (x: ``+ g ry / w^2``, y: ``- g rx / w^2``);
     zero tilt in the decoupled model. A ``sensor_coupling`` of that DOF adds its
     coefficient times the table's motion in its ``from_dof`` (``column[d] + c column[q]``,
     docs/fitting.md, "Sensor coupling"). Then any ``sensor_calibration`` of that DOF and
-    its readout chain (:func:`readout_chain`), which act on the whole reading.
+    its readout chain (:func:`readout_chain`), which act on the whole reading. A readout
+    element acts when it names no sensor or this one
+    (:func:`~hamsas_cli.config.effects.reads`).
     """
     i = dofs.TABLE_DOFS.index
     reading = column[:, i(dof)]
@@ -110,25 +116,26 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
                              else -g_w2 * column[:, i("rx")])
     if params.effects is not None:
         for c in params.effects.sensor_coupling:
-            if c.dof == dof:
+            if reads(c, dof, sensor):
                 reading = reading + c.coefficient * column[:, i(c.from_dof)]
         for cal in params.effects.sensor_calibration:
-            if cal.dof == dof:
+            if reads(cal, dof, sensor):
                 reading = reading * sensor_ratio(frequency_hz, cal)
-        reading = reading * readout_chain(params, frequency_hz, dof)
+        reading = reading * readout_chain(params, frequency_hz, dof, sensor)
     return reading
 
 
 def measured_response(params: Parameters, ip_frequency_hz: float, frequency_hz: np.ndarray,
-                      dof: str, input: str | None = None) -> np.ndarray:
+                      dof: str, input: str | None = None, sensor: str | None = None
+                      ) -> np.ndarray:
     """The transmissibility a measurement of ``dof`` sees: model plus sensor, ``(nfreq,)``.
 
-    Ground moves in ``input`` only (default: ``dof``); the table sensor of ``dof`` reads
-    the table (:func:`sensor_signal`).
+    Ground moves in ``input`` only (default: ``dof``); ``sensor``, a table sensor of
+    ``dof`` (default: the DOF's own), reads the table (:func:`sensor_signal`).
     """
     model = assemble(params, ip_frequency_hz)
     column = ground_response(model, frequency_hz, input or dof)
-    return sensor_signal(params, frequency_hz, column, dof)
+    return sensor_signal(params, frequency_hz, column, dof, sensor)
 
 
 PAIR_GRID_HZ = np.geomspace(0.01, 100.0, 9)

@@ -13,6 +13,14 @@ Layout (docs/fitting.md, "Measurement sets")::
         input_channel: H1:ISI-GND_Z
         output_channel: H1:ISI-TABLE_Z
         averages: 20
+      - file: x_second.csv
+        dof: x
+        sensor: x_s2              # the table sensor that read it (any file kind)
+
+``sensor`` names the table sensor that read the entry (letters, digits, ``_-:.``); its
+readout effects are those of that sensor. Default: a DTT entry's ``output_channel``, else
+``table.<dof>`` (every entry of a DOF read by one sensor). One sensor reads one DOF, and
+no sensor is named after a DOF.
 
 Every reader of :func:`~hamsas_cli.io.measured.read_measurement` works in a set. A bad set
 file is one line naming the entry (index and file) and the key::
@@ -26,10 +34,13 @@ configuration has no such key).
 from __future__ import annotations
 
 import difflib
+import re
 from pathlib import Path
 from typing import Any
 
 from hamsas_cli import dofs
+from hamsas_cli.config.effects import default_sensor
+from hamsas_cli.config.types import SENSOR_NAME_PATTERN
 from hamsas_cli.config.yaml_text import MAX_YAML_BYTES, format_value, load_yaml
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_entries
@@ -41,7 +52,8 @@ MAX_ENTRIES = 200
 """Most measurements a set may name: 36 ground-to-table pairs, each repeated or by more
 than one sensor, fit well below; a file of thousands (each read up to 20000 points) is
 refused before any is read."""
-ENTRY_KEYS = ("file", "dof", "input", "input_channel", "output_channel", "averages")
+ENTRY_KEYS = ("file", "dof", "input", "input_channel", "output_channel", "averages",
+              "sensor")
 """Every key a set entry may have."""
 
 
@@ -78,6 +90,11 @@ def _entry_options(raw: object, where: str) -> dict[str, Any]:
         if key in raw and not (isinstance(raw[key], str) and raw[key]):
             raise DataError(f"{where}: {key}: {format_value(raw[key])}: expected a "
                             "non-empty string")
+    sensor = raw.get("sensor")
+    if "sensor" in raw and not (isinstance(sensor, str) and len(sensor) <= 128
+                                and re.fullmatch(SENSOR_NAME_PATTERN, sensor)):
+        raise DataError(f"{where}: sensor: {format_value(sensor)}: expected the name of the "
+                        "table sensor that read it (letters, digits, _-:., at most 128)")
     for key in ("dof", "input"):
         if key in raw and raw[key] not in dofs.TABLE_DOFS:
             raise DataError(f"{where}: {key}: {format_value(raw[key])}: expected one of "
@@ -105,8 +122,8 @@ def _entry(raw: object, i: int, source: Path) -> SetEntry:
                              output_channel=options.get("output_channel"))
     except DataError as exc:
         raise DataError(f"{where}: {exc}") from None
-    return SetEntry(m, m.dof, options.get("input", m.dof),
-                    options.get("output_channel") or f"table.{m.dof}", str(path),
+    sensor = options.get("sensor") or options.get("output_channel") or default_sensor(m.dof)
+    return SetEntry(m, m.dof, options.get("input", m.dof), sensor, str(path),
                     options.get("averages"), options["file"])
 
 
@@ -118,7 +135,8 @@ def read_measurement_set(path: str | Path) -> MeasurementSet:
     DataError
         One line naming the entry and the key: an unknown key (the closest suggested), a
         value of the wrong type, a missing file, a file a reader refuses, an empty list or
-        one longer than :data:`MAX_ENTRIES`, the same measurement twice.
+        one longer than :data:`MAX_ENTRIES`, the same measurement twice, a sensor of two
+        DOFs or named after a DOF.
     """
     path = Path(path)
     data = _yaml(path)
@@ -147,5 +165,5 @@ def single_measurement_set(path: str | Path, dof: str | None, *,
     ``dof`` or the file (:func:`~hamsas_cli.io.data_file.resolve_dof`), ground in that DOF."""
     path = Path(path)
     m = read_measurement(path, dof, input_channel=input_channel, output_channel=output_channel)
-    entry = SetEntry(m, m.dof, m.dof, output_channel or f"table.{m.dof}", str(path))
+    entry = SetEntry(m, m.dof, m.dof, output_channel or default_sensor(m.dof), str(path))
     return MeasurementSet((entry,), path.stem, str(path))
