@@ -202,6 +202,10 @@ def test_set_yaml_is_issue_17s_format():
                              {"file": "ry_from_z.csv", "dof": "ry", "input": "z"}], ["c"])
     assert yaml.safe_load(text) == {"measurements": [
         {"file": "x.csv", "dof": "x"}, {"file": "ry_from_z.csv", "dof": "ry", "input": "z"}]}
+    named = bw.set_yaml_text([{"file": "x_s1.csv", "dof": "x", "channel": "x_s1"},
+                              {"file": "x.csv", "dof": "x", "channel": "x"}])
+    assert yaml.safe_load(named)["measurements"] == [
+        {"file": "x_s1.csv", "dof": "x", "sensor": "x_s1"}, {"file": "x.csv", "dof": "x"}]
 
 
 def _truth(cls, where=None, is_set=True):

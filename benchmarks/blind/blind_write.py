@@ -106,7 +106,9 @@ def set_yaml_text(entries, comments=()):
     ----------
     entries : list of dict
         ``file``, ``dof`` and optionally ``input`` (written only when it differs from
-        ``dof``), ``output_channel``, ``input_channel``, ``averages``.
+        ``dof``), ``output_channel``, ``input_channel``, ``averages``, ``channel`` (the
+        sensor that read it, written as ``sensor:`` only when it is not ``dof``: a DOF
+        read by one sensor needs no name).
     comments : sequence of str, optional
         ``#`` lines at the top (provenance only).
 
@@ -124,6 +126,8 @@ def set_yaml_text(entries, comments=()):
         for key in ("input_channel", "output_channel", "averages"):
             if e.get(key) is not None:
                 out.append(f"    {key}: {e[key]}")
+        if e.get("channel", e["dof"]) != e["dof"]:
+            out.append(f"    sensor: {e['channel']}")
     return "\n".join(out) + "\n"
 
 

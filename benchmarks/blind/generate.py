@@ -89,7 +89,8 @@ def write_case(out, case, truth, files):
             bw.write_csv(os.path.join(folder, f["file"]), f["frequency_hz"], f["measured"],
                          f["coherence"], file_comments(case, f), f["mistake"])
         bw.write_set(os.path.join(folder, "SET.yaml"),
-                     [{"file": f["file"], "dof": f["label_dof"], "input": f["input"]}
+                     [{"file": f["file"], "dof": f["label_dof"], "input": f["input"],
+                       **({"channel": f["channel"]} if f["channel"] != f["dof"] else {})}
                       for f in files],
                      [f"blind benchmark case {case} (benchmarks/blind/generate.py): "
                       "one isolator"])
