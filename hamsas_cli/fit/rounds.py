@@ -173,7 +173,7 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
             delay = delay_estimate_s(s.problem.frequency_hz[first.points],
                                      current.log_ratio[first.points])
             for c in candidates(model.params, dof, current.bands, f_max, delay, first.input,
-                                seen, others, sensor, f_min_hz=f_min):
+                                seen, others, f_min_hz=f_min, sensor=sensor):
                 pool.setdefault(c.effects, c)
     for ground in dict.fromkeys(part.input for part in s.problem.parts):
         for c in support_candidates(model.params, ground, current.bands):
