@@ -166,17 +166,14 @@ def test_a_clean_set_claims_no_coupling(baseline):
     assert joint.fit.effect_labels == () and joint.fit.consistent_with_noise, joint.reason
 
 
-def test_an_x_file_alone_with_a_tilt_claims_no_coupling_from_another_dof():
-    """A single x file of springs 2 mm below the table's centre of mass (``synth --effect
-    tilt_coupling``'s): the centre of mass off the yaw axis is tried and not claimed, no
-    sensor coupling is tried before the model moves the table in another DOF, and the tilt
-    is named. (Since ``sensor_shelf``, a shelf is claimed first, the tilt second: that
-    ranking is the shelf's, not a coupling's.)"""
+def test_an_x_file_alone_with_a_tilt_is_still_a_tilt():
+    """A single x file of springs 2 mm below the table's centre of mass: no coupling from
+    another DOF is claimed (blind case family "tilt_coupling", the declared values)."""
     params = load_config()
     true = with_effects(params, tilt_coupling=TiltCoupling(height_m=0.002))
     joint = fit_measurements(Model(params, F_IP), _set(params, true, F_IP, ("x",), 7, 200),
-                             max_effects=2)
-    kinds = [e.kind for e in joint.fit.effects]
-    assert "tilt_coupling" in kinds, joint.reason
-    assert not {"cross_coupling", "sensor_coupling"} & set(kinds), joint.reason
-    assert not any(c.effect.kind == "sensor_coupling" for c in joint.tried if c.round == 1)
+                             max_effects=1)
+    assert joint.fit.effect_labels == ("tilt_coupling",), joint.reason
+    # the declared model moves the table in x alone under ground x: no sensor coupling
+    # into x can read anything, none is tried
+    assert not any(c.effect.kind == "sensor_coupling" for c in joint.tried)
