@@ -9,12 +9,15 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+import yaml
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app, single_ip_frequency
-from hamsas_cli.config.parameters import load_config
+from hamsas_cli.config.parameters import load_config, to_yaml, validate
 from hamsas_cli.errors import DataError
+from hamsas_cli.fit.candidates import candidates
 from hamsas_cli.fit.measurement import Measurement
+from hamsas_cli.fit.problem import Part, Problem
 from hamsas_cli.fit.sensor import measured_response, producible_pairs
 from hamsas_cli.io.dtt import parse_dtt_text
 from hamsas_cli.io.fit import read_fit_h5
@@ -475,3 +478,31 @@ def test_a_bad_sensor_in_a_set_is_one_line_and_exit_2(tmp_path):
     assert r.exit_code == 2, r.output
     assert "measurements[0]: sensor: 'z/2': expected the name of the table sensor" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
+
+
+def test_a_sensor_s_readout_candidates_name_it_and_write_it_into_the_element():
+    """With ``sensor`` given, a DOF's readout candidates act at that sensor (their label
+    and the element they build name it, and it loads back from the written YAML); its plant
+    candidates are the DOF's. A problem's flat gain at a sensor masks that sensor's points,
+    at a DOF every sensor's of it."""
+    params = load_config(CONFIG)
+    own = {c.label: c for c in candidates(params, "x", sensor="x_s2")}
+    labels = set(own)
+    assert {"sensor_gain(x_s2)", "sensor_calibration(x_s2)", "time_delay(x_s2)",
+            "anti_alias(x_s2, 2 poles)"} <= labels
+    assert not {"sensor_gain(x)", "time_delay(x)", "sensor_calibration(x)"} & labels
+    assert "internal_resonance(table.x)" in labels  # plant: the DOF's
+    fitted = own["time_delay(x_s2)"].build(params, {"delay_s": 0.002})
+    again = validate(yaml.safe_load(to_yaml(fitted)), "fitted")
+    assert [(d.dof, d.sensor) for d in again.effects.time_delay] == [("x", "x_s2")]
+    # ... and a second sensor's candidate is still offered, the first's no more
+    labels = {c.label for c in candidates(fitted, "x", sensor="x_s1")}
+    assert "time_delay(x_s1)" in labels
+    assert "time_delay(x_s2)" not in {c.label for c in candidates(fitted, "x", sensor="x_s2")}
+    parts = (Part("x", "x", "x_s1", "a", 0, 2, True), Part("x", "x", "x_s2", "b", 2, 4, True),
+             Part("y", "y", "table.y", "c", 4, 6, True))
+    problem = Problem(parts, np.ones(6), np.zeros(6, complex), np.ones(6))
+    assert problem.read_by("x_s2").tolist() == [False, False, True, True, False, False]
+    assert problem.read_by("x").tolist() == [True] * 4 + [False] * 2
+    assert problem.read_by("y").tolist() == [False] * 4 + [True] * 2
+    assert problem.sensors("x") == ("x_s1", "x_s2")
