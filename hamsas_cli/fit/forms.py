@@ -20,7 +20,7 @@ from hamsas_cli.dofs import dof_group
 from hamsas_cli.errors import ModelError
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Model, damped_elements
-from hamsas_cli.fit.modelfit import ModelFit, Modes, fit_model
+from hamsas_cli.fit.modelfit import FittedParameter, ModelFit, Modes, fit_model, score
 from hamsas_cli.fit.parallel import QUICK_BATCH, parallel
 from hamsas_cli.fit.plausibility import FarKnob, far_knobs, newly_far
 from hamsas_cli.fit.problem import Problem
@@ -110,15 +110,49 @@ def _edited(params: Parameters, dims: Sequence[str], edits_of: dict, combo: Sequ
 
 
 def _form_fit(problem: Problem, effects: tuple[Effect, ...], n_extra: int, modes_of: Modes,
-              model: Model, quick: bool, robust: bool = False) -> ModelFit | None:
+              model: Model, quick: bool, robust: bool = False,
+              block: tuple[tuple[int, ...], tuple[FittedParameter, ...]] | None = None
+              ) -> ModelFit | None:
     """The fit of ``model``'s form, quick, on the whole grid from a quick one, or
     (``robust``) on the whole grid from afar (None if it cannot be made: an edit that
-    breaks the model is a value the data cannot choose)."""
+    breaks the model is a value the data cannot choose). ``block``: the measurements the
+    form can change, whose knobs no other measurement has (:func:`_block`), and the
+    current fit's parameters: only those measurements' knobs are fitted, on them alone
+    (the others' residuals do not move), the model scored on the whole problem."""
     try:
-        return fit_model(problem, model, problem.knobs(model.params), None, effects, n_extra,
-                         modes_of, quick=quick, robust=robust)
+        if block is None:
+            return fit_model(problem, model, problem.knobs(model.params), None, effects,
+                             n_extra, modes_of, quick=quick, robust=robust)
+        parts, held = block
+        sub = problem.subset(parts)
+        fit = fit_model(sub, model, sub.knobs(model.params), None, effects, n_extra,
+                        tuple(modes_of[k] for k in parts), quick=quick, robust=robust)
+        own = {p.name for p in fit.parameters}
+        return score(problem, fit.label, effects, fit.model, fit.parameters + tuple(
+            p for p in held if p.name not in own), len(problem.knobs(model.params)) + n_extra,
+            modes_of)
     except (ModelError, ValueError, np.linalg.LinAlgError):
         return None
+
+
+def _block(problem: Problem, params: Parameters, dims: Sequence[str], changed: set[str],
+           current: ModelFit) -> tuple[tuple[int, ...], tuple[FittedParameter, ...]] | None:
+    """The measurements whose DOF decides one of the ``changed`` choices, when none of
+    their knobs is another measurement's (the z, rx, ry and the x, y, rz of a set share
+    none): a hypothesis that changes only those is fitted on them alone (exact: the other
+    measurements' residuals and knobs do not move). None: the whole problem (one DOF, a
+    knob shared, an effect in the model: a flat gain is profiled over its sensor's
+    points)."""
+    if current.effects or len(problem.parts) < 2:
+        return None
+    parts = tuple(k for k, part in enumerate(problem.parts)
+                  if changed & {f[0] for f in model_forms(params, part.dof)})
+    rest = tuple(k for k in range(len(problem.parts)) if k not in parts)
+    if not parts or not rest:
+        return None
+    inside = {k.name for k in problem.subset(parts).knobs(params)}
+    outside = {k.name for k in problem.subset(rest).knobs(params)}
+    return None if inside & outside else (parts, current.parameters)
 
 
 @dataclass(frozen=True)
@@ -209,23 +243,29 @@ def _sweep(problem: Problem, space: _Space, current: ModelFit, fit: partial,
     far = [c for c in neighbours if any(a != b and not d.endswith(".damping.type")
                                         for a, b, d in zip(c, now, dims, strict=True))]
     at = current.model
+
+    def block(c: tuple[str, ...]) -> tuple | None:
+        return _block(problem, space.edited(at.params, c), dims,
+                      {d for d, a, b in zip(dims, c, now, strict=True) if a != b}, current)
+
     direct = [m for m in parallel([partial(fit, at.with_params(space.edited(at.params, c)),
-                                           False, robust=True) for c in far]) if m is not None]
-    starts = [at.with_params(space.edited(at.params, c)) for c in neighbours if c not in far]
+                                           False, robust=True, block=block(c)) for c in far])
+              if m is not None]
+    starts = [(at.with_params(space.edited(at.params, c)), block(c)) for c in neighbours
+              if c not in far]
     if first and not current.consistent_with_noise:
-        starts += [at.with_params(space.edited(at.params, c)).with_knobs(space.reset)
+        starts += [(at.with_params(space.edited(at.params, c)).with_knobs(space.reset), None)
                    for c in space.combinations(now)]
-    quick = [m for m in parallel([partial(fit, m, True) for m in starts], QUICK_BATCH)
-             if m is not None]
+    quick = [m for m in parallel([partial(fit, m, True, block=b) for m, b in starts],
+                                 QUICK_BATCH) if m is not None]
     quick.sort(key=lambda m: m.bic)
     # A quick fit with over twice the current chi^2 is not refitted: from the current
     # knobs a refit lowered a quick fit's chi^2 by ~1 % (family seed 1013), and from
     # the declared ones a right form's quick fit is already below the current model's
     # (seeds 1001, 1036).
-    refined = direct + [m for m in parallel([partial(fit, m.model, False)
-                                             for m in quick[:REFINE_TOP]
-                                             if m.chi2 < 2 * current.chi2])
-                        if m is not None]
+    refined = direct + [m for m in parallel([
+        partial(fit, m.model, False, block=block(_key(m.model.params, problem, dims)))
+        for m in quick[:REFINE_TOP] if m.chi2 < 2 * current.chi2]) if m is not None]
     for m in quick + refined:
         k = _key(m.model.params, problem, dims)
         if k not in tried or m.bic < tried[k].bic:

@@ -11,7 +11,9 @@ of free coordinates the ground DOF drives, read the table sensor -- with two sav
   and the effects' own elements); a part is rebuilt only when a parameter it depends on
   changed. Which parameters a part depends on is *measured*, not declared: the first
   Jacobian rebuilds every part at every step and records which ones changed (once per
-  model structure and set of parameter names: later instances reuse it).
+  model structure and set of parameter names: later instances reuse it). The matrices do
+  not depend on what is measured: the Forwards of every measurement of a problem share one
+  :class:`PartMatrices` (a six-measurement set built each part six times per step).
 - **Linearised solve.** The Jacobian is not a finite difference of the whole response
   (an assembly *and* a solve per parameter) but of the matrices only::
 

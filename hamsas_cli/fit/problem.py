@@ -162,6 +162,14 @@ class Problem:
     def with_sigma(self, sigma: np.ndarray, sigma_phase: np.ndarray | None = None) -> Problem:
         return replace(self, sigma=sigma, sigma_phase=sigma_phase)
 
+    def subset(self, indices: Sequence[int]) -> Problem:
+        """The measurements ``indices`` alone, as a problem of their own (in that order)."""
+        return stacked([Problem((replace(p, start=0, stop=p.stop - p.start),),
+                                self.frequency_hz[p.points], self.data_log[p.points],
+                                self.sigma[p.points], None if self.sigma_phase is None
+                                else self.sigma_phase[p.points])
+                        for p in (self.parts[k] for k in indices)])
+
     def coarse(self) -> Problem:
         """Each measurement on every k-th frequency point (and its last), about
         :data:`COARSE_POINTS` of them (its whole grid when it has fewer than twice that)."""
