@@ -116,20 +116,47 @@ def _screened(s: Search, current: ModelFit, pool: list[Candidate], starts: list[
     return screened, start_of
 
 
+def _variant(candidate: Candidate) -> tuple[tuple[str, str], ...]:
+    """What a candidate's variants share: each effect's kind and where it acts (not a
+    filter's order, nor the loss form tried with a tilt)."""
+    return tuple((e.kind, e.where) for e in candidate.effects)
+
+
+def _variety(screened: list[tuple[Candidate, ModelFit]]) -> list[tuple[Candidate, ModelFit]]:
+    """The screenings in order, the variants of one effect after the best of every other:
+    the orders of one filter (a shelf of 1 or 2 stages, a 3-pole sensor compensated or
+    not) and the loss forms tried with a tilt differ by little, and must not take every
+    look of a round from another effect (a 2 mm tilt in x: two shelves took both refits,
+    the tilt none, and the fit ended unexplained)."""
+    seen: set[tuple[tuple[str, str], ...]] = set()
+    first, later = [], []
+    for item in screened:
+        (later if _variant(item[0]) in seen else first).append(item)
+        seen.add(_variant(item[0]))
+    return first + later
+
+
 def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, ModelFit]],
               start_of: dict[Effects, Model], reset: Model | None, extra: int
               ) -> dict[Effects, ModelFit]:
     """The best screenings given a quick fit of all knobs (coarse grid), which ranks them
     better than the screening's held knobs did; the best of those refitted (from the stuck
-    knobs' declared values too, the better of the two kept, a physical one first)."""
+    knobs' declared values too, the better of the two kept, a physical one first), and the
+    best one's variants (:func:`_variant`) from their screening."""
     f = s.problem.grid_hz
-    looks = sorted(zip([c for c, _ in screened[:LOOK_TOP]], parallel([
+    top = _variety(screened)[:LOOK_TOP]
+    looks = sorted(zip([c for c, _ in top], parallel([
         partial(s.fit, start_of[cand.effects], cand, current.effects + cand.effects, extra,
                 screening=fit, quick=True)
-        for cand, fit in screened[:LOOK_TOP]], QUICK_BATCH), strict=True),
+        for cand, fit in top], QUICK_BATCH), strict=True),
         key=partial(_order, f))
+    # the best look's own variants refitted too: only a full refit tells a shelf of one
+    # stage from one of two (docs/fitting.md, "Shelf")
+    chosen = looks[:REFIT_TOP]
+    chosen += [(c, fit) for c, fit in screened if _variant(c) == _variant(looks[0][0])
+               and all(c is not other for other, _ in chosen)]
     refits = []
-    for cand, look in looks[:REFIT_TOP]:
+    for cand, look in chosen:
         effects = current.effects + cand.effects
         start = current.model.with_knobs({p.name: p.value for p in look.parameters
                                           if p.name in s.names})
@@ -139,7 +166,7 @@ def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, Mode
             refits.append(partial(s.fit, reset, cand, effects, extra, scan="coarse"))
     done = iter(parallel(refits))
     out = {}
-    for cand, _ in looks[:REFIT_TOP]:
+    for cand, _ in chosen:
         fit = next(done)
         if reset is not None:  # the better of the two, a physical one first
             fit = min((fit, next(done)), key=lambda m: (not physical(m), m.bic))
