@@ -50,11 +50,11 @@ SYNTH_TRUTH_SCHEMA = "hamsas.synth_truth"
 
 _HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
 _MAT_SIGNATURE = b"MATLAB 5.0 MAT-file"
-_PROVENANCE_WHERE = {".h5": "root attribute schema = hamsas.*",
-                     ".hdf5": "root attribute schema = hamsas.*",
-                     ".mat": "variable schema = hamsas.*",
-                     ".csv": f"first line '{SYNTH_CSV_STAMP} ...'",
-                     ".json": f"key schema = {SYNTH_TRUTH_SCHEMA}"}
+_PROVENANCE_WHERE = {".h5": "a root attribute schema = hamsas.*",
+                     ".hdf5": "a root attribute schema = hamsas.*",
+                     ".mat": "a variable schema = hamsas.*",
+                     ".csv": f"a first line '{SYNTH_CSV_STAMP} ...'",
+                     ".json": f"a key schema = {SYNTH_TRUTH_SCHEMA}"}
 """Where each kind of hamsas file carries its provenance (what :func:`hamsas_schema` reads)."""
 
 
@@ -116,8 +116,10 @@ def check_replaceable(paths: Sequence[Path], force: bool) -> None:
             kind = ("a symbolic link" if stat.S_ISLNK(mode) else "a folder"
                     if stat.S_ISDIR(mode) else "a file hamsas did not write" if
                     stat.S_ISREG(mode) else "not a regular file")
-            where = _PROVENANCE_WHERE.get(path.suffix.lower(), "no hamsas file of that name")
-            raise DataError(f"{path}: exists and is {kind} (no hamsas provenance: {where}); "
+            where = _PROVENANCE_WHERE.get(path.suffix.lower())
+            why = (f"hamsas marks its own by {where}: none there" if where and
+                   stat.S_ISREG(mode) else "hamsas writes no such file")
+            raise DataError(f"{path}: exists and is {kind} ({why}); "
                             "expected a new file name (hamsas never replaces what it did not "
                             "write, --force or not)")
         if not force:
