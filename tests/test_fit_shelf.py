@@ -20,10 +20,12 @@ from hamsas_cli.config.edits import with_effects
 from hamsas_cli.config.effects import SensorShelf
 from hamsas_cli.config.parameters import load_config
 from hamsas_cli.errors import ConfigError
-from hamsas_cli.fit.candidates import SHELF_CORNER_HZ, candidates, within_schema
+from hamsas_cli.fit.candidate import within_schema
+from hamsas_cli.fit.candidates import candidates
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
+from hamsas_cli.fit.readout_candidates import SHELF_CORNER_HZ
 from hamsas_cli.fit.sensor import measured_response, readout_chain, shelf
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
 

@@ -105,7 +105,8 @@ def test_imports_go_down_only(module):
 #: The fit room's modules in the loop's order (docs/fitting.md): each imports only earlier ones.
 FIT_STEPS = (
     "measurement", "knobs", "sensor", "forward", "synth", "input_checks", "noise", "residuals",
-    "problem", "effects", "lsq", "parallel", "candidates", "modelfit", "plausibility", "verdict",
+    "problem", "effects", "lsq", "parallel", "candidate", "readout_candidates", "candidates",
+    "modelfit", "plausibility", "verdict",
     "forms", "rounds", "report", "loop", "joint", "set_verdict",
 )
 

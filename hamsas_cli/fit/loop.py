@@ -10,7 +10,8 @@ The loop's steps (docs/fitting.md), each in its own module:
    knobs by weighted least squares on the complex log residual; the discrete **model
    forms** decided by the data (:mod:`~hamsas_cli.fit.forms`).
 3. **Residual** bands, described (:mod:`~hamsas_cli.fit.residuals`).
-4. **Candidates and rounds** (:mod:`~hamsas_cli.fit.candidates`,
+4. **Candidates and rounds** (:mod:`~hamsas_cli.fit.candidates`, with those of the
+   readout chain in :mod:`~hamsas_cli.fit.readout_candidates`,
    :mod:`~hamsas_cli.fit.rounds`): each candidate screened, the best fitted with all
    knobs, scored by BIC; the best admissible one claimed, a second if the residual is
    still inconsistent with noise.

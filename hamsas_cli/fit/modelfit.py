@@ -18,7 +18,7 @@ from typing import Literal
 
 import numpy as np
 
-from hamsas_cli.fit.candidates import Candidate
+from hamsas_cli.fit.candidate import Candidate
 from hamsas_cli.fit.effects import GAIN, Effect
 from hamsas_cli.fit.knobs import Knob, Model
 from hamsas_cli.fit.lsq import solve, uncertainties

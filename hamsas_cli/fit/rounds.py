@@ -14,18 +14,14 @@ from functools import partial
 
 import numpy as np
 
-from hamsas_cli.fit.candidates import (
-    Candidate,
-    candidates,
-    delay_estimate_s,
-    joint_candidate,
-    support_candidates,
-)
+from hamsas_cli.fit.candidate import Candidate, joint_candidate
+from hamsas_cli.fit.candidates import candidates, support_candidates
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Knob, Model
 from hamsas_cli.fit.modelfit import CandidateScore, ModelFit, Modes, fit_model
 from hamsas_cli.fit.parallel import QUICK_BATCH, parallel
 from hamsas_cli.fit.problem import Problem
+from hamsas_cli.fit.readout_candidates import delay_estimate_s
 from hamsas_cli.fit.sensor import moved_dofs
 from hamsas_cli.fit.verdict import implausible, physical, refusal, signature_present, significant
 
