@@ -22,6 +22,7 @@ import numpy as np
 
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import load_config
+from hamsas_cli.fit.forms import form_variants
 from hamsas_cli.fit.input_checks import likely_input_mistakes
 from hamsas_cli.fit.measurement import validate_measurement
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
@@ -50,22 +51,23 @@ def main() -> None:
     params = load_config("configs/baseline.yaml")
     f_ip = params.ip_variants[0].frequency_hz
     f = np.geomspace(0.01, 100.0, 300)
+    variants = {d: form_variants(params, d) for d in dofs.TABLE_DOFS}  # as hamsas fit
     counts: Counter[str] = Counter()
     for true in dofs.TABLE_DOFS:
         for seed in range(args.first, args.first + args.seeds):
             rng = np.random.default_rng(seed)
             model, f_true, _ = perturbed(params, f_ip, true, rng, 0.1)
             m = synthesize(model, f_true, f, true, NoiseModel(), rng)
-            counts["clean", bool(likely_input_mistakes(params, f_ip, m))] += 1
+            counts["clean", bool(likely_input_mistakes(params, f_ip, m, None, variants))] += 1
             for kind, make in MISTAKES.items():
                 found = likely_input_mistakes(params, f_ip, validate_measurement(
-                    *make(m.frequency_hz, m.values), None, true, "mistake"))
+                    *make(m.frequency_hz, m.values), None, true, "mistake"), None, variants)
                 counts[kind, [x.kind for x in found] == [kind]] += 1
             for given in dofs.TABLE_DOFS:
                 if given in (true, TWIN.get(true)):
                     continue
                 found = likely_input_mistakes(params, f_ip, validate_measurement(
-                    f, m.values, None, given, "other dof"))
+                    f, m.values, None, given, "other dof"), None, variants)
                 names = [d for x in found if x.kind == "wrong_dof" for d in named_dofs(x.cause)]
                 counts["wrong_dof", "named" if {true, TWIN.get(true)} & set(names)
                        else "none" if not found else "other"] += 1

@@ -10,7 +10,9 @@ import numpy as np
 import pytest
 
 from hamsas_cli import dofs
+from hamsas_cli.config.edits import updated
 from hamsas_cli.config.parameters import load_config
+from hamsas_cli.fit.forms import form_variants
 from hamsas_cli.fit.input_checks import (
     MIN_MISFIT,
     likely_input_mistakes,
@@ -18,6 +20,7 @@ from hamsas_cli.fit.input_checks import (
     wrong_dof_mistake,
 )
 from hamsas_cli.fit.measurement import validate_measurement
+from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 
 PARAMS = load_config("configs/baseline.yaml")
@@ -59,12 +62,40 @@ def test_each_mistake_is_named_alone(kind, dof):
     assert found[0].corrected_misfit < MIN_MISFIT < found[0].misfit
 
 
-@pytest.mark.parametrize("true_dof, given", [("x", "z"), ("rz", "x"), ("z", "rx")])
+VARIANTS = {d: form_variants(PARAMS, d) for d in dofs.TABLE_DOFS}  # as hamsas fit asks
+
+
+@pytest.mark.parametrize("true_dof, given", [("x", "z"), ("rz", "z"), ("z", "x")])
 def test_a_measurement_of_another_dof_is_named(true_dof, given):
     m = synthetic(true_dof, seed=1)
-    found = likely_input_mistakes(PARAMS, F_IP, as_written(m.frequency_hz, m.values, given))
+    found = likely_input_mistakes(PARAMS, F_IP, as_written(m.frequency_hz, m.values, given),
+                                  None, VARIANTS)
     assert [x.kind for x in found] == ["wrong_dof"]
     assert f"the declared model of {true_dof} " in found[0].cause
+
+
+@pytest.mark.parametrize("true_dof, given", [("rz", "x"), ("z", "rx")])
+def test_a_sibling_s_data_close_to_the_stated_model_name_no_dof(true_dof, given):
+    """rz data as x, z data as rx: within WRONG_DOF_MISFIT (0.5) of the stated DOF's
+    model (0.46 and 0.34 here), which knobs 30-50 % off reach with the right DOF too; no
+    DOF is named (docs/fitting.md, "Input checks")."""
+    m = synthetic(true_dof, seed=1)
+    written = as_written(m.frequency_hz, m.values, given)
+    assert misfit(written.values, measured_response(PARAMS, F_IP, m.frequency_hz, given)) < 0.5
+    assert likely_input_mistakes(PARAMS, F_IP, written, None, VARIANTS) == []
+
+
+def test_yaw_read_with_the_other_leg_spacing_is_no_wrong_dof():
+    """Yaw data of the legs' other spacing reading (0.1 m against the declared 1.1 m) lie
+    far from the declared yaw model and nearer x's: under the stated DOF's own forms they
+    are yaw, and no DOF is named."""
+    other = updated(PARAMS, {"ip.spacing_x_m": 0.1 if PARAMS.ip.spacing_x_m != 0.1 else 1.1})
+    f = np.geomspace(0.01, 100, 300)
+    data = measured_response(other, F_IP, f, "rz")
+    written = as_written(f, data, "rz")
+    assert misfit(data, measured_response(PARAMS, F_IP, f, "rz")) > 0.5
+    assert [x.kind for x in likely_input_mistakes(PARAMS, F_IP, written)] == ["wrong_dof"]
+    assert likely_input_mistakes(PARAMS, F_IP, written, None, VARIANTS) == []
 
 
 @pytest.mark.parametrize("dof", dofs.TABLE_DOFS)
@@ -92,10 +123,28 @@ def test_misfit_is_the_median_log_distance():
 
 def test_wrong_dof_names_every_dof_nearly_as_close():
     data = np.ones(4, dtype=complex)
-    models = {"z": np.full(4, np.e + 0j), "rx": np.full(4, np.exp(0.1) + 0j),
-              "ry": np.full(4, np.exp(0.15) + 0j), "x": np.full(4, np.exp(0.9) + 0j)}
+    models = {"z": [np.full(4, np.e + 0j)], "rx": [np.full(4, np.exp(0.1) + 0j)],
+              "ry": [np.full(4, np.exp(0.15) + 0j)], "x": [np.full(4, np.exp(0.9) + 0j)]}
     found = wrong_dof_mistake(data, "z", models)  # misfits 1 (z), 0.1, 0.15, 0.9
     assert found is not None and found.kind == "wrong_dof"
     assert found.cause.startswith("the data match the declared model of rx (or ry) 10x "
                                   "better than that of z: measured in rx?")
     assert wrong_dof_mistake(data, "rx", models) is None  # 0.1: already close
+
+
+def test_wrong_dof_compares_each_dof_under_its_own_model_forms():
+    """z data 0.4 off the declared z model (under WRONG_DOF_MISFIT): no other DOF is
+    named, however close; 1.0 off under the declared forms but 0.2 under another form
+    (a contested reading): no other DOF either; a sibling close only under one of its
+    forms is named by that form's misfit."""
+    data = np.ones(4, dtype=complex)
+    near = {"z": [np.full(4, np.exp(0.4) + 0j)], "rx": [np.full(4, np.exp(0.01) + 0j)]}
+    assert wrong_dof_mistake(data, "z", near) is None
+    formed = {"z": [np.full(4, np.e + 0j), np.full(4, np.exp(0.2) + 0j)],
+              "rx": [np.full(4, np.exp(0.01) + 0j)]}
+    assert wrong_dof_mistake(data, "z", formed) is None
+    sibling = {"z": [np.full(4, np.e + 0j)],
+               "y": [np.full(4, np.exp(0.9) + 0j), np.full(4, np.exp(0.1) + 0j)]}
+    found = wrong_dof_mistake(data, "z", sibling)
+    assert found is not None and found.cause.startswith(
+        "the data match the declared model of y 10x better than that of z")

@@ -31,8 +31,9 @@ from hamsas_cli.cli.app import (
     user_errors,
 )
 from hamsas_cli.config.effects import EFFECTS
-from hamsas_cli.dofs import transmissibility_unit
+from hamsas_cli.dofs import TABLE_DOFS, transmissibility_unit
 from hamsas_cli.errors import HamsasError
+from hamsas_cli.fit.forms import form_variants
 from hamsas_cli.fit.input_checks import InputMistake, likely_input_mistakes
 from hamsas_cli.fit.joint import fit_measurements
 from hamsas_cli.fit.knobs import Model
@@ -153,7 +154,8 @@ def fit_command(
     n = measurements.points
     check_memory(max_memory, f"fit: {n} points", FIT_BYTES_PER_POINT * n,
                  "fewer measured points")
-    mistakes = [likely_input_mistakes(params, f_ip, e.measurement, e.input_dof)
+    variants = {d: form_variants(params, d) for d in TABLE_DOFS}
+    mistakes = [likely_input_mistakes(params, f_ip, e.measurement, e.input_dof, variants)
                 for e in measurements.entries]
     name = fitted_name(params.name, measurements.name)
     entry = measurements.entries[0]

@@ -76,6 +76,20 @@ def model_forms(params: Parameters, dof: str) -> list[Form]:
     return out
 
 
+def form_variants(params: Parameters, dof: str) -> list[Parameters]:
+    """``params`` under every combination of the model-form choices ``dof``'s data decide
+    (:func:`model_forms`), the declared one among them: the declared model as any of its
+    readings and loss forms would make it, before any knob is fitted."""
+    forms = model_forms(params, dof)
+    out = []
+    for combo in itertools.product(*(values for _, _, values in forms)):
+        edits: dict = {}
+        for _, e in combo:
+            edits.update(e)
+        out.append(updated(params, edits))
+    return out
+
+
 def problem_forms(params: Parameters, problem: Problem) -> list[Form]:
     """The model-form choices of every measurement of ``problem``, each once (the union of
     the choices each DOF's measurements decide)."""

@@ -9,7 +9,10 @@ the declared model then matches the data much better (docs/fitting.md, "Input ch
   ``|H| = 20 log10 |H_read|``;
 - ``phase_in_radians``: radians under ``phase_deg`` -- the phase times ``180 / pi``;
 - ``opposite_time_convention``: e^{-i omega t} (a lag positive) -- the complex conjugate;
-- ``wrong_dof``: a measurement of another DOF -- the declared model of each other DOF.
+- ``wrong_dof``: a measurement of another DOF -- the declared model of each other DOF,
+  when the data lie far from the stated DOF's declared model under every model form its
+  data decide (:data:`WRONG_DOF_MISFIT`; a contested reading, the IP legs' spacing, makes
+  yaw look like x).
 
 The measure of match is robust, :func:`misfit`: the median over the points of
 ``|ln(H_data / H_model)|`` (log magnitude ratio and phase difference [rad] together), so
@@ -25,7 +28,7 @@ declared model for them).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Literal
 
@@ -53,6 +56,13 @@ DOF_AMBIGUITY = 3.0
 (as :data:`MIN_IMPROVEMENT`: a DOF not that much farther is as likely). z data whose knobs
 sit 10 % off can match the declared roll model better than the declared z one
 (benchmarks/bench_input_checks.py)."""
+
+
+WRONG_DOF_MISFIT = 0.5
+"""Median ``|ln(H_data / H_model)|`` above which ``wrong_dof`` may name another DOF: z, rx
+and ry share the GAS vertical springs and differ only by inertia over mass, so data 0.3-0.5
+off their own declared model (knobs 30-50 % off) can sit closer to a sibling's; a
+measurement of another DOF group is farther (z data read as y: 1.4-1.8)."""
 
 
 @dataclass(frozen=True)
@@ -145,15 +155,18 @@ def time_convention_mistake(data: np.ndarray, model: np.ndarray) -> InputMistake
                     "the phase")
 
 
-def wrong_dof_mistake(data: np.ndarray, dof: str, models: dict[str, np.ndarray]
-                      ) -> InputMistake | None:
+def wrong_dof_mistake(data: np.ndarray, dof: str,
+                      models: Mapping[str, Sequence[np.ndarray]]) -> InputMistake | None:
     """A measurement of another DOF: ``models`` maps each table DOF (``dof`` among them)
-    to the declared model's diagonal transmissibility of it, ``(n,)`` complex. Every DOF
-    whose model is within :data:`DOF_AMBIGUITY` of the closest one is named (z and roll
-    data can look alike when the knobs sit far from the declared ones)."""
-    given = misfit(data, models[dof])
-    other = {d: misfit(data, r) for d, r in models.items() if d != dof}
-    if not other:
+    to the declared model's diagonal transmissibility of it, ``(n,)`` complex, under
+    each model form that DOF's data decide (the declared forms first; each DOF is
+    compared by the closest of its own). Every DOF whose model is within
+    :data:`DOF_AMBIGUITY` of the closest one is named (z and roll data can look alike
+    when the knobs sit far from the declared ones)."""
+    closest = {d: min(misfit(data, r) for r in rs) for d, rs in models.items()}
+    given = closest.pop(dof)
+    other = closest
+    if not other or given <= WRONG_DOF_MISFIT:
         return None
     ranked = sorted(other, key=other.__getitem__)
     best = other[ranked[0]]
@@ -165,11 +178,47 @@ def wrong_dof_mistake(data: np.ndarray, dof: str, models: dict[str, np.ndarray]
                     f"measured (--dof {near[0]}, or the set entry's dof)")
 
 
+def _response(params: Parameters, ip_frequency_hz: float, f: np.ndarray, dof: str
+              ) -> np.ndarray:
+    """The diagonal measured response, NaN where the model fails (as the fit's forward
+    model: no check there)."""
+    try:
+        return measured_response(params, ip_frequency_hz, f, dof)
+    except (ModelError, np.linalg.LinAlgError):
+        return np.full(len(f), np.nan + 0j)
+
+
+NEAREST_FORMED = 2
+"""Other DOFs whose model forms are asked too (the nearest under their declared forms):
+each form is a solve, and a DOF far under its declared forms is far under the others."""
+
+
+def _dof_models(data: np.ndarray, dof: str, declared: np.ndarray,
+                model: Callable[[str], np.ndarray],
+                formed: Callable[[Parameters, str], np.ndarray],
+                variants: Mapping[str, Sequence[Parameters]]) -> dict[str, list[np.ndarray]]:
+    """What :func:`wrong_dof_mistake` compares: ``dof``'s model under each of its forms
+    and, when the data lie far from all of them, every other DOF's declared model, the
+    :data:`NEAREST_FORMED` nearest also under each of their forms."""
+    out = {dof: [declared] + [formed(q, dof) for q in variants.get(dof, ())]}
+    if min(misfit(data, r) for r in out[dof]) <= WRONG_DOF_MISFIT:
+        return out  # close to one of its own forms: no other DOF is asked
+    others = {d: model(d) for d in dofs.TABLE_DOFS if d != dof}
+    nearest = sorted(others, key=lambda d: misfit(data, others[d]))[:NEAREST_FORMED]
+    return out | {d: [r] + ([formed(q, d) for q in variants.get(d, ())] if d in nearest
+                            else []) for d, r in others.items()}
+
+
 def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measurement,
-                          input: str | None = None) -> list[InputMistake]:
+                          input: str | None = None,
+                          variants: Mapping[str, Sequence[Parameters]] | None = None
+                          ) -> list[InputMistake]:
     """Every check of the module docstring on ``m``, against the declared model; ``input``
     the ground DOF driven (default: ``m.dof``; off the diagonal, ``wrong_dof`` is not
-    asked: the other DOFs' diagonal responses are no alternative to one pair)."""
+    asked: the other DOFs' diagonal responses are no alternative to one pair);
+    ``variants``: per DOF, the declared model under the model forms that DOF's data decide
+    (:func:`~hamsas_cli.fit.forms.form_variants`), which ``wrong_dof`` compares (default:
+    the declared forms only)."""
     def model(f: np.ndarray, dof: str) -> np.ndarray:
         try:
             return measured_response(params, ip_frequency_hz, f, dof,
@@ -186,8 +235,9 @@ def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measure
         lambda: time_convention_mistake(h, declared),
     ]
     if input in (None, m.dof):
-        checks.append(lambda: wrong_dof_mistake(h, m.dof, {
-            d: declared if d == m.dof else model(f, d) for d in dofs.TABLE_DOFS}))
+        checks.append(lambda: wrong_dof_mistake(h, m.dof, _dof_models(
+            h, m.dof, declared, lambda d: model(f, d), lambda q, d: _response(
+                q, ip_frequency_hz, f, d), variants or {})))
     if misfit(h, declared) <= MIN_MISFIT:  # close to the model: no check can fire
         return []
     return [mistake for check in checks if (mistake := check()) is not None]
