@@ -298,6 +298,10 @@ def _scored(truth_class, seed, labels, effects=None):
     ("shape:yaw_in_x", ["cross_coupling(x<->rz)"], "correct"),
     ("shape:yaw_in_x", ["lever_arm(rz->x)"], "false_claim"),
     ("shape:yaw_in_x", ["sensor_coupling(ry->x)"], "false_claim"),
+    # yaw in x has two couplings in truth (centre of mass, sensor off the axis): both named
+    ("shape:yaw_in_x", ["sensor_coupling(rz->x)",
+                        "cross_coupling(rz<->x, rx<->z, centre of mass)"], "correct"),
+    ("shape:yaw_in_x", ["sensor_coupling(rz->x)", "tilt_coupling"], "false_claim"),
 ])
 def test_a_claim_counts_only_with_the_documented_label_in_the_right_place(
         truth_class, labels, outcome):

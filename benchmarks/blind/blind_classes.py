@@ -268,6 +268,9 @@ def answers(truth_class, where=None):
             "cross_coupling_sensor": "cross_coupling",
             "cross_coupling_plant": "cross_coupling"}[name]
     out.update(expected_effects=[kind], correct_re=[f"effect_found:({KIND_RE[kind]})"])
+    if name == "yaw_in_x":  # two couplings in truth (the table's centre of mass off the yaw
+        # axis, the x sensor off it): naming both, or either, is right
+        out["correct_re"] = [f"effect_found:({KIND_RE[kind]})(\\+({KIND_RE[kind]}))*"]
     if kind == "sensor_calibration":
         # a readout named, in the right place, with a form that reaches the noise
         out["honest_re"] = [f"effect_found:({KIND_RE[kind]})(\\+({KIND_RE[kind]}))*"]
