@@ -13,7 +13,8 @@ from unittest import mock
 import pytest
 
 from hamsas_cli.cli.app import NO_PROGRESS_ENV
-from hamsas_cli.config.parameters import Parameters, apply_overrides, load_config, validate
+from hamsas_cli.config.dotted import apply_overrides
+from hamsas_cli.config.parameters import Parameters, load_config, validate
 
 
 def pytest_configure(config: pytest.Config) -> None:

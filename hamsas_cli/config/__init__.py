@@ -3,9 +3,9 @@
 The only room that knows YAML. ``from hamsas_cli.config import load_config, Parameters``.
 """
 
+from hamsas_cli.config.dotted import apply_overrides
 from hamsas_cli.config.parameters import (
     Parameters,
-    apply_overrides,
     baseline_path,
     config_hash,
     load_config,

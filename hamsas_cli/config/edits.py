@@ -9,8 +9,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from hamsas_cli.config.dotted import set_dotted
 from hamsas_cli.config.effects import Effects
-from hamsas_cli.config.parameters import Parameters, set_dotted, validate
+from hamsas_cli.config.parameters import Parameters, validate
 
 #: Damped elements whose loss may be hysteretic instead of viscous, per DOF group.
 DAMPED_ELEMENTS: dict[str, tuple[str, ...]] = {

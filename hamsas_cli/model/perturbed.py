@@ -34,8 +34,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from hamsas_cli import dofs
+from hamsas_cli.config.dotted import get_dotted
 from hamsas_cli.config.edits import with_values
-from hamsas_cli.config.parameters import Parameters, get_dotted
+from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.elements import (
     AXES,

@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hamsas_cli.config.parameters import Parameters, apply_overrides, validate
+from hamsas_cli.config.dotted import apply_overrides
+from hamsas_cli.config.parameters import Parameters, validate
 from hamsas_cli.config.types import IP_FREQUENCY as IP_FREQUENCY_RANGE
 from hamsas_cli.errors import ConfigError, ModelError
 from hamsas_cli.model.assembly import Model, check_static_stability, statically_stable
