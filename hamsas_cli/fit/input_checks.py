@@ -178,12 +178,12 @@ def wrong_dof_mistake(data: np.ndarray, dof: str,
                     f"measured (--dof {near[0]}, or the set entry's dof)")
 
 
-def _response(params: Parameters, ip_frequency_hz: float, f: np.ndarray, dof: str
-              ) -> np.ndarray:
-    """The diagonal measured response, NaN where the model fails (as the fit's forward
-    model: no check there)."""
+def _response(params: Parameters, ip_frequency_hz: float, f: np.ndarray, dof: str,
+              input: str | None = None) -> np.ndarray:
+    """The measured response of ``dof`` driven in ``input`` (default: ``dof``), NaN where
+    the model fails (as the fit's forward model: no check there)."""
     try:
-        return measured_response(params, ip_frequency_hz, f, dof)
+        return measured_response(params, ip_frequency_hz, f, dof, input)
     except (ModelError, np.linalg.LinAlgError):
         return np.full(len(f), np.nan + 0j)
 
@@ -193,19 +193,19 @@ NEAREST_FORMED = 2
 each form is a solve, and a DOF far under its declared forms is far under the others."""
 
 
-def _dof_models(data: np.ndarray, dof: str, declared: np.ndarray,
-                model: Callable[[str], np.ndarray],
-                formed: Callable[[Parameters, str], np.ndarray],
+def _dof_models(data: np.ndarray, dof: str, declared: np.ndarray, params: Parameters,
+                response: Callable[[Parameters, str], np.ndarray],
                 variants: Mapping[str, Sequence[Parameters]]) -> dict[str, list[np.ndarray]]:
-    """What :func:`wrong_dof_mistake` compares: ``dof``'s model under each of its forms
-    and, when the data lie far from all of them, every other DOF's declared model, the
-    :data:`NEAREST_FORMED` nearest also under each of their forms."""
-    out = {dof: [declared] + [formed(q, dof) for q in variants.get(dof, ())]}
+    """What :func:`wrong_dof_mistake` compares: ``dof``'s model (``declared``, from
+    ``params``) under each of its forms and, when the data lie far from all of them, every
+    other DOF's declared model, the :data:`NEAREST_FORMED` nearest also under each of their
+    forms; ``response(params, dof)`` a DOF's diagonal response."""
+    out = {dof: [declared] + [response(q, dof) for q in variants.get(dof, ())]}
     if min(misfit(data, r) for r in out[dof]) <= WRONG_DOF_MISFIT:
         return out  # close to one of its own forms: no other DOF is asked
-    others = {d: model(d) for d in dofs.TABLE_DOFS if d != dof}
+    others = {d: response(params, d) for d in dofs.TABLE_DOFS if d != dof}
     nearest = sorted(others, key=lambda d: misfit(data, others[d]))[:NEAREST_FORMED]
-    return out | {d: [r] + ([formed(q, d) for q in variants.get(d, ())] if d in nearest
+    return out | {d: [r] + ([response(q, d) for q in variants.get(d, ())] if d in nearest
                             else []) for d, r in others.items()}
 
 
@@ -219,25 +219,19 @@ def likely_input_mistakes(params: Parameters, ip_frequency_hz: float, m: Measure
     ``variants``: per DOF, the declared model under the model forms that DOF's data decide
     (:func:`~hamsas_cli.fit.forms.form_variants`), which ``wrong_dof`` compares (default:
     the declared forms only)."""
-    def model(f: np.ndarray, dof: str) -> np.ndarray:
-        try:
-            return measured_response(params, ip_frequency_hz, f, dof,
-                                     input if dof == m.dof else None)
-        except (ModelError, np.linalg.LinAlgError):  # as the fit's forward model: no check
-            return np.full(len(f), np.nan + 0j)
-
     f, h = m.frequency_hz, m.values
-    declared = model(f, m.dof)
+    declared = _response(params, ip_frequency_hz, f, m.dof, input)
     checks: list[Callable[[], InputMistake | None]] = [
-        lambda: rad_per_s_mistake(h, declared, model(f / (2 * math.pi), m.dof)),
+        lambda: rad_per_s_mistake(h, declared, _response(params, ip_frequency_hz,
+                                                          f / (2 * math.pi), m.dof, input)),
         lambda: linear_magnitude_mistake(h, declared),
         lambda: phase_in_radians_mistake(h, declared),
         lambda: time_convention_mistake(h, declared),
     ]
     if input in (None, m.dof):
         checks.append(lambda: wrong_dof_mistake(h, m.dof, _dof_models(
-            h, m.dof, declared, lambda d: model(f, d), lambda q, d: _response(
-                q, ip_frequency_hz, f, d), variants or {})))
+            h, m.dof, declared, params, lambda q, d: _response(q, ip_frequency_hz, f, d),
+            variants or {})))
     if misfit(h, declared) <= MIN_MISFIT:  # close to the model: no check can fire
         return []
     return [mistake for check in checks if (mistake := check()) is not None]
