@@ -29,7 +29,7 @@ import numpy as np
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
 from hamsas_cli.fit.knobs import Model
-from hamsas_cli.fit.loop import reformed
+from hamsas_cli.fit.loop import forms_with_effects, reformed
 from hamsas_cli.fit.lsq import one_solver_thread
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.modelfit import (
@@ -227,12 +227,8 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
             # the changed choices decided again with the effects in (their table too)
             dims = [h.dimension for h in chosen if h.chosen and not h.declared]
             names = {k.name for k in problem.knobs(model.params)}
-            again, table = choose_model_forms(problem, other.current, declared_modes, model,
-                                              other.current.n_parameters - len(names),
-                                              only=dims)
-            if again is not other.current:  # the effects' own parameters kept (as reformed)
-                other.current = replace(again, parameters=again.parameters + tuple(
-                    p for p in other.current.parameters if p.name not in names))
+            other.current, table = forms_with_effects(problem, other.current, declared_modes,
+                                                      model, names, dims)
             other_forms = [h for h in other_forms if h.dimension not in dims] + table
             if (other.current.consistent_with_noise, -other.current.bic) > (
                     found.current.consistent_with_noise, -found.current.bic):

@@ -23,7 +23,7 @@ Pure: arrays and parameters in, result objects out (no files, no printing).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -204,18 +204,30 @@ def reformed(s: Search, found: Found, forms: list[FormHypothesis], declared: Mod
     changed = [h.dimension for h in forms if h.chosen and not h.declared]
     if not (found.accepted and (changed or not current.consistent_with_noise)):
         return forms
-    again, forms_again = choose_model_forms(
-        s.problem, current, s.modes_of, declared, current.n_parameters - len(s.knobs),
-        only=None if not current.consistent_with_noise else changed)
+    again, forms_again = forms_with_effects(
+        s.problem, current, s.modes_of, declared, s.names,
+        None if not current.consistent_with_noise else changed)
     if again is current:
         return forms
     kept = {h.dimension for h in forms_again}
-    # The effects' own parameters were held where the rounds fitted them: they are
-    # reported as fitted there (value and standard uncertainty), not dropped. (The knobs
-    # are the new forms' own: a knob of the form left behind is not carried.)
-    found.current = replace(again, parameters=again.parameters + tuple(
-        p for p in current.parameters if p.name not in s.names))
+    found.current = again
     return [h for h in forms if h.dimension not in kept] + forms_again
+
+
+def forms_with_effects(problem: Problem, current: ModelFit, modes_of: Modes, declared: Model,
+                       knob_names: set[str], only: Sequence[str] | None
+                       ) -> tuple[ModelFit, list[FormHypothesis]]:
+    """The model forms chosen again with ``current``'s effects in (``only`` these choices;
+    None: all), and their hypotheses: ``current`` itself when no choice changes, else the
+    refit. The effects' own parameters are held where the rounds fitted them, so they are
+    reported as fitted there (value and standard uncertainty), not dropped; the knobs
+    (``knob_names``) are the new forms' own: one of a form left behind is not carried."""
+    again, table = choose_model_forms(problem, current, modes_of, declared,
+                                      current.n_parameters - len(knob_names), only=only)
+    if again is current:
+        return current, table
+    return replace(again, parameters=again.parameters + tuple(
+        p for p in current.parameters if p.name not in knob_names)), table
 
 
 def _fit_measurement(model: Model, measurement: Measurement, averages: int,
