@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from hamsas_cli import cli
 from hamsas_cli.cli.app import app
 from hamsas_cli.config.parameters import load_config, with_ip_variants
 from hamsas_cli.errors import ConfigError
@@ -74,6 +75,22 @@ def test_set_with_a_space_says_use_key_equals_value(command):
     line = one_line([command, "--set", "gas.vertical.frequency_hz", "0.04"])
     assert line.endswith("--set gas.vertical.frequency_hz: expected KEY=VALUE; use "
                          "--set gas.vertical.frequency_hz=0.04 (no space)"), line
+
+
+@pytest.mark.parametrize("words", [
+    ["--set", "gas.vertical.frequency_hz", "0.04", "configs/baseline.yaml"],
+    ["configs/baseline.yaml", "--set", "gas.vertical.frequency_hz", "0.04"],
+], ids=["set-first", "config-first"])
+def test_set_with_a_space_and_a_config_says_use_key_equals_value(words, monkeypatch, capsys):
+    """With a CONFIG argument too, the VALUE taken for CONFIG makes one word an "extra
+    argument" for click, a usage error before the command runs: the entry point's line
+    must still say to join KEY and VALUE (run as the ``hamsas`` script runs it)."""
+    monkeypatch.setattr(sys, "argv", ["hamsas", "modes", *words])
+    assert cli._run() == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.count("\n") == 1, err
+    assert err == ("hamsas: error: modes: --set gas.vertical.frequency_hz: expected KEY=VALUE; "
+                   "use --set gas.vertical.frequency_hz=0.04 (no space)\n"), err
 
 
 def test_a_partial_config_without_extends_is_told_to_add_it(tmp_path):

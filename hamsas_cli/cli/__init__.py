@@ -85,7 +85,7 @@ def _run() -> int:
         if type(exc).__name__ == "NoArgsIsHelpError":  # plain `hamsas`: the help
             exc.show()
             return 0
-        message = " ".join(exc.format_message().split())
+        message = _key_value_hint(sys.argv[1:]) or " ".join(exc.format_message().split())
         # the subcommand it is about ("modes: "), never "hamsas: " twice
         command = exc.ctx.command_path.partition(" ")[2] if getattr(exc, "ctx", None) else ""
         where = f"{command}: " if command else ""
@@ -97,6 +97,17 @@ def _run() -> int:
     except SystemExit as exc:
         return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     return code if isinstance(code, int) else 0
+
+
+def _key_value_hint(words: list[str]) -> str | None:
+    """``--set KEY VALUE`` (a space) read as described, when it is what made click's usage
+    error: VALUE took the CONFIG argument's place, and the config file became an "extra
+    argument". The line says to join them; None when no ``--set`` item lacks its ``=``."""
+    for option, item, value in zip(words, words[1:], [*words[2:], ""], strict=False):
+        if option == "--set" and "=" not in item and not item.startswith("-"):
+            return (f"--set {item}: expected KEY=VALUE; use --set {item}="
+                    f"{value if value and not value.startswith('-') else 'VALUE'} (no space)")
+    return None
 
 
 def _leave(code: int) -> None:
