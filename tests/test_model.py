@@ -19,7 +19,7 @@ from hamsas_cli.model.assembly import (
     freeze,
 )
 from hamsas_cli.solve.kernel import dynamic_stiffness
-from hamsas_cli.solve.modes import modes
+from hamsas_cli.solve.modes import generalized_eigh, modes
 from hamsas_cli.solve.transmissibility import transmissibility
 
 ASYMMETRIC = ("gas.stiffness_scale.vertical=[1.1, 1.0, 1.0, 1.0]",
@@ -151,6 +151,26 @@ def test_modes_baseline_count_and_groups(baseline):
     found = modes(assemble(baseline, 0.03))
     assert len(found) == 12
     assert sorted(m.dominant_dof.split(".")[1] for m in found).count("x") == 3
+
+
+def test_generalized_eigh_of_a_chain_and_of_a_coupled_mass():
+    """Two equal masses m in a chain wall-k-m-k-m: w^2 = (k/m)(3 -+ sqrt 5)/2 (the
+    textbook two-mass chain). With K = I and M = [[2, 1], [1, 2]] the eigenvalues are the
+    reciprocals of M's, 1/3 and 1. The shapes are M-orthonormal in both."""
+    k, m = 4.0, 2.0
+    stiffness = np.array([[2 * k, -k], [-k, k]])
+    mass = np.diag([m, m])
+    values, shapes = generalized_eigh(stiffness, mass)
+    # rtol: two eigenvalues of a 2x2 problem, a few round-offs each
+    np.testing.assert_allclose(values, (k / m) * np.array([3 - 5**0.5, 3 + 5**0.5]) / 2,
+                               rtol=1e-14)
+    np.testing.assert_allclose(shapes.T @ mass @ shapes, np.eye(2), atol=1e-14)
+    coupled = np.array([[2.0, 1.0], [1.0, 2.0]])
+    values, shapes = generalized_eigh(np.eye(2), coupled)
+    np.testing.assert_allclose(values, [1 / 3, 1.0], rtol=1e-14)
+    np.testing.assert_allclose(shapes.T @ coupled @ shapes, np.eye(2), atol=1e-14)
+    with pytest.raises(np.linalg.LinAlgError):  # M with a negative eigenvalue (-1)
+        generalized_eigh(np.eye(2), np.array([[1.0, 2.0], [2.0, 1.0]]))
 
 
 def test_exactly_singular_point_names_the_mode(baseline):

@@ -2,7 +2,7 @@
 
 Behaviour, not timing (``benchmarks/bench_startup.py`` measures the times): in a fresh
 interpreter, ``hamsas --help`` and ``hamsas modes`` leave the packages below unimported, and
-``hamsas modes`` the modules of hamsas it does not use.
+``hamsas modes`` scipy and the modules of hamsas it does not use.
 """
 
 from __future__ import annotations
@@ -37,10 +37,11 @@ MODEL = ("numpy", "pydantic", "yaml", "scipy", "hamsas_cli.config")
 
 
 #: ``hamsas modes`` prints a table: the model and the modal solver, none of the room's modules
-#: that draw, write files, budget noise, export state space or fit (cli/modes.py).
+#: that draw, write files, budget noise, export state space or fit (cli/modes.py), and not
+#: scipy: the modal solver's eigenproblem is numpy's (solve/modes.py: generalized_eigh).
 NOT_FOR_MODES = ("hamsas_cli.plots", "hamsas_cli.io.hdf5", "hamsas_cli.io.figures",
                  "hamsas_cli.noise", "hamsas_cli.solve.statespace", "hamsas_cli.fit",
-                 "hamsas_cli.studies", "hamsas_cli.cli.commands")
+                 "hamsas_cli.studies", "hamsas_cli.cli.commands", "scipy")
 
 
 @pytest.mark.parametrize(("argv", "unused"), [(["--help"], HEAVY + MODEL),

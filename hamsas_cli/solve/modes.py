@@ -49,6 +49,27 @@ class Mode:
     shape: np.ndarray
 
 
+def generalized_eigh(stiffness: np.ndarray, mass: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues (ascending) and eigenvectors of ``K phi = lambda M phi``, symmetric ``K``
+    and symmetric positive definite ``M``: ``lambda = w^2`` [rad^2/s^2] and the mode shapes
+    as columns, ``phi^T M phi = I``.
+
+    LAPACK's route for this problem (``?sygv``, which ``scipy.linalg.eigh(K, M)`` calls)
+    in numpy's linear algebra: with the Cholesky factor ``M = L L^T`` and ``y = L^T phi``
+    the problem is the standard symmetric one ``(L^-1 K L^-T) y = lambda y``, solved by
+    ``numpy.linalg.eigh`` (the same divide-and-conquer ``?syevd``); ``phi = L^-T y``.
+    Here rather than scipy's because importing scipy.linalg costs more than importing
+    numpy, and ``hamsas modes`` needs nothing else from it (benchmarks/bench_startup.py).
+    The two agree to the problem's conditioning: residuals ``|K phi - lambda M phi|``
+    alike (~1e-13 of ``|K| |phi|``). A mass matrix that is not positive definite raises
+    ``numpy.linalg.LinAlgError``, as scipy's does.
+    """
+    factor = np.linalg.cholesky(mass)
+    reduced = np.linalg.solve(factor, np.linalg.solve(factor, stiffness).T)
+    eigenvalues, y = np.linalg.eigh(reduced)  # reads one triangle: symmetric up to round-off
+    return eigenvalues, np.linalg.solve(factor.T, y)
+
+
 def modes(model: Model) -> list[Mode]:
     """Normal modes of the free coordinates, sorted by frequency.
 
@@ -65,15 +86,13 @@ def modes(model: Model) -> list[Mode]:
     that the stability tolerance lets through) has no Q: it is NaN, with a
     :class:`~hamsas_cli.errors.HamsasWarning` naming the mode.
     """
-    from scipy.linalg import eigh  # loads late (start-up: benchmarks/bench_startup.py)
-
     check_static_stability(model)
     result: list[Mode] = []
     for group in coupled_groups(model):
         idx = np.ix_(group, group)
         m, k = model.mass[idx], model.stiffness[idx]
         c, loss = model.damping[idx], model.loss[idx]
-        omega_sq, shapes = eigh(k, m)
+        omega_sq, shapes = generalized_eigh(k, m)
         for w2, phi in zip(omega_sq, shapes.T, strict=True):
             omega = math.sqrt(max(w2, 0.0))
             energy = np.abs(phi * (m @ phi))
