@@ -119,21 +119,50 @@ def one_line_error(result: Any) -> str:
     return lines[0]
 
 
+UNSAVED_FIGURES_MAIN = """
+import sys
+from unittest import mock
+from hamsas_cli.__main__ import main  # the script's signal handlers, before the heavy imports
+
+def empty_figure_file(self, fname, **kwargs):
+    if not hasattr(fname, "write"):  # a path; an open file (save_figure's) is left empty
+        open(fname, "wb").close()
+
+mock.patch("matplotlib.figure.Figure.savefig", empty_figure_file).start()
+sys.argv[0] = "hamsas"
+main()
+"""
+"""``python -c`` text of the ``hamsas`` script with :func:`unsaved_figures` in force."""
+
+
+def hamsas_argv(pixels: bool = True) -> list[str]:
+    """The start of a ``hamsas`` command line for a subprocess: ``python -m hamsas_cli``,
+    or (``pixels=False``) the same entry point with every figure built and saved as an
+    empty file, :func:`unsaved_figures` in the child. For a test of the process (its
+    signals, exit code, pipe) at a moment the figures are done or not yet begun: their
+    pixels are ~70 % of a small run's CPU (matplotlib's layout and PNG encoding) and say
+    nothing about the process; what they show is tested where they are saved for real."""
+    import sys
+
+    return [sys.executable, "-m", "hamsas_cli"] if pixels else [
+        sys.executable, "-c", UNSAVED_FIGURES_MAIN]
+
+
 class Paused:
     """A ``hamsas`` run in a fresh process and session, stopped at a pause point
     (:func:`hamsas_cli.interrupt.pause`) until a signal comes: a test sends it exactly
     there, never after a guessed delay, so it can neither miss the point nor pass because
     the run ended first."""
 
-    def __init__(self, args: list[str], point: str, cwd: Path) -> None:
+    def __init__(self, args: list[str], point: str, cwd: Path, pixels: bool = True) -> None:
+        """``pixels=False``: figures saved empty (:func:`hamsas_argv`)."""
         import subprocess
-        import sys
 
         from hamsas_cli.interrupt import PAUSE_ENV
 
         self.point = point
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "hamsas_cli", *args], cwd=cwd, text=True,
+            [*hamsas_argv(pixels), *args], cwd=cwd, text=True,
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True,
             env={**os.environ, "MPLBACKEND": "Agg", PAUSE_ENV: point})
         self.marker = f"hamsas: test: paused at {point}\n"

@@ -305,7 +305,7 @@ def test_a_scheduler_address_of_another_scheme_or_form_is_one_line(tmp_path, add
 
 # --------------------------------------------------------------------------- signals
 @pytest.mark.parametrize(("command", "point"), [
-    (["noise"], "wrote"), (["tune"], "wrote"),
+    (["noise", "--ip-freq", "0.03"], "wrote"), (["tune", "--ip-freq", "0.03"], "wrote"),
     (["transmissibility", "--points", "50", "--ip-freq", "0.03"], "wrote"),
     (["transmissibility", "--points", "50", "--ip-freq", "0.03"], "exit")])
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
@@ -314,8 +314,9 @@ def test_a_signal_at_the_wrote_line_is_answered_by_its_code_and_line(tmp_path, c
     """From just after the ``wrote`` line the default action used to kill the process
     (status -2 / -15, no line), or ``tune`` exited 0. The run pauses right after that
     line, or in its exit with the signals blocked, until the signal comes: the answer is
-    the signal's code and its one line, the run folder already published whole."""
-    run = Paused([*command, "--out", "run"], point, tmp_path)
+    the signal's code and its one line, the run folder already published whole. The
+    figures are saved empty (``pixels=False``): they are done before either point."""
+    run = Paused([*command, "--out", "run"], point, tmp_path, pixels=False)
     returncode, out, err = run.signal(signum)
     code, word = {signal.SIGINT: (130, "interrupted"), signal.SIGTERM: (143, "terminated")}[signum]
     assert (returncode, err) == (code, f"hamsas: {word}\n"), (returncode, err[-2000:])

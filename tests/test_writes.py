@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import Paused
+from conftest import Paused, hamsas_argv
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.root import app
@@ -36,7 +36,7 @@ def test_atomic_path_keeps_the_old_file_and_leaves_nothing_on_failure(tmp_path):
     assert _leftovers(tmp_path) == []
 
 
-def test_a_planted_symlink_never_redirects_a_write(tmp_path):
+def test_a_planted_symlink_never_redirects_a_write(tmp_path, no_figure_pixels):
     """Symlinks planted in an earlier run folder, at a file's name and at the old
     predictable temporary names: the folder is no longer the run hamsas wrote, so it is
     refused (issue 18) and the links' target is untouched; and a write through
@@ -109,8 +109,11 @@ def test_a_signal_mid_run_ends_it_with_its_code_and_no_temporary_file(tmp_path, 
     """A transmissibility run signalled exactly where it is computing (its staging folder
     made, nothing in it) and where it has staged every file but not its manifest: the
     documented exit code, one line on stderr, no traceback, nothing left (the run paused
-    at that point until the signal came: it cannot end first and skip the check)."""
-    run = Paused(["transmissibility", "--points", "200", "--out", "out"], point, tmp_path)
+    at that point until the signal came: it cannot end first and skip the check). At
+    ``staged`` the figures are staged too, saved empty (``pixels=False``: what a signal
+    does there does not depend on their pixels); at ``staging`` none is begun."""
+    run = Paused(["transmissibility", "--points", "200", "--out", "out"], point, tmp_path,
+                 pixels=point == "staging")
     returncode, out, err = run.signal(signum)
     assert (returncode, err) == (code, f"hamsas: {word}\n"), err[-2000:]
     assert run.before == "" and "wrote" not in out
@@ -217,9 +220,9 @@ def test_a_reader_that_closes_the_pipe_loses_no_run(tmp_path):
     """Review (issue 18): `hamsas ... | head -1` raised EPIPE at the first line after the
     reader left, inside the command: the run was discarded and the exit code was 1 (a bug's)
     with no line. The run now finishes, publishes its folder and exits 0."""
-    out = tmp_path / "run"
-    proc = subprocess.Popen([*HAMSAS, "transmissibility", "--points", "60", "--ip-freq", "0.03",
-                             "--out", str(out)], stdout=subprocess.PIPE,
+    out = tmp_path / "run"  # figures saved empty: the pipe is what is tested
+    proc = subprocess.Popen([*hamsas_argv(pixels=False), "transmissibility", "--points", "60",
+                             "--ip-freq", "0.03", "--out", str(out)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, env={**os.environ, "MPLBACKEND": "Agg"})
     proc.stdout.close()  # the reader is gone before the first line
     err = proc.stderr.read().decode()
