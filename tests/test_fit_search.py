@@ -102,8 +102,8 @@ def test_an_implausible_gain_is_refused(baseline):
                      650.0, 614.0, 0.5, 3.0, 2.0, False, ())
 
     def score(g):
-        p = FittedParameter("sensor_gain.gain", g, 0.001, "1", 1.0, *GAIN_RANGE)
         gain = Effect("sensor_gain", "x")
+        p = FittedParameter("sensor_gain.gain", g, 0.001, "1", 1.0, *GAIN_RANGE, gain, "gain")
         fit = ModelFit("sensor_gain(x)", (gain,), Model(baseline, 0.03), (p,),
                        np.zeros(3), np.zeros(3), 100.0, 8, 110.0, 106.0, 0.2, 1.0, 1.0, True,
                        ())

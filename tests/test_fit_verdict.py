@@ -161,7 +161,7 @@ def test_isolated_points_are_glitches_and_noise_makes_none():
 def _score(kind, values, error_db=0.2, phase_deg=1.0, delta_bic=500.0, at_bound=False):
     effect = Effect(kind, "z")
     params = tuple(FittedParameter(f"{kind}.{k}", v, 0.0, "1", v,
-                                   v if at_bound else v / 10, v * 10)
+                                   v if at_bound else v / 10, v * 10, effect, k)
                    for k, v in values.items())
     fit = ModelFit(effect.label, (effect,), Model(load_config(), 0.03), params, np.zeros(3),
                    np.zeros(3),

@@ -322,7 +322,7 @@ def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake]
         typer.echo(f"knob moved: {p.name} {declared:.4g} -> {_value(p)}")
     for label, own in result.effect_parameters():
         typer.echo(f"effect: {label}: " + (", ".join(
-            f"{p.name.split('.', 1)[1]} {_value(p)}" for p in own) or "no own parameter"))
+            f"{p.own} {_value(p)}" for p in own) or "no own parameter"))
     rows = [result.baseline] + ([result.final] if result.final is not result.baseline else [])
     if result.best is not None and result.best is not result.final:
         rows.append(result.best)

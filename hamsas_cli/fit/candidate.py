@@ -24,7 +24,7 @@ from hamsas_cli.config.effects import (
 )
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.config.types import accepted_range
-from hamsas_cli.fit.effects import Effect
+from hamsas_cli.fit.effects import Effect, prefix
 from hamsas_cli.fit.knobs import Knob
 
 Builder = Callable[[Parameters, dict[str, float]], Parameters]
@@ -44,6 +44,12 @@ class Candidate:
     starts: tuple[dict[str, float], ...] = field(default=({},))
     related: tuple[str, ...] = ()  # knobs of the baseline freed in its screening fit
     held: tuple[str, ...] = ()  # own knobs held at their start in its screening fit
+    owners: tuple[tuple[Effect, str], ...] = ()  # per own knob: its effect, its own name
+
+    def owner(self, k: int) -> tuple[Effect, str]:
+        """The effect whose parameter own knob ``k`` is, and the parameter's name there
+        (() ``owners``: the first effect's, by the knob's name)."""
+        return self.owners[k] if self.owners else (self.effect, self.knobs[k].name)
 
     @property
     def effect(self) -> Effect:
@@ -54,16 +60,19 @@ class Candidate:
     def label(self) -> str:
         return " + ".join(e.label for e in self.effects)
 
-    @property
-    def prefix(self) -> str:
-        """What the own parameters' names start with in the fit's report
-        (``sensor_calibration.frequency_hz``); a joint candidate's knobs carry it already."""
-        return f"{self.effect.kind}." if len(self.effects) == 1 else ""
+    def prefix(self, effects: tuple[Effect, ...]) -> str:
+        """What the own parameters' names start with in the fit's report of a model of
+        ``effects`` (:func:`~hamsas_cli.fit.effects.prefix`: ``sensor_calibration.``);
+        a joint candidate's knobs carry it already."""
+        if len(self.effects) > 1:
+            return ""
+        at = effects.index(self.effect) if self.effect in effects else len(effects)
+        return prefix(self.effect, effects[:at])
 
     @property
-    def flat_gain(self) -> bool:
-        """Whether it is the flat gain alone (a parameter the solver profiles out)."""
-        return self.effects == (self.effect,) and self.effect.kind == "sensor_gain"
+    def flat_gains(self) -> int:
+        """How many flat gains it adds (parameters the solver profiles out)."""
+        return sum(e.kind == "sensor_gain" for e in self.effects)
 
 
 ELEMENTS = {"little_pendulum_vertical": LittlePendulumVertical,
@@ -108,16 +117,22 @@ def within_schema(candidate: Candidate) -> Candidate | None:
 
 def joint_candidate(first: Candidate, second: Candidate) -> Candidate:
     """Two effects as one candidate, each one's own parameters named
-    ``<effect>.<parameter>`` (as the fit reports them one at a time)."""
-    def own(c: Candidate, v: dict[str, float]) -> dict[str, float]:
-        return {k.name: v[f"{c.effect.kind}.{k.name}"] for k in c.knobs}
+    ``<effect>.<parameter>`` (as the fit reports them one at a time;
+    ``<effect>(<where>).<parameter>`` for the second of two of one kind,
+    :func:`~hamsas_cli.fit.effects.prefix`)."""
+    pre = ((first, prefix(first.effect, ())), (second, prefix(second.effect, first.effects)))
+
+    def own(k: int, v: dict[str, float]) -> dict[str, float]:
+        c, p = pre[k]
+        return {knob.name: v[p + knob.name] for knob in c.knobs}
 
     def build(p: Parameters, v: dict[str, float]) -> Parameters:
-        return second.build(first.build(p, own(first, v)), own(second, v))
+        return second.build(first.build(p, own(0, v)), own(1, v))
 
-    knobs = tuple(replace(k, name=f"{c.effect.kind}.{k.name}")
-                  for c in (first, second) for k in c.knobs)
-    return Candidate(first.effects + second.effects, knobs, build)
+    pairs = [(replace(knob, name=p + knob.name), c.owner(i))
+             for c, p in pre for i, knob in enumerate(c.knobs)]
+    return Candidate(first.effects + second.effects, tuple(k for k, _ in pairs), build,
+                     owners=tuple(o for _, o in pairs))
 
 
 def distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:

@@ -7,7 +7,8 @@ are rendered from it, never parsed back.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from hamsas_cli.fit.knobs import Knob
@@ -82,6 +83,24 @@ than a factor 2 has a wrong channel, unit or sensitivity, not a calibration erro
 GAIN = Knob("sensor_gain.gain", *GAIN_RANGE, "1")
 """The flat gain of ``sensor_gain`` as a fitted parameter (profiled, never bounded by the
 solver; its bounds here are the plausible range)."""
+
+
+def prefix(effect: Effect, earlier: Sequence[Effect]) -> str:
+    """What the names of ``effect``'s own parameters start with in a model whose
+    ``earlier`` effects come before it: ``<kind>.`` (``sensor_calibration.frequency_hz``),
+    or ``<kind>(<where>).`` when an earlier one is of its kind elsewhere (two sensors'
+    gains: ``sensor_gain.gain`` and ``sensor_gain(x_s3).gain``): every name in a model is
+    one parameter's; the first effect of a kind keeps the plain name. Display only: which
+    effect a parameter belongs to is its :attr:`FittedParameter.effect`."""
+    clash = any(e.kind == effect.kind and e.where != effect.where for e in earlier)
+    return f"{effect.kind}({effect.where})." if clash else f"{effect.kind}."
+
+
+def gain_knobs(effects: Sequence[Effect]) -> tuple[tuple[Effect, Knob], ...]:
+    """Each ``sensor_gain`` of ``effects`` with its gain as a fitted parameter (:data:`GAIN`
+    named by :func:`prefix`), in order: the gains the solver profiles out."""
+    return tuple((e, replace(GAIN, name=prefix(e, effects[:k]) + "gain"))
+                 for k, e in enumerate(effects) if e.kind == "sensor_gain")
 
 
 def labels(effects: tuple[Effect, ...]) -> tuple[str, ...]:

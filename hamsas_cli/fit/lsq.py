@@ -2,7 +2,7 @@
 
 ``scipy.optimize.least_squares`` on the normalised log residual (:mod:`problem`), in
 coordinates relative to the start, with profile scans that look for a better basin and,
-for a measurement with a flat gain, that gain profiled out (docs/fitting.md, "Baseline
+for measurements with flat gains, those gains profiled out (docs/fitting.md, "Baseline
 fit"). Uncertainties come from the weighted Jacobian.
 
 Pure: arrays in, arrays out.
@@ -10,7 +10,6 @@ Pure: arrays in, arrays out.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 from contextlib import AbstractContextManager
 from typing import Literal
@@ -57,21 +56,26 @@ class Objective:
     """The normalised residual of a problem as a function of the solver's coordinates.
 
     The coordinates are relative to the start, ``x = ln(v / v0) / 0.3`` (a unit step is a
-    35 % change) or ``(v - v0) / (range / 20)`` for a signed knob. ``gain``: where a flat
-    gain ``g`` acts (``sensor_gain``'s ``Effect.where``: a DOF's sensors or one sensor,
-    :meth:`Problem.read_by`), or None; ``ln g`` only shifts ``Re r`` of the points read
-    there, so it is profiled out at every evaluation (its optimum is the weighted mean of
-    their ``Re r``: variable projection, exact).
+    35 % change) or ``(v - v0) / (range / 20)`` for a signed knob. ``gains``: where each
+    flat gain ``g_b`` acts (a ``sensor_gain``'s ``Effect.where``: a DOF's sensors or one
+    sensor, :meth:`Problem.read_by`); ``ln g_b`` only shifts ``Re r`` of the points read
+    there, so the gains are profiled out at every evaluation: ``ln g`` is the weighted
+    linear least squares of ``Re r`` on the blocks' indicator columns ``G``,
+    ``(G^T W G)^-1 G^T W Re r`` -- each block's weighted mean of ``Re r`` when the blocks
+    are disjoint, as one sensor's are from another's (variable projection, exact;
+    docs/fitting.md, "Flat gain").
     """
 
     def __init__(self, problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
-                 model: Callable[[np.ndarray], Model], gain: str | None) -> None:
+                 model: Callable[[np.ndarray], Model], gains: Sequence[str] = ()) -> None:
         self.problem, self.knobs = problem, tuple(knobs)
-        self.w_m = 1 / problem.sigma**2  # weights of Re r
-        self.gain = None  # 1 on the points the gain scales, 0 elsewhere
-        if gain is not None:
-            self.gain = problem.read_by(gain).astype(float)
-            self.w_g = self.gain * self.w_m / np.sum(self.gain * self.w_m)
+        w_m = 1 / problem.sigma**2  # weights of Re r
+        # (n, B): 1 on the points gain b scales, 0 elsewhere; (B, n): ln g = mean @ Re r
+        self.blocks = np.zeros((len(problem.frequency_hz), len(gains)))
+        for b, where in enumerate(gains):
+            self.blocks[problem.read_by(where), b] = 1.0
+        weighted = self.blocks.T * w_m
+        self.mean = np.linalg.solve(weighted @ self.blocks, weighted) if gains else None
         self.step = np.array([LOG_STEP if k.log else (k.upper - k.lower) / 20 for k in knobs])
         start = np.asarray(start, dtype=float)
         self.origin = np.array([k.to_x(v) for k, v in zip(knobs, start, strict=True)])
@@ -89,15 +93,15 @@ class Objective:
                          zip(self.knobs, self.origin + self.step * x, strict=True)])
 
     def log_ratio(self, x: np.ndarray) -> np.ndarray:
-        """``ln(data / model)`` at ``x``, the flat gain profiled out when there is one."""
+        """``ln(data / model)`` at ``x``, the flat gains profiled out when there are any."""
         r = self.problem.log_ratio(self.forward.response(x))
-        return r if self.gain is None else r - self.gain * np.sum(self.w_g * r.real)
+        return r if self.mean is None else r - self.blocks @ (self.mean @ r.real)
 
     def residual(self, x: np.ndarray) -> np.ndarray:
         return self.problem.weighted(self.log_ratio(x))
 
     def unprojected(self, x: np.ndarray) -> np.ndarray:
-        """``d z / d x`` with the gain held (:class:`Forward`'s, by linearised solves)."""
+        """``d z / d x`` with the gains held (:class:`Forward`'s, by linearised solves)."""
         p = self.problem
         d = -self.forward.log_jacobian(x, self.upper)  # d r / d x, r = ln(data / model)
         return (np.concatenate([d.real, d.imag])
@@ -105,18 +109,18 @@ class Objective:
 
     def jacobian(self, x: np.ndarray) -> np.ndarray:
         j = self.unprojected(x)
-        if self.gain is not None:  # minus d(ln g)/dx = the weighted mean of d Re r / dx over
-            n, sigma = len(self.problem.frequency_hz), self.problem.sigma  # the gain's points,
-            j[:n] -= np.outer(self.gain / sigma,  # in each of their real rows
-                              np.sum((self.w_g * sigma)[:, None] * j[:n], 0))
+        if self.mean is not None:  # minus d(ln g)/dx = mean @ d Re r / dx, in the gains'
+            n, sigma = len(self.problem.frequency_hz), self.problem.sigma  # real rows
+            j[:n] -= (self.blocks / sigma[:, None]) @ (self.mean @ (sigma[:, None] * j[:n]))
         return j
 
-    def gain_and_column(self, x: np.ndarray) -> tuple[float, np.ndarray]:
-        """The profiled gain at ``x`` and its column of the Jacobian, ``d z / d ln g``."""
+    def gains_and_columns(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The profiled gains at ``x`` ``(B,)`` and their columns of the Jacobian,
+        ``d z / d ln g_b`` ``(2N, B)``."""
         r = self.problem.log_ratio(self.forward.response(x))
-        g = math.exp(np.sum(self.w_g * r.real))
-        n = len(self.problem.frequency_hz)
-        return g, np.concatenate([-self.gain / self.problem.sigma, np.zeros(n)])
+        g = np.exp(self.mean @ r.real)
+        return g, np.concatenate([-self.blocks / self.problem.sigma[:, None],
+                                  np.zeros_like(self.blocks)])
 
 
 def one_solver_thread() -> AbstractContextManager[object]:
@@ -131,7 +135,7 @@ def one_solver_thread() -> AbstractContextManager[object]:
 
 def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
           model: Callable[[np.ndarray], Model], max_nfev: int, robust: bool = False,
-          scan: Literal["full", "coarse"] | None = None, gain: str | None = None
+          scan: Literal["full", "coarse"] | None = None, gains: Sequence[str] = ()
           ) -> tuple[np.ndarray, np.ndarray, float]:
     """Weighted least squares over ``knobs`` from ``start``. Returns (values, J, chi2).
 
@@ -142,18 +146,18 @@ def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
     first runs a Cauchy loss (residuals beyond a few sigma count less), which keeps a
     sharp feature that is still misplaced (a wand notch) from pushing the solver into a
     wrong basin; ``scan`` then looks for a better basin (:func:`profile_scan`) and refits
-    from it. ``gain``: where a flat gain acts (or None); that gain, profiled out
-    (:class:`Objective`), is returned after the knobs' values, its column after theirs
+    from it. ``gains``: where each flat gain acts; those gains, profiled out
+    (:class:`Objective`), are returned after the knobs' values, their columns after theirs
     in ``J`` (the unprojected Jacobian, for the uncertainties).
     """
     from scipy.optimize import least_squares  # loads late (start-up: benchmarks/bench_startup.py)
 
-    objective = Objective(problem, knobs, start, model, gain)
+    objective = Objective(problem, knobs, start, model, gains)
     o = objective
     options = dict(bounds=(o.lower, o.upper), method="trf", x_scale="jac", jac=o.jacobian,
                    ftol=1e-6, xtol=1e-6, gtol=1e-8)
     x, jac = o.x0, np.zeros((2 * len(problem.frequency_hz), 0))
-    if len(knobs):  # (a flat gain alone has nothing but itself to fit)
+    if len(knobs):  # (flat gains alone have nothing but themselves to fit)
         x0 = o.x0
         if robust:
             x0 = least_squares(o.residual, x0, loss="cauchy", f_scale=3.0, max_nfev=max_nfev,
@@ -167,11 +171,11 @@ def solve(problem: Problem, knobs: Sequence[Knob], start: Sequence[float],
             sol = least_squares(o.residual, x_scan, max_nfev=max_nfev, **options)
         x, jac = sol.x, sol.jac
     z = o.residual(x)
-    if gain is None:
+    if not gains:
         return o.values(x), jac / o.step, float(z @ z)
-    g, column = o.gain_and_column(x)
+    g, columns = o.gains_and_columns(x)
     jac = o.unprojected(x) / o.step if len(knobs) else jac
-    return np.r_[o.values(x), g], np.column_stack([jac, column]), float(z @ z)
+    return np.r_[o.values(x), g], np.column_stack([jac, columns]), float(z @ z)
 
 
 def profile_scan(residual: Callable[[np.ndarray], np.ndarray], x: np.ndarray,

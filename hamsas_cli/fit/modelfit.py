@@ -19,7 +19,7 @@ from typing import Literal
 import numpy as np
 
 from hamsas_cli.fit.candidate import Candidate
-from hamsas_cli.fit.effects import GAIN, Effect
+from hamsas_cli.fit.effects import Effect, gain_knobs
 from hamsas_cli.fit.knobs import Knob, Model
 from hamsas_cli.fit.lsq import solve, uncertainties
 from hamsas_cli.fit.problem import Problem
@@ -49,6 +49,8 @@ class FittedParameter:
     start: float
     lower: float
     upper: float
+    effect: Effect | None = None  # the effect whose own parameter it is (None: a knob)
+    own: str = ""  # its name among the effect's own (``frequency_hz``, ``gain``)
 
     @property
     def at_bound(self) -> bool:
@@ -134,11 +136,10 @@ def score(problem: Problem, label: str, effects: tuple[Effect, ...], model: Mode
           ) -> ModelFit:
     """A fitted model measured against the data and their noise."""
     response = problem.response(model)
-    gain = [p.value for p in fitted if p.name == GAIN.name]
-    if gain:  # a flat gain of one sensor's readings (sensor_gain): not in params
-        where = next((e.where for e in effects if e.kind == "sensor_gain"), None)
-        read = problem.read_by(where) if where is not None else True
-        response = np.where(read, response * gain[0], response)
+    for effect, knob in gain_knobs(effects):  # a flat gain of one sensor's readings
+        value = next((p.value for p in fitted if p.name == knob.name), None)  # (no param)
+        if value is not None:
+            response = np.where(problem.read_by(effect.where), response * value, response)
     r = problem.log_ratio(response)
     z = problem.weighted(r)
     chi2 = float(z @ z)
@@ -195,7 +196,7 @@ class _Screened:
 
 
 def _screen(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: Candidate,
-            current: dict[str, float], gain: str | None) -> _Screened:
+            current: dict[str, float], gains: tuple[str, ...]) -> _Screened:
     """The candidate's own parameters (and the knobs it names as related) fitted from each
     of its starts, the other knobs held at ``current``; held own knobs are freed after,
     from the best start."""
@@ -209,7 +210,7 @@ def _screen(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: Can
         screened = related + free
         x0 = [current[k.name] for k in related] + [start[k.name] for k in free]
         model = partial(_screening_model, base, candidate, current, related, start, free)
-        vals, jac_s, chi2 = solve(problem, screened, x0, model, max_nfev=15, gain=gain)
+        vals, jac_s, chi2 = solve(problem, screened, x0, model, max_nfev=15, gains=gains)
         if best is None or chi2 < best.chi2:
             best = _Screened(vals, chi2, jac_s, {**start, **{
                 k.name: float(x) for k, x in zip(free, vals[len(related):len(screened)],
@@ -241,12 +242,13 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
     if quick:
         max_nfev, scan = QUICK_NFEV, None
     own = candidate.knobs if candidate else ()
-    gain = next((e.where for e in effects if e.kind == "sensor_gain"), None)
+    profiled = gain_knobs(effects)
+    gains = tuple(e.where for e, _ in profiled)
     names = [k.name for k in knobs]
     current = {k.name: base.knob(k.name) for k in knobs}
     own_start: dict[str, float] = {}
     solved = tuple(knobs) + (() if screen_only else tuple(own))
-    prefix = candidate.prefix if candidate else ""
+    prefix = candidate.prefix(effects) if candidate else ""
     related = tuple(k for k in knobs if candidate and k.name in candidate.related)
     if candidate is not None and screening is not None:
         # Refit from a screening fit already made (its related and own values).
@@ -256,7 +258,7 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
                      for k in own}
     values, jac = np.array([current[n] for n in names]), np.zeros((0, len(knobs)))
     if candidate is not None and screening is None:
-        best = _screen(solving, base, knobs, candidate, current, gain)
+        best = _screen(solving, base, knobs, candidate, current, gains)
         own_start = best.own
         current.update({k.name: float(x) for k, x in zip(related, best.values, strict=False)})
         if screen_only:
@@ -268,25 +270,26 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
         # its screening fit. Then profile scans as asked (see lsq.profile_scan).
         values, jac, _ = solve(solving, solved, start, model, max_nfev=max_nfev,
                                robust=robust and candidate is None and not quick, scan=scan,
-                               gain=gain)
+                               gains=gains)
     else:
         start = [base.knob(k.name) for k in related] + [
             candidate.starts[0][k.name] for k in solved[len(related):]]
-    all_knobs = solved + ((GAIN,) if gain is not None else ())
-    start = list(start) + ([1.0] if gain is not None else [])
+    all_knobs = solved + tuple(k for _, k in profiled)
+    start = list(start) + [1.0] * len(profiled)
     sigma = uncertainties(all_knobs, values, jac)
     final, final_own = dict(current), dict(own_start)
-    for k, v in zip(solved, values, strict=False):  # (the gain, last, is no parameter)
+    for k, v in zip(solved, values, strict=False):  # (the gains, last, are no parameter)
         if k in own:
             final_own[k.name] = float(v)
         else:
             final[k.name] = float(v)
+    owners = [candidate.owner(own.index(k)) if k in own else (None, "") for k in solved]
+    owners += [(e, "gain") for e, _ in profiled]
     fitted = tuple(
         FittedParameter((prefix if k in own else "") + k.name, float(v), float(s), k.unit,
-                        float(s0), k.lower, k.upper)
-        for k, v, s, s0 in zip(all_knobs, values, sigma, start, strict=True))
+                        float(s0), k.lower, k.upper, *owner)
+        for k, v, s, s0, owner in zip(all_knobs, values, sigma, start, owners, strict=True))
     label = candidate.label if candidate else "baseline"
-    n_par = len(knobs) + len(own) + n_extra + bool(candidate is not None
-                                                   and candidate.flat_gain)
+    n_par = len(knobs) + len(own) + n_extra + (candidate.flat_gains if candidate else 0)
     return score(problem, label, effects, _assembled(base, candidate, final, final_own),
                  fitted, n_par, modes_of)

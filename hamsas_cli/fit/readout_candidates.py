@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import replace
+from itertools import combinations
 
 import numpy as np
 
@@ -26,7 +27,13 @@ from hamsas_cli.config.effects import (
 )
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.dofs import ANGULAR_DOFS, dof_group
-from hamsas_cli.fit.candidate import Builder, Candidate, distinct, within_schema
+from hamsas_cli.fit.candidate import (
+    Builder,
+    Candidate,
+    distinct,
+    joint_candidate,
+    within_schema,
+)
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Knob
 from hamsas_cli.fit.residuals import ResidualBand
@@ -204,6 +211,18 @@ def gain_candidate(dof: str, sensor: str | None = None) -> Candidate:
     return Candidate((Effect("sensor_gain", sensor or dof),), (), unchanged,
                      related=("gas.vertical.frequency_hz" if dof_group(dof) == "vertical"
                               else "ip_frequency_hz",))
+
+
+def gain_pair_candidates(dof: str, sensors: Sequence[str]) -> list[Candidate]:
+    """The flat gains of two of ``dof``'s ``sensors`` as one candidate, for every pair:
+    two sensors of a set off in gain (one 4 % high, another 6 % low) each leave the
+    model with one gain alone fitted to a compromise of its knobs that misfits the phase
+    too (a gain cannot change it); with both gains in one candidate the knobs stay the
+    sensors' truth. Profiled like one gain, no own knob; a pair with one clean sensor
+    loses to that sensor's gain alone by its extra parameter's BIC."""
+    one = {s: gain_candidate(dof, s) for s in sensors}
+    return [replace(joint_candidate(one[a], one[b]), related=one[a].related)
+            for a, b in combinations(sensors, 2)]
 
 
 SENSOR_COUPLING_BOUNDS = {"same": 0.3, "lever": 2.0, "per_metre": 2.0}

@@ -91,8 +91,7 @@ class FitResult:
         """Each effect of ``fit`` (default: the final model) with its own fitted
         parameters (``sensor_calibration.frequency_hz`` ...), in order."""
         fit = self.final if fit is None else fit
-        return [(e.label, [p for p in fit.parameters if p.name.startswith(e.kind + ".")])
-                for e in fit.effects]
+        return [(e.label, [p for p in fit.parameters if p.effect == e]) for e in fit.effects]
 
 
 def reason_text(verdict: Verdict, reason: str, current: ModelFit,

@@ -21,7 +21,7 @@ from hamsas_cli.fit.knobs import Knob, Model
 from hamsas_cli.fit.modelfit import CandidateScore, ModelFit, Modes, fit_model
 from hamsas_cli.fit.parallel import QUICK_BATCH, parallel
 from hamsas_cli.fit.problem import Problem
-from hamsas_cli.fit.readout_candidates import delay_estimate_s
+from hamsas_cli.fit.readout_candidates import delay_estimate_s, gain_pair_candidates
 from hamsas_cli.fit.sensor import moved_dofs
 from hamsas_cli.fit.verdict import implausible, physical, refusal, signature_present, significant
 
@@ -174,12 +174,12 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
     """The candidates of every DOF the problem's measurements read, each effect once (a
     plant effect shared by every measurement it touches; a readout effect of a DOF acting
     on the measurements that DOF's sensor read, or, when the set reads the DOF with two
-    or more sensors, of each sensor on its own measurements), a sensor's delay estimated
-    on its first measurement; a support frame resonance of every ground DOF driven (it
-    multiplies every measurement driven in that DOF, diagonal or ``input:``); a sensor
-    coupling into a DOF from each table DOF the current model moves under the drives of
-    that DOF's measurements, and from each other DOF the set reads with the plant coupling
-    that makes it visible."""
+    or more sensors, of each sensor on its own measurements, and the flat gains of every
+    two of them as one candidate), a sensor's delay estimated on its first measurement;
+    a support frame resonance of every ground DOF driven (it multiplies every measurement
+    driven in that DOF, diagonal or ``input:``); a sensor coupling into a DOF from each
+    table DOF the current model moves under the drives of that DOF's measurements, and
+    from each other DOF the set reads with the plant coupling that makes it visible."""
     pool: dict[Effects, Candidate] = {}
     f_min, f_max = float(s.problem.grid_hz[0]), float(s.problem.grid_hz[-1])
     model = current.model
@@ -198,10 +198,19 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
             for c in candidates(model.params, dof, current.bands, f_max, delay, first.input,
                                 seen, others, f_min_hz=f_min, sensor=sensor):
                 pool.setdefault(c.effects, c)
+        for c in gain_pair_candidates(dof, sensors) if len(sensors) > 1 else ():
+            pool.setdefault(c.effects, c)  # two sensors' gains at once
     for ground in dict.fromkeys(part.input for part in s.problem.parts):
         for c in support_candidates(model.params, ground, current.bands):
             pool.setdefault(c.effects, c)  # every ground DOF driven, off-diagonal ones too
     return list(pool.values())
+
+
+def _claim(effect: Effect) -> tuple[str, str]:
+    """What a claimed effect rules out of later rounds: a readout effect of its kind on its
+    own sensor (another sensor's may have one too: two mis-calibrated sensors of a set), a
+    plant effect of its kind anywhere (one element of the model's)."""
+    return effect.kind, effect.where if effect.readout else ""
 
 
 def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effects, Candidate]
@@ -209,9 +218,9 @@ def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effects, Cand
     """One round's candidates screened, looked at, refitted and scored against
     ``current``."""
     f = s.problem.grid_hz
-    done = {e.kind for e in current.effects}
+    done = {_claim(e) for e in current.effects}
     extra = current.n_parameters - len(s.knobs) + 1  # earlier effects' + this choice
-    pool = [c for c in _pool(s, current) if not any(e.kind in done for e in c.effects)
+    pool = [c for c in _pool(s, current) if not any(_claim(e) in done for e in c.effects)
             and all(signature_present(e, current, f) for e in c.effects)]
     known.update({c.effects: c for c in pool})
     # Coarse scans find a stuck knob too (the extra attenuation of an axial spring).
@@ -238,7 +247,7 @@ def _fair(s: Search, found: Found, scores: list[CandidateScore]) -> list[Candida
     restart = current.model.with_knobs({p.name: p.value for p in best.fit.parameters
                                         if p.name in s.names})
     again = s.fit(restart, None, current.effects, current.n_parameters - len(s.knobs))
-    again = replace(again, label=current.label)
+    again = _carried(replace(again, label=current.label), current)
     if again.bic >= current.bic:
         return scores
     if current is found.baseline:
@@ -266,8 +275,17 @@ def _claimed(found: Found, scores: list[CandidateScore], round_: int,
                      f"{best.fit.error_db:.3g} dB)")
     found.accepted.append(best)
     found.before.append(found.current)
-    found.current = best.fit
+    found.current = _carried(best.fit, found.current)
     return True
+
+
+def _carried(fit: ModelFit, before: ModelFit) -> ModelFit:
+    """``fit`` with the own parameters of the effects claimed before it that it held (a
+    round fits its candidate's own and the knobs): reported as their round fitted them."""
+    names = {p.name for p in fit.parameters}
+    held = tuple(p for p in before.parameters if p.effect is not None
+                 and p.effect in fit.effects and p.name not in names)
+    return replace(fit, parameters=fit.parameters + held) if held else fit
 
 
 def search(s: Search, baseline: ModelFit, first: Effects | None = None) -> Found:

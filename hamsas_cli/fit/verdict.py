@@ -115,12 +115,12 @@ def worse_error(model: ModelFit, fit: ModelFit) -> str:
 def implausible(effect: Effect, fit: ModelFit, frequency_hz: np.ndarray) -> str:
     """Why the fitted values of ``effect``'s own parameters are not physical, or ""."""
     f = frequency_hz
-    own = [p for p in fit.parameters if p.name.startswith(effect.kind + ".")]
-    values = {p.name.split(".", 1)[1]: p.value for p in own}
+    own = [p for p in fit.parameters if p.effect == effect]
+    values = {p.own: p.value for p in own}
     if "gain" in values and not GAIN_RANGE[0] < values["gain"] < GAIN_RANGE[1]:
         return (f"flat gain {values['gain']:.3g} outside {GAIN_RANGE[0]:g}-{GAIN_RANGE[1]:g} "
                 "(a wrong channel or unit, not a calibration error)")
-    at_bound = [p.name.split(".", 1)[1] for p in own if p.at_bound]
+    at_bound = [p.own for p in own if p.at_bound]
     if at_bound:
         return f"{', '.join(at_bound)} at its bound"
     if "modal_mass_fraction" in values and values["modal_mass_fraction"] > MAX_MODAL_MASS_FRACTION:
