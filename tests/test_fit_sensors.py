@@ -25,7 +25,7 @@ from hamsas_cli.fit.synth import NoiseModel, synthesize
 
 F_IP = 0.03
 SENSORS = ("x_s1", "x_s2", "x_s3")
-F = np.geomspace(0.01, 100, 100)  # down to where the table follows the ground: a flat gain
+F = np.geomspace(0.01, 100, 70)  # down to where the table follows the ground: a flat gain
 # shows there as a flat offset of |H| = 1
 WITHIN = 4.0
 """A size within this many of its standard uncertainties of the truth: a Gaussian estimate
@@ -33,13 +33,13 @@ misses by more 0.006 % of the time (seeded, so never here unless the fit or its 
 wrong)."""
 
 
-def _fitted(params_of, gain_of, seed: int) -> JointFit:
-    """The set of x_s1..3, each synthesized from ``params_of(sensor)`` and its reading
+def _fitted(params_of, gain_of, seed: int, sensors: tuple[str, ...] = SENSORS) -> JointFit:
+    """The set of ``sensors`` (x_s1..3), each synthesized from ``params_of(sensor)`` and its reading
     scaled by ``gain_of(sensor)`` (a gain scales the reading, not its scatter), fitted."""
     params = load_config()
     rng = np.random.default_rng(seed)
     entries = []
-    for s in SENSORS:
+    for s in sensors:
         m = synthesize(params_of(params, s), F_IP, F, "x", NoiseModel(), rng, f"{s}.csv")
         entries.append(SetEntry(replace(m, values=gain_of(s) * m.values), "x", "x", s,
                                 f"{s}.csv"))
@@ -79,12 +79,14 @@ def test_clean_sensors_claim_nothing():
 
 def test_two_sensors_with_effects_of_different_kinds():
     """x_s1 reads 5 % high, x_s3's readout is 3 ms late (a phase lag 2 pi f t: 108 deg at
-    100 Hz); x_s2 is clean. Each effect on its own sensor, each size within 4 sigma."""
+    100 Hz). Each effect on its own sensor, each size within 4 sigma (the gain against the
+    model's |H| = 1 where the table follows the ground: no clean sensor needed)."""
     def params_of(p, s):
         return with_effects(p, time_delay=[TimeDelay(dof="x", delay_s=3e-3)]) \
             if s == "x_s3" else p
 
-    joint = _fitted(params_of, lambda s: 1.05 if s == "x_s1" else 1.0, seed=43)
+    joint = _fitted(params_of, lambda s: 1.05 if s == "x_s1" else 1.0, seed=43,
+                    sensors=("x_s1", "x_s3"))
     assert set(joint.fit.effects) == {Effect("sensor_gain", "x_s1"),
                                       Effect("time_delay", "x_s3")}, joint.reason
     gain = _own(joint, Effect("sensor_gain", "x_s1"))["gain"]

@@ -63,7 +63,7 @@ class Objective:
     linear least squares of ``Re r`` on the blocks' indicator columns ``G``,
     ``(G^T W G)^-1 G^T W Re r`` -- each block's weighted mean of ``Re r`` when the blocks
     are disjoint, as one sensor's are from another's (variable projection, exact;
-    docs/fitting.md, "Flat gain").
+    docs/fitting.md, "The loop", 3: `sensor_gain`).
     """
 
     def __init__(self, problem: Problem, knobs: Sequence[Knob], start: Sequence[float],

@@ -209,8 +209,11 @@ def _pool(s: Search, current: ModelFit) -> list[Candidate]:
 def _claim(effect: Effect) -> tuple[str, str]:
     """What a claimed effect rules out of later rounds: a readout effect of its kind on its
     own sensor (another sensor's may have one too: two mis-calibrated sensors of a set), a
-    plant effect of its kind anywhere (one element of the model's)."""
-    return effect.kind, effect.where if effect.readout else ""
+    plant effect of its kind anywhere (one element of the model's), a sensor coupling of
+    any pair (as before sensors had their own: a second coupling into one sensor from
+    another DOF is untested on the blind families)."""
+    apart = effect.readout and effect.kind != "sensor_coupling"
+    return effect.kind, effect.where if apart else ""
 
 
 def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effects, Candidate]
