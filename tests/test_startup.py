@@ -38,10 +38,11 @@ MODEL = ("numpy", "pydantic", "yaml", "scipy", "hamsas_cli.config")
 
 #: ``hamsas modes`` prints a table: the model and the modal solver, none of the room's modules
 #: that draw, write files, budget noise, export state space or fit (cli/modes.py), and not
-#: scipy: the modal solver's eigenproblem is numpy's (solve/modes.py: generalized_eigh).
+#: scipy: the modal solver's eigenproblem is numpy's (solve/modes.py: generalized_eigh); nor
+#: numpy.ma, which ``np.unique`` imports (numpy 2.4; model/assembly.py: coupled_groups).
 NOT_FOR_MODES = ("hamsas_cli.plots", "hamsas_cli.io.hdf5", "hamsas_cli.io.figures",
                  "hamsas_cli.noise", "hamsas_cli.solve.statespace", "hamsas_cli.fit",
-                 "hamsas_cli.studies", "hamsas_cli.cli.commands", "scipy")
+                 "hamsas_cli.studies", "hamsas_cli.cli.commands", "scipy", "numpy.ma")
 
 
 @pytest.mark.parametrize(("argv", "unused"), [(["--help"], HEAVY + MODEL),

@@ -251,7 +251,10 @@ def coupled_groups(model: Model) -> list[np.ndarray]:
     linked = coupling_pattern((model.mass, model.stiffness, model.damping, model.loss),
                               model.n_free)
     labels = component_labels(linked)
-    return [np.flatnonzero(labels == g) for g in np.unique(labels)]
+    # a group's label is its lowest coordinate, the one labelled with itself (np.unique
+    # would do, and import numpy.ma at start-up: tests/test_startup.py)
+    lowest = np.flatnonzero(labels == np.arange(len(labels)))
+    return [np.flatnonzero(labels == g) for g in lowest]
 
 
 def component_labels(linked: np.ndarray) -> np.ndarray:
