@@ -18,6 +18,7 @@ import argparse
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -95,12 +96,15 @@ def growth_bytes(args: list[str], folder: str) -> int:
     return json.loads(last)["growth"]
 
 
-def measure(args: list[str], estimate=estimate_bytes) -> tuple[float, int]:
+def measure(args: list[str], estimate=estimate_bytes, prepare=_prepare) -> tuple[float, int]:
     """(estimate, measured growth) [bytes] of one command line, each in a fresh folder;
-    ``estimate(args, folder)`` may refuse the command some other way (in-process)."""
+    ``estimate(args, folder)`` may refuse the command some other way (in-process), and
+    ``prepare(args, folder)`` make its input files another way. The input is made once
+    and copied to the second folder (a fit's measured file: one synth, not two)."""
     with tempfile.TemporaryDirectory() as a, tempfile.TemporaryDirectory() as b:
-        _prepare(args, a)
-        _prepare(args, b)
+        prepare(args, a)
+        for name in os.listdir(a):
+            shutil.copy(os.path.join(a, name), b)
         return estimate(args, a), growth_bytes(args, b)
 
 

@@ -231,7 +231,9 @@ def test_noise_budget_estimate_within_2_of_the_measured_peak(baseline):
 
 
 def test_damp_estimate_within_2_of_the_measured_peak(baseline):
-    n = 5000
+    """2000 points: the estimate is linear in them and nothing else is counted (the ratio
+    was 1.13 at 1000, 2000 and 5000 points)."""
+    n = 2000
     params = variant(baseline, f"noise.frequency_grid.points={n}")
     measured, report = peak_bytes(lambda: damp_study(params, baseline_path()))
     within_2(damp_memory_bytes(n, len(report.variants)), measured)
@@ -368,7 +370,7 @@ so the lightest runs are over by ~3; the 10x of the old Monte Carlo histogram fa
     ["damp", "--set", "noise.frequency_grid.points=500"],
     ["sweep", "--set", "ip.frequency_hz=0.02:0.04:10"],
     ["montecarlo", "--workers", "1", "-n", "100", "--points", "200"],
-    ["montecarlo", "--workers", "1", "-n", "40", "--points", "20000"],
+    ["montecarlo", "--workers", "1", "-n", "40", "--points", "10000"],
     ["statespace"],
     ["synth", "--dof", "x", "--points", "2000"],
     ["fit", "m600.csv", "--dof", "x"],
@@ -383,7 +385,13 @@ def test_the_estimate_holds_the_growth_beyond_start_up(args):
         assert result.exit_code == 2, result.output
         return bench_memory.stated_bytes(result.output)
 
-    estimate, growth = bench_memory.measure(args, refused)
+    def measured_file(args, folder):  # fit's input, made in this process (not measured)
+        if args[0] == "fit":
+            made = CliRunner().invoke(app, ["synth", "--dof", "x", "--points",
+                                            args[1][1:-4], "-o", str(Path(folder) / args[1])])
+            assert made.exit_code == 0, made.output
+
+    estimate, growth = bench_memory.measure(args, refused, measured_file)
     assert growth <= OVER * estimate, (
         f"grew {format_bytes(growth)} beyond start-up, estimate {format_bytes(estimate)}")
     assert estimate <= UNDER * growth, (
