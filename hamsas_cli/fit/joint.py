@@ -29,7 +29,7 @@ import numpy as np
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
 from hamsas_cli.fit.knobs import Model
-from hamsas_cli.fit.loop import forms_with_effects, reformed
+from hamsas_cli.fit.loop import reformed_both_ways
 from hamsas_cli.fit.lsq import one_solver_thread
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.modelfit import (
@@ -44,7 +44,7 @@ from hamsas_cli.fit.modelfit import (
 from hamsas_cli.fit.noise import local_scatter, scaled_sigma, standard_error
 from hamsas_cli.fit.problem import Part, Problem, stacked
 from hamsas_cli.fit.residuals import LINE_SIGMA, measurement_lines
-from hamsas_cli.fit.rounds import Found, Search, search
+from hamsas_cli.fit.rounds import Search, search
 
 
 @dataclass(frozen=True)
@@ -151,18 +151,6 @@ def _formed(problem: Problem, fit: ModelFit, modes_of: Modes, declared: Model,
     return problem, baseline, modes_of, scales, forms
 
 
-def _rounds(problem: Problem, start: ModelFit, modes_of: Modes, declared: Model,
-            max_effects: int, say: Callable[[str], None], chosen: list[FormHypothesis],
-            forms: bool) -> tuple[Found, list[FormHypothesis]]:
-    """The rounds of candidates from ``start`` (:func:`~hamsas_cli.fit.rounds.search`), then
-    (``forms``) the forms chosen again with the effects found."""
-    knobs = problem.knobs(start.model.params)  # (a mixed form has a knob more)
-    s = Search(problem, knobs, modes_of, {k.name: declared.knob(k.name) for k in knobs},
-               max_effects, say)
-    found = search(s, start)
-    return found, (reformed(s, found, chosen, declared) if forms else chosen)
-
-
 def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: int = 10,
                      max_effects: int = 0, progress: Callable[[str], None] | None = None,
                      forms: bool = True) -> JointFit:
@@ -212,28 +200,11 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
             say("model forms decided")
         if max_effects == 0 or fit.consistent_with_noise:
             return JointFit(problem, fit, scales, fit, forms=tuple(chosen))
-        found, after = _rounds(problem, fit, modes_of, model, max_effects, say, chosen, forms)
-        if fit is not declared_fit and not found.current.consistent_with_noise:
-            # A form changed before any effect may mimic part of a missing one (a mixed IP
-            # loss taking part of a tilt, which a shelf then took for the rest): the
-            # rounds from the declared forms too, on the same weights, the better end kept
-            # (at the noise first, then BIC), as a single fit tries its runner-up's way.
-            say("the rounds again from the declared forms")
-            start = score(problem, "joint", (), declared_fit.model, declared_fit.parameters,
-                          declared_fit.n_parameters, declared_modes)
-            other, other_forms = _rounds(problem, start, declared_modes, model, max_effects,
-                                         say, [replace(h, chosen=h.declared) for h in chosen],
-                                         forms)
-            # the changed choices decided again with the effects in (their table too)
-            dims = [h.dimension for h in chosen if h.chosen and not h.declared]
-            names = {k.name for k in problem.knobs(model.params)}
-            other.current, table = forms_with_effects(problem, other.current, declared_modes,
-                                                      model, names, dims)
-            other_forms = [h for h in other_forms if h.dimension not in dims] + table
-            if (other.current.consistent_with_noise, -other.current.bic) > (
-                    found.current.consistent_with_noise, -found.current.bic):
-                found, after = other, other_forms
-        chosen = after
+        knobs = problem.knobs(fit.model.params)  # (a mixed form has a knob more)
+        s = Search(problem, knobs, modes_of, {k.name: model.knob(k.name) for k in knobs},
+                   max_effects, say)
+        found, chosen = reformed_both_ways(s, search(s, fit), chosen, declared_fit,
+                                           declared_modes, model)
     baseline = replace(found.baseline, label="joint")
     return JointFit(problem, replace(found.current, label="joint"), scales, baseline,
                     tuple(found.tried), tuple(found.accepted), found.reason, tuple(chosen))

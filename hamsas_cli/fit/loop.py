@@ -178,19 +178,24 @@ def _formed(w: _Weighted, declared: Model, progress: Callable[[str], None]
     return w, forms
 
 
-def _searched(s: Search, baseline: ModelFit, max_effects: int) -> Found:
+def _searched(s: Search, baseline: ModelFit) -> Found:
     """The rounds, and once round 1's runner-up's own way when the winner's does not reach
     the noise: two effects that each explain part of a low-frequency residual (a sensor
     calibration and a tilt, blind case b2024_042) -- the first round's winner may leave the
     second no way to the noise, where the runner-up would."""
     found = search(s, baseline)
     others = runner_up(found)
-    if max_effects >= 2 and not found.current.consistent_with_noise and others:
+    if s.max_effects >= 2 and not found.current.consistent_with_noise and others:
         other_way = search(s, baseline, first=others[0].effects)
-        if (other_way.current.consistent_with_noise, -other_way.current.bic) > (
-                found.current.consistent_with_noise, -found.current.bic):
+        if _better(other_way, found):
             return other_way
     return found
+
+
+def _better(one: Found, other: Found) -> bool:
+    """Whether ``one`` ends better than ``other``: at the noise first, then by BIC."""
+    return ((one.current.consistent_with_noise, -one.current.bic)
+            > (other.current.consistent_with_noise, -other.current.bic))
 
 
 def reformed(s: Search, found: Found, forms: list[FormHypothesis], declared: Model
@@ -230,6 +235,43 @@ def forms_with_effects(problem: Problem, current: ModelFit, modes_of: Modes, dec
         p for p in current.parameters if p.name not in knob_names)), table
 
 
+def reformed_both_ways(s: Search, found: Found, forms: list[FormHypothesis], start: ModelFit,
+                       start_modes: Modes, declared: Model,
+                       searched: Callable[[Search, ModelFit], Found] = search,
+                       ) -> tuple[Found, list[FormHypothesis]]:
+    """After the rounds (``found``, from the forms chosen before any effect: ``forms``):
+    the forms chosen again with the effects in (:func:`reformed`), and, when a form had
+    changed and the noise is not reached, the rounds again from the declared forms, the
+    better end kept (at the noise first, then BIC), with its hypotheses.
+
+    A form changed before any effect may mimic part of a missing one: a mixed IP loss takes
+    part of an x tilt, and a shelf then takes the rest (unexplained). So the rounds run
+    from ``start`` too (the declared forms refitted, no effect; ``start_modes`` its other
+    modes) on the weights of ``s.problem``, the choices decided again with the effects in
+    (the changed ones by :func:`forms_with_effects`). That second search runs only in that
+    case (a form changed, the noise not reached): a fit whose forms stay declared, or whose
+    rounds reach the noise, never pays for it. One home for a single fit and a set
+    (``searched``: a single fit's rounds with their runner-up's way, a set's plain
+    :func:`~hamsas_cli.fit.rounds.search`).
+    """
+    dims = [h.dimension for h in forms if h.chosen and not h.declared]
+    after = reformed(s, found, forms, declared)
+    if not dims or not s.max_effects or found.current.consistent_with_noise:
+        return found, after
+    s.progress("the rounds again from the declared forms")
+    start = score(s.problem, found.baseline.label, (), start.model, start.parameters,
+                  start.n_parameters, start_modes)
+    knobs = s.problem.knobs(start.model.params)  # (a mixed form has a knob more)
+    s = replace(s, knobs=knobs, modes_of=start_modes,
+                declared={k.name: declared.knob(k.name) for k in knobs})
+    other = searched(s, start)
+    other_forms = reformed(s, other, [replace(h, chosen=h.declared) for h in forms], declared)
+    other.current, table = forms_with_effects(s.problem, other.current, start_modes, declared,
+                                              s.names, dims)
+    other_forms = [h for h in other_forms if h.dimension not in dims] + table
+    return (other, other_forms) if _better(other, found) else (found, after)
+
+
 def _fit_measurement(model: Model, measurement: Measurement, averages: int,
                      max_effects: int, progress: Callable[[str], None]) -> FitResult:
     f = measurement.frequency_hz
@@ -238,7 +280,7 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
         raise DataError(f"{measurement.source}: {len(f)} points: expected more than the "
                         f"{len(knobs)} parameters fitted for {measurement.dof}")
     problem, lines, sigma_source = _first_problem(model, measurement, averages)
-    w = _declared_fit(model, problem, lines)
+    w = declared = _declared_fit(model, problem, lines)
     weights = 1 / w.sigma**2  # lines and glitches included
     n_eff = float(weights.sum() ** 2 / np.sum(weights**2))
     w, forms = _formed(w, model, progress)
@@ -249,8 +291,8 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     knobs = w.problem.knobs(w.baseline.model.params)
     s = Search(w.problem, knobs, w.modes_of, {k.name: model.knob(k.name) for k in knobs},
                max_effects, progress)
-    found = _searched(s, w.baseline, max_effects)
-    forms = reformed(s, found, forms, model)
+    found, forms = reformed_both_ways(s, _searched(s, w.baseline), forms, declared.baseline,
+                                      declared.modes_of, model, _searched)
     current, baseline = found.current, found.baseline
     far_baseline = far_knobs(baseline.parameters, s.declared)
     far_current = far_knobs(current.parameters, s.declared)
