@@ -159,3 +159,23 @@ def test_a_set_whose_truth_has_another_damping_form_chooses_it_once(case):
     assert joint.fit.model.params.gas.vertical.damping.type == "hysteretic"
     assert joint.fit.consistent_with_noise, joint.fit.reduced_chi2
     assert all(fit.consistent_with_noise for fit in entry_fits(joint))
+
+
+def test_an_entry_without_coherence_has_a_file_alones_first_noise():
+    """Clean x data (their GAS notch near 48 Hz, the floor's coherence dip) as a set of one,
+    with their coherence and without it (a DTT text export): both at the noise, no band in
+    the dip, as for the file alone (tests/test_fit_report.py). The entry's first standard
+    errors are the file alone's (``loop.first_problem``: an in-band part and a sensor
+    floor); from a sliding window alone, the set without coherence ended off the noise."""
+    params = load_config()
+    rng = np.random.default_rng(2)
+    true, ip, _ = perturbed(params, F_IP, "x", rng, 0.1)
+    m = synthesize(true, ip, np.geomspace(0.01, 100, 200), "x", NoiseModel(), rng, "x.csv")
+    bare = replace(m, coherence=None, source="dtt.txt")
+    dip = m.frequency_hz[m.coherence < 0.95]
+    for data in (m, bare):
+        entry = SetEntry(data, "x", "x", "table.x", data.source)
+        joint = fit_measurements(Model(params, F_IP), MeasurementSet((entry,), "s", "s.yaml"))
+        assert joint.fit.consistent_with_noise, data.source
+        assert not any(b.stop_hz >= dip.min() and b.start_hz <= dip.max()
+                       for b in joint.fit.bands), (data.source, joint.fit.bands)

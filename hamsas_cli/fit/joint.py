@@ -29,7 +29,7 @@ import numpy as np
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
 from hamsas_cli.fit.knobs import Model
-from hamsas_cli.fit.loop import reformed_both_ways
+from hamsas_cli.fit.loop import first_problem, reformed_both_ways
 from hamsas_cli.fit.lsq import one_solver_thread
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.modelfit import (
@@ -41,9 +41,9 @@ from hamsas_cli.fit.modelfit import (
     other_modes,
     score,
 )
-from hamsas_cli.fit.noise import local_scatter, scaled_sigma, standard_error
+from hamsas_cli.fit.noise import scaled_sigma, scatter_sigma
 from hamsas_cli.fit.problem import Part, Problem, stacked
-from hamsas_cli.fit.residuals import LINE_SIGMA, measurement_lines
+from hamsas_cli.fit.residuals import LINE_SIGMA
 from hamsas_cli.fit.rounds import Search, search
 
 
@@ -88,20 +88,13 @@ class JointFit:
 
 
 def _entry_problem(model: Model, entry: SetEntry, averages: int) -> Problem:
-    """One entry's data as a problem: standard errors from its coherence (or its scatter
-    about the declared model), its measurement lines given no weight."""
+    """One entry's data as a problem, as a file alone
+    (:func:`~hamsas_cli.fit.loop.first_problem`: its first noise estimate, its measurement
+    lines given no weight)."""
     m = entry.measurement
-    data_log = np.log(m.values)
     part = Part(entry.dof, entry.input_dof, entry.channel, m.source, 0, len(m),
                 m.coherence is not None)
-    problem = Problem((part,), m.frequency_hz, data_log, np.ones(len(m)))
-    if m.coherence is not None:
-        sigma = standard_error(m.coherence, m.averages or entry.averages or averages)
-    else:
-        sigma = local_scatter(data_log - np.log(problem.response(model)))
-    for line in measurement_lines(m.frequency_hz, data_log, sigma, m.coherence):
-        sigma[list(line.points)] = LINE_SIGMA
-    return problem.with_sigma(sigma)
+    return first_problem(model, m, part, entry.averages or averages)[0]
 
 
 def _rescaled(problem: Problem, log_ratio: np.ndarray, scales: Sequence[float] | None = None
@@ -142,7 +135,8 @@ def _formed(problem: Problem, fit: ModelFit, modes_of: Modes, declared: Model,
         for k in loose:
             points = problem.parts[k].points
             lines = problem.sigma[points] >= LINE_SIGMA / 10
-            own = local_scatter(problem.data_log[points] - np.log(baseline.response[points]))
+            own = scatter_sigma(problem.data_log[points] - np.log(baseline.response[points]),
+                                problem.data_log[points].real)
             sigma[points] = np.where(lines, LINE_SIGMA, own)
         problem, scales = _rescaled(problem.with_sigma(sigma), baseline.log_ratio,
                                     [None if k in loose else s for k, s in enumerate(scales)])

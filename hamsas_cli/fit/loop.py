@@ -86,14 +86,25 @@ def _with_lines(sigma: np.ndarray, lines: list[MeasurementLine]) -> np.ndarray:
     return sigma
 
 
-def _first_problem(model: Model, m: Measurement, averages: int
-                   ) -> tuple[Problem, list[MeasurementLine], str]:
-    """The measurement as a problem: standard errors from its coherence (or its scatter
-    about the declared model), its measurement lines given no weight."""
-    f = m.frequency_hz
+def first_problem(model: Model, m: Measurement, part: Part, averages: int
+                  ) -> tuple[Problem, list[MeasurementLine], str]:
+    """A measurement as a problem, its first noise estimate: standard errors from its
+    coherence (``m.averages``, else ``averages``), or without one its scatter about the
+    declared model (:func:`~hamsas_cli.fit.noise.scatter_sigma`: an in-band part and a
+    sensor floor, the local scatter where that is larger); its measurement lines found and
+    given no weight. One home for a single fit and every entry of a set.
+
+    Returns
+    -------
+    problem : Problem
+        ``part`` (its points ``[0, len(m))``) with those standard errors.
+    lines : list of MeasurementLine
+        The measurement lines (reported, not fitted).
+    source : str
+        Where the standard errors came from, in words.
+    """
     data_log = np.log(m.values)
-    part = Part(m.dof, m.dof, m.dof, m.source, 0, len(f), m.coherence is not None)
-    problem = Problem((part,), f, data_log, np.ones(len(f)))
+    problem = Problem((part,), m.frequency_hz, data_log, np.ones(len(m)))
     n_avg = m.averages or averages
     if m.coherence is not None:
         sigma = standard_error(m.coherence, n_avg)
@@ -101,7 +112,7 @@ def _first_problem(model: Model, m: Measurement, averages: int
     else:
         sigma = scatter_sigma(data_log - np.log(problem.response(model)), data_log.real)
         source = "scatter of the data (no coherence given)"
-    lines = measurement_lines(f, data_log, sigma, m.coherence)
+    lines = measurement_lines(m.frequency_hz, data_log, sigma, m.coherence)
     if lines:  # reported, not fitted: their points carry (almost) no weight
         sigma = _with_lines(sigma, lines)
     return problem.with_sigma(sigma), lines, source
@@ -279,7 +290,9 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     if len(f) <= len(knobs):
         raise DataError(f"{measurement.source}: {len(f)} points: expected more than the "
                         f"{len(knobs)} parameters fitted for {measurement.dof}")
-    problem, lines, sigma_source = _first_problem(model, measurement, averages)
+    part = Part(measurement.dof, measurement.dof, measurement.dof, measurement.source, 0,
+                len(f), measurement.coherence is not None)
+    problem, lines, sigma_source = first_problem(model, measurement, part, averages)
     w = declared = _declared_fit(model, problem, lines)
     weights = 1 / w.sigma**2  # lines and glitches included
     n_eff = float(weights.sum() ** 2 / np.sum(weights**2))
