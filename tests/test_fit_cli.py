@@ -71,7 +71,8 @@ def test_fit_writes_every_output_and_the_fitted_config_loads_everywhere(tmp_path
     assert not list(tmp_path.rglob("*.tmp"))
 
 
-def test_a_fitted_config_with_extra_coordinates_exports_to_state_space(tmp_path):
+def test_a_fitted_config_with_extra_coordinates_exports_to_state_space(tmp_path,
+                                                                       no_figure_pixels):
     data = tmp_path / "lpv.csv"
     r = runner.invoke(app, ["synth", CONFIG, "--dof", "z", "--effect",
                             "little_pendulum_vertical", "--seed", "6", "--points", "200",
@@ -129,7 +130,7 @@ def test_a_usage_error_is_one_line_from_the_script_too():
     assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
 
 
-def test_config_is_optional_for_synth_and_fit(tmp_path):
+def test_config_is_optional_for_synth_and_fit(tmp_path, no_figure_pixels):
     # as on every other command: without a config the shipped baseline is the model
     data = tmp_path / "d.csv"
     r = runner.invoke(app, ["synth", "--dof", "z", "--seed", "2", "--points", "120",

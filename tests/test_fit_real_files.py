@@ -51,7 +51,7 @@ def test_every_real_file_is_run():
 
 
 @pytest.mark.parametrize("name", sorted(REAL))
-def test_a_real_file_gets_a_verdict_or_one_line(tmp_path, name):
+def test_a_real_file_gets_a_verdict_or_one_line(tmp_path, no_figure_pixels, name):
     options, code = REAL[name]
     out = tmp_path / "fit"
     r = CliRunner().invoke(app, ["fit", str(DATA / name), "--dof", "z", "--out", str(out),

@@ -160,7 +160,7 @@ def test_no_coherence_invents_no_band_at_the_notch():
                        for b in (r.best or r.final).bands)
 
 
-def test_rad_per_s_is_never_called_clean(tmp_path):
+def test_rad_per_s_is_never_called_clean(tmp_path, no_figure_pixels):
     """hamsas synth's z data with the frequency column times 2 pi: the verdict line names
     the knobs moved (declared -> fitted) and rad/s; fit.json says so; the errors of the
     config as given, refitted and final are there, the first far above the others."""
@@ -220,7 +220,7 @@ def test_the_verdict_line_says_what_each_partial_effect_reached():
                                      "sensor_calibration(rx) 1.21 -> 0.23 dB")
 
 
-def test_a_set_in_rad_per_s_is_no_clean_joint_model(tmp_path):
+def test_a_set_in_rad_per_s_is_no_clean_joint_model(tmp_path, no_figure_pixels):
     """Two files of one isolator with angular frequency under frequency_hz, fitted as a
     set: the joint knobs move ~2 pi, the set's verdict line names them and rad/s; each
     measurement's errors as given stand far above its refitted ones."""

@@ -88,7 +88,7 @@ def test_a_synth_file_fitted_with_the_other_dof_is_refused(tmp_path):
 
 
 # ------------------------------------------------------------------ the set file
-def test_a_set_reads_every_reader_s_files_relative_to_itself(tmp_path):
+def test_a_set_reads_every_reader_s_files_relative_to_itself(tmp_path, no_figure_pixels):
     sub = tmp_path / "data"
     sub.mkdir()
     (sub / "x.csv").write_text("# dof: x\n" + CSV)
@@ -197,7 +197,7 @@ def test_a_pair_the_model_cannot_produce_is_refused_in_one_line(tmp_path):
     assert r.exit_code == 2 and "--dof: a measurement set gives each entry's own" in r.stderr
 
 
-def test_a_set_of_several_is_fitted_jointly_into_one_model(tmp_path, monkeypatch):
+def test_a_set_of_several_is_fitted_jointly_into_one_model(tmp_path, no_figure_pixels):
     for dof, seed in (("z", 1), ("rx", 2), ("x", 3)):  # one isolator: the declared knobs
         r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--seed", str(seed),
                                 "--perturb", "0", "--points", "60", "-o",
@@ -223,7 +223,8 @@ def test_a_set_of_several_is_fitted_jointly_into_one_model(tmp_path, monkeypatch
     assert r.exit_code == 0, r.output
 
 
-def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(tmp_path):
+def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(
+        tmp_path, no_figure_pixels):
     for dof, seed in (("z", 1), ("rx", 2)):  # knobs drawn 10 % off, apart for each file
         r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--seed", str(seed),
                                 "--points", "60", "-o", str(tmp_path / f"{dof}.csv")])
@@ -243,7 +244,8 @@ def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(tmp
     assert apart["gas.vertical.frequency_hz"]["separation_sigma"] > 3
 
 
-def test_a_set_with_one_mis_calibrated_sensor_names_it_in_one_fitted_model(tmp_path):
+def test_a_set_with_one_mis_calibrated_sensor_names_it_in_one_fitted_model(
+        tmp_path, no_figure_pixels):
     """x, y and z of the declared isolator, the y sensor reading 5 % high: the set's one
     model claims sensor_gain(y) (the gain on y's points alone), its fitted.yaml is named
     after the set and loads in another command."""
@@ -271,7 +273,7 @@ def test_a_set_with_one_mis_calibrated_sensor_names_it_in_one_fitted_model(tmp_p
     assert r.exit_code == 0, r.output
 
 
-def test_an_off_diagonal_measurement_is_fitted_as_its_pair(tmp_path):
+def test_an_off_diagonal_measurement_is_fitted_as_its_pair(tmp_path, no_figure_pixels):
     params = load_config(CONFIG)
     f = np.geomspace(0.05, 20, 60)
     rng = np.random.default_rng(5)
@@ -292,8 +294,8 @@ def test_a_yaml_file_that_is_no_set_is_named_as_such(tmp_path):
     assert "a YAML file without 'measurements:' (a config?)" in r.stderr
 
 
-def test_a_set_of_one_is_fitted_as_its_file_and_names_the_fitted_config(tmp_path,
-                                                                        monkeypatch):
+def test_a_set_of_one_is_fitted_as_its_file_and_names_the_fitted_config(
+        tmp_path, monkeypatch, no_figure_pixels):
     data = synth(tmp_path, "z", "gas_z.csv")
     path = write_set(tmp_path, "measurements:\n  - file: gas_z.csv\n", "lho_z.yaml")
     alone, in_set = tmp_path / "alone", tmp_path / "in_set"
@@ -320,7 +322,7 @@ def test_a_set_of_one_is_fitted_as_its_file_and_names_the_fitted_config(tmp_path
     assert not (tmp_path / "out" / "baseline").exists()
 
 
-def test_a_units_mistake_is_named_on_the_terminal_and_in_fit_json(tmp_path):
+def test_a_units_mistake_is_named_on_the_terminal_and_in_fit_json(tmp_path, no_figure_pixels):
     m = parse_csv((synth(tmp_path, "z", "z.csv")).read_text(), None)
     rad = tmp_path / "rad.csv"
     write_csv(rad, Measurement(2 * np.pi * m.frequency_hz, m.values, m.coherence, "z", "rad"),
@@ -381,7 +383,8 @@ def test_a_channel_given_for_a_file_without_channels_is_refused(tmp_path):
     assert "\n" not in str(info.value)
 
 
-def test_an_effect_claimed_before_the_forms_are_chosen_again_keeps_its_size(tmp_path):
+def test_an_effect_claimed_before_the_forms_are_chosen_again_keeps_its_size(
+        tmp_path, no_figure_pixels):
     """z with the sensor's resonance moved and rx clean: after the effect the set's GAS
     loss form is chosen again (back to the declared viscous one here); the effect's own parameters, held
     in that refit, are still reported with their uncertainty (they vanished from the
@@ -409,7 +412,7 @@ def test_an_effect_claimed_before_the_forms_are_chosen_again_keeps_its_size(tmp_
         assert not any("viscous_fraction" in name for name in report["parameters"])
 
 
-def test_three_x_sensors_one_reading_high_name_it_alone(tmp_path):
+def test_three_x_sensors_one_reading_high_name_it_alone(tmp_path, no_figure_pixels):
     """Three x files of the declared isolator read by sensors x_s1, x_s2, x_s3, x_s2
     reading 5 % high: the one model claims sensor_gain(x_s2) (not the x DOF's: the three
     files name three sensors), its gain within its sigma of 1.05, and the other two

@@ -133,7 +133,8 @@ def _framed_config(tmp_path, baseline):
     return path
 
 
-def test_the_transmissibility_command_multiplies_the_driven_column_by_s(tmp_path, baseline):
+def test_the_transmissibility_command_multiplies_the_driven_column_by_s(tmp_path, baseline,
+                                                                       no_figure_pixels):
     config = _framed_config(tmp_path, baseline)
     args = ["transmissibility", "--points", "64", "--ip-freq", "0.03"]
     assert runner.invoke(app, [*args, str(config), "--out", str(tmp_path / "a")]).exit_code == 0

@@ -204,7 +204,8 @@ def _synth(tmp_path, *args):
     return data
 
 
-def test_the_little_pendulum_q_is_a_knob_and_the_fit_runs_in_the_notes_reading(tmp_path):
+def test_the_little_pendulum_q_is_a_knob_and_the_fit_runs_in_the_notes_reading(
+        tmp_path, no_figure_pixels):
     """Issue 10: `fit --dof x --set little_pendulum.damping.quality_factor=100` ended in a
     traceback (a candidate with no knob to screen)."""
     data = _synth(tmp_path, "--dof", "x", "--seed", "1", "--points", "150")
@@ -216,7 +217,7 @@ def test_the_little_pendulum_q_is_a_knob_and_the_fit_runs_in_the_notes_reading(t
     assert "little_pendulum.damping.quality_factor" in report["baseline"]["parameters"]
 
 
-def test_a_noise_free_hamsas_file_is_fitted_without_nonsense(tmp_path):
+def test_a_noise_free_hamsas_file_is_fitted_without_nonsense(tmp_path, no_figure_pixels):
     """Issue 10: a noise-free transmissibility.h5 printed a noise scale 0.00, a BIC gain of
     -1.27e20 and an extra resonance of +1.9e-14 dB. Now: recognised, nothing claimed."""
     r = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", "200",
@@ -234,7 +235,7 @@ def test_a_noise_free_hamsas_file_is_fitted_without_nonsense(tmp_path):
 
 
 def test_a_fitted_model_that_is_no_valid_config_keeps_the_fit_and_says_why(
-        tmp_path, monkeypatch):
+        tmp_path, monkeypatch, no_figure_pixels):
     """No crash, ever: should a fit end where the knobs together make no valid config,
     fit.json and fit.h5 are written with the reason, fitted.yaml is not, exit 0."""
     from hamsas_cli.errors import HamsasError
@@ -254,7 +255,7 @@ def test_a_fitted_model_that_is_no_valid_config_keeps_the_fit_and_says_why(
     assert "fitted.yaml not written" in r.output
 
 
-def test_a_readout_delay_is_named_as_one(tmp_path):
+def test_a_readout_delay_is_named_as_one(tmp_path, no_figure_pixels):
     """A 3 ms delay on z data: the time_delay element, within 10 % of the truth."""
     data = _synth(tmp_path, "--dof", "z", "--effect", "time_delay", "--seed", "2",
                   "--points", "300")
@@ -275,7 +276,7 @@ QUALITY = st.sampled_from([2.0, 10.0, 300.0, ".inf"])
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(dof=st.sampled_from(["x", "y", "z", "rx", "ry", "rz"]),
        forms=st.lists(st.tuples(DAMPING, QUALITY), min_size=4, max_size=4))
-def test_the_fit_never_crashes_whatever_the_damping(tmp_path, dof, forms):
+def test_the_fit_never_crashes_whatever_the_damping(tmp_path, no_figure_pixels, dof, forms):
     """Issue 10 item 6: every combination of damping types and Q (finite or infinite) on
     every DOF runs: a config refused gives exit 2 with one line; an accepted one is
     fitted (exit 0, fit.json, a fitted.yaml that loads)."""
@@ -305,7 +306,7 @@ def test_the_fit_never_crashes_whatever_the_damping(tmp_path, dof, forms):
     load_config(out / "fitted.yaml")
 
 
-def test_a_long_fit_says_in_a_log_which_stage_it_is_at(tmp_path, monkeypatch):
+def test_a_long_fit_says_in_a_log_which_stage_it_is_at(tmp_path, monkeypatch, no_figure_pixels):
     """Off a terminal a fit of 13 s was silent: each stage ending after PROGRESS_EVERY_S
     seconds (0 here, so every one) is one line on stderr; a short fit stays quiet."""
     import importlib
