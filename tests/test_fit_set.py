@@ -244,35 +244,6 @@ def test_two_files_of_different_truths_leave_the_joint_model_off_their_noise(
     assert apart["gas.vertical.frequency_hz"]["separation_sigma"] > 3
 
 
-def test_a_set_with_one_mis_calibrated_sensor_names_it_in_one_fitted_model(
-        tmp_path, no_figure_pixels):
-    """x, y and z of the declared isolator, the y sensor reading 5 % high: the set's one
-    model claims sensor_gain(y) (the gain on y's points alone), its fitted.yaml is named
-    after the set and loads in another command."""
-    for dof, seed in (("x", 1), ("y", 2), ("z", 3)):
-        path = tmp_path / f"{dof}.csv"
-        r = runner.invoke(app, ["synth", CONFIG, "--dof", dof, "--seed", str(seed),
-                                "--perturb", "0", "--points", "100", "-o", str(path)])
-        assert r.exit_code == 0, r.output
-        if dof == "y":  # the gain scales the reading, not its scatter
-            m = read_measurement(path, "y")
-            write_csv(path, Measurement(m.frequency_hz, 1.05 * m.values, m.coherence, "y",
-                                        "y"), ["dof: y"])
-    path = write_set(tmp_path, "measurements:\n  - file: x.csv\n  - file: y.csv\n"
-                     "  - file: z.csv\n", "lho.yaml")
-    r = runner.invoke(app, ["fit", CONFIG, str(path), "--out", str(tmp_path / "j")])
-    assert r.exit_code == 0, r.output
-    assert r.stdout.startswith("verdict: effect found (sensor_gain(y)) (joint fit of 3"), \
-        r.stdout
-    assert "effect sensor_gain.gain: 1.0" in r.stdout
-    report = json.loads((tmp_path / "j" / "fit.json").read_text())
-    assert (report["verdict"], report["effect_labels"]) == ("effect_found", ["sensor_gain(y)"])
-    assert all(m["consistent_with_noise"] for m in report["measurements"])
-    assert load_config(tmp_path / "j" / "fitted.yaml").name == "baseline-fit-lho"
-    r = runner.invoke(app, ["modes", str(tmp_path / "j" / "fitted.yaml")])
-    assert r.exit_code == 0, r.output
-
-
 def test_an_off_diagonal_measurement_is_fitted_as_its_pair(tmp_path, no_figure_pixels):
     params = load_config(CONFIG)
     f = np.geomspace(0.05, 20, 60)
@@ -417,7 +388,10 @@ def test_three_x_sensors_one_reading_high_name_it_alone(tmp_path, no_figure_pixe
     reading 5 % high: the one model claims sensor_gain(x_s2) (not the x DOF's: the three
     files name three sensors), its gain within its sigma of 1.05, and the other two
     files' readings untouched: on one frequency grid, one model's final response of x_s2
-    is the gain times x_s1's, and x_s3's is x_s1's exactly."""
+    is the gain times x_s1's, and x_s3's is x_s1's exactly. The terminal and fit.json name
+    the claim, every file ends at its noise, and the set's fitted.yaml is named after the
+    set and loads in another command. (A flat gain of one DOF's sensor in a set of x, y
+    and z is named on that DOF alone in test_fit_joint.py, by the same joint fit.)"""
     for k in (1, 2, 3):
         path = tmp_path / f"x{k}.csv"
         r = runner.invoke(app, ["synth", CONFIG, "--dof", "x", "--seed", str(k),
@@ -428,13 +402,19 @@ def test_three_x_sensors_one_reading_high_name_it_alone(tmp_path, no_figure_pixe
             write_csv(path, Measurement(m.frequency_hz, 1.05 * m.values, m.coherence, "x",
                                         "x"), ["dof: x"])
     path = write_set(tmp_path, "measurements:\n" + "".join(
-        f"  - {{file: x{k}.csv, sensor: x_s{k}}}\n" for k in (1, 2, 3)))
+        f"  - {{file: x{k}.csv, sensor: x_s{k}}}\n" for k in (1, 2, 3)), "lho.yaml")
     assert [e.channel for e in read_measurement_set(path).entries] == ["x_s1", "x_s2", "x_s3"]
     r = runner.invoke(app, ["fit", CONFIG, str(path), "--out", str(tmp_path / "j")])
     assert r.exit_code == 0, r.output
+    assert r.stdout.startswith("verdict: effect found (sensor_gain(x_s2)) (joint fit of 3"), \
+        r.stdout
+    assert "effect sensor_gain.gain: 1.0" in r.stdout
     report = json.loads((tmp_path / "j" / "fit.json").read_text())
     assert (report["verdict"], report["effect_labels"]) == ("effect_found",
                                                             ["sensor_gain(x_s2)"]), r.stdout
+    assert all(m["consistent_with_noise"] for m in report["measurements"])
+    assert load_config(tmp_path / "j" / "fitted.yaml").name == "baseline-fit-lho"
+    assert runner.invoke(app, ["modes", str(tmp_path / "j" / "fitted.yaml")]).exit_code == 0
     assert [m["channel"] for m in report["measurements"]] == ["x_s1", "x_s2", "x_s3"]
     gain = report["parameters"]["sensor_gain.gain"]
     assert abs(gain["value"] - 1.05) < gain["uncertainty"], gain
