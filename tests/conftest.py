@@ -21,6 +21,23 @@ def pytest_configure(config: pytest.Config) -> None:
     """Progress lines off (in subprocesses too): an output check must not depend on how
     fast the machine is; a test of the progress lines unsets it."""
     os.environ[NO_PROGRESS_ENV] = "1"
+    # Fits in this process (hamsas_cli.fit.parallel.PROCESSES = 1): pytest's own workers
+    # (make test: -n 2) take the machine's two cores, and a forked worker starts without
+    # the forward model's caches, which it measures again: the blind effect cases took
+    # 64 s of CPU forked, 46 s in process (test_fit_blind, same window). The forked map is
+    # checked in test_fit_parallel.py, a whole fit forked in test_fit_support.py, and
+    # every fit run as a subprocess (test_memory) forks.
+    from hamsas_cli.fit import parallel
+
+    parallel.PROCESSES = 1
+
+
+@pytest.fixture
+def forked_fits(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The fit's parallel map forked, as the command runs it (``PROCESSES`` = 2)."""
+    from hamsas_cli.fit import parallel
+
+    monkeypatch.setattr(parallel, "PROCESSES", 2)
 
 
 @pytest.fixture(scope="session")

@@ -3,6 +3,7 @@ S(f) by hand, every command's response multiplied by it, and the fit naming it."
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 
@@ -13,8 +14,9 @@ from typer.testing import CliRunner
 from hamsas_cli.cli.app import app
 from hamsas_cli.config.edits import with_effects
 from hamsas_cli.config.effects import Effects, SupportResonance
-from hamsas_cli.config.parameters import to_yaml
+from hamsas_cli.config.parameters import load_config, to_yaml
 from hamsas_cli.errors import ModelError
+from hamsas_cli.fit import parallel
 from hamsas_cli.fit.candidates import candidates
 from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
@@ -97,10 +99,21 @@ def test_one_support_resonance_per_ground_dof():
 F = np.geomspace(0.01, 100, 200)
 
 
-def test_a_support_resonance_is_fitted_and_named(baseline):
-    true = with_default_effect(baseline, "z", "support_resonance")  # 20 Hz, Q 20
-    data = synthesize(true, 0.03, F, "z", NoiseModel(), np.random.default_rng(7))
-    result = fit_measurement(Model(baseline, 0.03), data)
+@functools.cache
+def _framed_z():
+    """z data of a 20 Hz, Q 20 support resonance (noise only: no perturbed knobs)."""
+    true = with_default_effect(load_config(), "z", "support_resonance")  # 20 Hz, Q 20
+    return synthesize(true, 0.03, F, "z", NoiseModel(), np.random.default_rng(7))
+
+
+@functools.cache
+def _framed_z_fit():
+    """The fit of :func:`_framed_z` in this process (shared by the next two tests)."""
+    return fit_measurement(Model(load_config(), 0.03), _framed_z())
+
+
+def test_a_support_resonance_is_fitted_and_named():
+    result = _framed_z_fit()
     assert result.effects == ("support_resonance(z)",), result.reason
     assert result.verdict == "effect_found", result.reason
     own = {p.name: p for p in result.final.parameters if p.name.startswith("support")}
@@ -110,6 +123,22 @@ def test_a_support_resonance_is_fitted_and_named(baseline):
     for name, value in (("frequency_hz", 20.0), ("quality_factor", 20.0)):
         p = own[f"support_resonance.{name}"]
         assert abs(p.value - value) <= 4 * p.uncertainty, (name, p.value, p.uncertainty)
+
+
+def test_a_fit_forked_is_the_fit_in_process(monkeypatch):
+    """The same fit with the parallel map forked, as the command runs it (the suite fits
+    in process, conftest.py): the workers start from the fork's caches and lose what they
+    measure, which must change the time only: the same candidates, effect, parameters and
+    chi^2, exactly (the same arithmetic)."""
+    here = _framed_z_fit()  # in process (the suite's setting), before forking
+    monkeypatch.setattr(parallel, "PROCESSES", 2)
+    forked = fit_measurement(Model(load_config(), 0.03), _framed_z())
+    assert forked.effects == here.effects == ("support_resonance(z)",), forked.reason
+    assert [(p.name, p.value, p.uncertainty) for p in forked.final.parameters] == [
+        (p.name, p.value, p.uncertainty) for p in here.final.parameters]
+    assert (forked.final.chi2, forked.baseline.chi2) == (here.final.chi2, here.baseline.chi2)
+    assert [(c.fit.label, c.delta_bic) for c in forked.candidates] == [
+        (c.fit.label, c.delta_bic) for c in here.candidates]
 
 
 def test_a_clean_measurement_claims_no_support_resonance(baseline):
