@@ -323,13 +323,17 @@ def test_a_long_fit_says_in_a_log_which_stage_it_is_at(tmp_path, monkeypatch, no
     assert stages[:2] == ["declared model fitted", "model forms decided"], lines
     assert stages[2].startswith("round 1: ") and lines[0].endswith(" s elapsed")
     # The quiet cases need a stage, not the rounds: --max-effects 0 still ends "declared
-    # model fitted", which the first run printed (a third of the time of a whole fit).
+    # model fitted", which the first run printed; on clean data of the same z (the
+    # declared forms at the noise: no sweep of the other forms), a fraction of that run.
+    clean = tmp_path / "clean"
+    clean.mkdir()
+    clean_data = _synth(clean, "--dof", "z", "--seed", "5", "--points", "150")
     monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 1e9)
-    quiet = runner.invoke(app, ["fit", str(data), "--dof", "z", "--max-effects", "0",
+    quiet = runner.invoke(app, ["fit", str(clean_data), "--dof", "z", "--max-effects", "0",
                                 "--out", str(tmp_path / "q")])
     assert quiet.exit_code == 0 and "hamsas fit data.csv:" not in quiet.stderr
     monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 0.0)
     monkeypatch.setenv(app_module.NO_PROGRESS_ENV, "1")  # switched off: quiet however slow
-    off = runner.invoke(app, ["fit", str(data), "--dof", "z", "--max-effects", "0",
+    off = runner.invoke(app, ["fit", str(clean_data), "--dof", "z", "--max-effects", "0",
                               "--out", str(tmp_path / "o")])
     assert off.exit_code == 0 and "hamsas fit data.csv:" not in off.stderr
