@@ -20,9 +20,13 @@ run: $(STAMP)
 	$(BIN)/hamsas transmissibility configs/baseline.yaml
 	$(BIN)/hamsas noise configs/baseline.yaml
 
+# PYTHONDONTWRITEBYTECODE emptied: with it set (as in some containers) nothing is cached, so
+# each xdist worker rewrote every test module's asserts again and each hamsas subprocess
+# recompiled the package: the two workers' start-up took 13-14 s of CPU, 7.5-8 s with the
+# caches (__pycache__/, ignored by git).
 test: $(STAMP)
 	$(BIN)/ruff check .
-	MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --dist worksteal --durations=15
+	PYTHONDONTWRITEBYTECODE= MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --dist worksteal --durations=15
 
 clean:
 	rm -rf out $(VENV) *.egg-info
