@@ -3,8 +3,9 @@
 Runs each command as a fresh process, interleaved (one of each per round, so a change of the
 machine's load hits all of them alike), and prints the median wall time and CPU time (user +
 system) of each and their ratios to ``python -c "import numpy"``. Issue 19's bounds:
-``hamsas --help`` at most 2.5x, ``hamsas modes`` at most 4x (numpy, scipy.linalg, pydantic
-and yaml alone are about 3x).
+``hamsas --help`` at most 2.5x, ``hamsas modes`` at most 4x. The second line is what
+``hamsas modes`` cannot do without: numpy, yaml, typer and pydantic's models (``import
+pydantic`` alone defers them); it needs no scipy (``tests/test_startup.py``).
 
     python benchmarks/bench_startup.py               # table, 15 rounds
     python benchmarks/bench_startup.py --rounds 30 --json
@@ -30,8 +31,8 @@ PYTHON = sys.executable
 HAMSAS = str(Path(PYTHON).parent / "hamsas")
 COMMANDS = {
     'python -c "import numpy"': [PYTHON, "-c", "import numpy"],
-    'python -c "import numpy, scipy.linalg, pydantic, yaml"':
-        [PYTHON, "-c", "import numpy, scipy.linalg, pydantic, yaml"],
+    'python -c "import numpy, yaml, typer; from pydantic import BaseModel"':
+        [PYTHON, "-c", "import numpy, yaml, typer; from pydantic import BaseModel"],
     "hamsas --help": [HAMSAS, "--help"],
     "hamsas modes": [HAMSAS, "modes"],
 }
@@ -85,10 +86,11 @@ def main() -> None:
         return
     print(f"{machine['machine']}, {machine['cpus']} CPUs, Python {machine['python']}, "
           f"{args.rounds} rounds, load average {load_before:.2f} -> {load_after:.2f}")
-    print(f"{'command':<56} | wall [s] | x numpy | CPU [s] | x numpy | bound")
+    width = max(map(len, COMMANDS))
+    print(f"{'command':<{width}} | wall [s] | x numpy | CPU [s] | x numpy | bound")
     for r in rows:
         bound = f"{r['bound']:.1f}x" if r["bound"] else ""
-        print(f"{r['command']:<56} | {r['median_s']:8.3f} | {r['ratio']:7.2f} | "
+        print(f"{r['command']:<{width}} | {r['median_s']:8.3f} | {r['ratio']:7.2f} | "
               f"{r['cpu_s']:7.3f} | {r['cpu_ratio']:7.2f} | {bound}")
 
 
