@@ -128,7 +128,7 @@ def test_hamsas_is_named_once_per_line(args, expected):
     (["sweep", "--set", "ip.frequency_hz=0.03"], ["# mode_hz:", "Tx10Hz_dB",
                                                   "coupl_dB: the largest"]),
 ])
-def test_a_table_has_a_legend(args, words, tmp_path):
+def test_a_table_has_a_legend(args, words, tmp_path, no_figure_pixels):
     result = runner.invoke(app, [*args, "--out", str(tmp_path / "run")]
                            if args[0] != "modes" else args)
     assert result.exit_code == 0, result.output

@@ -80,7 +80,9 @@ def main() -> None:
 def _run() -> int:
     """The command line's exit code; a usage error as one line."""
     try:
-        code = root.app(standalone_mode=False)
+        # "hamsas" however it was started: click names ``python -m hamsas_cli`` so, and the
+        # line's "modes: " below is the command path after the program's name
+        code = root.app(prog_name="hamsas", standalone_mode=False)
     except typer.TyperException as exc:  # a usage error (option type, unknown option): 1 line
         if type(exc).__name__ == "NoArgsIsHelpError":  # plain `hamsas`: the help
             exc.show()
