@@ -153,15 +153,31 @@ def test_blind_fit_names_the_undeclared_effect(baseline, name):
         # Hz), where windows of 50 points had underestimated it and left a band.
         assert result.verdict == "no_missing_effect", result.reason
         return
+    # Before: the declared model misses the effect by well more than the noise.
+    assert result.baseline.error_db > case.visible * truth_error
+    if case.effects[0] in TWINS:
+        # One file cannot tell the element from its twin: the verdict names both and
+        # claims neither, and the best model tried is at the noise.
+        assert result.verdict == "unexplained_residual", result.reason
+        assert {a.split("(")[0] for a in result.ambiguous} == {
+            case.effects[0], TWINS[case.effects[0]]}, result.reason
+        assert result.best.error_db < 1.10 * truth_error, (result.best.error_db, truth_error)
+        return
     assert result.verdict == "effect_found", result.reason
     assert result.effects, result.reason
     assert result.effects[0].split("(")[0] == case.effects[0], result.reason
-    # Before: the declared model misses the effect by well more than the noise.
-    assert result.baseline.error_db > case.visible * truth_error
     # After: at the noise level, i.e. within 10 % of what the true model scores on the
     # same data (the fit has as many knobs as the truth, so it may even score lower).
     assert result.final.error_db < 1.10 * truth_error, (result.final.error_db, truth_error)
     assert result.final.consistent_with_noise or truth_bands or len(result.effects) == 2
+
+
+TWINS = {"little_pendulum_vertical": "support_resonance"}
+"""Effects one file of their DOF cannot tell from another element: the little pendulum's
+vertical mode (z, rx) is, in one vertical measurement, a spring in series under the GAS
+stage, as a support frame's is (docs/fitting.md, "Verdict": the two responses differ by
+0.06 dB and 0.3 deg at most, box modes 8-70 Hz); only its z, roll and pitch modes
+together, in a set, tell it apart."""
 
 
 @pytest.mark.parametrize("name", list(TWO_EFFECT_CASES))

@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app
 from hamsas_cli.config.edits import with_effects
-from hamsas_cli.config.effects import Effects, SupportResonance
+from hamsas_cli.config.effects import Effects, SupportMode, SupportResonance
 from hamsas_cli.config.parameters import load_config, to_yaml
 from hamsas_cli.errors import ModelError
 from hamsas_cli.fit import parallel
@@ -52,6 +52,37 @@ def test_support_factor_limits_by_hand(q):
     s = support_transmissibility(r * f0, f0, q)
     assert np.log10(abs(s[1]) / abs(s[0])) == pytest.approx(-1.0, abs=1e-3)
     np.testing.assert_allclose(s, -1j / (q * r), rtol=1.1e-3)
+
+
+def test_structural_loss_and_two_modes_by_hand():
+    f0, q = 20.0, 50.0
+    # A structural loss: S = (1 + i/Q) / (1 - r^2 + i/Q): 1 - iQ at f0 as the dashpot's,
+    # and far above -(1 + i/Q) / r^2, two powers of f (the next term is 1/r^2 of it).
+    s0 = support_transmissibility(np.array([f0]), f0, q, "hysteretic")[0]
+    assert s0 == pytest.approx(1 - 1j * q, rel=1e-12)
+    r = np.array([1e3, 1e4])
+    s = support_transmissibility(r * f0, f0, q, "hysteretic")
+    np.testing.assert_allclose(s, -(1 + 1j / q) / r**2, rtol=2e-6)
+    # Two modes, S = 1 + (1 - w) r1^2 / D1 + w r2^2 / D2: a second mode at the first's
+    # frequency is the first, whatever its share.
+    f = np.geomspace(1.0, 300.0, 50)
+    one = support_transmissibility(f, f0, q, "hysteretic")
+    np.testing.assert_allclose(support_transmissibility(f, f0, q, "hysteretic", f0, 0.3),
+                               one, rtol=1e-12)
+    # A second mode a hundred times higher leaves the first its share: at f0,
+    # S = 1 + (1 - w) / (i/Q) + w O(1e-4) = 1 - i (1 - w) Q.
+    w = 0.3
+    s1 = support_transmissibility(np.array([f0]), f0, q, "hysteretic", 100 * f0, w)[0]
+    assert abs(s1 - (1 - 1j * (1 - w) * q)) < 1e-3
+    # Far above both: r^2 / D -> -1 - (1 + i/Q) / r^2, so S -> -(1 + i/Q) ((1 - w) f1^2
+    # + w f2^2) / f^2, one mode at the shares' mean square frequency.
+    f2, big = 25.0, np.array([2e4, 2e5])
+    s2 = support_transmissibility(big, f0, q, "hysteretic", f2, w)
+    np.testing.assert_allclose(s2, -(1 + 1j / q) * ((1 - w) * f0**2 + w * f2**2) / big**2,
+                               rtol=1e-5)
+    with pytest.raises(ValueError, match="share"):
+        SupportResonance(dof="x", frequency_hz=f0, quality_factor=q,
+                         second_mode={"frequency_hz": f2, "share": 1.0})
 
 
 def test_transmissibility_is_the_plain_one_times_s_by_hand(baseline):
@@ -97,6 +128,7 @@ def test_one_support_resonance_per_ground_dof():
 
 
 F = np.geomspace(0.01, 100, 200)
+F_X = np.geomspace(0.01, 100, 150)  # x fits try more candidates: fewer points
 
 
 @functools.cache
@@ -112,17 +144,59 @@ def _framed_z_fit():
     return fit_measurement(Model(load_config(), 0.03), _framed_z())
 
 
-def test_a_support_resonance_is_fitted_and_named():
-    result = _framed_z_fit()
-    assert result.effects == ("support_resonance(z)",), result.reason
+def _own(fit):
+    return {p.name.split(".", 1)[1]: p for p in fit.parameters
+            if p.name.startswith("support_resonance.")}
+
+
+def test_a_support_resonance_is_fitted_and_named(baseline):
+    """A frame under the feet in x (20 Hz, Q 20, a dashpot) from an x file: no other
+    element is a spring in series there, so the frame is named. Below ``r ~ Q`` a dashpot
+    and a structural loss of the same Q differ by ``r/Q - 1/Q`` in the loss term only
+    (< 0.3 dB here): either variant is the right claim."""
+    true = with_default_effect(baseline, "x", "support_resonance")  # 20 Hz, Q 20
+    data = synthesize(true, 0.03, F_X, "x", NoiseModel(), np.random.default_rng(7))
+    result = fit_measurement(Model(baseline, 0.03), data)
     assert result.verdict == "effect_found", result.reason
-    own = {p.name: p for p in result.final.parameters if p.name.startswith("support")}
+    assert [e.split(",")[0].rstrip(")") for e in result.effects] == ["support_resonance(x"]
     # Within 4 standard uncertainties: the noise is the only error of these data (no
     # perturbed knobs), so the fitted values scatter about the truth by their uncertainty;
     # 4 sigma keeps a draw's chance of failing below 1e-4 per parameter.
+    own = _own(result.final)
     for name, value in (("frequency_hz", 20.0), ("quality_factor", 20.0)):
-        p = own[f"support_resonance.{name}"]
-        assert abs(p.value - value) <= 4 * p.uncertainty, (name, p.value, p.uncertainty)
+        assert abs(own[name].value - value) <= 4 * own[name].uncertainty, (name, own[name])
+
+
+def test_a_frame_with_two_close_modes_is_one_support_resonance(baseline):
+    """A frame whose spring acts off its centre mixes two of its DOFs: two modes in x
+    (18 and 23 Hz, a share of 0.35 in the second, one structural Q of 30). The fit names
+    one frame of two modes, not a frame and a body's mode (issue 17's blind case), with
+    every parameter within 4 standard uncertainties (as above)."""
+    frame = SupportResonance(dof="x", frequency_hz=18.0, quality_factor=30.0,
+                             loss="hysteretic", second_mode=SupportMode(frequency_hz=23.0,
+                                                                        share=0.35))
+    true = with_effects(baseline, support_resonance=[frame])
+    data = synthesize(true, 0.03, F, "x", NoiseModel(), np.random.default_rng(9))
+    result = fit_measurement(Model(baseline, 0.03), data)
+    assert result.effects == ("support_resonance(x, hysteretic, 2 modes)",), result.reason
+    assert result.verdict == "effect_found", result.reason
+    own = _own(result.final)
+    for name, value in (("frequency_hz", 18.0), ("quality_factor", 30.0),
+                        ("second_frequency_hz", 23.0), ("second_share", 0.35)):
+        assert abs(own[name].value - value) <= 4 * own[name].uncertainty, (name, own[name])
+
+
+def test_a_frame_in_z_from_a_z_file_alone_is_ambiguous_with_the_little_pendulum():
+    """In z the little pendulum's vertical mode is a spring in series under the GAS stage
+    too (its response is a structural frame's factor to 0.06 dB, docs/fitting.md): from a
+    z file alone the fit names both and claims neither; its best model is at the noise."""
+    result = _framed_z_fit()
+    assert result.verdict == "unexplained_residual", result.reason
+    assert result.effects == (), result.reason
+    assert {a.split("(")[0] for a in result.ambiguous} == {
+        "support_resonance", "little_pendulum_vertical"}, result.reason
+    assert result.best.consistent_with_noise, result.reason
+    assert result.reason.startswith("ambiguous: "), result.reason
 
 
 def test_a_fit_forked_is_the_fit_in_process(monkeypatch):
@@ -133,7 +207,8 @@ def test_a_fit_forked_is_the_fit_in_process(monkeypatch):
     here = _framed_z_fit()  # in process (the suite's setting), before forking
     monkeypatch.setattr(parallel, "PROCESSES", 2)
     forked = fit_measurement(Model(load_config(), 0.03), _framed_z())
-    assert forked.effects == here.effects == ("support_resonance(z)",), forked.reason
+    assert forked.effects == here.effects, forked.reason
+    assert forked.ambiguous == here.ambiguous != (), forked.reason
     assert [(p.name, p.value, p.uncertainty) for p in forked.final.parameters] == [
         (p.name, p.value, p.uncertainty) for p in here.final.parameters]
     assert (forked.final.chi2, forked.baseline.chi2) == (here.final.chi2, here.baseline.chi2)
@@ -149,7 +224,8 @@ def test_a_clean_measurement_claims_no_support_resonance(baseline):
 
 def test_the_candidate_is_for_the_ground_dof_driven(baseline):
     effects = [c.effect for c in candidates(baseline, "x", input="rz")]
-    assert [e.where for e in effects if e.kind == "support_resonance"] == ["rz"]
+    # one frame, three variants: a dashpot, a structural loss, two modes
+    assert [e.where for e in effects if e.kind == "support_resonance"] == ["rz"] * 3
     framed = with_effects(baseline, support_resonance=[SupportResonance(
         dof="x", frequency_hz=20.0, quality_factor=20.0)])
     assert not [c for c in candidates(framed, "x") if c.effect.kind == "support_resonance"]
@@ -193,7 +269,8 @@ def test_synth_adds_a_support_resonance(tmp_path):
     assert result.exit_code == 0, result.output
     truth = json.loads((tmp_path / "d.truth.json").read_text())
     assert truth["effects"]["support_resonance"] == [
-        {"dof": "x", "frequency_hz": 20.0, "quality_factor": 20.0}]
+        {"dof": "x", "frequency_hz": 20.0, "quality_factor": 20.0, "loss": "viscous",
+         "second_mode": None}]
 
 
 def test_an_off_diagonal_entry_driven_in_the_frame_dof_carries_s(baseline):

@@ -292,7 +292,8 @@ def _verdict_line(result) -> str:
                         if label in reach else "") for label in result.partial]
     return (f"verdict: {result.verdict.replace('_', ' ')}"
             + (f" ({', '.join(result.effects)})" if result.effects else "")
-            + (f"; partial: {', '.join(partial)}" if partial else "")
+            + (f"; ambiguous: {' or '.join(result.ambiguous)}" if result.ambiguous
+               else f"; partial: {', '.join(partial)}" if partial else "")
             + (f"; {result.warning}" if result.warning else ""))
 
 

@@ -168,17 +168,32 @@ class SensorResponse(Strict):
         return self
 
 
+class SupportMode(Strict):
+    """A support frame's second mode seen in its ground DOF (docs/model.md, "Support
+    frame"): its frequency as loaded [Hz] and its ``share`` of the feet's motion, the
+    modal participation ``w`` (0 < w < 1; the first mode has ``1 - w``)."""
+
+    frequency_hz: Frequency
+    share: Annotated[float, Field(gt=0, lt=1)]
+
+
 class SupportResonance(Strict):
     """The IP feet stand on a support frame that is a mass on a spring to the floor in
     ground DOF ``dof``, where the ground sensor sits (docs/model.md, "Support frame"):
-    the feet move ``S(f) = (1 + i f/(f0 Q)) / (1 - (f/f0)^2 + i f/(f0 Q))`` times the
-    floor, ``f0 = frequency_hz`` (the frame's resonance as loaded by the isolator) and
-    ``Q = quality_factor`` (a viscously damped frame). Every response driven in ``dof``
-    is multiplied by ``S``; the frame is no coordinate of the model."""
+    the feet move ``S(f) = 1 + r^2 / (1 - r^2 + i d)`` times the floor, ``r = f / f0``,
+    ``f0 = frequency_hz`` (the frame's resonance as loaded by the isolator), ``d = r / Q``
+    for a dashpot (``loss: viscous``: ``S = (1 + i f/(f0 Q)) / (1 - (f/f0)^2 + i f/(f0 Q))``)
+    or ``1 / Q`` for a structural loss (``loss: hysteretic``). With ``second_mode`` the
+    frame has two modes in ``dof`` (a spring acting off the frame's centre mixes two of
+    its DOFs): ``S = 1 + (1 - w) r1^2 / D1 + w r2^2 / D2``, one ``Q`` for both. Every
+    response driven in ``dof`` is multiplied by ``S``; the frame is no coordinate of the
+    model."""
 
     dof: Dof
     frequency_hz: Frequency
     quality_factor: QualityFactor
+    loss: Literal["viscous", "hysteretic"] = "viscous"
+    second_mode: SupportMode | None = None
 
 
 class SensorCoupling(Strict):

@@ -30,6 +30,7 @@ from hamsas_cli.config.effects import (
     EffectDamping,
     InternalResonance,
     LittlePendulumVertical,
+    SupportMode,
     SupportResonance,
     TiltCoupling,
 )
@@ -63,11 +64,14 @@ def _internal(body: str, dof: str) -> Builder:
     return build
 
 
-def _support(dof: str) -> Builder:
+def _support(dof: str, loss: str = "viscous", modes: int = 1) -> Builder:
     def build(p: Parameters, v: dict[str, float]) -> Parameters:
         existing = list(p.effects.support_resonance) if p.effects else []
+        second = (SupportMode(frequency_hz=v["second_frequency_hz"], share=v["second_share"])
+                  if modes == 2 else None)
         return with_effects(p, support_resonance=existing + [SupportResonance(
-            dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"])])
+            dof=dof, frequency_hz=v["frequency_hz"], quality_factor=v["quality_factor"],
+            loss=loss, second_mode=second)])
     return build
 
 
@@ -161,23 +165,43 @@ stand, a cross-beam under the feet) loaded by the isolator rings at tens of Hz; 
 3 Hz the peaks are the isolator's own modes."""
 
 
+PAIR_STARTS = ((1.12, 1.12, 0.4), (1.0, 1.25, 0.3))
+"""Where a frame's two modes start from a residual peak ``p`` (the first mode at ``p``
+divided by the first number, the second at ``p`` times the second, its share the third):
+two close modes either side of a peak their sum makes, or the peak the first one's and
+the second mode above it."""
+
+
 def support_candidates(params: Parameters, input: str, bands: Sequence[ResidualBand] = ()
                        ) -> list[Candidate]:
     """A resonance of the support frame under the IP feet in ground DOF ``input``
     (docs/fitting.md, "Candidates"), once per ground DOF: a plant effect, acting on
-    every measurement driven in ``input``. Starts: the residual's peaks in
-    :data:`SUPPORT_BAND_HZ` and the typical 15 and 40 Hz, Q 20."""
+    every measurement driven in ``input``. Three variants of one effect: a frame on a
+    dashpot (one power of f more roll-off above ``f0``), one with a structural loss (two
+    powers: a pier's or a stand's steel and concrete), and one with a structural loss and
+    two modes in ``input`` (a spring off the frame's centre mixes two of its DOFs), their
+    one ``Q`` the loss factor both share. Starts: the residual's peaks in
+    :data:`SUPPORT_BAND_HZ` and the typical 15 and 40 Hz, Q 20; two modes from each as
+    :data:`PAIR_STARTS` says."""
     effects = params.effects
     if effects and any(e.dof == input for e in effects.support_resonance):
         return []
     low, high = SUPPORT_BAND_HZ
     peaks = sorted({round(b.peak_hz, 6) for b in bands if low <= b.peak_hz <= high})[:4]
-    return [Candidate(
-        (Effect("support_resonance", input),),
-        (Knob("frequency_hz", 1.0, 300.0, "Hz"), Knob("quality_factor", 1.0, 1e3, "1")),
-        _support(input),
-        tuple({"frequency_hz": f, "quality_factor": 20.0}
-              for f in distinct(peaks + [15.0, 40.0])))]
+    freqs = distinct(peaks + [15.0, 40.0])
+    one = (Knob("frequency_hz", 1.0, 300.0, "Hz"), Knob("quality_factor", 1.0, 1e3, "1"))
+    two = one + (Knob("second_frequency_hz", 1.0, 300.0, "Hz"),
+                 Knob("second_share", 0.01, 0.99, "1"))
+    starts = tuple({"frequency_hz": f, "quality_factor": 20.0} for f in freqs)
+    return [Candidate((Effect("support_resonance", input),), one, _support(input), starts),
+            Candidate((Effect("support_resonance", input, loss="hysteretic"),), one,
+                      _support(input, "hysteretic"), starts),
+            Candidate((Effect("support_resonance", input, order=2, loss="hysteretic"),), two,
+                      _support(input, "hysteretic", 2),
+                      tuple(s | {"frequency_hz": s["frequency_hz"] / low_by,
+                                 "second_frequency_hz": s["frequency_hz"] * high_by,
+                                 "second_share": share}
+                            for s in starts for low_by, high_by, share in PAIR_STARTS))]
 
 
 def _tilt_candidates(params: Parameters) -> list[Candidate]:

@@ -37,11 +37,13 @@ class Effect:
         little pendulum's vertical mode).
     order : int or None
         Poles of a readout filter (``anti_alias``, ``sensor_response``), stages of a
-        calibration shelf (``sensor_shelf``, one pole and one zero each).
+        calibration shelf (``sensor_shelf``, one pole and one zero each), a support
+        frame's modes in its DOF (``support_resonance``: 2, or None for one).
     compensated : int
         Poles of a sensor response that the readout compensates (0: none).
     loss : str or None
-        ``tilt_coupling``: the GAS vertical loss form tried with it, when not the declared.
+        ``tilt_coupling``: the GAS vertical loss form tried with it, when not the declared;
+        ``support_resonance``: the frame's loss form, when not viscous.
     via : CouplingVia or None
         ``cross_coupling``: the element that couples, when not the GAS filters' stiffness
         asymmetry (whose ``where`` is ``from->to``; a mass coupling's is ``rz<->x``).
@@ -66,6 +68,9 @@ class Effect:
         if self.kind == "sensor_response":
             return (f"{self.kind}({self.where}, {self.order} poles"
                     + (f", {self.compensated} compensated)" if self.compensated else ")"))
+        if self.kind == "support_resonance":
+            return (f"{self.kind}({self.where}" + (f", {self.loss}" if self.loss else "")
+                    + (f", {self.order} modes)" if self.order else ")"))
         if self.via is not None:
             return f"{self.kind}({self.where}, {self.via.replace('_', ' ')})"
         return f"{self.kind}({self.where})" if self.where else self.kind

@@ -16,7 +16,7 @@ from hamsas_cli.fit.forms import FormHypothesis
 from hamsas_cli.fit.modelfit import CandidateScore, FittedParameter, ModelFit
 from hamsas_cli.fit.plausibility import FarKnob, plausibility_warning
 from hamsas_cli.fit.residuals import MeasurementLine
-from hamsas_cli.fit.verdict import Verdict
+from hamsas_cli.fit.verdict import BIC_THRESHOLD, Verdict
 
 MOVED_SIGMA = 3.0
 """A knob *moved* (the terminal lists it) when its fitted value lies more than this many
@@ -60,6 +60,7 @@ class FitResult:
     declared_values: Mapping[str, float] = field(default_factory=dict)  # of each knob
     implausible: tuple[FarKnob, ...] = ()  # knobs of the final or best model far off
     reached: tuple[Reach, ...] = ()  # each accepted effect's errors, before and after
+    ambiguous: tuple[str, ...] = ()  # effects that each reach the noise alike (verdict.py)
 
     @property
     def effects(self) -> tuple[str, ...]:
@@ -95,9 +96,17 @@ class FitResult:
 
 
 def reason_text(verdict: Verdict, reason: str, current: ModelFit,
-                implausible: tuple[FarKnob, ...] = ()) -> str:
+                implausible: tuple[FarKnob, ...] = (), ambiguous: Sequence[str] = ()) -> str:
     """The reason for the verdict in words, from what the rounds said (``reason``), the
-    model they reached (``current``) and the knobs it drove far (``implausible``)."""
+    model they reached (``current``), the knobs it drove far (``implausible``) and the
+    effects the data cannot tell apart (``ambiguous``: :func:`~hamsas_cli.fit.verdict.
+    alternatives`)."""
+    if ambiguous:
+        return (f"ambiguous: {' or '.join(ambiguous)}: each brings the residual to the "
+                "noise, and the data do not prefer one by the evidence a claim needs (BIC "
+                f"gains within {BIC_THRESHOLD:g} x max(1, chi^2_red)); another measurement "
+                "(another DOF, or the same one driven otherwise) would tell them apart"
+                + (f"; partial: {reason}" if reason else ""))
     if implausible and current.consistent_with_noise:
         return ("the model reaches the noise only with knobs far from their declared values "
                 f"({', '.join(k.text for k in implausible)}): a missing effect they mimic, a "

@@ -48,6 +48,25 @@ def verdict(baseline: ModelFit, current: ModelFit, far_baseline: Sequence[FarKno
     return "unexplained_residual"
 
 
+def alternatives(accepted: Sequence[CandidateScore], tried: Sequence[CandidateScore]
+                 ) -> tuple[CandidateScore, ...]:
+    """The candidates the data cannot tell from the last one claimed (``accepted[-1]``):
+    of its round, admissible, at the noise as it is, another effect (no variant of one
+    claimed: their kinds or places differ) and within the evidence a claim needs
+    (:func:`significant`: their BIC gains differ by no more than
+    :data:`BIC_THRESHOLD` x max(1, chi^2_red) of the claimed model). Two elements that
+    reach the noise alike explain the data alike: naming one would be a guess
+    (docs/fitting.md, "Verdict")."""
+    if not accepted:
+        return ()
+    last = accepted[-1]
+    claimed = {(e.kind, e.where) for a in accepted for e in a.effects}
+    return tuple(c for c in tried
+                 if c.round == last.round and not c.refusal and c.fit.consistent_with_noise
+                 and not claimed & {(e.kind, e.where) for e in c.effects}
+                 and not significant(last.delta_bic - c.delta_bic, last.fit))
+
+
 def significant(delta_bic: float, model: ModelFit) -> bool:
     """A BIC gain counts when it exceeds :data:`BIC_THRESHOLD` after dividing by the
     reduced chi^2 of the model it improves (a model far from the noise gains large BICs

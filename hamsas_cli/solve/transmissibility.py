@@ -453,8 +453,9 @@ def plotting_grid(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
     the grid (a Q = 2e4 line is narrower than a step of a 3000-point grid); a support
     frame's resonance and half-power points too (no mode of the model's)."""
     f = np.asarray(frequency_hz, dtype=float)
-    frame = [s.frequency_hz * (1 + k / (2 * s.quality_factor))
-             for s in model.support for k in (-1, 0, 1)]
+    frame = [f0 * (1 + k / (2 * s.quality_factor)) for s in model.support
+             for f0 in (s.frequency_hz,) + ((s.second_mode.frequency_hz,) if s.second_mode
+                                            else ()) for k in (-1, 0, 1)]
     extra = np.concatenate([resonance_points(model), frame])
     extra = extra[(extra > f[0]) & (extra < f[-1])]
     return np.union1d(f, extra)
