@@ -376,6 +376,16 @@ def test_an_effect_claimed_before_the_forms_are_chosen_again_keeps_its_size(
     assert set(own) == {"sensor_calibration.frequency_hz", "sensor_calibration.quality_factor"}
     assert all(p["uncertainty"] > 0 for p in own.values()), own
     assert "effect sensor_calibration.frequency_hz: " in r.stdout
+    # Refitted in the final forms from where the claiming round held them (its "start"),
+    # so the size +- sigma is the final model's, written as fitted.yaml's element, and
+    # within 4 sigma of the truth (synth's: corner 0.23 Hz, Q 1/sqrt 2; a Gaussian
+    # estimate misses by more 0.006 % of the time, seeded).
+    for name, truth in (("frequency_hz", 0.23), ("quality_factor", 0.7071)):
+        p = own[f"sensor_calibration.{name}"]
+        assert p["value"] != p["start"] and abs(p["value"] - truth) < 4 * p["uncertainty"], p
+    fitted = yaml.safe_load((tmp_path / "j" / "fitted.yaml").read_text())
+    element = fitted["effects"]["sensor_calibration"][0]
+    assert element["frequency_hz"] == own["sensor_calibration.frequency_hz"]["value"]
     # only the chosen form's knobs: a viscous loss has no viscous fraction
     chosen = next(h["value"] for h in report["model_forms"]
                   if h["dimension"] == "gas.vertical.damping.type" and h["chosen"])

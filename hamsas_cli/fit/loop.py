@@ -28,7 +28,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from hamsas_cli.config.effects import Effects
 from hamsas_cli.errors import DataError
+from hamsas_cli.fit.candidate import Candidate
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
 from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.lsq import one_solver_thread
@@ -50,7 +52,7 @@ from hamsas_cli.fit.residuals import (
     isolated_points,
     measurement_lines,
 )
-from hamsas_cli.fit.rounds import Found, Search, runner_up, search
+from hamsas_cli.fit.rounds import Found, Search, claimed_candidate, runner_up, search
 from hamsas_cli.fit.verdict import alternatives
 from hamsas_cli.fit.verdict import verdict as judged
 
@@ -223,7 +225,7 @@ def reformed(s: Search, found: Found, forms: list[FormHypothesis], declared: Mod
         return forms
     again, forms_again = forms_with_effects(
         s.problem, current, s.modes_of, declared, s.names,
-        None if not current.consistent_with_noise else changed)
+        None if not current.consistent_with_noise else changed, found)
     if again is current:
         return forms
     kept = {h.dimension for h in forms_again}
@@ -232,19 +234,47 @@ def reformed(s: Search, found: Found, forms: list[FormHypothesis], declared: Mod
 
 
 def forms_with_effects(problem: Problem, current: ModelFit, modes_of: Modes, declared: Model,
-                       knob_names: set[str], only: Sequence[str] | None
-                       ) -> tuple[ModelFit, list[FormHypothesis]]:
+                       knob_names: set[str], only: Sequence[str] | None,
+                       found: Found | None = None) -> tuple[ModelFit, list[FormHypothesis]]:
     """The model forms chosen again with ``current``'s effects in (``only`` these choices;
     None: all), and their hypotheses: ``current`` itself when no choice changes, else the
-    refit. The effects' own parameters are held where the rounds fitted them, so they are
-    reported as fitted there (value and standard uncertainty), not dropped; the knobs
-    (``knob_names``) are the new forms' own: one of a form left behind is not carried."""
+    refit. The effects' own parameters are held where the rounds fitted them while the
+    forms are chosen (the knobs, ``knob_names``, are the new forms' own: one of a form
+    left behind is not carried); then, with ``found`` (the rounds that claimed them), they
+    are refitted in the new forms with every knob (:func:`_own_refitted`), so the value and
+    standard uncertainty reported are the final model's; held (as the rounds fitted them)
+    when that refit is not possible or no better."""
     again, table = choose_model_forms(problem, current, modes_of, declared,
                                       current.n_parameters - len(knob_names), only=only)
     if again is current:
         return current, table
-    return replace(again, parameters=again.parameters + tuple(
-        p for p in current.parameters if p.name not in knob_names)), table
+    held = replace(again, parameters=again.parameters + tuple(
+        p for p in current.parameters if p.name not in knob_names))
+    claimed = claimed_candidate(found) if found is not None else None
+    if claimed is None:
+        return held, table
+    plain = found.baseline.model.params.effects
+    return _own_refitted(problem, held, claimed, modes_of, plain), table
+
+
+def _own_refitted(problem: Problem, held: ModelFit, claimed: Candidate, modes_of: Modes,
+                  plain: Effects | None) -> ModelFit:
+    """``held`` (new forms, the effects' own parameters held) refitted with the claimed
+    effects' own parameters free too, from the held values: one least squares of every
+    knob of the new forms and every own parameter, on the model without the effects
+    (``plain``: the ``effects:`` before any was claimed) with ``claimed`` rebuilt on it.
+    ``held`` when an own parameter has no held value, or the refit is no better."""
+    values = {p.name: p.value for p in held.parameters}
+    pre = claimed.prefix(held.effects)
+    if any(pre + k.name not in values for k in claimed.knobs):
+        return held
+    base = held.model.with_params(held.model.params.model_copy(update={"effects": plain}))
+    knobs = problem.knobs(held.model.params)
+    gains = claimed.flat_gains
+    n_extra = held.n_parameters - len(knobs) - len(claimed.knobs) - gains
+    refit = fit_model(problem, base, knobs, replace(claimed, related=()), held.effects,
+                      n_extra, modes_of, screening=held)
+    return replace(refit, label=held.label) if refit.bic <= held.bic else held
 
 
 def reformed_both_ways(s: Search, found: Found, forms: list[FormHypothesis], start: ModelFit,
@@ -279,7 +309,7 @@ def reformed_both_ways(s: Search, found: Found, forms: list[FormHypothesis], sta
     other = searched(s, start)
     other_forms = reformed(s, other, [replace(h, chosen=h.declared) for h in forms], declared)
     other.current, table = forms_with_effects(s.problem, other.current, start_modes, declared,
-                                              s.names, dims)
+                                              s.names, dims, other)
     other_forms = [h for h in other_forms if h.dimension not in dims] + table
     return (other, other_forms) if _better(other, found) else (found, after)
 

@@ -14,7 +14,7 @@ from functools import partial
 
 import numpy as np
 
-from hamsas_cli.fit.candidate import Candidate, joint_candidate
+from hamsas_cli.fit.candidate import ELEMENTS, Candidate, joint_candidate
 from hamsas_cli.fit.candidates import candidates, support_candidates
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Knob, Model
@@ -75,6 +75,7 @@ class Found:
     reason: str = ""
     accepted: list[CandidateScore] = field(default_factory=list)
     before: list[ModelFit] = field(default_factory=list)  # the model each was added to
+    known: dict[Effects, Candidate] = field(default_factory=dict)  # every one scored
 
 
 def _stuck(s: Search, current: ModelFit) -> dict[str, float]:
@@ -294,7 +295,7 @@ def _carried(fit: ModelFit, before: ModelFit) -> ModelFit:
 def search(s: Search, baseline: ModelFit, first: Effects | None = None) -> Found:
     """Rounds of candidates from ``baseline`` (``first``: the one round 1 must take)."""
     found = Found(baseline, baseline)
-    known: dict[Effects, Candidate] = {}
+    known = found.known
     for round_ in range(1, s.max_effects + 1):
         if found.current.consistent_with_noise:
             break
@@ -336,6 +337,23 @@ def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> Non
                          f"BIC lower by a further {current.bic - both.bic:.1f})")
         found.current = replace(both, label=current.label)
         found.accepted[-1] = replace(found.accepted[-1], fit=found.current)
+
+
+REBUILT = frozenset(ELEMENTS) - {"tilt_coupling"} | {"sensor_gain"}
+"""Kinds whose effect a candidate adds to a model by an element of ``effects:`` alone (or a
+profiled gain: none), so the model without it is that of the declared ``effects:``; a
+tilt's candidate also sets a loss form, a cross coupling edits the plant's parameters."""
+
+
+def claimed_candidate(found: Found) -> Candidate | None:
+    """The claimed effects as one candidate (one, or two joined), to refit their own
+    parameters in another model: None when none was claimed, more than two were, or one
+    is not added by an element alone (:data:`REBUILT`)."""
+    claimed = [found.known.get(a.effects) for a in found.accepted]
+    if not claimed or len(claimed) > 2 or any(
+            c is None or any(e.kind not in REBUILT for e in c.effects) for c in claimed):
+        return None
+    return claimed[0] if len(claimed) == 1 else joint_candidate(*claimed)
 
 
 def runner_up(found: Found) -> Sequence[CandidateScore]:
