@@ -22,6 +22,7 @@ from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.problem import Part, Problem
 from hamsas_cli.fit.set_verdict import entry_fits
 from hamsas_cli.fit.synth import NoiseModel, synthesize
+from hamsas_cli.io.fit import parameters_report
 
 F_IP = 0.03
 SENSORS = ("x_s1", "x_s2", "x_s3")
@@ -65,6 +66,10 @@ def test_two_sensors_with_their_own_gain_are_both_named_and_sized():
         assert abs(gain.value - truth[s]) < WITHIN * gain.uncertainty, (s, gain)
     names = [p.name for p in joint.fit.parameters]
     assert len(names) == len(set(names))  # one name per parameter (fit.json's keys)
+    effects = [v["effect"] for v in parameters_report(joint.fit).values() if v["effect"]]
+    assert sorted(effects) == ["sensor_gain(x_s1)", "sensor_gain(x_s3)"]  # each says its own
+    # the BIC counts each gain once: the knobs and two
+    assert joint.fit.n_parameters == sum(p.effect is None for p in joint.fit.parameters) + 2
     gains = {p.effect.where: p.value for p in joint.fit.parameters if p.effect is not None}
     final = [fit.response for fit in entry_fits(joint)]
     assert np.allclose(final[0], gains["x_s1"] * final[1], rtol=1e-12, atol=0)

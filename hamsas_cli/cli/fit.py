@@ -245,7 +245,8 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     knobs = {p.name for p in joint.baseline.parameters}
     for p in joint.fit.parameters:  # the knobs declared -> fitted, each effect's own values
         typer.echo((f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> " if p.name in knobs
-                    else f"effect {p.name}: ") + _value(p))
+                    else f"effect {p.name}: ") + _value(p)
+                   + (f" ({p.effect.label})" if p.effect is not None else ""))
     typer.echo(f"why: {verdict[1]}")
     if "fitted.yaml" not in written:
         typer.echo("fitted.yaml not written: the fitted model is no valid config (fit.json: "

@@ -328,7 +328,7 @@ def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> Non
     values = {p.name: p.value for a in found.accepted for p in a.fit.parameters}
     joint = replace(joint, starts=({k.name: values.get(k.name, k.lower)
                                     for k in joint.knobs},))
-    n_extra = current.n_parameters - len(s.knobs) - len(joint.knobs)
+    n_extra = current.n_parameters - len(s.knobs) - len(joint.knobs) - joint.flat_gains
     both = s.fit(start, joint, current.effects, n_extra, scan="coarse")
     own = {k.name for k in joint.knobs}
     if (both.bic <= current.bic and physical(both)

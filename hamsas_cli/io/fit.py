@@ -47,7 +47,9 @@ def parameters_report(fit: ModelFit, declared: Mapping[str, float] | None = None
     return {p.name: {"value": _number(p.value), "uncertainty": _number(p.uncertainty),
                      "unit": p.unit, "start": _number(p.start), "lower": p.lower,
                      "upper": p.upper, "at_bound": p.at_bound,
-                     "declared": declared.get(p.name)} for p in fit.parameters}
+                     "declared": declared.get(p.name),
+                     "effect": None if p.effect is None else p.effect.label}
+            for p in fit.parameters}
 
 
 def errors_report(declared: ModelFit | None, refitted: ModelFit, final: ModelFit
