@@ -68,8 +68,10 @@ def test_two_sensors_with_their_own_gain_are_both_named_and_sized():
     assert len(names) == len(set(names))  # one name per parameter (fit.json's keys)
     effects = [v["effect"] for v in parameters_report(joint.fit).values() if v["effect"]]
     assert sorted(effects) == ["sensor_gain(x_s1)", "sensor_gain(x_s3)"]  # each says its own
-    # the BIC counts each gain once: the knobs and two
-    assert joint.fit.n_parameters == sum(p.effect is None for p in joint.fit.parameters) + 2
+    # the BIC counts each gain once: the knobs, two gains and one per claim (the choice of
+    # the candidate, rounds._scores)
+    knobs = sum(p.effect is None for p in joint.fit.parameters)
+    assert joint.fit.n_parameters == knobs + 2 + len(joint.claimed)
     gains = {p.effect.where: p.value for p in joint.fit.parameters if p.effect is not None}
     final = [fit.response for fit in entry_fits(joint)]
     assert np.allclose(final[0], gains["x_s1"] * final[1], rtol=1e-12, atol=0)
