@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pytest
 
+from hamsas_cli.config import load_config
 from hamsas_cli.config.edits import updated, with_effects
 from hamsas_cli.config.effects import SensorCalibration, TiltCoupling
 from hamsas_cli.fit.effects import GAIN_RANGE, Effect
@@ -168,6 +169,42 @@ def test_a_calibration_and_a_tilt_are_found_together_and_both_reported(baseline)
                         ("sensor_calibration.quality_factor", 1.14),
                         ("tilt_coupling.height_m", 4.7e-4)):
         assert abs(fitted[name].value - truth) < 5 * fitted[name].uncertainty, fitted[name]
+
+
+def _tilted_x(height_m: float):
+    """x data of an isolator off its declared values (seed 3, spread 0.1), springs
+    ``height_m`` below the table's centre of mass, 150 points over 0.01-100 Hz."""
+    params = load_config()
+    rng = np.random.default_rng(3)
+    true, f_ip, _ = perturbed(params, 0.03, "x", rng, 0.1)
+    if height_m:
+        true = with_effects(true, tilt_coupling=TiltCoupling(height_m=height_m))
+    f = np.geomspace(0.01, 100, 150)
+    return params, synthesize(true, f_ip, f, "x", NoiseModel(), rng, "x.csv")
+
+
+def test_a_tilt_a_changed_form_took_part_of_is_found_from_the_declared_forms():
+    """A 2 mm tilt: the forms chosen before any effect take a mixed IP loss, which absorbs
+    part of it, and the rounds from there claim a shelf and end off the noise (1.6 dB,
+    the forms-first way alone). The rounds from the declared forms
+    (``loop.reformed_both_ways``) name the tilt and reach the noise (0.2 dB), its height
+    within 5 of its standard uncertainties."""
+    params, data = _tilted_x(2e-3)
+    said: list[str] = []
+    result = fit_measurement(Model(params, 0.03), data, max_effects=1, progress=said.append)
+    assert "the rounds again from the declared forms" in said, said
+    assert result.effects == ("tilt_coupling",), result.reason
+    assert result.final.consistent_with_noise, result.reason
+    h = next(p for p in result.final.parameters if p.name == "tilt_coupling.height_m")
+    assert abs(h.value - 2e-3) < 5 * h.uncertainty, h
+
+
+def test_clean_data_of_that_isolator_take_no_second_way_and_name_nothing():
+    params, clean = _tilted_x(0.0)
+    said: list[str] = []
+    result = fit_measurement(Model(params, 0.03), clean, max_effects=1, progress=said.append)
+    assert result.verdict == "no_missing_effect" and result.effects == (), result.reason
+    assert "the rounds again from the declared forms" not in said, said
 
 
 # --------------------------------------------------------------------------- forward model
