@@ -224,8 +224,9 @@ def test_a_clean_measurement_claims_no_support_resonance(baseline):
 
 def test_the_candidate_is_for_the_ground_dof_driven(baseline):
     effects = [c.effect for c in candidates(baseline, "x", input="rz")]
-    # one frame, three variants: a dashpot, a structural loss, two modes
-    assert [e.where for e in effects if e.kind == "support_resonance"] == ["rz"] * 3
+    # one frame, two variants without a residual peak: a dashpot, a structural loss (two
+    # modes are tried from a peak of the residual in 3-200 Hz)
+    assert [e.where for e in effects if e.kind == "support_resonance"] == ["rz"] * 2
     framed = with_effects(baseline, support_resonance=[SupportResonance(
         dof="x", frequency_hz=20.0, quality_factor=20.0)])
     assert not [c for c in candidates(framed, "x") if c.effect.kind == "support_resonance"]

@@ -181,8 +181,8 @@ def support_candidates(params: Parameters, input: str, bands: Sequence[ResidualB
     powers: a pier's or a stand's steel and concrete), and one with a structural loss and
     two modes in ``input`` (a spring off the frame's centre mixes two of its DOFs), their
     one ``Q`` the loss factor both share. Starts: the residual's peaks in
-    :data:`SUPPORT_BAND_HZ` and the typical 15 and 40 Hz, Q 20; two modes from each as
-    :data:`PAIR_STARTS` says."""
+    :data:`SUPPORT_BAND_HZ` and the typical 15 and 40 Hz, Q 20; two modes from each of
+    those peaks as :data:`PAIR_STARTS` says (and only where there is one)."""
     effects = params.effects
     if effects and any(e.dof == input for e in effects.support_resonance):
         return []
@@ -193,15 +193,17 @@ def support_candidates(params: Parameters, input: str, bands: Sequence[ResidualB
     two = one + (Knob("second_frequency_hz", 1.0, 300.0, "Hz"),
                  Knob("second_share", 0.01, 0.99, "1"))
     starts = tuple({"frequency_hz": f, "quality_factor": 20.0} for f in freqs)
-    return [Candidate((Effect("support_resonance", input),), one, _support(input), starts),
-            Candidate((Effect("support_resonance", input, loss="hysteretic"),), one,
-                      _support(input, "hysteretic"), starts),
-            Candidate((Effect("support_resonance", input, order=2, loss="hysteretic"),), two,
-                      _support(input, "hysteretic", 2),
-                      tuple(s | {"frequency_hz": s["frequency_hz"] / low_by,
-                                 "second_frequency_hz": s["frequency_hz"] * high_by,
-                                 "second_share": share}
-                            for s in starts for low_by, high_by, share in PAIR_STARTS))]
+    out = [Candidate((Effect("support_resonance", input),), one, _support(input), starts),
+           Candidate((Effect("support_resonance", input, loss="hysteretic"),), one,
+                     _support(input, "hysteretic"), starts)]
+    if peaks:  # two modes only where the residual has a peak they may make
+        out.append(Candidate(
+            (Effect("support_resonance", input, order=2, loss="hysteretic"),), two,
+            _support(input, "hysteretic", 2),
+            tuple({"frequency_hz": p / low_by, "quality_factor": 20.0,
+                   "second_frequency_hz": p * high_by, "second_share": share}
+                  for p in distinct(peaks) for low_by, high_by, share in PAIR_STARTS)))
+    return out
 
 
 def _tilt_candidates(params: Parameters) -> list[Candidate]:
