@@ -73,24 +73,28 @@ def test_fit_writes_every_output_and_the_fitted_config_loads_everywhere(tmp_path
 
 def test_a_fitted_config_with_extra_coordinates_exports_to_state_space(tmp_path,
                                                                        no_figure_pixels):
-    data = tmp_path / "lpv.csv"
+    """An effect the fit claims and writes that adds a coordinate (a table mode in z: a
+    modal mass on its own spring) reaches the state-space export. (The little pendulum's
+    vertical mode, three coordinates, is no longer claimed from a z file alone: a frame
+    under the legs reads alike there, docs/fitting.md.)"""
+    data = tmp_path / "internal.csv"
     r = runner.invoke(app, ["synth", CONFIG, "--dof", "z", "--effect",
-                            "little_pendulum_vertical", "--seed", "6", "--points", "200",
+                            "internal_resonance", "--seed", "6", "--points", "200",
                             "-o", str(data)])
     assert r.exit_code == 0, r.output
-    out = tmp_path / "fit-lpv"
+    out = tmp_path / "fit-internal"
     r = runner.invoke(app, ["fit", CONFIG, str(data), "--dof", "z", "--out", str(out)])
     assert r.exit_code == 0, r.output
     fitted = load_config(out / "fitted.yaml")
-    assert fitted.effects is not None and fitted.effects.little_pendulum_vertical is not None
+    assert fitted.effects is not None and len(fitted.effects.internal_resonance) == 1
     r = runner.invoke(app, ["statespace", str(out / "fitted.yaml"), "--output",
                             str(tmp_path / "ss.h5")])
     assert r.exit_code == 0, r.output
-    # 12 + 3 free coordinates (the spring box's z, roll, pitch), two states each, plus the
+    # 12 + 1 free coordinates (the table mode's modal mass), two states each, plus the
     # Maxwell states of the hysteretic losses (docs/model.md 8), which the line counts.
     total, maxwell = map(int, re.search(r"(\d+) states, .*?\((\d+) states\)",
                                         r.output).groups())
-    assert total - maxwell == 30, r.output
+    assert total - maxwell == 26, r.output
 
 
 @pytest.mark.parametrize("args, message", [
