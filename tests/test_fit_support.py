@@ -128,7 +128,9 @@ def test_one_support_resonance_per_ground_dof():
 
 
 F = np.geomspace(0.01, 100, 200)
-F_X = np.geomspace(0.01, 100, 150)  # x fits try more candidates: fewer points
+F_X = np.geomspace(0.01, 100, 150)  # x fits try more candidates: fewer points (both x
+# frames: 37 a decade, 4 intervals between the two-mode frame's 18 and 23 Hz; 200 -> 150
+# points took that fit from 11.4 to 8.9 s of CPU)
 
 
 @functools.cache
@@ -176,7 +178,7 @@ def test_a_frame_with_two_close_modes_is_one_support_resonance(baseline):
                              loss="hysteretic", second_mode=SupportMode(frequency_hz=23.0,
                                                                         share=0.35))
     true = with_effects(baseline, support_resonance=[frame])
-    data = synthesize(true, 0.03, F, "x", NoiseModel(), np.random.default_rng(9))
+    data = synthesize(true, 0.03, F_X, "x", NoiseModel(), np.random.default_rng(9))
     result = fit_measurement(Model(baseline, 0.03), data)
     assert result.effects == ("support_resonance(x, hysteretic, 2 modes)",), result.reason
     assert result.verdict == "effect_found", result.reason
