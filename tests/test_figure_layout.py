@@ -49,7 +49,9 @@ FITS = {
 """Each command on a small grid (a few seconds in all), ``damp`` as issue 19 ran it;
 ``tune`` and ``damp`` for one IP variant (each variant's figures are drawn alike); the fit
 of one file with an effect to find (declared, refitted and final drawn) and of a set of three
-side by side (``{z}``, ``{set}``: files the fixture synthesizes, 150 points each)."""
+side by side (``{z}``, ``{set}``: files the fixture synthesizes, 150 points each). The set
+is z, rx, z (a rotation panel beside two translations): its fit took 2.2 s of CPU, 5.5 s with
+an x file in the middle (x fits try a frame's modes), for the same figure."""
 
 REQUIREMENT = r"requirement( / \S+ m lever arm)?$"
 LIMITS = {
@@ -70,12 +72,12 @@ def runs(tmp_path_factory):
     saved, folders = [], {}
     data = tmp_path_factory.mktemp("measured")
     for name, dof, effect, seed in (("z", "z", "sensor_calibration", "0"),
-                                    ("x", "x", "none", "0"), ("z2", "z", "none", "3")):
+                                    ("rx", "rx", "none", "0"), ("z2", "z", "none", "3")):
         result = runner.invoke(app, ["synth", "--dof", dof, "--effect", effect, "--points",
                                      "150", "--seed", seed, "-o", str(data / f"{name}.csv")])
         assert result.exit_code == 0, result.output
     (data / "set.yaml").write_text("measurements:\n  - {file: z.csv, dof: z}\n"
-                                   "  - {file: x.csv, dof: x}\n  - {file: z2.csv, dof: z}\n")
+                                   "  - {file: rx.csv, dof: rx}\n  - {file: z2.csv, dof: z}\n")
     files = {"z": str(data / "z.csv"), "set": str(data / "set.yaml")}
     patch = pytest.MonkeyPatch()
     for module in (commands, fit, montecarlo, studies):
