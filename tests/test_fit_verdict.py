@@ -314,8 +314,10 @@ def test_a_long_fit_says_in_a_log_which_stage_it_is_at(tmp_path, monkeypatch, no
     app_module = importlib.import_module("hamsas_cli.cli.app")  # (.app is also the app)
     monkeypatch.delenv(app_module.NO_PROGRESS_ENV, raising=False)  # conftest sets it
     monkeypatch.setattr(app_module, "PROGRESS_EVERY_S", 0.0)
-    data = _synth(tmp_path, "--dof", "z", "--effect", "little_pendulum_vertical", "--seed",
-                  "5", "--points", "150")
+    # Any fit with rounds prints these stages; a sensor corner's (2.3 s of CPU) rather than
+    # the little pendulum's (3.7 s: ambiguous with a frame, every candidate scored).
+    data = _synth(tmp_path, "--dof", "z", "--effect", "sensor_calibration", "--seed", "5",
+                  "--points", "150")
     r = runner.invoke(app, ["fit", str(data), "--dof", "z", "--out", str(tmp_path / "f")])
     assert r.exit_code == 0, r.output
     lines = [line for line in r.stderr.splitlines() if line.startswith("hamsas fit data.csv:")]
