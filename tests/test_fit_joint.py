@@ -35,9 +35,16 @@ def case():
     return params, values, entries
 
 
-def test_a_knob_shared_by_two_measurements_is_fitted_once_and_recovered(case):
+@pytest.fixture(scope="module")
+def case_joint(case):
+    """The joint fit of ``case`` (z and rx together), shared by the next two tests."""
+    params, _, entries = case
+    return fit_measurements(Model(params, F_IP), MeasurementSet(entries, "set", "set.yaml"))
+
+
+def test_a_knob_shared_by_two_measurements_is_fitted_once_and_recovered(case, case_joint):
     params, truth, entries = case
-    joint = fit_measurements(Model(params, F_IP), MeasurementSet(entries, "set", "set.yaml"))
+    joint = case_joint
     # One value per knob: z's and rx's knobs are the same three, each fitted once.
     assert [p.name for p in joint.fit.parameters] == [k.name for k in active_knobs(params, "z")]
     assert [(p.dof, p.start, p.stop) for p in joint.problem.parts] == [("z", 0, 200),
@@ -55,12 +62,12 @@ def test_a_knob_shared_by_two_measurements_is_fitted_once_and_recovered(case):
         assert p.uncertainty < alone.parameter(SHARED).uncertainty, entry.dof
 
 
-def test_single_fits_of_one_truth_agree_and_of_two_truths_disagree(case):
+def test_single_fits_of_one_truth_agree_and_of_two_truths_disagree(case, case_joint):
     params, truth, entries = case
     declared = Model(params, F_IP)
     agreeing = MeasurementSet(entries, "set", "set.yaml")
     assert disagreements(agreeing, single_fits(declared, agreeing)) == ()
-    joint = fit_measurements(declared, agreeing)
+    joint = case_joint
     fits = entry_fits(joint)
     assert set_verdict(joint, agreeing, fits)[0] == "no_missing_effect"
     # rx measured on a GAS spring 2 % stiffer in frequency than z's: something the model
