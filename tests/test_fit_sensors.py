@@ -129,3 +129,27 @@ def test_two_gains_are_each_the_weighted_mean_of_their_block():
     assert np.array_equal(columns[:6, 0], -np.r_[1 / problem.sigma[:2], np.zeros(4)])
     assert np.array_equal(columns[:6, 1], -np.r_[np.zeros(4), 1 / problem.sigma[4:]])
     assert not np.any(columns[6:])
+
+
+def test_a_joint_candidate_starts_from_every_pair_of_its_two_candidates_starts():
+    """Two effects refitted as one (claimed_candidate, the set's coupling pair) start where
+    each alone would: every pair of the two candidates' starting points, under the names
+    the joint's knobs carry. Its starts were one empty point, so a refit of two claimed
+    elements in forms chosen again (loop._own_refitted) ended in a KeyError."""
+    from hamsas_cli.fit.candidate import joint_candidate
+    from hamsas_cli.fit.readout_candidates import (
+        calibration_candidates,
+        sensor_coupling_candidates,
+    )
+
+    params = load_config()
+    first = calibration_candidates(params, "x")[0]
+    second = sensor_coupling_candidates(params, "x", ("rz",))[0]
+    joint = joint_candidate(first, second)
+    assert len(joint.starts) == len(first.starts) * len(second.starts)
+    names = {k.name for k in joint.knobs}
+    expected = [{**{f"sensor_calibration.{k}": v for k, v in a.items()},
+                 **{f"sensor_coupling.{k}": v for k, v in b.items()}}
+                for a in first.starts for b in second.starts]
+    assert list(joint.starts) == expected
+    assert all(set(start) == names for start in joint.starts)

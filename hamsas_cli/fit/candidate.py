@@ -119,8 +119,12 @@ def joint_candidate(first: Candidate, second: Candidate) -> Candidate:
     """Two effects as one candidate, each one's own parameters named
     ``<effect>.<parameter>`` (as the fit reports them one at a time;
     ``<effect>(<where>).<parameter>`` for the second of two of one kind,
-    :func:`~hamsas_cli.fit.effects.prefix`)."""
+    :func:`~hamsas_cli.fit.effects.prefix`); its starting points every pair of the two
+    candidates' own, under those names."""
     pre = ((first, prefix(first.effect, ())), (second, prefix(second.effect, first.effects)))
+    starts = tuple({pre[0][1] + k: v for k, v in a.items()}
+                   | {pre[1][1] + k: v for k, v in b.items()}
+                   for a in first.starts for b in second.starts)
 
     def own(k: int, v: dict[str, float]) -> dict[str, float]:
         c, p = pre[k]
@@ -132,7 +136,7 @@ def joint_candidate(first: Candidate, second: Candidate) -> Candidate:
     pairs = [(replace(knob, name=p + knob.name), c.owner(i))
              for c, p in pre for i, knob in enumerate(c.knobs)]
     return Candidate(first.effects + second.effects, tuple(k for k, _ in pairs), build,
-                     owners=tuple(o for _, o in pairs))
+                     starts=starts, owners=tuple(o for _, o in pairs))
 
 
 def distinct(frequencies: Sequence[float], ratio: float = 1.3) -> list[float]:

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import replace
 
 from hamsas_cli.config.edits import (
     CROSS_COUPLINGS,
@@ -292,9 +291,5 @@ def coupled_pair_candidates(params: Parameters, dof: str, moved: Sequence[str],
             continue
         mass = _mass_candidate(axis)
         reading = sensor_coupling_candidates(params, dof, (partner,), sensor)[0]
-        joint = joint_candidate(mass, reading)
-        starts = tuple({f"{mass.effect.kind}.{k}": a[k] for k in a}
-                       | {f"{reading.effect.kind}.{k}": b[k] for k in b}
-                       for a in mass.starts for b in reading.starts)
-        out.append(replace(joint, starts=starts))
+        out.append(joint_candidate(mass, reading))
     return out

@@ -254,8 +254,8 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
         # Refit from a screening fit already made (its related and own values).
         found = {p.name: p.value for p in screening.parameters}
         current.update({k.name: found[k.name] for k in related})
-        own_start = {k.name: found.get(prefix + k.name, candidate.starts[0][k.name])
-                     for k in own}
+        own_start = {k.name: found[prefix + k.name] if prefix + k.name in found
+                     else candidate.starts[0][k.name] for k in own}
     values, jac = np.array([current[n] for n in names]), np.zeros((0, len(knobs)))
     if candidate is not None and screening is None:
         best = _screen(solving, base, knobs, candidate, current, gains)
