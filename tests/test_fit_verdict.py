@@ -37,6 +37,10 @@ from hamsas_cli.fit.verdict import MAX_MODAL_MASS_FRACTION, refusal
 
 runner = CliRunner()
 EXAMPLES = int(os.environ.get("HAMSAS_FUZZ_EXAMPLES", 6))
+"""Draws of the damping fuzz per run (a DOF and four elements' forms: 6 x 12^4 cases, so no
+run is exhaustive; each run draws anew, and HAMSAS_FUZZ_EXAMPLES runs more). 6: a given
+element gets an infinite Q in a run with probability 1 - (3/4)^6 = 82 % (4 draws: 68 %),
+for 5.7 s of CPU idle (0.3-1.3 s a draw, the x and y fits the longest)."""
 
 
 # --------------------------------------------------------------------------- closed forms
