@@ -171,7 +171,9 @@ def test_an_x_file_alone_with_a_tilt_is_still_a_tilt():
     another DOF is claimed (blind case family "tilt_coupling", the declared values)."""
     params = load_config()
     true = with_effects(params, tilt_coupling=TiltCoupling(height_m=0.002))
-    joint = fit_measurements(Model(params, F_IP), _set(params, true, F_IP, ("x",), 7, 200),
+    # 150 points as the sets above (200 took 16.0 s of CPU, 150 12.5 s: an x fit tries a
+    # frame's modes too); the tilt's 2 mm is still named
+    joint = fit_measurements(Model(params, F_IP), _set(params, true, F_IP, ("x",), 7),
                              max_effects=1)
     assert joint.fit.effect_labels == ("tilt_coupling",), joint.reason
     # the declared model moves the table in x alone under ground x: no sensor coupling
