@@ -32,6 +32,29 @@ def pytest_configure(config: pytest.Config) -> None:
     parallel.PROCESSES = 1
 
 
+LONG_FIRST = (
+    "test_fit_family.py", "test_fit_search.py", "test_figure_layout.py",
+    "test_fit_coupling.py", "test_fit_joint.py", "test_fit_support.py", "test_fit_blind.py",
+    "test_fit_set.py", "test_fit_verdict.py", "test_fit_sensors.py", "test_memory.py",
+    "test_runs.py", "test_limits.py", "test_hostile_data.py", "test_hostile_inputs.py",
+    "test_montecarlo.py", "test_writes.py", "test_fit_real_files.py",
+)
+"""The files that held the longest tests (a fit of 10-23 s, a 14 s module fixture) or the
+most test-seconds in all, on the durations of ``make test`` at 1a27e52 (issue 19), roughly
+longest single test first. A fixed list: nothing here reads a clock."""
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """:data:`LONG_FIRST`'s files first, in that order, then every other file as collected;
+    each file's tests stay together and in their own order (a module-scoped fixture is made
+    once per worker that runs its file). Why: ``make test`` runs ``-n 2 --dist worksteal``,
+    which hands each worker a contiguous share of this order and lets an idle one steal
+    from the end of the other's queue; a 20 s test that starts last is the run's tail
+    however the rest is shared, one that starts first is not."""
+    rank = {name: i for i, name in enumerate(LONG_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: file order
+
+
 @pytest.fixture
 def forked_fits(monkeypatch: pytest.MonkeyPatch) -> None:
     """The fit's parallel map forked, as the command runs it (``PROCESSES`` = 2)."""

@@ -14,12 +14,11 @@ import hashlib
 import json
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import h5py
 import pytest
-from conftest import one_line_error
+from conftest import hamsas_argv, one_line_error
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.root import app
@@ -151,20 +150,26 @@ def test_input_files_are_recorded_with_their_hashes(tmp_path):
                             "sha256": sha256(requirement)}]
 
 
-def _hamsas(*args: str, cwd: Path) -> subprocess.Popen:
+def _hamsas(*args: str, cwd: Path, pixels: bool = True) -> subprocess.Popen:
+    """``hamsas args`` in a fresh process; ``pixels=False``: its figures saved empty
+    (conftest.hamsas_argv)."""
     env = dict(os.environ, MPLBACKEND="Agg")
-    return subprocess.Popen([sys.executable, "-m", "hamsas_cli",
-                             *args], cwd=cwd, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+    return subprocess.Popen([*hamsas_argv(pixels), *args], cwd=cwd, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
 @pytest.mark.parametrize("second", [["--points", "64"], ["--points", "80", "--force"]])
 def test_concurrent_runs_into_one_folder_leave_one_complete_set(tmp_path, second):
     """Two runs at once into one --out: whichever lands last, the folder is its whole set
-    (the issue saw a set mixed from both runs in 2 of 4 tries)."""
+    (the issue saw a set mixed from both runs in 2 of 4 tries). Figures saved empty
+    (``pixels=False``): each still goes through the same staging and publication, and
+    their pixels were ~3 of a run's 4 s of CPU; what they show is tested elsewhere
+    (test_figures.py, test_figure_layout.py)."""
     out = tmp_path / "run"
-    procs = [_hamsas("transmissibility", "--points", "64", "--out", str(out), cwd=tmp_path),
-             _hamsas("transmissibility", *second, "--out", str(out), cwd=tmp_path)]
+    procs = [_hamsas("transmissibility", "--points", "64", "--out", str(out), cwd=tmp_path,
+                     pixels=False),
+             _hamsas("transmissibility", *second, "--out", str(out), cwd=tmp_path,
+                     pixels=False)]
     for p in procs:
         _, err = p.communicate(timeout=120)
         assert p.returncode in (0, 2), err
