@@ -499,3 +499,28 @@ def test_a_sensor_s_readout_candidates_name_it_and_write_it_into_the_element():
     assert problem.read_by("x").tolist() == [True] * 4 + [False] * 2
     assert problem.read_by("y").tolist() == [False] * 4 + [True] * 2
     assert problem.sensors("x") == ("x_s1", "x_s2")
+
+
+def test_an_hdf5_entry_with_an_input_reads_its_off_diagonal_element(tmp_path):
+    """A transmissibility.h5 holds the whole 6x6 matrix: an entry ``dof: rz, input: x`` is its
+    rz <- x element (one leg 1 % stiffer couples ground x into yaw), never the diagonal rz <- rz
+    in its place; an element the file's model leaves 0 everywhere is refused in one line."""
+    out = tmp_path / "t"
+    r = runner.invoke(app, ["transmissibility", "--ip-freq", "0.03", "--out", str(out),
+                            "--points", "20", "--set", "ip.flexure_stiffness_scale=[1.01,1,1,1]"])
+    assert r.exit_code == 0, r.output
+    h5_path = out / "ip30mhz" / "transmissibility.h5"
+    with h5py.File(h5_path) as f:
+        matrix = f["transmissibility"][()]
+    path = write_set(tmp_path, "measurements:\n"
+                     "  - {file: t/ip30mhz/transmissibility.h5, dof: rz, input: x}\n"
+                     "  - {file: t/ip30mhz/transmissibility.h5, dof: rz}\n")
+    off, diagonal = read_measurement_set(path).entries
+    assert (off.dof, off.input_dof) == ("rz", "x")
+    np.testing.assert_array_equal(off.measurement.values, matrix[:, 5, 0])
+    np.testing.assert_array_equal(diagonal.measurement.values, matrix[:, 5, 5])
+    zero = write_set(tmp_path, "measurements:\n"
+                     "  - {file: t/ip30mhz/transmissibility.h5, dof: z, input: x}\n", "z.yaml")
+    with pytest.raises(DataError, match=r"^[^\n]*z\.yaml: measurements\[0\] \(t/ip30mhz/"
+                       r"transmissibility\.h5\): [^\n]*: z <- ground x: 0 at every point"):
+        read_measurement_set(zero)

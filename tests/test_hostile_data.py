@@ -526,12 +526,12 @@ def test_a_fifo_or_a_device_is_refused_without_waiting(suffix, tmp_path):
                         result), result
 
 
-def _crash(data, path, dof):
+def _crash(data, path, dof, input_dof=None):
     faulthandler.disable()  # pytest's, inherited by the fork: no dump of the child's end
     os.kill(os.getpid(), signal.SIGSEGV)
 
 
-def _spin(data, path, dof):
+def _spin(data, path, dof, input_dof=None):
     while True:
         pass
 

@@ -183,7 +183,7 @@ def write_json(path: str | Path, content: object) -> None:
 
 def read_measurement(
     path: str | Path, dof: str | None, *, input_channel: str | None = None,
-    output_channel: str | None = None,
+    output_channel: str | None = None, input_dof: str | None = None,
 ) -> Measurement:
     """Read measured data by file type: ``.csv``, ``.txt`` (a DTT text export when it starts
     with numbers, else CSV), ``.h5``/``.hdf5``, ``.xml``.
@@ -195,6 +195,10 @@ def read_measurement(
     :data:`~hamsas_cli.fit.measurement.MIN_USABLE_POINTS` points with information
     (:func:`~hamsas_cli.fit.measurement.require_usable_points`) and at most
     :data:`~hamsas_cli.fit.measurement.MAX_POINTS`.
+
+    ``input_dof``: the ground DOF driven (a set entry's ``input:``). A hamsas HDF5 file holds
+    the whole 6x6 matrix, so its element ``dof`` <- ``input_dof`` is read; every other file
+    holds one transfer function, which is taken as that pair.
     """
     path = Path(path)
     suffix = path.suffix.lower()
@@ -205,7 +209,7 @@ def read_measurement(
                         f"function inside a DTT XML file; a {suffix or 'file'} file holds one "
                         "(nothing would check the channel): expected no channel")
     if suffix in (".h5", ".hdf5", ".xml"):  # no DOF stated: the file is checked first
-        m = (read_hamsas_h5(path, dof or "z") if suffix != ".xml"
+        m = (read_hamsas_h5(path, dof or "z", input_dof) if suffix != ".xml"
              else read_dtt_xml(path, dof or "z", input_channel, output_channel))
         resolve_dof(dof, None, m.source)
         return require_usable_points(m)

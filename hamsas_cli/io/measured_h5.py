@@ -170,9 +170,10 @@ def _h5_attribute(f: h5py.File, name: str) -> object:
     return value.decode("utf-8") if isinstance(value, bytes) else value
 
 
-def _h5_element(f: h5py.File, path: Path, dof: str, data: bytes
+def _h5_element(f: h5py.File, path: Path, dof: str, data: bytes, input_dof: str | None = None
                 ) -> tuple[np.ndarray, np.ndarray]:
-    """Frequencies and the diagonal element ``dof`` of a checked hamsas file."""
+    """Frequencies and the element table ``dof`` <- ground ``input_dof`` (default: ``dof``,
+    the diagonal) of a checked hamsas file."""
     schema = _h5_attribute(f, "schema")
     version = _h5_attribute(f, "schema_version")
     if schema != SCHEMA:
@@ -193,14 +194,22 @@ def _h5_element(f: h5py.File, path: Path, dof: str, data: bytes
     if values.shape != expected or values.dtype.kind != "c":
         raise _h5_not_ours(path, f"transmissibility of shape {values.shape} and type "
                            f"{values.dtype} (expected {expected} complex)")
-    if dof not in outputs or dof not in inputs:
+    if dof not in outputs:
         raise DataError(f"{path}: dof: {dof!r}: expected one of {outputs}")
-    return freq[()], values[:, outputs.index(dof), inputs.index(dof)]
+    ground = dof if input_dof is None else input_dof
+    if ground not in inputs:
+        raise DataError(f"{path}: input: {ground!r}: expected one of {inputs}")
+    element = values[:, outputs.index(dof), inputs.index(ground)]
+    if ground != dof and not np.any(element):
+        raise DataError(f"{path}: {dof} <- ground {ground}: 0 at every point (the model that "
+                        "wrote it has no such coupling): expected a transfer function to fit")
+    return freq[()], element
 
 
-def _h5_read(data: bytes, path: Path, dof: str) -> tuple[np.ndarray, np.ndarray]:
+def _h5_read(data: bytes, path: Path, dof: str, input_dof: str | None = None
+             ) -> tuple[np.ndarray, np.ndarray]:
     """Check and read the bytes of a hamsas file (in the reader process): frequencies and
-    the element ``dof``, or a one-line DataError."""
+    the element ``dof`` <- ``input_dof``, or a one-line DataError."""
     if not data.startswith(b"\x89HDF\r\n\x1a\n"):
         raise DataError(f"{path}: cannot open as HDF5 (no HDF5 signature at byte 0; expected a "
                         "hamsas result file)")
@@ -214,7 +223,7 @@ def _h5_read(data: bytes, path: Path, dof: str) -> tuple[np.ndarray, np.ndarray]
             fault = _global_heap_fault(data)  # before any string is read
             if fault is not None:
                 raise DataError(f"{path}: {fault} (a damaged HDF5 file)")
-            return _h5_element(f, path, dof, data)
+            return _h5_element(f, path, dof, data, input_dof)
     except DataError:
         raise
     except _H5_ERRORS as exc:
@@ -237,12 +246,13 @@ def _limit_memory(extra: int) -> None:
         pass
 
 
-def _h5_child(send: Connection, data: bytes, path: Path, dof: str) -> None:
+def _h5_child(send: Connection, data: bytes, path: Path, dof: str,
+              input_dof: str | None) -> None:
     """The reader process: ``("ok", arrays)``, ``("error", message)`` or ``("bug",
     traceback)`` through ``send``; an interrupt ends it without a word."""
     try:
         _limit_memory(H5_READ_MEMORY_BYTES)
-        send.send(("ok", _h5_read(data, path, dof)))
+        send.send(("ok", _h5_read(data, path, dof, input_dof)))
     except DataError as exc:
         send.send(("error", str(exc)))
     except Exception:  # a bug of this reader: shown, not turned into a data error
@@ -263,14 +273,15 @@ def _ending(code: int | None) -> str:
     return f"exit code {code}"
 
 
-def _h5_isolated(data: bytes, path: Path, dof: str) -> tuple[np.ndarray, np.ndarray]:
+def _h5_isolated(data: bytes, path: Path, dof: str, input_dof: str | None = None
+                 ) -> tuple[np.ndarray, np.ndarray]:
     """:func:`_h5_read` in a forked process, so that what HDF5's C code does on a damaged
     file (loop for ever, allocate gigabytes, crash: all seen with HDF5 2.0) ends in one line
     after at most :data:`H5_READ_TIMEOUT_S`. Without fork (Windows), or inside a daemonic
     process (which may have no children), in this process."""
     if ("fork" not in multiprocessing.get_all_start_methods()
             or multiprocessing.current_process().daemon):
-        return _h5_read(data, path, dof)
+        return _h5_read(data, path, dof, input_dof)
     context = multiprocessing.get_context("fork")
     receive, send = context.Pipe(duplex=False)
     for stream in (sys.stdout, sys.stderr):  # else the child flushes their copy too
@@ -278,7 +289,8 @@ def _h5_isolated(data: bytes, path: Path, dof: str) -> tuple[np.ndarray, np.ndar
             stream.flush()
     with warnings.catch_warnings():  # Python >= 3.12 warns of fork with threads (BLAS's)
         warnings.simplefilter("ignore", DeprecationWarning)
-        process = context.Process(target=_h5_child, args=(send, data, path, dof), daemon=True)
+        process = context.Process(target=_h5_child, args=(send, data, path, dof, input_dof),
+                                  daemon=True)
         process.start()
     send.close()
     try:
@@ -305,8 +317,10 @@ def _h5_isolated(data: bytes, path: Path, dof: str) -> tuple[np.ndarray, np.ndar
     return payload
 
 
-def read_hamsas_h5(path: str | Path, dof: str) -> Measurement:
-    """The diagonal element ``dof`` of a ``transmissibility.h5`` written by hamsas.
+def read_hamsas_h5(path: str | Path, dof: str, input_dof: str | None = None) -> Measurement:
+    """The element table ``dof`` <- ground ``input_dof`` of a ``transmissibility.h5`` written
+    by hamsas (``input_dof`` None: the diagonal element ``dof``; a set entry's ``input:``
+    reads its off-diagonal element, never the diagonal in its place).
 
     The file is read into memory once (a regular file of at most :data:`MAX_FILE_BYTES`)
     and checked before HDF5 decodes what the fit needs: the global heap (the strings) is
@@ -320,6 +334,6 @@ def read_hamsas_h5(path: str | Path, dof: str) -> Measurement:
     """
     path = Path(path)
     data = read_file_bytes(path, "a hamsas transmissibility.h5")
-    frequency, values = _h5_isolated(data, path, dof)
+    frequency, values = _h5_isolated(data, path, dof, input_dof)
     return validate_measurement(frequency, values, None, dof, str(path))
 

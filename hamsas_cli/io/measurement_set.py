@@ -119,7 +119,8 @@ def _entry(raw: object, i: int, source: Path) -> SetEntry:
     try:
         m = read_measurement(path, options.get("dof"),
                              input_channel=options.get("input_channel"),
-                             output_channel=options.get("output_channel"))
+                             output_channel=options.get("output_channel"),
+                             input_dof=options.get("input"))
     except DataError as exc:
         raise DataError(f"{where}: {exc}") from None
     sensor = options.get("sensor") or options.get("output_channel") or default_sensor(m.dof)
