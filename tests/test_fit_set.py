@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from types import SimpleNamespace
 
 import h5py
 import numpy as np
@@ -13,6 +14,7 @@ import yaml
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app, single_ip_frequency
+from hamsas_cli.cli.fit import entry_verdict
 from hamsas_cli.config.parameters import load_config, to_yaml, validate
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.candidates import candidates
@@ -257,6 +259,19 @@ def test_an_off_diagonal_measurement_is_fitted_as_its_pair(tmp_path, no_figure_p
     assert r.stdout.startswith("verdict: ") and "x_from_ry.csv (x<-ry): 60 points" in r.stdout
     report = json.loads((tmp_path / "o" / "fit.json").read_text())
     assert (report["kind"], report["measurements"][0]["input"]) == ("joint", "ry")
+    # a set of one: its measurement's own verdict is the set's
+    assert report["measurements"][0]["verdict"] == report["verdict"]
+
+
+@pytest.mark.parametrize("refitted, final, implausible, verdict", [
+    (True, True, False, "no_missing_effect"),     # at the noise before any effect
+    (False, True, False, "effect_found"),         # the claimed effects bring it there
+    (False, False, False, "unexplained_residual"),
+    (True, True, True, "unexplained_residual"),   # at the noise only with knobs far off
+])
+def test_a_measurement_s_own_verdict_in_a_set(refitted, final, implausible, verdict):
+    assert entry_verdict(SimpleNamespace(consistent_with_noise=refitted),
+                         SimpleNamespace(consistent_with_noise=final), implausible) == verdict
 
 
 def test_a_yaml_file_that_is_no_set_is_named_as_such(tmp_path):

@@ -40,6 +40,7 @@ from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
 from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
+from hamsas_cli.fit.modelfit import ModelFit
 from hamsas_cli.fit.plausibility import far_knobs, plausibility_warning
 from hamsas_cli.fit.report import forms_summary
 from hamsas_cli.fit.sensor import producible_pairs
@@ -187,6 +188,18 @@ def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
              "cause": m.cause} for m in mistakes]
 
 
+def entry_verdict(refitted: ModelFit, final: ModelFit, implausible: bool) -> str:
+    """One measurement's own verdict in a set (fit.json's ``measurements[k].verdict``), in
+    the set's words: ``unexplained_residual`` when the one model is not at this
+    measurement's noise, or reaches it only with knobs far from their declared values
+    (``implausible``); ``no_missing_effect`` when the declared model, refitted (forms
+    chosen, no effect), already is; else ``effect_found`` (the claimed effects bring it
+    there)."""
+    if implausible or not final.consistent_with_noise:
+        return "unexplained_residual"
+    return "no_missing_effect" if refitted.consistent_with_noise else "effect_found"
+
+
 def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, averages: int,
                  name: str, mistakes: Sequence[Sequence[InputMistake]], max_effects: int,
                  figure: Path) -> None:
@@ -207,7 +220,8 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     written = write_joint_fit(folder, joint, measurements, (as_given, refitted, fits),
                               verdict, name,
                               [{"likely_input_mistakes": _mistakes(m),
-                                "errors": errors_report(declared, refit, fit)}
+                                "errors": errors_report(declared, refit, fit),
+                                "verdict": entry_verdict(refit, fit, bool(far))}
                                for m, declared, refit, fit in zip(mistakes, as_given, refitted,
                                                                   fits, strict=True)],
                               apart, implausible_report(far))
