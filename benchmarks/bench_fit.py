@@ -15,7 +15,9 @@ The set case: the six diagonal measurements of one isolator (600 points each, on
 the baseline with each DOF's knobs in turn perturbed as ``hamsas synth --perturb 0.1``
 does, so a knob two DOFs share is drawn once per DOF in turn, no effect), fitted jointly
 (``hamsas fit SET.yaml``) against the six files fitted one after another (``hamsas fit
-FILE --dof D``), each a fresh process, in this run; the ratio is joint / sum of singles.
+FILE --dof D``), each a fresh process, in this run; the ratio is joint / sum of singles,
+in wall time and in CPU time (user + system of the command and the workers it forks: on a
+shared machine the CPU ratio is the one to compare, the wall one moves with the load).
 
 Timings are wall-clock medians of ``--repeats`` runs on this machine (2 cores shared).
 ``--in-process`` times ``fit_measurement`` in this process (its two forked workers
@@ -31,6 +33,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import shlex
 import statistics
 import subprocess
@@ -83,12 +86,19 @@ def set_files(params, folder: Path, seed: int) -> Path:
     return path
 
 
-def timed(command: list[str]) -> float:
-    """Wall time of one ``hamsas`` command in a fresh process [s]."""
-    t = time.perf_counter()
+def _children_cpu_s() -> float:
+    """User + system CPU time of every finished child process of this one (and theirs) [s]."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def timed(command: list[str]) -> tuple[float, float]:
+    """Wall time and CPU time (user + system, its forked workers included) of one
+    ``hamsas`` command in a fresh process [s]."""
+    t, cpu = time.perf_counter(), _children_cpu_s()
     subprocess.run(command, check=True, capture_output=True,
                    env={**os.environ, "MPLBACKEND": "Agg"})
-    return time.perf_counter() - t
+    return time.perf_counter() - t, _children_cpu_s() - cpu
 
 
 def set_case(params, command: list[str], repeats: int, folder: Path) -> dict:
@@ -99,15 +109,20 @@ def set_case(params, command: list[str], repeats: int, folder: Path) -> dict:
         out = folder / f"joint_{k}"
         joint.append(timed([*command, "fit", "configs/baseline.yaml", str(path),
                             "--out", str(out)]))
-        singles.append(sum(timed([*command, "fit", "configs/baseline.yaml",
-                                  str(folder / f"{dof}.csv"), "--dof", dof, "--out",
-                                  str(folder / f"single_{dof}_{k}")]) for dof in SET_DOFS))
+        each = [timed([*command, "fit", "configs/baseline.yaml", str(folder / f"{dof}.csv"),
+                       "--dof", dof, "--out", str(folder / f"single_{dof}_{k}")])
+                for dof in SET_DOFS]
+        singles.append(tuple(map(sum, zip(*each, strict=True))))
     report = json.loads((out / "fit.json").read_text())
-    joint_s, singles_s = statistics.median(joint), statistics.median(singles)
+    (joint_s, joint_cpu), (singles_s, singles_cpu) = (
+        tuple(statistics.median(t[i] for t in times) for i in (0, 1))
+        for times in (joint, singles))
     return {"measurements": len(SET_DOFS), "points_each": POINTS,
             "verdict": report["verdict"], "effects_found": report["effect_labels"],
             "joint_s": round(joint_s, 2), "six_singles_s": round(singles_s, 2),
-            "ratio": round(joint_s / singles_s, 3)}
+            "ratio": round(joint_s / singles_s, 3),
+            "joint_cpu_s": round(joint_cpu, 2), "six_singles_cpu_s": round(singles_cpu, 2),
+            "cpu_ratio": round(joint_cpu / singles_cpu, 3)}
 
 
 def main() -> None:
@@ -173,7 +188,8 @@ def main() -> None:
         print(f"set of {joint['measurements']} diagonals x {POINTS} points: joint "
               f"{joint['joint_s']:.2f} s ({joint['verdict']}), six single fits one after "
               f"another {joint['six_singles_s']:.2f} s, joint / sum of singles "
-              f"{joint['ratio']:.2f}")
+              f"{joint['ratio']:.2f}; CPU (user + system) {joint['joint_cpu_s']:.2f} s against "
+              f"{joint['six_singles_cpu_s']:.2f} s, ratio {joint['cpu_ratio']:.2f}")
     if not rows:
         return
     print(f"{'dof':<4} {'effect in data':<26} {'verdict':<20} {'found':<30} {'error dB':>16} "
