@@ -208,6 +208,24 @@ def test_a_form_whose_gain_rests_on_a_far_knob_is_not_decided():
     assert how.endswith("not decided")
 
 
+def test_a_declared_form_that_also_rests_on_a_far_knob_says_so_once():
+    """Data of another DOF: the declared damping form keeps its place, but both it and the
+    runner-up need a quality factor hundreds of times the declared one. The line says
+    "not decided" once, and a dimensionless knob carries no unit."""
+    from hamsas_cli.fit.forms import FormHypothesis
+    from hamsas_cli.fit.report import forms_summary
+
+    q = far_knobs([_P("ip.damping.quality_factor", 1000.0, 1.0, "1")],
+                  {"ip.damping.quality_factor": 3.0})
+    dim = "ip.damping.type"
+    forms = (FormHypothesis(dim, "hysteretic", 1000.0, 1.0, True, True, q),
+             FormHypothesis(dim, "viscous", 990.0, 1.0, False, False, q))
+    ((_, chosen, how),) = forms_summary(forms)
+    assert chosen == "hysteretic (declared)"
+    assert not how.startswith("declared") and how.count("not decided") == 1
+    assert "quality_factor 3 -> 1e+03 (3.3e+02x declared)" in how
+
+
 def test_the_verdict_line_says_what_each_partial_effect_reached():
     from hamsas_cli.cli.fit import _verdict_line
     from hamsas_cli.fit.report import FitResult, Reach

@@ -77,7 +77,8 @@ class FarKnob:
     @property
     def text(self) -> str:
         """``little_pendulum.length_m 0.03 -> 0.0044 m (0.15x declared)``."""
-        return (f"{self.name} {self.declared:.3g} -> {self.fitted:.3g} {self.unit} "
+        unit = "" if self.unit in ("", "1") else f" {self.unit}"  # (a quality factor: none)
+        return (f"{self.name} {self.declared:.3g} -> {self.fitted:.3g}{unit} "
                 f"({self.ratio:.2g}x declared)")
 
 

@@ -139,11 +139,12 @@ def forms_summary(forms: Sequence[FormHypothesis]) -> list[tuple[str, str, str]]
         how = (f"BIC lower by {gain:.4g} than {runner.value}"
                + (f" (which needs {', '.join(k.text for k in runner.implausible)})"
                   if runner.implausible else "") if gain > 0 else
-               f"declared; {runner.value} lowers the BIC by {-gain:.1f}"
-               + (f" only with {', '.join(k.text for k in runner.implausible)}: not decided"
+               f"{runner.value} lowers the BIC by {-gain:.1f}"
+               + (f" only with {', '.join(k.text for k in runner.implausible)}"
                   if runner.implausible else ", not significant"))
         if chosen.implausible:
-            how += (f"; not decided: it rests on "
-                    f"{', '.join(k.text for k in chosen.implausible)}")
+            how += (f"; it rests on {', '.join(k.text for k in chosen.implausible)}")
+        if chosen.implausible or (gain <= 0 and runner.implausible):
+            how += ": not decided"
         out.append((dimension, chosen.value + (" (declared)" if chosen.declared else ""), how))
     return out
