@@ -304,18 +304,29 @@ def test_a_scheduler_address_of_another_scheme_or_form_is_one_line(tmp_path, add
 
 
 # --------------------------------------------------------------------------- signals
-@pytest.mark.parametrize(("command", "point"), [
-    (["noise", "--ip-freq", "0.03"], "wrote"), (["tune", "--ip-freq", "0.03"], "wrote"),
-    (["transmissibility", "--points", "50", "--ip-freq", "0.03"], "wrote"),
-    (["transmissibility", "--points", "50", "--ip-freq", "0.03"], "exit")])
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+TRANSMISSIBILITY_50 = ["transmissibility", "--points", "50", "--ip-freq", "0.03"]
+
+
+@pytest.mark.parametrize(("command", "point", "signum"), [
+    (["noise", "--ip-freq", "0.03"], "wrote", signal.SIGINT),
+    (["tune", "--ip-freq", "0.03"], "wrote", signal.SIGTERM),
+    (TRANSMISSIBILITY_50, "wrote", signal.SIGINT),
+    (TRANSMISSIBILITY_50, "exit", signal.SIGINT), (TRANSMISSIBILITY_50, "exit", signal.SIGTERM)],
+    ids=["noise-wrote-INT", "tune-wrote-TERM", "transmissibility-wrote-INT",
+         "transmissibility-exit-INT", "transmissibility-exit-TERM"])
 def test_a_signal_at_the_wrote_line_is_answered_by_its_code_and_line(tmp_path, command, point,
                                                                      signum):
     """From just after the ``wrote`` line the default action used to kill the process
     (status -2 / -15, no line), or ``tune`` exited 0. The run pauses right after that
     line, or in its exit with the signals blocked, until the signal comes: the answer is
     the signal's code and its one line, the run folder already published whole. The
-    figures are saved empty (``pixels=False``): they are done before either point."""
+    figures are saved empty (``pixels=False``): they are done before either point.
+
+    Each command at its point once, each signal at each point (5 runs, not every command
+    with both signals: 8): SIGINT and SIGTERM take one handler
+    (``hamsas_cli.interrupt._handler``) and differ only in their code and word
+    (``EXIT_CODES``), which both checked points see; what a command does after its
+    ``wrote`` line (tune's exit 0) does not depend on which signal came."""
     run = Paused([*command, "--out", "run"], point, tmp_path, pixels=False)
     returncode, out, err = run.signal(signum)
     code, word = {signal.SIGINT: (130, "interrupted"), signal.SIGTERM: (143, "terminated")}[signum]
