@@ -22,6 +22,8 @@ from functools import partial
 
 import numpy as np
 
+from hamsas_cli.config.edits import updated
+from hamsas_cli.fit.forms import problem_forms
 from hamsas_cli.fit.joint import JointFit, fit_measurements
 from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import MeasurementSet
@@ -76,13 +78,16 @@ def single_fits(model: Model, measurements: MeasurementSet, *, averages: int = 1
 
 
 def formed_declared(joint: JointFit, declared: Model) -> Model:
-    """The ``declared`` model in the forms the joint fit chose, its knobs at their
-    declared values (where the single fits start: they then disagree on knobs, not on
-    forms)."""
-    model = Model(joint.baseline.model.params, declared.ip_frequency_hz)
-    problem = joint.problem
-    return model.with_knobs({k.name: declared.knob(k.name)
-                             for k in problem.knobs(declared.params)})
+    """The ``declared`` model in the forms the joint model ends in (decided again after its
+    effects, so perhaps not its refitted baseline's), with neither effects nor moved knobs:
+    where the single fits start, so that they disagree on knobs, not on forms (nor on a
+    knob of a form the set did not choose, as a mixed damping's fraction)."""
+    final = {d: v for d, v, _ in problem_forms(joint.fit.model.params, joint.problem)}
+    edits: dict = {}
+    for dimension, value, options in problem_forms(declared.params, joint.problem):
+        if final.get(dimension, value) != value:
+            edits.update(dict(options)[final[dimension]])
+    return declared.with_params(updated(declared.params, edits))
 
 
 def disagreements(measurements: MeasurementSet, singles: tuple[JointFit, ...]
