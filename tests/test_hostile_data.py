@@ -54,6 +54,10 @@ DTT_FILES = (DARM, DTT / "test_DTT_20_f_pts.xml", DTT / "test_DTT_21_f_pts.xml")
 
 EXAMPLES = int(os.environ.get("HAMSAS_FUZZ_EXAMPLES", "30"))
 CLI_EXAMPLES = min(5, EXAMPLES)
+# Sized to what they prove (issue 19): the readers' examples are cheap (a parse of a
+# 40-point file, ~0.03 s) and carry the claim (a Measurement or one DataError line); the CLI
+# ones only add that ``hamsas fit`` turns the same answer into exit 0 or one line and
+# nothing written, the same path for every damage, so a few (each a fit, ~1 s) suffice.
 TIME_LIMIT_S = 30
 """Per read (and per CLI fit of 40 points): far above the worst seen (< 1 s per read)."""
 

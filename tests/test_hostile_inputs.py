@@ -45,6 +45,11 @@ from hamsas_cli.montecarlo.tolerances import load_tolerances, shipped_tolerances
 HOSTILE = Path(__file__).resolve().parent / "data" / "hostile"
 REPO = Path(__file__).resolve().parents[1]
 EXAMPLES = int(os.environ.get("HAMSAS_FUZZ_EXAMPLES", 30))
+# Sized to what they prove (issue 19): each example is the smallest run of its command that
+# still reads and checks the whole input (40 points, a Monte Carlo of 2 variants on 8
+# points), since the claim (a result or one line, nothing partial, no hang) is about the
+# input's path through the readers and checks, not about the size of the work; 30 a suite
+# keeps the everyday run at ~2-5 s of CPU per suite, and the long campaign raises it.
 FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
                                        HealthCheck.filter_too_much])
