@@ -18,11 +18,12 @@ from hamsas_cli.cli.fit import entry_verdict
 from hamsas_cli.config.parameters import load_config, to_yaml, validate
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.candidates import candidates
+from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.measurement import Measurement
 from hamsas_cli.fit.problem import Part, Problem
 from hamsas_cli.fit.sensor import measured_response, producible_pairs
 from hamsas_cli.io.dtt import parse_dtt_text
-from hamsas_cli.io.fit import read_fit_h5
+from hamsas_cli.io.fit import effects_added, read_fit_h5
 from hamsas_cli.io.measured import parse_csv, read_measurement, write_csv
 from hamsas_cli.io.measurement_set import is_set_file, read_measurement_set
 
@@ -440,6 +441,9 @@ def test_three_x_sensors_one_reading_high_name_it_alone(tmp_path, no_figure_pixe
     assert all(m["consistent_with_noise"] for m in report["measurements"])
     assert load_config(tmp_path / "j" / "fitted.yaml").name == "baseline-fit-lho"
     assert runner.invoke(app, ["modes", str(tmp_path / "j" / "fitted.yaml")]).exit_code == 0
+    # no config element holds a flat gain: the header does not say the file has it
+    assert ("at once; effects added: none; not in this file: sensor_gain(x_s2) (a flat gain"
+            in (tmp_path / "j" / "fitted.yaml").read_text().splitlines()[0])
     assert [m["channel"] for m in report["measurements"]] == ["x_s1", "x_s2", "x_s3"]
     gain = report["parameters"]["sensor_gain.gain"]
     assert abs(gain["value"] - 1.05) < gain["uncertainty"], gain
@@ -539,3 +543,12 @@ def test_an_hdf5_entry_with_an_input_reads_its_off_diagonal_element(tmp_path):
     with pytest.raises(DataError, match=r"^[^\n]*z\.yaml: measurements\[0\] \(t/ip30mhz/"
                        r"transmissibility\.h5\): [^\n]*: z <- ground x: 0 at every point"):
         read_measurement_set(zero)
+
+
+def test_fitted_yaml_s_header_names_the_effects_it_holds_and_the_gain_it_cannot():
+    tilt, gain = Effect("tilt_coupling"), Effect("sensor_gain", "y")
+    assert effects_added(()) == "effects added: none"
+    assert effects_added((tilt,)) == "effects added: tilt_coupling"
+    assert effects_added((tilt, gain)) == (
+        "effects added: tilt_coupling; not in this file: sensor_gain(y) (a flat gain of the "
+        "readings has no config element; its value is in fit.json)")

@@ -22,6 +22,7 @@ import numpy as np
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Parameters, config_hash, to_yaml
 from hamsas_cli.errors import DataError, HamsasError
+from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.forms import FormHypothesis
 from hamsas_cli.fit.modelfit import ModelFit
 from hamsas_cli.fit.plausibility import FarKnob, plausibility_warning
@@ -153,6 +154,17 @@ def fit_report(result: FitResult, source: str, fitted: Parameters | None,
     } | _plausibility(result)
 
 
+def effects_added(effects: Sequence[Effect]) -> str:
+    """fitted.yaml's header words for the claimed ``effects``: those the file holds, and a
+    flat ``sensor_gain`` apart, which no config element holds (its value is in fit.json):
+    ``effects added: tilt_coupling; not in this file: sensor_gain(y) ...``."""
+    held = [e.label for e in effects if e.kind != "sensor_gain"]
+    gains = [e.label for e in effects if e.kind == "sensor_gain"]
+    return (f"effects added: {', '.join(held) or 'none'}"
+            + (f"; not in this file: {', '.join(gains)} (a flat gain of the readings has no "
+               "config element; its value is in fit.json)" if gains else ""))
+
+
 def fitted_or_refusal(result: FitResult) -> tuple[Parameters | None, str | None]:
     """The fitted model as a validated config, or None and why it is none."""
     try:
@@ -194,8 +206,8 @@ def write_fit(folder: str | Path, result: FitResult, source: str, name: str | No
     require_finite(paths["fit.h5"], {name: data for name, data, _ in datasets})
     with atomic_path(paths["fit.json"]) as tmp:
         tmp.write_text(text + "\n", encoding="utf-8")
-    header = (f"# fitted by hamsas {__version__} to {source} (dof {result.dof}); effects "
-              f"added: {', '.join(result.effects) or 'none'}.\n# {result.reason}\n"
+    header = (f"# fitted by hamsas {__version__} to {source} (dof {result.dof}); "
+              f"{effects_added(result.final.effects)}.\n# {result.reason}\n"
               + (f"# {result.warning}\n" if result.warning else ""))
     yaml_text = to_yaml(fitted) if fitted is not None else ""
     if fitted is not None:

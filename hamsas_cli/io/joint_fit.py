@@ -35,6 +35,7 @@ from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.fit import (
     SCHEMA,
     SCHEMA_VERSION,
+    effects_added,
     forms_report,
     model_report,
     parameters_report,
@@ -126,8 +127,8 @@ def write_joint_fit(folder: str | Path, joint: JointFit, measurements: Measureme
     if fitted is not None:
         paths["fitted.yaml"] = folder / "fitted.yaml"
         header = (f"# fitted by hamsas {__version__} to the {len(measurements)} measurements "
-                  f"of {measurements.source} at once; effects added: "
-                  f"{', '.join(joint.fit.effect_labels) or 'none'}.\n# {verdict[1]}\n")
+                  f"of {measurements.source} at once; {effects_added(joint.fit.effects)}."
+                  f"\n# {verdict[1]}\n")
         with atomic_path(paths["fitted.yaml"]) as tmp:
             tmp.write_text(header + yaml_text, encoding="utf-8")
     with atomic_h5(paths["fit.h5"]) as f:
