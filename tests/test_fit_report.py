@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pytest
@@ -236,6 +236,9 @@ def test_the_verdict_line_says_what_each_partial_effect_reached():
                        reached=(Reach("sensor_calibration(rx)", (1.21, 0.23), (3.0, 1.0)),))
     assert _verdict_line(result) == ("verdict: unexplained residual; partial: "
                                      "sensor_calibration(rx) 1.21 -> 0.23 dB")
+    delay = replace(result, partial=("time_delay(z)",),
+                    reached=(Reach("time_delay(z)", (5.86, 5.86), (41.0, 12.0)),))
+    assert _verdict_line(delay).endswith("partial: time_delay(z) 5.86 -> 5.86 dB, 41 -> 12 deg")
 
 
 def test_a_set_in_rad_per_s_is_no_clean_joint_model(tmp_path, no_figure_pixels):

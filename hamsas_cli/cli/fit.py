@@ -299,12 +299,20 @@ def fitted_name(config_name: str, measurement_name: str) -> str:
     return folder_name(f"{config_name}-fit-{measurement_name}")[:64]
 
 
+def _reached(reach) -> str:
+    """`` 1.21 -> 0.23 dB``; with the phase error too when the magnitude's moved by less
+    than 5 % (an effect accepted for what it does to the phase, as a delay)."""
+    (a, b), (pa, pb) = reach.error_db, reach.phase_error_deg
+    phase = f", {pa:.3g} -> {pb:.3g} deg" if abs(b - a) < 0.05 * a else ""
+    return f" {a:.3g} -> {b:.3g} dB{phase}"
+
+
 def _verdict_line(result) -> str:
     """The first line of stdout: the verdict, the claimed effects, what each partial one
     reached and the plausibility warning."""
     reach = {r.label: r for r in result.reached}
-    partial = [label + (f" {reach[label].error_db[0]:.3g} -> {reach[label].error_db[1]:.3g} dB"
-                        if label in reach else "") for label in result.partial]
+    partial = [label + (_reached(reach[label]) if label in reach else "")
+               for label in result.partial]
     return (f"verdict: {result.verdict.replace('_', ' ')}"
             + (f" ({', '.join(result.effects)})" if result.effects else "")
             + (f"; ambiguous: {' or '.join(result.ambiguous)}" if result.ambiguous
