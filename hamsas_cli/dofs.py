@@ -121,9 +121,16 @@ def unit(dof: str) -> str:
 UNITS: dict[str, str] = {name: unit(name) for name in ALL_COORDINATES}
 
 
+_COLUMN: dict[str, int] = {name: i for i, name in enumerate(ALL_COORDINATES)}
+
+
 def index(name: str) -> int:
-    """Column of coordinate ``name`` in the ``(n_free + 6)`` coordinate vector."""
-    return ALL_COORDINATES.index(name)
+    """Column of coordinate ``name`` in the ``(n_free + 6)`` coordinate vector (a dict
+    look-up: the model's builders ask it millions of times in a fit)."""
+    try:
+        return _COLUMN[name]
+    except KeyError:
+        raise ValueError(f"{name!r} is not a coordinate") from None
 
 
 def body_of(name: str) -> str:

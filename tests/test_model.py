@@ -263,3 +263,22 @@ def test_symmetric_baseline_groups_are_the_six_chains(baseline):
     groups = coupled_groups(assemble(baseline, ip_frequency_hz=0.03))
     assert len(groups) == 6
     assert sorted(np.concatenate(groups).tolist()) == list(range(12))
+
+
+def test_a_point_moves_with_its_body_by_hand_and_its_cached_rows_are_the_same():
+    """A table point at r = (1, 2, 0) m, direction x: the row is 1 on table.x and the lever
+    r x d = (0, 0, -2) on table.rz (a yaw theta moves the point by -2 theta along x). The
+    rows the elements take from the cache (read-only) equal the uncached ones, bit for bit,
+    for points whose coordinates are +0 or -0 alike."""
+    from hamsas_cli.model.elements import AXES, axis_displacements, point_displacements
+
+    row = point_displacements("table", np.array([1.0, 2.0, 0.0]), AXES[:1])[0]
+    expected = np.zeros(len(dofs.ALL_COORDINATES))
+    expected[dofs.index("table.x")], expected[dofs.index("table.rz")] = 1.0, -2.0
+    np.testing.assert_array_equal(row, expected)
+    for body in dofs.BODY_COORDINATES:
+        for pos in ([0.3, -0.25, 0.0], [-0.0, 0.1, -0.0], [0.3, -0.25, 0.0]):  # (again: cached)
+            cached = axis_displacements(body, np.array(pos))
+            assert cached.tobytes() == point_displacements(body, np.array(pos)).tobytes()
+            with pytest.raises(ValueError):
+                cached[0, 0] = 1.0  # the cache cannot be changed by a caller

@@ -19,6 +19,7 @@ Damping: ``viscous`` terms go to the damping matrix ``C`` (a dashpot
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
@@ -65,24 +66,54 @@ class Term:
 
 
 # --------------------------------------------------------------------------- kinematics
+_BODY_COLUMNS: dict[str, np.ndarray] = {
+    body: np.array([dofs.index(c) for c in coords])
+    for body, coords in dofs.BODY_COORDINATES.items()}
+"""Each body's six motion coordinates (:data:`hamsas_cli.dofs.BODY_COORDINATES`) as columns."""
+
+
 def _row() -> np.ndarray:
     return np.zeros(len(dofs.ALL_COORDINATES))
 
 
-def point_displacement(body: str, position_m: np.ndarray, direction: np.ndarray) -> np.ndarray:
-    """Displacement of a body-fixed point along a unit direction, as a coordinate row.
+def point_displacements(body: str, position_m: np.ndarray, directions: np.ndarray = AXES
+                        ) -> np.ndarray:
+    """Displacements of a body-fixed point along unit directions ``(k, 3)`` (default: x,
+    y, z), as coordinate rows ``(k, n_coordinates)``.
 
     Small rigid motion (t, theta) moves the point at ``r`` by ``t + theta x r``, so
     its component along ``d`` is ``d . t + theta . (r x d)``.
     """
-    row = _row()
-    coords = dofs.BODY_COORDINATES[body]
-    (r0, r1, r2), (d0, d1, d2) = position_m, direction
-    lever = (r1 * d2 - r2 * d1, r2 * d0 - r0 * d2, r0 * d1 - r1 * d0)  # r x d (np.cross is slow)
-    for k in range(3):
-        row[dofs.index(coords[k])] += direction[k]
-        row[dofs.index(coords[3 + k])] += lever[k]
-    return row
+    (r0, r1, r2), d = position_m, np.asarray(directions, dtype=float)
+    d0, d1, d2 = d[:, 0], d[:, 1], d[:, 2]
+    motion = np.empty((len(d), 6))  # d, then r x d (np.cross is slow)
+    motion[:, :3] = d
+    motion[:, 3] = r1 * d2 - r2 * d1
+    motion[:, 4] = r2 * d0 - r0 * d2
+    motion[:, 5] = r0 * d1 - r1 * d0
+    rows = np.zeros((len(d), len(dofs.ALL_COORDINATES)))
+    rows[:, _BODY_COLUMNS[body]] += motion  # the body's six columns (all distinct)
+    return rows
+
+
+def axis_displacements(body: str, position_m: np.ndarray) -> np.ndarray:
+    """:func:`point_displacements` along x, y and z, ``(3, n_coordinates)``, read-only:
+    cached on the point's exact position (its bytes), since the elements ask for the same
+    few points at every evaluation of a fit."""
+    return _axis_rows(body, np.asarray(position_m, dtype=float).tobytes())
+
+
+@functools.lru_cache(maxsize=1024)
+def _axis_rows(body: str, position: bytes) -> np.ndarray:
+    rows = point_displacements(body, np.frombuffer(position))
+    rows.flags.writeable = False
+    return rows
+
+
+def point_displacement(body: str, position_m: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    """Displacement of a body-fixed point along one unit direction, as a coordinate row
+    (:func:`point_displacements`)."""
+    return point_displacements(body, position_m, np.asarray(direction, dtype=float)[None])[0]
 
 
 def body_rotation(body: str, axis: int) -> np.ndarray:
@@ -117,10 +148,8 @@ def _rigid_body_terms(
     centre_m: np.ndarray,
 ) -> list[Term]:
     """Kinetic energy of a rigid body: mass on its centre, principal inertias on its rotations."""
-    terms = [
-        Term(element + ".mass", "mass", mass_kg, point_displacement(body, centre_m, AXES[k]))
-        for k in range(3)
-    ]
+    centre = point_displacements(body, centre_m)
+    terms = [Term(element + ".mass", "mass", mass_kg, centre[k]) for k in range(3)]
     if inertia_kg_m2 is not None:
         terms += [
             Term(element + ".inertia", "mass", inertia_kg_m2[k], body_rotation(body, k))
@@ -215,27 +244,24 @@ def gas_filters(p: Parameters) -> list[Term]:
     and with the box across it.
     """
     payload = p.optical_table.mass_kg / N_FILTERS
+    designs = {"horizontal": wand_design(p.gas.horizontal, payload),
+               "vertical": wand_design(p.gas.vertical, payload)}
     terms: list[Term] = []
     for i, pos in enumerate(gas_positions(p)):
+        u_table, u_box = axis_displacements("table", pos), axis_displacements("spring_box", pos)
         for axis in range(3):
-            direction = p.gas.vertical if axis == 2 else p.gas.horizontal
-            scale = (p.gas.stiffness_scale.vertical if axis == 2
-                     else p.gas.stiffness_scale.horizontal)[i]
-            design = wand_design(direction, payload)
+            kind = "vertical" if axis == 2 else "horizontal"
+            direction, design = getattr(p.gas, kind), designs[kind]
+            scale = getattr(p.gas.stiffness_scale, kind)[i]
             name = f"gas[{i}].{'xyz'[axis]}"
-            u_table = point_displacement("table", pos, AXES[axis])
-            u_box = point_displacement("spring_box", pos, AXES[axis])
-            terms += _spring_terms(name, u_table - u_box, scale * design.stiffness_n_m,
+            terms += _spring_terms(name, u_table[axis] - u_box[axis],
+                                   scale * design.stiffness_n_m,
                                    direction.damping, 2 * math.pi * direction.frequency_hz)
             m_c = direction.counterweight_mass_kg
             if m_c > 0:
                 r = design.arm_ratio
                 for k in range(3):
-                    box_k = point_displacement("spring_box", pos, AXES[k])
-                    if k == axis:
-                        row = (1 + r) * box_k - r * point_displacement("table", pos, AXES[k])
-                    else:
-                        row = box_k
+                    row = (1 + r) * u_box[k] - r * u_table[k] if k == axis else u_box[k].copy()
                     terms.append(Term(name + ".wand_counterweight", "mass", m_c, row))
     return terms
 
@@ -321,19 +347,19 @@ def ip_legs(p: Parameters, ip_frequency_hz: float) -> list[Term]:
     L = p.ip.length_m
     design = ip_design(p, ip_frequency_hz)
     omega_ip = 2 * math.pi * ip_frequency_hz
+    parts = leg_parts(p)
     terms: list[Term] = []
     for i, pos in enumerate(ip_positions(p)):
         name = f"ip_leg[{i}]"
-        pivot = [point_displacement("ground", pos, AXES[k]) for k in range(3)]
-        top = [point_displacement("ip", pos, AXES[k]) for k in range(3)]
+        pivot, top = axis_displacements("ground", pos), axis_displacements("ip", pos)
         tilt = [-(top[1] - pivot[1]) / L, (top[0] - pivot[0]) / L, body_rotation("ground", 2)]
-        for j, part in enumerate(leg_parts(p)):
+        for j, part in enumerate(parts):
             delta = part.height_m / L
             pname = f"{name}.part[{j}]"
             for k in range(2):
                 row = (1 - delta) * pivot[k] + delta * top[k]
                 terms.append(Term(pname + ".mass", "mass", part.mass_kg, row))
-            terms.append(Term(pname + ".mass", "mass", part.mass_kg, pivot[2]))
+            terms.append(Term(pname + ".mass", "mass", part.mass_kg, pivot[2].copy()))
             for k in range(3):
                 if part.inertia_kg_m2[k] > 0:
                     terms.append(Term(pname + ".inertia", "mass", part.inertia_kg_m2[k], tilt[k]))
@@ -369,9 +395,9 @@ def little_pendula(p: Parameters) -> list[Term]:
     omega_ref = 2 * math.pi * little_pendulum_frequency_hz(p)
     terms: list[Term] = []
     for i, pos in enumerate(ip_positions(p)):
+        swings = axis_displacements("spring_box", pos) - axis_displacements("ip", pos)
         for axis in range(2):
-            swing = (point_displacement("spring_box", pos, AXES[axis])
-                     - point_displacement("ip", pos, AXES[axis]))
+            swing = swings[axis]
             terms += _spring_terms(f"little_pendulum[{i}].{'xy'[axis]}", swing, k,
                                    p.little_pendulum.damping, omega_ref)
     return terms

@@ -60,17 +60,17 @@ def _coordinates(effects: Effects) -> tuple[str, ...]:
     return dofs.FREE_DOFS + tuple(extra) + dofs.GROUND_DOFS
 
 
-def _lowered(row: np.ndarray, height_m: float) -> np.ndarray:
-    """A row of point displacements (table and spring box, points in the plane z = 0)
-    moved to the points ``height_m`` below: ``u_x -> u_x - h theta_y``,
+def _lowered(rows: np.ndarray, height_m: float) -> np.ndarray:
+    """Rows ``(..., 18)`` of point displacements (table and spring box, points in the plane
+    z = 0) moved to the points ``height_m`` below: ``u_x -> u_x - h theta_y``,
     ``u_y -> u_y + h theta_x`` for each body (docs/fitting.md, tilt_coupling)."""
-    row = row.copy()
-    for body in ("table", "spring_box"):
+    rows = rows.copy()
+    for body in ("table", "spring_box"):  # (the columns read are never the ones written)
         c = dofs.BODY_COORDINATES[body]
-        a_x, a_y = row[dofs.index(c[0])], row[dofs.index(c[1])]
-        row[dofs.index(c[4])] += -height_m * a_x
-        row[dofs.index(c[3])] += height_m * a_y
-    return row
+        a_x, a_y = rows[..., dofs.index(c[0])], rows[..., dofs.index(c[1])]
+        rows[..., dofs.index(c[4])] += -height_m * a_x
+        rows[..., dofs.index(c[3])] += height_m * a_y
+    return rows
 
 
 def _body_coordinate(body: str, dof: str, lpv: bool) -> str:
@@ -151,27 +151,26 @@ def extended_terms(params: Parameters, terms: Sequence[Term]) -> list[Term]:
     effects = params.effects
     if effects is None:
         return list(terms)
+    if not terms:
+        return []
     coordinates = _coordinates(effects)
-    n = len(coordinates)
+    standard = np.array([t.row for t in terms])  # every term's row at once
     if effects.tilt_coupling is not None and effects.tilt_coupling.height_m != 0:
-        h = effects.tilt_coupling.height_m
-        terms = [Term(t.element, t.matrix, t.coefficient, _lowered(t.row, h),
-                      t.reference_angular_frequency)
-                 if t.element.startswith("gas[") else t for t in terms]
+        gas = np.array([t.element.startswith("gas[") for t in terms], dtype=bool)
+        standard[gas] = _lowered(standard[gas], effects.tilt_coupling.height_m)
     position = np.array([coordinates.index(c) for c in dofs.ALL_COORDINATES])
     moved = {dofs.index(g): coordinates.index(b)
              for g, b in zip(("ground.z", "ground.rx", "ground.ry"), SPRING_BOX_VERTICAL,
                              strict=True)} if effects.little_pendulum_vertical else {}
-    out: list[Term] = []
-    for t in terms:
-        row = np.zeros(n)
-        row[position] = t.row
-        if moved and t.element.startswith(("gas[", "spring_box")):
-            for old, new in moved.items():
-                row[new] += row[position[old]]
-                row[position[old]] = 0.0
-        out.append(Term(t.element, t.matrix, t.coefficient, row, t.reference_angular_frequency))
-    return out
+    rows = np.zeros((len(terms), len(coordinates)))
+    rows[:, position] = standard
+    if moved:
+        box = np.array([t.element.startswith(("gas[", "spring_box")) for t in terms], dtype=bool)
+        for old, new in moved.items():
+            rows[box, new] += rows[box, position[old]]
+            rows[box, position[old]] = 0.0
+    return [Term(t.element, t.matrix, t.coefficient, row, t.reference_angular_frequency)
+            for t, row in zip(terms, rows, strict=True)]
 
 
 def effect_terms(params: Parameters) -> list[Term]:
