@@ -201,6 +201,34 @@ def test_a_frame_in_z_from_a_z_file_alone_is_ambiguous_with_the_little_pendulum(
     assert result.reason.startswith("ambiguous: "), result.reason
 
 
+def test_a_structural_frame_in_rx_is_not_named_the_little_pendulum(baseline):
+    """A frame in rx with a structural loss (14 Hz, Q 33) under GAS vertical springs off
+    their declared values (notch 11.4 Hz for 20, 0.04 Hz for 0.03, Q 2.3 for 3), 400
+    points: the refitted declared model first sends the notch to a bound, so the frame's
+    structural variant, screened with the knobs held there, ranks under its dashpot. Only
+    a full refit of each of the frame's variants (as of the claim's) compares it fairly
+    with the little pendulum, a spring in series under the GAS stage too in rx: the
+    structural frame, refitted, reaches the noise within the evidence a claim needs of
+    it. Before, the frame's refitted variants (its two-mode one) left the pendulum 11 BIC
+    ahead, beyond that evidence, and the fit named the pendulum (as blind case
+    b20276775_009). Right: ambiguous, or the frame named."""
+    plant = Model(baseline, 0.03).with_knobs({"gas.vertical.notch_frequency_hz": 11.4,
+                                              "gas.vertical.frequency_hz": 0.04,
+                                              "gas.vertical.damping.quality_factor": 2.3})
+    frame = SupportResonance(dof="rx", frequency_hz=14.0, quality_factor=33.0,
+                             loss="hysteretic")
+    true = with_effects(plant.params, support_resonance=[frame])
+    data = synthesize(true, 0.03, np.geomspace(0.01, 60, 400), "rx", NoiseModel(),
+                      np.random.default_rng(4))
+    result = fit_measurement(Model(baseline, 0.03), data)
+    assert "little_pendulum_vertical" not in result.effects, result.reason
+    assert result.effects or {a.split("(")[0] for a in result.ambiguous} == {
+        "support_resonance", "little_pendulum_vertical"}, result.reason
+    assert (result.best or result.final).consistent_with_noise, result.reason
+    structural = [c for c in result.candidates if c.label == "support_resonance(rx, hysteretic)"]
+    assert structural and structural[0].refitted, [c.label for c in result.candidates]
+
+
 def test_a_fit_forked_is_the_fit_in_process(monkeypatch):
     """The same fit with the parallel map forked, as the command runs it (the suite fits
     in process, conftest.py): the workers start from the fork's caches and lose what they

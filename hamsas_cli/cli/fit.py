@@ -217,6 +217,7 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     far = far_knobs(joint.fit.parameters, {p.name: model.knob(p.name)
                                            for p in joint.baseline.parameters})
     verdict = set_verdict(joint, measurements, fits, apart, far)
+    alike = () if far else joint.ambiguous  # set_verdict's rule: far knobs first
     written = write_joint_fit(folder, joint, measurements, (as_given, refitted, fits),
                               verdict, name,
                               [{"likely_input_mistakes": _mistakes(m),
@@ -224,10 +225,12 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                                 "verdict": entry_verdict(refit, fit, bool(far))}
                                for m, declared, refit, fit in zip(mistakes, as_given, refitted,
                                                                   fits, strict=True)],
-                              apart, implausible_report(far))
+                              apart, implausible_report(far)
+                              | {"ambiguous_effects": list(alike)})
     warning = plausibility_warning(far)
     labels = ", ".join(joint.fit.effect_labels)
     words = verdict[0].replace("_", " ") + (
+        f"; ambiguous: {' or '.join(alike)}" if alike else
         (f" ({labels})" if verdict[0] == "effect_found" else f"; partial: {labels}")
         if labels else "")
     save_figure(plots.plot_set_fit(

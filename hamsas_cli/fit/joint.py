@@ -23,13 +23,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from functools import partial
 
 import numpy as np
 
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
-from hamsas_cli.fit.knobs import Model
-from hamsas_cli.fit.loop import first_problem, reformed_both_ways
+from hamsas_cli.fit.knobs import Model, active_knobs
+from hamsas_cli.fit.loop import ambiguous, first_problem, reformed_both_ways
 from hamsas_cli.fit.lsq import one_solver_thread
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.modelfit import (
@@ -71,6 +72,10 @@ class JointFit:
     forms : tuple of FormHypothesis
         Every value of every model-form choice the set decides, with its best fit's BIC
         (``chosen``: the one ``fit`` uses).
+    ambiguous : tuple of str
+        When ``fit`` is at the noise of every measurement: the last effect claimed and the
+        elements of another kind that bring every measurement to its noise alike
+        (:func:`~hamsas_cli.fit.loop.ambiguous`), else ().
     """
 
     problem: Problem
@@ -81,10 +86,37 @@ class JointFit:
     claimed: tuple[CandidateScore, ...] = ()
     reason: str = ""
     forms: tuple[FormHypothesis, ...] = ()
+    ambiguous: tuple[str, ...] = ()
 
     def parameter(self, name: str) -> FittedParameter:
         """The fitted knob ``name`` (a dotted config key, or ``ip_frequency_hz``)."""
         return next(p for p in self.fit.parameters if p.name == name)
+
+
+def part_fits(problem: Problem, model: Model, fit: ModelFit | None = None
+              ) -> tuple[ModelFit, ...]:
+    """``fit`` (its model, effects and parameters) scored on each measurement's points
+    alone, counting as its parameters the knobs of that measurement's DOF; or, with no
+    ``fit``, ``model`` as it is (no parameter). In set order."""
+    out = []
+    for part in problem.parts:
+        points = part.points
+        p = problem
+        own = Problem((replace(part, start=0, stop=part.stop - part.start),),
+                      p.frequency_hz[points], p.data_log[points], p.sigma[points],
+                      None if p.sigma_phase is None else p.sigma_phase[points])
+        m = model if fit is None else fit.model
+        fitted, effects = ((), ()) if fit is None else (fit.parameters, fit.effects)
+        n = 0 if fit is None else len(active_knobs(m.params, part.dof))
+        out.append(score(own, part.source, effects, m, fitted, n, other_modes(m, own)))
+    return tuple(out)
+
+
+def at_every_noise(problem: Problem, fit: ModelFit) -> bool:
+    """Whether ``fit`` is at the noise of each measurement of ``problem``
+    (:func:`part_fits`): what a set's claim needs, and what a rival must reach to explain
+    the set alike."""
+    return all(f.consistent_with_noise for f in part_fits(problem, fit.model, fit))
 
 
 def _entry_problem(model: Model, entry: SetEntry, averages: int) -> Problem:
@@ -199,6 +231,9 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
                    max_effects, say)
         found, chosen = reformed_both_ways(s, search(s, fit), chosen, declared_fit,
                                            declared_modes, model)
+        at_noise = partial(at_every_noise, problem)
+        alike = ambiguous(found, at_noise) if found.accepted and at_noise(found.current) else ()
     baseline = replace(found.baseline, label="joint")
     return JointFit(problem, replace(found.current, label="joint"), scales, baseline,
-                    tuple(found.tried), tuple(found.accepted), found.reason, tuple(chosen))
+                    tuple(found.tried), tuple(found.accepted), found.reason, tuple(chosen),
+                    alike)

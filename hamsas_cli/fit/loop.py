@@ -314,14 +314,17 @@ def reformed_both_ways(s: Search, found: Found, forms: list[FormHypothesis], sta
     return (other, other_forms) if _better(other, found) else (found, after)
 
 
-def _ambiguous(found: Found) -> tuple[str, ...]:
+def ambiguous(found: Found, at_noise: Callable[[ModelFit], bool] | None = None
+              ) -> tuple[str, ...]:
     """The claimed effect and the other elements that explain the data alike
-    (:func:`~hamsas_cli.fit.verdict.alternatives`), or () when none does: then the claim
-    is a guess (a support frame's resonance in z or rx and the little pendulum's vertical
-    mode are both a spring in series under the GAS stage). A rival of the claimed kind
-    elsewhere (a mode of the table or of the spring box) leaves the element decided, not
-    where it sits: the reason says so and the claim stands."""
-    rivals = alternatives(found.accepted, found.tried)
+    (:func:`~hamsas_cli.fit.verdict.alternatives`, ``at_noise`` its test of a rival), or
+    () when none does: then the claim is a guess (a support frame's resonance in z or rx
+    and the little pendulum's vertical mode are both a spring in series under the GAS
+    stage). A rival of the claimed kind elsewhere (a mode of the table or of the spring
+    box) leaves the element decided, not where it sits: the reason says so and the claim
+    stands. One home for a single fit and a set (whose rival must reach the noise of each
+    of its measurements)."""
+    rivals = alternatives(found.accepted, found.tried, at_noise)
     last = found.accepted[-1] if rivals else None
     kinds = {e.kind for e in last.effects} if last else set()
     other = [c for c in rivals if not kinds & {e.kind for e in c.effects}]
@@ -358,10 +361,10 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     far_baseline = far_knobs(baseline.parameters, s.declared)
     far_current = far_knobs(current.parameters, s.declared)
     verdict = judged(baseline, current, far_baseline, far_current)
-    ambiguous = _ambiguous(found) if verdict == "effect_found" else ()
-    if ambiguous:
+    alike = ambiguous(found) if verdict == "effect_found" else ()
+    if alike:
         verdict = "unexplained_residual"
-    reason = reason_text(verdict, found.reason, current, far_current, ambiguous)
+    reason = reason_text(verdict, found.reason, current, far_current, alike)
     final = current if verdict == "effect_found" else baseline
     partial = tuple(c.label for c in found.accepted) if verdict == "unexplained_residual" else ()
     reached = tuple(Reach(c.label, (b.error_db, c.fit.error_db),
@@ -374,4 +377,4 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
                      w.scale, len(f), n_eff, int(np.sum(weights < 0.1 * np.median(weights))),
                      baseline, final, tuple(found.tried), reason, verdict, noise_free,
                      tuple(forms), tuple(w.lines), partial, current, as_given, s.declared,
-                     implausible, reached, ambiguous)
+                     implausible, reached, alike)

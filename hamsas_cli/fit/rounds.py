@@ -147,10 +147,15 @@ def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, Mode
                 screening=fit, quick=True)
         for cand, fit in top], QUICK_BATCH), strict=True),
         key=partial(_order, f))
-    # the best look's own variants refitted too: only a full refit tells a shelf of one
-    # stage from one of two (docs/fitting.md, "Shelf")
+    # every refitted element's own variants refitted too: only a full refit tells a shelf
+    # of one stage from one of two (docs/fitting.md, "Shelf"), and a rival element judged
+    # in a variant its screening ranked first may lose to the claim by more than the
+    # evidence the alike rule asks, where another of its variants, refitted, would not (a
+    # frame in rx: its dashpot refitted with the GAS notch at its bound, its structural
+    # loss screened at 0.94 dB and never refitted, which reaches 0.319 dB)
     chosen = looks[:REFIT_TOP]
-    chosen += [(c, fit) for c, fit in screened if _variant(c) == _variant(looks[0][0])
+    elements = {_variant(c) for c, _ in chosen}
+    chosen += [(c, fit) for c, fit in screened if _variant(c) in elements
                and all(c is not other for other, _ in chosen)]
     refits = []
     for cand, look in chosen:

@@ -17,20 +17,20 @@ Pure: a joint fit in, scores out.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import partial
 
 import numpy as np
 
 from hamsas_cli.config.edits import updated
 from hamsas_cli.fit.forms import problem_forms
-from hamsas_cli.fit.joint import JointFit, fit_measurements
-from hamsas_cli.fit.knobs import Model, active_knobs
+from hamsas_cli.fit.joint import JointFit, fit_measurements, part_fits
+from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.measurement import MeasurementSet
-from hamsas_cli.fit.modelfit import ModelFit, other_modes, score
+from hamsas_cli.fit.modelfit import ModelFit
 from hamsas_cli.fit.parallel import parallel
 from hamsas_cli.fit.plausibility import FarKnob
-from hamsas_cli.fit.problem import Problem
+from hamsas_cli.fit.report import reason_text
 
 DISAGREEMENT_SIGMA = 3.0
 """Single fits disagree on a knob when ``|a - b| > 3 sqrt(s_a^2 + s_b^2)``: two Gaussian
@@ -117,19 +117,11 @@ def disagreements(measurements: MeasurementSet, singles: tuple[JointFit, ...]
 
 def entry_fits(joint: JointFit, declared: Model | None = None) -> tuple[ModelFit, ...]:
     """The joint model (or the ``declared`` one as given: no refit, no parameter) scored
-    on each measurement's points alone, in set order."""
-    model, p = (joint.fit.model if declared is None else declared), joint.problem
-    out = []
-    for part in p.parts:
-        points = part.points
-        own = Problem((replace(part, start=0, stop=part.stop - part.start),),
-                      p.frequency_hz[points], p.data_log[points], p.sigma[points],
-                      None if p.sigma_phase is None else p.sigma_phase[points])
-        fitted = joint.fit.parameters if declared is None else ()
-        effects = joint.fit.effects if declared is None else ()
-        n = len(active_knobs(model.params, part.dof)) if declared is None else 0
-        out.append(score(own, part.source, effects, model, fitted, n, other_modes(model, own)))
-    return tuple(out)
+    on each measurement's points alone, in set order (:func:`~hamsas_cli.fit.joint.
+    part_fits`)."""
+    if declared is None:
+        return part_fits(joint.problem, joint.fit.model, joint.fit)
+    return part_fits(joint.problem, declared)
 
 
 def set_verdict(joint: JointFit, measurements: MeasurementSet, fits: tuple[ModelFit, ...],
@@ -142,7 +134,9 @@ def set_verdict(joint: JointFit, measurements: MeasurementSet, fits: tuple[Model
     declared values (:func:`~hamsas_cli.fit.plausibility.far_knobs`), which make it
     ``unexplained_residual`` whatever else. ``effect_found`` when effects were claimed and
     the joint model with them is at the noise of every measurement (so it explains the
-    disagreements too); ``no_missing_effect`` when the declared model is, and no single
+    disagreements too) and no element of another kind brings every measurement to its
+    noise alike (``joint.ambiguous``: then the claim would be a guess, and the reason
+    names them all); ``no_missing_effect`` when the declared model is, and no single
     fits disagree; else ``unexplained_residual``.
     """
     off = [e.file for e, fit in zip(measurements.entries, fits, strict=True)
@@ -156,6 +150,9 @@ def set_verdict(joint: JointFit, measurements: MeasurementSet, fits: tuple[Model
             f"{at_noise}, reaches " + ("the noise" if not off else "its fit") + " only with "
             f"knobs far from their declared values ({', '.join(k.text for k in far)}): a "
             "missing effect they mimic, a wrong declared value or a mistake in the input"])
+    if not off and labels and joint.ambiguous:
+        return "unexplained_residual", reason_text("unexplained_residual", joint.reason,
+                                                   joint.fit, (), joint.ambiguous)
     if not off and (labels or not apart):
         return ("effect_found" if labels else "no_missing_effect"), "; ".join(
             ([joint.reason] if labels else [])

@@ -6,7 +6,7 @@ Pure: fitted models in, words out.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Literal
 
 import numpy as np
@@ -48,23 +48,27 @@ def verdict(baseline: ModelFit, current: ModelFit, far_baseline: Sequence[FarKno
     return "unexplained_residual"
 
 
-def alternatives(accepted: Sequence[CandidateScore], tried: Sequence[CandidateScore]
+def alternatives(accepted: Sequence[CandidateScore], tried: Sequence[CandidateScore],
+                 at_noise: Callable[[ModelFit], bool] | None = None
                  ) -> tuple[CandidateScore, ...]:
     """The candidates the data cannot tell from the last one claimed (``accepted[-1]``):
-    of its round, admissible, at the noise as it is, another effect (no variant of one
-    claimed: their kinds or places differ) and within the evidence a claim needs
-    (:func:`significant`: their BIC gains differ by no more than
-    :data:`BIC_THRESHOLD` x max(1, chi^2_red) of the claimed model). Two elements that
-    reach the noise alike explain the data alike: naming one would be a guess
-    (docs/fitting.md, "Verdict")."""
+    of its round, admissible, at the noise as it is (``at_noise``; default: the model's
+    own test over every point it is scored on; a set's: at the noise of each of its
+    measurements), another effect (no variant of one claimed: their kinds or places
+    differ) and within the evidence a claim needs (:func:`significant`: their BIC gains
+    differ by no more than :data:`BIC_THRESHOLD` x max(1, chi^2_red) of the claimed
+    model). Two elements that reach the noise alike explain the data alike: naming one
+    would be a guess (docs/fitting.md, "Verdict")."""
     if not accepted:
         return ()
     last = accepted[-1]
     claimed = {(e.kind, e.where) for a in accepted for e in a.effects}
-    return tuple(c for c in tried
-                 if c.round == last.round and not c.refusal and c.fit.consistent_with_noise
-                 and not claimed & {(e.kind, e.where) for e in c.effects}
-                 and not significant(last.delta_bic - c.delta_bic, last.fit))
+    alike = [c for c in tried
+             if c.round == last.round and not c.refusal
+             and not claimed & {(e.kind, e.where) for e in c.effects}
+             and not significant(last.delta_bic - c.delta_bic, last.fit)]
+    reaches = at_noise or (lambda fit: fit.consistent_with_noise)
+    return tuple(c for c in alike if reaches(c.fit))
 
 
 def significant(delta_bic: float, model: ModelFit) -> bool:
