@@ -16,6 +16,7 @@ from hamsas_cli.fit.joint import fit_measurements
 from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.problem import Part, Problem
+from hamsas_cli.fit.residuals import LINE_SIGMA
 from hamsas_cli.fit.set_verdict import disagreements, entry_fits, set_verdict, single_fits
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
 
@@ -186,3 +187,28 @@ def test_an_entry_without_coherence_has_a_file_alones_first_noise():
         assert joint.fit.consistent_with_noise, data.source
         assert not any(b.stop_hz >= dip.min() and b.start_hz <= dip.max()
                        for b in joint.fit.bands), (data.source, joint.fit.bands)
+
+
+def test_a_glitch_in_one_entry_is_given_no_weight_as_for_a_file_alone():
+    """z and rx of the declared isolator (150 points each), one z point at 1.28 Hz 1.5x off
+    (ln 1.5 = 0.41, 18 of its standard errors of 0.023 in ln|H|, over the 6 an isolated
+    point needs; its neighbours at the noise): a
+    file alone gives such an isolated point no weight (``loop.without_glitches``), and so
+    does the set now, one home for both. The one model is then at the noise of the set
+    with no effect claimed; with the point weighted it was not (reduced chi^2 1.25, every
+    candidate tried and refused)."""
+    params = load_config()
+    rng = np.random.default_rng(5)
+    f = np.geomspace(0.05, 50, 150)
+    data = {d: synthesize(params, F_IP, f, d, NoiseModel(), rng, f"{d}.csv") for d in ("z", "rx")}
+    values = data["z"].values.copy()
+    values[70] *= 1.5
+    data["z"] = replace(data["z"], values=values)
+    entries = tuple(SetEntry(m, d, d, f"table.{d}", m.source) for d, m in data.items())
+    joint = fit_measurements(Model(params, F_IP), MeasurementSet(entries, "s", "s.yaml"),
+                             max_effects=2)
+    assert joint.problem.sigma[70] >= LINE_SIGMA / 10  # no weight (after its noise scale)
+    others = np.delete(joint.problem.sigma, 70)
+    assert np.all(others < LINE_SIGMA / 10)  # only that point
+    assert joint.fit.consistent_with_noise, joint.fit.reduced_chi2
+    assert joint.claimed == (), joint.reason

@@ -63,6 +63,7 @@ def test_two_z_sweeps_of_a_frame_cannot_tell_it_from_the_little_pendulum(
     assert stdout.startswith("verdict: unexplained residual; ambiguous: "), stdout
     # its best model is at the noise of both sweeps: the data are explained, not named
     assert all(m["consistent_with_noise"] for m in report["measurements"]), report
+    assert [m["verdict"] for m in report["measurements"]] == ["unexplained_residual"] * 2
 
 
 def test_z_and_rx_tell_the_little_pendulum_from_a_frame(tmp_path, no_figure_pixels):
@@ -77,6 +78,7 @@ def test_z_and_rx_tell_the_little_pendulum_from_a_frame(tmp_path, no_figure_pixe
     assert report["verdict"] == "effect_found", report["reason"]
     assert report["effects"] == ["little_pendulum_vertical"], report["reason"]
     assert report["ambiguous_effects"] == [], report["reason"]
+    assert [m["verdict"] for m in report["measurements"]] == ["effect_found"] * 2
     assert stdout.startswith("verdict: effect found (little_pendulum_vertical)"), stdout
     # a frame was tried and explains less: the set's evidence is against it
     frames = [c for c in report["candidates"] if c["identifier"] == "support_resonance"]

@@ -188,16 +188,20 @@ def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
              "cause": m.cause} for m in mistakes]
 
 
-def entry_verdict(refitted: ModelFit, final: ModelFit, implausible: bool) -> str:
+def entry_verdict(refitted: ModelFit, final: ModelFit, implausible: bool,
+                  ambiguous: bool = False) -> str:
     """One measurement's own verdict in a set (fit.json's ``measurements[k].verdict``), in
     the set's words: ``unexplained_residual`` when the one model is not at this
     measurement's noise, or reaches it only with knobs far from their declared values
     (``implausible``); ``no_missing_effect`` when the declared model, refitted (forms
-    chosen, no effect), already is; else ``effect_found`` (the claimed effects bring it
-    there)."""
+    chosen, no effect), already is; ``unexplained_residual`` when the set's claim has a
+    rival that explains the set alike (``ambiguous``); else ``effect_found`` (the claimed
+    effects bring it there)."""
     if implausible or not final.consistent_with_noise:
         return "unexplained_residual"
-    return "no_missing_effect" if refitted.consistent_with_noise else "effect_found"
+    if refitted.consistent_with_noise:
+        return "no_missing_effect"
+    return "unexplained_residual" if ambiguous else "effect_found"
 
 
 def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, averages: int,
@@ -222,7 +226,7 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                               verdict, name,
                               [{"likely_input_mistakes": _mistakes(m),
                                 "errors": errors_report(declared, refit, fit),
-                                "verdict": entry_verdict(refit, fit, bool(far))}
+                                "verdict": entry_verdict(refit, fit, bool(far), bool(alike))}
                                for m, declared, refit, fit in zip(mistakes, as_given, refitted,
                                                                   fits, strict=True)],
                               apart, implausible_report(far)

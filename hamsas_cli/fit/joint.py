@@ -30,7 +30,13 @@ import numpy as np
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
 from hamsas_cli.fit.knobs import Model, active_knobs
-from hamsas_cli.fit.loop import ambiguous, first_problem, reformed_both_ways
+from hamsas_cli.fit.loop import (
+    ambiguous,
+    first_problem,
+    reformed_both_ways,
+    rescattered,
+    without_glitches,
+)
 from hamsas_cli.fit.lsq import one_solver_thread
 from hamsas_cli.fit.measurement import MeasurementSet, SetEntry
 from hamsas_cli.fit.modelfit import (
@@ -42,7 +48,7 @@ from hamsas_cli.fit.modelfit import (
     other_modes,
     score,
 )
-from hamsas_cli.fit.noise import scaled_sigma, scatter_sigma
+from hamsas_cli.fit.noise import scaled_sigma
 from hamsas_cli.fit.problem import Part, Problem, stacked
 from hamsas_cli.fit.residuals import LINE_SIGMA
 from hamsas_cli.fit.rounds import Search, search
@@ -163,13 +169,7 @@ def _formed(problem: Problem, fit: ModelFit, modes_of: Modes, declared: Model,
     modes_of = other_modes(baseline.model, problem)
     loose = [k for k, part in enumerate(problem.parts) if not part.coherent]
     if loose:
-        sigma = problem.sigma.copy()
-        for k in loose:
-            points = problem.parts[k].points
-            lines = problem.sigma[points] >= LINE_SIGMA / 10
-            own = scatter_sigma(problem.data_log[points] - np.log(baseline.response[points]),
-                                problem.data_log[points].real)
-            sigma[points] = np.where(lines, LINE_SIGMA, own)
+        sigma = rescattered(problem, baseline.response, problem.sigma >= LINE_SIGMA / 10)
         problem, scales = _rescaled(problem.with_sigma(sigma), baseline.log_ratio,
                                     [None if k in loose else s for k, s in enumerate(scales)])
         baseline = score(problem, baseline.label, baseline.effects, baseline.model,
@@ -213,6 +213,13 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
     with one_solver_thread():
         modes_of = other_modes(model, problem)
         fit = fit_model(problem, model, knobs, None, (), 0, modes_of, scan="full")
+        # a file alone's steps (loop.py): glitches without weight, the fit again, and
+        # without coherence the scatter measured again about it
+        problem, glitches = without_glitches(problem, fit.log_ratio)
+        if glitches:
+            fit = fit_model(problem, fit.model, knobs, None, (), 0, modes_of)
+        problem = problem.with_sigma(rescattered(problem, fit.response,
+                                                 problem.sigma >= LINE_SIGMA))
         problem, scales = _rescaled(problem, fit.log_ratio)
         # refitted from there with the final weights: the uncertainties are theirs
         fit = replace(fit_model(problem, fit.model, knobs, None, (), 0, modes_of,

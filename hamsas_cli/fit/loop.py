@@ -148,6 +148,44 @@ def _rescaled(w: _Weighted, sigma: np.ndarray) -> _Weighted:
     return _Weighted(problem, baseline, w.lines, sigma, scale, w.modes_of)
 
 
+def without_glitches(problem: Problem, log_ratio: np.ndarray
+                     ) -> tuple[Problem, list[MeasurementLine]]:
+    """The isolated points of each measurement's residual ``log_ratio``
+    (:func:`~hamsas_cli.fit.residuals.isolated_points` on its own points; a line's points,
+    already without weight, are no glitch) given :data:`LINE_SIGMA` (weight ~ 0), and
+    those points (problem indices). ``problem`` itself when there are none. One home for a
+    single fit and every entry of a set."""
+    sigma, found = problem.sigma, []
+    for part in problem.parts:
+        at = part.points
+        found += [replace(g, points=(g.points[0] + part.start,))
+                  for g in isolated_points(problem.frequency_hz[at], log_ratio[at], sigma[at])
+                  if sigma[g.points[0] + part.start] < LINE_SIGMA]
+    if not found:
+        return problem, []
+    sigma = sigma.copy()
+    sigma[[g.points[0] for g in found]] = LINE_SIGMA
+    return problem.with_sigma(sigma), found
+
+
+def rescattered(problem: Problem, response: np.ndarray, unweighted: np.ndarray
+                ) -> np.ndarray:
+    """The standard errors of ``problem`` with each measurement without coherence given
+    the scatter of its data about ``response`` (:func:`~hamsas_cli.fit.noise.
+    scatter_sigma`: about the declared model, a misfit's sharp features had counted as
+    noise), the ``unweighted`` points (lines, glitches) kept at :data:`LINE_SIGMA`; a
+    measurement with coherence keeps its own. One home for a single fit and a set."""
+    sigma = problem.sigma.copy()
+    for part in problem.parts:
+        if part.coherent:
+            continue
+        at = part.points
+        own = scatter_sigma(problem.data_log[at] - np.log(response[at]),
+                            problem.data_log[at].real)
+        sigma[at] = np.where(unweighted[at], LINE_SIGMA, own)
+    return sigma
+
+
 def _declared_fit(model: Model, problem: Problem, lines: list[MeasurementLine]
                   ) -> _Weighted:
     """The declared model fitted; isolated points of its residual reported with the lines,
@@ -157,19 +195,11 @@ def _declared_fit(model: Model, problem: Problem, lines: list[MeasurementLine]
     knobs = problem.knobs(model.params)
     modes_of = other_modes(model, problem)
     baseline = fit_model(problem, model, knobs, None, (), 0, modes_of, scan="full")
-    taken = {k for line in lines for k in line.points}
-    f, sigma = problem.frequency_hz, problem.sigma
-    glitches = [g for g in isolated_points(f, baseline.log_ratio, sigma)
-                if g.points[0] not in taken]
+    problem, glitches = without_glitches(problem, baseline.log_ratio)
     if glitches:
         lines = sorted(lines + glitches, key=lambda line: line.frequency_hz)
-        sigma = sigma.copy()
-        sigma[[g.points[0] for g in glitches]] = LINE_SIGMA
-        problem = problem.with_sigma(sigma)
         baseline = fit_model(problem, baseline.model, knobs, None, (), 0, modes_of)
-    if not problem.parts[0].coherent:  # the scatter again, about the refitted model
-        sigma = _with_lines(scatter_sigma(problem.data_log - np.log(baseline.response),
-                                          problem.data_log.real), lines)
+    sigma = rescattered(problem, baseline.response, problem.sigma >= LINE_SIGMA)
     return _rescaled(_Weighted(problem, baseline, lines, sigma, 1.0, modes_of), sigma)
 
 
