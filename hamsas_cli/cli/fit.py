@@ -250,8 +250,9 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
             typer.echo(f"likely input mistake: {e.file}: {mistake.cause}")
     for dimension, chosen, gain in forms_summary(joint.forms):
         typer.echo(f"model form: {dimension} = {chosen} ({gain})")
-    for e, fit, refit, declared, scale in zip(measurements.entries, fits, refitted, as_given,
-                                              joint.noise_scales, strict=True):
+    for e, fit, refit, declared, scale, lines in zip(
+            measurements.entries, fits, refitted, as_given, joint.noise_scales,
+            joint.lines or [()] * len(fits), strict=True):
         typer.echo(f"{e.file} ({e.label}): {len(e.measurement)} points, error as given "
                    f"{declared.error_db:.3g} dB, {declared.phase_error_deg:.3g} deg -> "
                    f"refitted {refit.error_db:.3g} dB, {refit.phase_error_deg:.3g} deg"
@@ -259,6 +260,8 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                       if joint.claimed else "")
                    + f", noise scale {scale:.2g}, "
                    f"{'at' if fit.consistent_with_noise else 'not at'} the noise")
+        for line in lines:
+            typer.echo(f"  {_line_text(line)}")
         for band in fit.bands:
             typer.echo(f"  residual left: {band.description}")
     for d in apart:
@@ -327,6 +330,12 @@ def _verdict_line(result) -> str:
             + (f"; {result.warning}" if result.warning else ""))
 
 
+def _line_text(line) -> str:
+    """A measurement line or isolated point in words (given no weight, not fitted)."""
+    return (f"{line.kind}: {line.label} at {line.frequency_hz:.4g} Hz "
+            f"({line.deviation_db:+.2g} dB, not fitted)")
+
+
 def _value(p, value: float | None = None) -> str:
     """A fitted parameter ``value ± sigma unit`` (its own value when ``value`` is None)."""
     sigma = f" ± {p.uncertainty:.2g}" if math.isfinite(p.uncertainty) else " (unconstrained)"
@@ -344,8 +353,7 @@ def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake]
     for dimension, chosen, gain in forms_summary(result.forms):
         typer.echo(f"model form: {dimension} = {chosen} ({gain})")
     for line in result.lines:
-        typer.echo(f"{line.kind}: {line.label} at {line.frequency_hz:.4g} Hz "
-                   f"({line.deviation_db:+.2g} dB, not fitted)")
+        typer.echo(_line_text(line))
     typer.echo(f"{measured} ({dof}): {result.points_total} points, {result.points_used:.0f} "
                f"carrying weight ({result.points_down_weighted} down-weighted); noise from "
                f"{result.sigma_source}, scale {result.noise_scale:.2g}")

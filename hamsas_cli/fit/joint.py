@@ -29,7 +29,7 @@ import numpy as np
 
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
-from hamsas_cli.fit.knobs import Model, active_knobs
+from hamsas_cli.fit.knobs import Knob, Model, active_knobs
 from hamsas_cli.fit.loop import (
     ambiguous,
     first_problem,
@@ -50,8 +50,11 @@ from hamsas_cli.fit.modelfit import (
 )
 from hamsas_cli.fit.noise import scaled_sigma
 from hamsas_cli.fit.problem import Part, Problem, stacked
-from hamsas_cli.fit.residuals import LINE_SIGMA
+from hamsas_cli.fit.residuals import LINE_SIGMA, MeasurementLine
 from hamsas_cli.fit.rounds import Search, search
+
+Lines = tuple[MeasurementLine, ...]
+"""One entry's measurement lines and isolated points."""
 
 
 @dataclass(frozen=True)
@@ -82,6 +85,9 @@ class JointFit:
         When ``fit`` is at the noise of every measurement: the last effect claimed and the
         elements of another kind that bring every measurement to its noise alike
         (:func:`~hamsas_cli.fit.loop.ambiguous`), else ().
+    lines : tuple of tuple of MeasurementLine
+        Each entry's measurement lines and isolated points (given no weight, not fitted),
+        in set order, their points indices into the entry's own.
     """
 
     problem: Problem
@@ -93,6 +99,7 @@ class JointFit:
     reason: str = ""
     forms: tuple[FormHypothesis, ...] = ()
     ambiguous: tuple[str, ...] = ()
+    lines: tuple[Lines, ...] = ()
 
     def parameter(self, name: str) -> FittedParameter:
         """The fitted knob ``name`` (a dotted config key, or ``ip_frequency_hz``)."""
@@ -125,14 +132,43 @@ def at_every_noise(problem: Problem, fit: ModelFit) -> bool:
     return all(f.consistent_with_noise for f in part_fits(problem, fit.model, fit))
 
 
-def _entry_problem(model: Model, entry: SetEntry, averages: int) -> Problem:
+def _entry_problem(model: Model, entry: SetEntry, averages: int
+                   ) -> tuple[Problem, list[MeasurementLine]]:
     """One entry's data as a problem, as a file alone
     (:func:`~hamsas_cli.fit.loop.first_problem`: its first noise estimate, its measurement
-    lines given no weight)."""
+    lines given no weight), and those lines."""
     m = entry.measurement
     part = Part(entry.dof, entry.input_dof, entry.channel, m.source, 0, len(m),
                 m.coherence is not None)
-    return first_problem(model, m, part, entry.averages or averages)[0]
+    problem, lines, _ = first_problem(model, m, part, entry.averages or averages)
+    return problem, lines
+
+
+def _declared(problem: Problem, model: Model, knobs: tuple[Knob, ...], modes_of: Modes,
+              lines: Sequence[list[MeasurementLine]]
+              ) -> tuple[Problem, ModelFit, tuple[float, ...], tuple[Lines, ...]]:
+    """The declared model fitted to the set, as a file alone's (:mod:`~hamsas_cli.fit.
+    loop`): each entry's isolated points given no weight and the set fitted again
+    (:func:`~hamsas_cli.fit.loop.without_glitches`), an entry without coherence given its
+    scatter about that fit (:func:`~hamsas_cli.fit.loop.rescattered`); each entry's noise
+    scale; the fit again with those weights (the uncertainties are theirs). With each
+    entry's ``lines`` and isolated points, by frequency, in its own points' indices."""
+    fit = fit_model(problem, model, knobs, None, (), 0, modes_of, scan="full")
+    problem, glitches = without_glitches(problem, fit.log_ratio)
+    if glitches:
+        fit = fit_model(problem, fit.model, knobs, None, (), 0, modes_of)
+    problem = problem.with_sigma(rescattered(problem, fit.response,
+                                             problem.sigma >= LINE_SIGMA))
+    problem, scales = _rescaled(problem, fit.log_ratio)
+    fit = replace(fit_model(problem, fit.model, knobs, None, (), 0, modes_of, robust=False),
+                  label="joint")
+    own = [list(x) for x in lines]
+    for g in glitches:
+        k = next(k for k, part in enumerate(problem.parts)
+                 if part.start <= g.points[0] < part.stop)
+        own[k].append(replace(g, points=(g.points[0] - problem.parts[k].start,)))
+    return problem, fit, scales, tuple(tuple(sorted(x, key=lambda line: line.frequency_hz))
+                                       for x in own)
 
 
 def _rescaled(problem: Problem, log_ratio: np.ndarray, scales: Sequence[float] | None = None
@@ -204,7 +240,8 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
     DataError
         Fewer points in all than knobs fitted (plus one).
     """
-    problem = stacked([_entry_problem(model, e, averages) for e in measurements.entries])
+    firsts = [_entry_problem(model, e, averages) for e in measurements.entries]
+    problem = stacked([p for p, _ in firsts])
     knobs = problem.knobs(model.params)
     if len(problem.frequency_hz) <= len(knobs):
         raise DataError(f"{measurements.source}: {len(problem.frequency_hz)} points: expected "
@@ -212,18 +249,8 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
     say = progress or (lambda _: None)
     with one_solver_thread():
         modes_of = other_modes(model, problem)
-        fit = fit_model(problem, model, knobs, None, (), 0, modes_of, scan="full")
-        # a file alone's steps (loop.py): glitches without weight, the fit again, and
-        # without coherence the scatter measured again about it
-        problem, glitches = without_glitches(problem, fit.log_ratio)
-        if glitches:
-            fit = fit_model(problem, fit.model, knobs, None, (), 0, modes_of)
-        problem = problem.with_sigma(rescattered(problem, fit.response,
-                                                 problem.sigma >= LINE_SIGMA))
-        problem, scales = _rescaled(problem, fit.log_ratio)
-        # refitted from there with the final weights: the uncertainties are theirs
-        fit = replace(fit_model(problem, fit.model, knobs, None, (), 0, modes_of,
-                                robust=False), label="joint")
+        problem, fit, scales, lines = _declared(problem, model, knobs, modes_of,
+                                                [x for _, x in firsts])
         say("declared model fitted")
         declared_fit, declared_modes = fit, modes_of
         chosen: list[FormHypothesis] = []
@@ -232,7 +259,7 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
                                                              scales)
             say("model forms decided")
         if max_effects == 0 or fit.consistent_with_noise:
-            return JointFit(problem, fit, scales, fit, forms=tuple(chosen))
+            return JointFit(problem, fit, scales, fit, forms=tuple(chosen), lines=lines)
         knobs = problem.knobs(fit.model.params)  # (a mixed form has a knob more)
         s = Search(problem, knobs, modes_of, {k.name: model.knob(k.name) for k in knobs},
                    max_effects, say)
@@ -243,4 +270,4 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
     baseline = replace(found.baseline, label="joint")
     return JointFit(problem, replace(found.current, label="joint"), scales, baseline,
                     tuple(found.tried), tuple(found.accepted), found.reason, tuple(chosen),
-                    alike)
+                    alike, lines)

@@ -27,6 +27,7 @@ from hamsas_cli.fit.forms import FormHypothesis
 from hamsas_cli.fit.modelfit import ModelFit
 from hamsas_cli.fit.plausibility import FarKnob, plausibility_warning
 from hamsas_cli.fit.report import FitResult
+from hamsas_cli.fit.residuals import MeasurementLine
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.h5file import atomic_h5
 from hamsas_cli.io.hdf5 import require_finite
@@ -60,6 +61,14 @@ def errors_report(declared: ModelFit | None, refitted: ModelFit, final: ModelFit
                                             "phase_error_deg": fit.phase_error_deg}
             for name, fit in (("declared", declared), ("refitted", refitted),
                               ("final", final))}
+
+
+def lines_report(lines: Sequence[MeasurementLine]) -> list[dict[str, Any]]:
+    """fit.json's ``measurement_lines`` of one measurement (its lines and isolated points,
+    given no weight)."""
+    return [{"frequency_hz": line.frequency_hz, "kind": line.kind, "label": line.label,
+             "points": len(line.points), "deviation_db": line.deviation_db}
+            for line in lines]
 
 
 def implausible_report(knobs: Sequence[FarKnob]) -> dict[str, Any]:
@@ -134,10 +143,7 @@ def fit_report(result: FitResult, source: str, fitted: Parameters | None,
         "partial_effects": list(result.partial),
         "ambiguous_effects": list(result.ambiguous),
         "model_forms": forms_report(result.forms),
-        "measurement_lines": [{"frequency_hz": line.frequency_hz, "kind": line.kind,
-                               "label": line.label,
-                               "points": len(line.points), "deviation_db": line.deviation_db}
-                              for line in result.lines],
+        "measurement_lines": lines_report(result.lines),
         "consistent_with_noise": result.final.consistent_with_noise,
         "parameters": parameters_report(result.final, result.declared_values),
         "baseline": model_report(result.baseline),

@@ -2,10 +2,11 @@
 
 ``fit.json`` (schema ``hamsas.fit``, ``"kind": "joint"``; keys in docs/fitting.md,
 "Measurement sets"): the set's ``verdict`` and ``reason``; ``measurements``, one entry each
-(file, dof, input, channel, points, noise scale, its errors and residual bands against the
-one model, its likely input mistakes); the one set of ``parameters``; the ``model_forms``
-chosen once for the set (as one measurement's); the whole model's scores; the
-``disagreements`` of the files' single fits; the effects claimed and every candidate tried.
+(file, dof, input, channel, points, noise scale, its measurement lines and isolated points,
+its errors and residual bands against the one model, its likely input mistakes); the one
+set of ``parameters``; the ``model_forms`` chosen once for the set (as one
+measurement's); the whole model's scores; the ``disagreements`` of the files' single fits;
+the effects claimed and every candidate tried.
 ``fitted.yaml``: the config with the jointly fitted knobs and effects, named after the set.
 ``fit.h5`` (schema ``hamsas.fit``, ``kind = "joint"``): the fit.json text as an attribute,
 and a group ``measurements/<k>`` per entry in set order (attributes file, dof, input,
@@ -37,6 +38,7 @@ from hamsas_cli.io.fit import (
     SCHEMA_VERSION,
     effects_added,
     forms_report,
+    lines_report,
     model_report,
     parameters_report,
 )
@@ -65,9 +67,11 @@ def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[M
         "measurements": [
             {"file": e.file, "path": e.path, "dof": e.dof, "input": e.input_dof,
              "channel": e.channel, "points": len(e.measurement), "noise_scale": scale,
+             "measurement_lines": lines_report(lines),
              **{k: v for k, v in model_report(fit).items() if k != "parameters"}, **note}
-            for e, fit, scale, note in zip(measurements.entries, fits, joint.noise_scales,
-                                           notes, strict=True)],
+            for e, fit, scale, note, lines in zip(
+                measurements.entries, fits, joint.noise_scales, notes,
+                joint.lines or [()] * len(fits), strict=True)],
         "parameters": parameters_report(joint.fit),
         "disagreements": [
             {"knob": d.knob, "unit": d.unit, "separation_sigma": d.separation,
