@@ -22,7 +22,13 @@ from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import validate_measurement
 from hamsas_cli.fit.modelfit import CandidateScore, FittedParameter, ModelFit
-from hamsas_cli.fit.residuals import _describe, residual_bands
+from hamsas_cli.fit.residuals import (
+    FALSE_ALARM,
+    SIGNIFICANCE,
+    _describe,
+    band_threshold,
+    residual_bands,
+)
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize
 from hamsas_cli.fit.verdict import refusal
@@ -32,9 +38,10 @@ from hamsas_cli.units import DB_PER_NEPER
 # --------------------------------------------------------------------------- residual bands
 def test_bands_are_the_runs_of_significant_points_closer_than_the_running_mean():
     """400 points over 4 decades: the running mean spans w = 400 / 4 / 20 = 5 points.
-    A step of 5 sigma over 20 points is ~11 standard errors (> 4): one band over it. A
-    step up then down: the running mean crosses zero at the turn, leaving 2 points below 4
-    between significant ones (closer than w): still one band. 77 points on: another."""
+    A step of 5 sigma over 20 points is ~11 standard errors (> 4.79, the threshold of 400
+    points): one band over it. A step up then down: the running mean crosses zero at the
+    turn, leaving 2 points below the threshold between significant ones (closer than w):
+    still one band. 77 points on: another."""
     f = np.geomspace(0.01, 100, 400)
     sigma = np.full(len(f), 0.01)
     r = np.zeros(len(f), complex)
@@ -50,6 +57,40 @@ def test_bands_are_the_runs_of_significant_points_closer_than_the_running_mean()
         assert f[i - 3] < band.start_hz <= f[i] and f[j] <= band.stop_hz < f[j + 3], band
     assert bands[0].magnitude_db > 0 and abs(bands[2].phase_deg) > 1
     assert residual_bands(f, np.zeros(len(f), complex), sigma) == []
+
+
+def test_the_band_threshold_is_the_look_elsewhere_of_the_false_alarm_rate():
+    """By hand: a running mean tried at each of n points, in magnitude and phase, either
+    sign, is 4 n Gaussian tails; the threshold z solves 4 n Q(z) = FALSE_ALARM with
+    Q(z) = erfc(z / sqrt 2) / 2. For 600 points, Q(z) = 0.00135 / 2400 = 5.6e-7: z = 4.87
+    (tables of the normal tail). A handful of points keeps the floor of 4."""
+    for n in (150, 600, 2000):
+        z = band_threshold(n)
+        chance = 4 * n * 0.5 * math.erfc(z / math.sqrt(2))
+        assert chance == pytest.approx(FALSE_ALARM, rel=1e-6), (n, z)
+    assert band_threshold(600) == pytest.approx(4.87, abs=0.01)
+    assert band_threshold(8) == SIGNIFICANCE
+
+
+def test_noise_alone_makes_a_band_no_more_often_than_the_false_alarm_rate():
+    """Blind control b20276775_035 (x, 600 points, the fit at chi^2/nu 1.03) was called
+    unexplained for a 4.8-sigma phase band at 62 Hz: under the fixed 4 sigma, noise alone
+    makes a band in one measurement of 600 points in ~5 % of draws (the running mean is
+    tried at every point). 3000 seeded noise-only residuals of 600 points, their standard
+    errors those of a coherence falling from 0.99 to 0.9 across the band (as at the roll-off
+    of a real measurement): the rate may not exceed FALSE_ALARM = 0.135 %, i.e. an
+    expected at most 4.05 bands; 12 or more would have a chance below 5e-4 (Poisson, mean
+    4.05), so the bound fails only if the threshold does. The old 4 sigma on the same draws
+    makes ~150."""
+    rng = np.random.default_rng(20276775)
+    f = np.geomspace(0.01, 100, 600)
+    coherence = np.linspace(0.99, 0.9, len(f))
+    sigma = np.sqrt((1 - coherence) / (2 * 10 * coherence))
+    draws = 3000
+    noise = sigma * (rng.standard_normal((draws, len(f)))
+                     + 1j * rng.standard_normal((draws, len(f))))
+    found = sum(bool(residual_bands(f, r, sigma)) for r in noise)  # a few ms each
+    assert found < 12, found
 
 
 def test_a_band_of_one_point_is_not_given_a_q():

@@ -1,9 +1,11 @@
 """What the residual ``ln(measured / model)`` shows: significant bands, described in words,
 and the points no model should be fitted to -- measurement lines and isolated points.
 
-A band is where a running mean of ``r / sigma`` is significant (> :data:`SIGNIFICANCE`
-standard errors), described as a resonance, a low-frequency gain error, a slope change, a
-phase lag, or a peak at another DOF's mode (docs/fitting.md, "Residual").
+A band is where a running mean of ``r / sigma`` is significant (beyond
+:func:`band_threshold` standard errors: what noise alone exceeds anywhere in the
+measurement with a chance :data:`FALSE_ALARM`), described as a resonance, a low-frequency
+gain error, a slope change, a phase lag, or a peak at another DOF's mode (docs/fitting.md,
+"Residual").
 
 Pure: arrays in, small result objects out.
 """
@@ -21,7 +23,27 @@ from hamsas_cli.fit.noise import SIGMA_FLOOR
 from hamsas_cli.units import DB_PER_NEPER
 
 SIGNIFICANCE = 4.0
-"""A residual band is significant where its running mean exceeds this many standard errors."""
+"""Fewest standard errors of the running mean that make a band, however few the points."""
+
+FALSE_ALARM = 0.00135
+"""Chance that noise alone makes a band anywhere in one measurement: that of the chi^2
+test's 3 sigma (its one-sided Gaussian tail), so that a fit at the noise is called so by
+both tests alike."""
+
+
+def band_threshold(points: int) -> float:
+    """Standard errors the running mean must exceed for a band in a measurement of
+    ``points`` points: the look-elsewhere of :data:`FALSE_ALARM` over every place a band
+    could be. The running mean is tried at each point, in magnitude and phase, either sign:
+    ``4 points`` Gaussian tails, so by the union bound a threshold ``z`` with
+    ``4 points Q(z) = FALSE_ALARM`` (``Q`` the upper tail of the unit normal) keeps the
+    chance of a band in noise below :data:`FALSE_ALARM` (the bound is close: neighbouring
+    means share all but one point, yet their excursions beyond ~4.5 standard errors are
+    rare enough to count nearly alone; 600 points: 4.87, against 4.81 found for a chance of
+    0.1 % in 20000 simulated noise-only measurements). At least :data:`SIGNIFICANCE`."""
+    from scipy.special import ndtri
+
+    return max(SIGNIFICANCE, float(-ndtri(FALSE_ALARM / (4 * max(points, 1)))))
 
 
 @dataclass(frozen=True)
@@ -143,7 +165,8 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
 
     A running mean over ``w`` points (about a twentieth of a decade, at least 5) of the
     normalised residual, times ``sqrt(w)``, is its significance in standard errors; runs
-    above :data:`SIGNIFICANCE` in magnitude or phase are bands.
+    above :func:`band_threshold` of the measurement's points in magnitude or phase are
+    bands (noise alone makes one with a chance :data:`FALSE_ALARM`).
     """
     f = np.asarray(frequency_hz)
     n = len(f)
@@ -163,7 +186,7 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
     sig = np.maximum(np.abs(zm), np.abs(zp))
     # Runs of significant points, found on the whole mask at once: points at most ``w``
     # apart (the running mean's width) belong to one band; (first, last) index of each.
-    idx = np.flatnonzero(sig > SIGNIFICANCE)
+    idx = np.flatnonzero(sig > band_threshold(n))
     if idx.size == 0:
         return []
     cut = np.flatnonzero(np.diff(idx) > w)
