@@ -14,15 +14,18 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import variant
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.root import app
 from hamsas_cli.config import load_config
+from hamsas_cli.config.edits import with_effects
 from hamsas_cli.config.effects import AntiAlias, Effects, SensorResponse, TimeDelay
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.modelfit import CandidateScore, FittedParameter, ModelFit
 from hamsas_cli.fit.noise import standard_error
 from hamsas_cli.fit.report import FitResult
@@ -33,7 +36,8 @@ from hamsas_cli.fit.residuals import (
     measurement_lines,
 )
 from hamsas_cli.fit.sensor import butterworth, readout_chain
-from hamsas_cli.fit.verdict import MAX_MODAL_MASS_FRACTION, refusal
+from hamsas_cli.fit.synth import NoiseModel, synthesize
+from hamsas_cli.fit.verdict import MAX_MODAL_MASS_FRACTION, implausible, refusal, vanished
 
 runner = CliRunner()
 EXAMPLES = int(os.environ.get("HAMSAS_FUZZ_EXAMPLES", 6))
@@ -198,6 +202,90 @@ def test_refusal_rules():
     below = _score("internal_resonance", {"frequency_hz": 0.005, "quality_factor": 30.0,
                                           "modal_mass_fraction": 0.05})
     assert "outside the measured band" in refusal(below, model, _P)
+
+
+def _own(kind, values, sigma=None, signed=()):
+    """A fitted model of one effect ``kind`` with own ``values`` (uncertainty ``sigma`` of
+    each, bounds either side of zero for the names in ``signed``)."""
+    effect = Effect(kind, "x")
+    params = tuple(FittedParameter(f"{kind}.{k}", v, (sigma or {}).get(k, 0.0), "1", v,
+                                   -1.0 if k in signed else v / 10,
+                                   1.0 if k in signed else v * 10, effect, k)
+                   for k, v in values.items())
+    fit = ModelFit(effect.label, (effect,), Model(load_config(), 0.03), params, np.zeros(3),
+                   np.zeros(3), 100.0, 3, 110.0, 106.0, 0.2, 1.0, 1.0, True, ())
+    return effect, fit
+
+
+def test_a_mode_is_claimed_only_as_a_peak_in_the_band():
+    """Blind case b20276775_013: an anti-alias low-pass above a 100 Hz band was claimed as
+    a frame mode at 75.7 Hz of Q 1.01 (the single frame: 76.5 Hz, Q 1.07). Its half-power
+    band f0 (1 +- 1/(2Q)) is 40.8-112 Hz, past the band's 100 Hz: the data see a flank.
+    A frame at 40 Hz, Q 7.5, spans 37.3-42.7 Hz, inside: a peak the data see. A second
+    mode at 98 Hz of a shared Q 5 spans 88.2-107.8 Hz: refused with its first at 20 Hz."""
+    f = _P  # 0.01-100 Hz
+    effect, wide = _own("support_resonance", {"frequency_hz": 76.5, "quality_factor": 1.07})
+    assert "no peak in the band" in implausible(effect, wide, f)
+    effect, peak = _own("support_resonance", {"frequency_hz": 40.0, "quality_factor": 7.5})
+    assert implausible(effect, peak, f) == ""
+    effect, two = _own("support_resonance", {"frequency_hz": 20.0, "quality_factor": 5.0,
+                                             "second_frequency_hz": 98.0,
+                                             "second_share": 0.5})
+    assert "98 Hz" in implausible(effect, two, f)
+    effect, low = _own("internal_resonance", {"frequency_hz": 0.015, "quality_factor": 1.2,
+                                              "modal_mass_fraction": 0.05})
+    assert "no peak in the band" in implausible(effect, low, f)  # 0.0088-0.021 Hz
+
+
+def test_an_effect_whose_size_is_none_is_refused():
+    """Blind case b20276775_010: a tilt refitted with a sensor calibration shrank to
+    3.16 +- 1.33 um of spring-plane height, 2.4 standard uncertainties from none; setting
+    it to zero raises chi^2 by ~2.4^2 = 5.6, less than the 10 a claim needs: the tilt is
+    no effect. Round 1's 0.65 mm +- 7.8 um (83 sigma) is one; an unconstrained size (NaN)
+    is none."""
+    f = _P
+    sizes = {"height_m": 3.16e-6}
+    effect, small = _own("tilt_coupling", sizes, {"height_m": 1.33e-6}, ("height_m",))
+    assert "within 3.2 standard uncertainties of none" in implausible(effect, small, f)
+    assert vanished(effect, small)
+    effect, tilt = _own("tilt_coupling", {"height_m": -6.5e-4}, {"height_m": 7.8e-6},
+                        ("height_m",))
+    assert implausible(effect, tilt, f) == "" and vanished(effect, tilt) == ""
+    effect, free = _own("tilt_coupling", {"height_m": 1e-3}, {"height_m": math.nan},
+                        ("height_m",))
+    assert vanished(effect, free)
+
+
+BLIND_013 = (  # the isolator of blind case b20276775_013, its generator's inputs rounded
+    "ip.damping.quality_factor=2.61", "ip.inertia_kg_m2.xx=0.0856",
+    "ip.inertia_kg_m2.yy=0.0856", "gas.horizontal.frequency_hz=0.674",
+    "gas.horizontal.notch_frequency_hz=21.4", "gas.horizontal.damping.quality_factor=13.3",
+    "gas.vertical.frequency_hz=0.0439", "gas.vertical.notch_frequency_hz=17.1",
+    "gas.vertical.damping.quality_factor=3.35", "little_pendulum.length_m=0.0278",
+    "ip.centre_of_mass_measured_from=bottom", "ip.spacing_x_m=1.1",
+    "gas.vertical.damping.type=viscous", "little_pendulum.damping.type=hysteretic")
+
+
+def test_a_low_pass_above_the_band_is_not_claimed_as_a_frame(baseline):
+    """x data of blind case b20276775_013's isolator read through a 2-pole anti-alias
+    low-pass at 144 Hz, over 0.01-100 Hz (600 points, in-band noise 0.24 dB and 1.6 deg,
+    10 averages, as the blind data): the refitted GAS notch takes part of the low-pass's
+    droop (21 -> 27 Hz) and leaves a band at 34-42 Hz, which kept the readout low-pass
+    from being tried (its gate asked for a band in the top half), and a frame with a mode
+    near 75 Hz of Q ~1 reached the noise: claimed (``support_resonance(x, hysteretic, 2
+    modes)``, BIC lower by 89, before this rule). A mode whose half-power band reaches past
+    100 Hz is no peak the data see, and the low-pass is tried: a claim, if any, is a
+    readout effect, never a frame (the anti-alias and a delay are alike here: a phase lag
+    growing as f, ambiguous)."""
+    true = with_effects(variant(baseline, *BLIND_013),
+                        anti_alias=[AntiAlias(dof="x", order=2, corner_hz=144.0)])
+    f = np.geomspace(0.01, 100, 600)
+    data = synthesize(true, 0.0214, f, "x", NoiseModel(0.24, 1.58, -99.0, 10),
+                      np.random.default_rng(1))
+    result = fit_measurement(Model(baseline, 0.03), data)
+    named = result.effects + result.partial + result.ambiguous
+    assert not any(e.startswith("support_resonance") for e in named), result.reason
+    assert any(e.startswith(("anti_alias", "time_delay")) for e in named), result.reason
 
 
 # --------------------------------------------------------------------------- end to end

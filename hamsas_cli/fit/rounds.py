@@ -23,7 +23,14 @@ from hamsas_cli.fit.parallel import QUICK_BATCH, parallel
 from hamsas_cli.fit.problem import Problem
 from hamsas_cli.fit.readout_candidates import delay_estimate_s, gain_pair_candidates
 from hamsas_cli.fit.sensor import moved_dofs
-from hamsas_cli.fit.verdict import implausible, physical, refusal, signature_present, significant
+from hamsas_cli.fit.verdict import (
+    implausible,
+    physical,
+    refusal,
+    signature_present,
+    significant,
+    vanished,
+)
 
 Effects = tuple[Effect, ...]
 """A candidate's effects (one, or a plant coupling with the sensor coupling it shows)."""
@@ -335,6 +342,10 @@ def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> Non
                                     for k in joint.knobs},))
     n_extra = current.n_parameters - len(s.knobs) - len(joint.knobs) - joint.flat_gains
     both = s.fit(start, joint, current.effects, n_extra, scan="coarse")
+    gone = [c for c in (first, second) if vanished(c.effect, both)]
+    if len(gone) == 1 and _one_left(s, found, next(c for c in (first, second)
+                                                   if c is not gone[0]), gone[0], both):
+        return
     own = {k.name for k in joint.knobs}
     if (both.bic <= current.bic and physical(both)
             and not any(p.at_bound for p in both.parameters if p.name in own)):
@@ -342,6 +353,35 @@ def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> Non
                          f"BIC lower by a further {current.bic - both.bic:.1f})")
         found.current = replace(both, label=current.label)
         found.accepted[-1] = replace(found.accepted[-1], fit=found.current)
+
+
+def _one_left(s: Search, found: Found, keep: Candidate, gone: Candidate, both: ModelFit
+              ) -> bool:
+    """Two effects refitted together where one's size vanished (:func:`vanished`): the
+    other alone, refitted with every knob from where the pair left them, is claimed
+    alone when the vanished one does not earn its own BIC gain against it (the second
+    effect of a pair needs the evidence the first did). False (nothing changed) when it
+    does, or the one left is no valid model or ends at a bound."""
+    base = found.baseline
+    own = {p.own: p.value for p in both.parameters if p.effect == keep.effect}
+    start = Model(base.model.params, both.model.ip_frequency_hz).with_knobs(
+        {p.name: p.value for p in both.parameters if p.name in s.names})
+    alone = s.fit(start, replace(keep, starts=({**keep.starts[0], **own},)),
+                  base.effects + keep.effects, base.n_parameters - len(s.knobs) + 1,
+                  scan="coarse")
+    if (significant(alone.bic - both.bic, alone) or not physical(alone)
+            or any(p.at_bound for p in alone.parameters if p.effect == keep.effect)):
+        return False
+    why = vanished(gone.effect, both)
+    found.reason += (f"; refitted together, {gone.label}'s {why}: {keep.label} alone "
+                     f"(error {alone.error_db:.3g} dB, BIC {alone.bic - both.bic:+.1f} "
+                     f"against both) is claimed, {gone.label} not")
+    score = next(a for a in found.accepted if a.effects == keep.effects)
+    found.accepted[:] = [replace(score, round=1, fit=alone,
+                                 delta_bic=base.bic - alone.bic)]
+    found.before[:] = [base]
+    found.current = alone
+    return True
 
 
 REBUILT = frozenset(ELEMENTS) - {"tilt_coupling"} | {"sensor_gain"}

@@ -6,6 +6,7 @@ Pure: fitted models in, words out.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from typing import Literal
 
@@ -91,10 +92,13 @@ def physical(fit: ModelFit) -> bool:
 
 def signature_present(effect: Effect, model: ModelFit, frequency_hz: np.ndarray) -> bool:
     """Whether the residual has what the effect could explain (a cheap gate before its
-    screening): a readout low-pass or delay acts at the top of the band, a sensor's
+    screening): a readout low-pass or delay acts at the top of the band (its top decade:
+    the knobs that act there, a GAS notch, take part of its droop and phase and leave
+    its residual below the top half; blind case b20276775_013, an anti-alias above a
+    100 Hz band, the notch moved 21 -> 27 Hz and a band left at 34-42 Hz), a sensor's
     corner at the bottom; the others may act anywhere."""
     f = frequency_hz
-    top = any(b.stop_hz >= f[-1] / 2 for b in model.bands)
+    top = any(b.stop_hz >= f[-1] / 10 for b in model.bands)
     bottom = any(b.start_hz <= 2 * f[0] for b in model.bands)
     if effect.kind in ("time_delay", "anti_alias"):
         return top or not model.bands
@@ -146,6 +150,9 @@ def implausible(effect: Effect, fit: ModelFit, frequency_hz: np.ndarray) -> str:
     at_bound = [p.own for p in own if p.at_bound]
     if at_bound:
         return f"{', '.join(at_bound)} at its bound"
+    gone = vanished(effect, fit)
+    if gone:
+        return gone
     if "modal_mass_fraction" in values and values["modal_mass_fraction"] > MAX_MODAL_MASS_FRACTION:
         return (f"modal mass {values['modal_mass_fraction']:.0%} of the body "
                 f"(> {MAX_MODAL_MASS_FRACTION:.0%})")
@@ -157,8 +164,48 @@ def implausible(effect: Effect, fit: ModelFit, frequency_hz: np.ndarray) -> str:
         return (f"centre of mass {values['offset_m']:+.3g} m off the table's axis "
                 f"(> {MAX_MASS_OFFSET_M} m)")
     if effect.kind in ("internal_resonance", "little_pendulum_vertical",
-                       "support_resonance") and not (
-            f[1] <= values.get("frequency_hz", f[1]) <= f[-2]):
-        return (f"its mode at {values['frequency_hz']:.3g} Hz is outside the measured band's "
-                "resolution")
+                       "support_resonance"):
+        return unseen_mode(values, f)
+    return ""
+
+
+def unseen_mode(values: dict[str, float], frequency_hz: np.ndarray) -> str:
+    """Why a fitted mode (own ``frequency_hz``, ``quality_factor``, and a frame's
+    ``second_frequency_hz`` sharing that Q) is no resonance the data see, or "": it must
+    lie inside the measured band's resolution (between its second and second-to-last
+    points), and so must its half-power band ``f0 (1 +- 1/(2Q))``: of a mode whose peak
+    reaches past an edge the data see a flank, which any roll-off makes (blind case
+    b20276775_013: an anti-alias low-pass at 144 Hz above a 100 Hz band was read as a
+    frame mode at 76 Hz of Q 1.07, its half-power band 40-112 Hz)."""
+    f = frequency_hz
+    q = values.get("quality_factor", math.inf)
+    for name in ("frequency_hz", "second_frequency_hz"):
+        f0 = values.get(name)
+        if f0 is None:
+            continue
+        if not f[1] <= f0 <= f[-2]:
+            return f"its mode at {f0:.3g} Hz is outside the measured band's resolution"
+        low, high = f0 * (1 - 1 / (2 * q)), f0 * (1 + 1 / (2 * q))
+        if not (f[0] <= low and high <= f[-1]):
+            return (f"its mode at {f0:.3g} Hz, Q {q:.3g}, is no peak in the band: its "
+                    f"half-power band {max(low, 0):.3g}-{high:.3g} Hz reaches past "
+                    f"{f[0]:.3g}-{f[-1]:.3g} Hz")
+    return ""
+
+
+def vanished(effect: Effect, fit: ModelFit) -> str:
+    """Why ``effect``'s fitted size is consistent with none, or "": a signed own parameter
+    whose zero is no effect (a tilt's spring-plane height, a centre-of-mass offset, a
+    sensor coupling's coefficient: bounds either side of zero) within
+    ``sqrt(BIC_THRESHOLD)`` standard uncertainties of zero. Setting it to zero removes the
+    effect and raises chi^2 by ``(value / sigma)^2`` to first order, so below ``sqrt(10)``
+    the effect itself carries less evidence than a claim needs, whatever the knobs it
+    freed gained (blind case b20276775_010: a tilt refitted together with a sensor
+    calibration shrank from 0.65 mm to 3.2 +- 1.3 um, its GAS vertical Q 1.8 -> 40)."""
+    limit = math.sqrt(BIC_THRESHOLD)
+    for p in fit.parameters:
+        if p.effect == effect and p.lower < 0 < p.upper and not (
+                abs(p.value) > limit * p.uncertainty):  # (an unconstrained size: NaN)
+            return (f"{p.own} {p.value:.3g} +- {p.uncertainty:.2g} {p.unit} is within "
+                    f"{limit:.2g} standard uncertainties of none")
     return ""
