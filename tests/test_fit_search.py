@@ -78,10 +78,11 @@ def test_noise_alone_makes_a_band_no_more_often_than_the_false_alarm_rate():
     makes a band in one measurement of 600 points in ~5 % of draws (the running mean is
     tried at every point). 3000 seeded noise-only residuals of 600 points, their standard
     errors those of a coherence falling from 0.99 to 0.9 across the band (as at the roll-off
-    of a real measurement): the rate may not exceed FALSE_ALARM = 0.135 %, i.e. an
-    expected at most 4.05 bands; 12 or more would have a chance below 5e-4 (Poisson, mean
-    4.05), so the bound fails only if the threshold does. The old 4 sigma on the same draws
-    makes ~150."""
+    of a real measurement): the rate of a band that counts (not ``chance``) may not exceed
+    FALSE_ALARM = 0.135 %, i.e. an expected at most 4.05; 12 or more would have a chance
+    below 5e-4 (Poisson, mean 4.05), so the bound fails only if the threshold does. Bands
+    above 4 sigma, still found (they tell the candidates where to look), are ~150 of the
+    same draws."""
     rng = np.random.default_rng(20276775)
     f = np.geomspace(0.01, 100, 600)
     coherence = np.linspace(0.99, 0.9, len(f))
@@ -89,8 +90,9 @@ def test_noise_alone_makes_a_band_no_more_often_than_the_false_alarm_rate():
     draws = 3000
     noise = sigma * (rng.standard_normal((draws, len(f)))
                      + 1j * rng.standard_normal((draws, len(f))))
-    found = sum(bool(residual_bands(f, r, sigma)) for r in noise)  # a few ms each
-    assert found < 12, found
+    bands = [residual_bands(f, r, sigma) for r in noise]  # a few ms each
+    assert sum(any(not b.chance for b in found) for found in bands) < 12
+    assert sum(bool(found) for found in bands) > 60  # found, and marked
 
 
 def test_a_band_of_one_point_is_not_given_a_q():

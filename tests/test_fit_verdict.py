@@ -242,15 +242,16 @@ def test_an_effect_whose_size_is_none_is_refused():
     3.16 +- 1.33 um of spring-plane height, 2.4 standard uncertainties from none; setting
     it to zero raises chi^2 by ~2.4^2 = 5.6, less than the 10 a claim needs: the tilt is
     no effect. Round 1's 0.65 mm +- 7.8 um (83 sigma) is one; an unconstrained size (NaN)
-    is none."""
-    f = _P
+    is none. (Two effects tried as one are not judged so: they may be seen as a product.)"""
+    f, model = _P, _model()
     sizes = {"height_m": 3.16e-6}
     effect, small = _own("tilt_coupling", sizes, {"height_m": 1.33e-6}, ("height_m",))
-    assert "within 3.2 standard uncertainties of none" in implausible(effect, small, f)
-    assert vanished(effect, small)
+    score = CandidateScore(1, effect, small, 500.0, True)
+    assert "within 3.2 standard uncertainties of none" in refusal(score, model, f)
     effect, tilt = _own("tilt_coupling", {"height_m": -6.5e-4}, {"height_m": 7.8e-6},
                         ("height_m",))
-    assert implausible(effect, tilt, f) == "" and vanished(effect, tilt) == ""
+    assert refusal(CandidateScore(1, effect, tilt, 500.0, True), model, f) == ""
+    assert vanished(effect, tilt) == ""
     effect, free = _own("tilt_coupling", {"height_m": 1e-3}, {"height_m": math.nan},
                         ("height_m",))
     assert vanished(effect, free)

@@ -117,7 +117,8 @@ def _bands(problem: Problem, r: np.ndarray, modes_of: Modes
            ) -> tuple[tuple[ResidualBand, ...], bool]:
     """Each measurement's residual bands, and whether one of them is wide: a band narrower
     than 3 grid points is a spike of the running mean, not a feature of the response (a
-    missing resonance or slope spans several): reported, not counted."""
+    missing resonance or slope spans several), and one within what noise alone makes
+    somewhere in the measurement (``chance``): reported, not counted."""
     bands: list[ResidualBand] = []
     wide = False
     for part, other in zip(problem.parts, modes_of, strict=True):
@@ -125,8 +126,8 @@ def _bands(problem: Problem, r: np.ndarray, modes_of: Modes
         own = residual_bands(f, r[part.points], problem.sigma[part.points], other,
                              None if problem.sigma_phase is None
                              else problem.sigma_phase[part.points])
-        wide = wide or any(np.count_nonzero((f >= b.start_hz) & (f <= b.stop_hz)) >= 3
-                           for b in own)
+        wide = wide or any(not b.chance and np.count_nonzero(
+            (f >= b.start_hz) & (f <= b.stop_hz)) >= 3 for b in own)
         bands += own
     return tuple(bands), wide
 

@@ -1,11 +1,11 @@
 """What the residual ``ln(measured / model)`` shows: significant bands, described in words,
 and the points no model should be fitted to -- measurement lines and isolated points.
 
-A band is where a running mean of ``r / sigma`` is significant (beyond
-:func:`band_threshold` standard errors: what noise alone exceeds anywhere in the
-measurement with a chance :data:`FALSE_ALARM`), described as a resonance, a low-frequency
-gain error, a slope change, a phase lag, or a peak at another DOF's mode (docs/fitting.md,
-"Residual").
+A band is where a running mean of ``r / sigma`` is significant (> :data:`SIGNIFICANCE`
+standard errors), described as a resonance, a low-frequency gain error, a slope change, a
+phase lag, or a peak at another DOF's mode (docs/fitting.md, "Residual"); it counts
+against a fit at the noise only beyond :func:`band_threshold` standard errors, what noise
+alone exceeds anywhere in the measurement with a chance :data:`FALSE_ALARM`.
 
 Pure: arrays in, small result objects out.
 """
@@ -57,6 +57,7 @@ class ResidualBand:
     phase_deg: float  # residual phase at the peak [deg]
     significance: float  # peak |running mean| in standard errors
     description: str
+    chance: bool = False  # within what noise alone makes somewhere (below band_threshold)
 
 
 @dataclass(frozen=True)
@@ -165,8 +166,12 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
 
     A running mean over ``w`` points (about a twentieth of a decade, at least 5) of the
     normalised residual, times ``sqrt(w)``, is its significance in standard errors; runs
-    above :func:`band_threshold` of the measurement's points in magnitude or phase are
-    bands (noise alone makes one with a chance :data:`FALSE_ALARM`).
+    above :data:`SIGNIFICANCE` in magnitude or phase are bands, their starts and
+    descriptions. A band whose significance does not pass :func:`band_threshold` of the
+    measurement's points is marked ``chance``: noise alone makes one so strong somewhere
+    in the measurement more often than :data:`FALSE_ALARM`, so it says nothing against a
+    fit at the noise (:func:`~hamsas_cli.fit.modelfit.score` does not count it); it still
+    tells the candidates where to look.
     """
     f = np.asarray(frequency_hz)
     n = len(f)
@@ -186,7 +191,7 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
     sig = np.maximum(np.abs(zm), np.abs(zp))
     # Runs of significant points, found on the whole mask at once: points at most ``w``
     # apart (the running mean's width) belong to one band; (first, last) index of each.
-    idx = np.flatnonzero(sig > band_threshold(n))
+    idx = np.flatnonzero(sig > SIGNIFICANCE)
     if idx.size == 0:
         return []
     cut = np.flatnonzero(np.diff(idx) > w)
@@ -200,8 +205,9 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
         peak_db = float(DB_PER_NEPER * np.sum(weight * log_ratio.real[sl]) / np.sum(weight))
         peak_deg = float(np.degrees(np.sum(weight * log_ratio.imag[sl]) / np.sum(weight)))
         desc = _describe(f, i, j, k, smooth_db, log_ratio, other_modes)
+        top = float(sig[sl].max())
         bands.append(ResidualBand(float(f[i]), float(f[j]), float(f[k]), peak_db, peak_deg,
-                                  float(sig[sl].max()), desc))
+                                  top, desc, top <= band_threshold(n)))
     return bands
 
 

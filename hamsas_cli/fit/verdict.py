@@ -114,6 +114,8 @@ def refusal(score: CandidateScore, model: ModelFit, frequency_hz: np.ndarray) ->
         why = implausible(effect, fit, frequency_hz)
         if why:
             return why
+    if len(score.effects) == 1 and vanished(score.effect, fit):
+        return vanished(score.effect, fit)
     worse = worse_error(model, fit)
     if worse:
         return worse
@@ -150,9 +152,6 @@ def implausible(effect: Effect, fit: ModelFit, frequency_hz: np.ndarray) -> str:
     at_bound = [p.own for p in own if p.at_bound]
     if at_bound:
         return f"{', '.join(at_bound)} at its bound"
-    gone = vanished(effect, fit)
-    if gone:
-        return gone
     if "modal_mass_fraction" in values and values["modal_mass_fraction"] > MAX_MODAL_MASS_FRACTION:
         return (f"modal mass {values['modal_mass_fraction']:.0%} of the body "
                 f"(> {MAX_MODAL_MASS_FRACTION:.0%})")
@@ -201,7 +200,10 @@ def vanished(effect: Effect, fit: ModelFit) -> str:
     effect and raises chi^2 by ``(value / sigma)^2`` to first order, so below ``sqrt(10)``
     the effect itself carries less evidence than a claim needs, whatever the knobs it
     freed gained (blind case b20276775_010: a tilt refitted together with a sensor
-    calibration shrank from 0.65 mm to 3.2 +- 1.3 um, its GAS vertical Q 1.8 -> 40)."""
+    calibration shrank from 0.65 mm to 3.2 +- 1.3 um, its GAS vertical Q 1.8 -> 40).
+    Of one effect only: two tried as one candidate may be seen only as a product (a
+    centre-of-mass offset and the sensor coupling that reads it: 0.015 +- 0.020 m and
+    -0.52 +- 0.67, the product well measured)."""
     limit = math.sqrt(BIC_THRESHOLD)
     for p in fit.parameters:
         if p.effect == effect and p.lower < 0 < p.upper and not (
