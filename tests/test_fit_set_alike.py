@@ -64,6 +64,10 @@ def test_two_z_sweeps_of_a_frame_cannot_tell_it_from_the_little_pendulum(
     # its best model is at the noise of both sweeps: the data are explained, not named
     assert all(m["consistent_with_noise"] for m in report["measurements"]), report
     assert [m["verdict"] for m in report["measurements"]] == ["unexplained_residual"] * 2
+    # nothing claimed: fit.json's effects and fitted.yaml are the refitted declared model's,
+    # as a file alone's; what helped is partial
+    assert report["effects"] == [] and report["partial_effects"], report
+    assert load_config(tmp_path / "j" / "fitted.yaml").effects is None
 
 
 def test_z_and_rx_tell_the_little_pendulum_from_a_frame(tmp_path, no_figure_pixels):

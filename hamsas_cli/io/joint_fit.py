@@ -7,7 +7,8 @@ its errors and residual bands against the one model, its likely input mistakes);
 set of ``parameters``; the ``model_forms`` chosen once for the set (as one
 measurement's); the whole model's scores; the ``disagreements`` of the files' single fits;
 the effects claimed and every candidate tried.
-``fitted.yaml``: the config with the jointly fitted knobs and effects, named after the set.
+``fitted.yaml``: the config with the jointly fitted knobs and the effects claimed, named
+after the set (as for a file alone, the refitted declared model when the verdict claims none).
 ``fit.h5`` (schema ``hamsas.fit``, ``kind = "joint"``): the fit.json text as an attribute,
 and a group ``measurements/<k>`` per entry in set order (attributes file, dof, input,
 channel) holding its ``frequency_hz``, ``measured``, ``sigma`` and the ``declared_response``
@@ -49,6 +50,13 @@ from hamsas_cli.io.reports import strict_json
 from hamsas_cli.version import __version__
 
 
+def claimed(joint: JointFit, verdict: tuple[str, str]) -> ModelFit:
+    """The model a set's verdict stands for, as a file alone's: the final one when an
+    effect is found, else the refitted declared one (the effects that helped are partial,
+    fit.json's ``partial_effects``; an ambiguous claim is one of them)."""
+    return joint.fit if verdict[0] == "effect_found" else joint.baseline
+
+
 def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[ModelFit],
                  verdict: tuple[str, str], notes: Sequence[Mapping[str, Any]],
                  apart: Sequence[Disagreement] = ()) -> dict[str, Any]:
@@ -59,8 +67,8 @@ def joint_report(joint: JointFit, measurements: MeasurementSet, fits: Sequence[M
         "schema": SCHEMA, "schema_version": SCHEMA_VERSION, "hamsas_version": __version__,
         "kind": "joint", "source": measurements.source,
         "measurement_set": measurements.source, "verdict": verdict[0], "reason": verdict[1],
-        "effects": [e.kind for e in joint.fit.effects],
-        "effect_labels": list(joint.fit.effect_labels),
+        "effects": [e.kind for e in claimed(joint, verdict).effects],
+        "effect_labels": list(claimed(joint, verdict).effect_labels),
         "partial_effects": (list(joint.fit.effect_labels)
                             if verdict[0] == "unexplained_residual" else []),
         "model_forms": forms_report(joint.forms),
@@ -116,7 +124,8 @@ def write_joint_fit(folder: str | Path, joint: JointFit, measurements: Measureme
     fits = models[2]
     report = joint_report(joint, measurements, fits, verdict, notes, apart) | dict(extra or {})
     try:
-        fitted, refused = joint.fit.model.config().model_copy(update={"name": name}), None
+        fitted = claimed(joint, verdict).model.config().model_copy(update={"name": name})
+        refused = None
     except HamsasError as error:
         fitted, refused = None, str(error)
     report["fitted_config_hash"] = config_hash(fitted) if fitted is not None else None
@@ -131,7 +140,7 @@ def write_joint_fit(folder: str | Path, joint: JointFit, measurements: Measureme
     if fitted is not None:
         paths["fitted.yaml"] = folder / "fitted.yaml"
         header = (f"# fitted by hamsas {__version__} to the {len(measurements)} measurements "
-                  f"of {measurements.source} at once; {effects_added(joint.fit.effects)}."
+                  f"of {measurements.source} at once; {effects_added(claimed(joint, verdict).effects)}."
                   f"\n# {verdict[1]}\n")
         with atomic_path(paths["fitted.yaml"]) as tmp:
             tmp.write_text(header + yaml_text, encoding="utf-8")
