@@ -139,8 +139,9 @@ def write_joint_fit(folder: str | Path, joint: JointFit, measurements: Measureme
     yaml_text = to_yaml(fitted) if fitted is not None else ""
     if fitted is not None:
         paths["fitted.yaml"] = folder / "fitted.yaml"
+        added = effects_added(claimed(joint, verdict).effects)
         header = (f"# fitted by hamsas {__version__} to the {len(measurements)} measurements "
-                  f"of {measurements.source} at once; {effects_added(claimed(joint, verdict).effects)}."
+                  f"of {measurements.source} at once; {added}."
                   f"\n# {verdict[1]}\n")
         with atomic_path(paths["fitted.yaml"]) as tmp:
             tmp.write_text(header + yaml_text, encoding="utf-8")
