@@ -267,3 +267,16 @@ def test_a_set_in_rad_per_s_is_no_clean_joint_model(tmp_path, no_figure_pixels):
     for entry in report["measurements"]:
         errors = entry["errors"]
         assert errors["declared"]["error_db"] > 5 * errors["refitted"]["error_db"], errors
+
+
+def test_a_band_within_chance_says_so_where_it_is_printed():
+    """A band below the look-elsewhere threshold counts against no fit: its line says it is
+    within what noise alone makes, a counted band's line is its description alone."""
+    from hamsas_cli.cli.fit import _band_text
+    from hamsas_cli.fit.residuals import ResidualBand
+
+    band = ResidualBand(60.0, 64.0, 62.0, -0.13, 0.5, 4.76, "extra resonance near 62 Hz",
+                        chance=True)
+    assert _band_text(band) == ("extra resonance near 62 Hz (within chance: 4.8 sigma; "
+                                "noise alone makes one somewhere)")
+    assert _band_text(replace(band, chance=False)) == "extra resonance near 62 Hz"

@@ -263,7 +263,7 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
         for line in lines:
             typer.echo(f"  {_line_text(line)}")
         for band in fit.bands:
-            typer.echo(f"  residual left: {band.description}")
+            typer.echo(f"  residual left: {_band_text(band)}")
     for d in apart:
         typer.echo(f"disagreement: {d.description}")
     knobs = {p.name for p in joint.baseline.parameters}
@@ -307,6 +307,13 @@ def fitted_name(config_name: str, measurement_name: str) -> str:
     characters a run folder's name keeps, at most 64 (so that later runs of fitted.yaml
     land in their own ``out/<name>/``, not in the declared config's)."""
     return folder_name(f"{config_name}-fit-{measurement_name}")[:64]
+
+
+def _band_text(band) -> str:
+    """A residual band's line; one that noise alone makes somewhere in the measurement as
+    often as the chi^2 test's false alarm says so (it counts against no fit)."""
+    return band.description + (f" (within chance: {band.significance:.2g} sigma; noise "
+                               "alone makes one somewhere)" if band.chance else "")
 
 
 def _reached(reach) -> str:
@@ -381,7 +388,7 @@ def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake]
                + f"; effect claimed: {', '.join(result.effects) or 'none'}")
     typer.echo(f"why: {result.reason}")
     for band in (result.best or result.final).bands:
-        typer.echo(f"residual left: {band.description}")
+        typer.echo(f"residual left: {_band_text(band)}")
 
 
 @app.command("synth")

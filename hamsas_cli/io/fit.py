@@ -102,7 +102,8 @@ def model_report(fit: ModelFit) -> dict[str, Any]:
         "ip_frequency_hz": fit.model.ip_frequency_hz,
         "bands": [{"start_hz": b.start_hz, "stop_hz": b.stop_hz, "peak_hz": b.peak_hz,
                    "magnitude_db": b.magnitude_db, "phase_deg": b.phase_deg,
-                   "significance": b.significance, "description": b.description}
+                   "significance": b.significance, "chance": b.chance,
+                   "description": b.description}
                   for b in fit.bands],
         "parameters": parameters_report(fit),
     }
