@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import contextlib
-import functools
 import os
 from collections.abc import Iterator
 from pathlib import Path
@@ -66,32 +65,6 @@ def forked_fits(monkeypatch: pytest.MonkeyPatch) -> None:
 @pytest.fixture(scope="session")
 def baseline() -> Parameters:
     return load_config()
-
-
-@functools.cache
-def synthesized(dof: str, points: int = 200, seed: int = 0, effect: str = "none",
-                band_hz: tuple[float, float] = (0.01, 100.0)) -> Any:
-    """The shipped baseline (IP at 0.03 Hz) measured as ``hamsas synth`` measures it: with
-    ``effect`` (``with_default_effect``; "none": the declared model itself), the default
-    noise (``NoiseModel()``), ``points`` log-spaced over ``band_hz`` [Hz], ``rng(seed)``.
-
-    Made once per worker and shared (its arrays read-only): for tests that each fit or
-    read the same measurement, so that the synthesis is not repeated file by file. A test
-    that needs its own truth (perturbed knobs, another noise) synthesizes it itself.
-    """
-    import numpy as np
-
-    from hamsas_cli.fit.synth import NoiseModel, synthesize, with_default_effect
-
-    params = load_config()
-    if effect != "none":
-        params = with_default_effect(params, dof, effect)
-    data = synthesize(params, 0.03, np.geomspace(*band_hz, points), dof, NoiseModel(),
-                      np.random.default_rng(seed))
-    for array in (data.frequency_hz, data.values, data.coherence):
-        if array is not None:
-            array.flags.writeable = False
-    return data
 
 
 def variant(params: Parameters, *overrides: str) -> Parameters:
