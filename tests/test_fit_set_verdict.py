@@ -1,4 +1,5 @@
-"""Where a set's single fits start: the declared model in the forms the set ended in."""
+"""Where a set's single fits start (the declared model in the forms the set ended in), and
+what a fitted config writes of a form the fit left."""
 
 from __future__ import annotations
 
@@ -43,3 +44,16 @@ def test_a_mixed_form_the_set_chose_starts_the_single_fits_mixed(baseline):
     damping = knob_path_damping(start.params, "gas.vertical")
     assert (damping.type, damping.viscous_fraction) == ("mixed", 0.5)
     assert f"{GAS}.viscous_fraction" in {k.name for k in active_knobs(start.params, "z")}
+
+
+def test_a_pure_form_s_inert_fraction_is_written_as_declared(baseline):
+    """A mixed loss that gave way to viscous leaves its fraction at 0.988 in the fitted
+    parameters; a viscous loss ignores it, so the fitted config writes the declared 0.3
+    (the user's), while a mixed form keeps its fitted fraction."""
+    declared = updated(baseline, {f"{GAS}.viscous_fraction": 0.3})
+    left = Model(updated(declared, {f"{GAS}.type": "viscous",
+                                    f"{GAS}.viscous_fraction": 0.988}), 0.03)
+    assert knob_path_damping(left.config(declared), "gas.vertical").viscous_fraction == 0.3
+    assert knob_path_damping(left.config(), "gas.vertical").viscous_fraction == 0.988
+    mixed = left.with_params(updated(left.params, {f"{GAS}.type": "mixed"}))
+    assert knob_path_damping(mixed.config(declared), "gas.vertical").viscous_fraction == 0.988

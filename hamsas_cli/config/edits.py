@@ -106,6 +106,19 @@ def knob_path_damping(params: Parameters, element: str) -> Any:
     return node.damping
 
 
+def with_inert_fractions_of(params: Parameters, declared: Parameters) -> Parameters:
+    """``params`` with the ``viscous_fraction`` of every damped element whose loss is not
+    ``mixed`` taken from ``declared``: there it is inert (a pure form ignores it), so a
+    fitted config keeps the user's value instead of one a mixed form left behind on its way
+    to the pure one."""
+    inert = {f"{e}.damping.viscous_fraction": knob_path_damping(declared, e).viscous_fraction
+             for group in DAMPED_ELEMENTS.values() for e in group
+             if knob_path_damping(params, e).type != "mixed"
+             and knob_path_damping(params, e).viscous_fraction
+             != knob_path_damping(declared, e).viscous_fraction}
+    return updated(params, inert) if inert else params
+
+
 def hysteretic(params: Parameters, element: str) -> Parameters:
     """``params`` with the loss of ``element`` (e.g. ``"gas.vertical"``) made hysteretic."""
     return updated(params, {f"{element}.damping.type": "hysteretic"})

@@ -15,7 +15,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hamsas_cli.config.edits import DAMPED_ELEMENTS, knob_path_damping, updated
+from hamsas_cli.config.edits import (
+    DAMPED_ELEMENTS,
+    knob_path_damping,
+    updated,
+    with_inert_fractions_of,
+)
 from hamsas_cli.config.parameters import Parameters, validate, with_ip_variants
 from hamsas_cli.dofs import dof_group
 
@@ -70,15 +75,19 @@ class Model:
         """Other parameters at the same IP frequency."""
         return Model(params, self.ip_frequency_hz)
 
-    def config(self) -> Parameters:
-        """The model as a validated configuration (its one IP variant: this frequency).
+    def config(self, declared: Parameters | None = None) -> Parameters:
+        """The model as a validated configuration (its one IP variant: this frequency);
+        with ``declared``, a pure loss form's inert fraction is the declared one
+        (:func:`~hamsas_cli.config.edits.with_inert_fractions_of`).
 
         Raises
         ------
         HamsasError
             The knobs together make no valid configuration (a wand a kilometre long).
         """
-        params = with_ip_variants(self.params, [self.ip_frequency_hz])
+        params = self.params if declared is None else with_inert_fractions_of(self.params,
+                                                                              declared)
+        params = with_ip_variants(params, [self.ip_frequency_hz])
         return validate(params.model_dump(mode="python"), "fitted model")
 
 

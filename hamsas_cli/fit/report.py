@@ -68,8 +68,10 @@ class FitResult:
         return self.final.effect_labels
 
     def fitted_config(self) -> Parameters:
-        """The final model as a validated configuration (IP variant = the fitted one)."""
-        return self.final.model.config()
+        """The final model as a validated configuration (IP variant = the fitted one; a
+        pure loss form's inert fraction the declared one)."""
+        return self.final.model.config(None if self.declared is None
+                                       else self.declared.model.params)
 
 
     @property

@@ -124,7 +124,9 @@ def write_joint_fit(folder: str | Path, joint: JointFit, measurements: Measureme
     fits = models[2]
     report = joint_report(joint, measurements, fits, verdict, notes, apart) | dict(extra or {})
     try:
-        fitted = claimed(joint, verdict).model.config().model_copy(update={"name": name})
+        declared = models[0][0].model.params  # (every entry's: the config as given)
+        fitted = claimed(joint, verdict).model.config(declared).model_copy(
+            update={"name": name})
         refused = None
     except HamsasError as error:
         fitted, refused = None, str(error)
