@@ -14,7 +14,6 @@ import yaml
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app, single_ip_frequency
-from hamsas_cli.cli.fit import entry_verdict
 from hamsas_cli.config.parameters import load_config, to_yaml, validate
 from hamsas_cli.errors import DataError
 from hamsas_cli.fit.candidates import candidates
@@ -22,6 +21,7 @@ from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.measurement import Measurement
 from hamsas_cli.fit.problem import Part, Problem
 from hamsas_cli.fit.sensor import measured_response, producible_pairs
+from hamsas_cli.fit.set_verdict import entry_verdict
 from hamsas_cli.io.dtt import parse_dtt_text
 from hamsas_cli.io.fit import effects_added, read_fit_h5
 from hamsas_cli.io.measured import parse_csv, read_measurement, write_csv

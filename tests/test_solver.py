@@ -231,3 +231,16 @@ def test_direct_is_selectable_and_unknown_solver_rejected(baseline):
     assert transmissibility(model, np.array([1.0]), solver="direct").solver == "direct"
     with pytest.raises(ModelError, match="solver must be one of auto, modal, direct; got 'fast'"):
         transmissibility(model, np.array([1.0]), solver="fast")  # type: ignore[arg-type]
+
+
+def test_the_half_power_band_is_where_an_oscillator_s_power_halves():
+    """A viscous oscillator 1 / (1 - r^2 + i r/Q), Q = 100: at f0 (1 -+ 1/(2Q)) its power
+    is half the peak's, to first order in 1/Q (the tolerance 2/Q is that order's size)."""
+    from hamsas_cli.solve.features import half_power_band
+
+    q = 100.0
+    low, high = half_power_band(1.0, q)
+    assert (low, high) == (0.995, 1.005)
+    r = np.array([low, 1.0, high])
+    power = np.abs(1 / (1 - r**2 + 1j * r / q)) ** 2
+    assert np.allclose(power[[0, 2]] / power[1], 0.5, atol=2 / q)

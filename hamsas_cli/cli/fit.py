@@ -40,15 +40,16 @@ from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
 from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
-from hamsas_cli.fit.modelfit import ModelFit
 from hamsas_cli.fit.plausibility import far_knobs, plausibility_warning
 from hamsas_cli.fit.report import forms_summary
 from hamsas_cli.fit.sensor import producible_pairs
 from hamsas_cli.fit.set_verdict import (
     disagreements,
     entry_fits,
+    entry_verdict,
     formed_declared,
     set_verdict,
+    shown_ambiguous,
     single_fits,
 )
 from hamsas_cli.fit.synth import (
@@ -188,22 +189,6 @@ def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
              "cause": m.cause} for m in mistakes]
 
 
-def entry_verdict(refitted: ModelFit, final: ModelFit, implausible: bool,
-                  ambiguous: bool = False) -> str:
-    """One measurement's own verdict in a set (fit.json's ``measurements[k].verdict``), in
-    the set's words: ``unexplained_residual`` when the one model is not at this
-    measurement's noise, or reaches it only with knobs far from their declared values
-    (``implausible``); ``no_missing_effect`` when the declared model, refitted (forms
-    chosen, no effect), already is; ``unexplained_residual`` when the set's claim has a
-    rival that explains the set alike (``ambiguous``); else ``effect_found`` (the claimed
-    effects bring it there)."""
-    if implausible or not final.consistent_with_noise:
-        return "unexplained_residual"
-    if refitted.consistent_with_noise:
-        return "no_missing_effect"
-    return "unexplained_residual" if ambiguous else "effect_found"
-
-
 def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, averages: int,
                  name: str, mistakes: Sequence[Sequence[InputMistake]], max_effects: int,
                  figure: Path) -> None:
@@ -221,7 +206,7 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     far = far_knobs(joint.fit.parameters, {p.name: model.knob(p.name)
                                            for p in joint.baseline.parameters})
     verdict = set_verdict(joint, measurements, fits, apart, far)
-    alike = () if far else joint.ambiguous  # set_verdict's rule: far knobs first
+    alike = shown_ambiguous(joint, far)
     written = write_joint_fit(folder, joint, measurements, (as_given, refitted, fits),
                               verdict, name,
                               [{"likely_input_mistakes": _mistakes(m),

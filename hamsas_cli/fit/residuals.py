@@ -196,7 +196,7 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
         return []
     cut = np.flatnonzero(np.diff(idx) > w)
     firsts, lasts = idx[np.r_[0, cut + 1]], idx[np.r_[cut, idx.size - 1]]
-    bands = []
+    bands, threshold = [], band_threshold(n)
     for i, j in zip(firsts.tolist(), lasts.tolist(), strict=True):  # a few bands, not points
         sl = slice(i, j + 1)
         weight = 1 / sigma[sl] ** 2
@@ -207,7 +207,7 @@ def residual_bands(frequency_hz: np.ndarray, log_ratio: np.ndarray, sigma: np.nd
         desc = _describe(f, i, j, k, smooth_db, log_ratio, other_modes)
         top = float(sig[sl].max())
         bands.append(ResidualBand(float(f[i]), float(f[j]), float(f[k]), peak_db, peak_deg,
-                                  top, desc, top <= band_threshold(n)))
+                                  top, desc, top <= threshold))
     return bands
 
 

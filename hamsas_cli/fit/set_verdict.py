@@ -124,6 +124,28 @@ def entry_fits(joint: JointFit, declared: Model | None = None) -> tuple[ModelFit
     return part_fits(joint.problem, declared)
 
 
+def entry_verdict(refitted: ModelFit, final: ModelFit, implausible: bool,
+                  ambiguous: bool = False) -> str:
+    """One measurement's own verdict in a set (fit.json's ``measurements[k].verdict``), in
+    the set's words: ``unexplained_residual`` when the one model is not at this
+    measurement's noise, or reaches it only with knobs far from their declared values
+    (``implausible``); ``no_missing_effect`` when the declared model, refitted (forms
+    chosen, no effect), already is; ``unexplained_residual`` when the set's claim has a
+    rival that explains the set alike (``ambiguous``); else ``effect_found`` (the claimed
+    effects bring it there)."""
+    if implausible or not final.consistent_with_noise:
+        return "unexplained_residual"
+    if refitted.consistent_with_noise:
+        return "no_missing_effect"
+    return "unexplained_residual" if ambiguous else "effect_found"
+
+
+def shown_ambiguous(joint: JointFit, far: tuple[FarKnob, ...]) -> tuple[str, ...]:
+    """The set's ambiguous effects as :func:`set_verdict` reads them: none when a knob of
+    the joint model is far from its declared value (that verdict comes first)."""
+    return () if far else joint.ambiguous
+
+
 def set_verdict(joint: JointFit, measurements: MeasurementSet, fits: tuple[ModelFit, ...],
                 apart: tuple[Disagreement, ...] = (), far: tuple[FarKnob, ...] = ()
                 ) -> tuple[str, str]:

@@ -16,6 +16,7 @@ from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.effects import GAIN_RANGE, Effect
 from hamsas_cli.fit.modelfit import CandidateScore, ModelFit
 from hamsas_cli.fit.plausibility import FarKnob
+from hamsas_cli.solve.features import half_power_band
 
 Verdict = Literal["no_missing_effect", "effect_found", "unexplained_residual"]
 
@@ -184,7 +185,7 @@ def unseen_mode(values: dict[str, float], frequency_hz: np.ndarray) -> str:
             continue
         if not f[1] <= f0 <= f[-2]:
             return f"its mode at {f0:.3g} Hz is outside the measured band's resolution"
-        low, high = f0 * (1 - 1 / (2 * q)), f0 * (1 + 1 / (2 * q))
+        low, high = half_power_band(f0, q)
         if not (f[0] <= low and high <= f[-1]):
             return (f"its mode at {f0:.3g} Hz, Q {q:.3g}, is no peak in the band: its "
                     f"half-power band {max(low, 0):.3g}-{high:.3g} Hz reaches past "

@@ -28,6 +28,14 @@ def band_mask(frequency_hz: np.ndarray, band_hz: tuple[float, float] = NOTE_BAND
     return mask
 
 
+def half_power_band(resonance_hz, quality_factor):
+    """The half-power points ``f0 (1 -+ 1/(2Q))`` [Hz] of a resonance at ``f0`` [Hz] of
+    quality factor ``Q`` (scalars or arrays): where a lightly damped peak's power falls to
+    half, ``|f - f0| = f0 / (2 Q)`` to first order in ``1/Q``. Returns ``(low, high)``."""
+    half_width = 1 / (2 * quality_factor)
+    return resonance_hz * (1 - half_width), resonance_hz * (1 + half_width)
+
+
 def lever_arm_units(lever_arm_m: float) -> np.ndarray:
     """(6, 6) factors that make ``T_ij / T_jj`` dimensionless: a rotation per translation
     [rad/m] times the lever arm, a translation per rotation [m/rad] divided by it."""

@@ -44,6 +44,7 @@ from hamsas_cli.model.assembly import (
     driven_coordinates,
 )
 from hamsas_cli.model.support import support_factor, support_factors
+from hamsas_cli.solve.features import half_power_band
 from hamsas_cli.solve.kernel import (
     MODAL_CONDITION_LIMIT,
     _is_symmetric,
@@ -444,7 +445,8 @@ def resonance_points(model: Model) -> np.ndarray:
     # An undamped pole has no height to show, and a grid point on it is refused.
     poles = poles[np.abs(poles.real) > UNDAMPED_DAMPING * np.abs(poles)]
     damped = np.abs(poles.imag) / (2 * np.pi)
-    return np.concatenate([f0, damped, f0 * (1 + 0.5 / q), f0 * (1 - 0.5 / q)])
+    low, high = half_power_band(f0, q)
+    return np.concatenate([f0, damped, high, low])
 
 
 def plotting_grid(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
@@ -453,9 +455,10 @@ def plotting_grid(model: Model, frequency_hz: np.ndarray) -> np.ndarray:
     the grid (a Q = 2e4 line is narrower than a step of a 3000-point grid); a support
     frame's resonance and half-power points too (no mode of the model's)."""
     f = np.asarray(frequency_hz, dtype=float)
-    frame = [f0 * (1 + k / (2 * s.quality_factor)) for s in model.support
+    frame = [point for s in model.support
              for f0 in (s.frequency_hz,) + ((s.second_mode.frequency_hz,) if s.second_mode
-                                            else ()) for k in (-1, 0, 1)]
+                                            else ())
+             for point in (f0, *half_power_band(f0, s.quality_factor))]
     extra = np.concatenate([resonance_points(model), frame])
     extra = extra[(extra > f[0]) & (extra < f[-1])]
     return np.union1d(f, extra)
