@@ -128,15 +128,15 @@ def test_a_set_reads_every_reader_s_files_relative_to_itself(tmp_path, no_figure
     ("measurements:\n  - {file: a.csv, dof: z}\n  - {file: nope.csv, dof: z}\n",
      r"measurements\[1\] \(nope\.csv\): file: .*nope\.csv: not found: expected the measured"),
     ("measurements:\n  - {file: a.csv, dof: z, output_chanel: B}\n",
-     r"measurements\[0\]: output_chanel: unknown key; did you mean 'output_channel'\?"),
+     r"measurements\[0\] \(a\.csv\): output_chanel: unknown key; did you mean 'output_channel'\?"),
     ("measurements:\n  - {file: a.csv, dof: q}\n",
-     r"measurements\[0\]: dof: 'q': expected one of x, y, z, rx, ry, rz"),
+     r"measurements\[0\] \(a\.csv\): dof: 'q': expected one of x, y, z, rx, ry, rz"),
     ("measurements:\n  - {file: a.csv, dof: z, input: Z}\n",
-     r"measurements\[0\]: input: 'Z': expected one of x, y"),
+     r"measurements\[0\] \(a\.csv\): input: 'Z': expected one of x, y"),
     ("measurements:\n  - {file: a.csv, dof: z, averages: ten}\n",
-     r"measurements\[0\]: averages: 'ten': expected an integer >= 1"),
+     r"measurements\[0\] \(a\.csv\): averages: 'ten': expected an integer >= 1"),
     ("measurements:\n  - {file: a.csv, dof: z, averages: true}\n",
-     r"measurements\[0\]: averages: True: expected an integer >= 1"),
+     r"measurements\[0\] \(a\.csv\): averages: True: expected an integer >= 1"),
     ("measurements:\n  - {file: 3, dof: z}\n", r"measurements\[0\]: file: 3: expected a "
      "non-empty string"),
     ("measurements:\n  - {dof: z}\n", r"measurements\[0\]: file: missing"),
@@ -148,10 +148,10 @@ def test_a_set_reads_every_reader_s_files_relative_to_itself(tmp_path, no_figure
      r"measurements\[0\] \(a\.csv\): .*a\.csv: output_channel given: channels choose a "
      r"transfer function inside a DTT XML file; a \.csv file holds one"),
     ("measurements:\n  - {file: a.csv, dof: z, sensor: z s2}\n",
-     r"measurements\[0\]: sensor: 'z s2': expected the name of the table sensor that read it "
+     r"measurements\[0\] \(a\.csv\): sensor: 'z s2': expected the name of the table sensor that read it "
      r"\(letters, digits, _-:\., at most 128\)"),
     ("measurements:\n  - {file: a.csv, dof: z, sensor: 3}\n",
-     r"measurements\[0\]: sensor: 3: expected the name of the table sensor"),
+     r"measurements\[0\] \(a\.csv\): sensor: 3: expected the name of the table sensor"),
     ("measurements:\n  - {file: a.csv, dof: z, sensor: x}\n",
      r"measurements\[0\] \(a\.csv\): sensor: 'x': a DOF's name: expected the sensor's own"),
     ("measurements:\n  - {file: a.csv, dof: z, sensor: s1}\n"
@@ -488,7 +488,7 @@ def test_a_bad_sensor_in_a_set_is_one_line_and_exit_2(tmp_path):
     path = write_set(tmp_path, "measurements:\n  - {file: a.csv, dof: z, sensor: 'z/2'}\n")
     r = fit(tmp_path, str(path), "--out", str(tmp_path / "o"))
     assert r.exit_code == 2, r.output
-    assert "measurements[0]: sensor: 'z/2': expected the name of the table sensor" in r.stderr
+    assert "measurements[0] (a.csv): sensor: 'z/2': expected the name of the table sensor" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
 
 

@@ -77,8 +77,16 @@ def _unknown(key: object, known: tuple[str, ...]) -> str:
             else f"expected one of {', '.join(known)}")
 
 
+def _named(raw: object, where: str) -> str:
+    """``where`` (``<set>: measurements[<i>]``) with the entry's file, when it names one:
+    every message of an entry names the file as well as the index."""
+    file = raw.get("file") if isinstance(raw, dict) else None
+    return f"{where} ({file})" if isinstance(file, str) and file else where
+
+
 def _entry_options(raw: object, where: str) -> dict[str, Any]:
-    """An entry's keys checked for names and types (values of ``dof``/``input`` too)."""
+    """An entry's keys checked for names and types (values of ``dof``/``input`` too);
+    ``where`` names the entry (:func:`_named`)."""
     if not isinstance(raw, dict):
         raise DataError(f"{where}: {format_value(raw)}: expected a mapping with file, dof")
     for key in raw:
@@ -108,10 +116,9 @@ def _entry_options(raw: object, where: str) -> dict[str, Any]:
 
 
 def _entry(raw: object, i: int, source: Path) -> SetEntry:
-    where = f"{source}: measurements[{i}]"
+    where = _named(raw, f"{source}: measurements[{i}]")
     options = _entry_options(raw, where)
     path = source.parent / options["file"]
-    where = f"{where} ({options['file']})"
     if not path.is_file():
         state = "not a regular file" if path.exists() else "not found"
         raise DataError(f"{where}: file: {path}: {state}: expected the measured file "
