@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,6 +16,8 @@ from hamsas_cli.config.parameters import load_config
 from hamsas_cli.fit.forms import form_variants
 from hamsas_cli.fit.input_checks import (
     MIN_MISFIT,
+    InputMistake,
+    decisive,
     likely_input_mistakes,
     misfit,
     wrong_dof_mistake,
@@ -22,10 +25,12 @@ from hamsas_cli.fit.input_checks import (
 from hamsas_cli.fit.measurement import validate_measurement
 from hamsas_cli.fit.sensor import measured_response
 from hamsas_cli.fit.synth import NoiseModel, perturbed, synthesize, with_default_effect
+from hamsas_cli.io.measured import read_measurement
 
 PARAMS = load_config("configs/baseline.yaml")
 F_IP = PARAMS.ip_variants[0].frequency_hz
 F = np.geomspace(0.01, 100.0, 150)  # hamsas synth's default band, fewer points
+DATA = Path(__file__).parent / "data"
 
 
 def synthetic(dof: str, seed: int, effect: str | None = None):
@@ -148,3 +153,36 @@ def test_wrong_dof_compares_each_dof_under_its_own_model_forms():
     found = wrong_dof_mistake(data, "z", sibling)
     assert found is not None and found.cause.startswith(
         "the data match the declared model of y 10x better than that of z")
+
+
+def _named(misfit_given: float, corrected: float) -> InputMistake:
+    return InputMistake("phase_in_radians", misfit_given, corrected, "a cause")
+
+
+def test_a_mistake_is_decisive_only_when_undone_it_looks_correct_and_ten_times_closer():
+    # by hand: 1.0 -> 0.1 is 10x closer and within MIN_MISFIT (0.3); 1.0 -> 0.2 only 5x;
+    # 4.0 -> 0.35 is 11x closer but still farther than a correct measurement sits
+    assert decisive([_named(1.0, 0.1)]) == _named(1.0, 0.1)
+    assert decisive([_named(1.0, 0.2)]) is None
+    assert decisive([_named(4.0, 0.35)]) is None
+    assert decisive([_named(1.0, 0.2), _named(2.0, 0.05)]) == _named(2.0, 0.05)
+    assert decisive([]) is None
+
+
+@pytest.mark.parametrize("dof", dofs.TABLE_DOFS)
+def test_clean_data_never_stop_the_fit(dof):
+    m = synthetic(dof, seed=7)
+    assert decisive(likely_input_mistakes(PARAMS, F_IP, m, None, VARIANTS)) is None
+
+
+@pytest.mark.parametrize("path, dof", [(DATA / "dtt_fixtures_dttxml" / (
+    "2020-01-03_H1_DARM_OLGTF_LF_SS_A_DARMIN2_B_DARMIN1_tf.txt"), d) for d in ("x", "z")]
+    + [(DATA / "kagra_typeb_bs_2020-07" / "BS_TML_exc_20200730a_subset.xml", d)
+       for d in ("x", "z")])
+def test_real_measurements_never_stop_the_fit(path, dof):
+    # no HAM-SAS transmissibility (a DARM loop gain, a KAGRA suspension): far from the
+    # model as read, and no mistake undone brings them within MIN_MISFIT of it
+    kw = ({"input_channel": "K1:VIS-BS_TM_LOCK_L_EXC",
+           "output_channel": "K1:VIS-BS_BF_DAMP_GAS_IN1"} if path.suffix == ".xml" else {})
+    m = read_measurement(path, dof, **kw)
+    assert decisive(likely_input_mistakes(PARAMS, F_IP, m, None, VARIANTS)) is None

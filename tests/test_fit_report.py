@@ -176,7 +176,8 @@ def test_rad_per_s_is_never_called_clean(tmp_path, no_figure_pixels):
     r = runner.invoke(app, ["fit", CONFIG, str(rad), "--out", str(out), "--max-effects", "1"])
     assert r.exit_code == 0, r.output
     first = r.stdout.splitlines()[0]
-    assert first.startswith("verdict: unexplained residual; implausible:"), first
+    assert first.startswith("verdict: unexplained residual (likely input mistake: no effect "
+                            "searched); implausible:"), first
     assert "gas.vertical.frequency_hz 0.03 -> " in first and "rad/s" in first
     report = json.loads((out / "fit.json").read_text())
     assert report["verdict"] != "no_missing_effect"
@@ -259,8 +260,9 @@ def test_a_set_in_rad_per_s_is_no_clean_joint_model(tmp_path, no_figure_pixels):
                             str(tmp_path / "j")])
     assert r.exit_code == 0, r.output
     first = r.stdout.splitlines()[0]
-    assert first.startswith("verdict: unexplained residual (joint fit of 2 measurements); "
-                            "implausible: gas.vertical.frequency_hz 0.03 -> "), first
+    assert first.startswith("verdict: unexplained residual (joint fit of 2 measurements; "
+                            "likely input mistake: no effect searched); implausible: "
+                            "gas.vertical.frequency_hz 0.03 -> "), first
     assert "rad/s" in first
     report = json.loads((tmp_path / "j" / "fit.json").read_text())
     assert "rad/s" in report["plausibility_warning"]

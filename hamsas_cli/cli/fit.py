@@ -34,14 +34,19 @@ from hamsas_cli.config.effects import EFFECTS
 from hamsas_cli.dofs import TABLE_DOFS, transmissibility_unit
 from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.forms import form_variants
-from hamsas_cli.fit.input_checks import InputMistake, likely_input_mistakes
+from hamsas_cli.fit.input_checks import (
+    InputMistake,
+    decisive,
+    likely_input_mistakes,
+    stop_reason,
+)
 from hamsas_cli.fit.joint import fit_measurements
 from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
 from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
 from hamsas_cli.fit.plausibility import far_knobs, plausibility_warning
-from hamsas_cli.fit.report import forms_summary
+from hamsas_cli.fit.report import forms_summary, misread
 from hamsas_cli.fit.sensor import producible_pairs
 from hamsas_cli.fit.set_verdict import (
     disagreements,
@@ -167,17 +172,22 @@ def fit_command(
             _fit_jointly(run.staging, Model(params, f_ip), measurements, averages, name,
                          mistakes, max_effects, run.path(f"fit.{figure_format}"))
             return
+        stop = decisive(mistakes[0])  # misread data: refitted, no effect searched
         result = fit_measurement(Model(params, f_ip), entry.measurement,
-                                 averages=entry.averages or averages, max_effects=max_effects,
+                                 averages=entry.averages or averages,
+                                 max_effects=0 if stop else max_effects,
                                  progress=stage_reporter(f"hamsas fit {measured.name}"))
+        if stop:
+            result = misread(result, stop_reason([(Path(entry.path).name, stop)]))
         notes = {"measurement_set": measurements.source if inputs[0][0] == "set" else None,
-                 "input": entry.input_dof, "likely_input_mistakes": _mistakes(mistakes[0])}
+                 "input": entry.input_dof, "likely_input_mistakes": _mistakes(mistakes[0]),
+                 "effects_searched": stop is None and max_effects > 0}
         written = write_fit(run.staging, result, entry.path, name, notes)
         verdict = result.verdict.replace("_", " ") + (
             f" ({', '.join(result.effects)})" if result.effects else "")
         save_figure(plots.plot_fit(result, f"fit of {Path(entry.path).name} ({entry.dof}): "
                                    f"{verdict}"), run.path(f"fit.{figure_format}"))
-        _echo_fit(result, Path(entry.path), entry.dof, mistakes[0])
+        _echo_fit(result, Path(entry.path), entry.dof, mistakes[0], stop is not None)
         if "fitted.yaml" not in written:
             typer.echo(f"fitted.yaml not written: the fitted model is no valid config "
                        f"({fitted_or_refusal(result)[1]})")
@@ -194,10 +204,19 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                  figure: Path) -> None:
     """``hamsas fit SET.yaml`` of several measurements (or one off the diagonal): the joint
     fit, each measurement scored against its one model, the single fits' disagreements,
-    fit.json, fit.h5, fitted.yaml and the figure."""
+    fit.json, fit.h5, fitted.yaml and the figure. An entry read wrongly beyond doubt
+    (:func:`~hamsas_cli.fit.input_checks.decisive`) is left out and reported; when every
+    entry is, the set is refitted without its effect search."""
+    stops = [decisive(m) for m in mistakes]
+    misread_entries = [(e.file, stop) for e, stop in zip(measurements.entries, stops,
+                                                         strict=True) if stop]
+    kept = [k for k, stop in enumerate(stops) if stop is None] or list(range(len(stops)))
+    whole, measurements = measurements, replace(
+        measurements, entries=tuple(measurements.entries[k] for k in kept))
+    searched = len(misread_entries) < len(whole) and max_effects > 0
     progress = stage_reporter(f"hamsas fit {Path(measurements.source).name}")
-    joint = fit_measurements(model, measurements, averages=averages, max_effects=max_effects,
-                             progress=progress)
+    joint = fit_measurements(model, measurements, averages=averages,
+                             max_effects=max_effects if searched else 0, progress=progress)
     fits, as_given = entry_fits(joint), entry_fits(joint, model)
     refitted = entry_fits(replace(joint, fit=joint.baseline)) if joint.claimed else fits
     apart = (disagreements(measurements, single_fits(formed_declared(joint, model),
@@ -206,17 +225,26 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     far = far_knobs(joint.fit.parameters, {p.name: model.knob(p.name)
                                            for p in joint.baseline.parameters})
     verdict = set_verdict(joint, measurements, fits, apart, far)
+    if misread_entries:
+        verdict = (("unexplained_residual", stop_reason(misread_entries))
+                   if len(misread_entries) == len(whole) else
+                   (verdict[0], f"{verdict[1]}; {stop_reason(misread_entries, True)}"))
     alike = shown_ambiguous(joint, far)
+    not_fitted = [{"file": e.file, "dof": e.dof, "input": e.input_dof,
+                   "likely_input_mistakes": _mistakes(m)}
+                  for k, (e, m) in enumerate(zip(whole.entries, mistakes, strict=True))
+                  if k not in kept]
     written = write_joint_fit(folder, joint, measurements, (as_given, refitted, fits),
                               verdict, name,
-                              [{"likely_input_mistakes": _mistakes(m),
+                              [{"likely_input_mistakes": _mistakes(mistakes[k]),
                                 "errors": errors_report(declared, refit, fit),
-                                "verdict": entry_verdict(refit, fit, bool(far), bool(alike))}
-                               for m, declared, refit, fit in zip(mistakes, as_given, refitted,
+                                "verdict": "unexplained_residual" if stops[k] else
+                                entry_verdict(refit, fit, bool(far), bool(alike))}
+                               for k, declared, refit, fit in zip(kept, as_given, refitted,
                                                                   fits, strict=True)],
                               apart, implausible_report(far)
-                              | {"ambiguous_effects": list(alike)})
-    warning = plausibility_warning(far)
+                              | {"ambiguous_effects": list(alike), "effects_searched": searched,
+                                 "not_fitted": not_fitted})
     labels = ", ".join(joint.fit.effect_labels)
     words = verdict[0].replace("_", " ") + (
         f"; ambiguous: {' or '.join(alike)}" if alike else
@@ -227,12 +255,27 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
           e.measurement.frequency_hz, e.measurement.values) for e in measurements.entries],
         as_given, refitted, fits if joint.claimed else None,
         f"joint fit of {Path(measurements.source).name}: {words}"), figure)
-    typer.echo(f"verdict: {words} (joint fit of {len(measurements)} measurement"
-               + f"{'s' if len(measurements) > 1 else ''})"
-               + (f"; {warning}" if warning else ""))
-    for e, found in zip(measurements.entries, mistakes, strict=True):
+    fitted_of = (f"{len(measurements)} of {len(whole)} measurements; not fitted: "
+                 + ", ".join(f for f, _ in misread_entries) + " (likely input mistake)"
+                 if len(measurements) < len(whole) else
+                 f"{len(measurements)} measurement{'s' if len(measurements) > 1 else ''}"
+                 + ("; likely input mistake: no effect searched" if misread_entries else ""))
+    typer.echo(f"verdict: {words} (joint fit of {fitted_of})"
+               + (f"; {warning}" if (warning := plausibility_warning(far)) else ""))
+    for e, found in zip(whole.entries, mistakes, strict=True):
         for mistake in found:
             typer.echo(f"likely input mistake: {e.file}: {mistake.cause}")
+    _echo_joint(joint, measurements, (as_given, refitted, fits), apart, model)
+    typer.echo(f"why: {verdict[1]}")
+    if "fitted.yaml" not in written:
+        typer.echo("fitted.yaml not written: the fitted model is no valid config (fit.json: "
+                   "fitted_config_refused says why)")
+
+
+def _echo_joint(joint, measurements: MeasurementSet, models, apart, model: Model) -> None:
+    """The console report of a joint fit between the verdict and the reason: the forms,
+    each measurement's errors, lines and bands, the disagreements, the knobs and effects."""
+    as_given, refitted, fits = models
     for dimension, chosen, gain in forms_summary(joint.forms):
         typer.echo(f"model form: {dimension} = {chosen} ({gain})")
     for e, fit, refit, declared, scale, lines in zip(
@@ -256,10 +299,6 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
         typer.echo((f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> " if p.name in knobs
                     else f"effect {p.name}: ") + _value(p)
                    + (f" ({p.effect.label})" if p.effect is not None else ""))
-    typer.echo(f"why: {verdict[1]}")
-    if "fitted.yaml" not in written:
-        typer.echo("fitted.yaml not written: the fitted model is no valid config (fit.json: "
-                   "fitted_config_refused says why)")
 
 
 def _measurements(measured: Path, dof: str | None, input_channel: str | None,
@@ -309,13 +348,15 @@ def _reached(reach) -> str:
     return f" {a:.3g} -> {b:.3g} dB{phase}"
 
 
-def _verdict_line(result) -> str:
+def _verdict_line(result, stopped: bool = False) -> str:
     """The first line of stdout: the verdict, the claimed effects, what each partial one
-    reached and the plausibility warning."""
+    reached and the plausibility warning (``stopped``: no effect searched, a likely input
+    mistake)."""
     reach = {r.label: r for r in result.reached}
     partial = [label + (_reached(reach[label]) if label in reach else "")
                for label in result.partial]
     return (f"verdict: {result.verdict.replace('_', ' ')}"
+            + (" (likely input mistake: no effect searched)" if stopped else "")
             + (f" ({', '.join(result.effects)})" if result.effects else "")
             + (f"; ambiguous: {' or '.join(result.ambiguous)}" if result.ambiguous
                else f"; partial: {', '.join(partial)}" if partial else "")
@@ -335,11 +376,12 @@ def _value(p, value: float | None = None) -> str:
     return f"{p.value if value is None else value:.4g}{sigma}{unit}"
 
 
-def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake] = ()
-              ) -> None:
-    """The console report of ``hamsas fit``: the verdict first, then the evidence."""
+def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake] = (),
+              stopped: bool = False) -> None:
+    """The console report of ``hamsas fit``: the verdict first, then the evidence
+    (``stopped``: no effect searched, a likely input mistake)."""
 
-    typer.echo(_verdict_line(result))
+    typer.echo(_verdict_line(result, stopped))
     for mistake in mistakes:
         typer.echo(f"likely input mistake: {measured.name}: {mistake.cause}")
     for dimension, chosen, gain in forms_summary(result.forms):

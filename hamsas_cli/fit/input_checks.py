@@ -19,7 +19,9 @@ The measure of match is robust, :func:`misfit`: the median over the points of
 that a notch, a few bad points or a missing effect in a narrow band do not decide it. A
 check fires when the data as given are far from the declared model
 (:data:`MIN_MISFIT`) and the corrected ones :data:`MIN_IMPROVEMENT` times closer. The
-checks never change the data or the fit: they say what is likely wrong.
+checks never change the data: they say what is likely wrong. A mistake found beyond doubt
+(:func:`decisive`) stops the fit before its effect search: no effect fitted to data read
+wrongly could be trusted.
 
 Pure: arrays in, small result objects out (:func:`likely_input_mistakes` evaluates the
 declared model for them).
@@ -64,6 +66,17 @@ and ry share the GAS vertical springs and differ only by inertia over mass, so d
 off their own declared model (knobs 30-50 % off) can sit closer to a sibling's; a
 measurement of another DOF group is farther (z data read as y: 1.4-1.8)."""
 
+DECISIVE_IMPROVEMENT = 10.0
+"""How many times closer the corrected data must be for a mistake to be decisive
+(:func:`decisive`): ten times the median deviation is a hundred times the chi^2 per point
+(chi^2 goes as the square), which neither noise (it alone keeps the data within
+:data:`MIN_MISFIT`: no check runs) nor knobs off by the plausibility factor 2 nor a missing
+effect makes of a correct measurement. Each mistake made on ``hamsas synth`` data (knobs 10 %
+off) is named 3.1x to 136x closer and decisive in 58-98 % of the data sets
+(benchmarks/bench_input_checks.py, docs/fitting.md); the others are named and fitted in
+full, as before the stop: a stop wrongly made would cost a missing effect found, one not
+made only time."""
+
 
 @dataclass(frozen=True)
 class InputMistake:
@@ -95,6 +108,28 @@ def misfit(data: np.ndarray, model: np.ndarray) -> float:
         r = np.abs(np.log(np.asarray(data, dtype=complex) / np.asarray(model, dtype=complex)))
     r = r[np.isfinite(r)]
     return float(np.median(r)) if len(r) else math.inf
+
+
+def decisive(mistakes: Sequence[InputMistake]) -> InputMistake | None:
+    """The first of ``mistakes`` the data show beyond doubt, or None: undone, the data sit
+    as close to the declared model as a correct measurement does (within
+    :data:`MIN_MISFIT`) and at least :data:`DECISIVE_IMPROVEMENT` times closer than as
+    given. A fit of such data stops before its effect search (docs/fitting.md, "Input
+    checks")."""
+    return next((m for m in mistakes if m.corrected_misfit <= MIN_MISFIT
+                 and m.corrected_misfit * DECISIVE_IMPROVEMENT <= m.misfit), None)
+
+
+def stop_reason(misread: Sequence[tuple[str, InputMistake]], searched: bool = False) -> str:
+    """Why files were not fitted for effects, in words: each file read wrongly
+    (``misread``: its name and its :func:`decisive` mistake); ``searched``: the other
+    files of its set were (these were left out), else none was (the fit stopped before its
+    effect search)."""
+    files = ", ".join(f"{name}: {m.kind}" for name, m in misread)
+    return (f"not fitted, likely input mistake ({files}): no fit of data read wrongly could "
+            "be trusted; fix the file and fit again" if searched else
+            f"likely input mistake ({files}): the effect search was not run (no effect "
+            "fitted to data read wrongly could be trusted); fix the file and fit again")
 
 
 def _mistake(kind: MistakeKind, given: float, corrected: float, cause: str

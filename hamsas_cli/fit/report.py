@@ -7,7 +7,7 @@ Pure: fitted models in, a result object and words out.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -95,6 +95,15 @@ class FitResult:
         parameters (``sensor_calibration.frequency_hz`` ...), in order."""
         fit = self.final if fit is None else fit
         return [(e.label, [p for p in fit.parameters if p.effect == e]) for e in fit.effects]
+
+
+def misread(result: FitResult, reason: str) -> FitResult:
+    """``result``, a fit run without its effect search on data a decisive input mistake
+    made (:func:`~hamsas_cli.fit.input_checks.decisive`), as such: ``unexplained_residual``
+    whatever the refitted model reached (a model at the noise of data read wrongly
+    explains nothing), ``reason`` why (:func:`~hamsas_cli.fit.input_checks.stop_reason`)."""
+    return replace(result, verdict="unexplained_residual", reason=reason,
+                   final=result.baseline, partial=(), reached=(), ambiguous=())
 
 
 def reason_text(verdict: Verdict, reason: str, current: ModelFit,
