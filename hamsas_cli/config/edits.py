@@ -9,6 +9,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from pydantic import BaseModel
+
 from hamsas_cli.config.dotted import set_dotted
 from hamsas_cli.config.effects import Effects
 from hamsas_cli.config.parameters import Parameters, validate
@@ -85,17 +87,38 @@ def _set(node: Any, tree: Mapping[str, Any]) -> Any:
         if isinstance(sub, dict):
             child = getattr(node, head)
             if child is None and head == "effects":
-                child = Effects()
+                child = _NO_EFFECTS
             update[head] = _set(child, sub)
         else:
             update[head] = sub
-    return node.model_copy(update=update)
+    return _copied(node, update)
+
+
+_NO_EFFECTS = Effects()
+"""The empty ``effects:`` section, made (validated) once: the models are frozen, so every
+edit that creates the section starts from this one (the fitter's candidates create it at
+every evaluation: 1.4 s of a 20 s fit built a new one each time)."""
+
+
+def _copied(node: BaseModel, update: Mapping[str, Any]) -> BaseModel:
+    """``node.model_copy(update=update)`` (a shallow copy, fields replaced, no validation),
+    without pydantic's generic copy of the extra and private fields, which the config's
+    frozen, ``extra="forbid"`` models do not have (a third of the fitter's edit time).
+    Any other model is copied by ``model_copy``."""
+    if node.__pydantic_extra__ is not None or node.__pydantic_private__ is not None:
+        return node.model_copy(update=update)
+    new = type(node).__new__(type(node))
+    object.__setattr__(new, "__dict__", {**node.__dict__, **update})
+    object.__setattr__(new, "__pydantic_extra__", None)
+    object.__setattr__(new, "__pydantic_fields_set__", node.__pydantic_fields_set__ | set(update))
+    object.__setattr__(new, "__pydantic_private__", None)
+    return new
 
 
 def with_effects(params: Parameters, **changes: Any) -> Parameters:
     """``params`` with fields of its ``effects`` section set (the section created if absent)."""
-    effects = params.effects or Effects()
-    return params.model_copy(update={"effects": effects.model_copy(update=changes)})
+    effects = params.effects or _NO_EFFECTS
+    return _copied(params, {"effects": _copied(effects, changes)})
 
 
 def knob_path_damping(params: Parameters, element: str) -> Any:
