@@ -36,6 +36,7 @@ Pure: arrays and parameters in, arrays out.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -48,13 +49,14 @@ from hamsas_cli.fit.sensor import sensor_signal
 from hamsas_cli.model.assembly import (
     coupling_pattern,
     driven_coordinates,
-    summed_matrices,
+    summed_rows,
     table_output,
 )
 from hamsas_cli.model.elements import Term, all_elements
 from hamsas_cli.model.extensions import (
     STANDARD_PARTS,
     effect_terms,
+    extended_rows,
     extended_terms,
     model_coordinates,
 )
@@ -65,29 +67,48 @@ Build = Callable[[np.ndarray], Model]
 """Parameter vector (the fitter's coordinates) -> the model (params, IP frequency [Hz])."""
 Part = Callable[[Parameters, float], list[Term]]
 
-KINDS = ("mass", "stiffness", "damping", "loss")
 DIFF_STEP = 1e-6
 """Relative step of the matrices' finite difference, ``h = 1e-6 max(1, |x|)``."""
 
 
-def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, Part]]:
+@dataclass(frozen=True)
+class _Part:
+    """One part of the model: its terms over the model's coordinates when called (the
+    standard ones ``carried`` there by :func:`~hamsas_cli.model.extensions.extended_terms`),
+    and its matrices straight from the rows (:meth:`matrices`)."""
+
+    make: Part
+    carried: bool
+
+    def __call__(self, params: Parameters, ip_frequency_hz: float) -> list[Term]:
+        terms = self.make(params, ip_frequency_hz)
+        return extended_terms(params, terms) if self.carried else terms
+
+    def matrices(self, params: Parameters, ip_frequency_hz: float, n: int) -> np.ndarray:
+        """``(4, n, n)`` the part's mass, stiffness, damping and loss, as
+        :func:`~hamsas_cli.model.assembly.summed_matrices` of its terms gives them (the
+        same products), without making the carried terms."""
+        terms = self.make(params, ip_frequency_hz)
+        rows = (extended_rows(params, terms) if self.carried
+                else np.array([t.row for t in terms]).reshape(len(terms), n))
+        return summed_rows([t.matrix for t in terms], [t.coefficient for t in terms], rows, n)
+
+
+def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, _Part]]:
     """The parts whose matrices sum to ``assemble(params, ip_frequency_hz)``'s.
 
     The standard elements part by part when :data:`~hamsas_cli.model.extensions.STANDARD_PARTS`
     makes exactly the terms of :func:`~hamsas_cli.model.elements.all_elements` (else, should an
     element be added to one and not the other, all of them as one part), carried to the
-    model's coordinates; then the effects' own elements.
+    model's coordinates; then the effects' own elements. Each part is called for its terms,
+    or asked for its ``matrices(params, ip_frequency_hz, n)`` (``(4, n, n)``).
     """
     names = [t.element for _, part in STANDARD_PARTS for t in part(params, ip_frequency_hz)]
     standard: Sequence[tuple[str, Part]] = STANDARD_PARTS
     if names != [t.element for t in all_elements(params, ip_frequency_hz)]:
         standard = (("all_elements", all_elements),)
-
-    def carried(part: Part) -> Part:
-        return lambda p, f_ip: extended_terms(p, part(p, f_ip))
-
-    return [(name, carried(part)) for name, part in standard] + [
-        ("effects", lambda p, f_ip: effect_terms(p))]
+    return [(name, _Part(part, True)) for name, part in standard] + [
+        ("effects", _Part(lambda p, f_ip: effect_terms(p), False))]
 
 
 _DRIVEN_CACHE: dict[bytes, np.ndarray] = {}
@@ -165,8 +186,7 @@ class PartMatrices:
         self._steps: tuple[np.ndarray, np.ndarray, list[Parameters], np.ndarray] | None = None
 
     def _part_matrices(self, i: int, params: Parameters, fi: float) -> np.ndarray:
-        m = summed_matrices(self.parts[i][1](params, fi), self.n)
-        return np.stack([m[k] for k in KINDS])
+        return self.parts[i][1].matrices(params, fi, self.n)
 
     def at(self, x: np.ndarray) -> tuple[Parameters, float, np.ndarray]:
         """The model at ``x`` and its (4, n, n) mass, stiffness, damping and loss (parts
@@ -268,7 +288,7 @@ class Forward:
         self._solved: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     @property
-    def parts(self) -> list[tuple[str, Part]]:
+    def parts(self) -> list[tuple[str, _Part]]:
         """The model's parts (:func:`model_parts`)."""
         return self.matrices.parts
 

@@ -210,20 +210,34 @@ def assemble_with_effects(params: Parameters, ip_frequency_hz: float) -> Model:
     return replace(model, support=support) if support else model
 
 
+MATRIX_KINDS = ("mass", "stiffness", "damping", "loss")
+"""The matrices a term adds to, in the order of :func:`summed_rows`'s stack."""
+
+
 def summed_matrices(terms: Sequence[Term], n: int) -> dict[str, np.ndarray]:
-    """``sum coefficient J^T J`` of ``terms`` per matrix kind, as one product per kind
-    (``(n, n)`` each, exactly symmetric)."""
-    matrices = {}
-    for kind in ("mass", "stiffness", "damping", "loss"):
-        chosen = [t for t in terms if t.matrix == kind]
+    """``sum coefficient J^T J`` of ``terms`` per matrix kind (:func:`summed_rows`),
+    ``(n, n)`` each, exactly symmetric."""
+    rows = np.array([t.row for t in terms]).reshape(len(terms), n)
+    stack = summed_rows([t.matrix for t in terms], [t.coefficient for t in terms], rows, n)
+    return dict(zip(MATRIX_KINDS, stack, strict=True))
+
+
+def summed_rows(matrix: Sequence[str], coefficient: Sequence[float], rows: np.ndarray, n: int
+                ) -> np.ndarray:
+    """``sum coefficient J^T J`` per matrix kind of terms given as arrays: each term's
+    matrix (``"mass"``, ...), coefficient and row ``J`` (``rows``, ``(n_terms, n)``), as one
+    product per kind. Returns ``(4, n, n)`` in :data:`MATRIX_KINDS` order, each exactly
+    symmetric."""
+    out = np.zeros((len(MATRIX_KINDS), n, n))
+    for k, kind in enumerate(MATRIX_KINDS):
+        chosen = [i for i, m in enumerate(matrix) if m == kind]
         if not chosen:
-            matrices[kind] = np.zeros((n, n))
             continue
-        rows = np.array([t.row for t in chosen])
-        coefficient = np.array([t.coefficient for t in chosen])
-        product = rows.T @ (coefficient[:, None] * rows)
-        matrices[kind] = (product + product.T) / 2  # exactly symmetric despite BLAS order
-    return matrices
+        r = rows[chosen]
+        c = np.array([coefficient[i] for i in chosen])
+        product = r.T @ (c[:, None] * r)
+        out[k] = (product + product.T) / 2  # exactly symmetric despite BLAS order
+    return out
 
 
 def table_output(coordinates: Sequence[str]) -> np.ndarray:

@@ -142,17 +142,26 @@ def model_coordinates(params: Parameters) -> tuple[str, ...]:
 
 def extended_terms(params: Parameters, terms: Sequence[Term]) -> list[Term]:
     """Standard elements' terms (rows over the 18 standard coordinates) as terms of the
-    model ``params`` make (:func:`model_coordinates`): the GAS rows lowered for
-    ``tilt_coupling``; rows embedded into the extended coordinates, with the spring box's
-    vertical motion moved from the ground's to its own coordinates for
-    ``little_pendulum_vertical`` (every ``ground.z/rx/ry`` entry of a GAS-filter or
-    spring-box term is the box's, since the table has its own). Unchanged without effects.
-    """
-    effects = params.effects
-    if effects is None:
+    model ``params`` make (:func:`model_coordinates`), their rows by :func:`extended_rows`.
+    Unchanged without effects."""
+    if params.effects is None:
         return list(terms)
-    if not terms:
-        return []
+    return [Term(t.element, t.matrix, t.coefficient, row, t.reference_angular_frequency)
+            for t, row in zip(terms, extended_rows(params, terms), strict=True)]
+
+
+def extended_rows(params: Parameters, terms: Sequence[Term]) -> np.ndarray:
+    """The rows of standard elements' terms (over the 18 standard coordinates) carried to
+    the coordinates of the model ``params`` make, ``(len(terms), n)``: the GAS rows lowered
+    for ``tilt_coupling``; rows embedded into the extended coordinates, with the spring
+    box's vertical motion moved from the ground's to its own coordinates for
+    ``little_pendulum_vertical`` (every ``ground.z/rx/ry`` entry of a GAS-filter or
+    spring-box term is the box's, since the table has its own). The terms' own rows
+    without effects."""
+    effects = params.effects
+    if effects is None or not terms:
+        n = len(model_coordinates(params))
+        return np.array([t.row for t in terms]).reshape(len(terms), n)
     coordinates = _coordinates(effects)
     standard = np.array([t.row for t in terms])  # every term's row at once
     if effects.tilt_coupling is not None and effects.tilt_coupling.height_m != 0:
@@ -169,8 +178,7 @@ def extended_terms(params: Parameters, terms: Sequence[Term]) -> list[Term]:
         for old, new in moved.items():
             rows[box, new] += rows[box, position[old]]
             rows[box, position[old]] = 0.0
-    return [Term(t.element, t.matrix, t.coefficient, row, t.reference_angular_frequency)
-            for t, row in zip(terms, rows, strict=True)]
+    return rows
 
 
 def effect_terms(params: Parameters) -> list[Term]:
