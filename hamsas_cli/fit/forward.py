@@ -45,7 +45,7 @@ from hamsas_cli.config.edits import DAMPED_ELEMENTS, knob_path_damping
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.fit.knobs import Model
-from hamsas_cli.fit.sensor import sensor_signal
+from hamsas_cli.fit.sensor import reads_alike, sensor_signal
 from hamsas_cli.model.assembly import (
     coupling_pattern,
     driven_coordinates,
@@ -283,9 +283,10 @@ class Forward:
         self.input = input or dof
         self.j = self.n_free + dofs.TABLE_DOFS.index(self.input)
         self.output = table_output(self.coordinates)
+        # The last response: x, params, matrices, table column, driven set, q, Z_ss, reading.
         self._point: tuple[np.ndarray, Parameters, np.ndarray, np.ndarray, np.ndarray,
-                           np.ndarray] | None = None
-        self._solved: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+                           np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._solved: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
 
     @property
     def parts(self) -> list[tuple[str, _Part]]:
@@ -318,21 +319,21 @@ class Forward:
             block = mats[:, s][:, :, np.append(s, self.j)]  # all the solve below reads
             if (self._solved is not None and np.array_equal(self._solved[0], s)
                     and np.array_equal(self._solved[1], block)):
-                q = self._solved[2]  # a knob of another DOF moved: the same solve
+                q, z_ss = self._solved[2:]  # a knob of another DOF moved: the same solve
             else:
                 q = np.zeros((len(self.f), len(s)), dtype=complex)
+                z_ss = self._z(mats, s, s)
                 if len(s):
                     with np.errstate(all="ignore"):
-                        q = -_batched_solve(self._z(mats, s, s),
-                                            self._z(mats, s, np.array([self.j])))[..., 0]
-                self._solved = (s, block, q)
+                        q = -_batched_solve(z_ss, self._z(mats, s, np.array([self.j])))[..., 0]
+                self._solved = (s, block, q, z_ss)
             column = self.output[:, self.j] + q @ self.output[:, s].T
             reading = sensor_signal(params, self.f, column * self._frame(params), self.dof,
                                     self.sensor)
         except (ModelError, np.linalg.LinAlgError):
             self._point = None
             return np.full(len(self.f), np.nan + 0j)
-        self._point = (x, params, mats, column, s, q)
+        self._point = (x, params, mats, column, s, q, z_ss, reading)
         return reading
 
     def log_jacobian(self, x: np.ndarray, upper: np.ndarray) -> np.ndarray:
@@ -347,9 +348,8 @@ class Forward:
         n_x = len(x)
         if self._point is None:
             return np.zeros((len(self.f), n_x), dtype=complex)
-        _, params, mats, column, s_x, q_x = self._point
+        _, params, mats, column, s_x, q_x, z_x, reading = self._point
         frame = self._frame(params)
-        reading = sensor_signal(params, self.f, column * frame, self.dof, self.sensor)
         h = DIFF_STEP * np.maximum(1.0, np.abs(x))
         h = np.where(x + h > upper, -h, h)
         try:
@@ -360,9 +360,10 @@ class Forward:
         s = _driven(np.concatenate([mats, np.abs(d_mats).sum(axis=0)]), self.n_free, self.j)
         dq = np.zeros((len(self.f), len(s), n_x), dtype=complex)
         if len(s):
-            z_ss = self._z(mats, s, s)
+            same = np.array_equal(s, s_x)  # then Z_ss and q are the response's
+            z_ss = z_x if same else self._z(mats, s, s)
             with np.errstate(all="ignore"):
-                if np.array_equal(s, s_x):
+                if same:
                     q = q_x
                 else:
                     q = -_batched_solve(z_ss, self._z(mats, s, np.array([self.j])))[..., 0]
@@ -377,10 +378,11 @@ class Forward:
         d_reading = np.empty((len(self.f), n_x), dtype=complex)
         for k, pk in enumerate(steps):
             d_column = dq[:, :, k] @ self.output[:, s].T
-            d_reading[:, k] = (sensor_signal(params, self.f, d_column * frame, self.dof,
-                                             self.sensor)
-                               + (sensor_signal(pk, self.f, column * self._frame(pk),
-                                                self.dof, self.sensor) - reading) / h[k])
+            d_reading[:, k] = sensor_signal(params, self.f, d_column * frame, self.dof,
+                                            self.sensor)
+            if not reads_alike(pk, params):  # else the sensor's own difference is 0
+                d_reading[:, k] += (sensor_signal(pk, self.f, column * self._frame(pk),
+                                                  self.dof, self.sensor) - reading) / h[k]
         with np.errstate(all="ignore"):
             out = d_reading / reading[:, None]
         return np.where(np.isfinite(out), out, 0.0)

@@ -125,6 +125,15 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
     return reading
 
 
+def reads_alike(a: Parameters, b: Parameters) -> bool:
+    """Whether :func:`sensor_signal` (and the support frame's factor) of ``a`` and ``b``
+    are the same function of the table's motion: they read the parameters only through
+    ``gravity_m_s2`` and the ``effects`` section, so equal ones make equal readings (the
+    fitter's Jacobian skips the sensor's difference of a knob that moves neither)."""
+    return a.gravity_m_s2 == b.gravity_m_s2 and (a.effects is b.effects
+                                                 or a.effects == b.effects)
+
+
 def measured_response(params: Parameters, ip_frequency_hz: float, frequency_hz: np.ndarray,
                       dof: str, input: str | None = None, sensor: str | None = None
                       ) -> np.ndarray:
