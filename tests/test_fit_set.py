@@ -552,3 +552,55 @@ def test_fitted_yaml_s_header_names_the_effects_it_holds_and_the_gain_it_cannot(
     assert effects_added((tilt, gain)) == (
         "effects added: tilt_coupling; not in this file: sensor_gain(y) (a flat gain of the "
         "readings has no config element; its value is in fit.json)")
+
+
+# ------------------------------------------------------------------ hamsas synth --input
+
+
+def test_synth_input_writes_an_off_diagonal_file_that_fit_reads_as_such(tmp_path):
+    path = tmp_path / "x_ry.csv"
+    r = runner.invoke(app, ["synth", CONFIG, "--dof", "x", "--input", "ry", "--seed", "4",
+                            "--points", "40", "--perturb", "0", "--noise-db", "1e-6",
+                            "--noise-deg", "1e-6", "--floor-db", "-300", "-o", str(path)])
+    assert r.exit_code == 0, r.output
+    head = path.read_text().splitlines()[:3]
+    assert head[0].startswith("# hamsas synth: x transmissibility of ground ry, seed 4")
+    assert head[2] == "# input: ry"
+    truth = json.loads((tmp_path / "x_ry.truth.json").read_text())
+    assert (truth["dof"], truth["input"]) == ("x", "ry")
+    m = parse_csv(path.read_text(), None)
+    assert (m.dof, m.input_dof) == ("x", "ry")
+    params = load_config(CONFIG)  # --perturb 0: the declared model's x reading of ground ry
+    pair = measured_response(params, params.ip_variants[0].frequency_hz, m.frequency_hz,
+                             "x", "ry")
+    diagonal = measured_response(params, params.ip_variants[0].frequency_hz, m.frequency_hz,
+                                 "x", "x")
+    # noise 1e-6 dB and deg (1.2e-7 in ln|H|), the floor 1e-15 of ground, |pair| >= 1e-9
+    assert np.allclose(m.values, pair, rtol=1e-5, atol=0)
+    assert not np.allclose(m.values, diagonal, rtol=0.1)
+    [entry] = read_measurement_set(write_set(tmp_path, "measurements:\n  - {file: x_ry.csv}\n"
+                                             )).entries
+    assert (entry.dof, entry.input_dof, entry.label) == ("x", "ry", "x<-ry")
+    bad = write_set(tmp_path, "measurements:\n  - {file: x_ry.csv, input: x}\n", "bad.yaml")
+    with pytest.raises(DataError, match=r"measurements\[0\] \(x_ry\.csv\): input: x: the "
+                       r"file says input ry: expected the ground DOF the file measured"):
+        read_measurement_set(bad)
+    r = fit(tmp_path, str(path), "--out", str(tmp_path / "o"))
+    assert r.exit_code == 0, r.output
+    assert "x_ry.csv (x<-ry): 40 points" in r.stdout
+    assert json.loads((tmp_path / "o" / "fit.json").read_text())["measurements"][0][
+        "input"] == "ry"
+
+
+def test_synth_refuses_a_pair_the_model_does_not_produce_in_one_line(tmp_path):
+    r = runner.invoke(app, ["synth", CONFIG, "--dof", "z", "--input", "x", "-o",
+                            str(tmp_path / "z_x.csv")])
+    assert r.exit_code == 2, r.output
+    assert ("--dof z --input x: the model (effect none) gives no z reading of ground x: "
+            "expected --input one of z") in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not list(tmp_path.iterdir())
+
+
+def test_a_stated_input_that_is_no_dof_is_one_line():
+    with pytest.raises(DataError, match=r"line 2: input 'q' stated: expected one of x, y"):
+        parse_csv("# dof: x\n# input: q\n" + CSV, None)

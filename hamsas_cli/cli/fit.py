@@ -47,7 +47,7 @@ from hamsas_cli.fit.measurement import MAX_POINTS as MAX_MEASURED_POINTS
 from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
 from hamsas_cli.fit.plausibility import far_knobs, plausibility_warning
 from hamsas_cli.fit.report import forms_summary, misread
-from hamsas_cli.fit.sensor import producible_pairs
+from hamsas_cli.fit.sensor import produced_inputs, producible_pairs
 from hamsas_cli.fit.set_verdict import (
     disagreements,
     entry_fits,
@@ -191,6 +191,19 @@ def fit_command(
         if "fitted.yaml" not in written:
             typer.echo(f"fitted.yaml not written: the fitted model is no valid config "
                        f"({fitted_or_refusal(result)[1]})")
+
+
+def _check_produced(true, ip_frequency_hz: float, dof: str, driven: str, effect: str
+                    ) -> None:
+    """One line (exit 2) when the model ``hamsas synth`` writes (``true``, with ``effect``)
+    gives no reading of ``dof`` with the ground driven in ``driven``."""
+    if driven == dof:
+        return
+    inputs = produced_inputs(true, ip_frequency_hz, dof)
+    if driven not in inputs:
+        raise HamsasError(f"--dof {dof} --input {driven}: the model (effect {effect}) gives no "
+                          f"{dof} reading of ground {driven}: expected --input one of "
+                          f"{', '.join(inputs)}")
 
 
 def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
@@ -425,6 +438,10 @@ def synth_command(
     config: Annotated[Path | None, typer.Argument(
         help="YAML parameter file of the model; default: the shipped baseline.")] = None,
     dof: DofOpt = "z",
+    input_: Annotated[Dof | None, typer.Option(
+        "--input", help="Ground DOF driven (default: --dof). Another DOF writes the reading "
+        "of --dof off the diagonal, with a '# input:' line that hamsas fit reads; a pair the "
+        "model does not produce is refused.")] = None,
     effect: Annotated[EffectChoice, typer.Option(
         help="Effect to put into the data (docs/fitting.md gives each one's values).")]
     = "none",
@@ -483,13 +500,17 @@ def synth_command(
     true, true_ip, knobs = perturbed(params, f_ip, dof, rng, perturb)
     if effect != "none":
         true = with_default_effect(true, dof, effect)
+    driven = input_ or dof
+    _check_produced(true, true_ip, dof, driven, effect)
     noise = NoiseModel(noise_db, noise_deg, floor_db, averages)
     f = np.geomspace(fmin, fmax, points)
-    m = synthesize(true, true_ip, f, dof, noise, rng, str(output or "measured.csv"))
-    header = [f"hamsas synth: {dof} transmissibility, seed {seed}, {averages} averages",
+    m = synthesize(true, true_ip, f, dof, noise, rng, str(output or "measured.csv"), driven)
+    of = f" of ground {driven}" if driven != dof else ""
+    header = [f"hamsas synth: {dof} transmissibility{of}, seed {seed}, {averages} averages",
               f"noise: {noise_db:g} dB / {noise_deg:g} deg in band, floor {floor_db:g} dB"]
-    truth = {"schema": SYNTH_TRUTH_SCHEMA,
-             "dof": dof, "effect": None if effect == "none" else effect, "seed": seed,
+    header += [f"input: {driven}"] if driven != dof else []
+    truth = {"schema": SYNTH_TRUTH_SCHEMA, "dof": dof, "input": driven,
+             "effect": None if effect == "none" else effect, "seed": seed,
              "knobs": knobs, "ip_frequency_hz": true_ip,
              "effects": true.effects.model_dump(mode="json") if true.effects else None,
              "stiffness_scale": true.gas.stiffness_scale.model_dump(mode="json"),

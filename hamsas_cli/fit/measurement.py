@@ -49,6 +49,10 @@ class Measurement:
         Number of averages of the estimate, when the file says so (DTT XML).
     locations : tuple of str
         Where each point sits in the source (``"line 7"``, ``"point 3"``), for messages.
+    input_dof : str or None
+        The ground DOF driven, when the file states it (a CSV's ``# input: <d>`` line, off
+        the diagonal); None: the file does not say (the reader of the set or command
+        decides: a set entry's ``input``, else ``dof``).
     """
 
     frequency_hz: np.ndarray
@@ -58,6 +62,7 @@ class Measurement:
     source: str
     averages: int | None = None
     locations: tuple[str, ...] = field(default=(), repr=False)
+    input_dof: str | None = None
 
     def __len__(self) -> int:
         return len(self.frequency_hz)

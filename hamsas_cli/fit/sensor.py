@@ -156,6 +156,16 @@ symmetric model's yaw reading of ground x is ~1e-19 rad/m; the smallest coupling
 variants of :func:`producible_pairs` make is many orders above), not a coupling."""
 
 
+def produced_inputs(params: Parameters, ip_frequency_hz: float, dof: str) -> tuple[str, ...]:
+    """The ground DOFs whose drive the model ``params`` itself shows in a reading of
+    ``dof`` (its response above :data:`COUPLING_FLOOR` somewhere on
+    :data:`PAIR_GRID_HZ`), in :data:`~hamsas_cli.dofs.TABLE_DOFS` order: what ``hamsas
+    synth --input`` can write (no coupling added, unlike :func:`producible_pairs`)."""
+    return tuple(j for j in dofs.TABLE_DOFS
+                 if np.max(np.abs(measured_response(params, ip_frequency_hz, PAIR_GRID_HZ,
+                                                    dof, j))) > COUPLING_FLOOR)
+
+
 def can_read(dof: str, from_dof: str) -> bool:
     """Whether the sensor of ``dof`` can read the table's motion in ``from_dof`` by a
     coupling (docs/fitting.md, "Sensor coupling"): any other DOF of its kind (an axis

@@ -10,14 +10,17 @@ stays unbiased and non-zero::
     coherence = 1 / (1 + 2 n s_m^2)          (the inverse of sigma(coherence) in fit/noise.py).
 
 In band (``|T| >> N``) the errors are ``s_band`` (default 0.2 dB and 1 deg); where ``|T|``
-falls towards the floor the coherence falls and the scatter grows. Deterministic for a
+falls towards the floor the coherence falls and the scatter grows, up to the most an
+estimate can carry nothing beyond (:data:`MAGNITUDE_NOISE`, :data:`PHASE_NOISE`: 20 dB and
+180 deg; an off-diagonal reading falls ten decades below the floor at 100 Hz, whose
+uncapped scatter would overflow). Deterministic for a
 given seed (``numpy.random.default_rng``).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -71,19 +74,24 @@ class NoiseModel:
 
 
 def synthesize(params: Parameters, ip_frequency_hz: float, frequency_hz: np.ndarray, dof: str,
-               noise: NoiseModel, rng: np.random.Generator, source: str = "synthetic"
-               ) -> Measurement:
-    """A noisy measurement of the model's transmissibility (see module docstring)."""
+               noise: NoiseModel, rng: np.random.Generator, source: str = "synthetic",
+               input: str | None = None) -> Measurement:
+    """A noisy measurement of the model's transmissibility (see module docstring): the
+    reading of ``dof`` with the ground driven in ``input`` (default: ``dof``; another DOF,
+    off the diagonal: the measurement's ``input_dof``)."""
     f = np.asarray(frequency_hz, dtype=float)
-    true = measured_response(params, ip_frequency_hz, f, dof)
+    true = measured_response(params, ip_frequency_hz, f, dof, input)
     n = noise.averages
     floor = 10 ** (noise.floor_db / 20)
     s_floor2 = (floor / np.abs(true)) ** 2 / (2 * n)
-    s_m = np.sqrt((noise.magnitude_db / DB_PER_NEPER) ** 2 + s_floor2)
-    s_p = np.sqrt(math.radians(noise.phase_deg) ** 2 + s_floor2)
+    s_m = np.minimum(np.sqrt((noise.magnitude_db / DB_PER_NEPER) ** 2 + s_floor2),
+                     MAGNITUDE_NOISE.high / DB_PER_NEPER)
+    s_p = np.minimum(np.sqrt(math.radians(noise.phase_deg) ** 2 + s_floor2),
+                     math.radians(PHASE_NOISE.high))
     e = rng.normal(size=len(f)) * s_m + 1j * rng.normal(size=len(f)) * s_p
     coherence = 1 / (1 + 2 * n * s_m**2)
-    return validate_measurement(f, true * np.exp(e), coherence, dof, source, averages=None)
+    m = validate_measurement(f, true * np.exp(e), coherence, dof, source, averages=None)
+    return m if input in (None, dof) else replace(m, input_dof=input)
 
 
 def perturbed(params: Parameters, ip_frequency_hz: float, dof: str, rng: np.random.Generator,

@@ -5,7 +5,8 @@ measured data shares (:mod:`hamsas_cli.io.measured` CSV and dispatch, :mod:`hams
 A text file may state the DOF it measured in a comment line ``# dof: x`` (or the first
 line ``hamsas synth`` writes, ``# hamsas synth: x transmissibility, ...``,
 :func:`stated_dof`): it is used when no DOF is given, and a DOF given that contradicts it
-is refused (:func:`resolve_dof`).
+is refused (:func:`resolve_dof`). A comment ``# input: ry`` says which ground DOF was
+driven, off the diagonal (:func:`stated_input`; ``hamsas synth --input`` writes it).
 """
 
 from __future__ import annotations
@@ -82,6 +83,25 @@ def stated_dof(lines: Sequence[str], source: str) -> tuple[str, int] | None:
             raise DataError(f"{source}: line {number}: dof {dof!r} stated: expected one of "
                             f"{', '.join(dofs.TABLE_DOFS)}")
         return dof, number
+    return None
+
+
+_STATED_INPUT = re.compile(r"#\s*input:\s*(\S+)")
+"""A comment stating the ground DOF driven: ``# input: ry`` (``hamsas synth --input``)."""
+
+
+def stated_input(lines: Sequence[str], source: str) -> str | None:
+    """The ground DOF a text file's comments say was driven (``# input: <d>``, the first
+    one found), or None; one that is none of :data:`~hamsas_cli.dofs.TABLE_DOFS` is one
+    line."""
+    for number, raw in enumerate(lines, start=1):
+        match = _STATED_INPUT.fullmatch(raw.strip())
+        if match is None:
+            continue
+        if match.group(1) not in dofs.TABLE_DOFS:
+            raise DataError(f"{source}: line {number}: input {match.group(1)!r} stated: "
+                            f"expected one of {', '.join(dofs.TABLE_DOFS)}")
+        return match.group(1)
     return None
 
 

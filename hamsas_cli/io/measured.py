@@ -16,7 +16,9 @@ or ``magnitude_db, phase_deg`` (phase in degrees, e^{+i omega t}: a lag is negat
 optionally ``coherence`` (0..1), in any order. A comment line ``# dof: x`` (or the first
 line ``hamsas synth`` writes, ``# hamsas synth: x transmissibility, ...``) says which DOF
 the file measured (:func:`~hamsas_cli.io.data_file.stated_dof`): it is used when no DOF
-is given, and a DOF given that contradicts it is refused.
+is given, and a DOF given that contradicts it is refused. A comment line ``# input: ry``
+says the ground DOF driven (off the diagonal: the x reading of ground ry;
+:func:`~hamsas_cli.io.data_file.stated_input`), with the same rule.
 
 DTT XML and DTT's text export are read in :mod:`hamsas_cli.io.dtt`, a hamsas HDF5 file in
 :mod:`hamsas_cli.io.measured_h5`; the DOF a file states in :mod:`hamsas_cli.io.data_file`.
@@ -37,6 +39,7 @@ import difflib
 import json
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -49,7 +52,13 @@ from hamsas_cli.fit.measurement import (
     validate_measurement,
 )
 from hamsas_cli.io.atomic import atomic_path
-from hamsas_cli.io.data_file import measured_text, refuse_too_many, resolve_dof, stated_dof
+from hamsas_cli.io.data_file import (
+    measured_text,
+    refuse_too_many,
+    resolve_dof,
+    stated_dof,
+    stated_input,
+)
 from hamsas_cli.io.dtt import is_dtt_text, parse_dtt_text, read_dtt_xml
 from hamsas_cli.io.measured_h5 import read_hamsas_h5
 
@@ -131,8 +140,9 @@ def parse_csv(text: str, dof: str | None, source: str = "<csv>") -> Measurement:
     else:
         values = 10 ** (col["magnitude_db"] / 20) * np.exp(1j * np.radians(col["phase_deg"]))
     dof = resolve_dof(dof, stated_dof(text_lines, source), source)
-    return validate_measurement(col["frequency_hz"], values, col.get("coherence"), dof, source,
-                                locations=lines)
+    m = validate_measurement(col["frequency_hz"], values, col.get("coherence"), dof, source,
+                             locations=lines)
+    return replace(m, input_dof=stated_input(text_lines, source))
 
 
 def read_csv(path: str | Path, dof: str | None) -> Measurement:

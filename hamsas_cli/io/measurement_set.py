@@ -7,7 +7,8 @@ Layout (docs/fitting.md, "Measurement sets")::
         dof: x                    # the table DOF read (optional if the file states it)
       - file: ry_from_z.csv
         dof: ry
-        input: z                  # the ground DOF driven (default: dof)
+        input: z                  # the ground DOF driven (default: the file's # input:
+                                  # line, else dof)
       - file: lasti.xml
         dof: z
         input_channel: H1:ISI-GND_Z
@@ -43,7 +44,7 @@ from hamsas_cli.config.effects import default_sensor
 from hamsas_cli.config.types import SENSOR_NAME_PATTERN
 from hamsas_cli.config.yaml_text import MAX_YAML_BYTES, format_value, load_yaml
 from hamsas_cli.errors import DataError
-from hamsas_cli.fit.measurement import MeasurementSet, SetEntry, check_entries
+from hamsas_cli.fit.measurement import Measurement, MeasurementSet, SetEntry, check_entries
 from hamsas_cli.io.measured import read_measurement
 from hamsas_cli.tables import read_text
 
@@ -131,8 +132,17 @@ def _entry(raw: object, i: int, source: Path) -> SetEntry:
     except DataError as exc:
         raise DataError(f"{where}: {exc}") from None
     sensor = options.get("sensor") or options.get("output_channel") or default_sensor(m.dof)
-    return SetEntry(m, m.dof, options.get("input", m.dof), sensor, str(path),
+    return SetEntry(m, m.dof, driven(options.get("input"), m, where), sensor, str(path),
                     options.get("averages"), options["file"])
+
+
+def driven(given: str | None, m: Measurement, where: str) -> str:
+    """The ground DOF driven: the one ``given`` (a set entry's ``input``) and the one the
+    file states (``m.input_dof``, a ``# input:`` line) must agree; default ``m.dof``."""
+    if given is not None and m.input_dof is not None and given != m.input_dof:
+        raise DataError(f"{where}: input: {given}: the file says input {m.input_dof}: "
+                        "expected the ground DOF the file measured")
+    return given or m.input_dof or m.dof
 
 
 def read_measurement_set(path: str | Path) -> MeasurementSet:
@@ -170,8 +180,10 @@ def single_measurement_set(path: str | Path, dof: str | None, *,
                            input_channel: str | None = None,
                            output_channel: str | None = None) -> MeasurementSet:
     """One measured file as a set of one (``hamsas fit FILE --dof D``): its DOF from
-    ``dof`` or the file (:func:`~hamsas_cli.io.data_file.resolve_dof`), ground in that DOF."""
+    ``dof`` or the file (:func:`~hamsas_cli.io.data_file.resolve_dof`), ground in that DOF
+    or in the one the file states (``# input:``: off the diagonal)."""
     path = Path(path)
     m = read_measurement(path, dof, input_channel=input_channel, output_channel=output_channel)
-    entry = SetEntry(m, m.dof, m.dof, output_channel or default_sensor(m.dof), str(path))
+    entry = SetEntry(m, m.dof, driven(None, m, str(path)),
+                     output_channel or default_sensor(m.dof), str(path))
     return MeasurementSet((entry,), path.stem, str(path))
