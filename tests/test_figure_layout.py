@@ -1,7 +1,8 @@
 """Every command's figures, as the command draws them, keep their result in view (issue 19).
 
 Each command runs through typer's CliRunner on a small grid with ``save_figure`` replaced
-by a recorder, and each Figure is drawn (Agg) and read back in display coordinates:
+by a recorder, and each Figure is laid out as Agg draws it (its layout engine, every
+artist's extent; no pixels: nothing here reads them) and read back in display coordinates:
 
 - a title (axes title or suptitle) has at most 2 lines and lies inside the figure;
 - the requirement and every limit line (margin 1, ``|L| = 1``, -180 deg, the note's
@@ -95,7 +96,11 @@ def runs(tmp_path_factory):
     finally:
         patch.undo()
     for *_, fig in out:
-        FigureCanvasAgg(fig).draw()
+        # The draw without its pixels: the layout engine, ticks and text extents as Agg
+        # computes them (a quarter of the CPU the drawing took is the rasterizing, which
+        # no check here reads; saving for real is tested in test_figures.py).
+        FigureCanvasAgg(fig)
+        fig.draw_without_rendering()
     return out, folders
 
 
