@@ -48,7 +48,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "Where the T060037 table and text disagree: what each reading implies."),
     "fit": (_FIT,
         "Fit the model to a measured transmissibility, find the missing effect, add it."),
-    "synth": (_FIT,
+    "synth": ("hamsas_cli.cli.synth",
         "Measured-like test data: the model plus an effect, perturbed knobs, realistic noise."),
     "montecarlo": ("hamsas_cli.cli.montecarlo",
         "Monte Carlo tolerance study: percentile bands of |T|, cross-couplings, margins."),
