@@ -229,12 +229,14 @@ def summed_rows(matrix: Sequence[str], coefficient: Sequence[float], rows: np.nd
     product per kind. Returns ``(4, n, n)`` in :data:`MATRIX_KINDS` order, each exactly
     symmetric."""
     out = np.zeros((len(MATRIX_KINDS), n, n))
+    chosen: dict[str, list[int]] = {kind: [] for kind in MATRIX_KINDS}
+    for i, kind in enumerate(matrix):  # the terms of each kind, in order
+        chosen[kind].append(i)
     for k, kind in enumerate(MATRIX_KINDS):
-        chosen = [i for i, m in enumerate(matrix) if m == kind]
-        if not chosen:
+        if not chosen[kind]:
             continue
-        r = rows[chosen]
-        c = np.array([coefficient[i] for i in chosen])
+        r = rows[chosen[kind]]
+        c = np.array([coefficient[i] for i in chosen[kind]])
         product = r.T @ (c[:, None] * r)
         out[k] = (product + product.T) / 2  # exactly symmetric despite BLAS order
     return out
