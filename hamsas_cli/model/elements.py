@@ -22,7 +22,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import numpy as np
 
@@ -38,9 +38,11 @@ CORNER_SIGNS: tuple[tuple[int, int], ...] = ((1, 1), (-1, 1), (-1, -1), (1, -1))
 AXES = np.eye(3)
 
 
-@dataclass(frozen=True)
-class Term:
+class Term(NamedTuple):
     """One quadratic energy term ``1/2 coefficient (row . q)^2`` of one element.
+
+    Immutable (a named tuple, not a frozen dataclass: a fit makes ~10^6 of them, and a
+    frozen dataclass's ``__init__`` took a tenth of its CPU).
 
     Attributes
     ----------

@@ -573,9 +573,9 @@ def viscous_equivalent(model: Model) -> tuple[Model, str]:
             if term.reference_angular_frequency is None:
                 raise ModelError(f"loss term {term.element} has no reference frequency: "
                                  "cannot make its viscous equivalent")
-            terms.append(replace(term, matrix="damping",
-                                 coefficient=term.coefficient / term.reference_angular_frequency,
-                                 element=term.element + "(viscous equivalent)"))
+            terms.append(term._replace(
+                matrix="damping", coefficient=term.coefficient / term.reference_angular_frequency,
+                element=term.element + "(viscous equivalent)"))
         else:
             terms.append(term)
     # Rebuilt over the model's own coordinates (an extended model has more; a frozen one
