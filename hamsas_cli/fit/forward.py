@@ -198,7 +198,7 @@ class PartMatrices:
         total = np.zeros((4, self.n, self.n))
         for i in range(len(self.parts)):
             cached = self._part_x[i]
-            if cached is None or np.any((cached != x) & self.depends[i]):
+            if cached is None or ((cached != x) & self.depends[i]).any():
                 self._part_m[i] = self._part_matrices(i, params, fi)
                 self._part_x[i] = x.copy()
             total += self._part_m[i]
@@ -228,7 +228,7 @@ class PartMatrices:
                 if not self.depends[i][k]:
                     continue
                 change = self._part_matrices(i, pk, fk) - self._part_m[i]
-                if np.any(change):
+                if change.any():
                     found[i][k] = True
                     d_mats[k] += change / h[k]
         if not self._measured:
@@ -300,9 +300,16 @@ class Forward:
         return self.matrices.depends
 
     # ------------------------------------------------------------------ pieces
-    def _z(self, mats: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-        ix = np.ix_(rows, cols)
-        return dynamic_stiffness_of(*(a[ix] for a in mats), self.w[:, None, None])
+    def _z(self, block: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``Z_ss`` ``(nfreq, m, m)`` and ``Z_sj`` ``(nfreq, m, 1)`` of ``block``, the
+        ``(4, m, m + 1)`` mass, stiffness, damping and loss of the driven coordinates ``s``
+        in rows and ``s`` then the ground column ``j`` in columns (:meth:`_block`)."""
+        z = dynamic_stiffness_of(*block, self.w[:, None, None])
+        return z[..., :-1], z[..., -1:]
+
+    def _block(self, mats: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """The ``(4, m, m + 1)`` matrices' rows ``s`` and columns ``s`` then ``j``."""
+        return mats[:, s][:, :, np.append(s, self.j)]
 
     def _frame(self, params: Parameters) -> np.ndarray:
         """The support frame's ``S`` of the driven ground DOF, ``(nfreq, 1)`` (1 without)."""
@@ -316,16 +323,16 @@ class Forward:
         try:
             params, _, mats = self.matrices.at(x)
             s = _driven(mats, self.n_free, self.j)
-            block = mats[:, s][:, :, np.append(s, self.j)]  # all the solve below reads
+            block = self._block(mats, s)  # all the solve below reads
             if (self._solved is not None and np.array_equal(self._solved[0], s)
                     and np.array_equal(self._solved[1], block)):
                 q, z_ss = self._solved[2:]  # a knob of another DOF moved: the same solve
             else:
                 q = np.zeros((len(self.f), len(s)), dtype=complex)
-                z_ss = self._z(mats, s, s)
+                z_ss, z_sj = self._z(block)
                 if len(s):
                     with np.errstate(all="ignore"):
-                        q = -_batched_solve(z_ss, self._z(mats, s, np.array([self.j])))[..., 0]
+                        q = -_batched_solve(z_ss, z_sj)[..., 0]
                 self._solved = (s, block, q, z_ss)
             column = self.output[:, self.j] + q @ self.output[:, s].T
             reading = sensor_signal(params, self.f, column * self._frame(params), self.dof,
@@ -361,12 +368,12 @@ class Forward:
         dq = np.zeros((len(self.f), len(s), n_x), dtype=complex)
         if len(s):
             same = np.array_equal(s, s_x)  # then Z_ss and q are the response's
-            z_ss = z_x if same else self._z(mats, s, s)
             with np.errstate(all="ignore"):
                 if same:
-                    q = q_x
+                    z_ss, q = z_x, q_x
                 else:
-                    q = -_batched_solve(z_ss, self._z(mats, s, np.array([self.j])))[..., 0]
+                    z_ss, z_sj = self._z(self._block(mats, s))
+                    q = -_batched_solve(z_ss, z_sj)[..., 0]
                 # dZ_k [q; 1] for every k at once, kind by kind (mass, stiffness, damping,
                 # loss), then combined as Z = K + i K'' + i w C - w^2 M.
                 block = d_mats[:, :, s][:, :, :, np.concatenate([s, [self.j]])]
