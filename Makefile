@@ -24,6 +24,8 @@ run: $(STAMP)
 # each xdist worker rewrote every test module's asserts again and each hamsas subprocess
 # recompiled the package: the two workers' start-up took 13-14 s of CPU, 7.5-8 s with the
 # caches (__pycache__/, ignored by git).
+# Each test file's CPU (its own and its subprocesses'; on a shared machine wall time
+# counts the other jobs): add --cpu-report (tests/cpu_report.py).
 test: $(STAMP)
 	$(BIN)/ruff check .
 	PYTHONDONTWRITEBYTECODE= MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --dist worksteal --durations=15

@@ -16,10 +16,22 @@ from hamsas_cli.config.dotted import apply_overrides
 from hamsas_cli.config.parameters import Parameters, load_config, validate
 
 
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--cpu-report", action="store_true",
+                     help="sum each test file's CPU, its own and its subprocesses' "
+                          "(tests/cpu_report.py)")
+
+
 def pytest_configure(config: pytest.Config) -> None:
     """Progress lines off (in subprocesses too): an output check must not depend on how
     fast the machine is; a test of the progress lines unsets it."""
     os.environ[NO_PROGRESS_ENV] = "1"
+    if config.getoption("cpu_report"):
+        import cpu_report
+
+        config.pluginmanager.register(cpu_report, "cpu_report")
+        if not hasattr(config, "workerinput"):  # the controller (or the only process)
+            config.pluginmanager.register(cpu_report.Tally(), "cpu_report_tally")
     # Fits in this process (hamsas_cli.fit.parallel.PROCESSES = 1): pytest's own workers
     # (make test: -n 2) take the machine's two cores, and a forked worker starts without
     # the forward model's caches, which it measures again: the blind effect cases took
