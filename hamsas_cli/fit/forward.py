@@ -382,12 +382,15 @@ class Forward:
                 w = self.w
                 rhs = -dynamic_stiffness_of(p[:, 0], p[:, 1], p[:, 2], p[:, 3], w)
                 dq = _batched_solve(z_ss, rhs.transpose(2, 1, 0))
-        d_reading = np.empty((len(self.f), n_x), dtype=complex)
-        for k, pk in enumerate(steps):
-            d_column = dq[:, :, k] @ self.output[:, s].T
-            d_reading[:, k] = sensor_signal(params, self.f, d_column * frame, self.dof,
-                                            self.sensor)
-            if not reads_alike(pk, params):  # else the sensor's own difference is 0
+        to_table = self.output[:, s].T
+        d_columns = np.empty((len(self.f), n_x, len(dofs.TABLE_DOFS)), dtype=complex)
+        for k in range(n_x):
+            d_columns[:, k] = dq[:, :, k] @ to_table
+        # the sensor of S dq, every parameter's in one call (its params are x's) ...
+        d_reading = sensor_signal(params, self.f, d_columns * frame[:, :, None], self.dof,
+                                  self.sensor)
+        for k, pk in enumerate(steps):  # ... then the sensor's own difference
+            if not reads_alike(pk, params):  # (0 when nothing it reads moved)
                 d_reading[:, k] += (sensor_signal(pk, self.f, column * self._frame(pk),
                                                   self.dof, self.sensor) - reading) / h[k]
         with np.errstate(all="ignore"):

@@ -107,21 +107,26 @@ def sensor_signal(params: Parameters, frequency_hz: np.ndarray, column: np.ndarr
     its readout chain (:func:`readout_chain`), which act on the whole reading. A readout
     element acts when it names no sensor or this one
     (:func:`~hamsas_cli.config.effects.reads`).
+
+    ``column``: the table's motion ``(nfreq, 6)`` (x, y, z, rx, ry, rz), or several of
+    them ``(nfreq, ..., 6)`` (the fitter's Jacobian reads one per parameter in one call);
+    the reading is ``column``'s shape without its last axis.
     """
     i = dofs.TABLE_DOFS.index
-    reading = column[:, i(dof)]
+    per_f = (slice(None),) + (None,) * (column.ndim - 2)  # a (nfreq,) factor, broadcast
+    reading = column[..., i(dof)]
     if dof in ("x", "y"):
-        g_w2 = params.gravity_m_s2 / angular_frequency(frequency_hz) ** 2
-        reading = reading + (g_w2 * column[:, i("ry")] if dof == "x"
-                             else -g_w2 * column[:, i("rx")])
+        g_w2 = (params.gravity_m_s2 / angular_frequency(frequency_hz) ** 2)[per_f]
+        reading = reading + (g_w2 * column[..., i("ry")] if dof == "x"
+                             else -g_w2 * column[..., i("rx")])
     if params.effects is not None:
         for c in params.effects.sensor_coupling:
             if reads(c, dof, sensor):
-                reading = reading + c.coefficient * column[:, i(c.from_dof)]
+                reading = reading + c.coefficient * column[..., i(c.from_dof)]
         for cal in params.effects.sensor_calibration:
             if reads(cal, dof, sensor):
-                reading = reading * sensor_ratio(frequency_hz, cal)
-        reading = reading * readout_chain(params, frequency_hz, dof, sensor)
+                reading = reading * sensor_ratio(frequency_hz, cal)[per_f]
+        reading = reading * readout_chain(params, frequency_hz, dof, sensor)[per_f]
     return reading
 
 
