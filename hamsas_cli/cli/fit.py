@@ -365,6 +365,8 @@ def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake]
                f"{result.sigma_source}, scale {result.noise_scale:.2g}")
     for p, declared in result.moved_knobs():
         typer.echo(f"knob moved: {p.name} {declared:.4g} -> {_value(p)}")
+    for h in result.held:
+        typer.echo(f"knob held: {h.text}")
     for label, own in result.effect_parameters():
         typer.echo(f"effect: {label}: " + (", ".join(
             f"{p.own} {_value(p)}" for p in own) or "no own parameter"))

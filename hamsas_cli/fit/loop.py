@@ -43,7 +43,7 @@ from hamsas_cli.fit.noise import (
     scatter_sigma,
     standard_error,
 )
-from hamsas_cli.fit.plausibility import far_knobs, newly_far
+from hamsas_cli.fit.plausibility import HeldKnob, far_knobs, held_at_declared, newly_far
 from hamsas_cli.fit.problem import Part, Problem
 from hamsas_cli.fit.report import FitResult, Reach, reason_text
 from hamsas_cli.fit.residuals import (
@@ -364,6 +364,27 @@ def ambiguous(found: Found, at_noise: Callable[[ModelFit], bool] | None = None
     return (last.label, *dict.fromkeys(c.label for c in other)) if other else ()
 
 
+def _held(s: Search, found: Found, forms: list[FormHypothesis],
+          before: tuple[HeldKnob, ...]) -> tuple[Found, list[FormHypothesis],
+                                                 tuple[HeldKnob, ...]]:
+    """The rounds' baseline (a fair comparison may have refitted it with every knob free)
+    with the knobs the data do not carry held at their declared values
+    (:func:`~hamsas_cli.fit.plausibility.held_at_declared`; ``current`` too when no effect
+    was claimed); the knobs held, those held ``before`` the rounds included when the
+    baseline still holds them; the chosen forms' hypotheses no longer rest on them."""
+    baseline, _, held = held_at_declared(s.problem, found.baseline, s.knobs, s.declared,
+                                         s.modes_of)
+    if found.current is found.baseline:
+        found.current = baseline
+    found.baseline = baseline
+    free = {p.name for p in baseline.parameters}
+    held = tuple({h.name: h for h in before + held if h.name not in free}.values())
+    names = {h.name for h in held}
+    forms = [replace(h, implausible=tuple(k for k in h.implausible if k.name not in names))
+             if h.chosen else h for h in forms]
+    return found, forms, held
+
+
 def _fit_measurement(model: Model, measurement: Measurement, averages: int,
                      max_effects: int, progress: Callable[[str], None]) -> FitResult:
     f = measurement.frequency_hz
@@ -385,8 +406,12 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     knobs = w.problem.knobs(w.baseline.model.params)
     s = Search(w.problem, knobs, w.modes_of, {k.name: model.knob(k.name) for k in knobs},
                max_effects, progress)
+    held_first, _, held = held_at_declared(w.problem, w.baseline, knobs, s.declared,
+                                           w.modes_of)
+    w = replace(w, baseline=held_first)  # (the candidates free every knob again)
     found, forms = reformed_both_ways(s, _searched(s, w.baseline), forms, declared.baseline,
                                       declared.modes_of, model, _searched)
+    found, forms, held = _held(s, found, forms, held)
     current, baseline = found.current, found.baseline
     far_baseline = far_knobs(baseline.parameters, s.declared)
     far_current = far_knobs(current.parameters, s.declared)
@@ -407,4 +432,4 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
                      w.scale, len(f), n_eff, int(np.sum(weights < 0.1 * np.median(weights))),
                      baseline, final, tuple(found.tried), reason, verdict, noise_free,
                      tuple(forms), tuple(w.lines), partial, current, as_given, s.declared,
-                     implausible, reached, alike)
+                     implausible, reached, alike, held)

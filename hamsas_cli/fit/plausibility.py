@@ -8,14 +8,28 @@ not a confident verdict, nor is a model form whose BIC gain rests on such a knob
 config value or a mistake in the input (a frequency column in rad/s moves every fitted
 frequency by 2 pi).
 
-Pure: fitted parameters in, small result objects out.
+A knob is far only when the data carry it there: one the fit sent beyond its factor whose
+move the data do not carry (held at its declared value, the other knobs refitted, the BIC
+prefers the model without it), or one at a bound of a model not at the noise (a wall the
+misfit pushed it against says nothing about the knob), is *held* at its declared value
+(:func:`held_at_declared`) and not called far.
+
+Pure: fitted parameters and models in, small result objects and refitted models out.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+
+import numpy as np
+
+from hamsas_cli.errors import ModelError
+from hamsas_cli.fit.knobs import Knob
+from hamsas_cli.fit.modelfit import ModelFit, Modes, fit_model
+from hamsas_cli.fit.problem import Problem
+from hamsas_cli.fit.residuals import LINE_SIGMA
 
 PLAUSIBLE_FACTOR: dict[str, float] = {
     "frequency": 2.0,
@@ -129,3 +143,102 @@ def plausibility_warning(knobs: Iterable[FarKnob]) -> str:
     cause = likely_cause(knobs)
     return ("implausible: " + ", ".join(k.text for k in knobs)
             + (f"; {cause}" if cause else ""))
+
+
+@dataclass(frozen=True)
+class HeldKnob:
+    """A knob the data do not carry beyond its plausible factor: held at its declared value.
+
+    Attributes
+    ----------
+    name, unit : str
+        The knob and its unit.
+    declared, fitted : float
+        Its declared value (where it is held) and where the free fit had sent it [unit].
+    at_bound : bool
+        Whether the free fit had it at a bound.
+    cost : float
+        chi^2 of the fit with it held minus that of the free fit [1].
+    price : float
+        What one parameter must buy to be carried: ln N (the BIC's price of a parameter)
+        times the free fit's reduced chi^2 when above 1 [1].
+    """
+
+    name: str
+    declared: float
+    fitted: float
+    unit: str
+    at_bound: bool
+    cost: float
+    price: float
+
+    @property
+    def text(self) -> str:
+        """``gas.vertical.notch_frequency_hz held at 20 Hz (fitted 500 Hz, at its bound;
+        held costs chi^2 0.31 < 7.1)``."""
+        unit = "" if self.unit in ("", "1") else f" {self.unit}"
+        why = ("at its bound, the model not at the noise" if self.cost > self.price else
+               f"held costs chi^2 {self.cost:.2g} < {self.price:.2g}")
+        where = ", at its bound" if self.at_bound and self.cost <= self.price else ""
+        return (f"{self.name} held at {self.declared:.3g}{unit} (fitted "
+                f"{self.fitted:.3g}{unit}{where}; {why})")
+
+
+def held_at_declared(problem: Problem, fit: ModelFit, knobs: Sequence[Knob],
+                     declared: Mapping[str, float], modes_of: Modes
+                     ) -> tuple[ModelFit, tuple[Knob, ...], tuple[HeldKnob, ...]]:
+    """``fit`` (a model without effects, its ``knobs`` free) with each knob it sent beyond
+    its factor (a candidate of :func:`far_knobs`) that the data do not carry held at its
+    ``declared`` value, the other knobs refitted from ``fit``'s values.
+
+    A knob is carried when holding it costs more chi^2 than one parameter's BIC price,
+    ln N (N the residuals counted), in units of the misfit (times the reduced chi^2 when
+    above 1, as :func:`~hamsas_cli.fit.verdict.significant` counts a gain); at a bound of
+    a model not at the noise it is held whatever the cost (the misfit pushed it to the
+    wall: a missing effect's shadow, not a value). Knobs are tried one at a time, the
+    farthest first, each against the fit the previous holds left.
+
+    Returns
+    -------
+    fit : ModelFit
+        The fit with the knobs held (``fit`` itself when none is).
+    knobs : tuple of Knob
+        The knobs still free.
+    held : tuple of HeldKnob
+        The knobs held, in order.
+    """
+    knobs = tuple(knobs)
+    if fit.effects:
+        return fit, knobs, ()
+    n = 2.0 * np.count_nonzero(problem.sigma < LINE_SIGMA / 10)
+    held: list[HeldKnob] = []
+    tried: set[str] = set()
+    while True:
+        by_name = {p.name: p for p in fit.parameters}
+        far = [k for k in far_knobs(fit.parameters, declared) if k.name not in tried]
+        if not far:
+            return fit, knobs, tuple(held)
+        k = max(far, key=lambda k: abs(math.log(k.ratio)))
+        tried.add(k.name)
+        free = tuple(j for j in knobs if j.name != k.name)
+        # from the free fit's other values and from the declared point, the better kept:
+        # a refit from the declared point never ends worse than it started
+        starts = (fit.model.with_knobs({k.name: declared[k.name]}),
+                  fit.model.with_knobs({j.name: declared[j.name] for j in knobs}))
+        fits = []
+        for start in starts:  # (two starts, not frequencies)
+            try:
+                fits.append(fit_model(problem, start, free, None, (), 0, modes_of,
+                                      robust=False))
+            except (ModelError, ValueError, np.linalg.LinAlgError):
+                pass
+        if not fits:
+            continue
+        fixed = min(fits, key=lambda m: m.chi2)
+        price = math.log(max(n, 2.0)) * max(1.0, fit.reduced_chi2)
+        cost = fixed.chi2 - fit.chi2
+        wall = by_name[k.name].at_bound and not fit.consistent_with_noise
+        if cost <= price or wall:
+            held.append(HeldKnob(k.name, k.declared, k.fitted, k.unit,
+                                 by_name[k.name].at_bound, cost, price))
+            fit, knobs = fixed, free

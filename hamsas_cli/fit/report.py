@@ -14,7 +14,7 @@ import numpy as np
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.fit.forms import FormHypothesis
 from hamsas_cli.fit.modelfit import CandidateScore, FittedParameter, ModelFit
-from hamsas_cli.fit.plausibility import FarKnob, plausibility_warning
+from hamsas_cli.fit.plausibility import FarKnob, HeldKnob, plausibility_warning
 from hamsas_cli.fit.residuals import MeasurementLine
 from hamsas_cli.fit.verdict import BIC_THRESHOLD, Verdict
 
@@ -61,6 +61,7 @@ class FitResult:
     implausible: tuple[FarKnob, ...] = ()  # knobs of the final or best model far off
     reached: tuple[Reach, ...] = ()  # each accepted effect's errors, before and after
     ambiguous: tuple[str, ...] = ()  # effects that each reach the noise alike (verdict.py)
+    held: tuple[HeldKnob, ...] = ()  # knobs the data do not carry: held at declared
 
     @property
     def effects(self) -> tuple[str, ...]:

@@ -86,6 +86,9 @@ def _plausibility(result: FitResult) -> dict[str, Any]:
     return {
         "errors": errors_report(result.declared, result.baseline, result.final),
         **implausible_report(result.implausible),
+        "held_knobs": [{"name": h.name, "declared": h.declared, "fitted": h.fitted,
+                        "unit": h.unit, "at_bound": h.at_bound, "chi2_cost": h.cost,
+                        "chi2_price": h.price} for h in result.held],
         "effect_steps": [{"label": r.label, "error_db": list(r.error_db),
                           "phase_error_deg": list(r.phase_error_deg)}
                          for r in result.reached],
