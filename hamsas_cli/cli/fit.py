@@ -54,7 +54,13 @@ from hamsas_cli.fit.set_verdict import (
 )
 from hamsas_cli.io.dtt import dtt_channel_listing
 from hamsas_cli.io.figures import save_figure
-from hamsas_cli.io.fit import errors_report, fitted_or_refusal, implausible_report, write_fit
+from hamsas_cli.io.fit import (
+    errors_report,
+    fitted_or_refusal,
+    held_report,
+    implausible_report,
+    write_fit,
+)
 from hamsas_cli.io.joint_fit import write_joint_fit
 from hamsas_cli.io.measurement_set import (
     SET_SUFFIXES,
@@ -214,7 +220,7 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                                 entry_verdict(refit, fit, bool(far), bool(alike))}
                                for k, declared, refit, fit in zip(kept, as_given, refitted,
                                                                   fits, strict=True)],
-                              apart, implausible_report(far)
+                              apart, implausible_report(far) | held_report(joint.held)
                               | {"ambiguous_effects": list(alike), "effects_searched": searched,
                                  "not_fitted": not_fitted})
     labels = ", ".join(joint.fit.effect_labels)
@@ -271,6 +277,8 @@ def _echo_joint(joint, measurements: MeasurementSet, models, apart, model: Model
         typer.echo((f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> " if p.name in knobs
                     else f"effect {p.name}: ") + _value(p)
                    + (f" ({p.effect.label})" if p.effect is not None else ""))
+    for h in joint.held:
+        typer.echo(f"knob held: {h.text}")
 
 
 def _measurements(measured: Path, dof: str | None, input_channel: str | None,

@@ -33,6 +33,7 @@ from hamsas_cli.fit.knobs import Knob, Model, active_knobs
 from hamsas_cli.fit.loop import (
     ambiguous,
     first_problem,
+    held_baseline,
     reformed_both_ways,
     rescattered,
     without_glitches,
@@ -49,9 +50,10 @@ from hamsas_cli.fit.modelfit import (
     score,
 )
 from hamsas_cli.fit.noise import scaled_sigma
+from hamsas_cli.fit.plausibility import HeldKnob, held_at_declared
 from hamsas_cli.fit.problem import Part, Problem, stacked
 from hamsas_cli.fit.residuals import LINE_SIGMA, MeasurementLine
-from hamsas_cli.fit.rounds import Search, search
+from hamsas_cli.fit.rounds import Found, Search, search
 
 Lines = tuple[MeasurementLine, ...]
 """One entry's measurement lines and isolated points."""
@@ -88,6 +90,9 @@ class JointFit:
     lines : tuple of tuple of MeasurementLine
         Each entry's measurement lines and isolated points (given no weight, not fitted),
         in set order, their points indices into the entry's own.
+    held : tuple of HeldKnob
+        The knobs the data do not carry beyond their factor, held at their declared values
+        (:func:`~hamsas_cli.fit.plausibility.held_at_declared`).
     """
 
     problem: Problem
@@ -100,6 +105,7 @@ class JointFit:
     forms: tuple[FormHypothesis, ...] = ()
     ambiguous: tuple[str, ...] = ()
     lines: tuple[Lines, ...] = ()
+    held: tuple[HeldKnob, ...] = ()
 
     def parameter(self, name: str) -> FittedParameter:
         """The fitted knob ``name`` (a dotted config key, or ``ip_frequency_hz``)."""
@@ -258,16 +264,20 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
             problem, fit, modes_of, scales, chosen = _formed(problem, fit, modes_of, model,
                                                              scales)
             say("model forms decided")
-        if max_effects == 0 or fit.consistent_with_noise:
-            return JointFit(problem, fit, scales, fit, forms=tuple(chosen), lines=lines)
         knobs = problem.knobs(fit.model.params)  # (a mixed form has a knob more)
         s = Search(problem, knobs, modes_of, {k.name: model.knob(k.name) for k in knobs},
                    max_effects, say)
+        fit, _, held = held_at_declared(problem, fit, knobs, s.declared, modes_of)
+        if max_effects == 0 or fit.consistent_with_noise:
+            found, chosen, held = held_baseline(s, Found(fit, fit), chosen, held)
+            return JointFit(problem, fit, scales, fit, forms=tuple(chosen), lines=lines,
+                            held=held)
         found, chosen = reformed_both_ways(s, search(s, fit), chosen, declared_fit,
                                            declared_modes, model)
+        found, chosen, held = held_baseline(s, found, chosen, held)
         at_noise = partial(at_every_noise, problem)
         alike = ambiguous(found, at_noise) if found.accepted and at_noise(found.current) else ()
     baseline = replace(found.baseline, label="joint")
     return JointFit(problem, replace(found.current, label="joint"), scales, baseline,
                     tuple(found.tried), tuple(found.accepted), found.reason, tuple(chosen),
-                    alike, lines)
+                    alike, lines, held)

@@ -364,9 +364,9 @@ def ambiguous(found: Found, at_noise: Callable[[ModelFit], bool] | None = None
     return (last.label, *dict.fromkeys(c.label for c in other)) if other else ()
 
 
-def _held(s: Search, found: Found, forms: list[FormHypothesis],
-          before: tuple[HeldKnob, ...]) -> tuple[Found, list[FormHypothesis],
-                                                 tuple[HeldKnob, ...]]:
+def held_baseline(s: Search, found: Found, forms: list[FormHypothesis],
+                          before: tuple[HeldKnob, ...]) -> tuple[Found, list[FormHypothesis],
+                                                         tuple[HeldKnob, ...]]:
     """The rounds' baseline (a fair comparison may have refitted it with every knob free)
     with the knobs the data do not carry held at their declared values
     (:func:`~hamsas_cli.fit.plausibility.held_at_declared`; ``current`` too when no effect
@@ -411,7 +411,7 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     w = replace(w, baseline=held_first)  # (the candidates free every knob again)
     found, forms = reformed_both_ways(s, _searched(s, w.baseline), forms, declared.baseline,
                                       declared.modes_of, model, _searched)
-    found, forms, held = _held(s, found, forms, held)
+    found, forms, held = held_baseline(s, found, forms, held)
     current, baseline = found.current, found.baseline
     far_baseline = far_knobs(baseline.parameters, s.declared)
     far_current = far_knobs(current.parameters, s.declared)

@@ -25,7 +25,7 @@ from hamsas_cli.errors import DataError, HamsasError
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.forms import FormHypothesis
 from hamsas_cli.fit.modelfit import ModelFit
-from hamsas_cli.fit.plausibility import FarKnob, plausibility_warning
+from hamsas_cli.fit.plausibility import FarKnob, HeldKnob, plausibility_warning
 from hamsas_cli.fit.report import FitResult
 from hamsas_cli.fit.residuals import MeasurementLine
 from hamsas_cli.io.atomic import atomic_path
@@ -80,15 +80,21 @@ def implausible_report(knobs: Sequence[FarKnob]) -> dict[str, Any]:
                                   for k in knobs]}
 
 
+def held_report(held: Sequence[HeldKnob]) -> dict[str, Any]:
+    """fit.json's ``held_knobs``: the knobs the data do not carry beyond their factor, held
+    at their declared values (docs/fitting.md, "Plausibility before confidence")."""
+    return {"held_knobs": [{"name": h.name, "declared": h.declared, "fitted": h.fitted,
+                            "unit": h.unit, "at_bound": h.at_bound, "chi2_cost": h.cost,
+                            "chi2_price": h.price} for h in held]}
+
+
 def _plausibility(result: FitResult) -> dict[str, Any]:
     """fit.json's errors of the three models, the knobs far from declared, each accepted
     effect's errors before and after (docs/fitting.md, "Outputs")."""
     return {
         "errors": errors_report(result.declared, result.baseline, result.final),
         **implausible_report(result.implausible),
-        "held_knobs": [{"name": h.name, "declared": h.declared, "fitted": h.fitted,
-                        "unit": h.unit, "at_bound": h.at_bound, "chi2_cost": h.cost,
-                        "chi2_price": h.price} for h in result.held],
+        **held_report(result.held),
         "effect_steps": [{"label": r.label, "error_db": list(r.error_db),
                           "phase_error_deg": list(r.phase_error_deg)}
                          for r in result.reached],

@@ -1,0 +1,106 @@
+"""A knob the data do not carry is held at its declared value, not called far (issue 17
+item 4, docs/fitting.md "Plausibility before confidence").
+
+The GAS vertical notch sits above the measured band: below 1 Hz its share of |T_zz| is
+at most (f / f_n)^2 = (1 / 20)^2 = 0.25 % (0.02 dB), a tenth of the 0.2 dB noise of one
+point, and wherever the fit puts it above ~10 Hz the residuals hardly move. A notch sent
+to its 500 Hz bound there says nothing about the notch; a z file with a support-frame
+resonance (which the declared model cannot make) pushes it to a bound as well. Both must
+keep it declared, and the refit must not end worse than the config as given.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+from typer.testing import CliRunner
+
+from hamsas_cli.cli.root import app
+from hamsas_cli.config import load_config
+from hamsas_cli.config.edits import updated
+from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.loop import first_problem, fit_measurement
+from hamsas_cli.fit.modelfit import FittedParameter, fit_model, other_modes, score
+from hamsas_cli.fit.plausibility import far_knobs, held_at_declared
+from hamsas_cli.fit.problem import Part
+from hamsas_cli.fit.synth import NoiseModel, synthesize
+
+runner = CliRunner()
+CONFIG = "configs/baseline.yaml"
+NOTCH = "gas.vertical.notch_frequency_hz"
+
+
+def _notch_above_the_band(seed: int = 1, points: int = 150):
+    """z data of the declared isolator up to 1 Hz, its true notch at 80 Hz (4x declared)."""
+    params = load_config()
+    true = updated(params, {NOTCH: 80.0})
+    m = synthesize(true, 0.03, np.geomspace(0.01, 1.0, points), "z", NoiseModel(),
+                   np.random.default_rng(seed))
+    return params, m
+
+
+def test_a_knob_at_its_bound_the_data_do_not_carry_is_held_at_declared():
+    """The declared model's fit with the notch put at its 500 Hz bound, the other knobs
+    free: holding the notch at 20 Hz costs chi^2 ~ 0.1 (the sum over the points of
+    ((f/20)^2 / sigma)^2, sigma = 0.2 dB = 0.023 neper: ~8 points-worth of f^4 near 1 Hz
+    over 1.6e5, / 5.3e-4), far below one parameter's BIC price ln N = ln 300 = 5.7: it is
+    held, the fit keeps one knob fewer, and nothing is far."""
+    params, m = _notch_above_the_band()
+    model = Model(params, 0.03)
+    part = Part("z", "z", "z", "test", 0, len(m), True)
+    problem, _, _ = first_problem(model, m, part, 10)
+    knobs = problem.knobs(params)
+    modes_of = other_modes(model, problem)
+    free = tuple(k for k in knobs if k.name != NOTCH)
+    fit = fit_model(problem, model.with_knobs({NOTCH: 500.0}), free, None, (), 0, modes_of)
+    notch = next(k for k in knobs if k.name == NOTCH)
+    at_bound = score(problem, "baseline", (), fit.model, fit.parameters + (
+        FittedParameter(NOTCH, 500.0, math.inf, "Hz", 20.0, notch.lower, notch.upper),),
+        len(knobs), modes_of)
+    declared = {k.name: model.knob(k.name) for k in knobs}
+    assert far_knobs(at_bound.parameters, declared)  # (the old rule: implausible)
+    held_fit, still, (held,) = held_at_declared(problem, at_bound, knobs, declared, modes_of)
+    assert held.name == NOTCH and held.at_bound and held.declared == 20.0
+    assert held.price == math.log(2 * len(m))  # at the noise: ln N itself
+    assert held.cost < 1.0  # ~0.1 by hand, a factor 10 for the noise draw
+    assert held_fit.model.knob(NOTCH) == 20.0 and NOTCH not in {k.name for k in still}
+    assert held_fit.n_parameters == len(knobs) - 1
+    assert not far_knobs(held_fit.parameters, declared)
+    assert "held at 20 Hz (fitted 500 Hz, at its bound" in held.text
+
+
+def test_a_notch_far_above_the_band_is_no_missing_effect():
+    """The whole fit of those data: the declared model refitted is at the noise and no
+    knob is called far (the notch, whatever the fit made of it, is either held at 20 Hz
+    or within its factor), so the verdict is no missing effect."""
+    params, m = _notch_above_the_band()
+    result = fit_measurement(Model(params, 0.03), m, max_effects=1)
+    assert result.verdict == "no_missing_effect", result.reason
+    assert not result.implausible
+    notch = result.final.model.knob(NOTCH)
+    assert notch == 20.0 if NOTCH in {h.name for h in result.held} else 10.0 <= notch <= 40.0
+
+
+def test_a_refit_never_ends_worse_than_the_config_as_given(tmp_path, no_figure_pixels):
+    """hamsas synth's z data with a support-frame resonance (20 Hz, Q 20), which the
+    declared model cannot make: the refit without an effect pushed the GAS notch to a
+    bound (2 Hz) to mimic it and ended at a larger magnitude error than the config as
+    given (4.88 -> 5.52 dB; its chi^2, magnitude and phase, had fallen). The notch is held
+    at its declared 20 Hz, the refit's chi^2 and magnitude error are no worse than as
+    given, and no knob is implausible."""
+    data = tmp_path / "z.csv"
+    r = runner.invoke(app, ["synth", CONFIG, "--dof", "z", "--effect", "support_resonance",
+                            "--seed", "1", "--points", "150", "-o", str(data)])
+    assert r.exit_code == 0, r.output
+    out = tmp_path / "fit"
+    r = runner.invoke(app, ["fit", CONFIG, str(data), "--out", str(out), "--max-effects", "1"])
+    assert r.exit_code == 0, r.output
+    report = json.loads((out / "fit.json").read_text())
+    assert report["implausible_knobs"] == [] and "implausible" not in r.stdout
+    assert NOTCH in {k["name"] for k in report["held_knobs"]}
+    assert f"knob held: {NOTCH} held at 20 Hz" in r.stdout
+    assert report["baseline"]["chi2"] <= report["declared"]["chi2"]
+    errors = report["errors"]
+    assert errors["refitted"]["error_db"] <= errors["declared"]["error_db"]
