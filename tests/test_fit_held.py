@@ -66,7 +66,7 @@ def test_a_knob_at_its_bound_the_data_do_not_carry_is_held_at_declared():
     assert held.price == math.log(2 * len(m))  # at the noise: ln N itself
     assert held.cost < 1.0  # ~0.1 by hand, a factor 10 for the noise draw
     assert held_fit.model.knob(NOTCH) == 20.0 and NOTCH not in {k.name for k in still}
-    assert held_fit.n_parameters == len(knobs) - 1
+    assert held_fit.n_parameters == len(knobs)  # (still counted: the rounds free it)
     assert not far_knobs(held_fit.parameters, declared)
     assert "held at 20 Hz (fitted 500 Hz, at its bound" in held.text
 

@@ -201,13 +201,16 @@ def held_at_declared(problem: Problem, fit: ModelFit, knobs: Sequence[Knob],
     Returns
     -------
     fit : ModelFit
-        The fit with the knobs held (``fit`` itself when none is).
+        The fit with the knobs held (``fit`` itself when none is), scored with every knob
+        counted: the candidates of the rounds free a held knob again, so their BIC gains
+        are counted as against a model with it free.
     knobs : tuple of Knob
         The knobs still free.
     held : tuple of HeldKnob
         The knobs held, in order.
     """
     knobs = tuple(knobs)
+    n_knobs = len(knobs)  # a held knob still counts: the rounds free it again
     if fit.effects:
         return fit, knobs, ()
     n = 2.0 * np.count_nonzero(problem.sigma < LINE_SIGMA / 10)
@@ -228,8 +231,8 @@ def held_at_declared(problem: Problem, fit: ModelFit, knobs: Sequence[Knob],
         fits = []
         for start in starts:  # (two starts, not frequencies)
             try:
-                fits.append(fit_model(problem, start, free, None, (), 0, modes_of,
-                                      robust=False))
+                fits.append(fit_model(problem, start, free, None, (), n_knobs - len(free),
+                                      modes_of, robust=False))
             except (ModelError, ValueError, np.linalg.LinAlgError):
                 pass
         if not fits:

@@ -330,7 +330,9 @@ def search(s: Search, baseline: ModelFit, first: Effects | None = None) -> Found
 def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> None:
     """Round 2 held the first effect's own parameters where round 1 left them (a
     calibration corner that also took part of a tilt): both are refitted together, with
-    every knob, and reported together when that is no worse."""
+    every knob, and reported together when that is no worse. Then each must earn its own
+    BIC gain against the other alone (:func:`_one_left`), the first tested first: round 1
+    claimed it before the second was there."""
     current = found.current
     first, second = (known[a.effects] for a in found.accepted)
     joint = joint_candidate(first, second)
@@ -343,8 +345,9 @@ def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> Non
     n_extra = current.n_parameters - len(s.knobs) - len(joint.knobs) - joint.flat_gains
     both = s.fit(start, joint, current.effects, n_extra, scan="coarse")
     gone = [c for c in (first, second) if vanished(c.effect, both)]
-    if len(gone) == 1 and _one_left(s, found, next(c for c in (first, second)
-                                                   if c is not gone[0]), gone[0], both):
+    tested = gone if len(gone) == 1 else []
+    if tested and _one_left(s, found, next(c for c in (first, second) if c is not gone[0]),
+                            gone[0], both):
         return
     own = {k.name for k in joint.knobs}
     if (both.bic <= current.bic and physical(both)
@@ -353,15 +356,22 @@ def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> Non
                          f"BIC lower by a further {current.bic - both.bic:.1f})")
         found.current = replace(both, label=current.label)
         found.accepted[-1] = replace(found.accepted[-1], fit=found.current)
+    for gone, keep in ((first, second), (second, first)):  # (the two members, not points)
+        if gone not in tested and _one_left(s, found, keep, gone, found.current,
+                                            "does not earn its own BIC gain"):
+            return
 
 
-def _one_left(s: Search, found: Found, keep: Candidate, gone: Candidate, both: ModelFit
-              ) -> bool:
-    """Two effects refitted together where one's size vanished (:func:`vanished`): the
-    other alone, refitted with every knob from where the pair left them, is claimed
-    alone when the vanished one does not earn its own BIC gain against it (the second
-    effect of a pair needs the evidence the first did). False (nothing changed) when it
-    does, or the one left is no valid model or ends at a bound."""
+def _one_left(s: Search, found: Found, keep: Candidate, gone: Candidate, both: ModelFit,
+              why: str = "") -> bool:
+    """Two effects claimed together (``both``: their fit) where one, ``gone``, may not be
+    needed: its size vanished (:func:`vanished`; ``why`` "" says so) or it is merely
+    tested (``why`` the words). The other alone, refitted with every knob from where the
+    pair left them, is claimed alone when ``gone`` does not earn its own BIC gain against
+    it (the second effect of a pair needs the evidence the first did, and the first,
+    claimed before the second was there, the evidence the second leaves it). False
+    (nothing changed) when it does, or the one left is no valid model or ends at a
+    bound."""
     base = found.baseline
     own = {p.own: p.value for p in both.parameters if p.effect == keep.effect}
     start = Model(base.model.params, both.model.ip_frequency_hz).with_knobs(
@@ -372,8 +382,8 @@ def _one_left(s: Search, found: Found, keep: Candidate, gone: Candidate, both: M
     if (significant(alone.bic - both.bic, alone) or not physical(alone)
             or any(p.at_bound for p in alone.parameters if p.effect == keep.effect)):
         return False
-    why = vanished(gone.effect, both)
-    found.reason += (f"; refitted together, {gone.label}'s {why}: {keep.label} alone "
+    why = why or f"'s {vanished(gone.effect, both)}"
+    found.reason += (f"; refitted together, {gone.label} {why}: {keep.label} alone "
                      f"(error {alone.error_db:.3g} dB, BIC {alone.bic - both.bic:+.1f} "
                      f"against both) is claimed, {gone.label} not")
     score = next(a for a in found.accepted if a.effects == keep.effects)
