@@ -104,3 +104,49 @@ def test_a_refit_never_ends_worse_than_the_config_as_given(tmp_path, no_figure_p
     assert report["baseline"]["chi2"] <= report["declared"]["chi2"]
     errors = report["errors"]
     assert errors["refitted"]["error_db"] <= errors["declared"]["error_db"]
+
+
+# --------------------------------------------------------------------------- a pair
+def test_each_member_of_a_claimed_pair_must_earn_its_own_bic_gain():
+    """Two effects claimed round after round, neither's size vanished: the second alone
+    (refitted, every knob) is claimed when the pair lowers the BIC by less than the
+    evidence a claim needs against it (10 x max(1, chi^2_red): 8 here, at the noise), and
+    the pair is kept when it lowers it by 12. Hand-made fits: the rule, not a fit."""
+    from dataclasses import dataclass as _dataclass
+    from types import SimpleNamespace
+
+    from hamsas_cli.fit.effects import Effect
+    from hamsas_cli.fit.modelfit import CandidateScore
+    from hamsas_cli.fit.rounds import Found, _one_left
+
+    @_dataclass(frozen=True)
+    class _Cand:  # what _one_left reads of a candidate
+        effect: Effect
+        starts: tuple
+        label: str
+
+        @property
+        def effects(self):
+            return (self.effect,)
+
+    model = Model(load_config(), 0.03)
+    tilt, cal = Effect("tilt_coupling", ""), Effect("sensor_calibration", "x")
+    first, second = _Cand(tilt, ({},), "tilt_coupling"), _Cand(cal, ({},), "cal(x)")
+
+    def fit(bic):
+        return SimpleNamespace(bic=bic, reduced_chi2=1.0, parameters=(), model=model,
+                               error_db=0.2, effects=(), n_parameters=7)
+
+    for alone_bic, dropped in ((1008.0, True), (1012.0, False)):
+        base, pair = fit(5000.0), fit(1000.0)
+        found = Found(pair, base, accepted=[CandidateScore(1, tilt, pair, 3000.0, True),
+                                            CandidateScore(2, cal, pair, 1000.0, True)])
+        s = SimpleNamespace(names=set(), knobs=(), fit=lambda *a, b=alone_bic, **k: fit(b))
+        assert _one_left(s, found, second, first, pair,
+                         "does not earn its own BIC gain") is dropped
+        if dropped:
+            assert [a.effects for a in found.accepted] == [(cal,)]
+            assert found.current.bic == alone_bic
+            assert "tilt_coupling does not earn its own BIC gain: cal(x) alone" in found.reason
+        else:
+            assert len(found.accepted) == 2 and found.current is pair

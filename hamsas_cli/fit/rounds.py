@@ -357,7 +357,7 @@ def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> Non
         found.current = replace(both, label=current.label)
         found.accepted[-1] = replace(found.accepted[-1], fit=found.current)
     for gone, keep in ((first, second), (second, first)):  # (the two members, not points)
-        if gone not in tested and _one_left(s, found, keep, gone, found.current,
+        if all(gone is not t for t in tested) and _one_left(s, found, keep, gone, found.current,
                                             "does not earn its own BIC gain"):
             return
 
