@@ -50,7 +50,7 @@ from hamsas_cli.fit.modelfit import (
     score,
 )
 from hamsas_cli.fit.noise import scaled_sigma
-from hamsas_cli.fit.plausibility import HeldKnob, held_at_declared
+from hamsas_cli.fit.plausibility import HeldKnob
 from hamsas_cli.fit.problem import Part, Problem, stacked
 from hamsas_cli.fit.residuals import LINE_SIGMA, MeasurementLine
 from hamsas_cli.fit.rounds import Found, Search, search
@@ -267,14 +267,13 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
         knobs = problem.knobs(fit.model.params)  # (a mixed form has a knob more)
         s = Search(problem, knobs, modes_of, {k.name: model.knob(k.name) for k in knobs},
                    max_effects, say)
-        fit, _, held = held_at_declared(problem, fit, knobs, s.declared, modes_of)
         if max_effects == 0 or fit.consistent_with_noise:
-            found, chosen, held = held_baseline(s, Found(fit, fit), chosen, held)
-            return JointFit(problem, fit, scales, fit, forms=tuple(chosen), lines=lines,
-                            held=held)
+            found, chosen, held = held_baseline(s, Found(fit, fit), chosen)
+            return JointFit(problem, found.baseline, scales, found.baseline,
+                            forms=tuple(chosen), lines=lines, held=held)
         found, chosen = reformed_both_ways(s, search(s, fit), chosen, declared_fit,
                                            declared_modes, model)
-        found, chosen, held = held_baseline(s, found, chosen, held)
+        found, chosen, held = held_baseline(s, found, chosen)
         at_noise = partial(at_every_noise, problem)
         alike = ambiguous(found, at_noise) if found.accepted and at_noise(found.current) else ()
     baseline = replace(found.baseline, label="joint")

@@ -364,21 +364,21 @@ def ambiguous(found: Found, at_noise: Callable[[ModelFit], bool] | None = None
     return (last.label, *dict.fromkeys(c.label for c in other)) if other else ()
 
 
-def held_baseline(s: Search, found: Found, forms: list[FormHypothesis],
-                          before: tuple[HeldKnob, ...]) -> tuple[Found, list[FormHypothesis],
-                                                         tuple[HeldKnob, ...]]:
-    """The rounds' baseline (a fair comparison may have refitted it with every knob free)
-    with the knobs the data do not carry held at their declared values
-    (:func:`~hamsas_cli.fit.plausibility.held_at_declared`; ``current`` too when no effect
-    was claimed); the knobs held, those held ``before`` the rounds included when the
-    baseline still holds them; the chosen forms' hypotheses no longer rest on them."""
-    baseline, _, held = held_at_declared(s.problem, found.baseline, s.knobs, s.declared,
-                                         s.modes_of)
-    if found.current is found.baseline:
-        found.current = baseline
+def held_baseline(s: Search, found: Found, forms: list[FormHypothesis]
+                  ) -> tuple[Found, list[FormHypothesis], tuple[HeldKnob, ...]]:
+    """After the rounds (which ran from the baseline as fitted, every knob free: what they
+    claim is unchanged), the baseline with the knobs the data do not carry held at their
+    declared values (:func:`~hamsas_cli.fit.plausibility.held_at_declared`; ``current``
+    and the model the first effect was added to too, when they are it); the knobs held;
+    the chosen forms' hypotheses no longer rest on them. One home for a single fit and a
+    set."""
+    old = found.baseline
+    baseline, _, held = held_at_declared(s.problem, old, s.knobs, s.declared, s.modes_of)
+    if baseline is old:
+        return found, forms, ()
+    found.current = baseline if found.current is old else found.current
+    found.before = [baseline if b is old else b for b in found.before]
     found.baseline = baseline
-    free = {p.name for p in baseline.parameters}
-    held = tuple({h.name: h for h in before + held if h.name not in free}.values())
     names = {h.name for h in held}
     forms = [replace(h, implausible=tuple(k for k in h.implausible if k.name not in names))
              if h.chosen else h for h in forms]
@@ -406,12 +406,9 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     knobs = w.problem.knobs(w.baseline.model.params)
     s = Search(w.problem, knobs, w.modes_of, {k.name: model.knob(k.name) for k in knobs},
                max_effects, progress)
-    held_first, _, held = held_at_declared(w.problem, w.baseline, knobs, s.declared,
-                                           w.modes_of)
-    w = replace(w, baseline=held_first)  # (the candidates free every knob again)
     found, forms = reformed_both_ways(s, _searched(s, w.baseline), forms, declared.baseline,
                                       declared.modes_of, model, _searched)
-    found, forms, held = held_baseline(s, found, forms, held)
+    found, forms, held = held_baseline(s, found, forms)
     current, baseline = found.current, found.baseline
     far_baseline = far_knobs(baseline.parameters, s.declared)
     far_current = far_knobs(current.parameters, s.declared)
