@@ -46,13 +46,16 @@ def pytest_configure(config: pytest.Config) -> None:
 LONG_FIRST = (
     "test_fit_family.py", "test_fit_search.py", "test_figure_layout.py",
     "test_fit_coupling.py", "test_fit_joint.py", "test_fit_support.py", "test_fit_blind.py",
-    "test_fit_set.py", "test_fit_verdict.py", "test_fit_sensors.py", "test_memory.py",
+    "test_fit_set.py", "test_fit_set_alike.py", "test_fit_verdict.py", "test_fit_sensors.py",
+    "test_fit_input_stop.py", "test_memory.py",
     "test_runs.py", "test_limits.py", "test_hostile_data.py", "test_hostile_inputs.py",
     "test_montecarlo.py", "test_writes.py", "test_fit_real_files.py",
 )
 """The files that held the longest tests (a fit of 10-23 s, a 14 s module fixture) or the
 most test-seconds in all, on the durations of ``make test`` at 1a27e52 (issue 19), roughly
-longest single test first. A fixed list: nothing here reads a clock."""
+longest single test first; the alike sets (two fits of 7-9 s of CPU) and the input stops
+(15 s in 8 tests) added on ``--cpu-report`` at 2846184. A fixed list: nothing here reads
+a clock."""
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
