@@ -200,8 +200,7 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     apart = (disagreements(measurements, single_fits(formed_declared(joint, model),
                                                      measurements, averages=averages))
              if len(measurements) > 1 else ())
-    far = far_knobs(joint.fit.parameters, {p.name: model.knob(p.name)
-                                           for p in joint.baseline.parameters})
+    far = far_knobs(joint.fit.parameters, {name: model.knob(name) for name in joint.knob_names})
     verdict = set_verdict(joint, measurements, fits, apart, far)
     if misread_entries:
         verdict = (("unexplained_residual", stop_reason(misread_entries))
@@ -272,7 +271,7 @@ def _echo_joint(joint, measurements: MeasurementSet, models, apart, model: Model
             typer.echo(f"  residual left: {_band_text(band)}")
     for d in apart:
         typer.echo(f"disagreement: {d.description}")
-    knobs = {p.name for p in joint.baseline.parameters}
+    knobs = joint.knob_names
     for p in joint.fit.parameters:  # the knobs declared -> fitted, each effect's own values
         typer.echo((f"knob {p.name}: {model.knob(p.name):.6g} (declared) -> " if p.name in knobs
                     else f"effect {p.name}: ") + _value(p)

@@ -107,6 +107,12 @@ class JointFit:
     lines: tuple[Lines, ...] = ()
     held: tuple[HeldKnob, ...] = ()
 
+    @property
+    def knob_names(self) -> set[str]:
+        """The knobs of the model: those its baseline fitted and those it held (a held knob
+        is a parameter of ``fit`` again when the rounds freed it)."""
+        return {p.name for p in self.baseline.parameters} | {h.name for h in self.held}
+
     def parameter(self, name: str) -> FittedParameter:
         """The fitted knob ``name`` (a dotted config key, or ``ip_frequency_hz``)."""
         return next(p for p in self.fit.parameters if p.name == name)
