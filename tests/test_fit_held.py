@@ -150,3 +150,24 @@ def test_each_member_of_a_claimed_pair_must_earn_its_own_bic_gain():
             assert "tilt_coupling does not earn its own BIC gain: cal(x) alone" in found.reason
         else:
             assert len(found.accepted) == 2 and found.current is pair
+
+
+def test_a_knob_whose_held_refit_fails_is_not_held(monkeypatch):
+    """A knob at a bound of a model off the noise is held whatever the cost, but only on a
+    refit that worked: one whose chi^2 is NaN (a failed model) holds nothing, and the fit
+    given is returned as it is (a NaN cost would also make fit.json refuse to be written)."""
+    from types import SimpleNamespace
+
+    from hamsas_cli.fit import plausibility
+
+    notch = FittedParameter(NOTCH, 500.0, math.inf, "Hz", 20.0, 2.0, 500.0)
+    assert notch.at_bound  # (at its upper bound: the wall rule would hold it)
+    model = Model(load_config(), 0.03)
+    fit = SimpleNamespace(effects=(), parameters=(notch,), model=model, chi2=1e4,
+                          reduced_chi2=50.0, consistent_with_noise=False)
+    failed = SimpleNamespace(chi2=math.nan)
+    monkeypatch.setattr(plausibility, "fit_model", lambda *a, **k: failed)
+    problem = SimpleNamespace(sigma=np.full(100, 0.02))
+    knob = SimpleNamespace(name=NOTCH)
+    out, still, held = held_at_declared(problem, fit, (knob,), {NOTCH: 20.0}, {})
+    assert out is fit and still == (knob,) and held == ()

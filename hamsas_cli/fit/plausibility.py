@@ -196,7 +196,8 @@ def held_at_declared(problem: Problem, fit: ModelFit, knobs: Sequence[Knob],
     above 1, as :func:`~hamsas_cli.fit.verdict.significant` counts a gain); at a bound of
     a model not at the noise it is held whatever the cost (the misfit pushed it to the
     wall: a missing effect's shadow, not a value). Knobs are tried one at a time, the
-    farthest first, each against the fit the previous holds left.
+    farthest first, each against the fit the previous holds left; a knob whose refit
+    fails (an invalid model, a non-finite chi^2) is not held, even at a wall.
 
     Returns
     -------
@@ -235,6 +236,7 @@ def held_at_declared(problem: Problem, fit: ModelFit, knobs: Sequence[Knob],
                                       modes_of, robust=False))
             except (ModelError, ValueError, np.linalg.LinAlgError):
                 pass
+        fits = [m for m in fits if math.isfinite(m.chi2)]  # (a failed refit holds nothing)
         if not fits:
             continue
         fixed = min(fits, key=lambda m: m.chi2)
