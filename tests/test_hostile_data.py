@@ -287,6 +287,77 @@ def test_zero_coherence_is_refused_not_fitted(tmp_path):
     assert "coherence > 0 at 0 of 40 points" in run_fit(path, tmp_path / "out")
 
 
+def _with_coherence(text: str, value: str) -> str:
+    """A synth CSV (columns frequency_hz, real, imag, coherence) with every coherence
+    ``value``."""
+    lines = text.splitlines()
+    first = next(i for i, line in enumerate(lines) if line.startswith("frequency_hz"))
+    return "\n".join(lines[:first + 1] + [line.rsplit(",", 1)[0] + "," + value
+                                           for line in lines[first + 1:] if line]) + "\n"
+
+
+def test_a_coherence_without_information_is_refused_not_fitted(synth_csv, tmp_path):
+    """Coherence 1e-300 passes "> 0", but at 10 averages its standard error of ln|H|
+    (sqrt((1 - g) / (2 n g)), 10^149 neper; the clipped one 224) is beyond the 100 neper
+    at which a point is given no weight: none was left, and the BIC's ln(n) raised
+    (a traceback). Refused in one line, nothing written; with a set, naming the entry."""
+    path = tmp_path / "c.csv"
+    path.write_text(_with_coherence(synth_csv, "1e-300"), encoding="utf-8")
+    line = run_fit(path, tmp_path / "out")
+    # 1 / (1 + 2 * 10 * 100^2) = 5.0e-6: the coherence whose error is 100 neper
+    assert line == (f"hamsas: error: {path}: coherence 1e-300 at most, 10 averages: 0 of 40 "
+                    "points carry information (a standard error of ln|H| below 100 neper): "
+                    "expected at least 10 with a coherence above 5e-06")
+    assert "1000 averages: 0 of 40" in run_fit(path, tmp_path / "out", "--averages", "1000")
+    good = tmp_path / "s.csv"
+    good.write_text(synth_csv, encoding="utf-8")
+    entries = tmp_path / "set.yaml"
+    entries.write_text("measurements:\n  - file: s.csv\n    dof: z\n"
+                       "  - file: c.csv\n    dof: z\n", encoding="utf-8")
+    result = CliRunner().invoke(app, ["fit", str(entries), "--max-effects", "0", "--out",
+                                      str(tmp_path / "set_out")])
+    assert result.exception is None or isinstance(result.exception, SystemExit), \
+        repr(result.exception)
+    assert result.exit_code == 2, result.output
+    assert result.stderr.splitlines() == [
+        f"hamsas: error: {entries}: measurements[1] (c.csv): coherence 1e-300 at most, 10 "
+        "averages: 0 of 40 points carry information (a standard error of ln|H| below 100 "
+        "neper): expected at least 10 with a coherence above 5e-06"]
+    assert not (tmp_path / "set_out").exists()
+
+
+def test_no_point_left_with_weight_is_one_line_not_a_math_error():
+    """Every point without weight, for any reason (lines, glitches, a noise scale): one
+    line naming the measurement (the set's entry), never ``math.log(0)``."""
+    from hamsas_cli.fit.knobs import Model
+    from hamsas_cli.fit.modelfit import require_weighted_points, score
+    from hamsas_cli.fit.noise import coherence_for, standard_error
+    from hamsas_cli.fit.problem import Part, Problem, stacked
+    from hamsas_cli.fit.residuals import LINE_SIGMA, WEIGHTLESS_SIGMA
+
+    # the coherence at a given error, solved by hand: n = 10, 100 neper -> 1 / 200001
+    assert coherence_for(100.0, 10) == pytest.approx(1 / 200001, rel=1e-12)
+    assert standard_error(np.array([coherence_for(1.0, 10)]), 10)[0] == pytest.approx(1.0)
+    f = np.geomspace(0.1, 10, 20)
+
+    def part_problem(source: str, sigma: float) -> Problem:
+        return Problem((Part("z", "z", "table.z", source, 0, len(f), True),), f,
+                       np.zeros(len(f), complex), np.full(len(f), sigma))
+
+    lost = part_problem("lost.csv", LINE_SIGMA)
+    with pytest.raises(DataError, match=r"^lost\.csv: none of its 20 points left with "
+                       r"weight .* 100 neper or more\): expected points with information"):
+        require_weighted_points(lost)
+    both = stacked([part_problem("ok.csv", 0.01), part_problem("lost.csv", WEIGHTLESS_SIGMA)])
+    with pytest.raises(DataError, match=r"^set\.yaml: measurements\[1\] \(lost\.csv\): "):
+        require_weighted_points(both, ["set.yaml: measurements[0] (ok.csv)",
+                                       "set.yaml: measurements[1] (lost.csv)"])
+    require_weighted_points(part_problem("ok.csv", 0.01))  # weighted: no complaint
+    from hamsas_cli.config.parameters import load_config
+    with pytest.raises(DataError, match=r"^lost\.csv: none of its 20 points"):
+        score(lost, "baseline", (), Model(load_config(), 0.03), (), 0, ((),))
+
+
 def test_coherence_above_one_is_refused_by_csv_and_dtt_alike():
     # CSV: 1.5 (and 7.0) refused, not clipped; the DTT reader's 7.0 case is in test_fit_data.
     path = HOSTILE / "coherence_above_one.csv"

@@ -47,6 +47,7 @@ from hamsas_cli.fit.modelfit import (
     Modes,
     fit_model,
     other_modes,
+    require_weighted_points,
     score,
 )
 from hamsas_cli.fit.noise import scaled_sigma
@@ -144,15 +145,18 @@ def at_every_noise(problem: Problem, fit: ModelFit) -> bool:
     return all(f.consistent_with_noise for f in part_fits(problem, fit.model, fit))
 
 
-def _entry_problem(model: Model, entry: SetEntry, averages: int
+def _entry_problem(model: Model, entry: SetEntry, averages: int, where: str
                    ) -> tuple[Problem, list[MeasurementLine]]:
     """One entry's data as a problem, as a file alone
     (:func:`~hamsas_cli.fit.loop.first_problem`: its first noise estimate, its measurement
-    lines given no weight), and those lines."""
+    lines given no weight), and those lines; a refusal names the entry (``where``)."""
     m = entry.measurement
     part = Part(entry.dof, entry.input_dof, entry.channel, m.source, 0, len(m),
                 m.coherence is not None)
-    problem, lines, _ = first_problem(model, m, part, entry.averages or averages)
+    try:
+        problem, lines, _ = first_problem(model, m, part, entry.averages or averages)
+    except DataError as exc:  # named as the set names it
+        raise DataError(f"{where}: {str(exc).removeprefix(m.source + ': ')}") from None
     return problem, lines
 
 
@@ -252,7 +256,10 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
     DataError
         Fewer points in all than knobs fitted (plus one).
     """
-    firsts = [_entry_problem(model, e, averages) for e in measurements.entries]
+    names = [f"{measurements.source}: measurements[{i}] ({e.file})"
+             for i, e in enumerate(measurements.entries)]
+    firsts = [_entry_problem(model, e, averages, where)
+              for e, where in zip(measurements.entries, names, strict=True)]
     problem = stacked([p for p, _ in firsts])
     knobs = problem.knobs(model.params)
     if len(problem.frequency_hz) <= len(knobs):
@@ -263,12 +270,14 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
         modes_of = other_modes(model, problem)
         problem, fit, scales, lines = _declared(problem, model, knobs, modes_of,
                                                 [x for _, x in firsts])
+        require_weighted_points(problem, names)  # (isolated points, noise scales too)
         say("declared model fitted")
         declared_fit, declared_modes = fit, modes_of
         chosen: list[FormHypothesis] = []
         if forms:
             problem, fit, modes_of, scales, chosen = _formed(problem, fit, modes_of, model,
                                                              scales)
+            require_weighted_points(problem, names)
             say("model forms decided")
         knobs = problem.knobs(fit.model.params)  # (a mixed form has a knob more)
         s = Search(problem, knobs, modes_of, {k.name: model.knob(k.name) for k in knobs},

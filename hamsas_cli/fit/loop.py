@@ -34,11 +34,19 @@ from hamsas_cli.fit.candidate import Candidate
 from hamsas_cli.fit.forms import FormHypothesis, choose_model_forms
 from hamsas_cli.fit.knobs import Model, active_knobs
 from hamsas_cli.fit.lsq import one_solver_thread
-from hamsas_cli.fit.measurement import Measurement
-from hamsas_cli.fit.modelfit import ModelFit, Modes, fit_model, other_modes, score
+from hamsas_cli.fit.measurement import MIN_USABLE_POINTS, Measurement
+from hamsas_cli.fit.modelfit import (
+    ModelFit,
+    Modes,
+    fit_model,
+    other_modes,
+    require_weighted_points,
+    score,
+)
 from hamsas_cli.fit.noise import (
     NOISE_FREE_SIGMA,
     SIGMA_FLOOR,
+    coherence_for,
     scaled_sigma,
     scatter_sigma,
     standard_error,
@@ -48,6 +56,7 @@ from hamsas_cli.fit.problem import Part, Problem
 from hamsas_cli.fit.report import FitResult, Reach, reason_text
 from hamsas_cli.fit.residuals import (
     LINE_SIGMA,
+    WEIGHTLESS_SIGMA,
     MeasurementLine,
     isolated_points,
     measurement_lines,
@@ -89,6 +98,21 @@ def _with_lines(sigma: np.ndarray, lines: list[MeasurementLine]) -> np.ndarray:
     return sigma
 
 
+def _require_information(m: Measurement, averages: int) -> None:
+    """One line unless :data:`~hamsas_cli.fit.measurement.MIN_USABLE_POINTS` points of
+    ``m`` have a coherence whose standard error, for ``averages``, is below
+    :data:`~hamsas_cli.fit.residuals.WEIGHTLESS_SIGMA` (a lower one says nothing: every
+    point would be given no weight, and none would be left to fit)."""
+    lowest = coherence_for(WEIGHTLESS_SIGMA, averages)
+    usable = int(np.count_nonzero(m.coherence > lowest))
+    if usable < MIN_USABLE_POINTS:
+        raise DataError(f"{m.source}: coherence {np.max(m.coherence):.3g} at most, "
+                        f"{averages} averages: {usable} of {len(m)} points carry information "
+                        f"(a standard error of ln|H| below {WEIGHTLESS_SIGMA:g} neper): "
+                        f"expected at least {MIN_USABLE_POINTS} with a coherence above "
+                        f"{lowest:.2g}")
+
+
 def first_problem(model: Model, m: Measurement, part: Part, averages: int
                   ) -> tuple[Problem, list[MeasurementLine], str]:
     """A measurement as a problem, its first noise estimate: standard errors from its
@@ -110,6 +134,7 @@ def first_problem(model: Model, m: Measurement, part: Part, averages: int
     problem = Problem((part,), m.frequency_hz, data_log, np.ones(len(m)))
     n_avg = m.averages or averages
     if m.coherence is not None:
+        _require_information(m, n_avg)
         sigma = standard_error(m.coherence, n_avg)
         source = f"coherence, {n_avg} averages"
     else:
@@ -118,7 +143,9 @@ def first_problem(model: Model, m: Measurement, part: Part, averages: int
     lines = measurement_lines(m.frequency_hz, data_log, sigma, m.coherence)
     if lines:  # reported, not fitted: their points carry (almost) no weight
         sigma = _with_lines(sigma, lines)
-    return problem.with_sigma(sigma), lines, source
+    problem = problem.with_sigma(sigma)
+    require_weighted_points(problem)
+    return problem, lines, source
 
 
 @dataclass

@@ -18,12 +18,13 @@ from typing import Literal
 
 import numpy as np
 
+from hamsas_cli.errors import DataError
 from hamsas_cli.fit.candidate import Candidate
 from hamsas_cli.fit.effects import Effect, gain_knobs
 from hamsas_cli.fit.knobs import Knob, Model
 from hamsas_cli.fit.lsq import solve, uncertainties
 from hamsas_cli.fit.problem import Problem
-from hamsas_cli.fit.residuals import LINE_SIGMA, ResidualBand, residual_bands
+from hamsas_cli.fit.residuals import WEIGHTLESS_SIGMA, ResidualBand, residual_bands
 from hamsas_cli.model.assembly import assemble
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.units import DB_PER_NEPER
@@ -132,6 +133,24 @@ def _bands(problem: Problem, r: np.ndarray, modes_of: Modes
     return tuple(bands), wide
 
 
+def no_weighted_points(source: str, points: int) -> str:
+    """The line refusing a measurement none of whose ``points`` has weight left."""
+    return (f"{source}: none of its {points} points left with weight (each a measurement "
+            f"line, an isolated point or with a standard error of ln|H| of "
+            f"{WEIGHTLESS_SIGMA:g} neper or more): expected points with information to fit")
+
+
+def require_weighted_points(problem: Problem, where: Sequence[str] | None = None) -> None:
+    """One line (:func:`no_weighted_points`, naming ``where[k]``, else the part's source)
+    for the first measurement of ``problem`` none of whose points has a standard error
+    below :data:`~hamsas_cli.fit.residuals.WEIGHTLESS_SIGMA`: it has no residual to count
+    (``n = 0``: the chi^2 test and the BIC's ``ln n`` have no meaning)."""
+    for k, part in enumerate(problem.parts):
+        if not np.any(problem.sigma[part.points] < WEIGHTLESS_SIGMA):
+            raise DataError(no_weighted_points(part.source if where is None else where[k],
+                                               part.stop - part.start))
+
+
 def score(problem: Problem, label: str, effects: tuple[Effect, ...], model: Model,
           fitted: tuple[FittedParameter, ...], n_parameters: int, modes_of: Modes
           ) -> ModelFit:
@@ -148,7 +167,9 @@ def score(problem: Problem, label: str, effects: tuple[Effect, ...], model: Mode
     # counts the residuals (two per point), not Kish's effective number (which measures
     # how unequal the weights are); a measurement line's points (sigma LINE_SIGMA) do not
     # count.
-    n = 2 * float(np.count_nonzero(problem.sigma < LINE_SIGMA / 10))
+    n = 2 * float(np.count_nonzero(problem.sigma < WEIGHTLESS_SIGMA))
+    if n == 0:  # (a measurement is refused before: require_weighted_points)
+        raise DataError(no_weighted_points(problem.parts[0].source, len(problem.sigma)))
     w, wp = 1 / problem.sigma**2, 1 / problem.phase_sigma**2
     error_db = float(np.sqrt(np.sum(w * (DB_PER_NEPER * r.real) ** 2) / np.sum(w)))
     phase_deg = float(np.sqrt(np.sum(wp * np.degrees(r.imag) ** 2) / np.sum(wp)))

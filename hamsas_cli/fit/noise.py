@@ -45,6 +45,13 @@ def standard_error(coherence: np.ndarray, averages: int) -> np.ndarray:
     return np.sqrt((1 - g) / (2 * averages * g))
 
 
+def coherence_for(sigma: float, averages: int) -> float:
+    """The coherence at which :func:`standard_error` is ``sigma`` [neper] for ``averages``:
+    ``1 / (1 + 2 n sigma^2)`` (its formula solved for ``gamma^2``); a lower coherence
+    gives a larger error."""
+    return 1 / (1 + 2 * averages * sigma**2)
+
+
 def second_difference_scatter(z: np.ndarray) -> float:
     """Robust standard deviation of white noise from its second differences
     (``var(z[i-1] - 2 z[i] + z[i+1]) = 6 var(z)``)."""

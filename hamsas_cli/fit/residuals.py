@@ -74,6 +74,11 @@ class MeasurementLine:
 
 LINE_SIGMA = 1e3
 """Standard error given to a measurement line's points (weight ~ 0, no NaN in the sums)."""
+WEIGHTLESS_SIGMA = LINE_SIGMA / 10
+"""A standard error of ``ln|H|`` at or above this [neper] (870 dB) carries no information:
+the point is not counted among the residuals (chi^2 test, BIC). A line's point (at
+:data:`LINE_SIGMA`) is one; so is one whose coherence is so low, for its averages, that
+the estimate says nothing (coherence < 5e-6 at 10 averages)."""
 _MAINS_HZ = (50.0, 60.0)
 LINE_SIGNIFICANCE = 6.0
 """Standard errors off the neighbours' median that make a point part of a line."""
