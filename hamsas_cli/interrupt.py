@@ -33,9 +33,19 @@ class Interrupted(BaseException):  # noqa: N818  (a BaseException like KeyboardI
         return EXIT_CODES.get(self.signum, 128 + self.signum)
 
 
+_in_flight: list[bool] = [False]
+"""Whether an :class:`Interrupted` is on its way up (raised, not swallowed)."""
+
+
 def _handler(signum: int, frame: object) -> None:
+    """Remember the signal; raise :class:`Interrupted` unless one already is on its way
+    up: a second Ctrl-C raised inside the ``finally`` that the first one runs (removing the
+    staging folder) would stop that cleanup halfway, or raise where nothing catches it (a
+    traceback). A raise swallowed (:func:`_unraisable`) lets the next signal raise."""
     _received.append(signum)
-    raise Interrupted(signum)
+    if not _in_flight[0]:
+        _in_flight[0] = True
+        raise Interrupted(signum)
 
 
 def _remember(signum: int, frame: object) -> None:
@@ -54,6 +64,7 @@ def _unraisable(info: sys.UnraisableHookArgs) -> None:
     """An Interrupted raised inside a callback that cannot raise (a weakref or GC callback):
     not printed (it is remembered; :func:`check` raises it at the next rename)."""
     if isinstance(info.exc_value, Interrupted):
+        _in_flight[0] = False
         return
     _default_unraisable(info)
 
@@ -63,6 +74,7 @@ _default_unraisable = sys.unraisablehook
 
 def install() -> None:
     """Handle SIGINT and SIGTERM as :class:`Interrupted` (the CLI's entry point calls it)."""
+    _in_flight[0] = False
     for signum in EXIT_CODES:
         signal.signal(signum, _handler)
     sys.unraisablehook = _unraisable

@@ -14,6 +14,7 @@ import hashlib
 import json
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import h5py
@@ -259,3 +260,33 @@ def test_a_signal_at_a_random_moment_leaves_nothing_partial(tmp_path, k, command
     else:
         assert proc.returncode != 0
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+
+
+SIGNAL_AT_CALL = """
+import os, signal, runpy, sys
+import hamsas_cli.cli  # (imported before the hook: only the entry's own calls are watched)
+target, sent = sys.argv[1], []
+
+def hook(frame, event, arg):
+    if (event == "call" and not sent and frame.f_code.co_name == target
+            and frame.f_globals.get("__name__", "").startswith("hamsas_cli")):
+        sent.append(target)
+        os.kill(os.getpid(), signal.SIGINT)  # flagged now, taken at the function's start
+
+sys.setprofile(hook)
+sys.argv = ["hamsas", "--version"]
+runpy.run_module("hamsas_cli", run_name="__main__", alter_sys=True)
+"""
+
+
+@pytest.mark.parametrize("function", ["install", "main", "remember_only", "_leave"])
+def test_a_signal_at_the_first_instruction_of_the_entry_functions_is_one_line(function):
+    """SIGINT sent as ``function`` is called (a profile hook: Python runs a pending signal's
+    handler at a function's first instruction), in the stretches of the entry that no
+    ``try`` covered: before ``main``'s (its own first instruction, install), and in its
+    ``finally`` before ``_leave`` held the signals (the statespace run under load once
+    printed the handler's traceback, interrupt.py ``_handler``). Each is one line, 130."""
+    done = subprocess.run([sys.executable, "-c", SIGNAL_AT_CALL, function], text=True,
+                          capture_output=True, timeout=120)
+    assert (done.returncode, done.stderr) == (130, "hamsas: interrupted\n"), \
+        done.stderr[-3000:]

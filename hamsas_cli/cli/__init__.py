@@ -62,11 +62,13 @@ def main() -> None:
     no traceback and no temporary or partial file (:mod:`hamsas_cli.interrupt`); it never
     exits 0, wherever the signal lands: also after the ``wrote`` line (:func:`_leave`).
     """
-    interrupt.install()
-    warnings.showwarning = _one_line_warning
-    sys.stdout = _ReaderGone(sys.stdout)
     code = 1
-    try:
+    try:  # (everything inside: a signal may come at any instruction)
+        interrupt.install()
+        # blocked by hamsas_cli.__main__ until here; a signal held is answered now
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, set(interrupt.EXIT_CODES))
+        warnings.showwarning = _one_line_warning
+        sys.stdout = _ReaderGone(sys.stdout)
         code = _run()
     except interrupt.Interrupted:
         pass
@@ -74,6 +76,10 @@ def main() -> None:
         with contextlib.suppress(BaseException):
             sys.excepthook(*sys.exc_info())
     finally:
+        try:  # from here a signal is only remembered (_leave's first instruction would raise)
+            interrupt.remember_only()
+        except interrupt.Interrupted:
+            pass  # (the one raise: every later signal is remembered)
         _leave(code)
 
 
