@@ -21,8 +21,11 @@ try:  # (install inside: its own first instruction, or the handler's first raise
     # runs a handler for a signal that came since the last one, and main()'s is outside
     # it (a traceback from the handler); so is what a caller does before calling main().
     signal.pthread_sigmask(signal.SIG_BLOCK, set(interrupt.EXIT_CODES))
-except (interrupt.Interrupted, KeyboardInterrupt) as exc:  # during the imports: nothing began
-    signum = getattr(exc, "signum", signal.SIGINT)  # (KeyboardInterrupt: before install)
+except BaseException as exc:  # a signal during the imports (nothing began), or what it broke
+    signum = (getattr(exc, "signum", None) or interrupt.received()  # (an ImportError of a C
+              or (signal.SIGINT if isinstance(exc, KeyboardInterrupt) else None))  # module)
+    if signum is None:
+        raise
     print(f"hamsas: {'interrupted' if signum == signal.SIGINT else 'terminated'}",
           file=sys.stderr)
     os._exit(interrupt.EXIT_CODES[signum])

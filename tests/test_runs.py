@@ -290,3 +290,31 @@ def test_a_signal_at_the_first_instruction_of_the_entry_functions_is_one_line(fu
                           capture_output=True, timeout=120)
     assert (done.returncode, done.stderr) == (130, "hamsas: interrupted\n"), \
         done.stderr[-3000:]
+
+
+SIGNAL_TURNED_INTO_AN_ERROR = """
+import os, signal, sys
+from hamsas_cli import cli
+from hamsas_cli.__main__ import main
+
+def run():
+    try:
+        os.kill(os.getpid(), signal.SIGINT)  # the handler raises Interrupted here
+    except BaseException:
+        raise ImportError("initialization failed")  # as a C module's init turns it
+
+cli._run = run
+main()
+"""
+
+
+def test_an_error_the_signal_caused_is_not_printed_as_a_bug():
+    """SIGINT while a C extension module initialises (scipy.optimize's HiGHS, which
+    statespace imports late): its init turns the Interrupted into "ImportError:
+    initialization failed", which main() printed as a bug's traceback before the signal's
+    line (found by SIGINT at random moments of statespace runs under load: 1 in 40).
+    After a signal, the signal's line only, exit 130."""
+    done = subprocess.run([sys.executable, "-c", SIGNAL_TURNED_INTO_AN_ERROR], text=True,
+                          capture_output=True, timeout=120)
+    assert (done.returncode, done.stderr) == (130, "hamsas: interrupted\n"), \
+        done.stderr[-3000:]

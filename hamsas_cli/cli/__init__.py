@@ -61,6 +61,9 @@ def main() -> None:
     interrupted (Ctrl-C), 143 terminated (SIGTERM). An interrupted run ends with one line,
     no traceback and no temporary or partial file (:mod:`hamsas_cli.interrupt`); it never
     exits 0, wherever the signal lands: also after the ``wrote`` line (:func:`_leave`).
+    An exception after a signal is what the signal broke, no bug: the Interrupted raised
+    inside a C extension's module initialisation (scipy.optimize's HiGHS, imported late)
+    comes out as "ImportError: initialization failed"; the signal's line only.
     """
     code = 1
     try:  # (everything inside: a signal may come at any instruction)
@@ -73,8 +76,9 @@ def main() -> None:
     except interrupt.Interrupted:
         pass
     except BaseException:  # a bug: its traceback, exit code 1
-        with contextlib.suppress(BaseException):
-            sys.excepthook(*sys.exc_info())
+        if interrupt.received() is None:  # (else what the signal broke: its line only)
+            with contextlib.suppress(BaseException):
+                sys.excepthook(*sys.exc_info())
     finally:
         try:  # from here a signal is only remembered (_leave's first instruction would raise)
             interrupt.remember_only()
