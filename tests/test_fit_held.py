@@ -104,6 +104,17 @@ def test_a_refit_never_ends_worse_than_the_config_as_given(tmp_path, no_figure_p
     assert report["baseline"]["chi2"] <= report["declared"]["chi2"]
     errors = report["errors"]
     assert errors["refitted"]["error_db"] <= errors["declared"]["error_db"]
+    # one account: the gain and errors the reason states, and every round-1 candidate's
+    # delta_bic, are against the held baseline the table shows (its BIC minus theirs)
+    base = report["baseline"]
+    first = report["effect_steps"][0]["label"]
+    claim = next(c for c in report["candidates"] if c["label"] == first)
+    gain = base["bic"] - claim["criterion"]["bic"]
+    assert (f"{claim['label']} lowers the BIC by {gain:.1f} (error {base['error_db']:.3g} "
+            f"-> {claim['error_db']:.3g} dB; tested against") in report["reason"]
+    for c in report["candidates"]:  # (to float rounding of numbers near 3e5)
+        assert math.isclose(c["criterion"]["delta_bic"], base["bic"] - c["criterion"]["bic"],
+                            rel_tol=0, abs_tol=1e-6 * base["bic"])
 
 
 # --------------------------------------------------------------------------- a pair
@@ -150,6 +161,51 @@ def test_each_member_of_a_claimed_pair_must_earn_its_own_bic_gain():
             assert "tilt_coupling does not earn its own BIC gain: cal(x) alone" in found.reason
         else:
             assert len(found.accepted) == 2 and found.current is pair
+
+
+def test_a_pair_tests_its_first_claimed_member_first(monkeypatch):
+    """The pair's members tested in claim order: the first-claimed one dropped first (the
+    second kept alone), then the second; one already tested for a vanished size is not
+    tested again. Hand-made fits, _one_left replaced by a recorder that keeps both."""
+    from dataclasses import dataclass as _dataclass
+    from types import SimpleNamespace
+
+    from hamsas_cli.fit import rounds
+    from hamsas_cli.fit.effects import Effect
+    from hamsas_cli.fit.modelfit import CandidateScore
+
+    @_dataclass(frozen=True)
+    class _Joint:  # what _refit_both reads of the joined candidate
+        knobs: tuple = ()
+        flat_gains: int = 0
+        starts: tuple = ()
+
+    model = Model(load_config(), 0.03)
+    tilt, cal = Effect("tilt_coupling", ""), Effect("sensor_calibration", "x")
+    first, second = (SimpleNamespace(effect=e, effects=(e,)) for e in (tilt, cal))
+
+    def fit(bic):
+        return SimpleNamespace(bic=bic, parameters=(), model=model, n_parameters=0, effects=())
+
+    both = fit(2000.0)  # worse than the pair as claimed: kept as it was
+    monkeypatch.setattr(rounds, "joint_candidate", lambda *a: _Joint())
+    for vanished, order in (((), [(tilt, cal), (cal, tilt)]),
+                            ((tilt,), [(tilt, cal, ""), (cal, tilt)])):
+        calls = []
+
+        def one_left(s, found, keep, gone, pair, why="", log=calls):
+            log.append((gone.effect, keep.effect) + (() if why else ("",)))
+            return False
+
+        monkeypatch.setattr(rounds, "_one_left", one_left)
+        monkeypatch.setattr(rounds, "vanished", lambda e, f, v=vanished: e in v and "gone")
+        pair = fit(1000.0)
+        found = rounds.Found(pair, fit(5000.0), accepted=[
+            CandidateScore(1, tilt, pair, 3000.0, True), CandidateScore(2, cal, pair, 1000.0,
+                                                                          True)])
+        s = SimpleNamespace(names=set(), knobs=(), fit=lambda *a, **k: both)
+        rounds._refit_both(s, found, {(tilt,): first, (cal,): second})
+        assert calls == order
 
 
 def test_a_knob_whose_held_refit_fails_is_not_held(monkeypatch):

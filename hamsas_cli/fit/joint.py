@@ -293,5 +293,5 @@ def fit_measurements(model: Model, measurements: MeasurementSet, *, averages: in
         alike = ambiguous(found, at_noise) if found.accepted and at_noise(found.current) else ()
     baseline = replace(found.baseline, label="joint")
     return JointFit(problem, replace(found.current, label="joint"), scales, baseline,
-                    tuple(found.tried), tuple(found.accepted), found.reason, tuple(chosen),
+                    tuple(found.tried), tuple(found.accepted), found.text, tuple(chosen),
                     alike, lines, held)

@@ -406,6 +406,15 @@ def held_baseline(s: Search, found: Found, forms: list[FormHypothesis]
     found.current = baseline if found.current is old else found.current
     found.before = [baseline if b is old else b for b in found.before]
     found.baseline = baseline
+    # round 1 scored every candidate against the baseline, so its gains are restated
+    # against the held one; its tests (refusals, significance) stay as they were
+    shift = baseline.bic - old.bic
+    found.tried = [replace(c, delta_bic=c.delta_bic + shift) if c.round == 1 else c
+                   for c in found.tried]
+    found.accepted = [replace(c, delta_bic=c.delta_bic + shift) if c.round == 1 else c
+                      for c in found.accepted]
+    if found.first is not None and found.first.before is old:
+        found.first = replace(found.first, before=baseline, tested=old)
     names = {h.name for h in held}
     forms = [replace(h, implausible=tuple(k for k in h.implausible if k.name not in names))
              if h.chosen else h for h in forms]
@@ -443,7 +452,7 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
     alike = ambiguous(found) if verdict == "effect_found" else ()
     if alike:
         verdict = "unexplained_residual"
-    reason = reason_text(verdict, found.reason, current, far_current, alike)
+    reason = reason_text(verdict, found.text, current, far_current, alike)
     final = current if verdict == "effect_found" else baseline
     partial = tuple(c.label for c in found.accepted) if verdict == "unexplained_residual" else ()
     reached = tuple(Reach(c.label, (b.error_db, c.fit.error_db),

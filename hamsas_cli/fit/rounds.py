@@ -70,11 +70,31 @@ class Search:
                          self.modes_of, **options)
 
 
+@dataclass(frozen=True)
+class Gain:
+    """Round 1's claim as the reason states it: the effects' label, the baseline they were
+    added to (``before``) and their fit (``after``); ``tested``: the baseline the round's
+    tests compared with, when another (one with knobs held) has replaced it since."""
+
+    label: str
+    before: ModelFit
+    after: ModelFit
+    tested: ModelFit | None = None
+
+    @property
+    def text(self) -> str:
+        """The claim in words, its BIC gain and errors against ``before``."""
+        free = "; tested against the baseline with every knob free"
+        return (f"{self.label} lowers the BIC by {self.before.bic - self.after.bic:.1f} "
+                f"(error {self.before.error_db:.3g} -> {self.after.error_db:.3g} dB"
+                f"{free if self.tested is not None else ''})")
+
+
 @dataclass
 class Found:
     """Where a search got: the model reached, the baseline (a fair comparison may refit
-    it), every score, the reason so far, the accepted scores and the model each of them
-    was added to."""
+    it), every score, round 1's claim (``first``) and the reason after it (``reason``; the
+    whole: :attr:`text`), the accepted scores and the model each of them was added to."""
 
     current: ModelFit
     baseline: ModelFit
@@ -83,6 +103,12 @@ class Found:
     accepted: list[CandidateScore] = field(default_factory=list)
     before: list[ModelFit] = field(default_factory=list)  # the model each was added to
     known: dict[Effects, Candidate] = field(default_factory=dict)  # every one scored
+    first: Gain | None = None
+
+    @property
+    def text(self) -> str:
+        """The reason so far: round 1's claim, then what followed."""
+        return (self.first.text if self.first else "") + self.reason
 
 
 def _stuck(s: Search, current: ModelFit) -> dict[str, float]:
@@ -281,14 +307,16 @@ def _claimed(found: Found, scores: list[CandidateScore], round_: int,
         admissible = [c for c in admissible if c.effects == first]
     if not admissible:
         best = max(scores, key=lambda c: c.delta_bic)
-        found.reason += (f"{'; ' if found.reason else ''}no {'further ' if round_ > 1 else ''}"
+        found.reason += (f"{'; ' if found.text else ''}no {'further ' if round_ > 1 else ''}"
                          f"effect claimed: the best candidate, {best.label}, is refused "
                          f"({best.refusal})")
         return False
     best = admissible[0]
-    found.reason += (f"{'; then ' if round_ > 1 else ''}{best.label} lowers the BIC by "
-                     f"{best.delta_bic:.1f} (error {found.current.error_db:.3g} -> "
-                     f"{best.fit.error_db:.3g} dB)")
+    if round_ == 1:  # (its delta_bic: found.current.bic - best.fit.bic)
+        found.first = Gain(best.label, found.current, best.fit)
+    else:
+        found.reason += (f"; then {best.label} lowers the BIC by {best.delta_bic:.1f} "
+                         f"(error {found.current.error_db:.3g} -> {best.fit.error_db:.3g} dB)")
     found.accepted.append(best)
     found.before.append(found.current)
     found.current = _carried(best.fit, found.current)
@@ -356,9 +384,9 @@ def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> Non
                          f"BIC lower by a further {current.bic - both.bic:.1f})")
         found.current = replace(both, label=current.label)
         found.accepted[-1] = replace(found.accepted[-1], fit=found.current)
-    for gone, keep in ((first, second), (second, first)):  # (the two members, not points)
-        if all(gone is not t for t in tested) and _one_left(s, found, keep, gone, found.current,
-                                            "does not earn its own BIC gain"):
+    for dropped, keep in ((first, second), (second, first)):
+        if all(dropped is not t for t in tested) and _one_left(
+                s, found, keep, dropped, found.current, "does not earn its own BIC gain"):
             return
 
 
