@@ -70,6 +70,10 @@ def test_a_decisive_mistake_names_its_cause_and_searches_no_effect(folder, name,
     assert f"likely input mistake ({name}: {kind}): the effect search was not run" \
         in report["reason"]
     assert (folder / "out" / name / "fit.png").is_file()
+    # a model refitted to misread data (rad/s: every frequency 2 pi off) is no config
+    assert not (folder / "out" / name / "fitted.yaml").exists()
+    assert "read wrongly is no config" in report["fitted_config_refused"]
+    assert "fitted.yaml not written: a model fitted to data read wrongly" in r.stdout
 
 
 def test_clean_data_search_effects(folder):
@@ -91,6 +95,7 @@ def test_a_set_fits_its_good_entries_and_names_the_misread_one(folder):
     assert [m["kind"] for m in left["likely_input_mistakes"]] == ["wrong_dof"]
     assert report["effects_searched"] is True
     assert "not fitted, likely input mistake (nodof.csv: wrong_dof)" in report["reason"]
+    assert (folder / "out" / "set" / "fitted.yaml").is_file()  # of the two read rightly
 
 
 def test_a_set_of_misread_entries_stops_before_the_effect_search(folder):
@@ -102,3 +107,5 @@ def test_a_set_of_misread_entries_stops_before_the_effect_search(folder):
     assert report["verdict"] == "unexplained_residual" and report["candidates"] == []
     assert report["effects_searched"] is False and report["not_fitted"] == []
     assert [e["verdict"] for e in report["measurements"]] == ["unexplained_residual"] * 2
+    assert not (folder / "out" / "bad" / "fitted.yaml").exists()
+    assert "read wrongly is no config" in report["fitted_config_refused"]

@@ -41,7 +41,7 @@ from hamsas_cli.fit.knobs import Model
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
 from hamsas_cli.fit.plausibility import far_knobs, plausibility_warning
-from hamsas_cli.fit.report import forms_summary, misread
+from hamsas_cli.fit.report import MISREAD_CONFIG, forms_summary, misread
 from hamsas_cli.fit.sensor import producible_pairs
 from hamsas_cli.fit.set_verdict import (
     disagreements,
@@ -167,8 +167,9 @@ def fit_command(
                                    f"{verdict}"), run.path(f"fit.{figure_format}"))
         _echo_fit(result, Path(entry.path), entry.dof, mistakes[0], stop is not None)
         if "fitted.yaml" not in written:
-            typer.echo(f"fitted.yaml not written: the fitted model is no valid config "
-                       f"({fitted_or_refusal(result)[1]})")
+            typer.echo("fitted.yaml not written: " + (
+                MISREAD_CONFIG if stop else
+                f"the fitted model is no valid config ({fitted_or_refusal(result)[1]})"))
 
 
 def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
@@ -221,7 +222,9 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
                                                                   fits, strict=True)],
                               apart, implausible_report(far) | held_report(joint.held)
                               | {"ambiguous_effects": list(alike), "effects_searched": searched,
-                                 "not_fitted": not_fitted})
+                                 "not_fitted": not_fitted},
+                              stop_reason(misread_entries) if len(misread_entries) == len(whole)
+                              else "")
     labels = ", ".join(joint.fit.effect_labels)
     words = verdict[0].replace("_", " ") + (
         f"; ambiguous: {' or '.join(alike)}" if alike else
@@ -245,8 +248,10 @@ def _fit_jointly(folder: Path, model: Model, measurements: MeasurementSet, avera
     _echo_joint(joint, measurements, (as_given, refitted, fits), apart, model)
     typer.echo(f"why: {verdict[1]}")
     if "fitted.yaml" not in written:
-        typer.echo("fitted.yaml not written: the fitted model is no valid config (fit.json: "
-                   "fitted_config_refused says why)")
+        every = len(misread_entries) == len(whole)
+        typer.echo("fitted.yaml not written: " + (
+            MISREAD_CONFIG if every else "the fitted model is no valid config")
+            + " (fit.json: fitted_config_refused says why)")
 
 
 def _echo_joint(joint, measurements: MeasurementSet, models, apart, model: Model) -> None:

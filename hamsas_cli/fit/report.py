@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from hamsas_cli.config.parameters import Parameters
+from hamsas_cli.errors import DataError
 from hamsas_cli.fit.forms import FormHypothesis
 from hamsas_cli.fit.modelfit import CandidateScore, FittedParameter, ModelFit
 from hamsas_cli.fit.plausibility import FarKnob, HeldKnob, plausibility_warning
@@ -62,6 +63,7 @@ class FitResult:
     reached: tuple[Reach, ...] = ()  # each accepted effect's errors, before and after
     ambiguous: tuple[str, ...] = ()  # effects that each reach the noise alike (verdict.py)
     held: tuple[HeldKnob, ...] = ()  # knobs the data do not carry: held at declared
+    misread: str = ""  # why the data were read wrongly beyond doubt (:func:`misread`), or ""
 
     @property
     def effects(self) -> tuple[str, ...]:
@@ -70,7 +72,16 @@ class FitResult:
 
     def fitted_config(self) -> Parameters:
         """The final model as a validated configuration (IP variant = the fitted one; a
-        pure loss form's inert fraction the declared one)."""
+        pure loss form's inert fraction the declared one).
+
+        Raises
+        ------
+        DataError
+            The data were read wrongly beyond doubt (:attr:`misread`): a model refitted to
+            them (every frequency 2 pi off, say) is no config to load.
+        """
+        if self.misread:
+            raise DataError(misread_refusal(self.misread))
         return self.final.model.config(None if self.declared is None
                                        else self.declared.model.params)
 
@@ -102,9 +113,22 @@ def misread(result: FitResult, reason: str) -> FitResult:
     """``result``, a fit run without its effect search on data a decisive input mistake
     made (:func:`~hamsas_cli.fit.input_checks.decisive`), as such: ``unexplained_residual``
     whatever the refitted model reached (a model at the noise of data read wrongly
-    explains nothing), ``reason`` why (:func:`~hamsas_cli.fit.input_checks.stop_reason`)."""
-    return replace(result, verdict="unexplained_residual", reason=reason,
+    explains nothing), ``reason`` why (:func:`~hamsas_cli.fit.input_checks.stop_reason`);
+    its model is no config (:meth:`FitResult.fitted_config` refuses: no fitted.yaml)."""
+    return replace(result, verdict="unexplained_residual", reason=reason, misread=reason,
                    final=result.baseline, partial=(), reached=(), ambiguous=())
+
+
+MISREAD_CONFIG = ("a model fitted to data read wrongly is no config to load (from a rad/s "
+                  "column, every frequency 2 pi off)")
+"""Why no fitted.yaml is written of a fit to data read wrongly beyond doubt."""
+
+
+def misread_refusal(reason: str) -> str:
+    """fit.json's ``fitted_config_refused`` of a fit to data read wrongly (``reason``: why
+    they are, :func:`~hamsas_cli.fit.input_checks.stop_reason`). One home for a file and a
+    set."""
+    return f"{MISREAD_CONFIG}; {reason}"
 
 
 def reason_text(verdict: Verdict, reason: str, current: ModelFit,

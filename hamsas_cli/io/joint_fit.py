@@ -32,6 +32,7 @@ from hamsas_cli.errors import HamsasError
 from hamsas_cli.fit.joint import JointFit
 from hamsas_cli.fit.measurement import MeasurementSet
 from hamsas_cli.fit.modelfit import ModelFit
+from hamsas_cli.fit.report import misread_refusal
 from hamsas_cli.fit.set_verdict import Disagreement
 from hamsas_cli.io.atomic import atomic_path
 from hamsas_cli.io.fit import (
@@ -113,23 +114,27 @@ def _datasets(joint: JointFit, measurements: MeasurementSet,
 def write_joint_fit(folder: str | Path, joint: JointFit, measurements: MeasurementSet,
                     models: Sequence[Sequence[ModelFit]], verdict: tuple[str, str], name: str,
                     notes: Sequence[Mapping[str, Any]], apart: Sequence[Disagreement] = (),
-                    extra: Mapping[str, Any] | None = None) -> dict[str, Path]:
+                    extra: Mapping[str, Any] | None = None, misread: str = ""
+                    ) -> dict[str, Path]:
     """Write fit.json, fit.h5 and fitted.yaml (named ``name``) into ``folder``; their paths.
 
     ``models``: the declared model as given, the refitted and the final one, each scored
     on every entry (:func:`~hamsas_cli.fit.set_verdict.entry_fits`); ``extra``: more
-    top-level keys of fit.json (``plausibility_warning`` ...).
+    top-level keys of fit.json (``plausibility_warning`` ...); ``misread``: why every
+    entry was read wrongly beyond doubt, or "" (then no fitted.yaml:
+    :func:`~hamsas_cli.fit.report.misread_refusal`).
     """
     folder = Path(folder)
     fits = models[2]
     report = joint_report(joint, measurements, fits, verdict, notes, apart) | dict(extra or {})
+    fitted, refused = None, misread_refusal(misread) if misread else None
     try:
-        declared = models[0][0].model.params  # (every entry's: the config as given)
-        fitted = claimed(joint, verdict).model.config(declared).model_copy(
-            update={"name": name})
-        refused = None
+        if not misread:
+            declared = models[0][0].model.params  # (every entry's: the config as given)
+            fitted = claimed(joint, verdict).model.config(declared).model_copy(
+                update={"name": name})
     except HamsasError as error:
-        fitted, refused = None, str(error)
+        refused = str(error)
     report["fitted_config_hash"] = config_hash(fitted) if fitted is not None else None
     report["fitted_config_refused"] = refused
     paths = {"fit.json": folder / "fit.json", "fit.h5": folder / "fit.h5"}
