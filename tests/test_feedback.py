@@ -19,12 +19,14 @@ from hamsas_cli.studies.damp import (
     DampReport,
     close_loop,
     controller_response,
+    crossings,
     damp_study,
     encirclements,
     geophone_correction,
     geophone_response,
     plant_response,
 )
+from hamsas_cli.studies.inputs import config_noise_inputs
 
 runner = CliRunner()
 
@@ -68,6 +70,71 @@ def test_encirclements_and_margins_of_a_third_order_loop():
 
     gm, *_ = control.stability_margins(control.frd(4 / (s + 1) ** 3, 2 * np.pi * f))
     assert gm == pytest.approx(2.0, rel=1e-3)
+    # crossings: the same phase crossing at sqrt 3 rad/s, |L| = K/8 there
+    for k, factor in ((4, 2.0), (12, 8 / 12)):
+        cross = crossings(k / (s + 1) ** 3, 2 * np.pi * f)
+        np.testing.assert_allclose(cross.phase_crossover_rad_s, [np.sqrt(3)], rtol=1e-6)
+        np.testing.assert_allclose(cross.gain_margin, [factor], rtol=1e-6)
+
+
+def test_crossings_of_an_integrator_with_a_delay():
+    # L = (w_c / s) e^{-s tau}: |L| = w_c / w crosses 1 at w_c, exactly on the ln-ln line
+    # the interpolation draws, with phase -90 deg - w_c tau; the phase -90 deg - w tau
+    # reaches -180 - 360 m at w_m = (pi/2 + 2 pi m) / tau, where the gain margin is
+    # w_m / w_c. The phase is not linear in ln w: its interpolation error, h^2/8 x w tau
+    # (h = 5e-4 the ln w step), over its slope w tau moves a phase crossing by h^2/8 =
+    # 3e-8 in ln w, far inside 1e-6.
+    w_c, tau = 2.0, 0.1
+    w = np.geomspace(0.01, 200.0, 20000)
+    cross = crossings(w_c / (1j * w) * np.exp(-1j * w * tau), w)
+    np.testing.assert_allclose(cross.gain_crossover_rad_s, [w_c], rtol=1e-12)
+    np.testing.assert_allclose(cross.phase_margin_deg, [90 - np.degrees(w_c * tau)],
+                               rtol=1e-6)
+    w_m = (np.pi / 2 + 2 * np.pi * np.arange(4)) / tau  # 15.7, 78.5, 141, 204 > 200 rad/s
+    np.testing.assert_allclose(cross.phase_crossover_rad_s, w_m[:3], rtol=1e-6)
+    np.testing.assert_allclose(cross.gain_margin, w_m[:3] / w_c, rtol=1e-6)
+
+
+def test_crossings_of_a_type_1_second_order_loop():
+    # L = 1 / (s (s + 1)): |L| = 1 at w^4 + w^2 = 1, w^2 = (sqrt 5 - 1)/2 (w = 0.786 rad/s),
+    # phase margin 90 deg - atan w = 51.8 deg; the phase -90 - atan w never reaches -180.
+    # Linear interpolation in ln w on 2000 points over 8 decades (h = 9.2e-3): errors of
+    # h^2/8 x the curvature of ln|L| or the phase in ln w (< 1): < 1.1e-5, hence 1e-4.
+    w = np.geomspace(1e-4, 1e4, 2000)
+    cross = crossings(1 / (1j * w * (1j * w + 1)), w)
+    w_gc = np.sqrt((np.sqrt(5) - 1) / 2)
+    np.testing.assert_allclose(cross.gain_crossover_rad_s, [w_gc], rtol=1e-4)
+    np.testing.assert_allclose(cross.phase_margin_deg, [90 - np.degrees(np.arctan(w_gc))],
+                               rtol=1e-4)
+    assert cross.phase_crossover_rad_s.size == 0 and cross.gain_margin.size == 0
+
+
+def test_crossings_agree_with_python_control_on_the_damp_loops(baseline):
+    # python-control (test dependency only) interpolates the FRD with a cubic spline in w
+    # and finds roots with brentq; crossings() draws lines in ln w. On the baseline noise
+    # grid (2000 points, 0.01-40 Hz: h = 4.15e-3, h^2/8 = 2.2e-6) the line's error is
+    # h^2/8 x the curvature in ln w: for ln|L| up to 90 (with a slope >= 8) at the
+    # closely spaced crossings near 0.55 Hz of g = 30000, which moves a crossing by < 2e-5
+    # in ln w (hence rel 5e-5 on frequencies, and on gain margins, read where the loop is
+    # smooth), and for the phase up to 250 (slope 12): < 0.05 deg, hence 0.1 deg.
+    import control
+
+    fb = baseline.feedback
+    f = config_noise_inputs(baseline, baseline_path()).frequency_hz
+    w = 2 * np.pi * f
+    reading = (geophone_response(f, fb.geophone.frequency_hz, fb.geophone.damping_ratio)
+               * geophone_correction(f, fb.geophone.frequency_hz,
+                                     fb.geophone.damping_ratio, fb.highpass_hz))
+    p_yf = plant_response(assemble(baseline, 0.03), f, "spring_box.x", reading)[:, 6, 6]
+    for gain in (1000.0, fb.gain_n_s_m, 10000.0, 30000.0):
+        loop = controller_response(f, gain, fb.highpass_hz, fb.lowpass_hz) * p_yf
+        gms, pms, _, w180, wc, _ = control.stability_margins(control.frd(loop, w),
+                                                             returnall=True)
+        cross = crossings(loop, w)
+        np.testing.assert_allclose(cross.gain_crossover_rad_s, wc, rtol=5e-5)
+        np.testing.assert_allclose(cross.phase_margin_deg, pms, atol=0.1)
+        np.testing.assert_allclose(cross.phase_crossover_rad_s, w180, rtol=5e-5)
+        np.testing.assert_allclose(cross.gain_margin, gms, rtol=5e-5)
 
 
 def test_geophone_correction_flattens_the_reading_above_the_corner():

@@ -21,7 +21,7 @@ with a force input on the box; with ``L = K P_yF`` the loop closes algebraically
 
     T_cl = P_tg - P_tF K P_yg / (1 + L),     table per sensor noise = -P_tF K / (1 + L),
 
-and python-control gives the stability margins of ``L`` (as frequency-response data).
+and :func:`crossings` gives the stability margins of ``L`` from its samples.
 With a stable open loop (a passive structure) the closed loop is stable iff the Nyquist
 plot of ``L`` does not encircle -1: :func:`encirclements` counts it. (The constant loss
 angle of the hysteretic model is not causal and formally has a right-half-plane pole; the
@@ -148,6 +148,60 @@ def encirclements(loop_gain: np.ndarray) -> int:
 
 
 @dataclass(frozen=True)
+class Crossings:
+    """Where a sampled loop gain crosses unit magnitude and -180 deg (:func:`crossings`).
+
+    Attributes
+    ----------
+    gain_crossover_rad_s : (ngc,) float ndarray
+        Every ``|L| = 1`` crossing [rad/s], increasing.
+    phase_margin_deg : (ngc,) float ndarray
+        ``arg L + 180 deg`` there [deg], with ``arg L`` taken in [0, 360) minus 360:
+        positive when ``arg L`` lies in (-180, 0] (python-control's sign).
+    phase_crossover_rad_s : (npc,) float ndarray
+        Every ``arg L = -180 deg (mod 360)`` crossing [rad/s], increasing.
+    gain_margin : (npc,) float ndarray
+        ``1 / |L|`` there [1].
+    """
+
+    gain_crossover_rad_s: np.ndarray
+    phase_margin_deg: np.ndarray
+    phase_crossover_rad_s: np.ndarray
+    gain_margin: np.ndarray
+
+
+def crossings(loop_gain: np.ndarray, omega_rad_s: np.ndarray) -> Crossings:
+    """Gain and phase crossovers of ``L`` sampled on an increasing grid ``omega_rad_s`` > 0.
+
+    Between neighbouring samples ``ln |L|`` and the unwrapped phase are taken linear in
+    ``ln w`` (exact for ``k s^n``; docs/remedies.md, Loop margins): a crossing lies in an
+    interval whose end values straddle the level, at the linear root, and the other
+    quantity is read there on the same line. The grid must resolve every turn (the
+    phase moves < 180 deg per step).
+    """
+    w = np.asarray(omega_rad_s, dtype=float)
+    x = np.log(w)
+    with np.errstate(divide="ignore"):
+        level = np.log(np.abs(loop_gain))
+    turns = (np.unwrap(np.angle(loop_gain)) + np.pi) / (2 * np.pi)  # -180 deg: an integer
+
+    def at(t, i, y):
+        return y[i] + t * (y[i + 1] - y[i])
+
+    i = np.flatnonzero((level[:-1] > 0) != (level[1:] > 0))
+    t = level[i] / (level[i] - level[i + 1])
+    pm = np.remainder(360 * at(t, i, turns) - 180.0, 360.0) - 180.0
+    wc = np.exp(at(t, i, x))
+    j = np.flatnonzero(np.floor(turns[:-1]) != np.floor(turns[1:]))
+    m = np.maximum(np.floor(turns[j]), np.floor(turns[j + 1]))
+    u = (m - turns[j]) / (turns[j + 1] - turns[j])
+    with np.errstate(over="ignore"):
+        gm = np.exp(-at(u, j, level))
+    return Crossings(gain_crossover_rad_s=wc, phase_margin_deg=pm,
+                     phase_crossover_rad_s=np.exp(at(u, j, x)), gain_margin=gm)
+
+
+@dataclass(frozen=True)
 class LoopResult:
     """The closed loop on one axis.
 
@@ -199,15 +253,11 @@ def close_loop(plant: np.ndarray, k: np.ndarray, frequency_hz: np.ndarray) -> Lo
     closed = p_tg - (p_tf * (k * sensitivity)[:, None])[:, :, None] * p_yg[:, None, :]
     noise = -(p_tf * (k * sensitivity)[:, None])
     omega = angular_frequency(frequency_hz)
-    import control  # loads late: 1.4 s of start-up for every other command
-
-    gms, pms, _, _, wgcs, _ = control.stability_margins(control.frd(loop, omega),
-                                                        returnall=True)
+    cross = crossings(loop, omega)
     # Over every crossing: the smallest factor > 1 by which the gain can grow before a
     # phase crossing reaches -1 (a crossing with |L| > 1 there is a conditionally stable
-    # loop's, which `stable` judges), and the smallest phase distance to -180 deg
-    # (python-control signs a crossing above -180 deg + 180 as negative).
-    gms = np.asarray(gms, dtype=float)
+    # loop's, which `stable` judges), and the smallest phase distance to -180 deg.
+    gms, pms, wgcs = cross.gain_margin, cross.phase_margin_deg, cross.gain_crossover_rad_s
     gm = float(np.min(gms[gms > 1])) if np.any(gms > 1) else np.inf
     reduction = float(np.max(gms[gms < 1])) if np.any(gms < 1) else np.nan
     k_pm = int(np.argmin(np.abs(pms))) if len(pms) else None
