@@ -150,26 +150,39 @@ def fit_command(
             _fit_jointly(run.staging, Model(params, f_ip), measurements, averages, name,
                          mistakes, max_effects, run.path(f"fit.{figure_format}"))
             return
-        stop = decisive(mistakes[0])  # misread data: refitted, no effect searched
-        result = fit_measurement(Model(params, f_ip), entry.measurement,
-                                 averages=entry.averages or averages,
-                                 max_effects=0 if stop else max_effects,
-                                 progress=stage_reporter(f"hamsas fit {measured.name}"))
-        if stop:
-            result = misread(result, stop_reason([(Path(entry.path).name, stop)]))
-        notes = {"measurement_set": measurements.source if inputs[0][0] == "set" else None,
-                 "input": entry.input_dof, "likely_input_mistakes": _mistakes(mistakes[0]),
-                 "effects_searched": stop is None and max_effects > 0}
-        written = write_fit(run.staging, result, entry.path, name, notes)
-        verdict = result.verdict.replace("_", " ") + (
-            f" ({', '.join(result.effects)})" if result.effects else "")
-        save_figure(plots.plot_fit(result, f"fit of {Path(entry.path).name} ({entry.dof}): "
-                                   f"{verdict}"), run.path(f"fit.{figure_format}"))
-        _echo_fit(result, Path(entry.path), entry.dof, mistakes[0], stop is not None)
-        if "fitted.yaml" not in written:
-            typer.echo("fitted.yaml not written: " + (
-                MISREAD_CONFIG if stop else
-                f"the fitted model is no valid config ({fitted_or_refusal(result)[1]})"))
+        _fit_alone(run.staging, Model(params, f_ip), measurements, averages, name,
+                   mistakes[0], max_effects, run.path(f"fit.{figure_format}"),
+                   inputs[0][0] == "set")
+
+
+def _fit_alone(folder: Path, model: Model, measurements: MeasurementSet, averages: int,
+               name: str, mistakes: Sequence[InputMistake], max_effects: int, figure: Path,
+               from_set: bool) -> None:
+    """``hamsas fit FILE`` (or a set of one diagonal entry): the fit, fit.json, fit.h5,
+    fitted.yaml, the figure and the console report. A measurement read wrongly beyond
+    doubt (:func:`~hamsas_cli.fit.input_checks.decisive`) is refitted without its effect
+    search and writes no fitted.yaml."""
+    entry = measurements.entries[0]
+    file = Path(entry.path).name
+    stop = decisive(mistakes)
+    result = fit_measurement(model, entry.measurement, averages=entry.averages or averages,
+                             max_effects=0 if stop else max_effects,
+                             progress=stage_reporter(
+                                 f"hamsas fit {Path(measurements.source).name}"))
+    if stop:
+        result = misread(result, stop_reason([(file, stop)]))
+    notes = {"measurement_set": measurements.source if from_set else None,
+             "input": entry.input_dof, "likely_input_mistakes": _mistakes(mistakes),
+             "effects_searched": stop is None and max_effects > 0}
+    written = write_fit(folder, result, entry.path, name, notes)
+    verdict = result.verdict.replace("_", " ") + (
+        f" ({', '.join(result.effects)})" if result.effects else "")
+    save_figure(plots.plot_fit(result, f"fit of {file} ({entry.dof}): {verdict}"), figure)
+    _echo_fit(result, Path(entry.path), entry.dof, mistakes, stop is not None)
+    if "fitted.yaml" not in written:
+        typer.echo("fitted.yaml not written: " + (
+            MISREAD_CONFIG if stop else
+            f"the fitted model is no valid config ({fitted_or_refusal(result)[1]})"))
 
 
 def _mistakes(mistakes: Sequence[InputMistake]) -> list[dict[str, object]]:
