@@ -37,7 +37,7 @@ from hamsas_cli.fit.input_checks import (
     stop_reason,
 )
 from hamsas_cli.fit.joint import fit_measurements
-from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.knobs import Model, unit_suffix
 from hamsas_cli.fit.loop import fit_measurement
 from hamsas_cli.fit.measurement import MeasurementSet, check_pairs
 from hamsas_cli.fit.plausibility import far_knobs, plausibility_warning
@@ -369,8 +369,7 @@ def _line_text(line) -> str:
 def _value(p, value: float | None = None) -> str:
     """A fitted parameter ``value ± sigma unit`` (its own value when ``value`` is None)."""
     sigma = f" ± {p.uncertainty:.2g}" if math.isfinite(p.uncertainty) else " (unconstrained)"
-    unit = "" if p.unit == "1" else f" {p.unit}"
-    return f"{p.value if value is None else value:.4g}{sigma}{unit}"
+    return f"{p.value if value is None else value:.4g}{sigma}{unit_suffix(p.unit)}"
 
 
 def _echo_fit(result, measured: Path, dof: str, mistakes: Sequence[InputMistake] = (),

@@ -53,7 +53,7 @@ from hamsas_cli.fit.modelfit import (
 from hamsas_cli.fit.noise import scaled_sigma
 from hamsas_cli.fit.plausibility import HeldKnob
 from hamsas_cli.fit.problem import Part, Problem, stacked
-from hamsas_cli.fit.residuals import LINE_SIGMA, MeasurementLine
+from hamsas_cli.fit.residuals import LINE_SIGMA, WEIGHTLESS_SIGMA, MeasurementLine
 from hamsas_cli.fit.rounds import Found, Search, search
 
 Lines = tuple[MeasurementLine, ...]
@@ -221,7 +221,7 @@ def _formed(problem: Problem, fit: ModelFit, modes_of: Modes, declared: Model,
     modes_of = other_modes(baseline.model, problem)
     loose = [k for k, part in enumerate(problem.parts) if not part.coherent]
     if loose:
-        sigma = rescattered(problem, baseline.response, problem.sigma >= LINE_SIGMA / 10)
+        sigma = rescattered(problem, baseline.response, problem.sigma >= WEIGHTLESS_SIGMA)
         problem, scales = _rescaled(problem.with_sigma(sigma), baseline.log_ratio,
                                     [None if k in loose else s for k, s in enumerate(scales)])
         baseline = score(problem, baseline.label, baseline.effects, baseline.model,

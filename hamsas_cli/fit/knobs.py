@@ -113,6 +113,12 @@ class Knob:
         return np.exp(x) if self.log else np.asarray(x, dtype=float)
 
 
+def unit_suffix(unit: str) -> str:
+    """`` <unit>`` to print after a knob's value, or "" for a dimensionless one (unit
+    ``"1"``: a quality factor, a gain)."""
+    return "" if unit in ("", "1") else f" {unit}"
+
+
 LEG_TRANSVERSE_INERTIA = "ip.inertia_kg_m2.xx_yy"
 """Knob: the IP legs' pitch and roll inertia about their centre of mass (``xx``, ``yy``)
 scaled together, their ratio kept; its value is their geometric mean [kg m^2] (an

@@ -133,6 +133,15 @@ def _bands(problem: Problem, r: np.ndarray, modes_of: Modes
     return tuple(bands), wide
 
 
+def counted_residuals(problem: Problem) -> float:
+    """How many residuals the chi^2 test and the BIC count: two (magnitude, phase) per
+    point with a standard error below :data:`~hamsas_cli.fit.residuals.WEIGHTLESS_SIGMA`
+    (a measurement line's, an isolated point's or a weightless coherence's do not count).
+    Every normalised residual has unit variance whatever its weight, so it is this count,
+    not Kish's effective number (which measures how unequal the weights are)."""
+    return 2 * float(np.count_nonzero(problem.sigma < WEIGHTLESS_SIGMA))
+
+
 def no_weighted_points(source: str, points: int) -> str:
     """The line refusing a measurement none of whose ``points`` has weight left."""
     return (f"{source}: none of its {points} points left with weight (each a measurement "
@@ -163,11 +172,7 @@ def score(problem: Problem, label: str, effects: tuple[Effect, ...], model: Mode
     r = problem.log_ratio(response)
     z = problem.weighted(r)
     chi2 = float(z @ z)
-    # Every normalised residual has unit variance whatever its weight, so the chi^2 test
-    # counts the residuals (two per point), not Kish's effective number (which measures
-    # how unequal the weights are); a measurement line's points (sigma LINE_SIGMA) do not
-    # count.
-    n = 2 * float(np.count_nonzero(problem.sigma < WEIGHTLESS_SIGMA))
+    n = counted_residuals(problem)
     if n == 0:  # (a measurement is refused before: require_weighted_points)
         raise DataError(no_weighted_points(problem.parts[0].source, len(problem.sigma)))
     w, wp = 1 / problem.sigma**2, 1 / problem.phase_sigma**2

@@ -26,10 +26,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from hamsas_cli.errors import ModelError
-from hamsas_cli.fit.knobs import Knob
-from hamsas_cli.fit.modelfit import ModelFit, Modes, fit_model
+from hamsas_cli.fit.knobs import Knob, unit_suffix
+from hamsas_cli.fit.modelfit import ModelFit, Modes, counted_residuals, fit_model
 from hamsas_cli.fit.problem import Problem
-from hamsas_cli.fit.residuals import LINE_SIGMA
 
 PLAUSIBLE_FACTOR: dict[str, float] = {
     "frequency": 2.0,
@@ -91,7 +90,7 @@ class FarKnob:
     @property
     def text(self) -> str:
         """``little_pendulum.length_m 0.03 -> 0.0044 m (0.15x declared)``."""
-        unit = "" if self.unit in ("", "1") else f" {self.unit}"  # (a quality factor: none)
+        unit = unit_suffix(self.unit)
         return (f"{self.name} {self.declared:.3g} -> {self.fitted:.3g}{unit} "
                 f"({self.ratio:.2g}x declared)")
 
@@ -176,7 +175,7 @@ class HeldKnob:
     def text(self) -> str:
         """``gas.vertical.notch_frequency_hz held at 20 Hz (fitted 500 Hz, at its bound;
         held costs chi^2 0.31 < 7.1)``."""
-        unit = "" if self.unit in ("", "1") else f" {self.unit}"
+        unit = unit_suffix(self.unit)
         why = ("at its bound, the model not at the noise" if self.cost > self.price else
                f"held costs chi^2 {self.cost:.2g} < {self.price:.2g}")
         where = ", at its bound" if self.at_bound and self.cost <= self.price else ""
@@ -214,7 +213,7 @@ def held_at_declared(problem: Problem, fit: ModelFit, knobs: Sequence[Knob],
     n_knobs = len(knobs)  # a held knob still counts: the rounds free it again
     if fit.effects:
         return fit, knobs, ()
-    n = 2.0 * np.count_nonzero(problem.sigma < LINE_SIGMA / 10)
+    n = counted_residuals(problem)
     held: list[HeldKnob] = []
     tried: set[str] = set()
     while True:

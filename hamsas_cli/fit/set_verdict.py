@@ -25,7 +25,7 @@ import numpy as np
 from hamsas_cli.config.edits import updated
 from hamsas_cli.fit.forms import problem_forms
 from hamsas_cli.fit.joint import JointFit, fit_measurements, part_fits
-from hamsas_cli.fit.knobs import Model
+from hamsas_cli.fit.knobs import Model, unit_suffix
 from hamsas_cli.fit.measurement import MeasurementSet
 from hamsas_cli.fit.modelfit import ModelFit
 from hamsas_cli.fit.parallel import parallel
@@ -62,7 +62,7 @@ class Disagreement:
     @property
     def description(self) -> str:
         """One line: the knob and each file's value ± σ."""
-        unit = "" if self.unit in ("", "1") else f" {self.unit}"
+        unit = unit_suffix(self.unit)
         each = ", ".join(f"{file} {v:.6g} ± {s:.2g}{unit}" for file, v, s in self.values)
         return f"{self.knob}: {each} (single fits {self.separation:.3g} σ apart)"
 

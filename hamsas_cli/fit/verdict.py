@@ -115,8 +115,9 @@ def refusal(score: CandidateScore, model: ModelFit, frequency_hz: np.ndarray) ->
         why = implausible(effect, fit, frequency_hz)
         if why:
             return why
-    if len(score.effects) == 1 and vanished(score.effect, fit):
-        return vanished(score.effect, fit)
+    gone = vanished(score.effect, fit) if len(score.effects) == 1 else ""
+    if gone:
+        return gone
     worse = worse_error(model, fit)
     if worse:
         return worse
