@@ -182,15 +182,17 @@ class Paused:
     there, never after a guessed delay, so it can neither miss the point nor pass because
     the run ended first."""
 
-    def __init__(self, args: list[str], point: str, cwd: Path, pixels: bool = True) -> None:
-        """``pixels=False``: figures saved empty (:func:`hamsas_argv`)."""
+    def __init__(self, args: list[str], point: str, cwd: Path, pixels: bool = True,
+                 argv: list[str] | None = None) -> None:
+        """``pixels=False``: figures saved empty (:func:`hamsas_argv`); ``argv``: another
+        start of the command line (an entry point with something patched first)."""
         import subprocess
 
         from hamsas_cli.interrupt import PAUSE_ENV
 
         self.point = point
         self.process = subprocess.Popen(
-            [*hamsas_argv(pixels), *args], cwd=cwd, text=True,
+            [*(argv or hamsas_argv(pixels)), *args], cwd=cwd, text=True,
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True,
             env={**os.environ, "MPLBACKEND": "Agg", PAUSE_ENV: point})
         self.marker = f"hamsas: test: paused at {point}\n"

@@ -142,6 +142,40 @@ def _deaf_to(pid: int, signums: set[int]) -> bool:
     return all((masks["SigBlk"] | masks["SigIgn"]) >> (s - 1) & 1 for s in signums)
 
 
+LOADED_POOL_END_MAIN = """
+import sys, threading, time
+import multiprocessing.resource_tracker as resource_tracker
+import multiprocessing.synchronize as synchronize
+import multiprocessing.util as util
+from hamsas_cli.__main__ import main
+
+def release(name, _release=synchronize.SemLock._cleanup):
+    if threading.current_thread() is not threading.main_thread():
+        synchronize.sem_unlink(name)  # preempted between unlinking and telling the tracker
+        time.sleep(0.3)
+        resource_tracker.unregister(name, "semaphore")
+    else:
+        _release(name)
+
+def run_finalizers(minpriority=None, _run=util._run_finalizers):
+    if minpriority == 0:
+        time.sleep(0.3)  # preempted before it releases the pool's semaphores
+    _run(minpriority)
+
+synchronize.SemLock._cleanup = staticmethod(release)
+util._run_finalizers = run_finalizers
+sys.argv[0] = "hamsas"
+main()
+"""
+"""``python -c`` text of the ``hamsas`` entry with the pool's end slowed as a loaded
+machine may: the main thread late to release the pool's named semaphores, and another
+thread that releases one slow between its two steps. On a busy machine the run once
+printed the resource tracker's "leaked semaphore" and "No such file" lines after its
+own: the pool's manager thread, the semaphores' last holder once the pool was shut down,
+released one as it ended, and the run exited in between (montecarlo/scaleout.py
+``_terminate``). Only wall time is added (0.6 s), no CPU."""
+
+
 @pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
 @pytest.mark.parametrize(("signum", "code", "word"), SIGNALS)
 def test_a_signal_while_the_pool_starts_is_one_line(tmp_path, signum, code, word):
@@ -151,10 +185,11 @@ def test_a_signal_while_the_pool_starts_is_one_line(tmp_path, signum, code, word
     pool's start, every process of the run (the run, the resource tracker, the forkserver,
     the workers still importing) now blocks or ignores both; the signal to the whole
     group, as a terminal sends it, gives the code and one line, and leaves no process and
-    no file."""
+    no file. The pool's end runs as on a loaded machine (:data:`LOADED_POOL_END_MAIN`),
+    where the tracker's lines used to follow the run's one."""
     args = ["montecarlo", "-n", "4", "--chunk", "2", "--workers", "2", "--points", "50",
             "--out", "mc"]
-    run = Paused(args, "pool", tmp_path)
+    run = Paused(args, "pool", tmp_path, argv=[sys.executable, "-c", LOADED_POOL_END_MAIN])
     processes = _session(run.process.pid)
     assert len(processes) >= 4, processes  # the run, tracker, forkserver, a worker at least
     deaf = {pid: _deaf_to(pid, {signal.SIGINT, signal.SIGTERM}) for pid in processes}

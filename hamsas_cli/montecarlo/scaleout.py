@@ -95,14 +95,23 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
     """Cancel what has not started and kill the workers (their chunks are lost anyway);
     then release the pool's named semaphores, which the interpreter's exit hooks (skipped
     by an interrupted run) would have released, else the resource tracker reports them as
-    "leaked" after the run's last line."""
+    "leaked" after the run's last line.
+
+    The semaphores are released here, in this thread, before the exit: their queues are
+    held until then. ``shutdown(wait=False)`` drops the executor's references, which left
+    the pool's manager thread the last holder: ending, it freed the queues, and a
+    semaphore's finalizer ran in that thread, unlinking the name and then telling the
+    tracker. An exit in between (under load) left the tracker with a name already
+    unlinked: its "leaked semaphore" and "No such file" lines after the run's own."""
     processes = list(getattr(pool, "_processes", {}).values())  # the executor's own list
+    queues = [getattr(pool, name, None) for name in ("_call_queue", "_result_queue")]
     pool.shutdown(wait=False, cancel_futures=True)
     for process in processes:
         process.kill()
     for process in processes:
         process.join(timeout=5)
     multiprocessing.util._run_finalizers(0)  # what multiprocessing's atexit hook runs first
+    del queues  # (their finalizers have run: freed anywhere now, they release nothing)
 
 
 @contextlib.contextmanager
