@@ -36,7 +36,7 @@ Pure: arrays and parameters in, arrays out.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -52,11 +52,13 @@ from hamsas_cli.model.assembly import (
     summed_rows,
     table_output,
 )
-from hamsas_cli.model.elements import Term, all_elements
+from hamsas_cli.model.elements import Term, TermArrays, all_elements, term_arrays
 from hamsas_cli.model.extensions import (
     STANDARD_PARTS,
+    PartTerms,
+    carried_rows,
+    carrying,
     effect_terms,
-    extended_rows,
     extended_terms,
     model_coordinates,
 )
@@ -65,7 +67,6 @@ from hamsas_cli.solve.kernel import angular_frequency, dynamic_stiffness_of
 
 Build = Callable[[np.ndarray], Model]
 """Parameter vector (the fitter's coordinates) -> the model (params, IP frequency [Hz])."""
-Part = Callable[[Parameters, float], list[Term]]
 
 DIFF_STEP = 1e-6
 """Relative step of the matrices' finite difference, ``h = 1e-6 max(1, |x|)``."""
@@ -75,10 +76,11 @@ DIFF_STEP = 1e-6
 class _Part:
     """One part of the model: its terms over the model's coordinates when called (the
     standard ones ``carried`` there by :func:`~hamsas_cli.model.extensions.extended_terms`),
-    and its matrices straight from the rows (:meth:`matrices`)."""
+    and its matrices straight from its term arrays (:meth:`matrices`)."""
 
-    make: Part
+    make: PartTerms
     carried: bool
+    _rows: dict = field(default_factory=dict, compare=False, repr=False)
 
     def __call__(self, params: Parameters, ip_frequency_hz: float) -> list[Term]:
         terms = self.make(params, ip_frequency_hz)
@@ -87,11 +89,26 @@ class _Part:
     def matrices(self, params: Parameters, ip_frequency_hz: float, n: int) -> np.ndarray:
         """``(4, n, n)`` the part's mass, stiffness, damping and loss, as
         :func:`~hamsas_cli.model.assembly.summed_matrices` of its terms gives them (the
-        same products), without making the carried terms."""
-        terms = self.make(params, ip_frequency_hz)
-        rows = (extended_rows(params, terms) if self.carried
-                else np.array([t.row for t in terms]).reshape(len(terms), n))
-        return summed_rows([t.matrix for t in terms], [t.coefficient for t in terms], rows, n)
+        same products), without making a term."""
+        arrays = self.make.arrays(params, ip_frequency_hz)
+        rows = self._carried(params, arrays) if self.carried else arrays.rows
+        return summed_rows(arrays.matrices, arrays.coefficients, rows, n)
+
+    def _carried(self, params: Parameters, arrays: TermArrays) -> np.ndarray:
+        """The arrays' rows carried to the model's coordinates
+        (:func:`~hamsas_cli.model.extensions.carried_rows`), kept for the rows (an
+        element's rows are the same array while its geometry is) and the carrying."""
+        carry = carrying(params)
+        if carry is None:
+            return arrays.rows
+        key = (id(arrays.rows), carry)
+        kept = self._rows.get(key)
+        if kept is None or kept[0] is not arrays.rows:
+            if len(self._rows) > 64:
+                self._rows.clear()
+            kept = self._rows[key] = (arrays.rows,
+                                      carried_rows(carry, arrays.elements, arrays.rows))
+        return kept[1]
 
 
 def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, _Part]]:
@@ -103,12 +120,15 @@ def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, _
     model's coordinates; then the effects' own elements. Each part is called for its terms,
     or asked for its ``matrices(params, ip_frequency_hz, n)`` (``(4, n, n)``).
     """
-    names = [t.element for _, part in STANDARD_PARTS for t in part(params, ip_frequency_hz)]
-    standard: Sequence[tuple[str, Part]] = STANDARD_PARTS
+    names = [e for _, part in STANDARD_PARTS
+             for e in part.arrays(params, ip_frequency_hz).elements]
+    standard: Sequence[tuple[str, PartTerms]] = STANDARD_PARTS
     if names != [t.element for t in all_elements(params, ip_frequency_hz)]:
-        standard = (("all_elements", all_elements),)
+        standard = (("all_elements", PartTerms(lambda p, f_ip: term_arrays(
+            all_elements(p, f_ip), len(dofs.ALL_COORDINATES)))),)
+    effects = PartTerms(lambda p, f_ip: term_arrays(effect_terms(p), len(model_coordinates(p))))
     return [(name, _Part(part, True)) for name, part in standard] + [
-        ("effects", _Part(lambda p, f_ip: effect_terms(p), False))]
+        ("effects", _Part(effects, False))]
 
 
 _DRIVEN_CACHE: dict[bytes, np.ndarray] = {}

@@ -9,6 +9,7 @@ motion. The ground enters as prescribed base motion (docs/model.md).
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
@@ -222,24 +223,32 @@ def summed_matrices(terms: Sequence[Term], n: int) -> dict[str, np.ndarray]:
     return dict(zip(MATRIX_KINDS, stack, strict=True))
 
 
-def summed_rows(matrix: Sequence[str], coefficient: Sequence[float], rows: np.ndarray, n: int
-                ) -> np.ndarray:
+def summed_rows(matrix: Sequence[str], coefficient: Sequence[float] | np.ndarray,
+                rows: np.ndarray, n: int) -> np.ndarray:
     """``sum coefficient J^T J`` per matrix kind of terms given as arrays: each term's
     matrix (``"mass"``, ...), coefficient and row ``J`` (``rows``, ``(n_terms, n)``), as one
     product per kind. Returns ``(4, n, n)`` in :data:`MATRIX_KINDS` order, each exactly
     symmetric."""
     out = np.zeros((len(MATRIX_KINDS), n, n))
-    chosen: dict[str, list[int]] = {kind: [] for kind in MATRIX_KINDS}
-    for i, kind in enumerate(matrix):  # the terms of each kind, in order
-        chosen[kind].append(i)
-    for k, kind in enumerate(MATRIX_KINDS):
-        if not chosen[kind]:
+    coefficient = np.asarray(coefficient, dtype=float)
+    for k, chosen in enumerate(kind_groups(tuple(matrix))):  # the terms of each kind
+        if not len(chosen):
             continue
-        r = rows[chosen[kind]]
-        c = np.array([coefficient[i] for i in chosen[kind]])
+        r = rows[chosen]
+        c = coefficient[chosen]
         product = r.T @ (c[:, None] * r)
         out[k] = (product + product.T) / 2  # exactly symmetric despite BLAS order
     return out
+
+
+@functools.lru_cache(maxsize=256)
+def kind_groups(matrix: tuple[str, ...]) -> tuple[np.ndarray, ...]:
+    """The indices of the terms of each matrix kind (``matrix``: each term's), in order,
+    per kind of :data:`MATRIX_KINDS` (cached: an element's kinds are its structure's)."""
+    chosen: dict[str, list[int]] = {kind: [] for kind in MATRIX_KINDS}
+    for i, kind in enumerate(matrix):
+        chosen[kind].append(i)
+    return tuple(np.array(chosen[kind], dtype=int) for kind in MATRIX_KINDS)
 
 
 def table_output(coordinates: Sequence[str]) -> np.ndarray:

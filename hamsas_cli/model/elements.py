@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal, NamedTuple
 
@@ -65,6 +66,82 @@ class Term(NamedTuple):
     coefficient: float
     row: np.ndarray
     reference_angular_frequency: float | None = None
+
+
+class TermArrays(NamedTuple):
+    """Energy terms as arrays, in their order: what a list of :class:`Term` holds one by
+    one. The matrices are summed straight from these
+    (:func:`hamsas_cli.model.assembly.summed_rows`), without a Term each (the fitter's
+    inner loop); :meth:`terms` makes the Terms (provenance).
+
+    Attributes
+    ----------
+    elements, matrices : tuple of str
+        Each term's element name and matrix (:class:`Term`).
+    coefficients : (m,) float ndarray
+        Each term's coefficient (:class:`Term`).
+    rows : (m, n_coordinates) float ndarray
+        Each term's row; read-only, shared by the calls of an element at the same geometry.
+    references : (m,) float ndarray
+        Each term's reference angular frequency [rad/s], NaN where it has none.
+    """
+
+    elements: tuple[str, ...]
+    matrices: tuple[Matrix, ...]
+    coefficients: np.ndarray
+    rows: np.ndarray
+    references: np.ndarray
+
+    def terms(self) -> list[Term]:
+        """The terms, one :class:`Term` each."""
+        references = [None if w != w else w for w in self.references.tolist()]  # NaN: none
+        return list(map(Term, self.elements, self.matrices, self.coefficients.tolist(),
+                        self.rows, references))
+
+
+def term_arrays(terms: Sequence[Term], n: int) -> TermArrays:
+    """``terms`` (rows over ``n`` coordinates) as :class:`TermArrays`."""
+    return TermArrays(
+        tuple(t.element for t in terms), tuple(t.matrix for t in terms),
+        np.array([t.coefficient for t in terms], dtype=float).reshape(len(terms)),
+        np.array([t.row for t in terms], dtype=float).reshape(len(terms), n),
+        np.array([math.nan if t.reference_angular_frequency is None
+                  else t.reference_angular_frequency for t in terms], dtype=float))
+
+
+@dataclass(frozen=True, eq=False)
+class _Layout:
+    """Which terms an element makes and in what order (its structure: what is switched on),
+    each term's row, coefficient and reference frequency given as its index into the
+    element's candidates (rows, coefficients, reference frequencies: fixed arrays of
+    the element's quantities, whatever is on). Made once per structure (cached)."""
+
+    elements: tuple[str, ...]
+    matrices: tuple[Matrix, ...]
+    row: np.ndarray
+    coefficient: np.ndarray
+    reference: np.ndarray  # -1: the last candidate, NaN (none)
+
+    @classmethod
+    def of(cls, slots: Sequence[tuple[str, Matrix, int, int, int]]) -> _Layout:
+        """From each term's (element, matrix, row, coefficient, reference) in order."""
+        names, matrices, row, coefficient, reference = zip(*slots, strict=True) if slots else (
+            (), (), (), (), ())
+        return cls(tuple(names), tuple(matrices), np.array(row, dtype=int),
+                   np.array(coefficient, dtype=int), np.array(reference, dtype=int))
+
+    def rows(self, candidates: np.ndarray) -> np.ndarray:
+        """Each term's row from the candidate rows, read-only."""
+        rows = candidates[self.row]
+        rows.flags.writeable = False
+        return rows
+
+    def arrays(self, rows: np.ndarray, coefficients: np.ndarray, references: Sequence[float]
+               ) -> TermArrays:
+        """The terms, from their rows (:meth:`rows`) and the candidate coefficients and
+        reference frequencies."""
+        return TermArrays(self.elements, self.matrices, np.asarray(coefficients)[self.coefficient],
+                          rows, np.array([*references, math.nan])[self.reference])
 
 
 # --------------------------------------------------------------------------- kinematics
@@ -125,40 +202,89 @@ def body_rotation(body: str, axis: int) -> np.ndarray:
     return row
 
 
+SPRING_PARTS: tuple[tuple[str, Matrix], ...] = (
+    ("spring", "stiffness"), ("dashpot", "damping"), ("loss", "loss"))
+"""The terms of a spring (:func:`_spring_terms`), each on when :func:`spring_form` says."""
+
+
+def _viscous_share(damping: Damping) -> float:
+    """The share of the loss ``1/Q`` a dashpot carries (the rest: a loss stiffness)."""
+    return (1.0 if damping.type == "viscous" else 0.0 if damping.type == "hysteretic"
+            else damping.viscous_fraction)
+
+
+def spring_form(damping: Damping | None) -> tuple[bool, bool, bool]:
+    """Which of :data:`SPRING_PARTS` a spring with ``damping`` has: the spring always, a
+    dashpot for a viscous share, a loss stiffness for the rest (none when lossless)."""
+    if damping is None or not math.isfinite(damping.quality_factor):
+        return True, False, False
+    viscous = _viscous_share(damping)
+    return True, viscous > 0, viscous < 1
+
+
+def spring_coefficients(stiffness: np.ndarray | float, damping: Damping | None,
+                        omega_ref: float) -> tuple:
+    """``(k, c, k'')``: a spring's stiffness, its dashpot ``c = v k / (Q omega_ref)``
+    [N s/m] (a loss angle ``v/Q`` at ``omega_ref``) and its loss stiffness
+    ``k'' = (1 - v) k / Q`` [N/m], ``v`` the viscous share (docs/model.md, "Damping");
+    elementwise for an array of stiffnesses. The losses are 0 without a finite Q (and
+    then off: :func:`spring_form`)."""
+    if damping is None or not math.isfinite(damping.quality_factor):
+        return stiffness, 0.0 * stiffness, 0.0 * stiffness
+    viscous = _viscous_share(damping)
+    return (stiffness, viscous * stiffness / (damping.quality_factor * omega_ref),
+            (1 - viscous) * stiffness / damping.quality_factor)
+
+
 def _spring_terms(
     element: str, elongation: np.ndarray, stiffness: float, damping: Damping | None,
     omega_ref: float,
 ) -> list[Term]:
     """A linear spring of stiffness ``k`` on ``elongation``, with its loss."""
-    terms = [Term(element + ".spring", "stiffness", stiffness, elongation)]
-    if damping is None or not math.isfinite(damping.quality_factor):
-        return terms
-    viscous = (1.0 if damping.type == "viscous" else 0.0 if damping.type == "hysteretic"
-               else damping.viscous_fraction)
-    if viscous > 0:  # a dashpot with loss angle viscous/Q at omega_ref
-        c = viscous * stiffness / (damping.quality_factor * omega_ref)
-        terms.append(Term(element + ".dashpot", "damping", c, elongation))
-    if viscous < 1:  # a loss stiffness with the rest of it, at every frequency
-        terms.append(Term(element + ".loss", "loss",
-                          (1 - viscous) * stiffness / damping.quality_factor,
-                          elongation, reference_angular_frequency=omega_ref))
-    return terms
+    coefficients = spring_coefficients(stiffness, damping, omega_ref)
+    return [Term(f"{element}.{name}", matrix, c, elongation,
+                 omega_ref if matrix == "loss" else None)
+            for (name, matrix), on, c in zip(SPRING_PARTS, spring_form(damping), coefficients,
+                                             strict=True) if on]
 
 
-def _rigid_body_terms(
+def _spring_slots(element: str, form: tuple[bool, ...], row: int, coefficient: int,
+                  others: int, reference: int) -> list[tuple[str, Matrix, int, int, int]]:
+    """The layout of a spring (:func:`_spring_terms`): its terms on ``row``, the spring's
+    coefficient at ``coefficient``, its dashpot's and loss's at ``coefficient + others``
+    and ``+ 2 others`` (:func:`spring_coefficients`, stacked), the loss's reference
+    frequency at ``reference``."""
+    return [(f"{element}.{name}", matrix, row, coefficient + j * others,
+             reference if matrix == "loss" else -1)
+            for j, ((name, matrix), on) in enumerate(zip(SPRING_PARTS, form, strict=True))
+            if on]
+
+
+def _rigid_body_arrays(
     element: str, body: str, mass_kg: float, inertia_kg_m2: tuple[float, float, float] | None,
     centre_m: np.ndarray,
-) -> list[Term]:
+) -> TermArrays:
     """Kinetic energy of a rigid body: mass on its centre, principal inertias on its rotations."""
-    centre = point_displacements(body, centre_m)
-    terms = [Term(element + ".mass", "mass", mass_kg, centre[k]) for k in range(3)]
-    if inertia_kg_m2 is not None:
-        terms += [
-            Term(element + ".inertia", "mass", inertia_kg_m2[k], body_rotation(body, k))
-            for k in range(3)
-            if inertia_kg_m2[k] > 0
-        ]
-    return terms
+    inertia = (0.0, 0.0, 0.0) if inertia_kg_m2 is None else inertia_kg_m2
+    layout = _rigid_body_layout(element, tuple(i > 0 for i in inertia))
+    rows = _rigid_body_rows(body, np.asarray(centre_m, dtype=float).tobytes(), layout)
+    return layout.arrays(rows, np.array([mass_kg, *inertia], dtype=float), ())
+
+
+@functools.lru_cache(maxsize=64)
+def _rigid_body_layout(element: str, spinning: tuple[bool, ...]) -> _Layout:
+    """Candidates: rows the centre's x, y, z then the rotations; coefficients the mass
+    then the three inertias."""
+    return _Layout.of([(element + ".mass", "mass", k, 0, -1) for k in range(3)]
+                      + [(element + ".inertia", "mass", 3 + k, 1 + k, -1)
+                         for k in range(3) if spinning[k]])
+
+
+@functools.lru_cache(maxsize=256)
+def _rigid_body_rows(body: str, centre: bytes, layout: _Layout) -> np.ndarray:
+    rotations = [body_rotation(body, k) for k in range(3)]
+    return layout.rows(np.vstack([point_displacements(body, np.frombuffer(centre)),
+                                  *rotations]))
 
 
 def corners(spacing_x_m: float, spacing_y_m: float) -> np.ndarray:
@@ -209,12 +335,17 @@ def wand_design(direction: GASDirection, payload_mass_kg: float) -> WandDesign:
 
 
 # --------------------------------------------------------------------------- elements
-def optical_table(p: Parameters) -> list[Term]:
+def optical_table_terms(p: Parameters) -> TermArrays:
     """The optical table: rigid body, centre of mass at the origin (plus its offset)."""
     t = p.optical_table
     inertia = (t.inertia_kg_m2.xx, t.inertia_kg_m2.yy, t.inertia_kg_m2.zz)
-    return _rigid_body_terms("optical_table", "table", t.mass_kg, inertia,
-                             np.asarray(t.centre_of_mass_offset_m, dtype=float))
+    return _rigid_body_arrays("optical_table", "table", t.mass_kg, inertia,
+                              np.asarray(t.centre_of_mass_offset_m, dtype=float))
+
+
+def optical_table(p: Parameters) -> list[Term]:
+    """:func:`optical_table_terms` as Terms."""
+    return optical_table_terms(p).terms()
 
 
 def gas_positions(p: Parameters) -> np.ndarray:
@@ -227,16 +358,21 @@ def ip_positions(p: Parameters) -> np.ndarray:
     return corners(p.ip.spacing_x_m, p.ip.spacing_y_m) + np.asarray(p.ip.position_offset_m)
 
 
-def spring_box(p: Parameters) -> list[Term]:
+def spring_box_terms(p: Parameters) -> TermArrays:
     """The spring box (GAS frame): x, y, yaw free; its roll/pitch inertia is not in the
     table and would multiply ground coordinates only, so it is left out."""
     b = p.spring_box
-    return _rigid_body_terms(
+    return _rigid_body_arrays(
         "spring_box", "spring_box", b.mass_kg, (0.0, 0.0, b.inertia_zz_kg_m2), np.zeros(3)
     )
 
 
-def gas_filters(p: Parameters) -> list[Term]:
+def spring_box(p: Parameters) -> list[Term]:
+    """:func:`spring_box_terms` as Terms."""
+    return spring_box_terms(p).terms()
+
+
+def gas_filter_terms(p: Parameters) -> TermArrays:
     """Four GAS filters: three orthogonal springs and three wands each (T060037 sec. 2.1).
 
     Spring ``i`` along axis ``d`` joins the spring-box point to the table point at
@@ -246,26 +382,62 @@ def gas_filters(p: Parameters) -> list[Term]:
     and with the box across it.
     """
     payload = p.optical_table.mass_kg / N_FILTERS
-    designs = {"horizontal": wand_design(p.gas.horizontal, payload),
-               "vertical": wand_design(p.gas.vertical, payload)}
-    terms: list[Term] = []
-    for i, pos in enumerate(gas_positions(p)):
-        u_table, u_box = axis_displacements("table", pos), axis_displacements("spring_box", pos)
+    h, v = p.gas.horizontal, p.gas.vertical
+    designs = (wand_design(h, payload), wand_design(v, payload))
+    layout = _gas_layout(spring_form(h.damping), spring_form(v.damping),
+                         h.counterweight_mass_kg > 0, v.counterweight_mass_kg > 0)
+    rows = _gas_rows(gas_positions(p).tobytes(), designs[0].arm_ratio, designs[1].arm_ratio,
+                     layout)
+    scale = p.gas.stiffness_scale
+    # (filter, axis): the direction's spring times the filter's scale, then its losses
+    k = (np.array([scale.horizontal, scale.horizontal, scale.vertical], dtype=float).T
+         * np.array([designs[0].stiffness_n_m] * 2 + [designs[1].stiffness_n_m]))
+    losses = [spring_coefficients(k[:, a], d.damping, 2 * math.pi * d.frequency_hz)
+              for a, d in enumerate((h, h, v))]
+    spring = np.array([[loss[j] for loss in losses] for j in range(3)])  # (3, axis, filter)
+    coefficients = np.concatenate([spring.transpose(0, 2, 1).ravel(),
+                                   [h.counterweight_mass_kg, v.counterweight_mass_kg]])
+    return layout.arrays(rows, coefficients, [2 * math.pi * h.frequency_hz,
+                                              2 * math.pi * v.frequency_hz])
+
+
+@functools.lru_cache(maxsize=64)
+def _gas_layout(horizontal: tuple[bool, ...], vertical: tuple[bool, ...], wand_h: bool,
+                wand_v: bool) -> _Layout:
+    """Candidates: rows the 12 springs (filter, axis) then the 36 counterweights'
+    (filter, axis, direction); coefficients the springs, dashpots, losses (12 each) then
+    the two counterweight masses; references the two directions' angular frequencies."""
+    slots: list[tuple[str, Matrix, int, int, int]] = []
+    for i in range(N_FILTERS):
         for axis in range(3):
-            kind = "vertical" if axis == 2 else "horizontal"
-            direction, design = getattr(p.gas, kind), designs[kind]
-            scale = getattr(p.gas.stiffness_scale, kind)[i]
+            vertical_axis = axis == 2
             name = f"gas[{i}].{'xyz'[axis]}"
-            terms += _spring_terms(name, u_table[axis] - u_box[axis],
-                                   scale * design.stiffness_n_m,
-                                   direction.damping, 2 * math.pi * direction.frequency_hz)
-            m_c = direction.counterweight_mass_kg
-            if m_c > 0:
-                r = design.arm_ratio
-                for k in range(3):
-                    row = (1 + r) * u_box[k] - r * u_table[k] if k == axis else u_box[k].copy()
-                    terms.append(Term(name + ".wand_counterweight", "mass", m_c, row))
-    return terms
+            spring = 3 * i + axis
+            slots += _spring_slots(name, vertical if vertical_axis else horizontal, spring,
+                                   spring, 3 * N_FILTERS, int(vertical_axis))
+            if wand_v if vertical_axis else wand_h:
+                slots += [(name + ".wand_counterweight", "mass", 12 + 3 * spring + k,
+                           36 + vertical_axis, -1) for k in range(3)]
+    return _Layout.of(slots)
+
+
+@functools.lru_cache(maxsize=256)
+def _gas_rows(positions: bytes, ratio_h: float, ratio_v: float, layout: _Layout
+              ) -> np.ndarray:
+    """The GAS terms' rows at the filters' positions and the wands' arm ratios."""
+    points = np.frombuffer(positions).reshape(N_FILTERS, 3)
+    table = np.array([axis_displacements("table", pos) for pos in points])  # (4, 3, n)
+    box = np.array([axis_displacements("spring_box", pos) for pos in points])
+    wands = np.repeat(box[:, None], 3, axis=1)  # (filter, axis, direction, n)
+    for axis, r in enumerate((ratio_h, ratio_h, ratio_v)):
+        wands[:, axis, axis] = (1 + r) * box[:, axis] - r * table[:, axis]
+    n = table.shape[-1]
+    return layout.rows(np.concatenate([(table - box).reshape(-1, n), wands.reshape(-1, n)]))
+
+
+def gas_filters(p: Parameters) -> list[Term]:
+    """:func:`gas_filter_terms` as Terms."""
+    return gas_filter_terms(p).terms()
 
 
 @dataclass(frozen=True)
@@ -338,7 +510,7 @@ def ip_design(p: Parameters, ip_frequency_hz: float) -> IPDesign:
     return IPDesign(k_net, k_flex, k_flex * L**2, k_grav, w, a_total, N_LEGS * b_leg)
 
 
-def ip_legs(p: Parameters, ip_frequency_hz: float) -> list[Term]:
+def ip_leg_terms(p: Parameters, ip_frequency_hz: float) -> TermArrays:
     """Four inverted-pendulum legs: flexure at the ground, leg top on the ``ip`` coordinates.
 
     A part at height ``d`` (``delta = d/L``) moves by ``(1 - delta) u_pivot + delta u_top``
@@ -350,34 +522,66 @@ def ip_legs(p: Parameters, ip_frequency_hz: float) -> list[Term]:
     design = ip_design(p, ip_frequency_hz)
     omega_ip = 2 * math.pi * ip_frequency_hz
     parts = leg_parts(p)
-    terms: list[Term] = []
-    for i, pos in enumerate(ip_positions(p)):
-        name = f"ip_leg[{i}]"
-        pivot, top = axis_displacements("ground", pos), axis_displacements("ip", pos)
-        tilt = [-(top[1] - pivot[1]) / L, (top[0] - pivot[0]) / L, body_rotation("ground", 2)]
-        for j, part in enumerate(parts):
-            delta = part.height_m / L
+    layout = _ip_layout(tuple(tuple(i > 0 for i in part.inertia_kg_m2) for part in parts),
+                        spring_form(p.ip.damping))
+    rows = _ip_rows(ip_positions(p).tobytes(), L, tuple(part.height_m for part in parts),
+                    layout)
+    # The loss is attributed to the net restoring stiffness, so that Q is the IP
+    # mode's quality factor (docs/model.md, "Damping").
+    _, dashpot, loss = spring_coefficients(design.net_stiffness_n_m, p.ip.damping, omega_ip)
+    coefficients = np.concatenate([
+        [part.mass_kg for part in parts], [i for part in parts for i in part.inertia_kg_m2],
+        design.flexure_stiffness_n_m * np.array(p.ip.flexure_stiffness_scale, dtype=float),
+        [-design.gravity_antispring_n_m, dashpot, loss]])
+    return layout.arrays(rows, coefficients, [omega_ip])
+
+
+@functools.lru_cache(maxsize=64)
+def _ip_layout(spinning: tuple[tuple[bool, ...], ...], form: tuple[bool, ...]) -> _Layout:
+    """Candidates, per leg: rows each part's x, y, z, the leg's three tilts, its two
+    deflections; coefficients the parts' masses, their inertias (three each), the four
+    legs' flexures, the gravity anti-spring, the net stiffness's dashpot and loss."""
+    n_parts = len(spinning)
+    per_leg = 3 * n_parts + 5
+    flexure = 4 * n_parts
+    slots: list[tuple[str, Matrix, int, int, int]] = []
+    for i in range(N_LEGS):
+        name, first = f"ip_leg[{i}]", i * per_leg
+        for j, spins in enumerate(spinning):
             pname = f"{name}.part[{j}]"
-            for k in range(2):
-                row = (1 - delta) * pivot[k] + delta * top[k]
-                terms.append(Term(pname + ".mass", "mass", part.mass_kg, row))
-            terms.append(Term(pname + ".mass", "mass", part.mass_kg, pivot[2].copy()))
-            for k in range(3):
-                if part.inertia_kg_m2[k] > 0:
-                    terms.append(Term(pname + ".inertia", "mass", part.inertia_kg_m2[k], tilt[k]))
+            slots += [(pname + ".mass", "mass", first + 3 * j + k, j, -1) for k in range(3)]
+            slots += [(pname + ".inertia", "mass", first + 3 * n_parts + k,
+                       n_parts + 3 * j + k, -1) for k in range(3) if spins[k]]
         for k in range(2):
-            deflection = top[k] - pivot[k]
-            axis = "xy"[k]
-            terms.append(Term(f"{name}.{axis}.flexure", "stiffness",
-                              design.flexure_stiffness_n_m * p.ip.flexure_stiffness_scale[i],
-                              deflection))
-            terms.append(Term(f"{name}.{axis}.gravity_antispring", "stiffness",
-                              -design.gravity_antispring_n_m, deflection))
-            # The loss is attributed to the net restoring stiffness, so that Q is the IP
-            # mode's quality factor (docs/model.md, "Damping").
-            terms += _spring_terms(f"{name}.{axis}", deflection, design.net_stiffness_n_m,
-                                   p.ip.damping, omega_ip)[1:]
-    return terms
+            deflection, axis = first + 3 * n_parts + 3 + k, "xy"[k]
+            slots += [(f"{name}.{axis}.flexure", "stiffness", deflection, flexure + i, -1),
+                      (f"{name}.{axis}.gravity_antispring", "stiffness", deflection,
+                       flexure + 4, -1)]
+            slots += _spring_slots(f"{name}.{axis}", (False, *form[1:]), deflection,
+                                   flexure + 4, 1, 0)
+    return _Layout.of(slots)
+
+
+@functools.lru_cache(maxsize=256)
+def _ip_rows(positions: bytes, length_m: float, heights_m: tuple[float, ...], layout: _Layout
+             ) -> np.ndarray:
+    """The IP legs' rows at the legs' positions, for their length and parts' heights."""
+    L, rotation = length_m, body_rotation("ground", 2)
+    candidates = []
+    for pos in np.frombuffer(positions).reshape(N_LEGS, 3):
+        pivot, top = axis_displacements("ground", pos), axis_displacements("ip", pos)
+        for height in heights_m:
+            delta = height / L
+            candidates += [(1 - delta) * pivot[k] + delta * top[k] for k in range(2)]
+            candidates.append(pivot[2])
+        candidates += [-(top[1] - pivot[1]) / L, (top[0] - pivot[0]) / L, rotation]
+        candidates += [top[k] - pivot[k] for k in range(2)]
+    return layout.rows(np.array(candidates))
+
+
+def ip_legs(p: Parameters, ip_frequency_hz: float) -> list[Term]:
+    """:func:`ip_leg_terms` as Terms."""
+    return ip_leg_terms(p, ip_frequency_hz).terms()
 
 
 def little_pendulum_stiffness_n_m(p: Parameters) -> float:
@@ -391,18 +595,36 @@ def little_pendulum_frequency_hz(p: Parameters) -> float:
     return math.sqrt(little_pendulum_stiffness_n_m(p) / m_top) / (2 * math.pi)
 
 
-def little_pendula(p: Parameters) -> list[Term]:
+def little_pendulum_terms(p: Parameters) -> TermArrays:
     """Four short pendula from the leg tops to the spring box: horizontal springs W/l."""
     k = little_pendulum_stiffness_n_m(p)
     omega_ref = 2 * math.pi * little_pendulum_frequency_hz(p)
-    terms: list[Term] = []
-    for i, pos in enumerate(ip_positions(p)):
-        swings = axis_displacements("spring_box", pos) - axis_displacements("ip", pos)
-        for axis in range(2):
-            swing = swings[axis]
-            terms += _spring_terms(f"little_pendulum[{i}].{'xy'[axis]}", swing, k,
-                                   p.little_pendulum.damping, omega_ref)
-    return terms
+    layout = _pendulum_layout(spring_form(p.little_pendulum.damping))
+    rows = _pendulum_rows(ip_positions(p).tobytes(), layout)
+    coefficients = np.array(spring_coefficients(k, p.little_pendulum.damping, omega_ref),
+                            dtype=float)
+    return layout.arrays(rows, coefficients, [omega_ref])
+
+
+@functools.lru_cache(maxsize=64)
+def _pendulum_layout(form: tuple[bool, ...]) -> _Layout:
+    """Candidates: rows each pendulum's x and y swing; coefficients the spring, its dashpot
+    and loss."""
+    return _Layout.of([slot for i in range(N_LEGS) for axis in range(2)
+                       for slot in _spring_slots(f"little_pendulum[{i}].{'xy'[axis]}", form,
+                                                 2 * i + axis, 0, 1, 0)])
+
+
+@functools.lru_cache(maxsize=256)
+def _pendulum_rows(positions: bytes, layout: _Layout) -> np.ndarray:
+    swings = [axis_displacements("spring_box", pos)[:2] - axis_displacements("ip", pos)[:2]
+              for pos in np.frombuffer(positions).reshape(N_LEGS, 3)]
+    return layout.rows(np.concatenate(swings))
+
+
+def little_pendula(p: Parameters) -> list[Term]:
+    """:func:`little_pendulum_terms` as Terms."""
+    return little_pendulum_terms(p).terms()
 
 
 def all_elements(p: Parameters, ip_frequency_hz: float) -> list[Term]:

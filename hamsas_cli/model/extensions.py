@@ -23,8 +23,10 @@ calls it when a config has an ``effects:`` section); :mod:`hamsas_cli.fit.sensor
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -35,13 +37,14 @@ from hamsas_cli.dofs import VERTICAL_DOFS
 from hamsas_cli.model.elements import (
     N_LEGS,
     Term,
+    TermArrays,
     _spring_terms,
-    gas_filters,
-    ip_legs,
+    gas_filter_terms,
+    ip_leg_terms,
     ip_positions,
-    little_pendula,
-    optical_table,
-    spring_box,
+    little_pendulum_terms,
+    optical_table_terms,
+    spring_box_terms,
 )
 
 SPRING_BOX_VERTICAL: tuple[str, ...] = ("spring_box.z", "spring_box.rx", "spring_box.ry")
@@ -122,12 +125,24 @@ def _internal_terms(p: Parameters, k: int, ir: InternalResonance, coordinates: S
     return terms
 
 
-STANDARD_PARTS: tuple[tuple[str, Callable[[Parameters, float], list[Term]]], ...] = (
-    ("optical_table", lambda p, f_ip: optical_table(p)),
-    ("spring_box", lambda p, f_ip: spring_box(p)),
-    ("gas_filters", lambda p, f_ip: gas_filters(p)),
-    ("little_pendula", lambda p, f_ip: little_pendula(p)),
-    ("ip_legs", ip_legs),
+@dataclass(frozen=True)
+class PartTerms:
+    """One part of the model's elements: called with ``(params, ip_frequency_hz)``, its
+    terms; :attr:`arrays`, the same terms as :class:`~hamsas_cli.model.elements.TermArrays`
+    (what the fitter's matrices are summed from)."""
+
+    arrays: Callable[[Parameters, float], TermArrays]
+
+    def __call__(self, params: Parameters, ip_frequency_hz: float) -> list[Term]:
+        return self.arrays(params, ip_frequency_hz).terms()
+
+
+STANDARD_PARTS: tuple[tuple[str, PartTerms], ...] = (
+    ("optical_table", PartTerms(lambda p, f_ip: optical_table_terms(p))),
+    ("spring_box", PartTerms(lambda p, f_ip: spring_box_terms(p))),
+    ("gas_filters", PartTerms(lambda p, f_ip: gas_filter_terms(p))),
+    ("little_pendula", PartTerms(lambda p, f_ip: little_pendulum_terms(p))),
+    ("ip_legs", PartTerms(ip_leg_terms)),
 )
 """The standard elements in independent parts, in the order of
 :func:`hamsas_cli.model.elements.all_elements` (whose terms they make together; the fitter checks
@@ -152,33 +167,63 @@ def extended_terms(params: Parameters, terms: Sequence[Term]) -> list[Term]:
 
 def extended_rows(params: Parameters, terms: Sequence[Term]) -> np.ndarray:
     """The rows of standard elements' terms (over the 18 standard coordinates) carried to
-    the coordinates of the model ``params`` make, ``(len(terms), n)``: the GAS rows lowered
+    the coordinates of the model ``params`` make, ``(len(terms), n)``
+    (:func:`carried_rows`). The terms' own rows without effects."""
+    n = len(dofs.ALL_COORDINATES)
+    rows = np.array([t.row for t in terms]).reshape(len(terms), n)
+    return carried_rows(carrying(params), tuple(t.element for t in terms), rows)
+
+
+Carrying = tuple[tuple[str, ...], float, bool] | None
+"""What carries standard rows to a model's coordinates (:func:`carrying`)."""
+
+
+def carrying(params: Parameters) -> Carrying:
+    """What :func:`carried_rows` needs of ``params``: None without effects, else the model's
+    coordinates, the tilt's height [m] (0 without) and whether the little pendula act
+    vertically. Hashable: equal for models whose standard rows carry alike."""
+    effects = params.effects
+    if effects is None:
+        return None
+    tilt = effects.tilt_coupling
+    return (_coordinates(effects), 0.0 if tilt is None else tilt.height_m,
+            effects.little_pendulum_vertical is not None)
+
+
+def carried_rows(carry: Carrying, elements: tuple[str, ...], rows: np.ndarray) -> np.ndarray:
+    """Standard elements' rows ``(m, 18)`` (of the terms of ``elements``) carried to the
+    coordinates of a model (``carry``: :func:`carrying`), ``(m, n)``: the GAS rows lowered
     for ``tilt_coupling``; rows embedded into the extended coordinates, with the spring
     box's vertical motion moved from the ground's to its own coordinates for
     ``little_pendulum_vertical`` (every ``ground.z/rx/ry`` entry of a GAS-filter or
-    spring-box term is the box's, since the table has its own). The terms' own rows
+    spring-box term is the box's, since the table has its own). ``rows`` themselves
     without effects."""
-    effects = params.effects
-    if effects is None or not terms:
-        n = len(model_coordinates(params))
-        return np.array([t.row for t in terms]).reshape(len(terms), n)
-    coordinates = _coordinates(effects)
-    standard = np.array([t.row for t in terms])  # every term's row at once
-    if effects.tilt_coupling is not None and effects.tilt_coupling.height_m != 0:
-        gas = np.array([t.element.startswith("gas[") for t in terms], dtype=bool)
-        standard[gas] = _lowered(standard[gas], effects.tilt_coupling.height_m)
+    if carry is None or not len(rows):
+        return rows if carry is None else rows.reshape(0, len(carry[0]))
+    coordinates, height_m, vertical = carry
+    gas, box = _carried_terms(elements)
+    standard = np.array(rows)  # every term's row at once
+    if height_m != 0:
+        standard[gas] = _lowered(standard[gas], height_m)
     position = np.array([coordinates.index(c) for c in dofs.ALL_COORDINATES])
     moved = {dofs.index(g): coordinates.index(b)
              for g, b in zip(("ground.z", "ground.rx", "ground.ry"), SPRING_BOX_VERTICAL,
-                             strict=True)} if effects.little_pendulum_vertical else {}
-    rows = np.zeros((len(terms), len(coordinates)))
-    rows[:, position] = standard
+                             strict=True)} if vertical else {}
+    out = np.zeros((len(rows), len(coordinates)))
+    out[:, position] = standard
     if moved:
-        box = np.array([t.element.startswith(("gas[", "spring_box")) for t in terms], dtype=bool)
         for old, new in moved.items():
-            rows[box, new] += rows[box, position[old]]
-            rows[box, position[old]] = 0.0
-    return rows
+            out[box, new] += out[box, position[old]]
+            out[box, position[old]] = 0.0
+    return out
+
+
+@functools.lru_cache(maxsize=64)
+def _carried_terms(elements: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """Which of the terms of ``elements`` are the GAS filters', and the GAS filters' or
+    the spring box's (the rows a tilt lowers, and those whose vertical motion is the box's)."""
+    return (np.array([e.startswith("gas[") for e in elements], dtype=bool),
+            np.array([e.startswith(("gas[", "spring_box")) for e in elements], dtype=bool))
 
 
 def effect_terms(params: Parameters) -> list[Term]:
