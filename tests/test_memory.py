@@ -241,8 +241,10 @@ def test_damp_estimate_within_2_of_the_measured_peak(baseline):
 
 def test_tune_is_estimated_by_its_kept_results(baseline):
     """tune keeps four cases (before, tuned, +-1 %) per variant, each a transmissibility and
-    an x budget: what the CLI passes as ``results`` and ``budgets``."""
-    n = 20_000
+    an x budget: what the CLI passes as ``results`` and ``budgets``. 10000 points: the
+    estimate (~100 MB) is linear in them, and its ratio to the peak was 1.15 at 20000, 1.20
+    at 10000 and 1.27 at 5000 points (half the CPU of 20000)."""
+    n = 10_000
     params = variant(baseline, f"noise.frequency_grid.points={n}")
     measured, report = peak_bytes(lambda: tune_study(params, baseline_path()))
     kept = 4 * len(report.variants)
@@ -252,16 +254,19 @@ def test_tune_is_estimated_by_its_kept_results(baseline):
 
 
 def test_montecarlo_estimate_within_2_of_the_measured_peak(baseline):
-    """A run where the per-variant rows dominate (the shipped tolerances: the histogram's
-    window is below :data:`HISTOGRAM_WINDOW_BINS`)."""
-    n, points, chunk = 8000, 20, 250
+    """A run where the per-variant terms make the estimate (the shipped tolerances: the
+    histogram's window is below :data:`HISTOGRAM_WINDOW_BINS`). 4000 variants in chunks of
+    125 (18 MB estimated): the running chunk 77 % of it and the rows 17 %, as at 8000 in
+    chunks of 250 (35 MB: 79 % and 17 %), at half the CPU; the estimate over the peak was
+    1.08 there and 0.84 here, where the fixed caches weigh more (0.80 at 2000 variants)."""
+    n, points, chunk = 4000, 20, 125
 
     def run(n_variants=n):
         return montecarlo_study(baseline, None, baseline_path(), n_variants=n_variants,
                                 seed=3, ip_frequency_hz=0.03, fmin_hz=0.01, fmax_hz=40,
                                 points=points, chunk=chunk, workers=1)
 
-    # warm-up: one chunk of the same run (every import and cache; 8000 variants took ~9 s)
+    # warm-up: one chunk of the same run (every import and cache)
     measured, report = peak_bytes(run, warm_up=lambda: run(chunk))
     within_2(montecarlo_memory_bytes(n, points, len(report.tolerances.keys), chunk, 1),
              measured)
