@@ -151,12 +151,13 @@ UNSAVED_FIGURES_MAIN = """
 import sys
 from unittest import mock
 from hamsas_cli.__main__ import main  # the script's signal handlers, before the heavy imports
+from hamsas_cli.plots.style import figure_class  # matplotlib as the command imports it
 
 def empty_figure_file(self, fname, **kwargs):
     if not hasattr(fname, "write"):  # a path; an open file (save_figure's) is left empty
         open(fname, "wb").close()
 
-mock.patch("matplotlib.figure.Figure.savefig", empty_figure_file).start()
+mock.patch.object(figure_class(), "savefig", empty_figure_file).start()
 sys.argv[0] = "hamsas"
 main()
 """

@@ -245,6 +245,31 @@ def test_a_variant_colour_does_not_depend_on_the_process_hash_seed():
     assert len(seen) == 1, seen
 
 
+FIGURE_CLASS_PROBE = """
+from hamsas_cli.plots.style import figure_class
+ax = figure_class()(figsize=(4, 3), layout="constrained").subplots()
+(line,) = ax.plot([1, 2], [3, 4])
+line.set(color="#0072B2", lw=2.5, label="x")  # a property, an alias
+try:
+    line.set(colour="red")
+except AttributeError as exc:
+    print(exc)
+print(line.get_color(), line.get_linewidth(), line.get_label(), type(line).set.__doc__)
+"""
+
+
+def test_artists_take_their_keywords_without_the_generated_help():
+    """``figure_class`` imports matplotlib without the ``set()`` help text it generates per
+    Artist class (45 % of the import's CPU): in a fresh process (here matplotlib is
+    imported already), ``set()`` takes a property and an alias and refuses an unknown
+    keyword as matplotlib does; only its docstring is gone."""
+    here = Path(plots.__file__).parents[2]
+    out = subprocess.run([sys.executable, "-c", FIGURE_CLASS_PROBE], cwd=here, check=True,
+                         capture_output=True, text=True).stdout
+    assert out.splitlines() == [
+        "Line2D.set() got an unexpected keyword argument 'colour'", "#0072B2 2.5 x None"]
+
+
 def test_names_of_one_figure_never_share_a_colour():
     names = ["before", "tuned", "open loop", "closed (relative, g = 3000 N s/m)", "ip30mhz"]
     colors = plots.style._colors(names)
