@@ -69,7 +69,7 @@ class Model:
                 inertia = self.params.ip.inertia_kg_m2
                 scale = mean / math.sqrt(inertia.xx * inertia.yy)
                 values |= {xx: inertia.xx * scale, yy: inertia.yy * scale}
-        return Model(updated(self.params, values), f_ip)
+        return Model(_edited(self.params, values), f_ip)
 
     def with_params(self, params: Parameters) -> Model:
         """Other parameters at the same IP frequency."""
@@ -89,6 +89,33 @@ class Model:
                                                                               declared)
         params = with_ip_variants(params, [self.ip_frequency_hz])
         return validate(params.model_dump(mode="python"), "fitted model")
+
+
+_LAST_EDIT: list[tuple[Parameters, dict[str, float], Parameters]] = []
+"""The last knob edit: the parameters edited, the values set, the result."""
+
+
+def _edited(params: Parameters, values: dict[str, float]) -> Parameters:
+    """``updated(params, values)``; from the last edit's result when that set the same keys
+    of the same ``params`` (identical), only the values that differ set again. A fit's
+    steps move one knob at a time (the Jacobian's): one node path copied instead of every
+    knob's, the same leaves either way."""
+    last = _LAST_EDIT[0] if _LAST_EDIT else None
+    if last is not None and last[0] is params and last[1].keys() == values.keys():
+        changed = {k: v for k, v in values.items() if not _same(v, last[1][k])}
+        edited = updated(last[2], changed) if changed else last[2]
+    else:
+        edited = updated(params, values)
+    _LAST_EDIT[:] = [(params, values, edited)]
+    return edited
+
+
+def _same(a: object, b: object) -> bool:
+    """Whether ``a`` and ``b`` are the same value to the bit (``0.0`` is not ``-0.0``; a
+    NaN never the same, so set again)."""
+    if type(a) is float and type(b) is float:
+        return a == b and math.copysign(1.0, a) == math.copysign(1.0, b)
+    return a is b
 
 
 @dataclass(frozen=True)

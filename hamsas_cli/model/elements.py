@@ -425,14 +425,25 @@ def _gas_layout(horizontal: tuple[bool, ...], vertical: tuple[bool, ...], wand_h
 def _gas_rows(positions: bytes, ratio_h: float, ratio_v: float, layout: _Layout
               ) -> np.ndarray:
     """The GAS terms' rows at the filters' positions and the wands' arm ratios."""
-    points = np.frombuffer(positions).reshape(N_FILTERS, 3)
-    table = np.array([axis_displacements("table", pos) for pos in points])  # (4, 3, n)
-    box = np.array([axis_displacements("spring_box", pos) for pos in points])
+    table, box, springs = _gas_points(positions)
     wands = np.repeat(box[:, None], 3, axis=1)  # (filter, axis, direction, n)
     for axis, r in enumerate((ratio_h, ratio_h, ratio_v)):
         wands[:, axis, axis] = (1 + r) * box[:, axis] - r * table[:, axis]
-    n = table.shape[-1]
-    return layout.rows(np.concatenate([(table - box).reshape(-1, n), wands.reshape(-1, n)]))
+    return layout.rows(np.concatenate([springs, wands.reshape(-1, springs.shape[-1])]))
+
+
+@functools.lru_cache(maxsize=64)
+def _gas_points(positions: bytes) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The table's and the spring box's x, y, z at each filter ``(4, 3, n)``, and the
+    springs' elongations ``(12, n)`` (filter, axis), read-only (an arm ratio moves alone
+    when a GAS frequency is fitted)."""
+    points = np.frombuffer(positions).reshape(N_FILTERS, 3)
+    table = np.array([axis_displacements("table", pos) for pos in points])
+    box = np.array([axis_displacements("spring_box", pos) for pos in points])
+    springs = (table - box).reshape(-1, table.shape[-1])
+    for a in (table, box, springs):
+        a.flags.writeable = False
+    return table, box, springs
 
 
 def gas_filters(p: Parameters) -> list[Term]:
