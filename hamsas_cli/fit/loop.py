@@ -253,11 +253,12 @@ def _searched(s: Search, baseline: ModelFit) -> Found:
     """The rounds, and once round 1's runner-up's own way when the winner's does not reach
     the noise: two effects that each explain part of a low-frequency residual (a sensor
     calibration and a tilt, blind case b2024_042) -- the first round's winner may leave the
-    second no way to the noise, where the runner-up would."""
+    second no way to the noise, where the runner-up would. That way's round 1 is the
+    first's (the same fits from the same baseline): scored once, claimed apart."""
     found = search(s, baseline)
     others = runner_up(found)
     if s.max_effects >= 2 and not found.current.consistent_with_noise and others:
-        other_way = search(s, baseline, first=others[0].effects)
+        other_way = search(s, baseline, first=others[0].effects, opening=found.opening)
         if _better(other_way, found):
             return other_way
     return found

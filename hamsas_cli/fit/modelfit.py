@@ -212,7 +212,7 @@ def _whole_model(base: Model, candidate: Candidate | None, names: Sequence[str],
 
 
 @dataclass
-class _Screened:
+class Screening:
     """The best screening fit of a candidate: its values, Jacobian, own values, knobs."""
 
     values: np.ndarray
@@ -223,14 +223,14 @@ class _Screened:
 
 
 def _screen(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: Candidate,
-            current: dict[str, float], gains: tuple[str, ...]) -> _Screened:
+            current: dict[str, float], gains: tuple[str, ...]) -> Screening:
     """The candidate's own parameters (and the knobs it names as related) fitted from each
     of its starts, the other knobs held at ``current``; held own knobs are freed after,
     from the best start."""
     related = tuple(k for k in knobs if k.name in candidate.related)
     own = candidate.knobs
     free = tuple(k for k in own if k.name not in candidate.held)
-    best: _Screened | None = None
+    best: Screening | None = None
     for start in [*candidate.starts, None] if candidate.held else candidate.starts:
         if start is None:  # the held ones freed, from the best start
             free, start = tuple(own), best.own
@@ -239,7 +239,7 @@ def _screen(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: Can
         model = partial(_screening_model, base, candidate, current, related, start, free)
         vals, jac_s, chi2 = solve(problem, screened, x0, model, max_nfev=15, gains=gains)
         if best is None or chi2 < best.chi2:
-            best = _Screened(vals, chi2, jac_s, {**start, **{
+            best = Screening(vals, chi2, jac_s, {**start, **{
                 k.name: float(x) for k, x in zip(free, vals[len(related):len(screened)],
                                                  strict=True)}}, screened)
     return best
@@ -250,7 +250,8 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
               modes_of: Modes, *, screen_only: bool = False,
               scan: Literal["full", "coarse"] | None = None,
               screening: ModelFit | None = None, max_nfev: int = 40,
-              quick: bool = False, robust: bool = True) -> ModelFit:
+              quick: bool = False, robust: bool = True,
+              screened: Screening | None = None) -> ModelFit:
     """Fit one model structure: the knobs plus the candidate's own parameters.
 
     With a candidate, first a screening fit of its own parameters (and of the knobs it
@@ -264,6 +265,8 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
     scans), scored on the whole grid; its uncertainties are the coarse grid's. ``robust``:
     a model without a candidate is first fitted with a Cauchy loss (not needed from a quick
     fit, which has found the basin). ``n_extra``: parameters of the effects already in.
+    ``screened``: the candidate's screening from ``base`` (:func:`screen_fit`), already
+    made: the same fits, not made again.
     """
     solving = problem.coarse() if quick else problem
     if quick:
@@ -285,7 +288,7 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
                      else candidate.starts[0][k.name] for k in own}
     values, jac = np.array([current[n] for n in names]), np.zeros((0, len(knobs)))
     if candidate is not None and screening is None:
-        best = _screen(solving, base, knobs, candidate, current, gains)
+        best = screened or _screen(solving, base, knobs, candidate, current, gains)
         own_start = best.own
         current.update({k.name: float(x) for k, x in zip(related, best.values, strict=False)})
         if screen_only:
@@ -320,3 +323,16 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
     n_par = len(knobs) + len(own) + n_extra + (candidate.flat_gains if candidate else 0)
     return score(problem, label, effects, _assembled(base, candidate, final, final_own),
                  fitted, n_par, modes_of)
+
+
+def screen_fit(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: Candidate,
+               effects: tuple[Effect, ...], n_extra: int, modes_of: Modes
+               ) -> tuple[ModelFit, Screening]:
+    """:func:`fit_model` of ``candidate``'s screening only (``screen_only``), and that
+    screening, from which a refit of the candidate from ``base`` starts
+    (:func:`fit_model`'s ``screened``)."""
+    current = {k.name: base.knob(k.name) for k in knobs}
+    gains = tuple(e.where for e, _ in gain_knobs(effects))
+    best = _screen(problem, base, knobs, candidate, current, gains)
+    return fit_model(problem, base, knobs, candidate, effects, n_extra, modes_of,
+                     screen_only=True, screened=best), best

@@ -18,7 +18,14 @@ from hamsas_cli.fit.candidate import ELEMENTS, Candidate, joint_candidate
 from hamsas_cli.fit.candidates import candidates, support_candidates
 from hamsas_cli.fit.effects import Effect
 from hamsas_cli.fit.knobs import Knob, Model
-from hamsas_cli.fit.modelfit import CandidateScore, ModelFit, Modes, fit_model
+from hamsas_cli.fit.modelfit import (
+    CandidateScore,
+    ModelFit,
+    Modes,
+    Screening,
+    fit_model,
+    screen_fit,
+)
 from hamsas_cli.fit.parallel import QUICK_BATCH, parallel
 from hamsas_cli.fit.problem import Problem
 from hamsas_cli.fit.readout_candidates import delay_estimate_s, gain_pair_candidates
@@ -69,6 +76,12 @@ class Search:
         return fit_model(self.problem, base, self.knobs, candidate, effects, n_extra,
                          self.modes_of, **options)
 
+    def screen(self, base: Model, candidate: Candidate, effects: tuple[Effect, ...],
+               n_extra: int) -> tuple[ModelFit, Screening]:
+        """:func:`screen_fit` of this search's problem, knobs and modes."""
+        return screen_fit(self.problem, base, self.knobs, candidate, effects, n_extra,
+                          self.modes_of)
+
 
 @dataclass(frozen=True)
 class Gain:
@@ -90,6 +103,20 @@ class Gain:
                 f"{free if self.tested is not None else ''})")
 
 
+@dataclass(frozen=True)
+class Opening:
+    """Round 1 of a search as scored, before its claim: its scores (refusals in), the
+    model they were scored against and the baseline after the fair comparison
+    (:func:`_fair`), and the candidates it knew. What round 1 claims does not enter it, so
+    a search from the same baseline that must claim another (the runner-up's way) starts
+    from it instead of scoring the round again."""
+
+    scores: tuple[CandidateScore, ...]
+    current: ModelFit
+    baseline: ModelFit
+    known: tuple[tuple[Effects, Candidate], ...]
+
+
 @dataclass
 class Found:
     """Where a search got: the model reached, the baseline (a fair comparison may refit
@@ -104,6 +131,8 @@ class Found:
     before: list[ModelFit] = field(default_factory=list)  # the model each was added to
     known: dict[Effects, Candidate] = field(default_factory=dict)  # every one scored
     first: Gain | None = None
+    opening: Opening | None = None  # round 1 as scored, before its claim
+
 
     @property
     def text(self) -> str:
@@ -130,11 +159,17 @@ def _order(f: np.ndarray, cf: tuple[Candidate, ModelFit]) -> tuple[bool, float]:
 
 
 def _screened(s: Search, current: ModelFit, pool: list[Candidate], starts: list[Model],
-              extra: int) -> tuple[list[tuple[Candidate, ModelFit]], dict[Effects, Model]]:
-    """Every candidate's screening fit from each start, the best of each, in order."""
+              extra: int) -> tuple[list[tuple[Candidate, ModelFit]], dict[Effects, Model],
+                                   dict[Effects, Screening]]:
+    """Every candidate's screening fit from each start, the best of each, in order; where
+    each best started; each candidate's screening from the last start when there are two
+    (the stuck knobs' declared values, from which :func:`_refitted` refits it too)."""
     f = s.problem.grid_hz
-    screenings = parallel([partial(s.fit, start, c, current.effects + c.effects, extra,
-                                   screen_only=True) for start in starts for c in pool])
+    done = parallel([partial(s.screen, start, c, current.effects + c.effects, extra)
+                     for start in starts for c in pool])
+    screenings = [fit for fit, _ in done]
+    from_last = ({c.effects: screening for c, (_, screening)
+                  in zip(pool, done[-len(pool):], strict=True)} if len(starts) > 1 else {})
     start_of: dict[Effects, Model] = {}
     screened = []
     for i, cand in enumerate(pool):
@@ -143,7 +178,7 @@ def _screened(s: Search, current: ModelFit, pool: list[Candidate], starts: list[
         start_of[cand.effects] = starts[j]
         screened.append((cand, fits[j]))
     screened.sort(key=partial(_order, f))
-    return screened, start_of
+    return screened, start_of, from_last
 
 
 def _variant(candidate: Candidate) -> tuple[tuple[str, str], ...]:
@@ -167,12 +202,14 @@ def _variety(screened: list[tuple[Candidate, ModelFit]]) -> list[tuple[Candidate
 
 
 def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, ModelFit]],
-              start_of: dict[Effects, Model], reset: Model | None, extra: int
-              ) -> dict[Effects, ModelFit]:
+              start_of: dict[Effects, Model], reset: Model | None, extra: int,
+              from_reset: dict[Effects, Screening]) -> dict[Effects, ModelFit]:
     """The best screenings given a quick fit of all knobs (coarse grid), which ranks them
     better than the screening's held knobs did; the best of those refitted (from the stuck
     knobs' declared values too, the better of the two kept, a physical one first), and the
-    best one's variants (:func:`_variant`) from their screening."""
+    best one's variants (:func:`_variant`) from their screening. ``from_reset``: each
+    candidate's screening from ``reset``, made (:func:`_screened`), where that refit
+    starts."""
     f = s.problem.grid_hz
     top = _variety(screened)[:LOOK_TOP]
     looks = sorted(zip([c for c, _ in top], parallel([
@@ -198,7 +235,8 @@ def _refitted(s: Search, current: ModelFit, screened: list[tuple[Candidate, Mode
         refits.append(partial(s.fit, start, cand, effects, extra, scan="coarse",
                               screening=look))
         if reset is not None:
-            refits.append(partial(s.fit, reset, cand, effects, extra, scan="coarse"))
+            refits.append(partial(s.fit, reset, cand, effects, extra, scan="coarse",
+                                  screened=from_reset[cand.effects]))
     done = iter(parallel(refits))
     out = {}
     for cand, _ in chosen:
@@ -269,8 +307,8 @@ def _scores(s: Search, round_: int, current: ModelFit, known: dict[Effects, Cand
     stuck = _stuck(s, current)
     reset = current.model.with_knobs(stuck) if stuck else None
     starts = [current.model] + ([reset] if stuck else [])
-    screened, start_of = _screened(s, current, pool, starts, extra)
-    refitted = _refitted(s, current, screened, start_of, reset, extra)
+    screened, start_of, from_reset = _screened(s, current, pool, starts, extra)
+    refitted = _refitted(s, current, screened, start_of, reset, extra, from_reset)
     return [CandidateScore(round_, cand.effect, refitted.get(cand.effects, fit),
                            current.bic - refitted.get(cand.effects, fit).bic,
                            cand.effects in refitted, also=cand.effects[1:])
@@ -332,19 +370,27 @@ def _carried(fit: ModelFit, before: ModelFit) -> ModelFit:
     return replace(fit, parameters=fit.parameters + held) if held else fit
 
 
-def search(s: Search, baseline: ModelFit, first: Effects | None = None) -> Found:
-    """Rounds of candidates from ``baseline`` (``first``: the one round 1 must take)."""
+def search(s: Search, baseline: ModelFit, first: Effects | None = None,
+           opening: Opening | None = None) -> Found:
+    """Rounds of candidates from ``baseline`` (``first``: the one round 1 must take).
+    ``opening``: round 1 as a search of ``s`` from ``baseline`` scored it
+    (:attr:`Found.opening`), not scored again: the same fits from the same starts."""
     found = Found(baseline, baseline)
     known = found.known
     for round_ in range(1, s.max_effects + 1):
         if found.current.consistent_with_noise:
             break
-        scores = _scores(s, round_, found.current, known)
+        if round_ == 1 and opening is not None:
+            found.current, found.baseline = opening.current, opening.baseline
+            known.update(opening.known)
+            scores = list(opening.scores)
+        else:
+            scores = _round(s, found, round_)
         if not scores:
             break
-        scores = _fair(s, found, scores)
-        f = s.problem.grid_hz
-        scores = [replace(c, refusal=refusal(c, found.current, f)) for c in scores]
+        if round_ == 1:
+            found.opening = Opening(tuple(scores), found.current, found.baseline,
+                                    tuple(known.items()))
         s.progress(f"round {round_}: {len(scores)} candidates scored"
                    + (" (the runner-up's way)" if first else ""))
         found.tried += scores
@@ -353,6 +399,18 @@ def search(s: Search, baseline: ModelFit, first: Effects | None = None) -> Found
     if len(found.accepted) == 2 and all(len(a.effects) == 1 for a in found.accepted):
         _refit_both(s, found, known)
     return found
+
+
+def _round(s: Search, found: Found, round_: int) -> list[CandidateScore]:
+    """One round's candidates scored against ``found.current`` (which the fair comparison
+    may replace, :func:`_fair`), each with its refusal ("" admissible); [] when there is
+    none."""
+    scores = _scores(s, round_, found.current, found.known)
+    if not scores:
+        return []
+    scores = _fair(s, found, scores)
+    f = s.problem.grid_hz
+    return [replace(c, refusal=refusal(c, found.current, f)) for c in scores]
 
 
 def _refit_both(s: Search, found: Found, known: dict[Effects, Candidate]) -> None:
