@@ -27,6 +27,7 @@ import select
 import signal
 import subprocess
 import sys
+import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from itertools import count
@@ -607,8 +608,12 @@ def _crash(data, path, dof, input_dof=None):
 
 
 def _spin(data, path, dof, input_dof=None):
+    """A read that never ends and answers no signal (C code holding the GIL runs no Python
+    handler): every catchable signal blocked, asleep. Not a busy loop: the parent's deadline
+    is wall time and its end a SIGKILL, and a busy loop burnt 1 s of CPU per hang."""
+    signal.pthread_sigmask(signal.SIG_BLOCK, signal.valid_signals())
     while True:
-        pass
+        time.sleep(1.0)
 
 
 def test_what_hdf5_does_in_c_ends_in_one_line(monkeypatch, tmp_path):
