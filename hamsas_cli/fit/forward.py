@@ -151,12 +151,12 @@ def _structure(params: Parameters) -> tuple:
     return damping, present
 
 
-def _driven(matrices: Sequence[np.ndarray], n_free: int, j: int) -> np.ndarray:
+def _driven(matrices: np.ndarray, n_free: int, j: int) -> np.ndarray:
     """Free coordinates in the coupled groups that ground column ``j`` drives, over the
     summed pattern of the given matrices (as :func:`hamsas_cli.model.assembly.coupled_groups`:
     couplings below 1e-12 of the diagonal are assembly rounding)."""
     key = (coupling_pattern(matrices, n_free).tobytes()
-           + (sum(np.abs(a[:n_free, j]) for a in matrices) > 0).tobytes())
+           + (sum(np.abs(matrices[:, :n_free, j])) > 0).tobytes())
     if key not in _DRIVEN_CACHE:  # the pattern is the structure's: a handful per fit
         if len(_DRIVEN_CACHE) > 256:
             _DRIVEN_CACHE.clear()
@@ -329,7 +329,7 @@ class Forward:
 
     def _block(self, mats: np.ndarray, s: np.ndarray) -> np.ndarray:
         """The ``(4, m, m + 1)`` matrices' rows ``s`` and columns ``s`` then ``j``."""
-        return mats[:, s][:, :, np.append(s, self.j)]
+        return mats[:, s[:, None], np.append(s, self.j)]
 
     def _frame(self, params: Parameters) -> np.ndarray:
         """The support frame's ``S`` of the driven ground DOF, ``(nfreq, 1)`` (1 without)."""
@@ -396,16 +396,13 @@ class Forward:
                     q = -_batched_solve(z_ss, z_sj)[..., 0]
                 # dZ_k [q; 1] for every k at once, kind by kind (mass, stiffness, damping,
                 # loss), then combined as Z = K + i K'' + i w C - w^2 M.
-                block = d_mats[:, :, s][:, :, :, np.concatenate([s, [self.j]])]
+                block = d_mats[:, :, s[:, None], np.append(s, self.j)]
                 q1 = np.concatenate([q, np.ones((len(self.f), 1))], axis=1)
                 p = (block.reshape(-1, len(s) + 1) @ q1.T).reshape(n_x, 4, len(s), -1)
                 w = self.w
                 rhs = -dynamic_stiffness_of(p[:, 0], p[:, 1], p[:, 2], p[:, 3], w)
                 dq = _batched_solve(z_ss, rhs.transpose(2, 1, 0))
-        to_table = self.output[:, s].T
-        d_columns = np.empty((len(self.f), n_x, len(dofs.TABLE_DOFS)), dtype=complex)
-        for k in range(n_x):
-            d_columns[:, k] = dq[:, :, k] @ to_table
+        d_columns = dq.transpose(0, 2, 1) @ self.output[:, s].T  # (nfreq, n_x, 6)
         # the sensor of S dq, every parameter's in one call (its params are x's) ...
         d_reading = sensor_signal(params, self.f, d_columns * frame[:, :, None], self.dof,
                                   self.sensor)

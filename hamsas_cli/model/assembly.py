@@ -309,7 +309,8 @@ def coupling_pattern(matrices: Sequence[np.ndarray], n_free: int) -> np.ndarray:
     The one test of "coupled" (:func:`coupled_groups`, :func:`driven_coordinates`):
     ``sum |A_ij| > COUPLING_TOLERANCE sqrt(sum |A_ii| sum |A_jj|)`` over the matrices.
     """
-    pattern = sum(np.abs(a[:n_free, :n_free]) for a in matrices)
+    stack = matrices if isinstance(matrices, np.ndarray) else np.stack(matrices)
+    pattern = sum(np.abs(stack[:, :n_free, :n_free]))  # (one after the other, in order)
     diag = np.diag(pattern)
     return pattern > COUPLING_TOLERANCE * np.sqrt(np.outer(diag, diag))
 
