@@ -49,7 +49,8 @@ from hamsas_cli.fit.sensor import reads_alike, sensor_signal
 from hamsas_cli.model.assembly import (
     coupling_pattern,
     driven_coordinates,
-    summed_rows,
+    kind_groups,
+    summed_kinds,
     table_output,
 )
 from hamsas_cli.model.elements import Term, TermArrays, all_elements, term_arrays
@@ -91,23 +92,25 @@ class _Part:
         :func:`~hamsas_cli.model.assembly.summed_matrices` of its terms gives them (the
         same products), without making a term."""
         arrays = self.make.arrays(params, ip_frequency_hz)
-        rows = self._carried(params, arrays) if self.carried else arrays.rows
-        return summed_rows(arrays.matrices, arrays.coefficients, rows, n)
+        groups = kind_groups(arrays.matrices)
+        return summed_kinds(self._rows_by_kind(params, arrays, groups),
+                            [arrays.coefficients[g] for g in groups], n)
 
-    def _carried(self, params: Parameters, arrays: TermArrays) -> np.ndarray:
-        """The arrays' rows carried to the model's coordinates
-        (:func:`~hamsas_cli.model.extensions.carried_rows`), kept for the rows (an
-        element's rows are the same array while its geometry is) and the carrying."""
-        carry = carrying(params)
-        if carry is None:
-            return arrays.rows
-        key = (id(arrays.rows), carry)
+    def _rows_by_kind(self, params: Parameters, arrays: TermArrays,
+                      groups: tuple[np.ndarray, ...]) -> list[np.ndarray]:
+        """The arrays' rows, carried to the model's coordinates if the part is
+        (:func:`~hamsas_cli.model.extensions.carried_rows`), per matrix kind; kept for the
+        rows (an element's rows are the same array while its geometry is), the carrying
+        and the kinds."""
+        carry = carrying(params) if self.carried else None
+        key = (id(arrays.rows), carry, arrays.matrices)
         kept = self._rows.get(key)
         if kept is None or kept[0] is not arrays.rows:
             if len(self._rows) > 64:
                 self._rows.clear()
-            kept = self._rows[key] = (arrays.rows,
-                                      carried_rows(carry, arrays.elements, arrays.rows))
+            rows = (carried_rows(carry, arrays.elements, arrays.rows) if carry is not None
+                    else arrays.rows)
+            kept = self._rows[key] = (arrays.rows, [rows[g] for g in groups])
         return kept[1]
 
 

@@ -229,13 +229,20 @@ def summed_rows(matrix: Sequence[str], coefficient: Sequence[float] | np.ndarray
     matrix (``"mass"``, ...), coefficient and row ``J`` (``rows``, ``(n_terms, n)``), as one
     product per kind. Returns ``(4, n, n)`` in :data:`MATRIX_KINDS` order, each exactly
     symmetric."""
-    out = np.zeros((len(MATRIX_KINDS), n, n))
     coefficient = np.asarray(coefficient, dtype=float)
-    for k, chosen in enumerate(kind_groups(tuple(matrix))):  # the terms of each kind
-        if not len(chosen):
+    groups = kind_groups(tuple(matrix))  # the terms of each kind, in order
+    return summed_kinds([rows[g] for g in groups], [coefficient[g] for g in groups], n)
+
+
+def summed_kinds(rows: Sequence[np.ndarray], coefficients: Sequence[np.ndarray], n: int
+                 ) -> np.ndarray:
+    """``sum coefficient J^T J`` of the terms of each kind of :data:`MATRIX_KINDS`, given
+    per kind (their rows ``(m_k, n)`` and coefficients ``(m_k,)``, in order), as one product
+    per kind: ``(4, n, n)``, each exactly symmetric."""
+    out = np.zeros((len(MATRIX_KINDS), n, n))
+    for k, (r, c) in enumerate(zip(rows, coefficients, strict=True)):
+        if not len(c):
             continue
-        r = rows[chosen]
-        c = coefficient[chosen]
         product = r.T @ (c[:, None] * r)
         out[k] = (product + product.T) / 2  # exactly symmetric despite BLAS order
     return out

@@ -389,13 +389,12 @@ def gas_filter_terms(p: Parameters) -> TermArrays:
     rows = _gas_rows(gas_positions(p).tobytes(), designs[0].arm_ratio, designs[1].arm_ratio,
                      layout)
     scale = p.gas.stiffness_scale
-    # (filter, axis): the direction's spring times the filter's scale, then its losses
-    k = (np.array([scale.horizontal, scale.horizontal, scale.vertical], dtype=float).T
-         * np.array([designs[0].stiffness_n_m] * 2 + [designs[1].stiffness_n_m]))
-    losses = [spring_coefficients(k[:, a], d.damping, 2 * math.pi * d.frequency_hz)
-              for a, d in enumerate((h, h, v))]
-    spring = np.array([[loss[j] for loss in losses] for j in range(3)])  # (3, axis, filter)
-    coefficients = np.concatenate([spring.transpose(0, 2, 1).ravel(),
+    # per direction and filter: its spring times the filter's scale, then its losses
+    springs = [spring_coefficients(np.array(filters, dtype=float) * design.stiffness_n_m,
+                                   d.damping, 2 * math.pi * d.frequency_hz)
+               for filters, design, d in ((scale.horizontal, designs[0], h),
+                                          (scale.vertical, designs[1], v))]
+    coefficients = np.concatenate([*springs[0], *springs[1],
                                    [h.counterweight_mass_kg, v.counterweight_mass_kg]])
     return layout.arrays(rows, coefficients, [2 * math.pi * h.frequency_hz,
                                               2 * math.pi * v.frequency_hz])
@@ -405,8 +404,9 @@ def gas_filter_terms(p: Parameters) -> TermArrays:
 def _gas_layout(horizontal: tuple[bool, ...], vertical: tuple[bool, ...], wand_h: bool,
                 wand_v: bool) -> _Layout:
     """Candidates: rows the 12 springs (filter, axis) then the 36 counterweights'
-    (filter, axis, direction); coefficients the springs, dashpots, losses (12 each) then
-    the two counterweight masses; references the two directions' angular frequencies."""
+    (filter, axis, direction); coefficients per direction (horizontal, vertical) the
+    filters' springs, dashpots and losses (4 each), then the two counterweight masses;
+    references the two directions' angular frequencies."""
     slots: list[tuple[str, Matrix, int, int, int]] = []
     for i in range(N_FILTERS):
         for axis in range(3):
@@ -414,10 +414,11 @@ def _gas_layout(horizontal: tuple[bool, ...], vertical: tuple[bool, ...], wand_h
             name = f"gas[{i}].{'xyz'[axis]}"
             spring = 3 * i + axis
             slots += _spring_slots(name, vertical if vertical_axis else horizontal, spring,
-                                   spring, 3 * N_FILTERS, int(vertical_axis))
+                                   3 * N_FILTERS * vertical_axis + i, N_FILTERS,
+                                   int(vertical_axis))
             if wand_v if vertical_axis else wand_h:
                 slots += [(name + ".wand_counterweight", "mass", 12 + 3 * spring + k,
-                           36 + vertical_axis, -1) for k in range(3)]
+                           24 + vertical_axis, -1) for k in range(3)]
     return _Layout.of(slots)
 
 
