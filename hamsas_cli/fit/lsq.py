@@ -78,6 +78,7 @@ class Objective:
         self.mean = np.linalg.solve(weighted @ self.blocks, weighted) if gains else None
         self.step = np.array([LOG_STEP if k.log else (k.upper - k.lower) / 20 for k in knobs])
         start = np.asarray(start, dtype=float)
+        self._log = np.array([k.log for k in knobs], dtype=bool)
         self.origin = np.array([k.to_x(v) for k, v in zip(knobs, start, strict=True)])
         self.lower = (np.array([k.to_x(k.lower) for k in knobs]) - self.origin) / self.step
         self.upper = (np.array([k.to_x(k.upper) for k in knobs]) - self.origin) / self.step
@@ -88,9 +89,12 @@ class Objective:
                                 [k.name for k in knobs])
 
     def values(self, x: np.ndarray) -> np.ndarray:
-        """The knobs' values at ``x``."""
-        return np.array([k.from_x(v) for k, v in
-                         zip(self.knobs, self.origin + self.step * x, strict=True)])
+        """The knobs' values at ``x``: each one's :meth:`~hamsas_cli.fit.knobs.Knob.from_x`,
+        the log knobs' ``exp`` in one call (the same numbers: numpy's exp of an array is
+        its exp of each element; it runs at every evaluation, once per step)."""
+        v = self.origin + self.step * x
+        v[self._log] = np.exp(v[self._log])
+        return v
 
     def log_ratio(self, x: np.ndarray) -> np.ndarray:
         """``ln(data / model)`` at ``x``, the flat gains profiled out when there are any."""
