@@ -176,6 +176,22 @@ def _batched_solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.linalg.solve(a, b)
 
 
+def _rows_product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a @ b`` for an ``a`` of mostly zero rows (a parameter's ``dZ`` of one kind touches
+    few of the driven coordinates' rows: three in four are zero on the x tilt case): the
+    product of its other rows alone, the same numbers -- BLAS gives a row of a product the
+    same floats whatever rows come with it (gemm; a lone row is a gemv: the whole product
+    then), and a zero row's are ``+0`` (every term ``0 * b``), unless ``b`` is not finite
+    (``0 * inf``: the whole product then)."""
+    rows = a.any(axis=1)
+    n = np.count_nonzero(rows)
+    if n < 2 or n == len(rows) or not np.isfinite(b).all():
+        return a @ b
+    out = np.zeros((len(a), b.shape[1]), dtype=np.result_type(a, b))
+    out[rows] = a[rows] @ b
+    return out
+
+
 class PartMatrices:
     """The model's matrices part by part at a parameter vector, and their finite
     differences, cached. They do not depend on what is measured, so the :class:`Forward`
@@ -401,7 +417,7 @@ class Forward:
                 # loss), then combined as Z = K + i K'' + i w C - w^2 M.
                 block = d_mats[:, :, s[:, None], np.append(s, self.j)]
                 q1 = np.concatenate([q, np.ones((len(self.f), 1))], axis=1)
-                p = (block.reshape(-1, len(s) + 1) @ q1.T).reshape(n_x, 4, len(s), -1)
+                p = _rows_product(block.reshape(-1, len(s) + 1), q1.T).reshape(n_x, 4, len(s), -1)
                 w = self.w
                 rhs = -dynamic_stiffness_of(p[:, 0], p[:, 1], p[:, 2], p[:, 3], w)
                 dq = _batched_solve(z_ss, rhs.transpose(2, 1, 0))
