@@ -10,10 +10,12 @@ by the CLI at exit) raises again if a signal came, whatever swallowed the first 
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import sys
 import time
+from collections.abc import Iterator
 
 EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
 """Exit code per signal (128 + the signal number, the shell's convention)."""
@@ -78,6 +80,22 @@ def install() -> None:
     for signum in EXIT_CODES:
         signal.signal(signum, _handler)
     sys.unraisablehook = _unraisable
+
+
+@contextlib.contextmanager
+def held() -> Iterator[None]:
+    """SIGINT and SIGTERM held inside (blocked: one that comes waits, pending), answered as
+    the block ends, by the handler's raise there. For a late import of a library whose own
+    ``except Exception`` swallows what a signal broke inside it: matplotlib imports its 3-D
+    axes so (``matplotlib.projections``), and an Interrupted raised in a C module's
+    initialisation comes out as an ImportError; under load a Ctrl-C there printed
+    matplotlib's "Unable to import Axes3D" warning, and the run went on to its
+    "interrupted" line (two lines)."""
+    before = signal.pthread_sigmask(signal.SIG_BLOCK, set(EXIT_CODES))
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, before)
 
 
 def received() -> int | None:

@@ -292,6 +292,39 @@ def test_a_signal_at_the_first_instruction_of_the_entry_functions_is_one_line(fu
         done.stderr[-3000:]
 
 
+SIGNAL_IN_THE_FIGURES_IMPORT = """
+import os, signal, runpy, sys
+import hamsas_cli.cli  # (imported before the hook: only what the run imports is watched)
+
+def hook(frame, event, arg):
+    if (event == "call" and frame.f_code.co_name == "<module>"
+            and frame.f_globals.get("__name__") == "mpl_toolkits.mplot3d"):
+        sys.setprofile(None)
+        mask = signal.pthread_sigmask(signal.SIG_BLOCK, [])
+        sys.stderr.write(f"held: {signal.SIGINT in mask and signal.SIGTERM in mask}\\n")
+        os.kill(os.getpid(), signal.SIGINT)
+
+sys.setprofile(hook)
+sys.argv = ["hamsas", "transmissibility", "--points", "20", "--ip-freq", "0.03", "--out", "run"]
+runpy.run_module("hamsas_cli", run_name="__main__", alter_sys=True)
+"""
+
+
+def test_a_signal_while_matplotlib_imports_is_answered_after_it(tmp_path):
+    """SIGINT as matplotlib imports its 3-D axes, which the first figure's import does
+    (``matplotlib.projections``, inside its own ``except Exception``: an Interrupted that a
+    C module's initialisation turns into an ImportError became matplotlib's "Unable to
+    import Axes3D" warning, a line before the signal's, seen at a random moment under
+    load). The signals are held there; the signal is answered after the import: one line,
+    130, no run folder."""
+    done = subprocess.run([sys.executable, "-c", SIGNAL_IN_THE_FIGURES_IMPORT], text=True,
+                          capture_output=True, timeout=120, cwd=tmp_path,
+                          env=dict(os.environ, MPLBACKEND="Agg"))
+    assert (done.returncode, done.stderr) == (130, "held: True\nhamsas: interrupted\n"), \
+        done.stderr[-3000:]
+    assert list(tmp_path.iterdir()) == []
+
+
 SIGNAL_TURNED_INTO_AN_ERROR = """
 import os, signal, sys
 from hamsas_cli import cli

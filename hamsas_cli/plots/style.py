@@ -16,6 +16,7 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 
+from hamsas_cli import interrupt
 from hamsas_cli.units import amplitude_db, key_unit
 
 FIGURE_FLOOR_DB = -400.0
@@ -153,15 +154,18 @@ def figure_class():
     (``python -X importtime``, cProfile: ``Artist._update_set_signature_and_docstring``,
     106 classes), for ``help()`` alone: nothing that draws reads it, and ``set()`` takes
     the same keywords. Patched only before matplotlib defines its artists (else left as
-    it is), and only if matplotlib still has that hook."""
+    it is), and only if matplotlib still has that hook. SIGINT and SIGTERM wait until the
+    import is done (:func:`hamsas_cli.interrupt.held`: matplotlib's own ``except`` would
+    turn one into a warning line)."""
     import sys
 
-    if "matplotlib.lines" not in sys.modules:
-        from matplotlib import artist
+    with interrupt.held():
+        if "matplotlib.lines" not in sys.modules:
+            from matplotlib import artist
 
-        if hasattr(artist.Artist, "_update_set_signature_and_docstring"):
-            artist.Artist._update_set_signature_and_docstring = classmethod(_no_set_help)
-    from matplotlib.figure import Figure
+            if hasattr(artist.Artist, "_update_set_signature_and_docstring"):
+                artist.Artist._update_set_signature_and_docstring = classmethod(_no_set_help)
+        from matplotlib.figure import Figure
 
     return Figure
 
