@@ -92,6 +92,8 @@ class _Part:
         :func:`~hamsas_cli.model.assembly.summed_matrices` of its terms gives them (the
         same products), without making a term."""
         arrays = self.make.arrays(params, ip_frequency_hz)
+        if not arrays.elements:  # (the effects part of a model whose effects add no term)
+            return np.zeros((4, n, n))
         groups = kind_groups(arrays.matrices)
         return summed_kinds(self._rows_by_kind(params, arrays, groups),
                             [arrays.coefficients[g] for g in groups], n)
