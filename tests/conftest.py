@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import signal
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -26,6 +27,12 @@ def pytest_configure(config: pytest.Config) -> None:
     """Progress lines off (in subprocesses too): an output check must not depend on how
     fast the machine is; a test of the progress lines unsets it."""
     os.environ[NO_PROGRESS_ENV] = "1"
+    # A shell starts a background job (`make test &`) with SIGINT ignored, and a child
+    # inherits an ignored signal across exec: Python then installs no KeyboardInterrupt
+    # handler, and the tests that send SIGINT to a hamsas child (test_runs, test_limits)
+    # saw no interrupt. A terminal's user has SIGINT at its default: so do the tests.
+    if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
     if config.getoption("cpu_report"):
         import cpu_report
 
