@@ -461,7 +461,7 @@ def _fit_measurement(model: Model, measurement: Measurement, averages: int,
                     for b, c in zip(found.before, found.accepted, strict=True))
     far_final = far_current if final is current else far_baseline
     implausible = far_final + newly_far(far_current, far_final)
-    as_given = score(w.problem, "declared", (), model, (), 0, other_modes(model, w.problem))
+    as_given = score(w.problem, "declared", (), model, (), 0, declared.modes_of)  # (model's)
     return FitResult(measurement.dof, f, measurement.values, w.problem.sigma, sigma_source,
                      w.scale, len(f), n_eff, int(np.sum(weights < 0.1 * np.median(weights))),
                      baseline, final, tuple(found.tried), reason, verdict, noise_free,
