@@ -221,7 +221,9 @@ class PartMatrices:
         self.depends: list[np.ndarray] = (
             [d.copy() for d in known] if known else [np.ones(n_x, dtype=bool) for _ in self.parts])
         self._measured = known is not None
-        self._part_x: list[np.ndarray | None] = [None] * len(self.parts)
+        self._depends = np.array(self.depends, dtype=bool).reshape(len(self.parts), n_x)
+        self._built = np.zeros(len(self.parts), dtype=bool)
+        self._part_x = np.zeros((len(self.parts), n_x))  # the x each was last built at
         self._part_m: list[np.ndarray] = [np.zeros((4, self.n, self.n)) for _ in self.parts]
         self._at: tuple[np.ndarray, Parameters, float, np.ndarray] | None = None
         self._steps: tuple[np.ndarray, np.ndarray, list[Parameters], np.ndarray] | None = None
@@ -236,13 +238,14 @@ class PartMatrices:
             return self._at[1:]
         self._at = None
         params, fi = _unpacked(self.build(x))
+        # rebuilt: the parts never built, and those a parameter they depend on moved for
+        moved = ((self._part_x != x) & self._depends).any(axis=1)
+        for i in np.flatnonzero(~self._built | moved):
+            self._part_m[i] = self._part_matrices(i, params, fi)
+            self._part_x[i], self._built[i] = x, True
         total = np.zeros((4, self.n, self.n))
-        for i in range(len(self.parts)):
-            cached = self._part_x[i]
-            if cached is None or ((cached != x) & self.depends[i]).any():
-                self._part_m[i] = self._part_matrices(i, params, fi)
-                self._part_x[i] = x.copy()
-            total += self._part_m[i]
+        for m in self._part_m:
+            total += m
         self._at = (x.copy(), params, fi, total)
         return params, fi, total
 
@@ -274,6 +277,7 @@ class PartMatrices:
                     d_mats[k] += change / h[k]
         if not self._measured:
             self.depends, self._measured = found, True
+            self._depends = np.array(found, dtype=bool).reshape(len(self.parts), n_x)
             if self._key is not None:
                 if len(_DEPENDS_CACHE) > 256:
                     _DEPENDS_CACHE.clear()

@@ -37,6 +37,7 @@ N_FILTERS = 4
 #: Corner order used for legs and filters: (+x+y), (-x+y), (-x-y), (+x-y).
 CORNER_SIGNS: tuple[tuple[int, int], ...] = ((1, 1), (-1, 1), (-1, -1), (1, -1))
 AXES = np.eye(3)
+AXIS_INDEX = np.arange(3)
 
 
 class Term(NamedTuple):
@@ -428,8 +429,8 @@ def _gas_rows(positions: bytes, ratio_h: float, ratio_v: float, layout: _Layout
     """The GAS terms' rows at the filters' positions and the wands' arm ratios."""
     table, box, springs = _gas_points(positions)
     wands = np.repeat(box[:, None], 3, axis=1)  # (filter, axis, direction, n)
-    for axis, r in enumerate((ratio_h, ratio_h, ratio_v)):
-        wands[:, axis, axis] = (1 + r) * box[:, axis] - r * table[:, axis]
+    r = np.array([ratio_h, ratio_h, ratio_v])[:, None]  # along its own axis:
+    wands[:, AXIS_INDEX, AXIS_INDEX] = (1 + r) * box - r * table  # (1 + r) u_box - r u_table
     return layout.rows(np.concatenate([springs, wands.reshape(-1, springs.shape[-1])]))
 
 
