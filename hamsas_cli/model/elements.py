@@ -21,16 +21,13 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal, NamedTuple
 
 import numpy as np
 
 from hamsas_cli import dofs
 from hamsas_cli.config.parameters import Damping, GASDirection, Parameters
-
-Matrix = Literal["mass", "stiffness", "damping", "loss"]
+from hamsas_cli.model.terms import Layout, Matrix, Term, TermArrays
 
 N_LEGS = 4
 N_FILTERS = 4
@@ -38,111 +35,6 @@ N_FILTERS = 4
 CORNER_SIGNS: tuple[tuple[int, int], ...] = ((1, 1), (-1, 1), (-1, -1), (1, -1))
 AXES = np.eye(3)
 AXIS_INDEX = np.arange(3)
-
-
-class Term(NamedTuple):
-    """One quadratic energy term ``1/2 coefficient (row . q)^2`` of one element.
-
-    Immutable (a named tuple, not a frozen dataclass: a fit makes ~10^6 of them, and a
-    frozen dataclass's ``__init__`` took a tenth of its CPU).
-
-    Attributes
-    ----------
-    element : str
-        Name of the element that made it (e.g. ``"gas[0].vertical.spring"``).
-    matrix : {"mass", "stiffness", "damping", "loss"}
-        The matrix it adds to.
-    coefficient : float
-        Mass [kg] or inertia [kg m^2], stiffness [N/m or N m/rad],
-        dashpot [N s/m], or loss stiffness [N/m].
-    row : (n_coordinates,) float ndarray
-        The physical quantity as a linear combination of the coordinates.
-    reference_angular_frequency : float or None
-        For a loss term: the angular frequency [rad/s] its element's Q refers to (the
-        state-space export turns the loss into the dashpot with the same loss there).
-    """
-
-    element: str
-    matrix: Matrix
-    coefficient: float
-    row: np.ndarray
-    reference_angular_frequency: float | None = None
-
-
-class TermArrays(NamedTuple):
-    """Energy terms as arrays, in their order: what a list of :class:`Term` holds one by
-    one. The matrices are summed straight from these
-    (:func:`hamsas_cli.model.assembly.summed_rows`), without a Term each (the fitter's
-    inner loop); :meth:`terms` makes the Terms (provenance).
-
-    Attributes
-    ----------
-    elements, matrices : tuple of str
-        Each term's element name and matrix (:class:`Term`).
-    coefficients : (m,) float ndarray
-        Each term's coefficient (:class:`Term`).
-    rows : (m, n_coordinates) float ndarray
-        Each term's row; read-only, shared by the calls of an element at the same geometry.
-    references : (m,) float ndarray
-        Each term's reference angular frequency [rad/s], NaN where it has none.
-    """
-
-    elements: tuple[str, ...]
-    matrices: tuple[Matrix, ...]
-    coefficients: np.ndarray
-    rows: np.ndarray
-    references: np.ndarray
-
-    def terms(self) -> list[Term]:
-        """The terms, one :class:`Term` each."""
-        references = [None if w != w else w for w in self.references.tolist()]  # NaN: none
-        return list(map(Term, self.elements, self.matrices, self.coefficients.tolist(),
-                        self.rows, references))
-
-
-def term_arrays(terms: Sequence[Term], n: int) -> TermArrays:
-    """``terms`` (rows over ``n`` coordinates) as :class:`TermArrays`."""
-    return TermArrays(
-        tuple(t.element for t in terms), tuple(t.matrix for t in terms),
-        np.array([t.coefficient for t in terms], dtype=float).reshape(len(terms)),
-        np.array([t.row for t in terms], dtype=float).reshape(len(terms), n),
-        np.array([math.nan if t.reference_angular_frequency is None
-                  else t.reference_angular_frequency for t in terms], dtype=float))
-
-
-@dataclass(frozen=True, eq=False)
-class _Layout:
-    """Which terms an element makes and in what order (its structure: what is switched on),
-    each term's row, coefficient and reference frequency given as its index into the
-    element's candidates (rows, coefficients, reference frequencies: fixed arrays of
-    the element's quantities, whatever is on). Made once per structure (cached)."""
-
-    elements: tuple[str, ...]
-    matrices: tuple[Matrix, ...]
-    row: np.ndarray
-    coefficient: np.ndarray
-    reference: np.ndarray  # -1: the last candidate, NaN (none)
-
-    @classmethod
-    def of(cls, slots: Sequence[tuple[str, Matrix, int, int, int]]) -> _Layout:
-        """From each term's (element, matrix, row, coefficient, reference) in order."""
-        names, matrices, row, coefficient, reference = zip(*slots, strict=True) if slots else (
-            (), (), (), (), ())
-        return cls(tuple(names), tuple(matrices), np.array(row, dtype=int),
-                   np.array(coefficient, dtype=int), np.array(reference, dtype=int))
-
-    def rows(self, candidates: np.ndarray) -> np.ndarray:
-        """Each term's row from the candidate rows, read-only."""
-        rows = candidates[self.row]
-        rows.flags.writeable = False
-        return rows
-
-    def arrays(self, rows: np.ndarray, coefficients: np.ndarray, references: Sequence[float]
-               ) -> TermArrays:
-        """The terms, from their rows (:meth:`rows`) and the candidate coefficients and
-        reference frequencies."""
-        return TermArrays(self.elements, self.matrices, np.asarray(coefficients)[self.coefficient],
-                          rows, np.array([*references, math.nan])[self.reference])
 
 
 # --------------------------------------------------------------------------- kinematics
@@ -273,16 +165,16 @@ def _rigid_body_arrays(
 
 
 @functools.lru_cache(maxsize=64)
-def _rigid_body_layout(element: str, spinning: tuple[bool, ...]) -> _Layout:
+def _rigid_body_layout(element: str, spinning: tuple[bool, ...]) -> Layout:
     """Candidates: rows the centre's x, y, z then the rotations; coefficients the mass
     then the three inertias."""
-    return _Layout.of([(element + ".mass", "mass", k, 0, -1) for k in range(3)]
+    return Layout.of([(element + ".mass", "mass", k, 0, -1) for k in range(3)]
                       + [(element + ".inertia", "mass", 3 + k, 1 + k, -1)
                          for k in range(3) if spinning[k]])
 
 
 @functools.lru_cache(maxsize=256)
-def _rigid_body_rows(body: str, centre: bytes, layout: _Layout) -> np.ndarray:
+def _rigid_body_rows(body: str, centre: bytes, layout: Layout) -> np.ndarray:
     rotations = [body_rotation(body, k) for k in range(3)]
     return layout.rows(np.vstack([point_displacements(body, np.frombuffer(centre)),
                                   *rotations]))
@@ -403,7 +295,7 @@ def gas_filter_terms(p: Parameters) -> TermArrays:
 
 @functools.lru_cache(maxsize=64)
 def _gas_layout(horizontal: tuple[bool, ...], vertical: tuple[bool, ...], wand_h: bool,
-                wand_v: bool) -> _Layout:
+                wand_v: bool) -> Layout:
     """Candidates: rows the 12 springs (filter, axis) then the 36 counterweights'
     (filter, axis, direction); coefficients per direction (horizontal, vertical) the
     filters' springs, dashpots and losses (4 each), then the two counterweight masses;
@@ -420,11 +312,11 @@ def _gas_layout(horizontal: tuple[bool, ...], vertical: tuple[bool, ...], wand_h
             if wand_v if vertical_axis else wand_h:
                 slots += [(name + ".wand_counterweight", "mass", 12 + 3 * spring + k,
                            24 + vertical_axis, -1) for k in range(3)]
-    return _Layout.of(slots)
+    return Layout.of(slots)
 
 
 @functools.lru_cache(maxsize=256)
-def _gas_rows(positions: bytes, ratio_h: float, ratio_v: float, layout: _Layout
+def _gas_rows(positions: bytes, ratio_h: float, ratio_v: float, layout: Layout
               ) -> np.ndarray:
     """The GAS terms' rows at the filters' positions and the wands' arm ratios."""
     table, box, springs = _gas_points(positions)
@@ -550,7 +442,7 @@ def ip_leg_terms(p: Parameters, ip_frequency_hz: float) -> TermArrays:
 
 
 @functools.lru_cache(maxsize=64)
-def _ip_layout(spinning: tuple[tuple[bool, ...], ...], form: tuple[bool, ...]) -> _Layout:
+def _ip_layout(spinning: tuple[tuple[bool, ...], ...], form: tuple[bool, ...]) -> Layout:
     """Candidates, per leg: rows each part's x, y, z, the leg's three tilts, its two
     deflections; coefficients the parts' masses, their inertias (three each), the four
     legs' flexures, the gravity anti-spring, the net stiffness's dashpot and loss."""
@@ -572,11 +464,11 @@ def _ip_layout(spinning: tuple[tuple[bool, ...], ...], form: tuple[bool, ...]) -
                        flexure + 4, -1)]
             slots += _spring_slots(f"{name}.{axis}", (False, *form[1:]), deflection,
                                    flexure + 4, 1, 0)
-    return _Layout.of(slots)
+    return Layout.of(slots)
 
 
 @functools.lru_cache(maxsize=256)
-def _ip_rows(positions: bytes, length_m: float, heights_m: tuple[float, ...], layout: _Layout
+def _ip_rows(positions: bytes, length_m: float, heights_m: tuple[float, ...], layout: Layout
              ) -> np.ndarray:
     """The IP legs' rows at the legs' positions, for their length and parts' heights."""
     L, rotation = length_m, body_rotation("ground", 2)
@@ -620,16 +512,16 @@ def little_pendulum_terms(p: Parameters) -> TermArrays:
 
 
 @functools.lru_cache(maxsize=64)
-def _pendulum_layout(form: tuple[bool, ...]) -> _Layout:
+def _pendulum_layout(form: tuple[bool, ...]) -> Layout:
     """Candidates: rows each pendulum's x and y swing; coefficients the spring, its dashpot
     and loss."""
-    return _Layout.of([slot for i in range(N_LEGS) for axis in range(2)
+    return Layout.of([slot for i in range(N_LEGS) for axis in range(2)
                        for slot in _spring_slots(f"little_pendulum[{i}].{'xy'[axis]}", form,
                                                  2 * i + axis, 0, 1, 0)])
 
 
 @functools.lru_cache(maxsize=256)
-def _pendulum_rows(positions: bytes, layout: _Layout) -> np.ndarray:
+def _pendulum_rows(positions: bytes, layout: Layout) -> np.ndarray:
     swings = [axis_displacements("spring_box", pos)[:2] - axis_displacements("ip", pos)[:2]
               for pos in np.frombuffer(positions).reshape(N_LEGS, 3)]
     return layout.rows(np.concatenate(swings))

@@ -37,7 +37,6 @@ from hamsas_cli.dofs import VERTICAL_DOFS
 from hamsas_cli.model.elements import (
     N_LEGS,
     Term,
-    TermArrays,
     _spring_terms,
     gas_filter_terms,
     ip_leg_terms,
@@ -46,6 +45,7 @@ from hamsas_cli.model.elements import (
     optical_table_terms,
     spring_box_terms,
 )
+from hamsas_cli.model.terms import TermArrays
 
 SPRING_BOX_VERTICAL: tuple[str, ...] = ("spring_box.z", "spring_box.rx", "spring_box.ry")
 """Coordinates the little-pendulum vertical effect adds (free, after the 12 standard ones)."""
@@ -128,7 +128,7 @@ def _internal_terms(p: Parameters, k: int, ir: InternalResonance, coordinates: S
 @dataclass(frozen=True)
 class PartTerms:
     """One part of the model's elements: called with ``(params, ip_frequency_hz)``, its
-    terms; :attr:`arrays`, the same terms as :class:`~hamsas_cli.model.elements.TermArrays`
+    terms; :attr:`arrays`, the same terms as :class:`~hamsas_cli.model.terms.TermArrays`
     (what the fitter's matrices are summed from)."""
 
     arrays: Callable[[Parameters, float], TermArrays]
