@@ -200,3 +200,65 @@ def test_a_model_that_fails_gives_nan_and_a_zero_jacobian(baseline):
     assert np.all(np.isfinite(forward.response(np.zeros(1))))
     assert np.all(np.isnan(forward.response(np.ones(1))))
     assert not np.any(forward.log_jacobian(np.ones(1), np.full(1, 10.0)))
+
+
+def test_a_part_reused_across_carryings_gives_each_its_own_matrices(baseline):
+    """A part keeps its rows carried to the model's coordinates per carrying (the
+    coordinates, the tilt's height, a vertical little pendulum): the same part asked for
+    models of one structure but another tilt height, or another carrying, in turn, gives
+    what a part never asked before gives for each (a key that left out the height would
+    answer with the first model's lowered GAS rows)."""
+    tilts = [with_effects(baseline, tilt_coupling=TiltCoupling(height_m=h)) for h in
+             (0.01, 0.02)]
+    vertical = with_effects(baseline, tilt_coupling=TiltCoupling(height_m=0.01),
+                            little_pendulum_vertical=LittlePendulumVertical(
+                                frequency_hz=15.0, damping=EffectDamping(quality_factor=30.0)))
+    kept = dict(model_parts(tilts[0], 0.03))
+    for params in (*tilts, vertical, tilts[0], tilts[1]):
+        n = len(assemble(params, 0.03).coordinates)
+        for name, fresh in model_parts(params, 0.03):
+            if name in kept:
+                assert kept[name].matrices(params, 0.03, n).tobytes() == fresh.matrices(
+                    params, 0.03, n).tobytes(), name
+
+
+def test_knob_edits_in_turn_each_equal_an_edit_of_their_own_configuration(baseline):
+    """A knob edit starts from the last one when it sets the same parameters of the same
+    configuration, and sets again only the values that differ (fit/knobs.py: _edited).
+    Edits in turn -- one value moved, moved back, a zero's sign flipped, the same values on
+    another configuration -- each equal ``updated`` of their own configuration, leaf for
+    leaf (``repr``: -0.0 is not 0.0)."""
+    h, v, q = ("gas.horizontal.frequency_hz", "gas.vertical.frequency_hz",
+               "ip.damping.quality_factor")
+    other = updated(baseline, {"ip.length_m": 0.6})  # a leaf no edit sets
+    for params, values in [(baseline, {h: 0.1, v: 0.2, q: 3.0}),
+                           (baseline, {h: 0.1, v: 0.25, q: 3.0}),
+                           (baseline, {h: 0.1, v: 0.2, q: 3.0}),
+                           (baseline, {h: 0.0, v: 0.2, q: 3.0}),
+                           (baseline, {h: -0.0, v: 0.2, q: 3.0}),
+                           (other, {h: -0.0, v: 0.2, q: 3.0}),
+                           (baseline, {h: -0.0, v: 0.2, q: 3.0})]:
+        edited = Model(params, 0.03).with_knobs(values).params
+        assert repr(edited.model_dump()) == repr(updated(params, values).model_dump())
+
+
+def test_the_product_of_the_nonzero_rows_alone_is_the_whole_product_bit_for_bit():
+    """forward._rows_product, the Jacobian's ``dZ [q; 1]``: the rows of ``a`` that are not
+    all zero multiplied alone, +0 elsewhere, are the whole product's floats (a row of a
+    BLAS product does not depend on the rows beside it), for the shapes the Jacobian meets
+    (driven coordinates m, parameters, frequencies; three rows in four zero); where ``b``
+    is not finite, the whole product (``0 * inf`` is NaN, not +0)."""
+    from hamsas_cli.fit.forward import _rows_product
+
+    rng = np.random.default_rng(7)
+    for m in (1, 2, 5, 13):
+        for n_x in (1, 3, 9):
+            for n_f in (1, 2, 300):
+                a = rng.normal(size=(4 * n_x * m, m + 1))
+                a[rng.random(len(a)) < 0.75] = 0.0
+                b = rng.normal(size=(m + 1, n_f)) + 1j * rng.normal(size=(m + 1, n_f))
+                assert _rows_product(a, b).tobytes() == (a @ b).tobytes(), (m, n_x, n_f)
+    b[0, 0] = np.inf
+    with np.errstate(invalid="ignore"):
+        assert _rows_product(a, b).tobytes() == (a @ b).tobytes()
+        assert np.isnan((a @ b)[~a.any(axis=1)]).any()  # (what the whole product gives)

@@ -282,3 +282,54 @@ def test_a_point_moves_with_its_body_by_hand_and_its_cached_rows_are_the_same():
             assert cached.tobytes() == point_displacements(body, np.array(pos)).tobytes()
             with pytest.raises(ValueError):
                 cached[0, 0] = 1.0  # the cache cannot be changed by a caller
+
+
+# Configurations that differ from the baseline in what each element's kept rows depend on
+# (its geometry) or in which terms it makes (its layout), one at a time.
+GEOMETRY_EDITS = (
+    {"gas.position_offset_m": [[0.01, -0.02, 0.003], [0, 0, 0], [0, 0, 0], [0, 0, 0]]},
+    {"gas.horizontal.frequency_hz": 0.09},  # the horizontal wands' arm ratio
+    {"gas.vertical.notch_frequency_hz": 11.0},  # the vertical wands' arm ratio
+    {"ip.position_offset_m": [[0, 0, 0], [0.0, 0.015, 0.0], [0, 0, 0], [0, 0, 0]]},
+    {"ip.length_m": 0.5},
+    {"ip.centre_of_mass_m": 0.2},  # a leg part's height
+    {"ip.counterweight.mass_kg": 1.5},  # a second leg part, at its own height
+    {"optical_table.centre_of_mass_offset_m": [0.002, -0.001, 0.03]},
+    {"gas.vertical.counterweight_mass_kg": 0.0},  # no vertical wands: another layout
+    {"ip.damping.type": "viscous"},  # a dashpot for the loss: another layout
+)
+
+
+def _cleared() -> None:
+    """Every cache of :mod:`hamsas_cli.model.elements` emptied."""
+    from hamsas_cli.model import elements
+
+    for value in vars(elements).values():
+        if hasattr(value, "cache_clear"):
+            value.cache_clear()
+
+
+@pytest.mark.parametrize("edit", GEOMETRY_EDITS, ids=lambda e: next(iter(e)))
+def test_kept_rows_are_those_of_the_configuration_asked(baseline, edit):
+    """The elements keep their rows per geometry and their structure per layout: asked for
+    the baseline, then a configuration that differs in one such quantity, then the
+    baseline again, each answer is the one made with every cache empty (a key that left
+    out what the rows depend on would answer with the other configuration's rows)."""
+    from hamsas_cli.config.edits import updated
+    from hamsas_cli.model.elements import all_elements
+
+    other = updated(baseline, edit)
+
+    def made(params):
+        return [(t.element, t.matrix, t.coefficient, t.row.tobytes(),
+                 t.reference_angular_frequency) for t in all_elements(params, 0.03)]
+
+    _cleared()
+    fresh = {"baseline": made(baseline), "other": None}
+    _cleared()
+    fresh["other"] = made(other)
+    assert fresh["other"] != fresh["baseline"]  # (the edit changes some term)
+    _cleared()
+    for name, params in (("baseline", baseline), ("other", other), ("baseline", baseline),
+                         ("other", other)):
+        assert made(params) == fresh[name], name
