@@ -26,9 +26,12 @@ run: $(STAMP)
 # caches (__pycache__/, ignored by git).
 # Each test file's CPU (its own and its subprocesses'; on a shared machine wall time
 # counts the other jobs): add --cpu-report (tests/cpu_report.py).
+# OPENBLAS_NUM_THREADS=1: the two pytest workers take the two cores; BLAS threads of their
+# own (hamsas limits them only around its solves) oversubscribed them, and every hamsas
+# subprocess started a thread pool it did not use.
 test: $(STAMP)
 	$(BIN)/ruff check .
-	PYTHONDONTWRITEBYTECODE= MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --dist worksteal --durations=15
+	OPENBLAS_NUM_THREADS=1 PYTHONDONTWRITEBYTECODE= MPLBACKEND=Agg $(BIN)/python -m pytest -n 2 --dist worksteal --durations=15
 
 clean:
 	rm -rf out $(VENV) *.egg-info
