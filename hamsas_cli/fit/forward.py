@@ -428,7 +428,9 @@ class Forward:
                 w = self.w
                 rhs = -dynamic_stiffness_of(p[:, 0], p[:, 1], p[:, 2], p[:, 3], w)
                 dq = _batched_solve(z_ss, rhs.transpose(2, 1, 0))
-        d_columns = dq.transpose(0, 2, 1) @ self.output[:, s].T  # (nfreq, n_x, 6)
+        # (nfreq, n_x, 6) in one product, the floats of one product per parameter only
+        # because the output map is a selection (one 1 per row, zeros: every sum exact)
+        d_columns = dq.transpose(0, 2, 1) @ self.output[:, s].T
         # the sensor of S dq, every parameter's in one call (its params are x's) ...
         d_reading = sensor_signal(params, self.f, d_columns * frame[:, :, None], self.dof,
                                   self.sensor)

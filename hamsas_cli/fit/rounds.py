@@ -133,7 +133,6 @@ class Found:
     first: Gain | None = None
     opening: Opening | None = None  # round 1 as scored, before its claim
 
-
     @property
     def text(self) -> str:
         """The reason so far: round 1's claim, then what followed."""

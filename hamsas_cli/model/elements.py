@@ -175,6 +175,7 @@ def _rigid_body_layout(element: str, spinning: tuple[bool, ...]) -> Layout:
 
 @functools.lru_cache(maxsize=256)
 def _rigid_body_rows(body: str, centre: bytes, layout: Layout) -> np.ndarray:
+    """A rigid body's terms' rows: its centre's x, y, z and its rotations, per layout."""
     rotations = [body_rotation(body, k) for k in range(3)]
     return layout.rows(np.vstack([point_displacements(body, np.frombuffer(centre)),
                                   *rotations]))
@@ -522,6 +523,7 @@ def _pendulum_layout(form: tuple[bool, ...]) -> Layout:
 
 @functools.lru_cache(maxsize=256)
 def _pendulum_rows(positions: bytes, layout: Layout) -> np.ndarray:
+    """The little pendula's terms' rows: each one's x and y swing (box minus leg top)."""
     swings = [axis_displacements("spring_box", pos)[:2] - axis_displacements("ip", pos)[:2]
               for pos in np.frombuffer(positions).reshape(N_LEGS, 3)]
     return layout.rows(np.concatenate(swings))

@@ -52,7 +52,8 @@ class Term(NamedTuple):
 class TermArrays(NamedTuple):
     """Energy terms as arrays, in their order: what a list of :class:`Term` holds one by
     one. The matrices are summed straight from these
-    (:func:`hamsas_cli.model.assembly.summed_rows`), without a Term each (the fitter's
+    (:func:`hamsas_cli.model.assembly.summed_kinds`, by the fitter's part matrices,
+    ``hamsas_cli.fit.forward._Part``), without a Term each (the fitter's
     inner loop); :meth:`terms` makes the Terms (provenance).
 
     Attributes
