@@ -245,6 +245,15 @@ def _screen(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: Can
     return best
 
 
+def _held(base: Model, knobs: Sequence[Knob], effects: tuple[Effect, ...]
+          ) -> tuple[dict[str, float], tuple[str, ...]]:
+    """What a screening holds and profiles out: the knobs' values on ``base`` and where
+    the flat gains of ``effects`` act. One home for :func:`fit_model` and
+    :func:`screen_fit`, whose screenings must be the same fits (``fit_model(screened=)``)."""
+    return ({k.name: base.knob(k.name) for k in knobs},
+            tuple(e.where for e, _ in gain_knobs(effects)))
+
+
 def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
               candidate: Candidate | None, effects: tuple[Effect, ...], n_extra: int,
               modes_of: Modes, *, screen_only: bool = False,
@@ -273,9 +282,8 @@ def fit_model(problem: Problem, base: Model, knobs: Sequence[Knob],
         max_nfev, scan = QUICK_NFEV, None
     own = candidate.knobs if candidate else ()
     profiled = gain_knobs(effects)
-    gains = tuple(e.where for e, _ in profiled)
     names = [k.name for k in knobs]
-    current = {k.name: base.knob(k.name) for k in knobs}
+    current, gains = _held(base, knobs, effects)
     own_start: dict[str, float] = {}
     solved = tuple(knobs) + (() if screen_only else tuple(own))
     prefix = candidate.prefix(effects) if candidate else ""
@@ -331,8 +339,6 @@ def screen_fit(problem: Problem, base: Model, knobs: Sequence[Knob], candidate: 
     """:func:`fit_model` of ``candidate``'s screening only (``screen_only``), and that
     screening, from which a refit of the candidate from ``base`` starts
     (:func:`fit_model`'s ``screened``)."""
-    current = {k.name: base.knob(k.name) for k in knobs}
-    gains = tuple(e.where for e, _ in gain_knobs(effects))
-    best = _screen(problem, base, knobs, candidate, current, gains)
+    best = _screen(problem, base, knobs, candidate, *_held(base, knobs, effects))
     return fit_model(problem, base, knobs, candidate, effects, n_extra, modes_of,
                      screen_only=True, screened=best), best
