@@ -227,3 +227,30 @@ def test_a_knob_whose_held_refit_fails_is_not_held(monkeypatch):
     knob = SimpleNamespace(name=NOTCH)
     out, still, held = held_at_declared(problem, fit, (knob,), {NOTCH: 20.0}, {})
     assert out is fit and still == (knob,) and held == ()
+
+
+def test_a_refit_from_a_screening_already_made_is_the_one_that_screens_again():
+    """The rounds refit a candidate from the stuck knobs' declared values starting from the
+    screening they made there (``fit_model(screened=)``, from :func:`screen_fit`), instead
+    of screening it again: both must be the same fits. The screening-only fit
+    ``screen_fit`` gives is ``fit_model``'s, and the refit from its screening is the refit
+    that screens again, every number (a candidate of z, from a notch moved off declared)."""
+    from hamsas_cli.fit.candidates import candidates
+    from hamsas_cli.fit.modelfit import screen_fit
+
+    params, m = _notch_above_the_band(points=60)
+    model = Model(params, 0.03)
+    problem, _, _ = first_problem(model, m, Part("z", "z", "z", "test", 0, len(m), True), 10)
+    knobs = problem.knobs(params)
+    modes_of = other_modes(model, problem)
+    base = model.with_knobs({NOTCH: 30.0})
+    candidate = candidates(params, "z", f_min_hz=0.01, f_max_hz=1.0)[0]
+    args = (problem, base, knobs, candidate, candidate.effects, 0, modes_of)
+
+    def numbers(fit):
+        return repr(fit.parameters), fit.chi2, fit.response.tobytes()
+
+    screened, screening = screen_fit(*args)
+    assert numbers(screened) == numbers(fit_model(*args, screen_only=True))
+    assert numbers(fit_model(*args, max_nfev=6, screened=screening)) == numbers(
+        fit_model(*args, max_nfev=6))
