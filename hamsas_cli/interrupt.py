@@ -85,12 +85,13 @@ def install() -> None:
 @contextlib.contextmanager
 def held() -> Iterator[None]:
     """SIGINT and SIGTERM held inside (blocked: one that comes waits, pending), answered as
-    the block ends, by the handler's raise there. For a late import of a library whose own
-    ``except Exception`` swallows what a signal broke inside it: matplotlib imports its 3-D
-    axes so (``matplotlib.projections``), and an Interrupted raised in a C module's
-    initialisation comes out as an ImportError; under load a Ctrl-C there printed
-    matplotlib's "Unable to import Axes3D" warning, and the run went on to its
-    "interrupted" line (two lines)."""
+    the block ends, by the handler's raise there; a process started inside inherits the
+    mask (so the pool's start, :mod:`hamsas_cli.montecarlo.scaleout`, holds them). For a
+    late import of a library whose own ``except Exception`` swallows what a signal broke
+    inside it: matplotlib imports its 3-D axes so (``matplotlib.projections``), and an
+    Interrupted raised in a C module's initialisation comes out as an ImportError; under
+    load a Ctrl-C there printed matplotlib's "Unable to import Axes3D" warning, and the run
+    went on to its "interrupted" line (two lines)."""
     before = signal.pthread_sigmask(signal.SIG_BLOCK, set(EXIT_CODES))
     try:
         yield

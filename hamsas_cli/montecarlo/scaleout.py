@@ -124,12 +124,8 @@ def _signals_held() -> Iterator[None]:
     blocks them around its spawn, then unblocks them, whatever the mask was), so started
     inside, it let the forkserver start with them open (a traceback, issue 18)."""
     multiprocessing.resource_tracker.ensure_running()
-    held = {signal.SIGINT, signal.SIGTERM}
-    before = signal.pthread_sigmask(signal.SIG_BLOCK, held)
-    try:
+    with interrupt.held():
         yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, before)
 
 
 def run_local(plan: MonteCarloPlan, ranges: Sequence[tuple[int, int]], workers: int = 1,
