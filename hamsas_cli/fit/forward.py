@@ -138,7 +138,7 @@ def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, _
 
 
 _DRIVEN_CACHE: dict[bytes, np.ndarray] = {}
-_DEPENDS_CACHE: dict[tuple, list[np.ndarray]] = {}
+_DEPENDS_CACHE: dict[tuple, np.ndarray] = {}
 
 
 def _unpacked(model: Model) -> tuple[Parameters, float]:
@@ -219,15 +219,20 @@ class PartMatrices:
         self._key = None if names is None else (
             tuple(names), _structure(params), tuple(n for n, _ in self.parts))
         known = _DEPENDS_CACHE.get(self._key) if self._key is not None else None
-        self.depends: list[np.ndarray] = (
-            [d.copy() for d in known] if known else [np.ones(n_x, dtype=bool) for _ in self.parts])
+        self._depends = (np.ones((len(self.parts), n_x), dtype=bool) if known is None
+                         else known.copy())  # (part, parameter)
         self._measured = known is not None
-        self._depends = np.array(self.depends, dtype=bool).reshape(len(self.parts), n_x)
         self._built = np.zeros(len(self.parts), dtype=bool)
         self._part_x = np.zeros((len(self.parts), n_x))  # the x each was last built at
         self._part_m: list[np.ndarray] = [np.zeros((4, self.n, self.n)) for _ in self.parts]
         self._at: tuple[np.ndarray, Parameters, float, np.ndarray] | None = None
         self._steps: tuple[np.ndarray, np.ndarray, list[Parameters], np.ndarray] | None = None
+
+    @property
+    def depends(self) -> list[np.ndarray]:
+        """Which parameters each part depends on, ``(n_x,)`` bool per part (all until the
+        first Jacobian has measured it)."""
+        return list(self._depends)
 
     def _part_matrices(self, i: int, params: Parameters, fi: float) -> np.ndarray:
         return self.parts[i][1].matrices(params, fi, self.n)
@@ -261,7 +266,7 @@ class PartMatrices:
             return self._steps[2], self._steps[3]
         self.at(x)
         n_x = len(x)
-        found = [np.zeros(n_x, dtype=bool) for _ in self.parts]
+        found = np.zeros((len(self.parts), n_x), dtype=bool)
         d_mats = np.zeros((n_x, 4, self.n, self.n))
         steps: list[Parameters] = []
         for k in range(n_x):
@@ -270,19 +275,18 @@ class PartMatrices:
             pk, fk = _unpacked(self.build(xk))
             steps.append(pk)
             for i in range(len(self.parts)):
-                if not self.depends[i][k]:
+                if not self._depends[i, k]:
                     continue
                 change = self._part_matrices(i, pk, fk) - self._part_m[i]
                 if change.any():
-                    found[i][k] = True
+                    found[i, k] = True
                     d_mats[k] += change / h[k]
         if not self._measured:
-            self.depends, self._measured = found, True
-            self._depends = np.array(found, dtype=bool).reshape(len(self.parts), n_x)
+            self._depends, self._measured = found, True
             if self._key is not None:
                 if len(_DEPENDS_CACHE) > 256:
                     _DEPENDS_CACHE.clear()
-                _DEPENDS_CACHE[self._key] = [d.copy() for d in found]
+                _DEPENDS_CACHE[self._key] = found.copy()
         self._steps = (x.copy(), h.copy(), steps, d_mats)
         return steps, d_mats
 
