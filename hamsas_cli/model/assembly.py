@@ -212,26 +212,17 @@ def assemble_with_effects(params: Parameters, ip_frequency_hz: float) -> Model:
 
 
 MATRIX_KINDS = ("mass", "stiffness", "damping", "loss")
-"""The matrices a term adds to, in the order of :func:`summed_rows`'s stack."""
+"""The matrices a term adds to, in the order of :func:`summed_kinds`'s stack."""
 
 
 def summed_matrices(terms: Sequence[Term], n: int) -> dict[str, np.ndarray]:
-    """``sum coefficient J^T J`` of ``terms`` per matrix kind (:func:`summed_rows`),
+    """``sum coefficient J^T J`` of ``terms`` per matrix kind (:func:`summed_kinds`),
     ``(n, n)`` each, exactly symmetric."""
     rows = np.array([t.row for t in terms]).reshape(len(terms), n)
-    stack = summed_rows([t.matrix for t in terms], [t.coefficient for t in terms], rows, n)
+    coefficients = np.array([t.coefficient for t in terms], dtype=float)
+    groups = kind_groups(tuple(t.matrix for t in terms))  # the terms of each kind, in order
+    stack = summed_kinds([rows[g] for g in groups], [coefficients[g] for g in groups], n)
     return dict(zip(MATRIX_KINDS, stack, strict=True))
-
-
-def summed_rows(matrix: Sequence[str], coefficient: Sequence[float] | np.ndarray,
-                rows: np.ndarray, n: int) -> np.ndarray:
-    """``sum coefficient J^T J`` per matrix kind of terms given as arrays: each term's
-    matrix (``"mass"``, ...), coefficient and row ``J`` (``rows``, ``(n_terms, n)``), as one
-    product per kind. Returns ``(4, n, n)`` in :data:`MATRIX_KINDS` order, each exactly
-    symmetric."""
-    coefficient = np.asarray(coefficient, dtype=float)
-    groups = kind_groups(tuple(matrix))  # the terms of each kind, in order
-    return summed_kinds([rows[g] for g in groups], [coefficient[g] for g in groups], n)
 
 
 def summed_kinds(rows: Sequence[np.ndarray], coefficients: Sequence[np.ndarray], n: int
