@@ -467,8 +467,8 @@ def _one_left(s: Search, found: Found, keep: Candidate, gone: Candidate, both: M
     if (significant(alone.bic - both.bic, alone) or not physical(alone)
             or any(p.at_bound for p in alone.parameters if p.effect == keep.effect)):
         return False
-    why = why or f"'s {vanished(gone.effect, both)}"
-    found.reason += (f"; refitted together, {gone.label} {why}: {keep.label} alone "
+    why = f" {why}" if why else f"'s {vanished(gone.effect, both)}"
+    found.reason += (f"; refitted together, {gone.label}{why}: {keep.label} alone "
                      f"(error {alone.error_db:.3g} dB, BIC {alone.bic - both.bic:+.1f} "
                      f"against both) is claimed, {gone.label} not")
     score = next(a for a in found.accepted if a.effects == keep.effects)
