@@ -268,7 +268,7 @@ def close_loop(plant: np.ndarray, k: np.ndarray, frequency_hz: np.ndarray) -> Lo
         noise_to_table=noise, loop_gain=loop, gain_margin=float(gm),
         gain_reduction_margin=reduction,
         phase_margin_deg=float(pm), crossover_hz=float(wgc / (2 * np.pi)),
-        crossings_hz=np.sort(np.asarray(wgcs, dtype=float)) / (2 * np.pi),
+        crossings_hz=np.asarray(wgcs, dtype=float) / (2 * np.pi),  # (increasing: crossings)
         stable=encirclements(loop) == 0,
     )
 
