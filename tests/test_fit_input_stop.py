@@ -4,12 +4,14 @@ issue-17 audit made on a ``hamsas synth`` z file, alone and as one entry of a se
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import unsaved_figures
 from typer.testing import CliRunner
 
 from hamsas_cli.cli.app import app
@@ -45,8 +47,12 @@ def folder(tmp_path_factory) -> Path:
     return d
 
 
-def fit(folder: Path, out: str, *args: str):
-    r = runner.invoke(app, ["fit", CONFIG, *args, "--out", str(folder / "out" / out)])
+def fit(folder: Path, out: str, *args: str, pixels: bool = False):
+    """``hamsas fit`` into ``out/<out>``; its figure built and (unless ``pixels``) saved as
+    an empty file (conftest.unsaved_figures: ~1 s of CPU a figure, and these tests are
+    about the verdict and what is written; the mistake case's pixels are checked once)."""
+    with contextlib.nullcontext() if pixels else unsaved_figures():
+        r = runner.invoke(app, ["fit", CONFIG, *args, "--out", str(folder / "out" / out)])
     assert r.exit_code == 0, r.output
     return r, json.loads((folder / "out" / out / "fit.json").read_text())
 
@@ -59,7 +65,8 @@ def fit(folder: Path, out: str, *args: str):
     ("nodof.csv", "wrong_dof", ("--dof", "x")),
 ])
 def test_a_decisive_mistake_names_its_cause_and_searches_no_effect(folder, name, kind, args):
-    r, report = fit(folder, name, str(folder / name), *args)
+    pixels = name == "radps.csv"  # one mistake's figure drawn and encoded for real
+    r, report = fit(folder, name, str(folder / name), *args, pixels=pixels)
     first = r.stdout.splitlines()[0]
     assert first.startswith("verdict: unexplained residual (likely input mistake: no effect "
                             "searched)"), first
@@ -69,7 +76,8 @@ def test_a_decisive_mistake_names_its_cause_and_searches_no_effect(folder, name,
     assert [m["kind"] for m in report["likely_input_mistakes"]] == [kind]
     assert f"likely input mistake ({name}: {kind}): the effect search was not run" \
         in report["reason"]
-    assert (folder / "out" / name / "fit.png").is_file()
+    figure = (folder / "out" / name / "fit.png").read_bytes()
+    assert figure.startswith(b"\x89PNG\r\n\x1a\n") if pixels else figure == b""
     # a model refitted to misread data (rad/s: every frequency 2 pi off) is no config
     assert not (folder / "out" / name / "fitted.yaml").exists()
     assert "read wrongly is no config" in report["fitted_config_refused"]

@@ -520,7 +520,8 @@ def test_a_sensor_s_readout_candidates_name_it_and_write_it_into_the_element():
     assert problem.sensors("x") == ("x_s1", "x_s2")
 
 
-def test_an_hdf5_entry_with_an_input_reads_its_off_diagonal_element(tmp_path):
+def test_an_hdf5_entry_with_an_input_reads_its_off_diagonal_element(tmp_path,
+                                                                   no_figure_pixels):
     """A transmissibility.h5 holds the whole 6x6 matrix: an entry ``dof: rz, input: x`` is its
     rz <- x element (one leg 1 % stiffer couples ground x into yaw), never the diagonal rz <- rz
     in its place; an element the file's model leaves 0 everywhere is refused in one line."""
@@ -557,7 +558,8 @@ def test_fitted_yaml_s_header_names_the_effects_it_holds_and_the_gain_it_cannot(
 # ------------------------------------------------------------------ hamsas synth --input
 
 
-def test_synth_input_writes_an_off_diagonal_file_that_fit_reads_as_such(tmp_path):
+def test_synth_input_writes_an_off_diagonal_file_that_fit_reads_as_such(tmp_path,
+                                                                       no_figure_pixels):
     path = tmp_path / "x_ry.csv"
     r = runner.invoke(app, ["synth", CONFIG, "--dof", "x", "--input", "ry", "--seed", "4",
                             "--points", "40", "--perturb", "0", "--noise-db", "1e-6",
