@@ -36,6 +36,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+from conftest import unsaved_figures
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
@@ -142,8 +143,12 @@ def outcome(path: Path, dof: str = "z", **channels: str) -> str:
 
 def run_fit(path: Path, out: Path, *extra: str) -> str:
     """``hamsas fit FILE --dof z --max-effects 0``: exit 0 with the results written, or exit 2
-    with one line on stderr and nothing written. Returns the stderr line or ``"fitted"``."""
-    with time_limit(3 * TIME_LIMIT_S):
+    with one line on stderr and nothing written. Returns the stderr line or ``"fitted"``.
+
+    fit.png is built and saved empty (:func:`conftest.unsaved_figures`): it is still written
+    through the same atomic path into the run's set, and its pixels (about half of a 40-point
+    fit's CPU) say nothing about the input; what it shows is tested in test_figures.py."""
+    with time_limit(3 * TIME_LIMIT_S), unsaved_figures():
         result = CliRunner().invoke(app, ["fit", str(path), "--dof", "z", "--max-effects", "0",
                                           "--out", str(out), *extra])
     assert result.exception is None or isinstance(result.exception, SystemExit), \
@@ -524,10 +529,12 @@ def reader() -> Iterator[Reader]:
 
 @pytest.fixture(scope="session")
 def hamsas_h5(tmp_path_factory) -> bytes:
-    """The bytes of a real ``transmissibility.h5`` of 40 points."""
+    """The bytes of a real ``transmissibility.h5`` of 40 points (the run's figures, not
+    looked at, saved empty: :func:`conftest.unsaved_figures`)."""
     out = tmp_path_factory.mktemp("h5")
-    result = CliRunner().invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points", "40",
-                                      "--out", str(out)])
+    with unsaved_figures():
+        result = CliRunner().invoke(app, ["transmissibility", "--ip-freq", "0.03", "--points",
+                                          "40", "--out", str(out)])
     assert result.exit_code == 0, result.output
     return (out / "ip30mhz" / "transmissibility.h5").read_bytes()
 
