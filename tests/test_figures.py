@@ -270,6 +270,29 @@ def test_artists_take_their_keywords_without_the_generated_help():
         "Line2D.set() got an unexpected keyword argument 'colour'", "#0072B2 2.5 x None"]
 
 
+def test_a_log_axis_makes_only_the_ticks_it_draws_and_math_text_is_parsed_once():
+    """:mod:`hamsas_cli.plots.drawing`: data over 1e-3..1e2 on log axes (matplotlib's 5 %
+    margins in log10: limits 10^-3.25 .. 10^2.25 = 5.6e-4 .. 178) locate the 6 decades in
+    view and the 4 + 5 x 8 minor ticks between the limits (6e-4..9e-4, then 2..9 of each
+    decade up to 90), none outside, every one drawn; a label parsed by one renderer is
+    the same parse for the next."""
+    from matplotlib import mathtext
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    fig = plots.style.figure_class()(figsize=(4, 3), layout="constrained")
+    ax = fig.subplots()
+    ax.loglog([1e-3, 1e2], [1, 10])
+    FigureCanvasAgg(fig)
+    fig.draw_without_rendering()
+    np.testing.assert_allclose(ax.xaxis.get_majorticklocs(), 10.0 ** np.arange(-3, 3))
+    minor = [k * 1e-4 for k in range(6, 10)] + [k * 10.0 ** e for e in range(-3, 2)
+                                                for k in range(2, 10)]
+    np.testing.assert_allclose(ax.xaxis.get_minorticklocs(), minor)
+    assert len(ax.xaxis.majorTicks) == 6 and len(ax.xaxis.minorTicks) == len(minor)
+    text, font = r"roll $\theta_x$", fig.axes[0].title.get_fontproperties()
+    first, second = (mathtext.MathTextParser("path").parse(text, 150, font) for _ in "ab")
+    assert first is second
+
 def test_names_of_one_figure_never_share_a_colour():
     names = ["before", "tuned", "open loop", "closed (relative, g = 3000 N s/m)", "ip30mhz"]
     colors = plots.style._colors(names)

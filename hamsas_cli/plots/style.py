@@ -17,6 +17,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 
 from hamsas_cli import interrupt
+from hamsas_cli.plots import drawing
 from hamsas_cli.units import amplitude_db, key_unit
 
 FIGURE_FLOOR_DB = -400.0
@@ -156,7 +157,8 @@ def figure_class():
     the same keywords. Patched only before matplotlib defines its artists (else left as
     it is), and only if matplotlib still has that hook. SIGINT and SIGTERM wait until the
     import is done (:func:`hamsas_cli.interrupt.held`: matplotlib's own ``except`` would
-    turn one into a warning line)."""
+    turn one into a warning line). Drawing is made quicker with the same pixels
+    (:mod:`hamsas_cli.plots.drawing`)."""
     import sys
 
     with interrupt.held():
@@ -165,8 +167,11 @@ def figure_class():
 
             if hasattr(artist.Artist, "_update_set_signature_and_docstring"):
                 artist.Artist._update_set_signature_and_docstring = classmethod(_no_set_help)
+        from matplotlib import mathtext, ticker
         from matplotlib.figure import Figure
 
+        drawing.share_math_text(mathtext)
+        drawing.ticks_in_view(ticker)
     return Figure
 
 
