@@ -218,21 +218,53 @@ def test_a_killed_runs_staging_folder_is_removed_by_the_next_run(tmp_path):
 
 
 SIGNALLED = [
-    ("noise", []), ("tune", []), ("damp", []),
-    ("sweep", ["--set", "ip.frequency_hz=0.01:0.05:24"]),
-    ("statespace", []), ("synth", ["--points", "4000"]), ("fit", ["{data}", "--dof", "z"]),
+    ("noise", [], 3.2), ("tune", [], 2.4), ("damp", [], 2.7),
+    ("sweep", ["--set", "ip.frequency_hz=0.01:0.05:24"], 1.0),
+    ("statespace", [], 0.85), ("synth", ["--points", "4000"], 0.35),
+    ("fit", ["{data}", "--dof", "z"], 1.4),
 ]
+"""(command, arguments, its run's CPU [s]): user + system of the whole run, start-up to its
+last file, measured on the 2-core machine (``/usr/bin/time -f '%U %S' hamsas ...``). The
+seeded moments fall at 17-80 % of it, from the imports (synth's at 0.17 s) to the
+figures (tune's, after its table), each answered 130 or 143 with nothing published; a
+signal once the run is done is tested at that point (test_limits.py, the ``exit`` pause).
+Re-measure when a command's CPU changes much."""
 
 
-@pytest.mark.parametrize("k, command, args", [(k, c, a) for k, (c, a) in enumerate(SIGNALLED)],
-                         ids=[c for c, _ in SIGNALLED])
-def test_a_signal_at_a_random_moment_leaves_nothing_partial(tmp_path, k, command, args):
-    """Every writing command, SIGINT or SIGTERM at a random moment (seeded per case): the
-    documented exit code and one line, or exit 0 if it had finished; the run folder is
-    absent or one complete set; no staging folder is left."""
+def _signal_at_cpu(proc: subprocess.Popen, signum: int, cpu_s: float,
+                   wall_s: float = 30.0) -> None:
+    """Send ``signum`` once ``proc`` has used ``cpu_s`` of CPU (user + system, Linux
+    /proc/PID/stat, looked at every 20 ms), or ``wall_s`` have passed (a fit's forked
+    workers run while its own CPU stands still), or at once if it has ended. A moment in
+    the process's own CPU falls at the same point of its run whatever the machine's load:
+    a delay of wall time fell in the imports under load and after the end when idle."""
+    import contextlib
+    import time
+
+    tick = os.sysconf("SC_CLK_TCK")
+    deadline = time.monotonic() + wall_s
+    while proc.poll() is None and time.monotonic() < deadline:
+        with contextlib.suppress(OSError, IndexError, ValueError):
+            fields = Path(f"/proc/{proc.pid}/stat").read_text().rsplit(")", 1)[1].split()
+            if (int(fields[11]) + int(fields[12])) / tick >= cpu_s:  # utime + stime
+                break
+        time.sleep(0.02)
+    proc.send_signal(signum)
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+@pytest.mark.parametrize("k, command, args, run_cpu_s",
+                         [(k, *case) for k, case in enumerate(SIGNALLED)],
+                         ids=[c for c, _, _ in SIGNALLED])
+def test_a_signal_at_a_random_moment_leaves_nothing_partial(tmp_path, k, command, args,
+                                                            run_cpu_s):
+    """Every writing command, SIGINT or SIGTERM at a random moment (seeded per case) of its
+    run, from its start-up (the imports) to its last file (the figures, with their
+    pixels): the documented exit code and one line, or exit 0 if it had finished; the run
+    folder is absent or one complete set; no staging folder is left. The moment is a
+    share of the run's CPU (:data:`SIGNALLED`), taken in the process's own CPU."""
     import random
     import signal
-    import time
 
     rng = random.Random(1000 + k)
     signum = (signal.SIGINT, signal.SIGTERM)[k % 2]
@@ -243,8 +275,7 @@ def test_a_signal_at_a_random_moment_leaves_nothing_partial(tmp_path, k, command
     out = tmp_path / "run"
     proc = _hamsas(command, *[str(data) if a == "{data}" else a for a in args],
                    "--out", str(out), cwd=tmp_path)
-    time.sleep(rng.uniform(1.0, 4.0))  # imports take ~1-2 s: before, inside or after work
-    proc.send_signal(signum)
+    _signal_at_cpu(proc, signum, rng.random() * run_cpu_s)
     _, err = proc.communicate(timeout=120)
     assert "Traceback" not in err
     if proc.returncode == -signum:
