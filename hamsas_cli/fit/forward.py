@@ -106,15 +106,16 @@ class _Part:
         rows (an element's rows are the same array while its geometry is), the carrying
         and the kinds."""
         carry = carrying(params) if self.carried else None
-        key = (id(arrays.rows), carry, arrays.matrices)
+        # (the kinds by identity: a layout's tuple, the same object while its structure is)
+        key = (id(arrays.rows), carry, id(arrays.matrices))
         kept = self._rows.get(key)
-        if kept is None or kept[0] is not arrays.rows:
+        if kept is None or kept[0] is not arrays.rows or kept[1] is not arrays.matrices:
             if len(self._rows) > 64:
                 self._rows.clear()
             rows = (carried_rows(carry, arrays.elements, arrays.rows) if carry is not None
                     else arrays.rows)
-            kept = self._rows[key] = (arrays.rows, [rows[g] for g in groups])
-        return kept[1]
+            kept = self._rows[key] = (arrays.rows, arrays.matrices, [rows[g] for g in groups])
+        return kept[2]
 
 
 def model_parts(params: Parameters, ip_frequency_hz: float) -> list[tuple[str, _Part]]:
@@ -162,7 +163,7 @@ def _driven(matrices: np.ndarray, n_free: int, j: int) -> np.ndarray:
     summed pattern of the given matrices (as :func:`hamsas_cli.model.assembly.coupled_groups`:
     couplings below 1e-12 of the diagonal are assembly rounding)."""
     key = (coupling_pattern(matrices, n_free).tobytes()
-           + (sum(np.abs(matrices[:, :n_free, j])) > 0).tobytes())
+           + (np.abs(matrices[:, :n_free, j]).sum(axis=0) > 0).tobytes())
     if key not in _DRIVEN_CACHE:  # the pattern is the structure's: a handful per fit
         if len(_DRIVEN_CACHE) > 256:
             _DRIVEN_CACHE.clear()

@@ -308,7 +308,7 @@ def coupling_pattern(matrices: Sequence[np.ndarray], n_free: int) -> np.ndarray:
     ``sum |A_ij| > COUPLING_TOLERANCE sqrt(sum |A_ii| sum |A_jj|)`` over the matrices.
     """
     stack = matrices if isinstance(matrices, np.ndarray) else np.stack(matrices)
-    pattern = sum(np.abs(stack[:, :n_free, :n_free]))  # (one after the other, in order)
+    pattern = np.abs(stack[:, :n_free, :n_free]).sum(axis=0)  # (one after the other, in order)
     diag = np.diag(pattern)
     return pattern > COUPLING_TOLERANCE * np.sqrt(np.outer(diag, diag))
 
