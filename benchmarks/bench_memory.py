@@ -24,15 +24,19 @@ import sys
 import tempfile
 
 PROBE = r"""
-import json, sys
+import json, os, sys
 def hwm():  # this process's own high-water mark [kB]; ru_maxrss keeps the parent's over exec
     with open("/proc/self/status") as status:
         return next(int(line.split()[1]) for line in status if line.startswith("VmHWM:"))
 from hamsas_cli.cli import root
 start = hwm()
 code = root.app(sys.argv[1:], standalone_mode=False)
-print(json.dumps({"growth": 1024 * (hwm() - start), "code": code}))
+print(json.dumps({"growth": 1024 * (hwm() - start), "code": code}), flush=True)
+os._exit(0)  # as the hamsas script ends (hamsas_cli.cli._leave): no interpreter shutdown
 """
+"""The measured run: ``hamsas``'s start-up, its command, the growth as JSON. It ends as the
+script does, without the interpreter's shutdown (its garbage collections over every
+module's objects took 0.15-0.3 s of CPU a run, after the measurement)."""
 
 UNITS = {"B": 1, "kB": 1e3, "MB": 1e6, "GB": 1e9, "TB": 1e12}
 
