@@ -43,6 +43,7 @@ COMMANDS = {
     "montecarlo": ["montecarlo", "--tolerances", "configs/tolerances.yaml", "-n", "40",
                    "--seed", "1", "--points", "120", "--workers", "1"],
 }
+FIT_POINTS = "80"
 FITS = {
     "fit": ["fit", "{z}", "--max-effects", "1"],
     "fit_set": ["fit", "{set}", "--max-effects", "0"],
@@ -50,9 +51,12 @@ FITS = {
 """Each command on a small grid (a few seconds in all), ``damp`` as issue 19 ran it;
 ``tune`` and ``damp`` for one IP variant (each variant's figures are drawn alike); the fit
 of one file with an effect to find (declared, refitted and final drawn) and of a set of three
-side by side (``{z}``, ``{set}``: files the fixture synthesizes, 150 points each). The set
+side by side (``{z}``, ``{set}``: files the fixture synthesizes, 80 points each). The set
 is z, rx, z (a rotation panel beside two translations): its fit took 2.2 s of CPU, 5.5 s with
-an x file in the middle (x fits try a frame's modes), for the same figure."""
+an x file in the middle (x fits try a frame's modes), for the same figure. 80 points (20 a
+decade) find the z file's calibration as 150 did (final error 0.19 dB either way) in half the
+CPU (1.7 s for both fits, 3.6 s at 150): what is checked here is where titles, legends and
+limits fall, which the density of the measured dots does not move."""
 
 REQUIREMENT = r"requirement( / \S+ m lever arm)?$"
 LIMITS = {
@@ -75,7 +79,7 @@ def runs(tmp_path_factory):
     for name, dof, effect, seed in (("z", "z", "sensor_calibration", "0"),
                                     ("rx", "rx", "none", "0"), ("z2", "z", "none", "3")):
         result = runner.invoke(app, ["synth", "--dof", dof, "--effect", effect, "--points",
-                                     "150", "--seed", seed, "-o", str(data / f"{name}.csv")])
+                                     FIT_POINTS, "--seed", seed, "-o", str(data / f"{name}.csv")])
         assert result.exit_code == 0, result.output
     (data / "set.yaml").write_text("measurements:\n  - {file: z.csv, dof: z}\n"
                                    "  - {file: rx.csv, dof: rx}\n  - {file: z2.csv, dof: z}\n")
