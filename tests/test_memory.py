@@ -375,7 +375,9 @@ so the lightest runs are over by ~3; the 10x of the old Monte Carlo histogram fa
     ["damp", "--set", "noise.frequency_grid.points=500"],
     ["sweep", "--set", "ip.frequency_hz=0.02:0.04:10"],
     ["montecarlo", "--workers", "1", "-n", "100", "--points", "200"],
-    ["montecarlo", "--workers", "1", "-n", "40", "--points", "10000"],
+    # its histograms 61 % of the estimate: the old 2402-bin window's is 8.2x the growth
+    # (8.7x at 10000 points, at 1.3x the CPU)
+    ["montecarlo", "--workers", "1", "-n", "40", "--points", "5000"],
     ["statespace"],
     ["synth", "--dof", "x", "--points", "2000"],
     ["fit", "m600.csv", "--dof", "x"],
