@@ -233,12 +233,14 @@ def test_a_variant_keeps_its_colour_across_renders_and_figures(budgets):
 
 
 def test_a_variant_colour_does_not_depend_on_the_process_hash_seed():
-    """Python's ``hash`` of a str changes with PYTHONHASHSEED; the colour must not."""
+    """Python's ``hash`` of a str changes with PYTHONHASHSEED; the colour must not. Three
+    seeds: this process's (random, or the environment's) and two others in subprocesses."""
     code = ("from hamsas_cli.plots import variant_color; "
             "print(variant_color('tuned'), variant_color('closed (relative)'))")
     here = Path(plots.__file__).parents[2]  # the hamsas_cli under test, not another one
-    seen = set()
-    for seed in ("1", "2", "3"):
+    seen = {f"{plots.variant_color('tuned')} {plots.variant_color('closed (relative)')}\n"}
+    own = os.environ.get("PYTHONHASHSEED")
+    for seed in [s for s in ("1", "2", "3") if s != own][:2]:
         env = {**os.environ, "PYTHONHASHSEED": seed}
         seen.add(subprocess.run([sys.executable, "-c", code], env=env, cwd=here, check=True,
                                 capture_output=True, text=True).stdout)
