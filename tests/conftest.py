@@ -61,7 +61,8 @@ LONG_FIRST = (
 """The files that held the longest tests (a fit of 10-23 s, a 14 s module fixture) or the
 most test-seconds in all, on the durations of ``make test`` at 1a27e52 (issue 19), roughly
 longest single test first; the alike sets (two fits of 7-9 s of CPU) and the input stops
-(15 s in 8 tests) added on ``--cpu-report`` at 2846184. A fixed list: nothing here reads
+(15 s in 8 tests then, 7 s since their figures are saved empty) added on ``--cpu-report``
+at 2846184. A fixed list: nothing here reads
 a clock."""
 
 

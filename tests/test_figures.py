@@ -295,6 +295,7 @@ def test_a_log_axis_makes_only_the_ticks_it_draws_and_math_text_is_parsed_once()
     first, second = (mathtext.MathTextParser("path").parse(text, 150, font) for _ in "ab")
     assert first is second
 
+
 def test_names_of_one_figure_never_share_a_colour():
     names = ["before", "tuned", "open loop", "closed (relative, g = 3000 N s/m)", "ip30mhz"]
     colors = plots.style._colors(names)

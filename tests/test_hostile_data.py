@@ -29,7 +29,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from itertools import count
 from pathlib import Path
 
@@ -141,14 +141,16 @@ def outcome(path: Path, dof: str = "z", **channels: str) -> str:
     return "read"
 
 
-def run_fit(path: Path, out: Path, *extra: str) -> str:
+def run_fit(path: Path, out: Path, *extra: str, drawn: bool = False) -> str:
     """``hamsas fit FILE --dof z --max-effects 0``: exit 0 with the results written, or exit 2
     with one line on stderr and nothing written. Returns the stderr line or ``"fitted"``.
 
-    fit.png is built and saved empty (:func:`conftest.unsaved_figures`): it is still written
-    through the same atomic path into the run's set, and its pixels (about half of a 40-point
-    fit's CPU) say nothing about the input; what it shows is tested in test_figures.py."""
-    with time_limit(3 * TIME_LIMIT_S), unsaved_figures():
+    Unless ``drawn``, fit.png is built and saved empty (:func:`conftest.unsaved_figures`):
+    it is still written through the same atomic path into the run's set, and its pixels
+    (about half of a 40-point fit's CPU) say nothing about a fixed input's one line. The
+    mutated inputs (``*_through_the_cli``) are ``drawn``: a value the reader accepts
+    (1e-320, 1e30, -0) must also pass the figure's limits, ticks and layout."""
+    with time_limit(3 * TIME_LIMIT_S), (nullcontext() if drawn else unsaved_figures()):
         result = CliRunner().invoke(app, ["fit", str(path), "--dof", "z", "--max-effects", "0",
                                           "--out", str(out), *extra])
     assert result.exception is None or isinstance(result.exception, SystemExit), \
@@ -258,7 +260,7 @@ def test_mutated_csv_through_the_cli(synth_csv, tmp_path_factory, data):
     text = data.draw(mutated_csv(synth_csv))
     path = _path(tmp_path_factory.getbasetemp(), ".csv")
     path.write_text(text, encoding="utf-8", newline="")
-    tally("csv cli", run_fit(path, path.with_suffix(".out")))
+    tally("csv cli", run_fit(path, path.with_suffix(".out"), drawn=True))
 
 
 def test_valid_csv_is_fitted_and_a_bom_is_stripped(synth_csv, tmp_path):
@@ -426,7 +428,7 @@ def test_mutated_dtt_xml_through_the_cli(tmp_path_factory, case):
     path.write_bytes(data)
     extra = [f"--{k.replace('_', '-')}={v}" for k, v in DARM_CHANNELS.items()]
     tally("dtt xml cli", run_fit(path, path.with_suffix(".out"),
-                                 *(extra if source == DARM else [])))
+                                 *(extra if source == DARM else []), drawn=True))
 
 
 def _passwd_lines() -> list[str]:
@@ -573,7 +575,7 @@ def test_damaged_hdf5_through_the_cli(hamsas_h5, reader, tmp_path_factory, data)
     path = _path(tmp_path_factory.getbasetemp(), ".h5")
     path.write_bytes(data.draw(damaged_h5(hamsas_h5)))
     check_worker(reader(path), path)  # first in the worker: it does not hang
-    tally("hdf5 cli", run_fit(path, path.with_suffix(".out")))
+    tally("hdf5 cli", run_fit(path, path.with_suffix(".out"), drawn=True))
 
 
 def test_the_global_heap_loop_is_refused_not_spun(reader, tmp_path):

@@ -225,8 +225,8 @@ SIGNALLED = [
 ]
 """(command, arguments, its run's CPU [s]): user + system of the whole run, start-up to its
 last file, measured on the 2-core machine (``/usr/bin/time -f '%U %S' hamsas ...``). The
-seeded moments fall at 17-80 % of it, from the imports (synth's at 0.17 s) to the
-figures (tune's, after its table), each answered 130 or 143 with nothing published; a
+seeded moments fall at 35-80 % of it, from the imports (synth's, at 0.17 s of CPU) to
+the figures (tune's, after its table), each answered 130 or 143 with nothing published; a
 signal once the run is done is tested at that point (test_limits.py, the ``exit`` pause).
 Re-measure when a command's CPU changes much."""
 

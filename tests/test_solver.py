@@ -22,7 +22,7 @@ from conftest import variant
 from hamsas_cli import dofs
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.assembly import assemble, freeze
-from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT
+from hamsas_cli.solve.kernel import MODAL_CONDITION_LIMIT, dynamic_stiffness_of
 from hamsas_cli.solve.modes import modes
 from hamsas_cli.solve.transmissibility import (
     direct_response,
@@ -244,3 +244,20 @@ def test_the_half_power_band_is_where_an_oscillator_s_power_halves():
     r = np.array([low, 1.0, high])
     power = np.abs(1 / (1 - r**2 + 1j * r / q)) ** 2
     assert np.allclose(power[[0, 2]] / power[1], 0.5, atol=2 / q)
+
+
+def test_the_real_dynamic_stiffness_is_the_complex_formula_float_for_float():
+    """``dynamic_stiffness_of`` builds real matrices' ``Z`` part by part (no complex
+    temporaries): it must give exactly the floats of ``K + 1j K'' + 1j w C - w^2 M``,
+    signed zeros included (a ``-0`` entry decides ``np.angle``: 0 or pi), w = 0 too, for
+    the model's matrices: M, K of either sign, C and K'' >= 0."""
+    rng = np.random.default_rng(3)
+    shape = (5, 4, 4)
+    # entries of both signs with exact zeros of both signs (x * 0 keeps x's sign)
+    m, k, c, loss = (rng.normal(size=shape) * (rng.random(shape) < 0.5) for _ in range(4))
+    w = np.array([0.0, 0.5, 1.0, 7.0, 300.0])[:, None, None]
+    got = dynamic_stiffness_of(m, k, np.abs(c), np.abs(loss), w)
+    expected = k + 1j * np.abs(loss) + 1j * w * np.abs(c) - w**2 * m
+    for part in (np.real, np.imag):
+        assert np.array_equal(part(got), part(expected))
+        assert np.array_equal(np.signbit(part(got)), np.signbit(part(expected)))

@@ -5,9 +5,10 @@ and their labels twice, and the draw does it once more. cProfile of the 22 figur
 tests/test_figure_layout.py (their layout and draw, no pixels) found two repetitions
 whose results never reach the picture:
 
-- each renderer (one per figure and resolution) has its own cache of parsed math text, so
-  the same tick label (``$\\mathdefault{10^{-2}}$``) or DOF label (``roll $\\theta_x$``)
-  is parsed again, by pyparsing, for every figure: 184 parses of 39 distinct texts.
+- matplotlib's cache of parsed math text is keyed by its parser, one per renderer (one per
+  figure and resolution), so the same tick label (``$\\mathdefault{10^{-2}}$``) or DOF
+  label (``roll $\\theta_x$``) is parsed again, by pyparsing, for every figure: 184
+  parses of 39 distinct texts.
   :func:`share_math_text` keeps one cache for every renderer of an output kind, keyed as
   matplotlib keys its own (text, dpi, font, antialiasing, hinting): a parse depends on
   nothing else of its renderer;
@@ -20,7 +21,10 @@ whose results never reach the picture:
 
 Both are installed by :func:`hamsas_cli.plots.style.figure_class` as it imports
 matplotlib, and only if matplotlib still has the function each replaces (else it draws
-as it is).
+as it is). They hold for the whole process, so for other code drawing in it after that:
+a math text is not parsed again when ``mathtext.*`` rcParams change (hamsas sets none),
+and a log axis's ``get_xticks()`` gives the ticks in view alone, so that a formatter
+reading its ``pos`` counts from the first tick in view (hamsas's ignore ``pos``).
 """
 
 from __future__ import annotations
@@ -32,7 +36,7 @@ VIEW_SLACK = 1e-6
 """Relative slack at each end of a log axis's view within which a tick is kept."""
 
 MATH_TEXT_CACHE = 512
-"""Parsed math texts kept (matplotlib keeps 50 per renderer)."""
+"""Parsed math texts kept (matplotlib keeps 50, of every parser)."""
 
 
 def share_math_text(mathtext: Any) -> None:

@@ -51,16 +51,21 @@ def dynamic_stiffness_of(mass: np.ndarray, stiffness: np.ndarray, damping: np.nd
     -----
     Real matrices (the model's own) give their real part ``K - w^2 M`` and imaginary part
     ``K'' + w C`` straight into the result, without the complex temporaries the complex
-    expression makes (7x faster on a (600, 7, 8) stack): the same floats, since every
-    term the complex products add besides these is a product with an exact zero.
+    expression makes (7x faster on a (600, 7, 8) stack). For finite inputs with ``C`` and
+    ``K''`` >= 0 (the model's) these are the same floats, signed zeros included: every term
+    the complex products add besides them is a product with an exact zero, and their sums
+    start from ``+0``, so that a ``-0`` of ``K`` or ``K''`` comes out ``+0`` (the closing
+    ``+ 0.0`` here). With a derivative's negative entries an exact zero may carry the
+    other sign, which no sum or product with it sees.
     """
-    if any(np.iscomplexobj(a) for a in (mass, stiffness, damping, loss)):
+    if any(np.iscomplexobj(a) for a in (mass, stiffness, damping, loss, omega)):
         return stiffness + 1j * loss + 1j * omega * damping - omega**2 * mass
     shape = np.broadcast_shapes(np.shape(mass), np.shape(stiffness), np.shape(damping),
                                 np.shape(loss), np.shape(omega))
     out = np.empty(shape, dtype=complex)
     np.subtract(stiffness, np.multiply(omega**2, mass, out=out.real), out=out.real)
     np.add(loss, np.multiply(omega, damping, out=out.imag), out=out.imag)
+    out += 0.0  # -0 -> +0, as in the complex sums
     return out
 
 
