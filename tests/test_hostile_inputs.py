@@ -29,7 +29,6 @@ from typing import Any
 from unittest import mock
 
 import h5py
-import matplotlib.pyplot
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -392,8 +391,8 @@ def tolerance_texts(draw: st.DrawFn) -> str:
 
 def _no_figure(fig: Any, path: Any) -> None:
     """Stand-in for the PNG writer in the tolerance suite: the figures of a valid run cost
-    half its time and say nothing about the input (closed, not saved)."""
-    matplotlib.pyplot.close(fig)
+    half its time and say nothing about the input (built, not saved; pyplot never held
+    them, so there is nothing to close)."""
 
 
 @FUZZ
