@@ -53,7 +53,7 @@ from hamsas_cli.model.assembly import (
     summed_kinds,
     table_output,
 )
-from hamsas_cli.model.elements import Term, all_elements
+from hamsas_cli.model.elements import all_elements
 from hamsas_cli.model.extensions import (
     STANDARD_PARTS,
     PartTerms,
@@ -64,7 +64,7 @@ from hamsas_cli.model.extensions import (
     model_coordinates,
 )
 from hamsas_cli.model.support import support_factor
-from hamsas_cli.model.terms import TermArrays, term_arrays
+from hamsas_cli.model.terms import Term, TermArrays, term_arrays
 from hamsas_cli.solve.kernel import angular_frequency, dynamic_stiffness_of
 
 Build = Callable[[np.ndarray], Model]

@@ -19,11 +19,9 @@ from hamsas_cli import dofs
 from hamsas_cli.config.effects import SupportResonance
 from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
-from hamsas_cli.model.elements import (
-    Term,
-    all_elements,
-)
+from hamsas_cli.model.elements import all_elements
 from hamsas_cli.model.extensions import effect_terms, extended_terms, model_coordinates, parents
+from hamsas_cli.model.terms import Term
 
 
 @dataclass(frozen=True)

@@ -169,8 +169,8 @@ def _rigid_body_layout(element: str, spinning: tuple[bool, ...]) -> Layout:
     """Candidates: rows the centre's x, y, z then the rotations; coefficients the mass
     then the three inertias."""
     return Layout.of([(element + ".mass", "mass", k, 0, -1) for k in range(3)]
-                      + [(element + ".inertia", "mass", 3 + k, 1 + k, -1)
-                         for k in range(3) if spinning[k]])
+                     + [(element + ".inertia", "mass", 3 + k, 1 + k, -1)
+                        for k in range(3) if spinning[k]])
 
 
 @functools.lru_cache(maxsize=256)
@@ -517,8 +517,8 @@ def _pendulum_layout(form: tuple[bool, ...]) -> Layout:
     """Candidates: rows each pendulum's x and y swing; coefficients the spring, its dashpot
     and loss."""
     return Layout.of([slot for i in range(N_LEGS) for axis in range(2)
-                       for slot in _spring_slots(f"little_pendulum[{i}].{'xy'[axis]}", form,
-                                                 2 * i + axis, 0, 1, 0)])
+                      for slot in _spring_slots(f"little_pendulum[{i}].{'xy'[axis]}", form,
+                                                2 * i + axis, 0, 1, 0)])
 
 
 @functools.lru_cache(maxsize=256)

@@ -36,7 +36,6 @@ from hamsas_cli.config.parameters import Damping, Parameters
 from hamsas_cli.dofs import VERTICAL_DOFS
 from hamsas_cli.model.elements import (
     N_LEGS,
-    Term,
     _spring_terms,
     gas_filter_terms,
     ip_leg_terms,
@@ -45,7 +44,7 @@ from hamsas_cli.model.elements import (
     optical_table_terms,
     spring_box_terms,
 )
-from hamsas_cli.model.terms import TermArrays
+from hamsas_cli.model.terms import Term, TermArrays
 
 SPRING_BOX_VERTICAL: tuple[str, ...] = ("spring_box.z", "spring_box.rx", "spring_box.ry")
 """Coordinates the little-pendulum vertical effect adds (free, after the 12 standard ones)."""

@@ -40,7 +40,6 @@ from hamsas_cli.config.parameters import Parameters
 from hamsas_cli.errors import ModelError
 from hamsas_cli.model.elements import (
     AXES,
-    Term,
     all_elements,
     gas_positions,
     ip_design,
@@ -48,6 +47,7 @@ from hamsas_cli.model.elements import (
     point_displacement,
     wand_design,
 )
+from hamsas_cli.model.terms import Term
 
 MATRICES = ("mass", "damping", "stiffness", "loss")
 LINEARITY_TOLERANCE = 1e-10
